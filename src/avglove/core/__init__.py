@@ -1,0 +1,1 @@
+"""Model data: parameters, masses-and-links models and their assembly."""

@@ -1,0 +1,43 @@
+"""Input checks shared by the solvers and metrics."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..errors import AvgloveError, FrequencyError
+
+__all__ = ["as_frequencies_hz", "as_positive_float"]
+
+
+def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:
+    """Return ``f_hz`` as a 1-D float array of finite frequencies >= 0 Hz.
+
+    Raises
+    ------
+    FrequencyError
+        If the values are not numbers, not finite, negative, empty or not 1-D.
+    """
+    try:
+        array = np.asarray(f_hz, dtype=float)
+    except (TypeError, ValueError):
+        raise FrequencyError(f"{name} = {f_hz!r} is not a number or a list of numbers") from None
+    array = np.atleast_1d(array)
+    if array.ndim != 1 or array.size == 0:
+        raise FrequencyError(f"{name} must be a non-empty 1-D list of frequencies; got shape {array.shape}")
+    bad = ~np.isfinite(array) | (array < 0)
+    if np.any(bad):
+        raise FrequencyError(f"{name} = {float(array[bad][0])!r} is not allowed: frequencies must be finite and >= 0 Hz")
+    return array
+
+
+def as_positive_float(value: Any, name: str) -> float:
+    """Return ``value`` as a finite float > 0, or raise naming ``name``."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise AvgloveError(f"{name} = {value!r} is not a number") from None
+    if not np.isfinite(number) or number <= 0:
+        raise AvgloveError(f"{name} = {number!r} is not allowed: it must be finite and > 0")
+    return number

@@ -1,0 +1,360 @@
+"""Lumped models as data: named masses (DOFs) and the links between them.
+
+A :class:`Model` is a list of :class:`Dof` (a coordinate and the parameter
+symbols whose sum is its mass) and a list of links. A link joins two DOFs, a
+DOF and the fixed ground (:data:`GROUND`), or a DOF and the moving base
+(:data:`BASE`, the excited steering-column base ``z(t)``). Each link says which
+matrix its coefficients enter (``"K"``, ``"C"``, or ``"M"`` for an inerter),
+so :meth:`Model.assemble` needs no knowledge of link types: it stamps
+
+- between DOFs ``i`` and ``j``: ``+v`` on ``(i, i)`` and ``(j, j)``, ``-v`` on
+  ``(i, j)`` and ``(j, i)``;
+- between DOF ``i`` and ground or base: ``+v`` on ``(i, i)``;
+- between DOF ``i`` and base, also ``+v`` on entry ``i`` of the base vector of
+  that matrix, so that the equations of motion read
+
+  ``M x'' + C x' + K x = m_b z'' + c_b z' + k_b z``.
+
+Values come from any mapping of symbol to value (a
+:class:`~avglove.core.parameters.Parameters` or a plain ``dict``); array values
+give the assembled matrices leading batch axes. A model only reads the
+symbols it uses, so a model that uses no varying symbol assembles once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Protocol, Sequence
+
+import numpy as np
+
+from ..errors import ModelError, ParameterError
+
+__all__ = [
+    "GROUND",
+    "BASE",
+    "Dof",
+    "Link",
+    "SpringDamper",
+    "Model",
+    "LinearSystem",
+]
+
+GROUND = "ground"
+"""The fixed end of a link (the body/trunk)."""
+BASE = "base"
+"""The moving end of a link: the excited base ``z(t)``."""
+
+_MATRICES = ("M", "C", "K")
+
+
+def _symbols(value: str | Sequence[str]) -> tuple[str, ...]:
+    if isinstance(value, str):
+        return (value,)
+    return tuple(value)
+
+
+@dataclass(frozen=True)
+class Dof:
+    """A degree of freedom: a named coordinate carrying a lumped mass.
+
+    Parameters
+    ----------
+    name : str
+        Coordinate name, e.g. ``"z_p"``.
+    mass : str or sequence of str
+        Parameter symbols whose values add up to the mass of this coordinate,
+        e.g. ``("m_p", "m_g2")``.
+    description : str, optional
+        What the coordinate is.
+
+    Examples
+    --------
+    >>> Dof("z_H", ("m_g5", "m_g6", "m_H")).mass
+    ('m_g5', 'm_g6', 'm_H')
+    """
+
+    name: str
+    mass: tuple[str, ...]
+    description: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "mass", _symbols(self.mass))
+        if not self.mass:
+            raise ModelError(f"Dof {self.name!r} has no mass symbols; give at least one")
+
+
+class Link(Protocol):
+    """What assembly needs of a link: its two ends and its matrix coefficients."""
+
+    a: str
+    b: str
+
+    def coefficients(self) -> Mapping[str, tuple[str, ...]]:
+        """Return ``{"K" | "C" | "M": parameter symbols}``; summed values are stamped."""
+        ...  # pragma: no cover
+
+
+@dataclass(frozen=True)
+class SpringDamper:
+    """A linear spring and viscous damper in parallel between two ends.
+
+    Parameters
+    ----------
+    a, b : str
+        The ends: DOF names, or :data:`GROUND` / :data:`BASE` for one of them.
+    k, c : str or sequence of str
+        Parameter symbols of the stiffness (N/m) and damping (N s/m); several
+        symbols act in parallel (their values add).
+
+    Examples
+    --------
+    >>> SpringDamper("z_p", "z_f", k=("k_1", "k_4"), c=("c_1", "c_4")).coefficients()["K"]
+    ('k_1', 'k_4')
+    """
+
+    a: str
+    b: str
+    k: tuple[str, ...] = ()
+    c: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "k", _symbols(self.k))
+        object.__setattr__(self, "c", _symbols(self.c))
+
+    def coefficients(self) -> Mapping[str, tuple[str, ...]]:
+        return {"K": self.k, "C": self.c}
+
+
+@dataclass(frozen=True)
+class Model:
+    """A lumped linear model: DOFs, links and the named outputs.
+
+    Parameters
+    ----------
+    name : str
+        A short name, used in messages.
+    dofs : sequence of Dof
+        The coordinates, in the order of the assembled matrices.
+    links : sequence of Link
+        The connections (e.g. :class:`SpringDamper`).
+    outputs : mapping of str to str, optional
+        Named outputs and the DOF each reads, e.g. ``{"palm": "z_p"}``.
+
+    Examples
+    --------
+    A base-excited 1-DOF oscillator:
+
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
+    >>> system = one.assemble({"m": 2.0, "k": 800.0, "c": 4.0})
+    >>> system.M, system.k_base
+    (array([[2.]]), array([800.]))
+    """
+
+    name: str
+    dofs: tuple[Dof, ...]
+    links: tuple[Any, ...]
+    outputs: Mapping[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "dofs", tuple(self.dofs))
+        object.__setattr__(self, "links", tuple(self.links))
+        object.__setattr__(self, "outputs", dict(self.outputs))
+        names = [d.name for d in self.dofs]
+        if not names:
+            raise ModelError(f"model {self.name!r} has no DOFs")
+        duplicated = sorted({n for n in names if names.count(n) > 1})
+        if duplicated:
+            raise ModelError(f"model {self.name!r} repeats DOF names {duplicated}")
+        for reserved in (GROUND, BASE):
+            if reserved in names:
+                raise ModelError(f"model {self.name!r}: {reserved!r} is reserved and cannot name a DOF")
+        known = set(names)
+        for link in self.links:
+            ends = (link.a, link.b)
+            for end in ends:
+                if end not in known and end not in (GROUND, BASE):
+                    raise ModelError(
+                        f"model {self.name!r}: link {link!r} names {end!r}, which is not a DOF, "
+                        f"{GROUND!r} or {BASE!r}"
+                    )
+            if sum(end in known for end in ends) == 0:
+                raise ModelError(f"model {self.name!r}: link {link!r} joins no DOF")
+            if link.a == link.b:
+                raise ModelError(f"model {self.name!r}: link {link!r} joins {link.a!r} to itself")
+            for matrix in link.coefficients():
+                if matrix not in _MATRICES:
+                    raise ModelError(
+                        f"model {self.name!r}: link {link!r} stamps matrix {matrix!r}; allowed: M, C, K"
+                    )
+        for output, dof in self.outputs.items():
+            if dof not in known:
+                raise ModelError(f"model {self.name!r}: output {output!r} reads {dof!r}, which is not a DOF")
+
+    @property
+    def dof_names(self) -> tuple[str, ...]:
+        """The coordinate names, in matrix order."""
+        return tuple(d.name for d in self.dofs)
+
+    @property
+    def n_dof(self) -> int:
+        """The number of degrees of freedom."""
+        return len(self.dofs)
+
+    def index(self, dof: str) -> int:
+        """Return the matrix index of a DOF or of a named output."""
+        target = self.outputs.get(dof, dof)
+        try:
+            return self.dof_names.index(target)
+        except ValueError:
+            raise ModelError(
+                f"dof = {dof!r} is not a DOF or output of model {self.name!r}; "
+                f"allowed: {', '.join(self.dof_names + tuple(self.outputs))}"
+            ) from None
+
+    @property
+    def symbols(self) -> frozenset[str]:
+        """Every parameter symbol the model reads."""
+        used = {s for d in self.dofs for s in d.mass}
+        for link in self.links:
+            for syms in link.coefficients().values():
+                used.update(syms)
+        return frozenset(used)
+
+    def assemble(self, values: Mapping[str, Any]) -> "LinearSystem":
+        """Assemble M, C, K and the base vectors from parameter values.
+
+        Parameters
+        ----------
+        values : mapping of str to float or array_like
+            A value for every symbol in :attr:`symbols` (extra keys are
+            ignored, so a full :class:`~avglove.core.parameters.Parameters` can
+            serve several models). Arrays broadcast to the batch shape.
+
+        Returns
+        -------
+        LinearSystem
+
+        Raises
+        ------
+        ParameterError
+            If a symbol has no value, a value is not finite, a DOF's mass is
+            not > 0, or a link coefficient is negative.
+        """
+        read: dict[str, np.ndarray] = {}
+        for symbol in sorted(self.symbols):
+            try:
+                raw = values[symbol]
+            except KeyError:
+                raise ParameterError(
+                    f"model {self.name!r} needs parameter {symbol!r}, which is not given"
+                ) from None
+            array = np.asarray(raw, dtype=float)
+            if not np.all(np.isfinite(array)):
+                raise ParameterError(f"{symbol} = {raw!r} is not finite")
+            read[symbol] = array
+        batch = np.broadcast_shapes(*(a.shape for a in read.values()))
+        n = self.n_dof
+
+        def total(symbols: tuple[str, ...]) -> np.ndarray:
+            out = np.zeros(batch)
+            for s in symbols:
+                out = out + read[s]
+            return out
+
+        matrices = {m: np.zeros(batch + (n, n)) for m in _MATRICES}
+        base = {m: np.zeros(batch + (n,)) for m in _MATRICES}
+        for i, dof in enumerate(self.dofs):
+            mass = total(dof.mass)
+            if np.any(mass <= 0):
+                raise ParameterError(
+                    f"mass of {dof.name} ({' + '.join(dof.mass)}) must be > 0 kg; got {np.min(mass)!r}"
+                )
+            matrices["M"][..., i, i] += mass
+        names = self.dof_names
+        for link in self.links:
+            for matrix, symbols in link.coefficients().items():
+                if not symbols:
+                    continue
+                v = total(symbols)
+                if np.any(v < 0):
+                    raise ParameterError(
+                        f"{' + '.join(symbols)} of link {link.a}-{link.b} must be >= 0; got {np.min(v)!r}"
+                    )
+                ends = [names.index(e) if e in names else e for e in (link.a, link.b)]
+                dof_ends = [e for e in ends if isinstance(e, int)]
+                target = matrices[matrix]
+                for i in dof_ends:
+                    target[..., i, i] += v
+                if len(dof_ends) == 2:
+                    i, j = dof_ends
+                    target[..., i, j] -= v
+                    target[..., j, i] -= v
+                elif BASE in ends:
+                    base[matrix][..., dof_ends[0]] += v
+        return LinearSystem(
+            model=self,
+            M=matrices["M"],
+            C=matrices["C"],
+            K=matrices["K"],
+            m_base=base["M"],
+            c_base=base["C"],
+            k_base=base["K"],
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class LinearSystem:
+    """Assembled equations of motion ``M x'' + C x' + K x = m_b z'' + c_b z' + k_b z``.
+
+    Attributes
+    ----------
+    model : Model
+        The model this system was assembled from.
+    M, C, K : ndarray, shape (..., n, n)
+        Mass (kg), damping (N s/m) and stiffness (N/m) matrices; leading axes
+        are the batch (designs).
+    m_base, c_base, k_base : ndarray, shape (..., n)
+        Base-forcing vectors multiplying the base acceleration, velocity and
+        displacement.
+    """
+
+    model: Model
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    m_base: np.ndarray
+    c_base: np.ndarray
+    k_base: np.ndarray
+
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """Leading batch axes (designs)."""
+        return self.M.shape[:-2]
+
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom."""
+        return self.M.shape[-1]
+
+    def dynamic_stiffness(self, omega_rad_s: np.ndarray) -> np.ndarray:
+        """Return ``K - omega^2 M + i omega C``, shape ``batch + (F, n, n)``."""
+        w = np.asarray(omega_rad_s, dtype=float)[:, None, None]
+        return (
+            self.K[..., None, :, :]
+            - w**2 * self.M[..., None, :, :]
+            + 1j * w * self.C[..., None, :, :]
+        )
+
+    def base_force(self, omega_rad_s: np.ndarray) -> np.ndarray:
+        """Return the complex force per unit base displacement, shape ``batch + (F, n)``.
+
+        For ``z = Re(Z_0 e^{i omega t})`` the force is
+        ``(k_b + i omega c_b - omega^2 m_b) Z_0``.
+        """
+        w = np.asarray(omega_rad_s, dtype=float)[:, None]
+        return (
+            self.k_base[..., None, :]
+            + 1j * w * self.c_base[..., None, :]
+            - w**2 * self.m_base[..., None, :]
+        )

@@ -1,0 +1,86 @@
+"""Helpers shared by the result objects: flat tables, CSV and pandas export."""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import tempfile
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+
+__all__ = ["flat_table", "write_csv", "atomic_write_text", "to_pandas", "jsonable", "scalar_or_array"]
+
+
+def flat_table(
+    frequency_hz: np.ndarray, batch_shape: tuple[int, ...], fields: Mapping[str, np.ndarray]
+) -> dict[str, np.ndarray]:
+    """Flatten ``batch + (F,)`` arrays into equal-length columns.
+
+    A batched result gets one ``design`` column (the flat index over the batch
+    axes) before ``frequency_hz``; an unbatched one has ``frequency_hz`` first.
+    """
+    n_f = frequency_hz.size
+    n_designs = int(np.prod(batch_shape, dtype=int))
+    columns: dict[str, np.ndarray] = {}
+    if batch_shape:
+        columns["design"] = np.repeat(np.arange(n_designs), n_f)
+    columns["frequency_hz"] = np.tile(frequency_hz, n_designs)
+    for name, values in fields.items():
+        columns[name] = np.broadcast_to(values, batch_shape + (n_f,)).reshape(-1)
+    return columns
+
+
+def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
+    """Write ``text`` to ``path`` atomically (a temporary file, then a rename)."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return target
+
+
+def write_csv(columns: Mapping[str, np.ndarray], path: str | os.PathLike[str]) -> Path:
+    """Write equal-length columns to a CSV file atomically, numbers at full precision."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    names = list(columns)
+    writer.writerow(names)
+    arrays = [np.asarray(columns[n]) for n in names]
+    for row in zip(*arrays):
+        writer.writerow([_cell(v) for v in row])
+    return atomic_write_text(path, buffer.getvalue())
+
+
+def _cell(value: object) -> str:
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    return str(value)
+
+
+def to_pandas(columns: Mapping[str, np.ndarray]):  # noqa: ANN201 - pandas is optional
+    """Return a :class:`pandas.DataFrame` of the columns (needs pandas installed)."""
+    try:
+        import pandas as pd
+    except ImportError:  # pragma: no cover - depends on the environment
+        raise ImportError("to_pandas() needs pandas: pip install pandas") from None
+    return pd.DataFrame(dict(columns))
+
+
+def jsonable(value: object) -> object:
+    """Return a 0-d value as a Python scalar and an array as nested lists (for JSON)."""
+    array = np.asarray(value)
+    return array.item() if array.ndim == 0 else array.tolist()
+
+
+def scalar_or_array(value: object) -> object:
+    """Return a 0-d numeric value as a Python float; leave arrays as they are."""
+    return float(value) if np.ndim(value) == 0 else value
