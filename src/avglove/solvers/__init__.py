@@ -1,0 +1,1 @@
+"""Solvers: the harmonic steady state and time integration."""
