@@ -1,0 +1,289 @@
+"""Unweighted, relative and W_h-weighted transmissibility at the palm and the fingers.
+
+- Unweighted (Eqs. 3.11-3.12): ``t_p = |z_p| / Z_0`` and ``t_f = |z_f| / Z_0``,
+  with and without the glove.
+- Relative (Eq. 3.13): ``T_p = t_p(glove) / t_p(no glove)``, likewise ``T_f``.
+- Weighted (Eqs. 5.1-5.4), over one-third-octave bands ``i_L .. i_u`` with
+  centre frequencies ``f_i = 10**(i/10)`` Hz:
+  ``t_w = sqrt(sum((t_i omega_i^2 W_h(f_i))^2) / sum((omega_i^2 W_h(f_i))^2))``,
+  the ratio of the W_h-weighted r.m.s. acceleration at the site to that of the
+  base, and ``T_pw = t_pw(glove) / t_pw(no glove)``, ``T_fw`` likewise.
+
+Everything is batched: parameter arrays give leading design axes. The
+ungloved model reads only hand-arm and wheel symbols, so when only glove
+parameters vary it is solved once, not once per design.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+import numpy as np
+
+from ..core.handarm import GLOVED, UNGLOVED
+from ..core.model import Model
+from ..results import flat_table, jsonable, scalar_or_array, to_pandas, write_csv
+from ..solvers.harmonic import harmonic_response
+from .weighting import band_centre_hz, band_numbers, wh_weighting
+
+__all__ = [
+    "SITES",
+    "SiteTransmissibility",
+    "TransmissibilityResult",
+    "WeightedTransmissibility",
+    "transmissibility",
+    "weighted_transmissibility",
+    "weighted_ratio",
+]
+
+SITES = ("palm", "finger")
+"""The measured sites: the outputs ``palm`` (``z_p``) and ``finger`` (``z_f``)."""
+
+
+@dataclass(frozen=True, eq=False)
+class SiteTransmissibility:
+    """Transmissibility at one site.
+
+    Attributes
+    ----------
+    ungloved, gloved : ndarray
+        Unweighted transmissibility ``t = |z| / Z_0`` without and with the glove.
+    relative : ndarray
+        ``gloved / ungloved`` (``T_p`` or ``T_f``).
+    """
+
+    ungloved: np.ndarray
+    gloved: np.ndarray
+    relative: np.ndarray
+
+    @classmethod
+    def from_pair(cls, ungloved: np.ndarray, gloved: np.ndarray) -> "SiteTransmissibility":
+        ungloved, gloved = np.broadcast_arrays(ungloved, gloved)
+        return cls(ungloved=ungloved, gloved=gloved, relative=gloved / ungloved)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {k: jsonable(getattr(self, k)) for k in ("ungloved", "gloved", "relative")}
+
+
+@dataclass(frozen=True, eq=False)
+class TransmissibilityResult:
+    """Unweighted and relative transmissibility at the palm and fingers over frequency.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (F,)
+    palm, finger : SiteTransmissibility
+        Arrays of shape batch + (F,).
+    """
+
+    frequency_hz: np.ndarray
+    palm: SiteTransmissibility
+    finger: SiteTransmissibility
+
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        return self.palm.gloved.shape[:-1]
+
+    def site(self, name: str) -> SiteTransmissibility:
+        """Return the palm or finger result by name."""
+        if name not in SITES:
+            raise ValueError(f"site = {name!r} is not allowed; allowed: {', '.join(SITES)}")
+        return getattr(self, name)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The CLI's JSON shape: ``{"frequency_hz": [...], "palm": {...}, "finger": {...}}``."""
+        return {
+            "frequency_hz": jsonable(self.frequency_hz),
+            "palm": self.palm.to_dict(),
+            "finger": self.finger.to_dict(),
+        }
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """Flat columns ``frequency_hz, palm_ungloved, ..., finger_relative``."""
+        fields = {
+            f"{site}_{kind}": getattr(self.site(site), kind)
+            for site in SITES
+            for kind in ("ungloved", "gloved", "relative")
+        }
+        return flat_table(self.frequency_hz, self.batch_shape, fields)
+
+    def to_csv(self, path: Any) -> Any:
+        """Write :meth:`columns` to a CSV file (atomically)."""
+        return write_csv(self.columns(), path)
+
+    def to_pandas(self):  # noqa: ANN201
+        """Return :meth:`columns` as a :class:`pandas.DataFrame` (needs pandas)."""
+        return to_pandas(self.columns())
+
+    def plot(self, kind: str = "relative", ax: Any = None, **kwargs: Any) -> Any:
+        """Plot one kind (``"relative"``, ``"gloved"``, ``"ungloved"``) for both sites.
+
+        Returns the matplotlib figure; see :func:`avglove.plotting.plot_transmissibility`.
+        """
+        from ..plotting import plot_transmissibility
+
+        return plot_transmissibility(self, kind=kind, ax=ax, **kwargs)
+
+
+@dataclass(frozen=True, eq=False)
+class WeightedTransmissibility:
+    """W_h-weighted transmissibility over a band range (Eqs. 5.1-5.4).
+
+    Attributes
+    ----------
+    bands : ndarray of int
+        The inclusive one-third-octave band numbers.
+    frequency_hz : ndarray
+        Their centre frequencies ``10**(n/10)`` Hz.
+    weighting : ndarray
+        ``W_h`` at the centre frequencies.
+    palm, finger : SiteTransmissibility
+        ``ungloved`` and ``gloved`` are the weighted ``t_w``; ``relative`` is
+        ``T_pw`` (palm) or ``T_fw`` (finger). Shape: the batch shape.
+    bands_name : str or None
+        The range name (``"low"``, ``"medium"``, ``"high"``) when one was given.
+    """
+
+    bands: np.ndarray
+    frequency_hz: np.ndarray
+    weighting: np.ndarray
+    palm: SiteTransmissibility
+    finger: SiteTransmissibility
+    bands_name: str | None = None
+
+    @property
+    def T_pw(self) -> np.ndarray | float:
+        """Relative weighted palm transmissibility (Eq. 5.3)."""
+        return scalar_or_array(self.palm.relative)
+
+    @property
+    def T_fw(self) -> np.ndarray | float:
+        """Relative weighted finger transmissibility (Eq. 5.4)."""
+        return scalar_or_array(self.finger.relative)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The CLI's JSON shape: ``{"bands": [...], "T_pw": ..., "T_fw": ...}`` plus details."""
+        return {
+            "bands": [int(b) for b in self.bands],
+            "T_pw": jsonable(self.T_pw),
+            "T_fw": jsonable(self.T_fw),
+            "frequency_hz": jsonable(self.frequency_hz),
+            "t_pw": {"ungloved": jsonable(self.palm.ungloved), "gloved": jsonable(self.palm.gloved)},
+            "t_fw": {"ungloved": jsonable(self.finger.ungloved), "gloved": jsonable(self.finger.gloved)},
+        }
+
+
+def _site_amplitudes(
+    params: Mapping[str, Any], f_hz: Any, reference: Model, model: Model
+) -> tuple[np.ndarray, dict[str, tuple[np.ndarray, np.ndarray]]]:
+    """Solve both models; return frequencies and ``{site: (t_ungloved, t_gloved)}``."""
+    ungloved = harmonic_response(reference.assemble(params), f_hz)
+    gloved = harmonic_response(model.assemble(params), f_hz)
+    sites = {s: (np.abs(ungloved.dof(s)), np.abs(gloved.dof(s))) for s in SITES}
+    return gloved.frequency_hz, sites
+
+
+def transmissibility(
+    params: Mapping[str, Any],
+    f_hz: Any,
+    *,
+    reference: Model = UNGLOVED,
+    model: Model = GLOVED,
+) -> TransmissibilityResult:
+    """Unweighted and relative palm and finger transmissibility at the given frequencies.
+
+    Parameters
+    ----------
+    params : Parameters or mapping
+        Parameter values (arrays give leading batch axes).
+    f_hz : array_like, shape (F,)
+        Frequencies (Hz), finite and >= 0.
+    reference, model : Model, optional
+        The ungloved reference and the gloved model; default the thesis's
+        4-DOF and 6-DOF models. Both need ``palm`` and ``finger`` outputs.
+
+    Returns
+    -------
+    TransmissibilityResult
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> r = transmissibility(GEL_GLOVE, [100.0])
+    >>> round(float(r.palm.relative[0]), 4) == round(float(r.palm.gloved[0] / r.palm.ungloved[0]), 4)
+    True
+    """
+    f, sites = _site_amplitudes(params, f_hz, reference, model)
+    return TransmissibilityResult(
+        frequency_hz=f,
+        palm=SiteTransmissibility.from_pair(*sites["palm"]),
+        finger=SiteTransmissibility.from_pair(*sites["finger"]),
+    )
+
+
+def weighted_ratio(t: Any, f_hz: Any, axis: int = -1) -> np.ndarray:
+    """W_h-weighted r.m.s. ratio of Eqs. 5.1-5.2 for transmissibilities ``t`` at ``f_hz``.
+
+    ``sqrt(sum((t omega^2 W_h)^2) / sum((omega^2 W_h)^2))`` over ``axis``, which
+    holds the bands (``f_hz`` matches its length).
+
+    Examples
+    --------
+    A flat transmissibility of 0.5 has a weighted value of 0.5:
+
+    >>> float(weighted_ratio([0.5, 0.5, 0.5], [10.0, 20.0, 40.0]))
+    0.5
+    """
+    f = np.asarray(f_hz, dtype=float)
+    weight = (2 * np.pi * f) ** 2 * wh_weighting(f)
+    t = np.moveaxis(np.asarray(t, dtype=float), axis, -1)
+    return np.sqrt(np.sum((t * weight) ** 2, axis=-1) / np.sum(weight**2))
+
+
+def weighted_transmissibility(
+    params: Mapping[str, Any],
+    bands: Any = "medium",
+    *,
+    reference: Model = UNGLOVED,
+    model: Model = GLOVED,
+) -> WeightedTransmissibility:
+    """W_h-weighted palm and finger transmissibility over a band range (Eqs. 5.1-5.4).
+
+    Parameters
+    ----------
+    params : Parameters or mapping
+        Parameter values (arrays give leading batch axes).
+    bands : {"low", "medium", "high"} or (int, int), default "medium"
+        A named range (low 6..14, medium 14..23, high 23..31) or the first
+        and last one-third-octave band numbers.
+    reference, model : Model, optional
+        The ungloved reference and the gloved model.
+
+    Returns
+    -------
+    WeightedTransmissibility
+        ``T_pw`` and ``T_fw`` have the batch shape of ``params``.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, weighted_transmissibility
+    >>> w = weighted_transmissibility(GEL_GLOVE, "high")
+    >>> 0 < w.T_pw < 1
+    True
+    """
+    numbers = band_numbers(bands)
+    centres = band_centre_hz(numbers)
+    f, sites = _site_amplitudes(params, centres, reference, model)
+    weighted = {
+        s: SiteTransmissibility.from_pair(weighted_ratio(u, f), weighted_ratio(g, f))
+        for s, (u, g) in sites.items()
+    }
+    return WeightedTransmissibility(
+        bands=numbers,
+        frequency_hz=f,
+        weighting=wh_weighting(f),
+        palm=weighted["palm"],
+        finger=weighted["finger"],
+        bands_name=bands if isinstance(bands, str) else None,
+    )
