@@ -1,0 +1,86 @@
+"""avglove: analysis and design of anti-vibration gloves for steering wheels and handles.
+
+The Dong et al. lumped hand-arm model without (4 DOF) and with (6 DOF) a
+glove, coupled to a base-excited steering wheel; its harmonic steady state and
+a time-domain check; unweighted, relative and ISO 5349-1 W_h-weighted
+transmissibility at the palm and fingers; and the ISO 10819 screening estimate.
+
+Examples
+--------
+>>> import avglove as av
+>>> w = av.weighted_transmissibility(av.GEL_GLOVE.replace(k_6=1e6), "low")
+>>> round(w.T_fw, 3) < 1.1
+True
+"""
+
+from .core.handarm import GLOVED, OUTPUTS, UNGLOVED
+from .core.model import BASE, GROUND, Dof, LinearSystem, Model, SpringDamper
+from .core.parameters import GEL_GLOVE, PARAMETER_NAMES, TIES, Parameters, parameter_kind
+from .errors import (
+    AvgloveError,
+    ConfigError,
+    FrequencyError,
+    ModelError,
+    ParameterError,
+    SingularSystemError,
+)
+from .metrics.screening import ScreeningResult, screening_estimate
+from .metrics.transmissibility import (
+    TransmissibilityResult,
+    WeightedTransmissibility,
+    transmissibility,
+    weighted_ratio,
+    weighted_transmissibility,
+)
+from .metrics.weighting import (
+    RANGES,
+    band_centre_hz,
+    band_numbers,
+    nominal_band_centre_hz,
+    wh_filter,
+    wh_weighting,
+)
+from .solvers.harmonic import HarmonicResponse, harmonic_response
+from .solvers.time import TimeDomainCheck, time_domain_check
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "AvgloveError",
+    "BASE",
+    "ConfigError",
+    "Dof",
+    "FrequencyError",
+    "GEL_GLOVE",
+    "GLOVED",
+    "GROUND",
+    "HarmonicResponse",
+    "LinearSystem",
+    "Model",
+    "ModelError",
+    "OUTPUTS",
+    "PARAMETER_NAMES",
+    "ParameterError",
+    "Parameters",
+    "RANGES",
+    "ScreeningResult",
+    "SingularSystemError",
+    "SpringDamper",
+    "TIES",
+    "TimeDomainCheck",
+    "TransmissibilityResult",
+    "UNGLOVED",
+    "WeightedTransmissibility",
+    "band_centre_hz",
+    "band_numbers",
+    "harmonic_response",
+    "nominal_band_centre_hz",
+    "parameter_kind",
+    "screening_estimate",
+    "time_domain_check",
+    "transmissibility",
+    "weighted_ratio",
+    "weighted_transmissibility",
+    "wh_filter",
+    "wh_weighting",
+]

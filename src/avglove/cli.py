@@ -1,0 +1,171 @@
+"""The ``avglove`` command line.
+
+Human-readable tables by default, ``--json`` for scripts. Every user error is
+one line on stderr and exit code 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any, Sequence
+
+from . import __version__
+from .config import parameters_from
+from .errors import AvgloveError
+from .metrics.screening import screening_estimate
+from .metrics.transmissibility import SITES, transmissibility, weighted_transmissibility
+from .metrics.weighting import RANGES
+
+__all__ = ["main", "build_parser"]
+
+EXIT_USAGE = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line on stderr and exit code 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def _common(sub: argparse.ArgumentParser) -> None:
+    sub.add_argument(
+        "--set",
+        dest="assignments",
+        nargs="+",
+        action="extend",
+        default=[],
+        metavar="NAME=VALUE",
+        help="change parameters of the gel-glove preset (Table 4.1), e.g. --set m_g3=0.1302 k_4=1000",
+    )
+    sub.add_argument("--config", metavar="FILE", help="TOML file of NAME = value pairs (applied before --set)")
+    sub.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the ``avglove`` argument parser."""
+    parser = _Parser(
+        prog="avglove",
+        description="Analyse anti-vibration gloves on a base-excited steering wheel "
+        "(Dong et al. hand-arm model, 4 DOF without and 6 DOF with a glove).",
+    )
+    parser.add_argument("--version", action="version", version=f"avglove {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    t = commands.add_parser(
+        "transmissibility",
+        help="unweighted and relative palm/finger transmissibility at given frequencies",
+        description="Unweighted t = |z|/Z_0 without and with the glove, and relative T = t_glove/t_no_glove.",
+    )
+    t.add_argument("--freq", nargs="+", type=float, required=True, metavar="F", help="frequencies in Hz")
+    _common(t)
+
+    w = commands.add_parser(
+        "weighted",
+        help="W_h-weighted relative transmissibility T_pw, T_fw over a band range",
+        description="Relative W_h-weighted palm and finger transmissibility (thesis Eqs. 5.1-5.4).",
+    )
+    w.add_argument(
+        "--range",
+        dest="range_name",
+        choices=(*RANGES, "all"),
+        default="all",
+        help="low (bands 6-14), medium (14-23), high (23-31) or all (default)",
+    )
+    _common(w)
+
+    s = commands.add_parser(
+        "screen",
+        help="model-based ISO 10819 screening estimate and verdict",
+        description="ISO 10819 screening estimate: palm transmissibility <= 0.90 (25-200 Hz) "
+        "and <= 0.60 (200-1250 Hz), in the thesis's weighted form and the ISO 10819:2013 band-mean form.",
+    )
+    _common(s)
+    return parser
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    cells = [[_fmt(v) for v in row] for row in rows]
+    widths = [max(len(h), *(len(r[i]) for r in cells)) for i, h in enumerate(header)]
+    lines = ["  ".join(h.rjust(wd) for h, wd in zip(header, widths))]
+    lines += ["  ".join(c.rjust(wd) for c, wd in zip(row, widths)) for row in cells]
+    return "\n".join(lines)
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def _run_transmissibility(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    params = parameters_from(args.assignments, args.config)
+    result = transmissibility(params, args.freq)
+    header = ["f (Hz)"] + [f"{s} {k}" for s in SITES for k in ("t_no_glove", "t_glove", "T")]
+    rows = []
+    for i, f in enumerate(result.frequency_hz):
+        row: list[Any] = [float(f)]
+        for site in SITES:
+            r = result.site(site)
+            row += [float(r.ungloved[i]), float(r.gloved[i]), float(r.relative[i])]
+        rows.append(row)
+    return result.to_dict(), _table(header, rows)
+
+
+def _run_weighted(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    params = parameters_from(args.assignments, args.config)
+    names = list(RANGES) if args.range_name == "all" else [args.range_name]
+    results = {name: weighted_transmissibility(params, name) for name in names}
+    data = {name: {k: v for k, v in r.to_dict().items() if k in ("bands", "T_pw", "T_fw")}
+            for name, r in results.items()}
+    rows = [
+        [name, f"{r.bands[0]}-{r.bands[-1]}", f"{r.frequency_hz[0]:.3g}-{r.frequency_hz[-1]:.4g}",
+         f"{r.T_pw:.4f}", f"{r.T_fw:.4f}"]
+        for name, r in results.items()
+    ]
+    text = _table(["range", "bands", "f (Hz)", "T_pw", "T_fw"], rows)
+    return data, text
+
+
+def _run_screen(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    params = parameters_from(args.assignments, args.config)
+    result = screening_estimate(params)
+    lines = ["ISO 10819 screening estimate (model-based, not a certification)"]
+    for criterion, (m, h) in ((result.weighted, ("T_M", "T_H")), (result.band_mean, ("TR_M", "TR_H"))):
+        lines.append(f"  {criterion.label}")
+        for name, value, limit in ((m, criterion.medium, criterion.medium_max),
+                                   (h, criterion.high, criterion.high_max)):
+            mark = "pass" if value <= limit else "fail"
+            lines.append(f"    {name} = {value:.4f}  (limit <= {limit:.2f}: {mark})")
+        lines.append(f"    -> {'pass' if criterion.passed else 'fail'}")
+    lines.append(f"verdict (thesis's weighted form): {result.verdict}")
+    return result.to_dict(), "\n".join(lines)
+
+
+_COMMANDS = {
+    "transmissibility": _run_transmissibility,
+    "weighted": _run_weighted,
+    "screen": _run_screen,
+}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``avglove`` command line; return the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        data, text = _COMMANDS[args.command](args)
+    except AvgloveError as error:
+        print(f"avglove {args.command}: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print(f"avglove {args.command}: interrupted", file=sys.stderr)
+        return 130
+    print(json.dumps(data, indent=2) if args.json else text)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
