@@ -9,12 +9,12 @@ from avglove import (
     GEL_GLOVE,
     GLOVED,
     GROUND,
+    PARAMETER_NAMES,
     UNGLOVED,
     Dof,
     Model,
     ModelError,
     ParameterError,
-    PARAMETER_NAMES,
     SpringDamper,
     harmonic_response,
 )

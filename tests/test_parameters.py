@@ -1,10 +1,17 @@
-import json
 import dataclasses
+import json
 
 import numpy as np
 import pytest
 
-from avglove import GEL_GLOVE, PARAMETER_NAMES, TIES, ParameterError, Parameters, parameter_kind
+from avglove import (
+    GEL_GLOVE,
+    PARAMETER_NAMES,
+    TIES,
+    ParameterError,
+    Parameters,
+    parameter_kind,
+)
 from avglove.core.parameters import GLOVE_NAMES, HAND_ARM_NAMES
 
 

@@ -1,7 +1,13 @@
 import numpy as np
 import pytest
 
-from avglove import GEL_GLOVE, screening_estimate, transmissibility, weighted_transmissibility, band_centre_hz
+from avglove import (
+    GEL_GLOVE,
+    band_centre_hz,
+    screening_estimate,
+    transmissibility,
+    weighted_transmissibility,
+)
 from avglove.thesis import table_set
 
 

@@ -1,7 +1,14 @@
 import numpy as np
 import pytest
 
-from avglove import FrequencyError, RANGES, band_centre_hz, band_numbers, nominal_band_centre_hz, wh_weighting
+from avglove import (
+    RANGES,
+    FrequencyError,
+    band_centre_hz,
+    band_numbers,
+    nominal_band_centre_hz,
+    wh_weighting,
+)
 from avglove.metrics.weighting import wh_constants, wh_filter
 
 

@@ -15,7 +15,13 @@ True
 
 from .core.handarm import GLOVED, OUTPUTS, UNGLOVED
 from .core.model import BASE, GROUND, Dof, LinearSystem, Model, SpringDamper
-from .core.parameters import GEL_GLOVE, PARAMETER_NAMES, TIES, Parameters, parameter_kind
+from .core.parameters import (
+    GEL_GLOVE,
+    PARAMETER_NAMES,
+    TIES,
+    Parameters,
+    parameter_kind,
+)
 from .errors import (
     AvgloveError,
     ConfigError,

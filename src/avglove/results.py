@@ -6,12 +6,12 @@ import csv
 import io
 import os
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Mapping
 
 import numpy as np
 
-__all__ = ["flat_table", "write_csv", "atomic_write_text", "to_pandas", "jsonable", "scalar_or_array"]
+__all__ = ["TabularResult", "flat_table", "write_csv", "atomic_write_text", "to_pandas", "jsonable", "scalar_or_array"]
 
 
 def flat_table(
@@ -84,3 +84,21 @@ def jsonable(value: object) -> object:
 def scalar_or_array(value: object) -> object:
     """Return a 0-d numeric value as a Python float; leave arrays as they are."""
     return float(value) if np.ndim(value) == 0 else value
+
+
+class TabularResult:
+    """Mixin for result objects that flatten to named columns.
+
+    Subclasses define :meth:`columns`; CSV and pandas export come from here.
+    """
+
+    def columns(self) -> dict[str, np.ndarray]:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def to_csv(self, path: str | os.PathLike[str]) -> Path:
+        """Write :meth:`columns` to a CSV file atomically, numbers at full precision; return its path."""
+        return write_csv(self.columns(), path)
+
+    def to_pandas(self):  # noqa: ANN201 - pandas is optional
+        """Return :meth:`columns` as a :class:`pandas.DataFrame` (needs pandas)."""
+        return to_pandas(self.columns())

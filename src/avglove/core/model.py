@@ -23,8 +23,9 @@ symbols it uses, so a model that uses no varying symbol assembles once.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Protocol, Sequence
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -221,7 +222,7 @@ class Model:
                 used.update(syms)
         return frozenset(used)
 
-    def assemble(self, values: Mapping[str, Any]) -> "LinearSystem":
+    def assemble(self, values: Mapping[str, Any]) -> LinearSystem:
         """Assemble M, C, K and the base vectors from parameter values.
 
         Parameters

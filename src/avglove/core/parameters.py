@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Iterator, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -166,7 +167,7 @@ class Parameters:
     __hash__ = None  # type: ignore[assignment]
 
     # -- variants --------------------------------------------------------------
-    def replace(self, **changes: Any) -> "Parameters":
+    def replace(self, **changes: Any) -> Parameters:
         """Return a copy with exactly the named parameters changed.
 
         Parameters
@@ -189,7 +190,7 @@ class Parameters:
             _check_name(name, "replace()")
         return dataclasses.replace(self, **changes)
 
-    def replace_tied(self, **changes: Any) -> "Parameters":
+    def replace_tied(self, **changes: Any) -> Parameters:
         """Return a copy with the named parameters and their tied partners changed.
 
         The ties are those of the thesis's Sec. 4.1 (:data:`TIES`):
@@ -213,7 +214,7 @@ class Parameters:
 
     # -- presets ---------------------------------------------------------------
     @classmethod
-    def gel_glove(cls) -> "Parameters":
+    def gel_glove(cls) -> Parameters:
         """Return the gel-filled glove of Table 4.1 with the Sec. 4.1 ties explicit."""
         values = thesis_values()
         table = {k: float(v) for k, v in values["table_4_1_gel_glove"].items()}

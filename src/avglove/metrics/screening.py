@@ -19,8 +19,9 @@ certification: the standard prescribes a measurement on test subjects.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

@@ -16,14 +16,15 @@ parameters vary it is solved once, not once per design.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import Model
-from ..results import flat_table, jsonable, scalar_or_array, to_pandas, write_csv
+from ..results import TabularResult, flat_table, jsonable, scalar_or_array
 from ..solvers.harmonic import harmonic_response
 from .weighting import band_centre_hz, band_numbers, wh_weighting
 
@@ -58,7 +59,7 @@ class SiteTransmissibility:
     relative: np.ndarray
 
     @classmethod
-    def from_pair(cls, ungloved: np.ndarray, gloved: np.ndarray) -> "SiteTransmissibility":
+    def from_pair(cls, ungloved: np.ndarray, gloved: np.ndarray) -> SiteTransmissibility:
         ungloved, gloved = np.broadcast_arrays(ungloved, gloved)
         return cls(ungloved=ungloved, gloved=gloved, relative=gloved / ungloved)
 
@@ -67,7 +68,7 @@ class SiteTransmissibility:
 
 
 @dataclass(frozen=True, eq=False)
-class TransmissibilityResult:
+class TransmissibilityResult(TabularResult):
     """Unweighted and relative transmissibility at the palm and fingers over frequency.
 
     Attributes
@@ -107,14 +108,6 @@ class TransmissibilityResult:
             for kind in ("ungloved", "gloved", "relative")
         }
         return flat_table(self.frequency_hz, self.batch_shape, fields)
-
-    def to_csv(self, path: Any) -> Any:
-        """Write :meth:`columns` to a CSV file (atomically)."""
-        return write_csv(self.columns(), path)
-
-    def to_pandas(self):  # noqa: ANN201
-        """Return :meth:`columns` as a :class:`pandas.DataFrame` (needs pandas)."""
-        return to_pandas(self.columns())
 
     def plot(self, kind: str = "relative", ax: Any = None, **kwargs: Any) -> Any:
         """Plot one kind (``"relative"``, ``"gloved"``, ``"ungloved"``) for both sites.

@@ -18,8 +18,9 @@ from __future__ import annotations
 import ast
 import math
 import operator
+from collections.abc import Mapping
 from functools import lru_cache
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 from scipy import signal

@@ -26,7 +26,7 @@ import numpy as np
 from ..core.checks import as_frequencies_hz
 from ..core.model import LinearSystem, Model
 from ..errors import AvgloveError, SingularSystemError
-from ..results import flat_table, to_pandas, write_csv
+from ..results import TabularResult, flat_table
 
 __all__ = ["HarmonicResponse", "harmonic_response", "check_nonsingular"]
 
@@ -34,7 +34,7 @@ _METHODS = ("complex", "real")
 
 
 @dataclass(frozen=True, eq=False)
-class HarmonicResponse:
+class HarmonicResponse(TabularResult):
     """Steady-state response to ``z(t) = Z_0 cos(omega t)``.
 
     Attributes
@@ -104,14 +104,6 @@ class HarmonicResponse:
             fields[f"{name}_B"] = self.B[..., i]
             fields[f"{name}_amplitude"] = self.amplitude[..., i]
         return flat_table(self.frequency_hz, self.batch_shape, fields)
-
-    def to_csv(self, path: Any) -> Any:
-        """Write :meth:`columns` to a CSV file (atomically); return its path."""
-        return write_csv(self.columns(), path)
-
-    def to_pandas(self):  # noqa: ANN201
-        """Return :meth:`columns` as a :class:`pandas.DataFrame` (needs pandas)."""
-        return to_pandas(self.columns())
 
 
 def check_nonsingular(D: np.ndarray, frequency_hz: np.ndarray, model_name: str) -> None:
@@ -204,7 +196,3 @@ def _solve_real(D: np.ndarray, F: np.ndarray) -> np.ndarray:
     n = D.shape[-1]
     return AB[..., :n] - 1j * AB[..., n:]
 
-
-def solve_model(model: Model, values: Any, f_hz: Any, Z_0: float = 1.0, **kwargs: Any) -> HarmonicResponse:
-    """Assemble ``model`` with ``values`` and solve; see :func:`harmonic_response`."""
-    return harmonic_response(model.assemble(values), f_hz, Z_0, **kwargs)

@@ -10,7 +10,6 @@ the analytical solution ``A cos(omega t) + B sin(omega t)``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -18,7 +17,7 @@ from scipy.integrate import solve_ivp
 from ..core.checks import as_positive_float
 from ..core.model import LinearSystem, Model
 from ..errors import AvgloveError
-from ..results import to_pandas, write_csv
+from ..results import TabularResult
 from .harmonic import harmonic_response
 
 __all__ = ["TimeDomainCheck", "time_domain_check"]
@@ -27,7 +26,7 @@ _METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
 
 
 @dataclass(frozen=True, eq=False)
-class TimeDomainCheck:
+class TimeDomainCheck(TabularResult):
     """Numerical and analytical time histories of a harmonically base-excited system.
 
     Attributes
@@ -75,14 +74,6 @@ class TimeDomainCheck:
             out[f"{name}_numerical"] = self.numerical[:, i]
             out[f"{name}_analytical"] = self.analytical[:, i]
         return out
-
-    def to_csv(self, path: Any) -> Any:
-        """Write :meth:`columns` to a CSV file (atomically)."""
-        return write_csv(self.columns(), path)
-
-    def to_pandas(self):  # noqa: ANN201
-        """Return :meth:`columns` as a :class:`pandas.DataFrame` (needs pandas)."""
-        return to_pandas(self.columns())
 
 
 def time_domain_check(
