@@ -84,6 +84,25 @@ def build_parser() -> argparse.ArgumentParser:
         "and <= 0.60 (200-1250 Hz), in the thesis's weighted form and the ISO 10819:2013 band-mean form.",
     )
     _common(s)
+
+    o = commands.add_parser(
+        "optimize",
+        help="NSGA-II optimization of the glove over the low, medium and high ranges",
+        description="Minimise (T_pw, T_fw) with pymoo's NSGA-II over the nine glove variables of Sec. 5.2 "
+        "(or those of --config), and write DIR/<range>/pareto.csv, summary.json and figures.",
+    )
+    o.add_argument("--range", dest="range_name", default="all", metavar="RANGE",
+                   help="low, medium, high, a range of --config, or all (default)")
+    o.add_argument("--pop", type=int, help="population size (default 100)")
+    o.add_argument("--generations", type=int, help="generations (default 250)")
+    o.add_argument("--seed", type=int, help="random seed (default 1)")
+    o.add_argument("--checkpoint-every", type=int, dest="checkpoint_every",
+                   help="generations between checkpoints (default 10)")
+    o.add_argument("--config", metavar="FILE", help="TOML: settings, [parameters], [variables], [ranges], "
+                   "[reference_points]")
+    o.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    o.add_argument("--resume", action="store_true", help="continue from checkpoints; skip completed ranges")
+    o.add_argument("--quiet", action="store_true", help="no progress bar and no summary table")
     return parser
 
 
@@ -145,10 +164,56 @@ def _run_screen(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return result.to_dict(), "\n".join(lines)
 
 
+def _run_optimize(args: argparse.Namespace) -> tuple[dict[str, Any] | None, str]:
+    from .config import read_optimize_config
+    from .core.parameters import GEL_GLOVE
+    from .progress import Progress
+    from .studies.optimization import DesignSpace, OptimizationSettings
+    from .studies.runs import check_output_dir, plan_ranges, run_range
+
+    config = read_optimize_config(args.config) if args.config else None
+    chosen = dict(config.settings) if config else {}
+    for key in ("pop", "generations", "seed", "checkpoint_every"):
+        if getattr(args, key) is not None:
+            chosen[key] = getattr(args, key)
+    defaults = OptimizationSettings()
+    settings = OptimizationSettings(
+        pop_size=chosen.get("pop", defaults.pop_size),
+        n_generations=chosen.get("generations", defaults.n_generations),
+        seed=chosen.get("seed", defaults.seed),
+        checkpoint_every=chosen.get("checkpoint_every", defaults.checkpoint_every),
+    )
+    base = GEL_GLOVE.replace(**config.parameters) if config else GEL_GLOVE
+    space = DesignSpace.from_bounds(config.variables) if config and config.variables is not None else None
+    jobs = plan_ranges(
+        args.range_name, settings, space=space, base=base,
+        extra_ranges=config.ranges if config else None,
+        reference_points=config.reference_points if config else None,
+    )
+    out = check_output_dir(args.out)
+    rows = []
+    for job in jobs:
+        bar = Progress(settings.n_generations, f"{job.name:>8s}", "generations",
+                       enabled=False if args.quiet else None)
+        try:
+            summary, skipped = run_range(job, out, resume=args.resume,
+                                         on_generation=lambda g, n, bar=bar: bar.update(g))
+        finally:
+            bar.close()
+        sets = summary["sets"]
+        rows.append([job.name, "done before" if skipped else f"{summary['wall_time_s']:.1f} s",
+                     summary["n_front"], f"{summary['hypervolume']:.6g}",
+                     *(f"{sets[k]['T_pw']:.4f}/{sets[k]['T_fw']:.4f}" for k in ("set1", "set2", "set3"))])
+    header = ["range", "time", "front", "hypervolume", "Set 1 T_pw/T_fw", "Set 2", "Set 3"]
+    text = "" if args.quiet else _table(header, rows) + f"\nwritten to {out}/<range>/"
+    return None, text
+
+
 _COMMANDS = {
     "transmissibility": _run_transmissibility,
     "weighted": _run_weighted,
     "screen": _run_screen,
+    "optimize": _run_optimize,
 }
 
 
@@ -162,9 +227,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"avglove {args.command}: error: {error}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        print(f"avglove {args.command}: interrupted", file=sys.stderr)
+        hint = "; the last checkpoint is kept: rerun with --resume" if args.command == "optimize" else ""
+        print(f"\navglove {args.command}: interrupted{hint}", file=sys.stderr)
         return 130
-    print(json.dumps(data, indent=2) if args.json else text)
+    if getattr(args, "json", False):
+        print(json.dumps(data, indent=2))
+    elif text:
+        print(text)
     return 0
 
 

@@ -1,16 +1,24 @@
-"""Reading parameter changes from the command line (``NAME=VALUE``) and from TOML files."""
+"""Reading parameter changes from the command line (``NAME=VALUE``) and TOML configuration files."""
 
 from __future__ import annotations
 
 import tomllib
 from collections.abc import Iterable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .core.parameters import GEL_GLOVE, Parameters
 from .errors import ConfigError
 
-__all__ = ["parse_assignments", "read_parameter_file", "parameters_from"]
+__all__ = [
+    "parse_assignments",
+    "load_toml",
+    "read_parameter_file",
+    "OptimizeConfig",
+    "read_optimize_config",
+    "parameters_from",
+]
 
 
 def parse_assignments(items: Iterable[str], option: str = "--set") -> dict[str, float]:
@@ -42,6 +50,33 @@ def parse_assignments(items: Iterable[str], option: str = "--set") -> dict[str, 
     return out
 
 
+def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
+    """Parse a TOML file; every failure is a one-line :class:`ConfigError` naming ``option``."""
+    file = Path(path)
+    try:
+        with file.open("rb") as handle:
+            return tomllib.load(handle)
+    except FileNotFoundError:
+        raise ConfigError(f"{option} {str(file)!r}: no such file") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{option} {str(file)!r} is a directory, not a TOML file") from None
+    except OSError as error:
+        raise ConfigError(f"{option} {str(file)!r} cannot be read: {error.strerror}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise ConfigError(f"{option} {str(file)!r} is not valid TOML: {error}") from None
+
+
+def _numbers(table: Any, where: str) -> dict[str, float]:
+    if not isinstance(table, dict):
+        raise ConfigError(f"{where} must be a table of NAME = number")
+    out: dict[str, float] = {}
+    for name, value in table.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{where}: {name} = {value!r} is not a number")
+        out[name] = float(value)
+    return out
+
+
 def read_parameter_file(path: str | Path) -> dict[str, float]:
     """Read parameter values from a TOML file.
 
@@ -57,31 +92,82 @@ def read_parameter_file(path: str | Path) -> dict[str, float]:
     ConfigError
         If the file cannot be read or parsed, or holds anything else.
     """
-    file = Path(path)
-    try:
-        with file.open("rb") as handle:
-            data = tomllib.load(handle)
-    except FileNotFoundError:
-        raise ConfigError(f"--config {str(file)!r}: no such file") from None
-    except IsADirectoryError:
-        raise ConfigError(f"--config {str(file)!r} is a directory, not a TOML file") from None
-    except OSError as error:
-        raise ConfigError(f"--config {str(file)!r} cannot be read: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise ConfigError(f"--config {str(file)!r} is not valid TOML: {error}") from None
+    data = load_toml(path)
+    where = f"--config {str(path)!r}"
     if "parameters" in data:
         extra = sorted(k for k in data if k != "parameters")
         if extra:
-            raise ConfigError(f"--config {str(file)!r}: unknown keys {extra} beside [parameters]")
-        data = data["parameters"]
-        if not isinstance(data, dict):
-            raise ConfigError(f"--config {str(file)!r}: 'parameters' must be a table")
-    out: dict[str, float] = {}
-    for name, value in data.items():
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"--config {str(file)!r}: {name} = {value!r} is not a number")
-        out[name] = float(value)
-    return out
+            raise ConfigError(f"{where}: unknown keys {extra} beside [parameters]")
+        return _numbers(data["parameters"], f"{where} [parameters]")
+    return _numbers(data, where)
+
+
+@dataclass(frozen=True)
+class OptimizeConfig:
+    """What an ``avglove optimize --config`` file may set (all optional).
+
+    ``pop``, ``generations``, ``seed``, ``checkpoint_every`` (integers);
+    ``[parameters]`` (fixed parameters changed from the gel glove);
+    ``[variables]`` (``NAME = [lower, upper]``, replacing the nine of Sec. 5.2);
+    ``[ranges]`` (``NAME = [first_band, last_band]``, extra named ranges);
+    ``[reference_points]`` (``NAME = [T_pw, T_fw]``, hypervolume reference per range).
+    """
+
+    settings: dict[str, int] = field(default_factory=dict)
+    parameters: dict[str, float] = field(default_factory=dict)
+    variables: dict[str, tuple[float, float]] | None = None
+    ranges: dict[str, tuple[int, int]] = field(default_factory=dict)
+    reference_points: dict[str, tuple[float, float]] = field(default_factory=dict)
+
+
+_OPTIMIZE_INTEGERS = ("pop", "generations", "seed", "checkpoint_every")
+_OPTIMIZE_TABLES = ("parameters", "variables", "ranges", "reference_points")
+
+
+def read_optimize_config(path: str | Path) -> OptimizeConfig:
+    """Read an ``avglove optimize`` configuration file (see :class:`OptimizeConfig`).
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read or parsed, or holds an unknown key or a bad value.
+    """
+    data = load_toml(path)
+    where = f"--config {str(path)!r}"
+    unknown = sorted(set(data) - set(_OPTIMIZE_INTEGERS) - set(_OPTIMIZE_TABLES))
+    if unknown:
+        allowed = ", ".join(_OPTIMIZE_INTEGERS + _OPTIMIZE_TABLES)
+        raise ConfigError(f"{where}: unknown keys {unknown}; allowed: {allowed}")
+    settings = {}
+    for key in _OPTIMIZE_INTEGERS:
+        if key in data:
+            value = data[key]
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ConfigError(f"{where}: {key} = {value!r} is not an integer")
+            settings[key] = value
+
+    def pairs(key: str, kind: type) -> dict[str, tuple[Any, Any]]:
+        table = data.get(key, {})
+        if not isinstance(table, dict):
+            raise ConfigError(f"{where}: {key} must be a table")
+        out = {}
+        for name, pair in table.items():
+            ok = isinstance(pair, list) and len(pair) == 2 and all(
+                isinstance(v, kind if kind is int else (int, float)) and not isinstance(v, bool) for v in pair
+            )
+            if not ok:
+                what = "two integers" if kind is int else "two numbers"
+                raise ConfigError(f"{where} [{key}]: {name} = {pair!r} must be {what} [a, b]")
+            out[name] = (kind(pair[0]), kind(pair[1]))
+        return out
+
+    return OptimizeConfig(
+        settings=settings,
+        parameters=_numbers(data.get("parameters", {}), f"{where} [parameters]"),
+        variables=pairs("variables", float) if "variables" in data else None,
+        ranges=pairs("ranges", int),
+        reference_points=pairs("reference_points", float),
+    )
 
 
 def parameters_from(

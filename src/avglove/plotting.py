@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["plot_transmissibility"]
+__all__ = ["plot_transmissibility", "plot_pareto_front", "plot_relative_comparison", "save_figure"]
 
 _YLABEL = {
     "relative": "relative transmissibility T (-)",
@@ -69,3 +69,96 @@ def plot_transmissibility(result: Any, kind: str = "relative", ax: Any = None, *
         if label is not None:
             axis.legend()
     return fig
+
+
+def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any = None) -> Any:
+    """Plot an optimization front with its Sets 1-3 and, optionally, the thesis's sets (Fig. 5.4).
+
+    Parameters
+    ----------
+    result : OptimizationResult
+        The front (``result.F``) and its chosen sets.
+    thesis : dict, optional
+        ``summary()["thesis_sets"]``: the thesis's sets as avglove evaluates them
+        (filled) and as tabulated (hollow).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(6, 4.5), constrained_layout=True)
+    else:
+        fig = ax.figure
+    F = result.F
+    ax.plot(F[:, 0], F[:, 1], ".", ms=3, color="0.45", label=f"avglove front ({len(F)} points)")
+    markers = {"set1": "s", "set2": "D", "set3": "^"}
+    for name, i in result.sets.items():
+        ax.plot(F[i, 0], F[i, 1], markers[name], color="C0", ms=8, label=f"avglove {name.replace('set', 'Set ')}")
+    if thesis:
+        for name, entry in thesis.items():
+            ev, tab = entry["avglove"], entry["tabulated"]
+            ax.plot(ev["T_pw"], ev["T_fw"], markers[name], color="C3", ms=8,
+                    label=f"thesis {name.replace('set', 'Set ')} (evaluated)")
+            ax.plot(tab["T_pw"], tab["T_fw"], markers[name], mfc="none", color="C3", ms=11,
+                    label=f"thesis {name.replace('set', 'Set ')} (tabulated)")
+    bands = result.bands
+    ax.set_title(f"Pareto front, {result.range_name} range (bands {bands[0]}-{bands[-1]}), cf. Fig. 5.4")
+    ax.set_xlabel("relative weighted palm transmissibility T_pw (-)")
+    ax.set_ylabel("relative weighted finger transmissibility T_fw (-)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, ncols=2)
+    return fig
+
+
+def plot_relative_comparison(curves: dict[str, Any], *, band_hz: tuple[float, float] | None = None,
+                             title: str = "") -> Any:
+    """Plot relative palm and finger transmissibility of several gloves (Figs. 5.5-5.7).
+
+    Parameters
+    ----------
+    curves : dict of str to TransmissibilityResult
+        One unbatched result per label, on the same frequencies.
+    band_hz : (float, float), optional
+        A frequency range to shade (the optimization range).
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    for panel, site in zip(axes, ("finger", "palm")):
+        for label, result in curves.items():
+            panel.semilogx(result.frequency_hz, result.site(site).relative, label=label)
+        if band_hz is not None:
+            panel.axvspan(*band_hz, color="0.9", zorder=0, label="optimization range")
+        panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
+        panel.set_xlabel("frequency f (Hz)")
+        panel.set_ylabel(f"relative {site} transmissibility T_{site[0]} (-)")
+        panel.set_title(f"({'a' if site == 'finger' else 'b'}) {site}")
+        panel.grid(True, which="both", alpha=0.3)
+        panel.legend(fontsize=8)
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def save_figure(fig: Any, path: Any, dpi: int = 120) -> Any:
+    """Save a figure atomically as PNG and close it; return the path."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    from .results import atomic_write_bytes
+
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi)
+    plt.close(fig)
+    return atomic_write_bytes(path, buffer.getvalue())

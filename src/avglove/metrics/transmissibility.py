@@ -24,8 +24,9 @@ import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import Model
+from ..errors import AvgloveError, SingularSystemError
 from ..results import TabularResult, flat_table, jsonable, scalar_or_array
-from ..solvers.harmonic import harmonic_response
+from ..solvers.harmonic import HarmonicResponse, harmonic_response
 from .weighting import band_centre_hz, band_numbers, wh_weighting
 
 __all__ = [
@@ -168,13 +169,27 @@ class WeightedTransmissibility:
 
 
 def _site_amplitudes(
-    params: Mapping[str, Any], f_hz: Any, reference: Model, model: Model
+    params: Mapping[str, Any],
+    f_hz: Any,
+    reference: Model | HarmonicResponse,
+    model: Model,
+    check_singular: bool = True,
 ) -> tuple[np.ndarray, dict[str, tuple[np.ndarray, np.ndarray]]]:
-    """Solve both models; return frequencies and ``{site: (t_ungloved, t_gloved)}``."""
-    ungloved = harmonic_response(reference.assemble(params), f_hz)
-    gloved = harmonic_response(model.assemble(params), f_hz)
-    sites = {s: (np.abs(ungloved.dof(s)), np.abs(gloved.dof(s))) for s in SITES}
-    return gloved.frequency_hz, sites
+    """Solve both models; return frequencies and ``{site: (t_ungloved, t_gloved)}``.
+
+    ``reference`` may be a model, or its response already solved at ``f_hz``.
+    """
+    gloved = harmonic_response(model.assemble(params), f_hz, check_singular=check_singular)
+    if isinstance(reference, HarmonicResponse):
+        if not np.array_equal(reference.frequency_hz, gloved.frequency_hz):
+            raise AvgloveError("reference response was solved at other frequencies than requested")
+        ungloved = reference
+    else:
+        ungloved = harmonic_response(reference.assemble(params), f_hz, check_singular=check_singular)
+    t = {s: (np.abs(ungloved.dof(s)) / ungloved.Z_0, np.abs(gloved.dof(s)) / gloved.Z_0) for s in SITES}
+    if not check_singular and not all(np.all(np.isfinite(v)) for pair in t.values() for v in pair):
+        raise SingularSystemError(f"the {model.name} model gave non-finite responses (singular system)")
+    return gloved.frequency_hz, t
 
 
 def transmissibility(
@@ -238,8 +253,9 @@ def weighted_transmissibility(
     params: Mapping[str, Any],
     bands: Any = "medium",
     *,
-    reference: Model = UNGLOVED,
+    reference: Model | HarmonicResponse = UNGLOVED,
     model: Model = GLOVED,
+    check_singular: bool = True,
 ) -> WeightedTransmissibility:
     """W_h-weighted palm and finger transmissibility over a band range (Eqs. 5.1-5.4).
 
@@ -250,8 +266,14 @@ def weighted_transmissibility(
     bands : {"low", "medium", "high"} or (int, int), default "medium"
         A named range (low 6..14, medium 14..23, high 23..31) or the first
         and last one-third-octave band numbers.
-    reference, model : Model, optional
-        The ungloved reference and the gloved model.
+    reference : Model or HarmonicResponse, optional
+        The ungloved reference model (default the 4-DOF model), or its
+        response already solved at the band centres (reused, not re-solved).
+    model : Model, optional
+        The gloved model (default the 6-DOF model).
+    check_singular : bool, default True
+        Check the dynamic stiffness for singularity (a batched SVD); when
+        False, non-finite results still raise :class:`SingularSystemError`.
 
     Returns
     -------
@@ -267,7 +289,7 @@ def weighted_transmissibility(
     """
     numbers = band_numbers(bands)
     centres = band_centre_hz(numbers)
-    f, sites = _site_amplitudes(params, centres, reference, model)
+    f, sites = _site_amplitudes(params, centres, reference, model, check_singular)
     weighted = {
         s: SiteTransmissibility.from_pair(weighted_ratio(u, f), weighted_ratio(g, f))
         for s, (u, g) in sites.items()

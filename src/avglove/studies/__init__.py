@@ -1,0 +1,1 @@
+"""Studies: parameter sweeps and multi-objective optimization."""

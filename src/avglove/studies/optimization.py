@@ -1,0 +1,554 @@
+"""Multi-objective glove optimization with pymoo's NSGA-II (thesis Sec. 5.2).
+
+The objectives are the relative W_h-weighted palm and finger transmissibility
+``(T_pw, T_fw)`` over a band range, both minimised. The default design
+variables and bounds are the nine of Sec. 5.2,
+``m_g3, k_4, k_5, k_6, k_7, c_4, c_5, c_6, c_7``; every other parameter keeps
+its gel-glove (Table 4.1) value, as the thesis states ("the other parameters
+of the optimization glove are not changed"), so ``m_g4`` stays 0.0651 kg
+while ``m_g3`` varies, and ``k_7, c_7`` vary independently of ``k_6, c_6``.
+
+Decision making on the final front:
+
+- **Set 1**: the point of least ``T_pw`` (ties: least ``T_fw``);
+- **Set 3**: the point of least ``T_fw`` (ties: least ``T_pw``);
+- **Set 2**: the trade-off point nearest the ideal point once both
+  objectives are normalised to ``[0, 1]`` over the front
+  (``(F - ideal) / (nadir - ideal)``, Euclidean distance).
+
+The front's hypervolume (pymoo's indicator) is measured from a fixed
+reference point per range, :data:`REFERENCE_POINTS`, so that runs compare.
+Randomness comes from one ``numpy.random.Generator`` per range, derived from
+the seed and the range name, so a range gives the same front whether it runs
+alone or with the others. A run can checkpoint its whole state (population,
+generator, generation) and resume to the same front.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import pickle
+import time
+import zlib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from pymoo.algorithms.moo.nsga2 import NSGA2
+from pymoo.core.problem import Problem
+from pymoo.indicators.hv import HV
+from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
+
+from .. import __version__
+from ..core.handarm import GLOVED, UNGLOVED
+from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
+from ..errors import AvgloveError, ParameterError
+from ..metrics.transmissibility import weighted_transmissibility
+from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
+from ..results import TabularResult, atomic_write_bytes, jsonable
+from ..solvers.harmonic import harmonic_response
+from ..thesis import table_set, thesis_values
+
+__all__ = [
+    "DesignSpace",
+    "GloveProblem",
+    "OptimizationSettings",
+    "OptimizationResult",
+    "REFERENCE_POINTS",
+    "DEFAULT_REFERENCE_POINT",
+    "choose_sets",
+    "range_generator",
+    "run_nsga2",
+    "compare_with_thesis",
+]
+
+OBJECTIVES = ("T_pw", "T_fw")
+
+REFERENCE_POINTS: Mapping[str, tuple[float, float]] = {
+    "low": (1.0, 1.0),
+    "medium": (1.1, 1.2),
+    "high": (0.5, 0.5),
+}
+"""Hypervolume reference points ``(T_pw, T_fw)`` per named range.
+
+``T = 1`` is a glove that changes nothing; the medium point is wider because
+the thesis's medium front reaches ``T_pw = 1.0008`` and ``T_fw = 1.1263``;
+the high point bounds the thesis's high front (``T <= 0.37``) with margin.
+"""
+
+DEFAULT_REFERENCE_POINT = (2.0, 2.0)
+"""Hypervolume reference point of a range that has none in :data:`REFERENCE_POINTS`."""
+
+
+@dataclass(frozen=True, eq=False)
+class DesignSpace:
+    """Design variables (parameter symbols) and their bounds.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Parameter symbols to optimize.
+    lower, upper : array_like
+        Bounds, in the symbols' SI units; ``lower < upper``.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown or repeated name, reversed or equal bounds, or a bound
+        outside the parameter's physical range.
+
+    Examples
+    --------
+    >>> space = DesignSpace.thesis()
+    >>> space.names[:3], float(space.upper[0])
+    (('m_g3', 'k_4', 'k_5'), 0.1302)
+    """
+
+    names: tuple[str, ...]
+    lower: np.ndarray
+    upper: np.ndarray
+
+    def __post_init__(self) -> None:
+        names = tuple(self.names)
+        lower = np.array(self.lower, dtype=float).reshape(-1)
+        upper = np.array(self.upper, dtype=float).reshape(-1)
+        if not names:
+            raise ParameterError("variables: give at least one design variable")
+        if len(lower) != len(names) or len(upper) != len(names):
+            raise ParameterError(
+                f"variables: {len(names)} names but {len(lower)} lower and {len(upper)} upper bounds"
+            )
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            raise ParameterError(f"variables: {', '.join(repeated)} given twice")
+        for name, lo, hi in zip(names, lower.tolist(), upper.tolist()):
+            parameter_kind(name)  # rejects unknown names
+            if not (np.isfinite(lo) and np.isfinite(hi)):
+                raise ParameterError(f"variable {name}: bounds [{lo!r}, {hi!r}] must be finite")
+            if lo >= hi:
+                raise ParameterError(
+                    f"variable {name}: lower bound {lo!r} is not below upper bound {hi!r}"
+                )
+            GEL_GLOVE.replace(**{name: lo})  # bounds must be physical
+        lower.setflags(write=False)
+        upper.setflags(write=False)
+        object.__setattr__(self, "names", names)
+        object.__setattr__(self, "lower", lower)
+        object.__setattr__(self, "upper", upper)
+
+    @classmethod
+    def thesis(cls) -> DesignSpace:
+        """The nine variables and bounds of Sec. 5.2."""
+        opt = thesis_values()["optimization"]
+        return cls(tuple(opt["variables"]), opt["lower"], opt["upper"])
+
+    @classmethod
+    def from_bounds(cls, bounds: Mapping[str, Any]) -> DesignSpace:
+        """Build from ``{name: (lower, upper)}``."""
+        names, lower, upper = [], [], []
+        for name, pair in bounds.items():
+            try:
+                lo, hi = (float(v) for v in pair)
+            except (TypeError, ValueError):
+                raise ParameterError(
+                    f"variable {name}: bounds {pair!r} must be two numbers [lower, upper]"
+                ) from None
+            names.append(name)
+            lower.append(lo)
+            upper.append(hi)
+        return cls(tuple(names), lower, upper)
+
+    def as_dict(self) -> dict[str, list[float]]:
+        return {n: [float(lo), float(hi)] for n, lo, hi in zip(self.names, self.lower, self.upper)}
+
+    def designs(self, X: np.ndarray, base: Parameters = GEL_GLOVE) -> Parameters:
+        """Return ``base`` with the variables set from the columns of ``X`` (shape (N, k))."""
+        X = np.asarray(X, dtype=float)
+        return base.replace(**{name: X[..., j] for j, name in enumerate(self.names)})
+
+
+class GloveProblem(Problem):
+    """The vectorized pymoo problem: minimise ``(T_pw, T_fw)`` over a band range.
+
+    A whole population is evaluated in one batched solve (designs x bands).
+    The ungloved reference is solved once, at construction, unless a design
+    variable is a hand-arm parameter.
+
+    Parameters
+    ----------
+    bands : str or (int, int), default "medium"
+        A named range (low, medium, high) or first and last band numbers.
+    space : DesignSpace, optional
+        Variables and bounds; default the nine of Sec. 5.2.
+    base : Parameters, optional
+        Values of every parameter that is not a variable; default the gel glove.
+    name : str, optional
+        The range's name; default ``bands`` when it is a name.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> problem = GloveProblem("high")
+    >>> F = problem.evaluate(np.vstack([problem.xl, problem.xu]))
+    >>> F.shape
+    (2, 2)
+    """
+
+    def __init__(self, bands: Any = "medium", space: DesignSpace | None = None,
+                 base: Parameters = GEL_GLOVE, name: str | None = None) -> None:
+        self.space = space if space is not None else DesignSpace.thesis()
+        self.base = base
+        self.bands = band_numbers(bands)
+        self.range_name = name or (bands if isinstance(bands, str) else None)
+        centres = band_centre_hz(self.bands)
+        if set(self.space.names) & UNGLOVED.symbols:
+            self.reference: Any = UNGLOVED
+        else:
+            self.reference = harmonic_response(UNGLOVED.assemble(base), centres)
+        super().__init__(n_var=len(self.space.names), n_obj=2, xl=self.space.lower, xu=self.space.upper)
+
+    def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
+        """Return ``[T_pw, T_fw]`` for each row of ``X``, shape (N, 2)."""
+        params = self.space.designs(X, self.base)
+        w = weighted_transmissibility(params, (int(self.bands[0]), int(self.bands[-1])),
+                                      reference=self.reference, model=GLOVED, check_singular=False)
+        return np.stack(np.broadcast_arrays(w.palm.relative, w.finger.relative), axis=-1)
+
+    def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
+        out["F"] = self.evaluate_designs(X)
+
+
+@dataclass(frozen=True)
+class OptimizationSettings:
+    """NSGA-II settings.
+
+    Attributes
+    ----------
+    pop_size : int, default 100
+        Population size (>= 2).
+    n_generations : int, default 250
+        Generations, the initial population counting as the first (>= 1).
+    seed : int, default 1
+        Seed of the run; each range draws from its own generator
+        (:func:`range_generator`).
+    checkpoint_every : int, default 10
+        Generations between checkpoints (>= 1).
+    """
+
+    pop_size: int = 100
+    n_generations: int = 250
+    seed: int = 1
+    checkpoint_every: int = 10
+
+    def __post_init__(self) -> None:
+        for name, least in (("pop_size", 2), ("n_generations", 1), ("checkpoint_every", 1)):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+                raise AvgloveError(f"{name} = {value!r} is not allowed: it must be an integer >= {least}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
+            raise AvgloveError(f"seed = {self.seed!r} is not allowed: it must be an integer >= 0")
+
+    def as_dict(self) -> dict[str, int]:
+        return {f.name: int(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+
+def range_generator(seed: int, range_key: str) -> np.random.Generator:
+    """The generator of one range: a ``SeedSequence`` of the seed, keyed by the range.
+
+    Examples
+    --------
+    >>> a = range_generator(1, "low").random()
+    >>> a == range_generator(1, "low").random() != range_generator(1, "high").random()
+    True
+    """
+    key = zlib.crc32(range_key.encode("utf-8"))
+    return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(key,)))
+
+
+def choose_sets(F: np.ndarray) -> dict[str, int]:
+    """Pick Sets 1-3 on a front ``F`` (shape (n, 2)): row indices.
+
+    Set 1 has the least ``T_pw``, Set 3 the least ``T_fw`` (ties broken by the
+    other objective), Set 2 is nearest the ideal point after normalising both
+    objectives to ``[0, 1]`` over the front.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> choose_sets(np.array([[0.1, 0.9], [0.4, 0.35], [0.5, 0.3], [0.9, 0.1]]))
+    {'set1': 0, 'set2': 1, 'set3': 3}
+    """
+    F = np.asarray(F, dtype=float)
+    set1 = int(np.lexsort((F[:, 1], F[:, 0]))[0])
+    set3 = int(np.lexsort((F[:, 0], F[:, 1]))[0])
+    ideal, nadir = F.min(axis=0), F.max(axis=0)
+    span = np.where(nadir > ideal, nadir - ideal, 1.0)
+    distance = np.linalg.norm((F - ideal) / span, axis=1)
+    set2 = int(np.lexsort((F[:, 0], distance))[0])
+    return {"set1": set1, "set2": set2, "set3": set3}
+
+
+@dataclass(frozen=True, eq=False)
+class OptimizationResult(TabularResult):
+    """A finished NSGA-II run over one band range.
+
+    Attributes
+    ----------
+    range_name : str
+        The range's name.
+    bands : ndarray of int
+        The band numbers.
+    space : DesignSpace
+        Variables and bounds.
+    X, F : ndarray, shapes (n, k) and (n, 2)
+        The non-dominated designs and their ``(T_pw, T_fw)``, sorted by ``T_pw``.
+    sets : dict
+        ``{"set1"|"set2"|"set3": row index}`` (see :func:`choose_sets`).
+    hypervolume : float
+        pymoo's hypervolume of ``F`` from ``reference_point``.
+    reference_point : tuple of float
+    settings : OptimizationSettings
+    n_evaluations : int
+    wall_time_s : float
+        Seconds spent in the run, summed over resumed parts.
+    base : Parameters
+        The fixed parameters.
+    """
+
+    range_name: str
+    bands: np.ndarray
+    space: DesignSpace
+    X: np.ndarray
+    F: np.ndarray
+    sets: dict[str, int]
+    hypervolume: float
+    reference_point: tuple[float, float]
+    settings: OptimizationSettings
+    n_evaluations: int
+    wall_time_s: float
+    base: Parameters
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """``m_g3, ..., c_7, T_pw, T_fw``: one row per front point."""
+        out = {name: self.X[:, j] for j, name in enumerate(self.space.names)}
+        out.update({name: self.F[:, j] for j, name in enumerate(OBJECTIVES)})
+        return out
+
+    def set_parameters(self, name: str) -> dict[str, float]:
+        """The variables of Set 1, 2 or 3 as ``{symbol: value}``."""
+        row = self.X[self.sets[name]]
+        return {n: float(v) for n, v in zip(self.space.names, row)}
+
+    def set_design(self, name: str) -> Parameters:
+        """The full parameter set of Set 1, 2 or 3."""
+        return self.base.replace(**self.set_parameters(name))
+
+    def summary(self) -> dict[str, Any]:
+        """The content of ``summary.json``."""
+        sets = {
+            name: {
+                "parameters": self.set_parameters(name),
+                "T_pw": float(self.F[i, 0]),
+                "T_fw": float(self.F[i, 1]),
+            }
+            for name, i in self.sets.items()
+        }
+        out: dict[str, Any] = {
+            "range": self.range_name,
+            "bands": [int(b) for b in self.bands],
+            "sets": sets,
+            "set2_rule": "nearest the ideal point after normalising T_pw and T_fw to [0, 1] over the front",
+            "hypervolume": self.hypervolume,
+            "reference_point": list(self.reference_point),
+            "n_front": int(len(self.F)),
+            "seed": int(self.settings.seed),
+            "settings": {**self.settings.as_dict(), "algorithm": "pymoo NSGA2", "variables": self.space.as_dict()},
+            "n_evaluations": int(self.n_evaluations),
+            "wall_time_s": self.wall_time_s,
+            "avglove_version": __version__,
+        }
+        if self.range_name in RANGES:
+            out["thesis_sets"] = compare_with_thesis(self)
+        return out
+
+
+def compare_with_thesis(result: OptimizationResult) -> dict[str, Any]:
+    """Compare a front with the thesis's Sets 1-3 of its range (Tables 5.1-5.3).
+
+    Each set's objectives are evaluated by avglove at the set's tabulated
+    parameters (the tabulated objectives carry the rounding of the printed
+    parameters). ``excess`` is, over the front, the least of the larger
+    relative excess ``max((F - F_set) / F_set)``: a front point no worse than
+    the set by more than 0.1% in both objectives has ``excess <= 0.001``.
+    """
+    out: dict[str, Any] = {}
+    for name in ("set1", "set2", "set3"):
+        params, tabulated = table_set(result.range_name, name)
+        design = result.base.replace(**params)
+        w = weighted_transmissibility(design, result.range_name)
+        evaluated = np.array([w.T_pw, w.T_fw])
+        excess = np.max((result.F - evaluated) / evaluated, axis=1)
+        best = int(np.argmin(excess))
+        out[name] = {
+            "parameters": params,
+            "tabulated": tabulated,
+            "avglove": {"T_pw": float(evaluated[0]), "T_fw": float(evaluated[1])},
+            "best_front_point": {"T_pw": float(result.F[best, 0]), "T_fw": float(result.F[best, 1])},
+            "excess": float(excess[best]),
+            "within_0.1%": bool(excess[best] <= 1e-3),
+        }
+    return out
+
+
+class ParetoArchive:
+    """The non-dominated designs among all evaluated so far (pymoo's non-dominated sorting).
+
+    NSGA-II's population keeps at most ``pop_size`` points of the front; the
+    archive keeps every non-dominated design it has seen, so the front
+    reported is denser and never loses a point to crowding truncation.
+    Rows are kept sorted by ``T_pw``, then ``T_fw``; exact duplicates are dropped.
+    """
+
+    def __init__(self, n_var: int) -> None:
+        self.X = np.empty((0, n_var))
+        self.F = np.empty((0, 2))
+
+    def add(self, X: np.ndarray, F: np.ndarray) -> None:
+        """Merge designs ``X`` (n, k) with objectives ``F`` (n, 2) into the archive."""
+        X = np.concatenate([self.X, np.asarray(X, dtype=float)])
+        F = np.concatenate([self.F, np.asarray(F, dtype=float)])
+        front = NonDominatedSorting().do(F, only_non_dominated_front=True)
+        X, F = X[front], F[front]
+        _, unique = np.unique(np.hstack([F, X]), axis=0, return_index=True)
+        X, F = X[unique], F[unique]
+        order = np.lexsort((F[:, 1], F[:, 0]))
+        self.X, self.F = X[order], F[order]
+
+
+def run_fingerprint(problem: GloveProblem, settings: OptimizationSettings, range_name: str) -> dict[str, Any]:
+    """What a checkpoint must match to be resumed: everything that shapes the front."""
+    return {
+        "range": range_name,
+        "bands": [int(b) for b in problem.bands],
+        "variables": problem.space.as_dict(),
+        "base": {k: jsonable(v) for k, v in problem.base.as_dict().items()},
+        "pop_size": int(settings.pop_size),
+        "n_generations": int(settings.n_generations),
+        "seed": int(settings.seed),
+        "avglove_version": __version__,
+    }
+
+
+def load_checkpoint(path: Path, fingerprint: dict[str, Any]) -> tuple[Any, ParetoArchive, float] | None:
+    """Return ``(algorithm, archive, wall_time_s)`` from a checkpoint, or None where there is none.
+
+    Raises
+    ------
+    AvgloveError
+        If the checkpoint cannot be read or was written for other settings.
+    """
+    if not path.exists():
+        return None
+    try:
+        with path.open("rb") as handle:
+            payload = pickle.load(handle)
+        stored = payload["fingerprint"]
+    except (OSError, pickle.UnpicklingError, EOFError, KeyError, TypeError, AttributeError) as error:
+        raise AvgloveError(f"checkpoint {str(path)!r} cannot be read ({error}); rerun without --resume") from None
+    if stored != fingerprint:
+        differ = sorted(k for k in fingerprint if stored.get(k) != fingerprint[k])
+        raise AvgloveError(
+            f"checkpoint {str(path)!r} was written with other settings ({', '.join(differ)}); "
+            "rerun with the same settings or without --resume"
+        )
+    return payload["algorithm"], payload["archive"], float(payload["wall_time_s"])
+
+
+def run_nsga2(
+    problem: GloveProblem,
+    settings: OptimizationSettings = OptimizationSettings(),
+    *,
+    range_name: str | None = None,
+    reference_point: tuple[float, float] | None = None,
+    checkpoint: str | os.PathLike[str] | None = None,
+    resume: bool = False,
+    on_generation: Callable[[int, int], None] | None = None,
+) -> OptimizationResult:
+    """Run NSGA-II on a :class:`GloveProblem` and return the front.
+
+    Parameters
+    ----------
+    problem : GloveProblem
+    settings : OptimizationSettings
+    range_name : str, optional
+        Names the range (for the generator and the reference point); default
+        the problem's range name, else ``"bands_<first>_<last>"``.
+    reference_point : (float, float), optional
+        Hypervolume reference; default :data:`REFERENCE_POINTS` for the range,
+        else :data:`DEFAULT_REFERENCE_POINT`.
+    checkpoint : path, optional
+        Where to write the state every ``settings.checkpoint_every``
+        generations (atomically). Deleted when the run completes.
+    resume : bool
+        Continue from ``checkpoint`` if it exists (it must match the settings).
+    on_generation : callable, optional
+        Called as ``on_generation(generation, n_generations)`` after each one.
+
+    Returns
+    -------
+    OptimizationResult
+
+    Examples
+    --------
+    >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=20, n_generations=5))
+    >>> result.F.shape[1], result.n_evaluations
+    (2, 100)
+    """
+    name = range_name or problem.range_name or f"bands_{problem.bands[0]}_{problem.bands[-1]}"
+    fingerprint = run_fingerprint(problem, settings, name)
+    path = Path(checkpoint) if checkpoint is not None else None
+    restored = load_checkpoint(path, fingerprint) if (resume and path is not None) else None
+    if restored is not None:
+        algorithm, archive, spent = restored
+    else:
+        algorithm = NSGA2(pop_size=settings.pop_size, seed=range_generator(settings.seed, name))
+        algorithm.setup(problem, termination=("n_gen", settings.n_generations), verbose=False)
+        archive = ParetoArchive(problem.n_var)
+        spent = 0.0
+    start = time.perf_counter()
+    while algorithm.has_next():
+        algorithm.next()
+        archive.add(algorithm.off.get("X"), algorithm.off.get("F"))
+        generation = int(algorithm.n_gen)
+        if path is not None and (generation % settings.checkpoint_every == 0) and algorithm.has_next():
+            state = {"fingerprint": fingerprint, "algorithm": algorithm, "archive": archive,
+                     "wall_time_s": spent + time.perf_counter() - start}
+            atomic_write_bytes(path, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+        if on_generation is not None:
+            on_generation(generation, settings.n_generations)
+    wall = spent + time.perf_counter() - start
+
+    X, F = archive.X, archive.F
+    if reference_point is None:
+        reference_point = REFERENCE_POINTS.get(name, DEFAULT_REFERENCE_POINT)
+    reference = tuple(float(r) for r in reference_point)
+    result = OptimizationResult(
+        range_name=name,
+        bands=problem.bands,
+        space=problem.space,
+        X=X,
+        F=F,
+        sets=choose_sets(F),
+        hypervolume=float(HV(ref_point=np.asarray(reference, dtype=float))(F)),
+        reference_point=reference,
+        settings=settings,
+        n_evaluations=int(algorithm.evaluator.n_eval),
+        wall_time_s=wall,
+        base=problem.base,
+    )
+    if path is not None:
+        path.unlink(missing_ok=True)
+    return result

@@ -1,0 +1,205 @@
+"""An optimization run over several ranges, written to an output folder.
+
+``DIR/<range>/`` receives, when that range completes:
+
+- ``pareto.csv``: ``<variables>, T_pw, T_fw``, one row per non-dominated
+  point, sorted by ``T_pw``, at full precision (re-evaluating a row gives
+  its objectives);
+- ``summary.json``: Sets 1-3, hypervolume and its reference point, seed,
+  settings, evaluations, wall time and, for the thesis's ranges, the
+  comparison with Tables 5.1-5.3;
+- ``front.png`` (Fig. 5.4) and ``relative_transmissibility.png``
+  (Figs. 5.5-5.7: Set 2 against the gel glove).
+
+While it runs, ``DIR/<range>/checkpoint.pkl`` holds the state every few
+generations, written atomically; ``resume=True`` continues from it, and
+skips a range whose ``summary.json`` was written with the same settings.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..core.parameters import GEL_GLOVE, Parameters
+from ..errors import AvgloveError
+from ..metrics.transmissibility import transmissibility
+from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
+from ..results import atomic_write_text, write_csv
+from .optimization import (
+    DEFAULT_REFERENCE_POINT,
+    REFERENCE_POINTS,
+    DesignSpace,
+    GloveProblem,
+    OptimizationResult,
+    OptimizationSettings,
+    run_fingerprint,
+    run_nsga2,
+)
+
+__all__ = ["RangeJob", "plan_ranges", "run_range", "check_output_dir"]
+
+CHECKPOINT = "checkpoint.pkl"
+
+
+@dataclass(frozen=True)
+class RangeJob:
+    """One range to optimize: its name, problem, settings and hypervolume reference."""
+
+    name: str
+    problem: GloveProblem
+    settings: OptimizationSettings
+    reference_point: tuple[float, float]
+
+    @property
+    def fingerprint(self) -> dict[str, Any]:
+        return {**run_fingerprint(self.problem, self.settings, self.name),
+                "reference_point": list(self.reference_point)}
+
+
+def plan_ranges(
+    selected: str,
+    settings: OptimizationSettings,
+    *,
+    space: DesignSpace | None = None,
+    base: Parameters = GEL_GLOVE,
+    extra_ranges: Mapping[str, tuple[int, int]] | None = None,
+    reference_points: Mapping[str, tuple[float, float]] | None = None,
+) -> list[RangeJob]:
+    """Validate everything and return the jobs; nothing is run or written.
+
+    Parameters
+    ----------
+    selected : str
+        A range name, or ``"all"`` for the thesis's three and every extra range.
+    settings : OptimizationSettings
+    space : DesignSpace, optional
+        Default: the nine variables of Sec. 5.2.
+    base : Parameters
+        The fixed parameters.
+    extra_ranges : mapping, optional
+        More named ranges, ``{name: (first_band, last_band)}``.
+    reference_points : mapping, optional
+        Hypervolume reference points by range name, overriding the defaults.
+
+    Raises
+    ------
+    AvgloveError
+        For an unknown range, a redefined thesis range, bad bands or bounds.
+    """
+    ranges: dict[str, Any] = dict(RANGES)
+    for name, bands in (extra_ranges or {}).items():
+        if name in RANGES or name == "all":
+            raise AvgloveError(f"range {name!r} is reserved; give your band range another name")
+        band_numbers(bands)
+        ranges[name] = tuple(bands)
+    points = dict(reference_points or {})
+    for name, point in points.items():
+        if name not in ranges:
+            raise AvgloveError(f"reference_points: {name!r} is not a range; allowed: {', '.join(ranges)}")
+        if not all(np.isfinite(point)):
+            raise AvgloveError(f"reference_points: {name} = {list(point)!r} must be finite")
+    if selected == "all":
+        names = list(ranges)
+    elif selected in ranges:
+        names = [selected]
+    else:
+        raise AvgloveError(f"--range {selected!r} is not a range; allowed: {', '.join([*ranges, 'all'])}")
+    space = space if space is not None else DesignSpace.thesis()
+    jobs = []
+    for name in names:
+        problem = GloveProblem(name if name in RANGES else ranges[name], space, base, name=name)
+        point = points.get(name, REFERENCE_POINTS.get(name, DEFAULT_REFERENCE_POINT))
+        jobs.append(RangeJob(name, problem, settings, tuple(float(v) for v in point)))
+    return jobs
+
+
+def check_output_dir(path: str | os.PathLike[str]) -> Path:
+    """Check that ``path`` is, or can be made, a writable folder; create nothing.
+
+    Raises
+    ------
+    AvgloveError
+        Naming the path and why it cannot be written.
+    """
+    target = Path(path)
+    if target.exists() and not target.is_dir():
+        raise AvgloveError(f"--out {str(target)!r} exists and is not a folder")
+    ancestor = target
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir():
+        raise AvgloveError(f"--out {str(target)!r} cannot be created: {str(ancestor)!r} is not a folder")
+    if not os.access(ancestor, os.W_OK | os.X_OK):
+        raise AvgloveError(f"--out {str(target)!r} cannot be written: {str(ancestor)!r} is not writable")
+    return target
+
+
+def _completed(folder: Path, fingerprint: dict[str, Any]) -> dict[str, Any] | None:
+    summary = folder / "summary.json"
+    if not summary.exists() or not (folder / "pareto.csv").exists():
+        return None
+    try:
+        data = json.loads(summary.read_text("utf-8"))
+    except (OSError, ValueError):
+        return None
+    return data if data.get("fingerprint") == fingerprint else None
+
+
+def run_range(
+    job: RangeJob,
+    out: Path,
+    *,
+    resume: bool = False,
+    on_generation: Callable[[int, int], None] | None = None,
+) -> tuple[dict[str, Any], bool]:
+    """Run one range into ``out/<name>/``; return ``(summary, skipped)``.
+
+    With ``resume``, a range already completed with the same settings is
+    skipped (its summary is returned) and a checkpoint is continued.
+    """
+    folder = out / job.name
+    fingerprint = job.fingerprint
+    if resume:
+        done = _completed(folder, fingerprint)
+        if done is not None:
+            return done, True
+    result = run_nsga2(
+        job.problem,
+        job.settings,
+        range_name=job.name,
+        reference_point=job.reference_point,
+        checkpoint=folder / CHECKPOINT,
+        resume=resume,
+        on_generation=on_generation,
+    )
+    summary = {**result.summary(), "fingerprint": fingerprint}
+    write_outputs(result, folder, summary)
+    return summary, False
+
+
+def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, Any]) -> None:
+    """Write ``pareto.csv``, the figures, then ``summary.json`` (last: it marks completion)."""
+    from ..plotting import plot_pareto_front, plot_relative_comparison, save_figure
+
+    folder.mkdir(parents=True, exist_ok=True)
+    write_csv(result.columns(), folder / "pareto.csv")
+    save_figure(plot_pareto_front(result, summary.get("thesis_sets")), folder / "front.png")
+    lo, hi = band_centre_hz(result.bands[[0, -1]]) * 10 ** np.array([-0.05, 0.05])
+    f = np.geomspace(lo / 2, hi * 2, 400)
+    curves = {
+        "gel-filled glove (Table 4.1)": transmissibility(result.base, f),
+        "optimized glove (Set 2)": transmissibility(result.set_design("set2"), f),
+    }
+    fig = plot_relative_comparison(
+        curves, band_hz=(lo, hi),
+        title=f"Optimized glove, {result.range_name} range (cf. Figs. 5.5-5.7)",
+    )
+    save_figure(fig, folder / "relative_transmissibility.png")
+    atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")

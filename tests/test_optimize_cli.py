@@ -1,0 +1,223 @@
+"""`avglove optimize`: the acceptance run, reproducibility, kill -9 and resume, error paths."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from avglove import GEL_GLOVE, weighted_transmissibility
+from avglove.cli import main
+from avglove.thesis import table_set
+
+SMALL = ["--pop", "16", "--generations", "12", "--quiet"]
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def read_front(path):
+    with open(path, newline="") as handle:
+        rows = list(csv.reader(handle))
+    return rows[0], np.array(rows[1:], dtype=float)
+
+
+@pytest.fixture(scope="module")
+def default_run(tmp_path_factory):
+    """`avglove optimize --range all --seed 1 --out DIR` with every other setting at its default."""
+    out = tmp_path_factory.mktemp("default")
+    assert main(["optimize", "--range", "all", "--seed", "1", "--out", str(out), "--quiet"]) == 0
+    return out
+
+
+@pytest.mark.parametrize("range_name", ["low", "medium", "high"])
+def test_default_run_matches_every_thesis_set_within_0_1_percent(default_run, range_name):
+    header, rows = read_front(default_run / range_name / "pareto.csv")
+    assert header == ["m_g3", "k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_6", "c_7", "T_pw", "T_fw"]
+    F = rows[:, -2:]
+    for set_name in ("set1", "set2", "set3"):
+        params, _ = table_set(range_name, set_name)
+        w = weighted_transmissibility(GEL_GLOVE.replace(**params), range_name)
+        target = np.array([w.T_pw, w.T_fw])
+        excess = np.min(np.max(F / target - 1, axis=1))
+        assert excess <= 1e-3, f"{range_name} {set_name}: best front point is {excess:.4%} worse"
+    summary = json.loads((default_run / range_name / "summary.json").read_text())
+    assert all(entry["within_0.1%"] for entry in summary["thesis_sets"].values())
+
+
+@pytest.mark.parametrize("range_name", ["low", "medium", "high"])
+def test_pareto_csv_is_sorted_non_dominated_and_reevaluates(default_run, range_name):
+    header, rows = read_front(default_run / range_name / "pareto.csv")
+    F = rows[:, -2:]
+    assert np.all(np.diff(F[:, 0]) >= 0), "sorted by T_pw"
+    assert np.all(np.diff(F[:, 1]) <= 0), "a sorted front has T_fw non-increasing"
+    for row in rows[:: max(1, len(rows) // 7)]:
+        params = GEL_GLOVE.replace(**dict(zip(header[:9], row[:9])))
+        w = weighted_transmissibility(params, range_name)
+        np.testing.assert_allclose([w.T_pw, w.T_fw], row[9:], rtol=1e-12)
+
+
+def test_summary_json_contents(default_run):
+    summary = json.loads((default_run / "high" / "summary.json").read_text())
+    assert summary["seed"] == 1 and summary["range"] == "high" and summary["bands"] == list(range(23, 32))
+    assert summary["settings"]["pop_size"] == 100 and summary["settings"]["n_generations"] == 250
+    assert summary["n_evaluations"] == 100 * 250
+    assert summary["reference_point"] == [0.5, 0.5] and 0 < summary["hypervolume"] < 0.25
+    assert set(summary["sets"]) == {"set1", "set2", "set3"}
+    s1, s3 = summary["sets"]["set1"], summary["sets"]["set3"]
+    assert s1["T_pw"] <= s3["T_pw"] and s3["T_fw"] <= s1["T_fw"]
+    assert set(s1["parameters"]) == set(summary["settings"]["variables"])
+    assert summary["wall_time_s"] > 0
+    for name in ("front.png", "relative_transmissibility.png"):
+        assert (default_run / "high" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not (default_run / "high" / "checkpoint.pkl").exists()
+
+
+def test_same_seed_gives_byte_identical_pareto_csv(capsys, tmp_path):
+    for name in ("a", "b"):
+        assert run(capsys, "optimize", "--range", "medium", *SMALL, "--seed", 7, "--out", tmp_path / name)[0] == 0
+    assert (tmp_path / "a/medium/pareto.csv").read_bytes() == (tmp_path / "b/medium/pareto.csv").read_bytes()
+
+
+def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path):
+    args = ["optimize", "--range", "high", "--pop", "40", "--generations", "200",
+            "--checkpoint-every", "5", "--seed", "3", "--quiet"]
+    assert run(capsys, *args, "--out", tmp_path / "whole")[0] == 0
+    killed = tmp_path / "killed"
+    checkpoint = killed / "high" / "checkpoint.pkl"
+    process = subprocess.Popen([sys.executable, "-m", "avglove", *args, "--out", str(killed)])
+    deadline = time.monotonic() + 60
+    while not checkpoint.exists() and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.005)
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    assert checkpoint.exists() and not (killed / "high" / "pareto.csv").exists(), "killed before completing"
+    assert run(capsys, *args, "--out", killed, "--resume")[0] == 0
+    assert (killed / "high/pareto.csv").read_bytes() == (tmp_path / "whole/high/pareto.csv").read_bytes()
+    assert not checkpoint.exists()
+
+
+def test_resume_skips_completed_ranges_and_redoes_changed_ones(capsys, tmp_path):
+    assert run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4", "--out", tmp_path)[0] == 0
+    before = (tmp_path / "low/summary.json").read_bytes()
+    code, out, _ = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4",
+                       "--out", tmp_path, "--resume")
+    assert code == 0 and "done before" in out
+    assert (tmp_path / "low/summary.json").read_bytes() == before
+    code, out, _ = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "5",
+                       "--out", tmp_path, "--resume")
+    assert code == 0 and "done before" not in out
+    assert json.loads((tmp_path / "low/summary.json").read_text())["settings"]["n_generations"] == 5
+
+
+def test_config_file_sets_variables_ranges_and_settings(capsys, tmp_path):
+    config = tmp_path / "opt.toml"
+    config.write_text(
+        "pop = 12\ngenerations = 3\nseed = 9\n"
+        "[parameters]\nk_s = 1200\n"
+        "[variables]\nk_6 = [1e5, 1e6]\nc_6 = [10, 200]\n"
+        "[ranges]\nwheel = [18, 26]\n"
+        "[reference_points]\nwheel = [1.5, 1.5]\n"
+    )
+    code, out, err = run(capsys, "optimize", "--range", "wheel", "--config", config, "--out", tmp_path / "o")
+    assert code == 0, err
+    header, rows = read_front(tmp_path / "o/wheel/pareto.csv")
+    assert header == ["k_6", "c_6", "T_pw", "T_fw"]
+    summary = json.loads((tmp_path / "o/wheel/summary.json").read_text())
+    assert summary["bands"] == list(range(18, 27)) and summary["reference_point"] == [1.5, 1.5]
+    assert summary["seed"] == 9 and summary["n_evaluations"] == 36 and "thesis_sets" not in summary
+    w = weighted_transmissibility(GEL_GLOVE.replace(k_s=1200.0, k_6=rows[0, 0], c_6=rows[0, 1]), (18, 26))
+    np.testing.assert_allclose(rows[0, 2:], [w.T_pw, w.T_fw], rtol=1e-12)
+
+
+def test_progress_is_quiet_off_a_terminal(capsys, tmp_path):
+    code, out, err = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3", "--out", tmp_path)
+    assert code == 0 and err == "" and "hypervolume" in out
+    code, out, err = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3",
+                         "--out", tmp_path, "--quiet")
+    assert code == 0 and out == "" and err == ""
+
+
+def test_progress_bar_draws_on_a_terminal():
+    import io
+
+    from avglove.progress import Progress
+
+    stream = io.StringIO()
+    bar = Progress(10, "low", "generations", enabled=True, stream=stream)
+    bar.update(5)
+    bar.close()
+    assert "[###############...............] 5/10 generations" in stream.getvalue()
+    silent = io.StringIO()
+    Progress(10, stream=silent).update(3)  # StringIO is not a terminal
+    assert silent.getvalue() == ""
+
+
+def _toml(tmp_path, text):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    return path
+
+
+ERRORS = [
+    (lambda p: ["--config", _toml(p, "[variables]\nk_6 = [1e6, 1e5]")],
+     "variable k_6: lower bound 1000000.0 is not below upper bound 100000.0"),
+    (lambda p: ["--config", _toml(p, "[variables]\nk_9 = [1, 2]")], "unknown parameter 'k_9'"),
+    (lambda p: ["--config", _toml(p, "[variables]\nk_6 = [1e5]")], "k_6 = [100000.0] must be two numbers"),
+    (lambda p: ["--config", _toml(p, "population = 5")], "unknown keys ['population']"),
+    (lambda p: ["--config", _toml(p, "pop = 5.5")], "pop = 5.5 is not an integer"),
+    (lambda p: ["--config", _toml(p, "[ranges]\nlow = [6, 10]")], "range 'low' is reserved"),
+    (lambda p: ["--config", _toml(p, "[ranges]\nx = [30, 20]")], "need 0 <= first <= last <= 43"),
+    (lambda p: ["--config", _toml(p, "[reference_points]\nnope = [1, 1]")], "'nope' is not a range"),
+    (lambda p: ["--config", p / "missing.toml"], "no such file"),
+    (lambda p: ["--pop", "0"], "pop_size = 0 is not allowed: it must be an integer >= 2"),
+    (lambda p: ["--pop", "-4"], "pop_size = -4 is not allowed"),
+    (lambda p: ["--generations", "0"], "n_generations = 0 is not allowed: it must be an integer >= 1"),
+    (lambda p: ["--generations", "-1"], "n_generations = -1"),
+    (lambda p: ["--seed", "-1"], "seed = -1 is not allowed"),
+    (lambda p: ["--checkpoint-every", "0"], "checkpoint_every = 0"),
+    (lambda p: ["--range", "middle"], "--range 'middle' is not a range; allowed: low, medium, high, all"),
+]
+
+
+@pytest.mark.parametrize("extra, message", ERRORS)
+def test_bad_input_is_one_line_exit_2_and_writes_nothing(capsys, tmp_path, extra, message):
+    out = tmp_path / "out"
+    code, stdout, err = run(capsys, "optimize", *extra(tmp_path), "--out", out)
+    assert code == 2 and stdout == ""
+    assert err.count("\n") == 1 and message in err, err
+    assert not out.exists()
+
+
+def test_output_folder_that_cannot_be_written(capsys, tmp_path):
+    blocker = tmp_path / "file.txt"
+    blocker.write_text("x")
+    code, _, err = run(capsys, "optimize", *SMALL, "--out", blocker)
+    assert code == 2 and "exists and is not a folder" in err and err.count("\n") == 1
+    code, _, err = run(capsys, "optimize", *SMALL, "--out", blocker / "sub")
+    assert code == 2 and f"{str(blocker)!r} is not a folder" in err and err.count("\n") == 1
+    assert blocker.read_text() == "x"
+    if os.geteuid() != 0:  # root writes anywhere; the two cases above hold for everyone
+        locked = tmp_path / "locked"
+        locked.mkdir(mode=0o500)
+        code, _, err = run(capsys, "optimize", *SMALL, "--out", locked / "o")
+        assert code == 2 and "is not writable" in err
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["optimize", "--pop", "many", "--out", "x"], "argument --pop: invalid int value: 'many'"),
+    (["optimize"], "the following arguments are required: --out"),
+])
+def test_usage_errors(capsys, argv, message):
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    _, err = capsys.readouterr()
+    assert info.value.code == 2 and message in err and err.count("\n") == 1
