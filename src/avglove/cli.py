@@ -103,6 +103,51 @@ def build_parser() -> argparse.ArgumentParser:
     o.add_argument("--out", required=True, metavar="DIR", help="output folder")
     o.add_argument("--resume", action="store_true", help="continue from checkpoints; skip completed ranges")
     o.add_argument("--quiet", action="store_true", help="no progress bar and no summary table")
+
+    sim = commands.add_parser("simulate", help="time simulation of the models under base excitation")
+    kinds = sim.add_subparsers(dest="simulation", metavar="KIND", required=True)
+    r = kinds.add_parser(
+        "random",
+        help="relative transmissibility from random base acceleration (H1), beside the analytical one",
+        description="Band-limited Gaussian base acceleration of flat PSD (Sec. 3.2), both models simulated by "
+        "exact discretization, relative transmissibility estimated as |H1_gloved| / |H1_ungloved|.",
+    )
+    r.add_argument("--duration", type=float, default=60.0, metavar="S", help="record length in s (default 60)")
+    r.add_argument("--fs", type=float, default=5000.0, metavar="HZ", help="sample rate in Hz (default 5000)")
+    r.add_argument("--psd", type=float, default=3.0, metavar="V", help="PSD in (m/s^2)^2/Hz (default 3.0)")
+    r.add_argument("--band", type=float, nargs=2, default=(4.0, 1250.0), metavar=("LO", "HI"),
+                   help="excitation band in Hz (default 4 1250)")
+    r.add_argument("--resolution", type=float, default=1.25, metavar="HZ",
+                   help="largest frequency spacing of the estimate in Hz (default 1.25)")
+    r.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    r.add_argument("--out", metavar="DIR", help="write random_transmissibility.csv and .png here")
+    r.add_argument("--quiet", action="store_true", help="no progress")
+    _common(r)
+
+    e = commands.add_parser(
+        "exposure",
+        help="ISO 5349-1 a_hw and A(8) at the handle, palm and fingers, with and without the glove",
+        description="Predict the W_h-weighted acceleration and daily exposure A(8) from a measured "
+        "acceleration record or one-third-octave spectrum, against the EU action (2.5) and limit (5 m/s^2) values.",
+    )
+    source = e.add_mutually_exclusive_group(required=True)
+    source.add_argument("--spectrum", metavar="CSV", help="columns frequency_hz,acceleration_rms_m_s2")
+    source.add_argument("--signal", metavar="CSV", help="column acceleration_m_s2 (with --fs) or time_s,acceleration_m_s2")
+    e.add_argument("--fs", type=float, metavar="HZ", help="sample rate of --signal without a time_s column")
+    e.add_argument("--at", choices=("handle", "base"), default="handle",
+                   help="measured at the steering wheel (handle, default) or the column base")
+    e.add_argument("--hours", type=float, default=8.0, metavar="H", help="daily exposure in hours (default 8)")
+    _common(e)
+
+    c = commands.add_parser(
+        "compare",
+        help="compare the model with measured transmissibility",
+        description="Read frequency_hz and any of palm_relative, finger_relative, palm, finger, palm_ungloved, "
+        "finger_ungloved; report r.m.s. log error and the largest deviation per band.",
+    )
+    c.add_argument("--measured", required=True, metavar="CSV", help="measured transmissibility")
+    c.add_argument("--out", metavar="DIR", help="write measured_comparison.csv and the figures here")
+    _common(c)
     return parser
 
 
@@ -209,11 +254,107 @@ def _run_optimize(args: argparse.Namespace) -> tuple[dict[str, Any] | None, str]
     return None, text
 
 
+def _run_simulate(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    import numpy as np
+
+    from .progress import Progress
+    from .results import write_csv
+    from .studies.random_excitation import random_transmissibility
+    from .studies.runs import check_output_dir
+
+    params = parameters_from(args.assignments, args.config)
+    out = check_output_dir(args.out) if args.out else None
+    bar = Progress(4, "simulate", "stages", enabled=False if args.quiet else None)
+    try:
+        result = random_transmissibility(
+            params, rng=np.random.default_rng(args.seed), duration_s=args.duration, fs_hz=args.fs,
+            psd=args.psd, band_hz=tuple(args.band), resolution_hz=args.resolution,
+            on_stage=lambda i, label: bar.update(i, label),
+        )
+    finally:
+        bar.close()
+    if out is not None:
+        from .plotting import save_figure
+
+        write_csv(result.columns(), out / "random_transmissibility.csv")
+        save_figure(result.plot(), out / "random_transmissibility.png")
+    from .metrics.weighting import band_centre_hz
+
+    f = result.frequency_hz
+    rows = []
+    for centre in band_centre_hz(np.arange(0, 44)):
+        if f[0] <= centre <= f[-1]:
+            i = int(np.argmin(np.abs(f - centre)))
+            rows.append([float(f[i])] + [float(getattr(result.site(site), k)[i])
+                                         for site in SITES for k in ("estimated", "analytical", "coherence")])
+    header = ["f (Hz)"] + [f"{site} {k}" for site in SITES for k in ("T est.", "T anal.", "coh.")]
+    text = _table(header, rows) + (
+        f"\nlargest |estimated/analytical - 1|, 10-500 Hz, coherence > 0.99: {result.worst_error():.3%}")
+    return result.to_dict(), text
+
+
+def _run_exposure(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .errors import AvgloveError
+    from .io import read_csv_columns
+    from .metrics.exposure import ACTION_VALUE, LIMIT_VALUE, predict_exposure
+
+    params = parameters_from(args.assignments, args.config)
+    if args.spectrum:
+        if args.fs is not None:
+            raise AvgloveError("--fs applies to --signal only")
+        data = read_csv_columns(args.spectrum, ("frequency_hz", "acceleration_rms_m_s2"),
+                                required=("frequency_hz", "acceleration_rms_m_s2"), option="--spectrum")
+        result = predict_exposure(params, spectrum=(data["frequency_hz"], data["acceleration_rms_m_s2"]),
+                                  at=args.at, hours=args.hours)
+    else:
+        data = read_csv_columns(args.signal, ("time_s", "acceleration_m_s2"),
+                                required=("acceleration_m_s2",), option="--signal")
+        if "time_s" in data and args.fs is not None:
+            raise AvgloveError("--signal has a time_s column: do not give --fs as well")
+        if "time_s" not in data and args.fs is None:
+            raise AvgloveError("--signal has no time_s column: give its sample rate with --fs")
+        result = predict_exposure(params, signal=data["acceleration_m_s2"], t_s=data.get("time_s"),
+                                  fs_hz=args.fs, at=args.at, hours=args.hours)
+    rows = [["handle", "(measured)" if args.at == "handle" else "(predicted)", result.handle]]
+    for site in SITES:
+        for condition, value in getattr(result, site).items():
+            rows.append([site, condition, value])
+    table = _table(
+        ["place", "condition", "a_hw (m/s^2)", f"A(8), {args.hours:g} h", "h to 2.5", "h to 5.0"],
+        [[p, c, v.a_hw, v.A8, v.hours_to_action, v.hours_to_limit] for p, c, v in rows],
+    )
+    text = f"{table}\nEU 2002/44/EC: action value {ACTION_VALUE} m/s^2, limit value {LIMIT_VALUE} m/s^2"
+    return result.to_dict(), text
+
+
+def _run_compare(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .studies.measured import compare_measured, read_measured
+    from .studies.runs import check_output_dir
+
+    params = parameters_from(args.assignments, args.config)
+    out = check_output_dir(args.out) if args.out else None
+    f, measured = read_measured(args.measured)
+    result = compare_measured(params, f, measured)
+    if out is not None:
+        from .plotting import plot_measured_errors, plot_measured_overlay, save_figure
+        from .results import write_csv
+
+        write_csv(result.columns(), out / "measured_comparison.csv")
+        save_figure(plot_measured_overlay(result), out / "measured_overlay.png")
+        save_figure(plot_measured_errors(result), out / "measured_errors.png")
+    rows = [[name, c.rms_log10_error, 20 * c.rms_log10_error, c.max_deviation]
+            for name, c in result.comparisons.items()]
+    return result.to_dict(), _table(["column", "rms log10 error", "rms error (dB)", "largest deviation"], rows)
+
+
 _COMMANDS = {
     "transmissibility": _run_transmissibility,
     "weighted": _run_weighted,
     "screen": _run_screen,
     "optimize": _run_optimize,
+    "simulate": _run_simulate,
+    "exposure": _run_exposure,
+    "compare": _run_compare,
 }
 
 

@@ -8,7 +8,15 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["plot_transmissibility", "plot_pareto_front", "plot_relative_comparison", "save_figure"]
+__all__ = [
+    "plot_transmissibility",
+    "plot_pareto_front",
+    "plot_relative_comparison",
+    "plot_random_transmissibility",
+    "plot_measured_overlay",
+    "plot_measured_errors",
+    "save_figure",
+]
 
 _YLABEL = {
     "relative": "relative transmissibility T (-)",
@@ -162,3 +170,69 @@ def save_figure(fig: Any, path: Any, dpi: int = 120) -> Any:
     fig.savefig(buffer, format="png", dpi=dpi)
     plt.close(fig)
     return atomic_write_bytes(path, buffer.getvalue())
+
+
+def plot_random_transmissibility(result: Any) -> Any:
+    """Fig. 3.2, model side: relative transmissibility from random excitation and analytical.
+
+    Parameters
+    ----------
+    result : RandomTransmissibility
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    s = result.settings
+    for panel, site, letter in zip(axes, ("palm", "finger"), "ab"):
+        r = result.site(site)
+        panel.semilogx(result.frequency_hz, r.estimated, color="C1", lw=2.5, alpha=0.6,
+                       label=f"random excitation, H1 ({s.get('duration_s', 0):.0f} s, {s.get('n_averages', 0)} avg.)")
+        panel.semilogx(result.frequency_hz, r.analytical, color="k", lw=1.0, ls="--", label="analytical")
+        panel.set_xlabel("frequency f (Hz)")
+        panel.set_ylabel(f"relative {site} transmissibility T_{site[0]} (-)")
+        panel.set_title(f"({letter}) {site}")
+        panel.grid(True, which="both", alpha=0.3)
+        panel.legend(fontsize=8)
+    fig.suptitle("Relative transmissibility of the gel glove, random base excitation (cf. Fig. 3.2)")
+    return fig
+
+
+def plot_measured_overlay(comparison: Any) -> Any:
+    """Measured against model transmissibility, one panel per measured column (Fig. 3.2 style)."""
+    import matplotlib.pyplot as plt
+
+    names = list(comparison.comparisons)
+    fig, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4), constrained_layout=True, squeeze=False)
+    for panel, name in zip(axes[0], names):
+        c = comparison.comparisons[name]
+        panel.semilogx(comparison.frequency_hz, c.measured, "o", ms=3, color="C3", label="measured")
+        panel.semilogx(comparison.frequency_hz, c.model, color="C0", label="model")
+        panel.set_xlabel("frequency f (Hz)")
+        panel.set_ylabel(f"{name.replace('_', ' ')} transmissibility (-)")
+        panel.set_title(f"{name}: r.m.s. error {20 * c.rms_log10_error:.2f} dB")
+        panel.grid(True, which="both", alpha=0.3)
+        panel.legend(fontsize=8)
+    fig.suptitle("Model against measurement (cf. Fig. 3.2)")
+    return fig
+
+
+def plot_measured_errors(comparison: Any) -> Any:
+    """Largest relative deviation of model from measurement in each one-third-octave band."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
+    names = list(comparison.comparisons)
+    width = 0.8 / max(len(names), 1)
+    for k, name in enumerate(names):
+        c = comparison.comparisons[name]
+        ax.bar(c.bands + (k - (len(names) - 1) / 2) * width, 100 * c.band_max_deviation, width, label=name)
+    ax.set_xlabel("one-third-octave band number n (centre 10^(n/10) Hz)")
+    ax.set_ylabel("largest |measured / model - 1| in the band (%)")
+    ax.set_title("Deviation of the model from the measurement, per band")
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig

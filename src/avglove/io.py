@@ -1,0 +1,86 @@
+"""Reading measured data from CSV files: named numeric columns, checked."""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Iterable
+from pathlib import Path
+
+import numpy as np
+
+from .errors import ConfigError
+
+__all__ = ["read_csv_columns"]
+
+
+def read_csv_columns(
+    path: str | Path,
+    allowed: Iterable[str],
+    *,
+    required: Iterable[str] = (),
+    option: str = "CSV",
+) -> dict[str, np.ndarray]:
+    """Read a CSV file with a header row of column names and numeric rows.
+
+    Parameters
+    ----------
+    path : path
+        The file.
+    allowed : iterable of str
+        Every column name the file may have; others are rejected.
+    required : iterable of str
+        Columns that must be present.
+    option : str
+        Named in messages (e.g. ``"--measured"``).
+
+    Returns
+    -------
+    dict of str to ndarray
+        The columns present, in file order.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file and the problem: missing file, no header,
+        unknown, repeated or missing columns, a cell that is not a number,
+        a ragged row, no data rows, NaN or infinite values.
+    """
+    file = Path(path)
+    where = f"{option} {str(file)!r}"
+    try:
+        with file.open(newline="", encoding="utf-8") as handle:
+            rows = [row for row in csv.reader(handle) if row and any(cell.strip() for cell in row)]
+    except FileNotFoundError:
+        raise ConfigError(f"{where}: no such file") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{where} is a directory, not a CSV file") from None
+    except (OSError, UnicodeDecodeError, csv.Error) as error:
+        raise ConfigError(f"{where} cannot be read: {error}") from None
+    if not rows:
+        raise ConfigError(f"{where} is empty: it needs a header row of column names")
+    header = [name.strip() for name in rows[0]]
+    allowed = list(allowed)
+    unknown = [name for name in header if name not in allowed]
+    if unknown:
+        raise ConfigError(f"{where}: unknown columns {unknown}; allowed: {', '.join(allowed)}")
+    repeated = sorted({name for name in header if header.count(name) > 1})
+    if repeated:
+        raise ConfigError(f"{where}: columns {repeated} appear twice")
+    missing = [name for name in required if name not in header]
+    if missing:
+        raise ConfigError(f"{where}: missing columns {missing} (has {', '.join(header)})")
+    data = rows[1:]
+    if not data:
+        raise ConfigError(f"{where} has a header but no data rows")
+    values = np.empty((len(data), len(header)))
+    for i, row in enumerate(data, start=2):
+        if len(row) != len(header):
+            raise ConfigError(f"{where} line {i}: {len(row)} cells, the header has {len(header)}")
+        for j, cell in enumerate(row):
+            try:
+                values[i - 2, j] = float(cell)
+            except ValueError:
+                raise ConfigError(f"{where} line {i}, column {header[j]}: {cell!r} is not a number") from None
+            if not np.isfinite(values[i - 2, j]):
+                raise ConfigError(f"{where} line {i}, column {header[j]}: {cell.strip()!r} is not finite")
+    return {name: values[:, j] for j, name in enumerate(header)}

@@ -1,0 +1,263 @@
+"""Hand-arm vibration exposure (ISO 5349-1, Directive 2002/44/EC), at the handle and predicted at the hand.
+
+- ``a_hw``: the W_h-weighted r.m.s. acceleration. For a one-third-octave
+  spectrum of band r.m.s. values ``a_i`` it is ``sqrt(sum((W_h(f_i) a_i)^2))``
+  (ISO 5349-1 Eq. A.1); for a sampled record it is the r.m.s. of the record
+  weighted by ``|W_h(f)|`` in the frequency domain (Parseval).
+- ``A(8) = a_hv sqrt(T / 8 h)`` for a daily duration ``T``. The model is
+  one-axis, so ``a_hv`` is the ``a_hw`` of that axis (the vibration total
+  value of the other two axes is not modelled and taken as zero).
+- The EU Directive 2002/44/EC daily exposure action value is 2.5 m/s^2 and
+  the limit value 5 m/s^2; a value is reached after ``8 h (value / a_hv)^2``.
+
+Prediction at the palm and fingers uses the model's transfer functions. A
+record measured **at the column base** is the base acceleration itself. A
+record measured **at the handle** (steering wheel) is taken as the handle
+motion of the ungloved system, as ISO 5349-2 measures it with a bare hand;
+the base motion follows from the ungloved model, and both the gloved and
+ungloved hands are predicted from that base motion.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..core.checks import as_frequencies_hz, as_positive_float
+from ..core.handarm import GLOVED, UNGLOVED
+from ..errors import AvgloveError
+from ..solvers.harmonic import harmonic_response
+from ..solvers.timeseries import as_uniform_time
+from .weighting import wh_weighting
+
+__all__ = [
+    "ACTION_VALUE",
+    "LIMIT_VALUE",
+    "Exposure",
+    "ExposureResult",
+    "weighted_rms_spectrum",
+    "weighted_rms_signal",
+    "daily_exposure",
+    "hours_to_reach",
+    "predict_exposure",
+]
+
+ACTION_VALUE = 2.5
+"""Directive 2002/44/EC daily exposure action value A(8), m/s^2."""
+LIMIT_VALUE = 5.0
+"""Directive 2002/44/EC daily exposure limit value A(8), m/s^2."""
+
+_PLACES = ("handle", "base")
+_CHUNK = 20000
+
+
+def weighted_rms_spectrum(f_hz: Any, a_rms: Any) -> float:
+    """``a_hw = sqrt(sum((W_h(f_i) a_i)^2))`` of a one-third-octave band spectrum (m/s^2).
+
+    Examples
+    --------
+    >>> round(weighted_rms_spectrum([10.0], [2.0]), 4)   # W_h(10 Hz) = 0.9514
+    1.9028
+    """
+    f = as_frequencies_hz(f_hz, "frequency_hz")
+    a = np.asarray(a_rms, dtype=float)
+    return float(np.sqrt(np.sum((wh_weighting(f) * a) ** 2)))
+
+
+def _weighted_power(spectrum: np.ndarray, f: np.ndarray, n: int) -> float:
+    """Mean square of a real record from its ``rfft`` weighted by ``|W_h|`` (Parseval)."""
+    weighted = np.abs(spectrum * wh_weighting(f)) ** 2
+    double = np.full(f.size, 2.0)
+    double[0] = 1.0
+    if n % 2 == 0:
+        double[-1] = 1.0
+    return float(np.sum(double * weighted) / n**2)
+
+
+def weighted_rms_signal(a_m_s2: Any, fs_hz: float) -> float:
+    """W_h-weighted r.m.s. acceleration of a sampled record (m/s^2), by Parseval.
+
+    Examples
+    --------
+    A 10 Hz sine of amplitude 2 m/s^2 (r.m.s. sqrt(2)) sampled at 1 kHz for 10 s:
+
+    >>> import numpy as np
+    >>> t = np.arange(10000) / 1000.0
+    >>> round(weighted_rms_signal(2 * np.sin(2 * np.pi * 10 * t), 1000.0), 4)
+    1.3455
+    """
+    fs = as_positive_float(fs_hz, "fs_hz")
+    a = np.asarray(a_m_s2, dtype=float)
+    spectrum = np.fft.rfft(a)
+    return float(np.sqrt(_weighted_power(spectrum, np.fft.rfftfreq(a.size, 1 / fs), a.size)))
+
+
+def daily_exposure(a_hv: float, hours: float) -> float:
+    """``A(8) = a_hv sqrt(T / 8 h)`` (m/s^2) for ``hours`` of exposure a day.
+
+    Examples
+    --------
+    >>> daily_exposure(4.0, 2.0)
+    2.0
+    """
+    return float(a_hv) * float(np.sqrt(as_positive_float(hours, "hours") / 8.0))
+
+
+def hours_to_reach(a_hv: float, value: float) -> float:
+    """Daily hours after which ``A(8)`` reaches ``value``: ``8 (value / a_hv)^2`` (inf for no vibration).
+
+    Examples
+    --------
+    >>> hours_to_reach(5.0, 2.5)
+    2.0
+    """
+    return float("inf") if a_hv <= 0 else 8.0 * (float(value) / float(a_hv)) ** 2
+
+
+@dataclass(frozen=True)
+class Exposure:
+    """Exposure at one place: ``a_hw`` (m/s^2), ``A(8)`` (m/s^2) and hours to the EU values."""
+
+    a_hw: float
+    A8: float
+    hours: float
+
+    @classmethod
+    def of(cls, a_hw: float, hours: float) -> Exposure:
+        return cls(a_hw=float(a_hw), A8=daily_exposure(a_hw, hours), hours=float(hours))
+
+    @property
+    def hours_to_action(self) -> float:
+        return hours_to_reach(self.a_hw, ACTION_VALUE)
+
+    @property
+    def hours_to_limit(self) -> float:
+        return hours_to_reach(self.a_hw, LIMIT_VALUE)
+
+    def to_dict(self) -> dict[str, Any]:
+        def finite(v: float) -> float | None:
+            return v if np.isfinite(v) else None
+
+        return {
+            "a_hw": self.a_hw,
+            "A8": self.A8,
+            "exceeds_action": self.A8 > ACTION_VALUE,
+            "exceeds_limit": self.A8 > LIMIT_VALUE,
+            "hours_to_action": finite(self.hours_to_action),
+            "hours_to_limit": finite(self.hours_to_limit),
+        }
+
+
+@dataclass(frozen=True)
+class ExposureResult:
+    """Exposure at the handle and, ungloved and gloved, at the palm and fingers."""
+
+    handle: Exposure
+    palm: dict[str, Exposure]
+    finger: dict[str, Exposure]
+    measured_at: str
+    hours: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """The CLI's JSON: ``handle``, ``palm``/``finger`` with ``ungloved``/``gloved``, the EU values."""
+        return {
+            "handle": self.handle.to_dict(),
+            "palm": {k: v.to_dict() for k, v in self.palm.items()},
+            "finger": {k: v.to_dict() for k, v in self.finger.items()},
+            "action_value": ACTION_VALUE,
+            "limit_value": LIMIT_VALUE,
+            "hours": self.hours,
+            "measured_at": self.measured_at,
+            "a_hv": "single-axis model: a_hv = a_hw of the modelled axis",
+        }
+
+
+def _transfer(params: Mapping[str, Any], f_hz: np.ndarray, at: str) -> dict[str, np.ndarray]:
+    """Complex ratios from the measured motion to handle, palm and finger, by model, chunked."""
+    out: dict[str, list[np.ndarray]] = {k: [] for k in
+                                        ("handle", "palm_ungloved", "palm_gloved", "finger_ungloved", "finger_gloved")}
+    positive = f_hz > 0
+    for start in range(0, f_hz.size, _CHUNK):
+        f = f_hz[start:start + _CHUNK]
+        fp = np.where(f > 0, f, 1.0)  # DC carries no weight (W_h(0) = 0)
+        u = harmonic_response(UNGLOVED.assemble(params), fp)
+        g = harmonic_response(GLOVED.assemble(params), fp)
+        measured = u.dof("z_H") if at == "handle" else np.ones(f.size)
+        out["handle"].append(u.dof("z_H") / measured)
+        for site in ("palm", "finger"):
+            out[f"{site}_ungloved"].append(u.dof(site) / measured)
+            out[f"{site}_gloved"].append(g.dof(site) / measured)
+    return {k: np.where(positive, np.concatenate(v), 0.0) for k, v in out.items()}
+
+
+def predict_exposure(
+    params: Mapping[str, Any],
+    *,
+    spectrum: tuple[Any, Any] | None = None,
+    signal: Any = None,
+    fs_hz: float | None = None,
+    t_s: Any = None,
+    at: str = "handle",
+    hours: float = 8.0,
+) -> ExposureResult:
+    """Predict ``a_hw`` and ``A(8)`` at the handle, palm and fingers, without and with the glove.
+
+    Parameters
+    ----------
+    params : Parameters or mapping
+        One design.
+    spectrum : (f_hz, a_rms), optional
+        One-third-octave band centre frequencies (Hz) and band r.m.s.
+        accelerations (m/s^2).
+    signal : array_like, optional
+        An acceleration record (m/s^2), with ``fs_hz`` or ``t_s``.
+    at : {"handle", "base"}
+        Where it was measured: the steering wheel or the column base.
+    hours : float, default 8
+        Daily exposure duration (h).
+
+    Returns
+    -------
+    ExposureResult
+    """
+    if at not in _PLACES:
+        raise AvgloveError(f"at = {at!r} is not allowed; allowed: handle, base")
+    hours = as_positive_float(hours, "hours")
+    if (spectrum is None) == (signal is None):
+        raise AvgloveError("give either a spectrum or a signal")
+    if spectrum is not None:
+        f = as_frequencies_hz(spectrum[0], "frequency_hz")
+        a = np.asarray(spectrum[1], dtype=float)
+        if a.shape != f.shape or np.any(~np.isfinite(a)) or np.any(a < 0):
+            raise AvgloveError("acceleration_rms_m_s2 must be finite, >= 0 and one per frequency")
+        ratios = _transfer(params, f, at)
+
+        def a_hw(key: str) -> float:
+            return weighted_rms_spectrum(f, np.abs(ratios[key]) * a)
+
+        measured_hw = weighted_rms_spectrum(f, a)
+    else:
+        a = np.asarray(signal, dtype=float)
+        if a.ndim != 1 or a.size < 2 or np.any(~np.isfinite(a)):
+            raise AvgloveError("the acceleration record must be 1-D, at least 2 samples, finite")
+        t = as_uniform_time(t_s, fs_hz, a.size)
+        fs = (t.size - 1) / (t[-1] - t[0])
+        f = np.fft.rfftfreq(a.size, 1 / fs)
+        A = np.fft.rfft(a)
+        ratios = _transfer(params, f, at)
+
+        def a_hw(key: str) -> float:
+            return float(np.sqrt(_weighted_power(ratios[key] * A, f, a.size)))
+
+        measured_hw = float(np.sqrt(_weighted_power(A, f, a.size)))
+    handle = measured_hw if at == "handle" else a_hw("handle")
+    return ExposureResult(
+        handle=Exposure.of(handle, hours),
+        palm={k: Exposure.of(a_hw(f"palm_{k}"), hours) for k in ("ungloved", "gloved")},
+        finger={k: Exposure.of(a_hw(f"finger_{k}"), hours) for k in ("ungloved", "gloved")},
+        measured_at=at,
+        hours=hours,
+    )

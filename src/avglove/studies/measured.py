@@ -1,0 +1,145 @@
+"""Comparing the model with measured transmissibility (Fig. 3.2 with the user's data).
+
+The measured CSV has a ``frequency_hz`` column and any of:
+
+- ``palm_relative``, ``finger_relative``: relative transmissibility ``T_p``, ``T_f``;
+- ``palm``, ``finger``: unweighted transmissibility ``t`` measured with the glove;
+- ``palm_ungloved``, ``finger_ungloved``: unweighted ``t`` with the bare hand.
+
+Each column is compared with the model at the same frequencies: the r.m.s.
+of ``log10(measured / model)`` (also in dB, ``20 log10``), the largest
+``|measured / model - 1|``, and that largest deviation per one-third-octave
+band (band ``n`` holds the frequencies with ``round(10 log10 f) = n``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import AvgloveError
+from ..io import read_csv_columns
+from ..metrics.transmissibility import transmissibility
+from ..metrics.weighting import band_centre_hz
+from ..results import TabularResult
+
+__all__ = ["MEASURED_COLUMNS", "ColumnComparison", "MeasuredComparison", "read_measured", "compare_measured"]
+
+MEASURED_COLUMNS: Mapping[str, tuple[str, str]] = {
+    "palm_relative": ("palm", "relative"),
+    "finger_relative": ("finger", "relative"),
+    "palm": ("palm", "gloved"),
+    "finger": ("finger", "gloved"),
+    "palm_ungloved": ("palm", "ungloved"),
+    "finger_ungloved": ("finger", "ungloved"),
+}
+"""Measured column name -> (site, kind) of the model quantity it is compared with."""
+
+
+def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Read a measured-transmissibility CSV: ``(frequency_hz, {column: values})``.
+
+    Raises
+    ------
+    ConfigError or AvgloveError
+        For missing or unknown columns, non-numbers, frequencies that are not
+        > 0 and increasing, or transmissibilities that are not > 0.
+    """
+    columns = read_csv_columns(path, ("frequency_hz", *MEASURED_COLUMNS), required=("frequency_hz",), option=option)
+    f = columns.pop("frequency_hz")
+    where = f"{option} {str(path)!r}"
+    if not columns:
+        raise AvgloveError(f"{where}: no measured column; give any of {', '.join(MEASURED_COLUMNS)}")
+    if np.any(f <= 0) or np.any(np.diff(f) <= 0):
+        raise AvgloveError(f"{where}: frequency_hz must be > 0 and increasing")
+    for name, values in columns.items():
+        if np.any(values <= 0):
+            raise AvgloveError(f"{where}: {name} must be > 0 (a transmissibility); row {int(np.argmax(values <= 0)) + 1}")
+    return f, columns
+
+
+@dataclass(frozen=True, eq=False)
+class ColumnComparison:
+    """One measured column against the model."""
+
+    name: str
+    measured: np.ndarray
+    model: np.ndarray
+    bands: np.ndarray
+    band_max_deviation: np.ndarray
+
+    @property
+    def ratio(self) -> np.ndarray:
+        return self.measured / self.model
+
+    @property
+    def rms_log10_error(self) -> float:
+        return float(np.sqrt(np.mean(np.log10(self.ratio) ** 2)))
+
+    @property
+    def max_deviation(self) -> float:
+        return float(np.max(np.abs(self.ratio - 1)))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "rms_log10_error": self.rms_log10_error,
+            "rms_error_db": 20 * self.rms_log10_error,
+            "max_relative_deviation": self.max_deviation,
+            "bands": [
+                {"band": int(b), "centre_hz": float(band_centre_hz(b)), "max_relative_deviation": float(d)}
+                for b, d in zip(self.bands, self.band_max_deviation)
+            ],
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class MeasuredComparison(TabularResult):
+    """Every measured column against the model, at the measured frequencies."""
+
+    frequency_hz: np.ndarray
+    comparisons: dict[str, ColumnComparison]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"frequency_hz": self.frequency_hz.tolist(),
+                "columns": {k: v.to_dict() for k, v in self.comparisons.items()}}
+
+    def columns(self) -> dict[str, np.ndarray]:
+        out = {"frequency_hz": self.frequency_hz}
+        for name, c in self.comparisons.items():
+            out.update({f"{name}_measured": c.measured, f"{name}_model": c.model})
+        return out
+
+
+def compare_measured(params: Mapping[str, Any], f_hz: Any, measured: Mapping[str, Any]) -> MeasuredComparison:
+    """Compare measured columns (see :data:`MEASURED_COLUMNS`) with the model.
+
+    Examples
+    --------
+    The model compared with itself has no error:
+
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> f = np.geomspace(10, 500, 30)
+    >>> c = compare_measured(GEL_GLOVE, f, {"palm_relative": transmissibility(GEL_GLOVE, f).palm.relative})
+    >>> c.comparisons["palm_relative"].rms_log10_error < 1e-14
+    True
+    """
+    f = np.asarray(f_hz, dtype=float)
+    model = transmissibility(params, f)
+    bands = np.rint(10 * np.log10(f)).astype(int)
+    out = {}
+    for name, values in measured.items():
+        if name not in MEASURED_COLUMNS:
+            raise AvgloveError(f"measured column {name!r} is not known; allowed: {', '.join(MEASURED_COLUMNS)}")
+        site, kind = MEASURED_COLUMNS[name]
+        predicted = getattr(model.site(site), kind)
+        values = np.asarray(values, dtype=float)
+        deviation = np.abs(values / predicted - 1)
+        unique = np.unique(bands)
+        worst = np.array([deviation[bands == b].max() for b in unique])
+        out[name] = ColumnComparison(name, values, predicted, unique, worst)
+    return MeasuredComparison(f, out)
