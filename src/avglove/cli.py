@@ -148,6 +148,16 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--measured", required=True, metavar="CSV", help="measured transmissibility")
     c.add_argument("--out", metavar="DIR", help="write measured_comparison.csv and the figures here")
     _common(c)
+
+    rep = commands.add_parser(
+        "reproduce",
+        help="run every study of the thesis and write the report",
+        description="Write DIR/report.html, DIR/report.md, DIR/figures/*.png, DIR/data/*.csv and "
+        "DIR/comparison.csv (every number the thesis states against avglove).",
+    )
+    rep.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    rep.add_argument("--quick", action="store_true", help="smaller optimization budget and coarser grids")
+    rep.add_argument("--quiet", action="store_true", help="no progress and no summary")
     return parser
 
 
@@ -347,6 +357,27 @@ def _run_compare(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return result.to_dict(), _table(["column", "rms log10 error", "rms error (dB)", "largest deviation"], rows)
 
 
+def _run_reproduce(args: argparse.Namespace) -> tuple[None, str]:
+    import os
+
+    from .progress import Progress
+    from .reproduce import reproduce
+    from .studies.runs import check_output_dir
+
+    out = check_output_dir(args.out)
+    bar = Progress(10, "reproduce", "steps", enabled=False if args.quiet else None)
+    try:
+        result = reproduce(out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label))
+    finally:
+        bar.close()
+    if args.quiet:
+        return None, ""
+    worst = max((abs(r["rel_diff"]) for r in result.comparison if "tabulated parameters" in r["quantity"]), default=0.0)
+    return None, (f"wrote {len(result.figures)} figures, {len(result.comparison)} comparison rows to {out}{os.sep}\n"
+                  f"  open {out / 'report.html'}\n"
+                  f"  Tables 5.1-5.3 objectives at the tabulated parameters: largest |rel_diff| {worst:.3%}")
+
+
 _COMMANDS = {
     "transmissibility": _run_transmissibility,
     "weighted": _run_weighted,
@@ -355,6 +386,7 @@ _COMMANDS = {
     "simulate": _run_simulate,
     "exposure": _run_exposure,
     "compare": _run_compare,
+    "reproduce": _run_reproduce,
 }
 
 

@@ -8,6 +8,10 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
+from .core.parameters import parameter_unit
+
 __all__ = [
     "plot_transmissibility",
     "plot_pareto_front",
@@ -15,6 +19,10 @@ __all__ = [
     "plot_random_transmissibility",
     "plot_measured_overlay",
     "plot_measured_errors",
+    "plot_time_histories",
+    "plot_sweeps",
+    "plot_damping",
+    "plot_curves",
     "save_figure",
 ]
 
@@ -74,6 +82,7 @@ def plot_transmissibility(result: Any, kind: str = "relative", ax: Any = None, *
         axis.set_xscale("log" if logx else "linear")
         axis.set_yscale("log" if logy else "linear")
         axis.grid(True, which="both", alpha=0.3)
+        tidy_log_axes(axis)
         if label is not None:
             axis.legend()
     return fig
@@ -152,6 +161,7 @@ def plot_relative_comparison(curves: dict[str, Any], *, band_hz: tuple[float, fl
         panel.set_ylabel(f"relative {site} transmissibility T_{site[0]} (-)")
         panel.set_title(f"({'a' if site == 'finger' else 'b'}) {site}")
         panel.grid(True, which="both", alpha=0.3)
+        tidy_log_axes(panel)
         panel.legend(fontsize=8)
     if title:
         fig.suptitle(title)
@@ -196,6 +206,7 @@ def plot_random_transmissibility(result: Any) -> Any:
         panel.set_ylabel(f"relative {site} transmissibility T_{site[0]} (-)")
         panel.set_title(f"({letter}) {site}")
         panel.grid(True, which="both", alpha=0.3)
+        tidy_log_axes(panel)
         panel.legend(fontsize=8)
     fig.suptitle("Relative transmissibility of the gel glove, random base excitation (cf. Fig. 3.2)")
     return fig
@@ -215,6 +226,7 @@ def plot_measured_overlay(comparison: Any) -> Any:
         panel.set_ylabel(f"{name.replace('_', ' ')} transmissibility (-)")
         panel.set_title(f"{name}: r.m.s. error {20 * c.rms_log10_error:.2f} dB")
         panel.grid(True, which="both", alpha=0.3)
+        tidy_log_axes(panel)
         panel.legend(fontsize=8)
     fig.suptitle("Model against measurement (cf. Fig. 3.2)")
     return fig
@@ -235,4 +247,119 @@ def plot_measured_errors(comparison: Any) -> Any:
     ax.set_title("Deviation of the model from the measurement, per band")
     ax.grid(True, axis="y", alpha=0.3)
     ax.legend(fontsize=8)
+    return fig
+
+
+def tidy_log_axes(ax: Any) -> None:
+    """Label logarithmic axes with plain numbers (1, 10, 100; and 2, 5 between when under 2.5 decades)."""
+    from matplotlib.ticker import FuncFormatter
+
+    def major(value: float, _: int) -> str:
+        return f"{value:g}"
+
+    def minor(value: float, _: int) -> str:
+        mantissa = round(value / 10 ** np.floor(np.log10(value)), 6) if value > 0 else 0
+        return f"{value:g}" if mantissa in (2.0, 5.0) else ""
+
+    for axis, scale, limits in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()), (ax.yaxis, ax.get_yscale(), ax.get_ylim())):
+        if scale == "log":
+            axis.set_major_formatter(FuncFormatter(major))
+            decades = np.log10(max(limits) / min(limits)) if min(limits) > 0 else np.inf
+            axis.set_minor_formatter(FuncFormatter(minor if decades < 2.5 else (lambda v, _: "")))
+
+
+def _finish(panel: Any, xlabel: str, ylabel: str, title: str, legend_size: float = 7) -> None:
+    """Labels, title, grid, plain log ticks and legend of one panel."""
+    panel.set_xlabel(xlabel)
+    panel.set_ylabel(ylabel)
+    panel.set_title(title, fontsize=10)
+    panel.grid(True, which="both", alpha=0.3)
+    tidy_log_axes(panel)
+    panel.legend(fontsize=legend_size)
+
+
+def _panels(n: int, ncols: int = 3, size: tuple[float, float] = (4.2, 3.4)) -> tuple[Any, list[Any]]:
+    import matplotlib.pyplot as plt
+
+    nrows = -(-n // ncols)
+    cols = min(n, ncols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(size[0] * cols, size[1] * nrows),
+                             constrained_layout=True, squeeze=False)
+    flat = list(axes.flat)
+    for extra in flat[n:]:
+        extra.set_visible(False)
+    return fig, flat[:n]
+
+
+def plot_time_histories(checks: dict[str, Any], title: str = "") -> Any:
+    """Numerical against analytical time histories, one panel per ``(label: (check, dof))`` entry."""
+    fig, axes = _panels(len(checks), ncols=2, size=(5.0, 3.2))
+    for panel, (label, (check, dof)) in zip(axes, checks.items()):
+        numerical, analytical = check.dof(dof)
+        panel.plot(check.t_s, analytical, color="C0", lw=2.5, alpha=0.5, label="analytical (Eq. 3.15/3.16)")
+        panel.plot(check.t_s, numerical, "k--", lw=1.0, label=f"numerical ({check.method}, tol {check.rtol:g})")
+        panel.set_xlabel("time t (s)")
+        panel.set_ylabel(f"{dof} (m)")
+        panel.set_title(f"{label}: max error {check.relative_error(dof):.1e} of amplitude", fontsize=9)
+        panel.grid(True, alpha=0.3)
+        panel.legend(fontsize=7, loc="upper right")
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_sweeps(sweeps: list[Any], site: str, kind: str, *, logx: bool = False, logy: bool = False,
+                reference: bool = False, title: str = "") -> Any:
+    """One panel per :class:`SweepResult`: ``kind`` transmissibility at ``site`` for each value."""
+    fig, axes = _panels(len(sweeps))
+    for letter, panel, result in zip("abcdefghij", axes, sweeps):
+        curves = getattr(result.site(site), kind)
+        unit = parameter_unit(result.names[0])
+        for value, row in zip(result.values, curves):
+            panel.plot(result.frequency_hz, row, lw=1.2, label=f"{result.label} = {value:.4g} {unit}")
+        if reference:
+            panel.plot(result.frequency_hz, result.site(site).ungloved[0], "k--", lw=1.2, label="without glove")
+        panel.set_xscale("log" if logx else "linear")
+        panel.set_yscale("log" if logy else "linear")
+        ylabel = f"{site} transmissibility t (-)" if reference else _YLABEL[kind].replace(
+            "transmissibility", f"{site} transmissibility")
+        _finish(panel, "frequency f (Hz)", ylabel, f"({letter}) varying {result.label}", 6.5)
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_damping(studies: list[Any], title: str = "") -> Any:
+    """Figs. 4.6-4.7: relative transmissibility at ``f_A`` and ``f_I`` against damping, one panel each."""
+    fig, axes = _panels(len(studies))
+    for letter, panel, d in zip("abcdef", axes, studies):
+        panel.semilogx(d.values, d.T_A, color="C3", label=f"f_A = {d.f_A_hz:g} Hz (amplification)")
+        panel.semilogx(d.values, d.T_I, color="C0", label=f"f_I = {d.f_I_hz:g} Hz (isolation)")
+        for key, value in d.minima.items():
+            if value is not None:
+                T = d.T_A if key == "f_A" else d.T_I
+                panel.plot(value, T.min(), "v", color="C3" if key == "f_A" else "C0")
+        for crossing in d.crossings:
+            panel.axvline(crossing, color="0.5", ls=":", lw=1)
+        _finish(panel, f"damping {d.parameter} (N s/m)", f"relative {d.site} transmissibility T_{d.site[0]} (-)",
+                f"({letter}) varying {d.parameter}")
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_curves(panels: list[dict[str, Any]], title: str = "") -> Any:
+    """Generic line panels: each ``{"x", "lines": {label: y}, "xlabel", "ylabel", "title", "logx", "logy"}``."""
+    fig, axes = _panels(len(panels), ncols=min(3, len(panels)))
+    for panel, spec in zip(axes, panels):
+        for label, y in spec["lines"].items():
+            style = spec.get("styles", {}).get(label, {})
+            panel.plot(spec["x"], y, label=label, **style)
+        for label, (x, y) in spec.get("points", {}).items():
+            panel.plot(x, y, "o", ms=4, mfc="none", label=label)
+        panel.set_xscale("log" if spec.get("logx") else "linear")
+        panel.set_yscale("log" if spec.get("logy") else "linear")
+        _finish(panel, spec["xlabel"], spec["ylabel"], spec.get("title", ""))
+    if title:
+        fig.suptitle(title)
     return fig

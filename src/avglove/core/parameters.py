@@ -32,6 +32,7 @@ __all__ = [
     "HAND_ARM_NAMES",
     "GLOVE_NAMES",
     "parameter_kind",
+    "parameter_unit",
 ]
 
 _UNITS = {"mass": "kg", "stiffness": "N/m", "damping": "N s/m"}
@@ -270,6 +271,17 @@ def parameter_kind(name: str) -> str:
     """
     _check_name(name, "parameter_kind()")
     return _KINDS[name]
+
+
+def parameter_unit(name: str) -> str:
+    """Return the SI unit of a parameter symbol: ``"kg"``, ``"N/m"`` or ``"N s/m"``.
+
+    Examples
+    --------
+    >>> parameter_unit("k_s")
+    'N/m'
+    """
+    return _UNITS[parameter_kind(name)]
 
 
 def _tie_group(name: str) -> tuple[str, ...]:
