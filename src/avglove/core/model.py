@@ -39,6 +39,7 @@ __all__ = [
     "SpringDamper",
     "Model",
     "LinearSystem",
+    "Stamp",
 ]
 
 GROUND = "ground"
@@ -53,6 +54,20 @@ def _symbols(value: str | Sequence[str]) -> tuple[str, ...]:
     if isinstance(value, str):
         return (value,)
     return tuple(value)
+
+
+@dataclass(frozen=True)
+class Stamp:
+    """One entry of the assembly program: ``sign * sum(symbols)`` added to ``matrix[row, col]``.
+
+    ``col = None`` targets entry ``row`` of the matrix's base-forcing vector.
+    """
+
+    matrix: str
+    row: int
+    col: int | None
+    sign: float
+    symbols: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -222,6 +237,31 @@ class Model:
                 used.update(syms)
         return frozenset(used)
 
+    @property
+    def stamps(self) -> tuple[Stamp, ...]:
+        """Where each parameter sum enters the matrices: the model's assembly program.
+
+        A DOF's mass is ``+m`` on ``M[i, i]``. A link's coefficient ``v`` between
+        DOFs ``i`` and ``j`` is ``+v`` on ``(i, i)`` and ``(j, j)`` and ``-v`` on
+        ``(i, j)`` and ``(j, i)``; between DOF ``i`` and ground or base it is
+        ``+v`` on ``(i, i)``, and to the base also ``+v`` on entry ``i`` of the
+        base vector (``col = None``).
+        """
+        names = self.dof_names
+        out = [Stamp("M", i, i, 1.0, dof.mass) for i, dof in enumerate(self.dofs)]
+        for link in self.links:
+            ends = [names.index(e) for e in (link.a, link.b) if e in names]
+            for matrix, symbols in link.coefficients().items():
+                if not symbols:
+                    continue
+                out += [Stamp(matrix, i, i, 1.0, symbols) for i in ends]
+                if len(ends) == 2:
+                    i, j = ends
+                    out += [Stamp(matrix, i, j, -1.0, symbols), Stamp(matrix, j, i, -1.0, symbols)]
+                elif BASE in (link.a, link.b):
+                    out.append(Stamp(matrix, ends[0], None, 1.0, symbols))
+        return tuple(out)
+
     def assemble(self, values: Mapping[str, Any]) -> LinearSystem:
         """Assemble M, C, K and the base vectors from parameter values.
 
@@ -256,43 +296,36 @@ class Model:
             read[symbol] = array
         batch = np.broadcast_shapes(*(a.shape for a in read.values()))
         n = self.n_dof
+        totals: dict[tuple[str, ...], np.ndarray] = {}
 
         def total(symbols: tuple[str, ...]) -> np.ndarray:
-            out = np.zeros(batch)
-            for s in symbols:
-                out = out + read[s]
-            return out
+            if symbols not in totals:
+                out = np.zeros(batch)
+                for s in symbols:
+                    out = out + read[s]
+                totals[symbols] = out
+            return totals[symbols]
 
-        matrices = {m: np.zeros(batch + (n, n)) for m in _MATRICES}
-        base = {m: np.zeros(batch + (n,)) for m in _MATRICES}
-        for i, dof in enumerate(self.dofs):
+        for dof in self.dofs:
             mass = total(dof.mass)
             if np.any(mass <= 0):
                 raise ParameterError(
                     f"mass of {dof.name} ({' + '.join(dof.mass)}) must be > 0 kg; got {np.min(mass)!r}"
                 )
-            matrices["M"][..., i, i] += mass
-        names = self.dof_names
         for link in self.links:
-            for matrix, symbols in link.coefficients().items():
-                if not symbols:
-                    continue
-                v = total(symbols)
-                if np.any(v < 0):
+            for symbols in link.coefficients().values():
+                if symbols and np.any(total(symbols) < 0):
                     raise ParameterError(
-                        f"{' + '.join(symbols)} of link {link.a}-{link.b} must be >= 0; got {np.min(v)!r}"
+                        f"{' + '.join(symbols)} of link {link.a}-{link.b} must be >= 0; got {np.min(total(symbols))!r}"
                     )
-                ends = [names.index(e) if e in names else e for e in (link.a, link.b)]
-                dof_ends = [e for e in ends if isinstance(e, int)]
-                target = matrices[matrix]
-                for i in dof_ends:
-                    target[..., i, i] += v
-                if len(dof_ends) == 2:
-                    i, j = dof_ends
-                    target[..., i, j] -= v
-                    target[..., j, i] -= v
-                elif BASE in ends:
-                    base[matrix][..., dof_ends[0]] += v
+        matrices = {m: np.zeros(batch + (n, n)) for m in _MATRICES}
+        base = {m: np.zeros(batch + (n,)) for m in _MATRICES}
+        for stamp in self.stamps:
+            value = stamp.sign * total(stamp.symbols)
+            if stamp.col is None:
+                base[stamp.matrix][..., stamp.row] += value
+            else:
+                matrices[stamp.matrix][..., stamp.row, stamp.col] += value
         return LinearSystem(
             model=self,
             M=matrices["M"],
