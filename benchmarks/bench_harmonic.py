@@ -7,20 +7,11 @@ Prints a table of wall times and the speed-up ratios, all measured in this run.
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
+from _timing import best
 
 from avglove import GEL_GLOVE, GLOVED, harmonic_response
-
-
-def best_of(fn, repeat: int = 3) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:
@@ -36,8 +27,8 @@ def main() -> None:
     f = np.geomspace(25, 200, args.frequencies)
     batch = GEL_GLOVE.replace(k_6=k6, c_6=c6)
 
-    batched = best_of(lambda: harmonic_response(GLOVED.assemble(batch), f))
-    unchecked = best_of(lambda: harmonic_response(GLOVED.assemble(batch), f, check_singular=False))
+    batched = best(lambda: harmonic_response(GLOVED.assemble(batch), f))
+    unchecked = best(lambda: harmonic_response(GLOVED.assemble(batch), f, check_singular=False))
     n = min(args.sample, args.designs)
 
     def loop_designs() -> None:
@@ -51,8 +42,8 @@ def main() -> None:
                 w = 2 * np.pi * fj
                 np.linalg.solve(s.K - w**2 * s.M + 1j * w * s.C, s.k_base + 1j * w * s.c_base)
 
-    per_design = best_of(loop_designs, 1) * args.designs / n
-    per_frequency = best_of(loop_frequencies, 1) * args.designs / n
+    per_design = best(loop_designs, 1) * args.designs / n
+    per_frequency = best(loop_frequencies, 1) * args.designs / n
 
     print(f"{args.designs} designs x {args.frequencies} frequencies, gloved 6-DOF model")
     print(f"{'method':40s} {'time (s)':>10s} {'ratio':>8s}")

@@ -2,7 +2,6 @@ import numpy as np
 import pytest
 
 from avglove import GEL_GLOVE, AvgloveError, ParameterError, weighted_transmissibility
-from avglove.solvers.harmonic import HarmonicResponse
 from avglove.studies.optimization import (
     DesignSpace,
     GloveProblem,
@@ -25,7 +24,6 @@ def test_default_space_is_section_5_2(thesis):
 @pytest.mark.parametrize("range_name", ["low", "medium", "high"])
 def test_problem_evaluates_a_population_like_the_core(range_name):
     problem = GloveProblem(range_name)
-    assert isinstance(problem.reference, HarmonicResponse)  # ungloved solved once
     rng = np.random.default_rng(5)
     X = problem.xl + rng.random((6, problem.n_var)) * (problem.xu - problem.xl)
     X = np.vstack([X, problem.xl, problem.xu])
@@ -47,7 +45,6 @@ def test_other_parameters_keep_the_gel_glove_values():
 def test_hand_arm_variable_resolves_the_reference_per_design():
     space = DesignSpace.from_bounds({"k_6": (1e5, 1e6), "k_3": (3e4, 8e4)})
     problem = GloveProblem("medium", space)
-    assert not isinstance(problem.reference, HarmonicResponse)
     X = np.array([[2e5, 3e4], [2e5, 8e4]])
     F = problem.evaluate(X)
     for x, f in zip(X, F):

@@ -74,8 +74,9 @@ def test_sweep_equals_the_core_value_by_value(names):
     group = (names,) if isinstance(names, str) else names
     for i, v in enumerate(values):
         one = transmissibility(GEL_GLOVE.replace(**{n: v for n in group}), f)
-        np.testing.assert_allclose(r.palm.relative[i], one.palm.relative, rtol=1e-13)
-        np.testing.assert_allclose(r.finger.gloved[i], one.finger.gloved, rtol=1e-13)
+        # the sweep runs the sparse kernel, the core a dense LU: they round differently (~1e-13)
+        np.testing.assert_allclose(r.palm.relative[i], one.palm.relative, rtol=1e-11)
+        np.testing.assert_allclose(r.finger.gloved[i], one.finger.gloved, rtol=1e-11)
     assert r.columns()["value"].size == values.size * f.size
 
 

@@ -43,13 +43,12 @@ from pymoo.indicators.hv import HV
 from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
 
 from .. import __version__
-from ..core.handarm import GLOVED, UNGLOVED
 from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError, ParameterError
+from ..metrics.designs import evaluate_designs
 from ..metrics.transmissibility import weighted_transmissibility
-from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
+from ..metrics.weighting import RANGES, band_numbers
 from ..results import TabularResult, atomic_write_bytes, jsonable
-from ..solvers.harmonic import harmonic_response
 from ..thesis import table_set, thesis_values
 
 __all__ = [
@@ -173,9 +172,9 @@ class DesignSpace:
 class GloveProblem(Problem):
     """The vectorized pymoo problem: minimise ``(T_pw, T_fw)`` over a band range.
 
-    A whole population is evaluated in one batched solve (designs x bands).
-    The ungloved reference is solved once, at construction, unless a design
-    variable is a hand-arm parameter.
+    A whole population is evaluated at once by :func:`evaluate_designs`
+    (designs x bands, structure-aware kernel); the ungloved reference is
+    solved once unless a design variable is a hand-arm parameter.
 
     Parameters
     ----------
@@ -187,6 +186,8 @@ class GloveProblem(Problem):
         Values of every parameter that is not a variable; default the gel glove.
     name : str, optional
         The range's name; default ``bands`` when it is a name.
+    backend : {"auto", "numpy", "numba"}
+        The kernel's executor.
 
     Examples
     --------
@@ -198,24 +199,18 @@ class GloveProblem(Problem):
     """
 
     def __init__(self, bands: Any = "medium", space: DesignSpace | None = None,
-                 base: Parameters = GEL_GLOVE, name: str | None = None) -> None:
+                 base: Parameters = GEL_GLOVE, name: str | None = None, backend: str = "auto") -> None:
         self.space = space if space is not None else DesignSpace.thesis()
         self.base = base
         self.bands = band_numbers(bands)
         self.range_name = name or (bands if isinstance(bands, str) else None)
-        centres = band_centre_hz(self.bands)
-        if set(self.space.names) & UNGLOVED.symbols:
-            self.reference: Any = UNGLOVED
-        else:
-            self.reference = harmonic_response(UNGLOVED.assemble(base), centres)
+        self.backend = backend
         super().__init__(n_var=len(self.space.names), n_obj=2, xl=self.space.lower, xu=self.space.upper)
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
-        """Return ``[T_pw, T_fw]`` for each row of ``X``, shape (N, 2)."""
-        params = self.space.designs(X, self.base)
-        w = weighted_transmissibility(params, (int(self.bands[0]), int(self.bands[-1])),
-                                      reference=self.reference, model=GLOVED, check_singular=False)
-        return np.stack(np.broadcast_arrays(w.palm.relative, w.finger.relative), axis=-1)
+        """Return ``[T_pw, T_fw]`` for each row of ``X``, shape (N, 2) (:func:`evaluate_designs`)."""
+        return evaluate_designs(X, self.space.names, (int(self.bands[0]), int(self.bands[-1])),
+                                base=self.base, backend=self.backend).F
 
     def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
         out["F"] = self.evaluate_designs(X)

@@ -30,10 +30,13 @@ from typing import Any
 
 import numpy as np
 
+from ..core.checks import as_frequencies_hz
+from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import BASE, Dof, Model, SpringDamper
 from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
-from ..metrics.transmissibility import SITES, SiteTransmissibility, transmissibility
+from ..metrics.designs import site_responses
+from ..metrics.transmissibility import SITES, SiteTransmissibility
 from ..results import TabularResult
 from ..solvers.harmonic import harmonic_response
 from ..thesis import thesis_values
@@ -104,6 +107,8 @@ def sweep(
 ) -> SweepResult:
     """Transmissibility over frequency for each value of one parameter or a tied group.
 
+    Solved by the structure-aware kernel (:func:`avglove.metrics.designs.site_responses`).
+
     Parameters
     ----------
     names : str or sequence of str
@@ -127,9 +132,16 @@ def sweep(
     v = np.asarray(values, dtype=float).reshape(-1)
     if v.size == 0:
         raise AvgloveError("values: give at least one value to sweep")
-    params = base.replace(**{name: v for name in group})
-    result = transmissibility(params, f_hz)
-    return SweepResult(group, v, result.frequency_hz, result.palm, result.finger)
+    params = base.replace(**{name: v for name in group})  # validates names and values
+    f = as_frequencies_hz(f_hz)
+    gloved = site_responses(params.as_dict(), v.size, f, GLOVED)
+    if set(group) & UNGLOVED.symbols:
+        ungloved = site_responses(params.as_dict(), v.size, f, UNGLOVED)
+    else:
+        h = harmonic_response(UNGLOVED.assemble(base), f)
+        ungloved = {site: h.dof(site)[None, :] for site in SITES}
+    sites = {s: SiteTransmissibility.from_pair(np.abs(ungloved[s]), np.abs(gloved[s])) for s in SITES}
+    return SweepResult(group, v, f, sites["palm"], sites["finger"])
 
 
 @dataclass(frozen=True, eq=False)
