@@ -50,6 +50,7 @@ def test_report_is_self_contained_and_shows_every_row(quick):
     with open(quick / "comparison.csv", newline="") as handle:
         for row in csv.DictReader(handle):
             assert row["quantity"] in markdown
+    assert markdown.count("gain of the absorber beyond the optimized glove") == 3  # one row per range
     for number in ("3.2", "4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "4.7", "5.2", "5.3", "5.4", "5.5", "5.6", "5.7", "5.8"):
         assert f"Fig. {number}" in markdown, number
 

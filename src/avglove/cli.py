@@ -149,6 +149,33 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--out", metavar="DIR", help="write measured_comparison.csv and the figures here")
     _common(c)
 
+    a = commands.add_parser(
+        "absorber",
+        help="a vibration absorber on the steering wheel (TVA, inerter, nonlinear), or its optimization",
+        description="Evaluate an absorber on the handle (linear variants by the harmonic solver, nonlinear ones "
+        "by harmonic balance with continuation at several excitation levels), or with --optimize design it "
+        "alone and jointly with the glove (NSGA-II) and report its benefit beyond the optimized glove.",
+    )
+    a.add_argument("--variant", choices=("tva", "tva-inerter", "nltva", "nltva-inerter"), default="tva")
+    a.add_argument("--at", choices=("handle", "base"), default="handle", help="attach to the handle or the base")
+    a.add_argument("--mass-ratio", type=float, default=0.05, help="m_a / m_H (default 0.05)")
+    a.add_argument("--tuning-hz", type=float, default=10.0, help="absorber tuning frequency in Hz (default 10)")
+    a.add_argument("--damping-ratio", type=float, default=0.05, help="absorber damping ratio (default 0.05)")
+    a.add_argument("--inertance-ratio", type=float, default=0.05, help="b_a / m_H for inerter variants (default 0.05)")
+    a.add_argument("--k-nl", type=float, default=1e8, help="cubic stiffness in N/m^3 for nonlinear variants (default 1e8)")
+    a.add_argument("--levels", type=float, nargs="+", default=(0.002, 0.005, 0.01), metavar="Z0",
+                   help="base displacement amplitudes in m for harmonic balance (default 0.002 0.005 0.01)")
+    a.add_argument("--f-range", type=float, nargs=2, default=(4.0, 40.0), metavar=("LO", "HI"),
+                   help="frequency range of harmonic balance in Hz (default 4 40)")
+    a.add_argument("--optimize", action="store_true", help="optimize the absorber alone and with the glove")
+    a.add_argument("--range", dest="range_name", choices=("low", "medium", "high", "all"), default="all")
+    a.add_argument("--max-mass-ratio", type=float, default=0.1, help="bound on m_a / m_H (default 0.1)")
+    a.add_argument("--pop", type=int, default=60)
+    a.add_argument("--generations", type=int, default=100)
+    a.add_argument("--seed", type=int, default=1)
+    a.add_argument("--out", metavar="DIR", help="write CSV data and figures here")
+    _common(a)
+
     rep = commands.add_parser(
         "reproduce",
         help="run every study of the thesis and write the report",
@@ -378,6 +405,77 @@ def _run_reproduce(args: argparse.Namespace) -> tuple[None, str]:
                   f"  Tables 5.1-5.3 objectives at the tabulated parameters: largest |rel_diff| {worst:.3%}")
 
 
+def _run_absorber(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    import numpy as np
+
+    from .core.absorber import AbsorberParameters, with_absorber
+    from .core.handarm import GLOVED
+    from .core.model import BASE
+    from .results import write_csv
+    from .studies.runs import check_output_dir
+
+    params = parameters_from(args.assignments, args.config)
+    out = check_output_dir(args.out) if args.out else None
+    if args.optimize:
+        from .studies.absorber import absorber_benefit
+        from .studies.optimization import OptimizationSettings
+
+        settings = OptimizationSettings(pop_size=args.pop, n_generations=args.generations, seed=args.seed)
+        names = list(RANGES) if args.range_name == "all" else [args.range_name]
+        data: dict[str, Any] = {}
+        rows = []
+        for name in names:
+            benefit = absorber_benefit(name, settings, inerter="inerter" in args.variant,
+                                       max_mass_ratio=args.max_mass_ratio)
+            data[name] = {"routes": [dict(zip(("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw",
+                                                "hypervolume"), r)) for r in benefit.rows()],
+                          "gain_beyond_optimized_glove": benefit.gain}
+            rows += [[name, *r] for r in benefit.rows()]
+            if out is not None:
+                write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
+        header = ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"]
+        gains = "\n".join(f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
+                          f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
+                          "optimized glove" for n, d in data.items())
+        return data, _table(header, rows) + "\n" + gains
+    inerter = args.inertance_ratio if "inerter" in args.variant else 0.0
+    k_nl = args.k_nl if args.variant.startswith("nl") else 0.0
+    absorber = AbsorberParameters.tuned(params.m_H, args.mass_ratio, args.tuning_hz, args.damping_ratio,
+                                        b_a=inerter * params.m_H, k_nl=k_nl)
+    values = {**params.as_dict(), **absorber.as_dict()}
+    attach = "z_H" if args.at == "handle" else BASE
+    model = with_absorber(GLOVED, args.variant, attach=attach)
+    linear_model = with_absorber(GLOVED, args.variant.removeprefix("nl"), attach=attach)
+    data = {"absorber": absorber.as_dict(), "variant": args.variant, "at": args.at, "ranges": {}}
+    rows = []
+    for name in RANGES:
+        without = weighted_transmissibility(params, name)
+        with_ = weighted_transmissibility(values, name, model=linear_model)
+        data["ranges"][name] = {"without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
+                                "with": {"T_pw": with_.T_pw, "T_fw": with_.T_fw}}
+        rows.append([name, without.T_pw, with_.T_pw, without.T_fw, with_.T_fw])
+    text = _table(["range", "T_pw glove", "T_pw + absorber", "T_fw glove", "T_fw + absorber"], rows)
+    if not model.is_linear:
+        from .solvers.nonlinear import continue_branch
+
+        branches = {z: continue_branch(model, values, args.f_range[0], args.f_range[1], Z_0=z) for z in args.levels}
+        data["nonlinear"] = {str(z): {"frequency_hz": b.frequency_hz.tolist(),
+                                      "palm_amplitude_per_Z0": (b.amplitude("palm") / z).tolist(),
+                                      "absorber_amplitude_per_Z0": (b.amplitude("z_a") / z).tolist(),
+                                      "folds_hz": b.frequency_hz[b.folds].tolist()} for z, b in branches.items()}
+        text += "\nharmonic balance: " + ", ".join(
+            f"Z0 = {z:g} m: {len(b.omega_rad_s)} points, {len(b.folds)} folds" for z, b in branches.items())
+    if out is not None:
+        from .plotting import plot_absorber, save_figure
+
+        f = np.geomspace(1.0, 1250.0, 400)
+        curves = {"gel glove": transmissibility(params, f), "gel glove + absorber": transmissibility(values, f, model=linear_model)}
+        write_csv({"frequency_hz": f, **{f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
+                                         for k, c in curves.items() for site in SITES}}, out / "absorber_transmissibility.csv")
+        save_figure(plot_absorber(curves, branches if not model.is_linear else None), out / "absorber.png")
+    return data, text
+
+
 _COMMANDS = {
     "transmissibility": _run_transmissibility,
     "weighted": _run_weighted,
@@ -386,6 +484,7 @@ _COMMANDS = {
     "simulate": _run_simulate,
     "exposure": _run_exposure,
     "compare": _run_compare,
+    "absorber": _run_absorber,
     "reproduce": _run_reproduce,
 }
 

@@ -23,6 +23,7 @@ __all__ = [
     "plot_sweeps",
     "plot_damping",
     "plot_curves",
+    "plot_absorber",
     "save_figure",
 ]
 
@@ -362,4 +363,28 @@ def plot_curves(panels: list[dict[str, Any]], title: str = "") -> Any:
         _finish(panel, spec["xlabel"], spec["ylabel"], spec.get("title", ""))
     if title:
         fig.suptitle(title)
+    return fig
+
+
+def plot_absorber(curves: dict[str, Any], branches: dict[float, Any] | None = None, title: str = "") -> Any:
+    """Relative palm and finger transmissibility with and without an absorber and, for a nonlinear
+    absorber, the harmonic-balance amplitude of the palm against frequency at each excitation level."""
+    import matplotlib.pyplot as plt
+
+    n = 3 if branches else 2
+    fig, axes = plt.subplots(1, n, figsize=(5 * n, 4), constrained_layout=True)
+    for panel, site, letter in zip(axes, ("palm", "finger"), "ab"):
+        for label, result in curves.items():
+            panel.semilogx(result.frequency_hz, result.site(site).relative, label=label)
+        panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
+        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)", f"({letter}) {site}")
+    if branches:
+        panel = axes[2]
+        for level, branch in branches.items():
+            panel.plot(branch.frequency_hz, branch.amplitude("z_a") / level, label=f"Z_0 = {level:g} m")
+            if len(branch.folds):
+                panel.plot(branch.frequency_hz[branch.folds], branch.amplitude("z_a")[branch.folds] / level, "kx")
+        _finish(panel, "frequency f (Hz)", "absorber amplitude |z_a| / Z_0 (-)",
+                "(c) nonlinear absorber, harmonic balance (x: folds)")
+    fig.suptitle(title or "Vibration absorber on the steering wheel")
     return fig

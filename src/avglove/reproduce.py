@@ -53,6 +53,7 @@ FIGURES = (
     "fig_5_6_optimized_medium",
     "fig_5_7_optimized_high",
     "fig_5_8_wh",
+    "fig_6_absorber",
 )
 """Every figure ``reproduce`` writes (``figures/<name>.png`` and ``data/<name>.csv``)."""
 
@@ -117,7 +118,7 @@ def reproduce(
     ReproduceResult
     """
     out = Path(out)
-    steps = 10
+    steps = 10  # progress steps (the absorber section reports with the optimization)
     tick = on_step or (lambda i, n, label: None)
     n_f = 200 if quick else 500
     report = Report("avglove: reproducing the thesis", out)
@@ -365,6 +366,47 @@ def reproduce(
                      f"front of {len(result.F)} points, hypervolume {result.hypervolume:.6g} from "
                      f"{result.reference_point}.")
     tick(9, steps, "optimization")
+
+    # -- Chapter 6: absorbers ---------------------------------------------------
+    from .core.absorber import AbsorberParameters, with_absorber
+    from .plotting import plot_absorber
+    from .solvers.nonlinear import continue_branch
+    from .studies.absorber import absorber_benefit
+
+    report.heading("Beyond the thesis: vibration absorbers on the steering wheel (Chapter 6)")
+    absorber_settings = OptimizationSettings(pop_size=30, n_generations=30) if quick else \
+        OptimizationSettings(pop_size=60, n_generations=100)
+    report.text(
+        "A tuned absorber (mass m_a on k_a, c_a, optionally with an inerter b_a and a cubic spring k_nl) on the "
+        f"handle. NSGA-II (population {absorber_settings.pop_size}, {absorber_settings.n_generations} "
+        "generations) designs the absorber alone, with the gel glove, and jointly with the nine glove "
+        "variables; the absorber mass is bounded by 10% of m_H. The reference stays the bare hand on the bare "
+        "wheel, so T counts glove and absorber together.")
+    rows = []
+    for name in RANGES:
+        benefit = absorber_benefit(name, absorber_settings)
+        for route in benefit.rows():
+            rows.append([name, *route])
+        rows.append([name, "gain of the absorber beyond the optimized glove", benefit.gain["T_pw"],
+                     benefit.gain["T_fw"], "", "", ""])
+    report.table(["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"], rows,
+                 caption="The absorber's benefit per range: least objectives on each front; 'gain' is the relative "
+                 "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove.")
+    absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, b_a=0.05 * GEL_GLOVE.m_H, k_nl=1e8)
+    values_a = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
+    f_a = np.geomspace(1.0, 1250.0, n_f)
+    curves_a = {"gel glove": transmissibility(GEL_GLOVE, f_a),
+                "gel glove + absorber (10 Hz, mu = 0.05, inerter 0.05 m_H)":
+                    transmissibility(values_a, f_a, model=with_absorber(GLOVED, "tva-inerter"))}
+    branches = {z: continue_branch(with_absorber(GLOVED, "nltva-inerter"), values_a, 4.0, 40.0, Z_0=z)
+                for z in (0.002, 0.005, 0.01)}
+    data_a = {"frequency_hz": f_a, **{f"{site}_relative_{i}": c.site(site).relative
+                                      for i, c in enumerate(curves_a.values()) for site in ("palm", "finger")}}
+    report.figure("fig_6_absorber", plot_absorber(curves_a, branches),
+                  "Chapter 6 (future work): relative (a) palm and (b) finger transmissibility with and without a "
+                  "tuned absorber-inerter on the handle; (c) the same absorber with a cubic spring (k_nl = 1e8 "
+                  "N/m^3): harmonic balance with arclength continuation at three base amplitudes, folds marked.",
+                  data_a)
 
     # -- screening and comparison -------------------------------------------------
     report.heading("ISO 10819 screening estimate")

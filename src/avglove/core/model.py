@@ -37,6 +37,8 @@ __all__ = [
     "Dof",
     "Link",
     "SpringDamper",
+    "Inerter",
+    "CubicSpring",
     "Model",
     "LinearSystem",
     "Stamp",
@@ -143,6 +145,49 @@ class SpringDamper:
 
 
 @dataclass(frozen=True)
+class Inerter:
+    """An inerter between two ends: force ``b (x_i'' - x_j'')``, inertance ``b`` in kg.
+
+    It stamps the mass matrix like a spring stamps the stiffness matrix; to the
+    moving base it adds ``b z''`` to the forcing.
+
+    Examples
+    --------
+    >>> Inerter("z_a", "z_H", inertance="b_a").coefficients()
+    {'M': ('b_a',)}
+    """
+
+    a: str
+    b: str
+    inertance: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "inertance", _symbols(self.inertance))
+
+    def coefficients(self) -> Mapping[str, tuple[str, ...]]:
+        return {"M": self.inertance}
+
+
+@dataclass(frozen=True)
+class CubicSpring:
+    """A cubic (hardening for ``k_nl > 0``) spring: force ``k_nl (x_i - x_j)^3`` (N/m^3).
+
+    Nonlinear: linear assembly ignores it; harmonic balance and time
+    integration (:mod:`avglove.solvers.nonlinear`) include it.
+    """
+
+    a: str
+    b: str
+    k_nl: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "k_nl", _symbols(self.k_nl))
+
+    def coefficients(self) -> Mapping[str, tuple[str, ...]]:
+        return {}
+
+
+@dataclass(frozen=True)
 class Model:
     """A lumped linear model: DOFs, links and the named outputs.
 
@@ -230,12 +275,21 @@ class Model:
 
     @property
     def symbols(self) -> frozenset[str]:
-        """Every parameter symbol the model reads."""
+        """Every parameter symbol the linear model reads (nonlinear links excluded)."""
         used = {s for d in self.dofs for s in d.mass}
         for link in self.links:
             for syms in link.coefficients().values():
                 used.update(syms)
         return frozenset(used)
+
+    @property
+    def nonlinear_links(self) -> tuple[CubicSpring, ...]:
+        """The cubic springs of the model."""
+        return tuple(link for link in self.links if isinstance(link, CubicSpring))
+
+    @property
+    def is_linear(self) -> bool:
+        return not self.nonlinear_links
 
     @property
     def stamps(self) -> tuple[Stamp, ...]:

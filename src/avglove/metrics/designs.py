@@ -76,15 +76,17 @@ class DesignEvaluation:
         return np.column_stack([self.T_pw, self.T_fw])
 
 
-def _design_values(X: Any, names: Sequence[str], base: Parameters) -> tuple[dict[str, Any], int]:
+def _design_values(X: Any, names: Sequence[str], base: Parameters,
+                   extra: Mapping[str, tuple[float, str]]) -> tuple[dict[str, Any], int]:
     X = np.asarray(X, dtype=float)
     if X.ndim != 2 or X.shape[1] != len(names):
         raise ParameterError(f"X must have shape (N, {len(names)}) for variables {list(names)}; got {X.shape}")
     if len(set(names)) != len(names):
         raise ParameterError(f"names repeat a variable: {list(names)}")
     values: dict[str, Any] = base.as_dict()
+    values.update({name: value for name, (value, _) in extra.items()})
     for j, name in enumerate(names):
-        kind = parameter_kind(name)
+        kind = extra[name][1] if name in extra else parameter_kind(name)
         column = X[:, j]
         bad = ~np.isfinite(column) | ((column <= 0) if kind == "mass" else (column < 0))
         if np.any(bad):
@@ -111,6 +113,8 @@ def evaluate_designs(
     bands: Any = "medium",
     *,
     base: Parameters = GEL_GLOVE,
+    model: Model = GLOVED,
+    extra: Mapping[str, tuple[float, str]] | None = None,
     responses: bool = False,
     backend: str = "auto",
     chunk_size: int = 20000,
@@ -127,6 +131,13 @@ def evaluate_designs(
         A named range or first and last band numbers.
     base : Parameters
         Every parameter that is not a variable (default the gel glove).
+    model : Model
+        The model evaluated (default the 6-DOF gloved model); the reference
+        is always the 4-DOF ungloved model, so an absorber's benefit counts.
+    extra : mapping of str to (float, kind), optional
+        Symbols of ``model`` that are not hand-arm/glove parameters (an
+        absorber's ``m_a, k_a, c_a, b_a``): their fixed value and kind
+        (``"mass"``, ``"stiffness"`` or ``"damping"``); they may be variables.
     responses : bool, default False
         Also return the gloved complex palm and finger responses (N, F).
     backend : {"auto", "numpy", "numba"}
@@ -155,12 +166,12 @@ def evaluate_designs(
     (0.3136, 0.3135)
     """
     names = tuple(thesis_values()["optimization"]["variables"] if names is None else names)
-    values, n = _design_values(X, names, base)
+    values, n = _design_values(X, names, base, dict(extra or {}))
     numbers = band_numbers(bands)
     f = band_centre_hz(numbers)
     omega = 2 * np.pi * f
     gain = (omega**2 * wh_weighting(f)) ** 2
-    program = program_for(GLOVED)
+    program = program_for(model)
     if responses:
         x = solve_outputs(program, values, n, omega, backend=backend, chunk_size=chunk_size)
         gloved = np.einsum("nfo,f->no", x.real**2 + x.imag**2, gain)

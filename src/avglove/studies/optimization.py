@@ -92,6 +92,9 @@ class DesignSpace:
         Parameter symbols to optimize.
     lower, upper : array_like
         Bounds, in the symbols' SI units; ``lower < upper``.
+    extra : mapping of str to {"positive", "nonnegative"}, optional
+        Variables that are not parameter symbols (e.g. an absorber's mass
+        ratio), with the sign their lower bound must have.
 
     Raises
     ------
@@ -109,8 +112,10 @@ class DesignSpace:
     names: tuple[str, ...]
     lower: np.ndarray
     upper: np.ndarray
+    extra: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "extra", dict(self.extra))
         names = tuple(self.names)
         lower = np.array(self.lower, dtype=float).reshape(-1)
         upper = np.array(self.upper, dtype=float).reshape(-1)
@@ -124,14 +129,20 @@ class DesignSpace:
         if repeated:
             raise ParameterError(f"variables: {', '.join(repeated)} given twice")
         for name, lo, hi in zip(names, lower.tolist(), upper.tolist()):
-            parameter_kind(name)  # rejects unknown names
+            if name not in self.extra:
+                parameter_kind(name)  # rejects unknown names
             if not (np.isfinite(lo) and np.isfinite(hi)):
                 raise ParameterError(f"variable {name}: bounds [{lo!r}, {hi!r}] must be finite")
             if lo >= hi:
                 raise ParameterError(
                     f"variable {name}: lower bound {lo!r} is not below upper bound {hi!r}"
                 )
-            GEL_GLOVE.replace(**{name: lo})  # bounds must be physical
+            if name in self.extra:
+                if lo < 0 or (self.extra[name] == "positive" and lo <= 0):
+                    rule = "> 0" if self.extra[name] == "positive" else ">= 0"
+                    raise ParameterError(f"variable {name}: lower bound {lo!r} must be {rule}")
+            else:
+                GEL_GLOVE.replace(**{name: lo})  # bounds must be physical
         lower.setflags(write=False)
         upper.setflags(write=False)
         object.__setattr__(self, "names", names)

@@ -1,0 +1,108 @@
+"""Vibration absorbers on the steering system (the thesis's Chapter 6), as masses and links.
+
+An absorber is one more DOF ``z_a`` of mass ``m_a`` joined to the handle
+``z_H`` (or, as an option, to the column base) by a spring ``k_a`` and a
+damper ``c_a``; the variants add an inerter ``b_a`` (kg) and a cubic spring
+``k_nl`` (N/m^3) in parallel:
+
+========================  ===========  =======  ========
+variant                   k_a, c_a     b_a      k_nl
+========================  ===========  =======  ========
+``"tva"``                 yes
+``"tva-inerter"``         yes          yes
+``"nltva"``               yes                   yes
+``"nltva-inerter"``       yes          yes      yes
+========================  ===========  =======  ========
+
+With the base motion prescribed, an absorber on the base cannot change the
+hand's response (the base moves as it is told); the option exists so that
+this is shown, not assumed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Any
+
+import numpy as np
+
+from ..errors import ModelError, ParameterError
+from .model import BASE, CubicSpring, Dof, Inerter, Model, SpringDamper
+
+__all__ = ["VARIANTS", "ABSORBER_DOF", "AbsorberParameters", "with_absorber"]
+
+VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
+ABSORBER_DOF = "z_a"
+
+
+@dataclass(frozen=True)
+class AbsorberParameters:
+    """Absorber mass ``m_a`` (kg), stiffness ``k_a`` (N/m), damping ``c_a`` (N s/m),
+    inertance ``b_a`` (kg) and cubic stiffness ``k_nl`` (N/m^3)."""
+
+    m_a: float
+    k_a: float
+    c_a: float
+    b_a: float = 0.0
+    k_nl: float = 0.0
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            try:
+                number = float(value)
+            except (TypeError, ValueError):
+                raise ParameterError(f"{f.name} = {value!r} is not a number") from None
+            if not np.isfinite(number) or (number <= 0 if f.name == "m_a" else number < 0):
+                allowed = "> 0" if f.name == "m_a" else ">= 0"
+                raise ParameterError(f"{f.name} = {number!r} is outside its physical range: it must be finite and {allowed}")
+            object.__setattr__(self, f.name, number)
+
+    @classmethod
+    def tuned(cls, host_mass_kg: float, mass_ratio: float, f_a_hz: float, zeta: float,
+              b_a: float = 0.0, k_nl: float = 0.0) -> AbsorberParameters:
+        """From a mass ratio ``m_a / host``, a tuning frequency and a damping ratio.
+
+        ``k_a = (m_a + b_a) (2 pi f_a)^2`` and ``c_a = 2 zeta sqrt(k_a (m_a + b_a))``:
+        the inerter adds to the absorber's apparent mass.
+
+        Examples
+        --------
+        >>> p = AbsorberParameters.tuned(3.0, 0.1, 10.0, 0.1)
+        >>> round(p.m_a, 3), round(p.k_a, 1)
+        (0.3, 1184.4)
+        """
+        m_a = float(mass_ratio) * float(host_mass_kg)
+        inertia = m_a + float(b_a)
+        k_a = inertia * (2 * np.pi * float(f_a_hz)) ** 2
+        return cls(m_a=m_a, k_a=k_a, c_a=2 * float(zeta) * np.sqrt(k_a * inertia), b_a=b_a, k_nl=k_nl)
+
+    def as_dict(self) -> dict[str, float]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def with_absorber(model: Model, variant: str = "tva", attach: str = "z_H") -> Model:
+    """Return ``model`` with an absorber DOF ``z_a`` attached to DOF ``attach`` (or ``BASE``).
+
+    Examples
+    --------
+    >>> from avglove import GLOVED
+    >>> m = with_absorber(GLOVED, "nltva-inerter")
+    >>> m.n_dof, m.is_linear
+    (7, False)
+    """
+    if variant not in VARIANTS:
+        raise ModelError(f"variant = {variant!r} is not allowed; allowed: {', '.join(VARIANTS)}")
+    if attach != BASE and attach not in model.dof_names:
+        raise ModelError(f"attach = {attach!r} is not a DOF of {model.name!r} or {BASE!r}")
+    links: list[Any] = [SpringDamper(ABSORBER_DOF, attach, k="k_a", c="c_a")]
+    if "inerter" in variant:
+        links.append(Inerter(ABSORBER_DOF, attach, inertance="b_a"))
+    if variant.startswith("nl"):
+        links.append(CubicSpring(ABSORBER_DOF, attach, k_nl="k_nl"))
+    return Model(
+        name=f"{model.name} + {variant} at {attach}",
+        dofs=(*model.dofs, Dof(ABSORBER_DOF, ("m_a",), "absorber mass")),
+        links=(*model.links, *links),
+        outputs=model.outputs,
+    )

@@ -1,0 +1,252 @@
+"""Designing vibration absorbers on the steering wheel, alone and jointly with the glove.
+
+- :func:`den_hartog` and :func:`h_inf_optimum`: the classical optimum of a
+  tuned absorber on an undamped 1-DOF primary. Den Hartog's tuning
+  ``f_a / f_p = 1 / (1 + mu)`` and damping ``zeta = sqrt(3 mu / (8 (1 + mu)^3))``
+  come from his fixed-point construction; the exact minimum of the peak (H-infinity)
+  is Nishihara and Asami's closed form (2002). The tunings agree to 1e-5; the
+  damping ratios differ by about ``mu`` (0.5% at ``mu = 0.005``, 10% at ``mu = 0.1``).
+- :class:`PeakProblem`: pymoo problem minimising the peak response of a
+  primary DOF over (tuning ratio, damping ratio); NSGA-II recovers the
+  closed forms (tested).
+- :class:`AbsorberProblem`: the hand-arm problem, ``(T_pw, T_fw)`` over a
+  band range with an absorber on the handle. Absorber variables are the mass
+  ratio ``mu = m_a / m_H`` (bounded by ``max_mass_ratio``, default 10%, the
+  constraint), the tuning frequency ``f_a`` (Hz), the damping ratio
+  ``zeta_a`` and, with an inerter, the inertance ratio ``b_a / m_H``. With
+  ``joint=True`` the nine glove variables of Sec. 5.2 join them. The
+  reference stays the bare hand on the bare wheel, so ``T`` counts the
+  benefit of glove and absorber together.
+- :func:`absorber_benefit`: per range, the fronts of the glove alone, the
+  absorber alone (gel glove) and both, and what the absorber adds beyond the
+  optimized glove.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from pymoo.algorithms.moo.nsga2 import NSGA2
+from pymoo.core.problem import Problem
+
+from ..core.absorber import with_absorber
+from ..core.handarm import GLOVED
+from ..core.model import BASE, Dof, Model, SpringDamper
+from ..core.parameters import GEL_GLOVE, Parameters
+from ..errors import AvgloveError
+from ..metrics.designs import evaluate_designs, program_for
+from ..solvers.kernel import solve_outputs
+from .optimization import (
+    DEFAULT_REFERENCE_POINT,
+    REFERENCE_POINTS,
+    DesignSpace,
+    GloveProblem,
+    OptimizationResult,
+    OptimizationSettings,
+    range_generator,
+    run_nsga2,
+)
+
+__all__ = [
+    "den_hartog",
+    "h_inf_optimum",
+    "PeakProblem",
+    "optimize_peak",
+    "AbsorberProblem",
+    "absorber_space",
+    "AbsorberBenefit",
+    "absorber_benefit",
+]
+
+ABSORBER_KINDS = {"m_a": "mass", "k_a": "stiffness", "c_a": "damping", "b_a": "damping"}
+_EXTRA_VARIABLES = {"mass_ratio": "positive", "f_a_hz": "positive", "zeta_a": "positive",
+                    "inertance_ratio": "nonnegative"}
+
+
+def den_hartog(mu: float) -> tuple[float, float]:
+    """Den Hartog's tuning ratio and damping ratio for mass ratio ``mu``.
+
+    Examples
+    --------
+    >>> [round(v, 4) for v in den_hartog(0.1)]
+    [0.9091, 0.1679]
+    """
+    return 1.0 / (1.0 + mu), float(np.sqrt(3 * mu / (8 * (1 + mu) ** 3)))
+
+
+def h_inf_optimum(mu: float) -> tuple[float, float]:
+    """The exact minimum-peak tuning and damping ratios (Nishihara and Asami, 2002).
+
+    Examples
+    --------
+    >>> [round(v, 4) for v in h_inf_optimum(0.1)]
+    [0.9091, 0.1855]
+    """
+    root = np.sqrt(4 + 3 * mu)
+    tuning = 2 / (1 + mu) * np.sqrt(2 * (16 + 23 * mu + 9 * mu**2 + 2 * (2 + mu) * root)
+                                    / (3 * (64 + 80 * mu + 27 * mu**2)))
+    zeta = 0.25 * np.sqrt((8 + 9 * mu - 4 * root) / (1 + mu))
+    return float(tuning), float(zeta)
+
+
+class PeakProblem(Problem):
+    """Minimise the peak of ``|x / z|`` of a base-excited undamped 1-DOF primary with a TVA.
+
+    Variables: tuning ratio ``f_a / f_p`` in ``[0.7, 1.2]`` and damping ratio in
+    ``[0.01, 0.5]``. The primary (``m = 1`` kg, ``f_p = 1`` Hz) is a model of
+    masses and links; the peak is the largest value on a grid of
+    ``n_freq`` points over ``0.6 f_p .. 1.4 f_p``, refined by a parabola
+    through the three points around it.
+    """
+
+    def __init__(self, mu: float, n_freq: int = 4001, backend: str = "auto") -> None:
+        self.mu = float(mu)
+        primary = Model("primary", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k")],
+                        outputs={"palm": "x", "finger": "x"})
+        self.model = with_absorber(primary, "tva", attach="x")
+        self.r = np.linspace(0.6, 1.4, n_freq)
+        self.backend = backend
+        super().__init__(n_var=2, n_obj=1, xl=np.array([0.7, 0.01]), xu=np.array([1.2, 0.5]))
+
+    def peaks(self, X: np.ndarray) -> np.ndarray:
+        tuning, zeta = X[:, 0], X[:, 1]
+        w_p = 2 * np.pi
+        m_a = self.mu
+        k_a = m_a * (tuning * w_p) ** 2
+        values = {"m": 1.0, "k": w_p**2, "m_a": m_a, "k_a": k_a, "c_a": 2 * zeta * np.sqrt(k_a * m_a)}
+        x = solve_outputs(program_for(self.model), values, len(X), self.r * w_p, backend=self.backend)[..., 0]
+        a = np.abs(x)
+        i = np.clip(np.argmax(a, axis=1), 1, a.shape[1] - 2)
+        rows = np.arange(len(X))
+        y0, y1, y2 = a[rows, i - 1], a[rows, i], a[rows, i + 1]
+        denom = y0 - 2 * y1 + y2
+        shift = np.where(denom < 0, 0.5 * (y0 - y2) / np.where(denom < 0, denom, 1.0), 0.0)
+        return y1 - 0.25 * (y0 - y2) * shift
+
+    def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
+        out["F"] = self.peaks(X)[:, None]
+
+
+def optimize_peak(mu: float, *, pop_size: int = 60, n_generations: int = 200, seed: int = 1) -> tuple[float, float, float]:
+    """NSGA-II (pymoo) on :class:`PeakProblem`: returns ``(tuning ratio, damping ratio, peak)``.
+
+    Examples
+    --------
+    >>> tuning, zeta, peak = optimize_peak(0.1, n_generations=40)
+    >>> abs(tuning / h_inf_optimum(0.1)[0] - 1) < 0.01
+    True
+    """
+    problem = PeakProblem(mu)
+    algorithm = NSGA2(pop_size=pop_size, seed=range_generator(seed, f"peak-{mu}"))
+    algorithm.setup(problem, termination=("n_gen", n_generations), verbose=False)
+    while algorithm.has_next():
+        algorithm.next()
+    best = algorithm.opt[0]
+    return float(best.X[0]), float(best.X[1]), float(best.F[0])
+
+
+def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_ratio: float = 0.1,
+                   joint: bool = False) -> DesignSpace:
+    """Absorber variables (and, with ``joint``, the glove's nine) with their bounds.
+
+    The tuning frequency spans the range's band edges widened by a factor 2.
+    """
+    from ..metrics.weighting import band_centre_hz
+
+    lo, hi = band_centre_hz(np.asarray(range_bands)[[0, -1]])
+    bounds: dict[str, tuple[float, float]] = {
+        "mass_ratio": (1e-3, float(max_mass_ratio)),
+        "f_a_hz": (float(lo) / 2, float(hi) * 2),
+        "zeta_a": (0.01, 0.5),
+    }
+    if inerter:
+        bounds["inertance_ratio"] = (0.0, 0.5)
+    names = list(bounds)
+    lower = [b[0] for b in bounds.values()]
+    upper = [b[1] for b in bounds.values()]
+    if joint:
+        thesis = DesignSpace.thesis()
+        names += list(thesis.names)
+        lower += list(thesis.lower)
+        upper += list(thesis.upper)
+    return DesignSpace(tuple(names), lower, upper, extra=_EXTRA_VARIABLES)
+
+
+class AbsorberProblem(GloveProblem):
+    """``(T_pw, T_fw)`` of the hand-arm model with an absorber on the handle (and, jointly, the glove)."""
+
+    def __init__(self, bands: Any = "medium", *, inerter: bool = False, joint: bool = False,
+                 max_mass_ratio: float = 0.1, base: Parameters = GEL_GLOVE, name: str | None = None,
+                 backend: str = "auto") -> None:
+        from ..metrics.weighting import band_numbers
+
+        numbers = band_numbers(bands)
+        space = absorber_space(numbers, inerter=inerter, max_mass_ratio=max_mass_ratio, joint=joint)
+        self.variant = "tva-inerter" if inerter else "tva"
+        self.absorber_model = with_absorber(GLOVED, self.variant)
+        super().__init__(bands, space, base, name=name, backend=backend)
+
+    def absorber_values(self, X: np.ndarray) -> dict[str, np.ndarray]:
+        """Map the absorber variables of ``X`` to ``m_a, k_a, c_a, b_a``."""
+        column = {n: X[:, j] for j, n in enumerate(self.space.names)}
+        m_H = self.base.m_H
+        m_a = column["mass_ratio"] * m_H
+        b_a = column.get("inertance_ratio", np.zeros(len(X))) * m_H
+        inertia = m_a + b_a
+        k_a = inertia * (2 * np.pi * column["f_a_hz"]) ** 2
+        c_a = 2 * column["zeta_a"] * np.sqrt(k_a * inertia)
+        return {"m_a": m_a, "k_a": k_a, "c_a": c_a, "b_a": b_a}
+
+    def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
+        X = np.asarray(X, dtype=float)
+        absorber = self.absorber_values(X)
+        glove = [n for n in self.space.names if n not in _EXTRA_VARIABLES]
+        names = glove + list(absorber)
+        Y = np.column_stack([X[:, self.space.names.index(n)] for n in glove] + list(absorber.values()))
+        extra = {k: (0.0, ABSORBER_KINDS[k]) for k in absorber}
+        extra["m_a"] = (1.0, "mass")
+        return evaluate_designs(Y, names, (int(self.bands[0]), int(self.bands[-1])), base=self.base,
+                                model=self.absorber_model, extra=extra, backend=self.backend).F
+
+
+@dataclass(frozen=True, eq=False)
+class AbsorberBenefit:
+    """Fronts of one range: glove alone, absorber alone (gel glove), both; and the absorber's benefit."""
+
+    range_name: str
+    glove: OptimizationResult
+    absorber: OptimizationResult
+    joint: OptimizationResult
+
+    def rows(self) -> list[list[Any]]:
+        """Per design route: least T_pw, least T_fw, Set 2 and hypervolume."""
+        out = []
+        for label, r in (("optimized glove", self.glove), ("absorber on the wheel, gel glove", self.absorber),
+                         ("optimized glove + absorber", self.joint)):
+            i = r.sets["set2"]
+            out.append([label, float(r.F[:, 0].min()), float(r.F[:, 1].min()), float(r.F[i, 0]), float(r.F[i, 1]),
+                        r.hypervolume])
+        return out
+
+    @property
+    def gain(self) -> dict[str, float]:
+        """Relative lowering of the least ``T_pw`` and ``T_fw`` by adding the absorber to the optimized glove."""
+        return {"T_pw": 1 - float(self.joint.F[:, 0].min() / self.glove.F[:, 0].min()),
+                "T_fw": 1 - float(self.joint.F[:, 1].min() / self.glove.F[:, 1].min())}
+
+
+def absorber_benefit(range_name: str, settings: OptimizationSettings | None = None, *,
+                     inerter: bool = False, max_mass_ratio: float = 0.1) -> AbsorberBenefit:
+    """Optimize the glove alone, the absorber alone and both, for one named range (default settings)."""
+    settings = settings if settings is not None else OptimizationSettings()
+    if not 0 < max_mass_ratio <= 1:
+        raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need 0 < ratio <= 1")
+    reference = REFERENCE_POINTS.get(range_name, DEFAULT_REFERENCE_POINT)
+    glove = run_nsga2(GloveProblem(range_name), settings, range_name=range_name)
+    alone = run_nsga2(AbsorberProblem(range_name, inerter=inerter, max_mass_ratio=max_mass_ratio), settings,
+                      range_name=f"{range_name}-absorber", reference_point=reference)
+    joint = run_nsga2(AbsorberProblem(range_name, inerter=inerter, joint=True, max_mass_ratio=max_mass_ratio),
+                      settings, range_name=f"{range_name}-joint", reference_point=reference)
+    return AbsorberBenefit(range_name, glove, alone, joint)

@@ -1,0 +1,192 @@
+import numpy as np
+import pytest
+
+from avglove import (
+    BASE,
+    GEL_GLOVE,
+    GLOVED,
+    GROUND,
+    UNGLOVED,
+    Dof,
+    Model,
+    ModelError,
+    SpringDamper,
+    harmonic_response,
+    transmissibility,
+    weighted_transmissibility,
+)
+from avglove.core.absorber import AbsorberParameters, with_absorber
+from avglove.core.model import CubicSpring, Inerter
+from avglove.errors import ParameterError
+from avglove.solvers.nonlinear import continue_branch, hb_residual, time_steady_state
+from avglove.studies.absorber import (
+    AbsorberProblem,
+    absorber_benefit,
+    den_hartog,
+    h_inf_optimum,
+    optimize_peak,
+)
+from avglove.studies.optimization import OptimizationSettings
+
+
+def test_inerter_to_ground_adds_its_inertance_to_the_apparent_mass():
+    m, b, k, c = 2.0, 0.7, 5.0e3, 3.0
+    with_inerter = Model("i", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c"), Inerter("x", GROUND, inertance="b")])
+    heavier = Model("h", [Dof("x", ("m", "b"))], [SpringDamper(BASE, "x", k="k", c="c")])
+    f = np.geomspace(0.5, 50, 80)
+    values = {"m": m, "b": b, "k": k, "c": c}
+    np.testing.assert_allclose(harmonic_response(with_inerter.assemble(values), f).X,
+                               harmonic_response(heavier.assemble(values), f).X, rtol=1e-13)
+    assert with_inerter.assemble(values).M[0, 0] == m + b
+
+
+def test_inerter_to_the_base_closed_form():
+    """m x'' + b (x'' - z'') + k (x - z) = 0  =>  x / z = (k - w^2 b) / (k - w^2 (m + b))."""
+    m, b, k = 1.5, 0.4, 2.0e3
+    model = Model("i", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k"), Inerter(BASE, "x", inertance="b")])
+    f = np.linspace(0.1, 20, 57)
+    w = 2 * np.pi * f
+    r = harmonic_response(model.assemble({"m": m, "b": b, "k": k}), f)
+    np.testing.assert_allclose(r.X[:, 0], (k - w**2 * b) / (k - w**2 * (m + b)), rtol=1e-12)
+
+
+def test_den_hartog_recovered_for_a_small_mass_ratio():
+    tuning, zeta, _ = optimize_peak(0.002)
+    f_dh, z_dh = den_hartog(0.002)
+    assert tuning == pytest.approx(f_dh, rel=0.01) and zeta == pytest.approx(z_dh, rel=0.01)
+
+
+def test_exact_h_infinity_optimum_recovered_for_mu_0_1():
+    """Den Hartog's damping is a fixed-point approximation (10% low at mu = 0.1); his tuning is exact."""
+    tuning, zeta, peak = optimize_peak(0.1)
+    f_h, z_h = h_inf_optimum(0.1)
+    assert tuning == pytest.approx(den_hartog(0.1)[0], rel=0.01)
+    assert tuning == pytest.approx(f_h, rel=0.01) and zeta == pytest.approx(z_h, rel=0.01)
+    assert peak == pytest.approx(4.5892, rel=2e-3)  # the minimum peak |x / z|
+
+
+def _duffing():
+    model = Model("duffing", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c"), CubicSpring("x", BASE, k_nl="knl")])
+    w_n = 2 * np.pi * 10
+    return model, {"m": 1.0, "k": w_n**2, "c": 2 * 0.02 * w_n, "knl": 2.5e4}
+
+
+@pytest.fixture(scope="module")
+def duffing_branch():
+    model, values = _duffing()
+    return model, values, continue_branch(model, values, 5.0, 30.0, Z_0=0.01)
+
+
+def test_continuation_follows_the_branch_through_two_folds(duffing_branch):
+    model, values, branch = duffing_branch
+    assert len(branch.folds) == 2
+    f_up, f_down = branch.frequency_hz[branch.folds]
+    assert f_up > f_down  # hardening: the upper branch bends to higher frequency
+    for i in (0, branch.folds[0], len(branch.X) // 2, len(branch.X) - 1):
+        residual = hb_residual(model, values, branch.X[i], branch.omega_rad_s[i], 0.01)
+        assert np.max(np.abs(residual)) < 1e-8 * np.max(np.abs(branch.X[i])) * values["k"]
+
+
+@pytest.mark.parametrize("where", ["away", "near the fold", "after the jump"])
+def test_harmonic_balance_matches_time_integration(duffing_branch, where):
+    model, values, branch = duffing_branch
+    fold = branch.folds[0]
+    f_fold = branch.frequency_hz[fold]
+    upper = np.arange(fold)
+    if where == "away":
+        i = 10
+    elif where == "near the fold":
+        i = int(upper[np.argmin(np.abs(branch.frequency_hz[upper] - 0.98 * f_fold))])
+    else:
+        i = len(branch.X) - 5
+    X = branch.X[i]
+    settled = time_steady_state(model, values, branch.omega_rad_s[i], 0.01, X)
+    assert abs(settled[0]) == pytest.approx(abs(X[0]), rel=0.01), f"{where}: {branch.frequency_hz[i]:.3f} Hz"
+
+
+def test_nonlinear_absorber_on_the_gloved_hand():
+    model = with_absorber(GLOVED, "nltva-inerter")
+    absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.1, b_a=0.05, k_nl=1e5)
+    values = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
+    branch = continue_branch(model, values, 4.0, 40.0, Z_0=0.005)
+    i = int(np.argmin(np.abs(branch.frequency_hz - 12.0)))
+    settled = time_steady_state(model, values, branch.omega_rad_s[i], 0.005, branch.X[i], settle_periods=40)
+    for dof in ("z_a", "z_p", "z_f"):
+        k = model.index(dof)
+        assert abs(settled[k]) == pytest.approx(abs(branch.X[i, k]), rel=0.01), dof
+    linear = continue_branch(with_absorber(GLOVED, "tva-inerter"), values, 4.0, 40.0, Z_0=0.005)
+    j = int(np.argmin(np.abs(linear.frequency_hz - 12.0)))
+    exact = harmonic_response(with_absorber(GLOVED, "tva-inerter").assemble(values), [linear.frequency_hz[j]], 0.005)
+    np.testing.assert_allclose(linear.X[j], exact.X[0], rtol=1e-9)  # no cubic: the linear solution
+
+
+def test_an_absorber_on_the_prescribed_base_changes_nothing():
+    values = {**GEL_GLOVE.as_dict(), **AbsorberParameters.tuned(3.0, 0.1, 20.0, 0.1).as_dict()}
+    f = np.geomspace(2, 500, 60)
+    on_base = transmissibility(values, f, model=with_absorber(GLOVED, "tva", attach=BASE))
+    plain = transmissibility(GEL_GLOVE, f)
+    np.testing.assert_allclose(on_base.palm.relative, plain.palm.relative, rtol=1e-12)
+    on_handle = transmissibility(values, f, model=with_absorber(GLOVED, "tva"))
+    assert np.max(np.abs(on_handle.palm.relative / plain.palm.relative - 1)) > 0.05
+
+
+def test_absorber_problem_equals_the_core_metric():
+    problem = AbsorberProblem("medium", inerter=True, joint=True)
+    rng = np.random.default_rng(4)
+    X = problem.xl + rng.random((5, problem.n_var)) * (problem.xu - problem.xl)
+    F = problem.evaluate(X)
+    absorber = problem.absorber_values(X)
+    for k, x in enumerate(X):
+        glove = {n: x[j] for j, n in enumerate(problem.space.names) if n in GEL_GLOVE.names()}
+        values = {**GEL_GLOVE.replace(**glove).as_dict(), **{n: v[k] for n, v in absorber.items()}}
+        w = weighted_transmissibility(values, "medium", reference=UNGLOVED, model=with_absorber(GLOVED, "tva-inerter"))
+        np.testing.assert_allclose(F[k], [w.T_pw, w.T_fw], rtol=1e-10)
+    assert problem.space.upper[problem.space.names.index("mass_ratio")] == 0.1
+
+
+def test_joint_design_is_at_least_as_good_as_the_glove_alone():
+    b = absorber_benefit("high", OptimizationSettings(pop_size=30, n_generations=25))
+    assert b.joint.F[:, 0].min() <= b.glove.F[:, 0].min() * 1.001
+    assert b.joint.hypervolume >= b.glove.hypervolume
+    assert len(b.rows()) == 3 and set(b.gain) == {"T_pw", "T_fw"}
+
+
+def test_absorber_errors():
+    with pytest.raises(ModelError, match="variant = 'magic'"):
+        with_absorber(GLOVED, "magic")
+    with pytest.raises(ModelError, match="attach = 'z_x'"):
+        with_absorber(GLOVED, "tva", attach="z_x")
+    with pytest.raises(ParameterError, match="m_a = 0.0 is outside its physical range"):
+        AbsorberParameters(m_a=0.0, k_a=1.0, c_a=1.0)
+    with pytest.raises(ParameterError, match="k_nl = -1.0"):
+        AbsorberParameters(m_a=1.0, k_a=1.0, c_a=1.0, k_nl=-1.0)
+
+
+def test_cli_absorber_evaluate_and_optimize(capsys, tmp_path):
+    import json
+
+    from avglove.cli import main
+
+    assert main(["absorber", "--variant", "nltva", "--levels", "0.005", "--json", "--out", str(tmp_path)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["variant"] == "nltva" and set(data["ranges"]) == {"low", "medium", "high"}
+    assert set(data["ranges"]["low"]) == {"without", "with"} and "0.005" in data["nonlinear"]
+    assert (tmp_path / "absorber.png").exists() and (tmp_path / "absorber_transmissibility.csv").exists()
+    assert main(["absorber", "--optimize", "--range", "low", "--pop", "12", "--generations", "4", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [r["route"] for r in data["low"]["routes"]] == [
+        "optimized glove", "absorber on the wheel, gel glove", "optimized glove + absorber"]
+    assert set(data["low"]["gain_beyond_optimized_glove"]) == {"T_pw", "T_fw"}
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--mass-ratio", "0"], "m_a = 0.0 is outside its physical range"),
+    (["--optimize", "--max-mass-ratio", "2"], "max_mass_ratio = 2.0 is not allowed"),
+    (["--variant", "nltva", "--f-range", "30", "10"], "need 0 < start < stop"),
+])
+def test_cli_absorber_errors(capsys, argv, message):
+    from avglove.cli import main
+
+    code = main(["absorber", *argv])
+    out, err = capsys.readouterr()
+    assert code == 2 and out == "" and message in err and err.count("\n") == 1
