@@ -176,6 +176,35 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--out", metavar="DIR", help="write CSV data and figures here")
     _common(a)
 
+    rob = commands.add_parser(
+        "robust",
+        help="glove design across hand-arm variability (populations of subjects), optionally on Dask",
+        description="Hand-arm parameters drawn lognormal (median nominal, --cv) or read from --samples; "
+        "designs evaluated over the population in chunks, on a Dask LocalCluster by default.",
+    )
+    robust_modes = rob.add_subparsers(dest="mode", metavar="MODE", required=True)
+    for mode in ("evaluate", "optimize"):
+        r_ = robust_modes.add_parser(mode, help={"evaluate": "distribution of T_pw, T_fw of one glove",
+                                               "optimize": "robust against nominal optimum, NSGA-II"}[mode])
+        r_.add_argument("--subjects", type=int, default=200, help="population size (default 200)")
+        r_.add_argument("--cv", type=float, default=0.2, help="coefficient of variation (default 0.2)")
+        r_.add_argument("--correlation", type=float, default=0.0, help="correlation of the log-parameters")
+        r_.add_argument("--samples", metavar="CSV", help="subjects from a CSV of hand-arm parameters")
+        r_.add_argument("--seed", type=int, default=1)
+        where = r_.add_mutually_exclusive_group()
+        where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
+        where.add_argument("--in-process", action="store_true", help="no Dask: evaluate in this process")
+        r_.add_argument("--workers", type=int, default=2, help="LocalCluster workers (default 2)")
+        r_.add_argument("--out", metavar="DIR", required=mode == "optimize", help="output folder")
+        if mode == "optimize":
+            r_.add_argument("--range", dest="range_name", choices=("low", "medium", "high", "all"), default="all")
+            r_.add_argument("--statistic", default="mean", help="mean or a percentile p<q>, e.g. p95 (default mean)")
+            r_.add_argument("--pop", type=int, default=60)
+            r_.add_argument("--generations", type=int, default=100)
+            r_.add_argument("--resume", action="store_true")
+            r_.add_argument("--quiet", action="store_true")
+        _common(r_)
+
     rep = commands.add_parser(
         "reproduce",
         help="run every study of the thesis and write the report",
@@ -476,6 +505,106 @@ def _run_absorber(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return data, text
 
 
+def _dask_client(args: argparse.Namespace) -> tuple[Any, Any]:
+    """A client for --scheduler, a LocalCluster by default, or none with --in-process."""
+    from .errors import AvgloveError
+
+    if args.in_process:
+        return None, None
+    if args.workers < 1:
+        raise AvgloveError(f"--workers {args.workers} is not allowed: need at least 1")
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:  # pragma: no cover - dask is a dependency
+        raise AvgloveError("Dask is not installed: pip install 'dask[distributed]', or use --in-process") from None
+    if args.scheduler:
+        try:
+            return Client(args.scheduler, timeout="10s"), None
+        except (OSError, TimeoutError) as error:
+            raise AvgloveError(f"--scheduler {args.scheduler!r} cannot be reached: {error}") from None
+    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, dashboard_address=None)
+    return Client(cluster), cluster
+
+
+def _run_robust(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    import json as json_module
+
+    import numpy as np
+
+    from .errors import AvgloveError
+    from .results import atomic_write_text, write_csv
+    from .studies.optimization import OptimizationSettings
+    from .studies.robust import (
+        evaluate_population,
+        lognormal_subjects,
+        robust_comparison,
+        statistic,
+        subjects_from_csv,
+    )
+    from .studies.runs import check_output_dir
+    from .thesis import thesis_values
+
+    params = parameters_from(args.assignments, args.config)
+    if args.mode == "optimize":
+        statistic(np.zeros((1, 2)), args.statistic)
+        settings = OptimizationSettings(pop_size=args.pop, n_generations=args.generations, seed=args.seed)
+    if args.samples:
+        subjects = subjects_from_csv(args.samples, params)
+    else:
+        subjects = lognormal_subjects(args.subjects, rng=np.random.default_rng(args.seed), cv=args.cv,
+                                      correlation=args.correlation, base=params)
+    out = check_output_dir(args.out) if args.out else None
+    client, cluster = _dask_client(args)
+    try:
+        if args.mode == "evaluate":
+            names = thesis_values()["optimization"]["variables"]
+            X = np.array([[params[n] for n in names]])
+            result = evaluate_population(X, names, subjects, base=params, client=client)
+            data = result.summary(0)
+            rows = [[r, o, *data[r][o].values()] for r in RANGES for o in ("T_pw", "T_fw")]
+            text = _table(["range", "objective", "mean", "P5", "P50", "P95"], rows)
+            text += f"\nscreening estimate passes for {data['screening_pass_share']:.1%} of {subjects.n} subjects"
+            if out is not None:
+                atomic_write_text(out / "population.json", json_module.dumps(data, indent=2) + "\n")
+                write_csv({"subject": np.arange(subjects.n),
+                           **{f"{r}_{o}": result.F[r][0, :, j] for r in RANGES for j, o in enumerate(("T_pw", "T_fw"))}},
+                          out / "population.csv")
+            return data, text
+        from .progress import Progress
+
+        names = list(RANGES) if args.range_name == "all" else [args.range_name]
+        data = {}
+        lines = []
+        for name in names:
+            bar = Progress(settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None)
+            folder = out / name
+            try:
+                comparison = robust_comparison(name, subjects, settings, statistic_name=args.statistic,
+                                               client=client, checkpoint_dir=folder, resume=args.resume,
+                                               on_generation=lambda g, n, bar=bar: bar.update(g))
+            finally:
+                bar.close()
+            robust = comparison["robust"]
+            write_csv(robust.columns(), folder / "robust_pareto.csv")
+            write_csv(comparison["nominal"].columns(), folder / "nominal_pareto.csv")
+            summary = {"range": name, "statistic": args.statistic, "subjects": subjects.n, "cv": args.cv,
+                       "seed": args.seed, "settings": settings.as_dict(), "comparison": comparison["rows"],
+                       "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point)}
+            atomic_write_text(folder / "summary.json", json_module.dumps(summary, indent=2) + "\n")
+            data[name] = summary
+            lines.append(_table(["range", "design", f"{args.statistic} T_pw", f"{args.statistic} T_fw",
+                                 "nominal T_pw", "nominal T_fw"],
+                                [[name, *r.values()] for r in comparison["rows"]]))
+        if not isinstance(data, dict):  # pragma: no cover
+            raise AvgloveError("no range was run")
+        return data, "" if args.quiet else "\n".join(lines)
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 _COMMANDS = {
     "transmissibility": _run_transmissibility,
     "weighted": _run_weighted,
@@ -485,6 +614,7 @@ _COMMANDS = {
     "exposure": _run_exposure,
     "compare": _run_compare,
     "absorber": _run_absorber,
+    "robust": _run_robust,
     "reproduce": _run_reproduce,
 }
 

@@ -226,6 +226,15 @@ class GloveProblem(Problem):
     def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
         out["F"] = self.evaluate_designs(X)
 
+    def fingerprint(self) -> dict[str, Any]:
+        """Everything about the problem that shapes a front (for checkpoints)."""
+        return {
+            "problem": type(self).__name__,
+            "bands": [int(b) for b in self.bands],
+            "variables": self.space.as_dict(),
+            "base": {k: jsonable(v) for k, v in self.base.as_dict().items()},
+        }
+
 
 @dataclass(frozen=True)
 class OptimizationSettings:
@@ -438,9 +447,7 @@ def run_fingerprint(problem: GloveProblem, settings: OptimizationSettings, range
     """What a checkpoint must match to be resumed: everything that shapes the front."""
     return {
         "range": range_name,
-        "bands": [int(b) for b in problem.bands],
-        "variables": problem.space.as_dict(),
-        "base": {k: jsonable(v) for k, v in problem.base.as_dict().items()},
+        **problem.fingerprint(),
         "pop_size": int(settings.pop_size),
         "n_generations": int(settings.n_generations),
         "seed": int(settings.seed),
@@ -519,6 +526,7 @@ def run_nsga2(
     restored = load_checkpoint(path, fingerprint) if (resume and path is not None) else None
     if restored is not None:
         algorithm, archive, spent = restored
+        algorithm.problem = problem  # the caller's problem: same fingerprint, live resources (a Dask client)
     else:
         algorithm = NSGA2(pop_size=settings.pop_size, seed=range_generator(settings.seed, name))
         algorithm.setup(problem, termination=("n_gen", settings.n_generations), verbose=False)

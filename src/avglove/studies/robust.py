@@ -1,0 +1,328 @@
+"""Robust glove design across hand-arm variability, in process or scaled out on Dask.
+
+- **Subjects** (:func:`lognormal_subjects`, :func:`subjects_from_csv`): each
+  hand-arm parameter (``m_0 ... c_3``; not the glove, not the wheel) drawn
+  lognormal with median the nominal value and a coefficient of variation
+  (default 20%), optionally correlated (one coefficient between all
+  log-parameters, or a full matrix), from a seeded ``numpy.random.Generator``;
+  or user samples from a CSV (missing columns keep their nominal value).
+- **A design over a population** (:func:`evaluate_population`): ``T_pw``
+  and ``T_fw`` of every design for every subject, their mean, P5, P50 and P95
+  per range, and the share of subjects for whom the screening estimate
+  passes (``T_pw`` <= 0.90 over the medium range and <= 0.60 over the high).
+- **Robust optimization** (:class:`RobustProblem`): NSGA-II on a statistic of
+  ``(T_pw, T_fw)`` over the population (``"mean"`` or a percentile such as
+  ``"p95"``).
+- **Scale-out**: the subjects x designs evaluation is cut into fixed chunks of
+  rows (:data:`CHUNK_ROWS`); each chunk is one kernel call. In process they
+  run in a loop; with a ``dask.distributed.Client`` they run as tasks on its
+  workers. The chunks and the arithmetic are the same, so the numbers are
+  identical (tested on a real ``LocalCluster``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..core.parameters import GEL_GLOVE, HAND_ARM_NAMES, Parameters
+from ..errors import AvgloveError
+from ..io import read_csv_columns
+from ..metrics.designs import evaluate_designs
+from ..metrics.screening import LIMITS
+from ..metrics.weighting import RANGES
+from .optimization import DesignSpace, GloveProblem
+
+__all__ = [
+    "CHUNK_ROWS",
+    "Subjects",
+    "lognormal_subjects",
+    "subjects_from_csv",
+    "PopulationResult",
+    "evaluate_rows",
+    "evaluate_population",
+    "statistic",
+    "RobustProblem",
+    "robust_comparison",
+]
+
+CHUNK_ROWS = 50_000
+"""Subject-design rows per chunk (one kernel call, one Dask task)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Subjects:
+    """A population: ``values`` (S, k) of the hand-arm parameters ``names``."""
+
+    names: tuple[str, ...]
+    values: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return self.values.shape[0]
+
+
+def lognormal_subjects(
+    n: int,
+    *,
+    rng: np.random.Generator,
+    cv: float = 0.2,
+    correlation: float | np.ndarray = 0.0,
+    base: Parameters = GEL_GLOVE,
+    names: Sequence[str] = HAND_ARM_NAMES,
+) -> Subjects:
+    """Draw ``n`` subjects: lognormal hand-arm parameters, median the nominal value.
+
+    Parameters
+    ----------
+    n : int
+        Number of subjects.
+    rng : numpy.random.Generator
+        The source of randomness.
+    cv : float, default 0.2
+        Coefficient of variation of each parameter; ``sigma = sqrt(ln(1 + cv^2))``
+        of its logarithm.
+    correlation : float or ndarray, default 0
+        One coefficient between every pair of log-parameters, or a (k, k)
+        correlation matrix.
+    base : Parameters
+        The nominal values.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> s = lognormal_subjects(20000, rng=np.random.default_rng(0))
+    >>> cv = s.values.std(axis=0) / s.values.mean(axis=0)
+    >>> bool(np.all(np.abs(cv - 0.2) < 0.01))
+    True
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise AvgloveError(f"rng = {rng!r} is not a numpy.random.Generator")
+    if int(n) < 1:
+        raise AvgloveError(f"subjects = {n!r} is not allowed: it must be an integer >= 1")
+    if not (np.isfinite(cv) and cv >= 0):
+        raise AvgloveError(f"cv = {cv!r} is not allowed: it must be finite and >= 0")
+    names = tuple(names)
+    k = len(names)
+    R = np.full((k, k), float(correlation)) if np.ndim(correlation) == 0 else np.asarray(correlation, float)
+    np.fill_diagonal(R, 1.0)
+    if R.shape != (k, k) or not np.allclose(R, R.T):
+        raise AvgloveError(f"correlation must be a number or a symmetric ({k}, {k}) matrix")
+    try:
+        L = np.linalg.cholesky(R)
+    except np.linalg.LinAlgError:
+        raise AvgloveError("correlation is not positive definite (for one coefficient: need -1/(k-1) < r < 1)") from None
+    sigma = np.sqrt(np.log1p(float(cv) ** 2))
+    nominal = np.array([base[name] for name in names])
+    normals = rng.standard_normal((int(n), k)) @ L.T
+    return Subjects(names, nominal * np.exp(sigma * normals))
+
+
+def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subjects:
+    """Read subjects from a CSV whose columns are hand-arm parameter symbols (others rejected)."""
+    columns = read_csv_columns(path, HAND_ARM_NAMES, option="--samples")
+    for name, values in columns.items():
+        if np.any(values <= 0):
+            raise AvgloveError(f"--samples {str(path)!r}: {name} must be > 0 in every row")
+    n = len(next(iter(columns.values())))
+    values = np.column_stack([columns.get(name, np.full(n, base[name])) for name in HAND_ARM_NAMES])
+    return Subjects(HAND_ARM_NAMES, values)
+
+
+def _chunk(args: tuple[np.ndarray, Sequence[str], Subjects, tuple[int, int], Mapping[str, float], int, int]) -> np.ndarray:
+    """One chunk of rows ``start .. stop`` of designs x subjects: objectives (rows, 2)."""
+    X, names, subjects, bands, base_values, start, stop = args
+    rows = np.arange(start, stop)
+    d, s = np.divmod(rows, subjects.n)
+    Y = np.column_stack([X[d], subjects.values[s]])
+    base = Parameters(**base_values)
+    return evaluate_designs(Y, list(names) + list(subjects.names), bands, base=base, chunk_size=stop - start).F
+
+
+def evaluate_rows(
+    X: np.ndarray,
+    names: Sequence[str],
+    subjects: Subjects,
+    bands: tuple[int, int],
+    *,
+    base: Parameters = GEL_GLOVE,
+    client: Any = None,
+    chunk_rows: int = CHUNK_ROWS,
+) -> np.ndarray:
+    """Objectives of every design for every subject, shape (D, S, 2), in process or on Dask.
+
+    The designs x subjects rows are cut into chunks of ``chunk_rows``; with a
+    ``dask.distributed.Client`` each chunk is a task on its workers.
+    """
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    overlap = set(names) & set(subjects.names)
+    if overlap:
+        raise AvgloveError(f"design variables {sorted(overlap)} are also subject parameters")
+    total = X.shape[0] * subjects.n
+    bounds = [(i, min(total, i + chunk_rows)) for i in range(0, total, chunk_rows)]
+    base_values = {k: float(v) for k, v in base.as_dict().items()}
+    if client is None:
+        parts = [_chunk((X, tuple(names), subjects, bands, base_values, a, b)) for a, b in bounds]
+    else:
+        shared = client.scatter([X, subjects], broadcast=True, hash=False)
+        futures = [client.submit(_chunk_remote, shared[0], tuple(names), shared[1], bands, base_values, a, b,
+                                 pure=False) for a, b in bounds]
+        parts = client.gather(futures)
+    return np.concatenate(parts).reshape(X.shape[0], subjects.n, 2)
+
+
+def _chunk_remote(X, names, subjects, bands, base_values, start, stop):  # pragma: no cover - runs on workers
+    return _chunk((X, names, subjects, bands, base_values, start, stop))
+
+
+def statistic(values: np.ndarray, name: str, axis: int = 1) -> np.ndarray:
+    """``"mean"`` or a percentile ``"p<q>"`` (``"p95"``) of ``values`` over ``axis``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> float(statistic(np.arange(101.0)[None, :], "p95")[0])
+    95.0
+    """
+    if name == "mean":
+        return np.mean(values, axis=axis)
+    if name.startswith("p"):
+        try:
+            q = float(name[1:])
+        except ValueError:
+            q = -1.0
+        if 0 <= q <= 100:
+            return np.percentile(values, q, axis=axis)
+    raise AvgloveError(f"statistic = {name!r} is not allowed; allowed: mean, p0 .. p100 (e.g. p95)")
+
+
+@dataclass(frozen=True, eq=False)
+class PopulationResult:
+    """Objectives of designs over a population, per range.
+
+    ``F[range]`` has shape (D, S, 2); ``passes`` (D, S) is the screening
+    estimate of each subject (medium and high ranges).
+    """
+
+    subjects: Subjects
+    F: dict[str, np.ndarray]
+    passes: np.ndarray | None
+
+    def summary(self, design: int = 0) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for name, F in self.F.items():
+            out[name] = {objective: {"mean": float(F[design, :, j].mean()),
+                                     "p5": float(np.percentile(F[design, :, j], 5)),
+                                     "p50": float(np.percentile(F[design, :, j], 50)),
+                                     "p95": float(np.percentile(F[design, :, j], 95))}
+                         for j, objective in enumerate(("T_pw", "T_fw"))}
+        if self.passes is not None:
+            out["screening_pass_share"] = float(self.passes[design].mean())
+        out["subjects"] = self.subjects.n
+        return out
+
+
+def evaluate_population(
+    X: np.ndarray,
+    names: Sequence[str],
+    subjects: Subjects,
+    *,
+    ranges: Sequence[str] = tuple(RANGES),
+    base: Parameters = GEL_GLOVE,
+    client: Any = None,
+) -> PopulationResult:
+    """Every design over every subject and range, with the screening share when both are available.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(50, rng=np.random.default_rng(1))
+    >>> r = evaluate_population(np.array([[1e5]]), ["k_6"], subjects)
+    >>> r.F["high"].shape
+    (1, 50, 2)
+    """
+    F = {name: evaluate_rows(X, names, subjects, RANGES[name], base=base, client=client) for name in ranges}
+    passes = None
+    if "medium" in F and "high" in F:
+        passes = (F["medium"][..., 0] <= LIMITS["medium"]) & (F["high"][..., 0] <= LIMITS["high"])
+    return PopulationResult(subjects, F, passes)
+
+
+class RobustProblem(GloveProblem):
+    """``(stat T_pw, stat T_fw)`` over a population of subjects, for NSGA-II.
+
+    The Dask client (if any) is not pickled with checkpoints; attach one with
+    :meth:`attach`.
+    """
+
+    def __init__(self, bands: Any, subjects: Subjects, statistic_name: str = "mean",
+                 space: DesignSpace | None = None, base: Parameters = GEL_GLOVE, name: str | None = None) -> None:
+        statistic(np.zeros((1, 2)), statistic_name)  # validates the name
+        super().__init__(bands, space, base, name=name)
+        self.subjects = subjects
+        self.statistic_name = statistic_name
+        self._client: Any = None
+
+    def fingerprint(self) -> dict[str, Any]:
+        import hashlib
+
+        digest = hashlib.sha256(np.ascontiguousarray(self.subjects.values).tobytes()).hexdigest()
+        return {**super().fingerprint(), "statistic": self.statistic_name, "subjects": self.subjects.n,
+                "subjects_sha256": digest}
+
+    def attach(self, client: Any) -> RobustProblem:
+        self._client = client
+        return self
+
+    def __getstate__(self) -> dict[str, Any]:
+        state = dict(self.__dict__)
+        state["_client"] = None
+        return state
+
+    def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
+        F = evaluate_rows(X, self.space.names, self.subjects, (int(self.bands[0]), int(self.bands[-1])),
+                          base=self.base, client=self._client)
+        return statistic(F, self.statistic_name, axis=1)
+
+
+def robust_comparison(
+    range_name: str,
+    subjects: Subjects,
+    settings: Any,
+    *,
+    statistic_name: str = "mean",
+    client: Any = None,
+    checkpoint_dir: Path | None = None,
+    resume: bool = False,
+    on_generation: Any = None,
+) -> dict[str, Any]:
+    """The nominal and the robust optimum of one range, both evaluated on the same population.
+
+    Returns the two :class:`OptimizationResult` (``"nominal"``, ``"robust"``)
+    and ``"rows"``: for Sets 1-3 of each, the statistic of ``T_pw`` and ``T_fw``
+    over the population and the nominal-subject values.
+    """
+    from .optimization import run_nsga2
+
+    folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
+    nominal = run_nsga2(GloveProblem(range_name), settings, range_name=range_name,
+                        checkpoint=None if folder is None else folder / "checkpoint_nominal.pkl", resume=resume)
+    problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
+    robust = run_nsga2(problem, settings, range_name=f"{range_name}-robust",
+                       checkpoint=None if folder is None else folder / "checkpoint.pkl", resume=resume,
+                       on_generation=on_generation)
+    rows = []
+    for label, result in (("nominal optimum", nominal), ("robust optimum", robust)):
+        X = np.array([result.X[result.sets[k]] for k in ("set1", "set2", "set3")])
+        on_population = statistic(evaluate_rows(X, result.space.names, subjects, RANGES[range_name], client=client),
+                                  statistic_name, axis=1)
+        on_nominal = evaluate_designs(X, result.space.names, range_name).F
+        for k, set_name in enumerate(("set1", "set2", "set3")):
+            rows.append({"design": f"{label} {set_name}", f"{statistic_name}_T_pw": float(on_population[k, 0]),
+                         f"{statistic_name}_T_fw": float(on_population[k, 1]),
+                         "nominal_T_pw": float(on_nominal[k, 0]), "nominal_T_fw": float(on_nominal[k, 1])})
+    return {"nominal": nominal, "robust": robust, "rows": rows}

@@ -1,0 +1,178 @@
+import json
+
+import numpy as np
+import pytest
+
+from avglove import GEL_GLOVE, AvgloveError, weighted_transmissibility
+from avglove.cli import main
+from avglove.core.parameters import HAND_ARM_NAMES
+from avglove.studies.optimization import DesignSpace, OptimizationSettings, run_nsga2
+from avglove.studies.robust import (
+    RobustProblem,
+    Subjects,
+    evaluate_population,
+    evaluate_rows,
+    lognormal_subjects,
+    robust_comparison,
+    statistic,
+    subjects_from_csv,
+)
+
+NAMES = DesignSpace.thesis().names
+
+
+@pytest.fixture(scope="module")
+def client():
+    distributed = pytest.importorskip("dask.distributed")
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    c = distributed.Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+def test_subjects_are_lognormal_around_the_nominal_and_seeded():
+    a = lognormal_subjects(40000, rng=np.random.default_rng(3), cv=0.3)
+    assert a.names == HAND_ARM_NAMES and a.values.shape == (40000, len(HAND_ARM_NAMES))
+    nominal = np.array([GEL_GLOVE[n] for n in HAND_ARM_NAMES])
+    np.testing.assert_allclose(np.median(a.values, axis=0) / nominal, 1.0, atol=0.01)
+    np.testing.assert_allclose(np.std(np.log(a.values), axis=0), np.sqrt(np.log1p(0.09)), rtol=0.02)
+    b = lognormal_subjects(10, rng=np.random.default_rng(3), cv=0.3)
+    np.testing.assert_array_equal(a.values[:10], b.values)
+    c = lognormal_subjects(20000, rng=np.random.default_rng(5), correlation=0.6)
+    r = np.corrcoef(np.log(c.values).T)
+    assert r[0, 1] == pytest.approx(0.6, abs=0.03)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"cv": -0.1}, "cv = -0.1 is not allowed"),
+    ({"correlation": 1.5}, "not positive definite"),
+    ({"n": 0}, "subjects = 0 is not allowed"),
+])
+def test_subject_errors(kwargs, message):
+    args = {"n": 5, "rng": np.random.default_rng(0), **kwargs}
+    with pytest.raises(AvgloveError, match=message):
+        lognormal_subjects(**args)
+
+
+def test_each_row_is_the_core_metric_for_that_subject():
+    subjects = lognormal_subjects(4, rng=np.random.default_rng(8))
+    X = np.array([[0.1302, 1000, 1000, 1e5, 1e5, 1, 0, 16.6, 50.58], [0.0651, 2417, 1, 454779, 454779, 1, 0, 106, 106]])
+    F = evaluate_rows(X, NAMES, subjects, (23, 31))
+    for d in range(2):
+        for s in range(4):
+            params = GEL_GLOVE.replace(**dict(zip(NAMES, X[d])), **dict(zip(subjects.names, subjects.values[s])))
+            w = weighted_transmissibility(params, "high")
+            np.testing.assert_allclose(F[d, s], [w.T_pw, w.T_fw], rtol=1e-10)
+
+
+def test_dask_gives_identical_numbers(client):
+    subjects = lognormal_subjects(300, rng=np.random.default_rng(1))
+    X = DesignSpace.thesis().lower + np.random.default_rng(2).random((7, 9)) * (
+        DesignSpace.thesis().upper - DesignSpace.thesis().lower)
+    local = evaluate_population(X, NAMES, subjects)
+    remote = evaluate_population(X, NAMES, subjects, client=client)
+    for name in local.F:
+        np.testing.assert_array_equal(local.F[name], remote.F[name])
+    np.testing.assert_array_equal(local.passes, remote.passes)
+    # several chunks, spread over both workers
+    rows_local = evaluate_rows(X, NAMES, subjects, (14, 23), chunk_rows=500)
+    rows_remote = evaluate_rows(X, NAMES, subjects, (14, 23), client=client, chunk_rows=500)
+    np.testing.assert_array_equal(rows_local, rows_remote)
+
+
+def test_population_summary_and_screening_share():
+    subjects = lognormal_subjects(200, rng=np.random.default_rng(4))
+    r = evaluate_population(np.array([[GEL_GLOVE[n] for n in NAMES]]), NAMES, subjects)
+    s = r.summary(0)
+    F = r.F["high"][0, :, 0]
+    assert s["high"]["T_pw"]["p95"] == pytest.approx(np.percentile(F, 95))
+    assert s["high"]["T_pw"]["p5"] <= s["high"]["T_pw"]["p50"] <= s["high"]["T_pw"]["p95"]
+    medium, high = r.F["medium"][0, :, 0], r.F["high"][0, :, 0]
+    assert s["screening_pass_share"] == pytest.approx(np.mean((medium <= 0.9) & (high <= 0.6)))
+
+
+def test_statistics():
+    values = np.arange(1.0, 11.0)[None, :, None] * np.ones((1, 1, 2))
+    assert statistic(values, "mean")[0, 0] == 5.5
+    assert statistic(values, "p50")[0, 0] == 5.5
+    with pytest.raises(AvgloveError, match="statistic = 'median'"):
+        statistic(values, "median")
+    with pytest.raises(AvgloveError, match="statistic = 'p120'"):
+        statistic(values, "p120")
+
+
+def test_robust_optimization_is_seeded_and_resumable(tmp_path):
+    subjects = lognormal_subjects(30, rng=np.random.default_rng(6))
+    settings = OptimizationSettings(pop_size=12, n_generations=12, seed=3, checkpoint_every=4)
+    whole = run_nsga2(RobustProblem("high", subjects, "p95"), settings)
+    again = run_nsga2(RobustProblem("high", subjects, "p95"), settings)
+    np.testing.assert_array_equal(whole.F, again.F)
+
+    def stop(generation, total):
+        if generation == 9:
+            raise KeyboardInterrupt
+
+    checkpoint = tmp_path / "checkpoint.pkl"
+    with pytest.raises(KeyboardInterrupt):
+        run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, on_generation=stop)
+    resumed = run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, resume=True)
+    np.testing.assert_array_equal(resumed.F, whole.F)
+    other = Subjects(subjects.names, subjects.values * 1.01)
+    with pytest.raises(KeyboardInterrupt):
+        run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, on_generation=stop)
+    with pytest.raises(AvgloveError, match="other settings"):
+        run_nsga2(RobustProblem("high", other, "p95"), settings, checkpoint=checkpoint, resume=True)
+
+
+def test_robust_against_nominal_on_the_same_population(client):
+    subjects = lognormal_subjects(40, rng=np.random.default_rng(7))
+    c = robust_comparison("high", subjects, OptimizationSettings(pop_size=16, n_generations=10), client=client)
+    rows = {r["design"]: r for r in c["rows"]}
+    assert set(rows) == {f"{k} set{i}" for k in ("nominal optimum", "robust optimum") for i in (1, 2, 3)}
+    # the robust Set 1 is chosen on the population: it is no worse there than the nominal Set 1
+    assert rows["robust optimum set1"]["mean_T_pw"] <= rows["nominal optimum set1"]["mean_T_pw"] * 1.02
+
+
+def test_cli_robust_evaluate_json_and_csv_samples(capsys, tmp_path):
+    code = main(["robust", "evaluate", "--subjects", "50", "--in-process", "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 0 and data["subjects"] == 50 and set(data["high"]) == {"T_pw", "T_fw"}
+    assert set(data["high"]["T_pw"]) == {"mean", "p5", "p50", "p95"} and 0 <= data["screening_pass_share"] <= 1
+    samples = tmp_path / "subjects.csv"
+    samples.write_text("m_p,k_3\n1.2,50000\n1.6,60000\n1.4,55000\n")
+    code = main(["robust", "evaluate", "--samples", str(samples), "--in-process", "--json", "--out", str(tmp_path / "o")])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 0 and data["subjects"] == 3
+    assert (tmp_path / "o" / "population.csv").exists()
+    assert subjects_from_csv(samples).values.shape == (3, len(HAND_ARM_NAMES))
+
+
+def test_cli_robust_optimize_writes_and_resumes(capsys, tmp_path):
+    args = ["robust", "optimize", "--range", "low", "--subjects", "20", "--pop", "10", "--generations", "4",
+            "--in-process", "--quiet", "--out", str(tmp_path)]
+    assert main(args) == 0
+    summary = json.loads((tmp_path / "low" / "summary.json").read_text())
+    assert summary["statistic"] == "mean" and len(summary["comparison"]) == 6
+    first = (tmp_path / "low" / "robust_pareto.csv").read_bytes()
+    assert main(args + ["--resume"]) == 0
+    assert (tmp_path / "low" / "robust_pareto.csv").read_bytes() == first
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["optimize", "--statistic", "median", "--out", "x"], "statistic = 'median' is not allowed"),
+    (["evaluate", "--cv", "-1"], "cv = -1.0 is not allowed"),
+    (["evaluate", "--workers", "0"], "--workers 0 is not allowed"),
+    (["evaluate", "--subjects", "0", "--in-process"], "subjects = 0 is not allowed"),
+])
+def test_cli_robust_errors(capsys, argv, message):
+    code = main(["robust", *argv])
+    out, err = capsys.readouterr()
+    assert code == 2 and out == "" and message in err and err.count("\n") == 1, err
+
+
+def test_cli_robust_samples_errors(capsys, tmp_path):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("m_p,k_6\n1.2,50000\n")
+    assert main(["robust", "evaluate", "--samples", str(bad), "--in-process"]) == 2
+    assert "unknown columns ['k_6']" in capsys.readouterr().err
