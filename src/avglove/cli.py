@@ -205,6 +205,15 @@ def build_parser() -> argparse.ArgumentParser:
             r_.add_argument("--quiet", action="store_true")
         _common(r_)
 
+    srv = commands.add_parser(
+        "serve",
+        help="the interactive glove designer in the browser",
+        description="Serve the glove designer page and its JSON API (loopback only unless --host says otherwise).",
+    )
+    srv.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1, loopback)")
+    srv.add_argument("--port", type=int, default=8765, help="port (default 8765)")
+    srv.add_argument("--data", default=".", metavar="DIR", help="folder of finished optimize runs (default .)")
+
     rep = commands.add_parser(
         "reproduce",
         help="run every study of the thesis and write the report",
@@ -605,6 +614,23 @@ def _run_robust(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             cluster.close()
 
 
+def _run_serve(args: argparse.Namespace) -> tuple[None, str]:
+    from werkzeug.serving import run_simple
+
+    from .errors import AvgloveError
+    from .serve.app import create_app
+
+    if not 0 < args.port < 65536:
+        raise AvgloveError(f"--port {args.port} is not allowed: 1 to 65535")
+    app = create_app(args.data)
+    print(f"avglove designer on http://{args.host}:{args.port}/ (Ctrl-C to stop)", file=sys.stderr)
+    try:
+        run_simple(args.host, args.port, app, threaded=True)
+    except OSError as error:
+        raise AvgloveError(f"cannot serve on {args.host}:{args.port}: {error.strerror or error}") from None
+    return None, ""
+
+
 _COMMANDS = {
     "transmissibility": _run_transmissibility,
     "weighted": _run_weighted,
@@ -615,6 +641,7 @@ _COMMANDS = {
     "compare": _run_compare,
     "absorber": _run_absorber,
     "robust": _run_robust,
+    "serve": _run_serve,
     "reproduce": _run_reproduce,
 }
 

@@ -198,6 +198,7 @@ def transmissibility(
     *,
     reference: Model = UNGLOVED,
     model: Model = GLOVED,
+    check_singular: bool = True,
 ) -> TransmissibilityResult:
     """Unweighted and relative palm and finger transmissibility at the given frequencies.
 
@@ -210,6 +211,9 @@ def transmissibility(
     reference, model : Model, optional
         The ungloved reference and the gloved model; default the thesis's
         4-DOF and 6-DOF models. Both need ``palm`` and ``finger`` outputs.
+    check_singular : bool, default True
+        Check for singular systems with a batched SVD; when False, non-finite
+        results still raise :class:`SingularSystemError`.
 
     Returns
     -------
@@ -222,7 +226,7 @@ def transmissibility(
     >>> round(float(r.palm.relative[0]), 4) == round(float(r.palm.gloved[0] / r.palm.ungloved[0]), 4)
     True
     """
-    f, sites = _site_amplitudes(params, f_hz, reference, model)
+    f, sites = _site_amplitudes(params, f_hz, reference, model, check_singular)
     return TransmissibilityResult(
         frequency_hz=f,
         palm=SiteTransmissibility.from_pair(*sites["palm"]),

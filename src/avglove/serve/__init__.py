@@ -1,0 +1,1 @@
+"""The interactive glove designer served by ``avglove serve``."""
