@@ -251,7 +251,7 @@ if HAVE_NUMBA:  # pragma: no branch
         ui = ar * bi + ai * br
         return tr - (ur * pr - ui * pi), ti - (ur * pi + ui * pr)
 
-    @_numba.njit(parallel=True, cache=True, nogil=True, fastmath=True)
+    @_numba.njit(parallel=True, cache=True, nogil=True, fastmath=False)
     def _run_numba(ops, constant, base, terms, X, omega, n, outputs, gain, sums, responses, weighted):  # pragma: no cover
         N = X.shape[0]
         S = constant.shape[1]
