@@ -18,8 +18,11 @@ Two executors run the same sequence:
   vectorisable loop over the block, in parallel over blocks (used when
   numba is installed; :data:`HAVE_NUMBA`).
 
-They agree to rounding; both agree with ``numpy.linalg.solve`` on the
-dense matrices to about 1e-13 (tested).
+The numba executor runs without fastmath, so each row gets the same IEEE
+arithmetic wherever it runs (any chunk, block position or Dask worker); the
+robust studies rely on that for identical numbers. The executors agree to
+rounding; both agree with ``numpy.linalg.solve`` on the dense matrices to
+about 1e-13 (tested).
 """
 
 from __future__ import annotations
