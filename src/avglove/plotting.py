@@ -158,12 +158,8 @@ def plot_relative_comparison(curves: dict[str, Any], *, band_hz: tuple[float, fl
         if band_hz is not None:
             panel.axvspan(*band_hz, color="0.9", zorder=0, label="optimization range")
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
-        panel.set_xlabel("frequency f (Hz)")
-        panel.set_ylabel(f"relative {site} transmissibility T_{site[0]} (-)")
-        panel.set_title(f"({'a' if site == 'finger' else 'b'}) {site}")
-        panel.grid(True, which="both", alpha=0.3)
-        tidy_log_axes(panel)
-        panel.legend(fontsize=8)
+        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)",
+                f"({'a' if site == 'finger' else 'b'}) {site}", 8)
     if title:
         fig.suptitle(title)
     return fig
@@ -203,12 +199,7 @@ def plot_random_transmissibility(result: Any) -> Any:
         panel.semilogx(result.frequency_hz, r.estimated, color="C1", lw=2.5, alpha=0.6,
                        label=f"random excitation, H1 ({s.get('duration_s', 0):.0f} s, {s.get('n_averages', 0)} avg.)")
         panel.semilogx(result.frequency_hz, r.analytical, color="k", lw=1.0, ls="--", label="analytical")
-        panel.set_xlabel("frequency f (Hz)")
-        panel.set_ylabel(f"relative {site} transmissibility T_{site[0]} (-)")
-        panel.set_title(f"({letter}) {site}")
-        panel.grid(True, which="both", alpha=0.3)
-        tidy_log_axes(panel)
-        panel.legend(fontsize=8)
+        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)", f"({letter}) {site}", 8)
     fig.suptitle("Relative transmissibility of the gel glove, random base excitation (cf. Fig. 3.2)")
     return fig
 
@@ -223,12 +214,8 @@ def plot_measured_overlay(comparison: Any) -> Any:
         c = comparison.comparisons[name]
         panel.semilogx(comparison.frequency_hz, c.measured, "o", ms=3, color="C3", label="measured")
         panel.semilogx(comparison.frequency_hz, c.model, color="C0", label="model")
-        panel.set_xlabel("frequency f (Hz)")
-        panel.set_ylabel(f"{name.replace('_', ' ')} transmissibility (-)")
-        panel.set_title(f"{name}: r.m.s. error {20 * c.rms_log10_error:.2f} dB")
-        panel.grid(True, which="both", alpha=0.3)
-        tidy_log_axes(panel)
-        panel.legend(fontsize=8)
+        _finish(panel, "frequency f (Hz)", f"{name.replace('_', ' ')} transmissibility (-)",
+                f"{name}: r.m.s. error {20 * c.rms_log10_error:.2f} dB", 8)
     fig.suptitle("Model against measurement (cf. Fig. 3.2)")
     return fig
 

@@ -20,9 +20,10 @@ from ..errors import AvgloveError
 from ..results import TabularResult
 from .harmonic import harmonic_response
 
-__all__ = ["TimeDomainCheck", "time_domain_check"]
+__all__ = ["TimeDomainCheck", "time_domain_check", "check_ivp_method", "IVP_METHODS"]
 
-_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
+IVP_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
+"""The :func:`scipy.integrate.solve_ivp` methods accepted."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -76,6 +77,12 @@ class TimeDomainCheck(TabularResult):
         return out
 
 
+def check_ivp_method(method: str) -> None:
+    """Raise naming ``method`` unless it is one of :data:`IVP_METHODS`."""
+    if method not in IVP_METHODS:
+        raise AvgloveError(f"method = {method!r} is not allowed; allowed: {', '.join(IVP_METHODS)}")
+
+
 def time_domain_check(
     system: LinearSystem,
     omega_rad_s: float = 40.0,
@@ -122,8 +129,7 @@ def time_domain_check(
         raise AvgloveError(
             f"time_domain_check needs one design; got a batch of shape {system.batch_shape}"
         )
-    if method not in _METHODS:
-        raise AvgloveError(f"method = {method!r} is not allowed; allowed: {', '.join(_METHODS)}")
+    check_ivp_method(method)
     omega = as_positive_float(omega_rad_s, "omega_rad_s")
     n_periods = as_positive_float(n_periods, "n_periods")
     rtol = as_positive_float(rtol, "rtol")

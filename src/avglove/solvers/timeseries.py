@@ -41,6 +41,7 @@ from ..core.checks import as_positive_float
 from ..core.model import LinearSystem, Model
 from ..errors import AvgloveError
 from ..results import TabularResult
+from .time import check_ivp_method
 
 __all__ = [
     "StateSpace",
@@ -164,6 +165,11 @@ def as_uniform_time(t_s: Any = None, fs_hz: Any = None, n: int | None = None) ->
     return t
 
 
+def _check_kind(kind: str) -> None:
+    if kind not in _KINDS:
+        raise AvgloveError(f"kind = {kind!r} is not allowed; allowed: {', '.join(_KINDS)}")
+
+
 def _record(u: Any, t_s: Any, fs_hz: Any) -> tuple[np.ndarray, np.ndarray]:
     samples = _check_samples(u, "base motion")
     t = as_uniform_time(t_s, fs_hz, samples.size)
@@ -268,8 +274,7 @@ def simulate(
     >>> r.x.shape
     (20001, 4)
     """
-    if kind not in _KINDS:
-        raise AvgloveError(f"kind = {kind!r} is not allowed; allowed: {', '.join(_KINDS)}")
+    _check_kind(kind)
     if hold not in _HOLDS:
         raise AvgloveError(f"hold = {hold!r} is not allowed; allowed: 'foh', 'zoh'")
     samples, t = _record(u, t_s, fs_hz)
@@ -297,10 +302,8 @@ def simulate_ivp(
     interval is integrated on its own so the integrator never steps across a
     kink of the input. Slow: use it on short records.
     """
-    if kind not in _KINDS:
-        raise AvgloveError(f"kind = {kind!r} is not allowed; allowed: {', '.join(_KINDS)}")
-    if method not in ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23"):
-        raise AvgloveError(f"method = {method!r} is not a solve_ivp method")
+    _check_kind(kind)
+    check_ivp_method(method)
     samples, t = _record(u, t_s, fs_hz)
     ss = state_space(system)
     A, B = ss.A, ss.B
