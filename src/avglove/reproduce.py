@@ -6,7 +6,7 @@ Writes ``DIR/report.html`` (self-contained), ``DIR/report.md``,
 the thesis states: the objectives of Tables 5.1-5.3 at the tabulated
 parameters and on avglove's own fronts, the set parameter values, the zone
 boundaries and ISO 5349-1 Table A.2 (Fig. 5.8). ``quick`` trades accuracy of
-the optimization and the random estimate for time (about 10 s instead of 30 s).
+the optimization and the random estimate for time (about 12 s instead of 20 s).
 """
 
 from __future__ import annotations
