@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 from flask import Flask, Response, jsonify, request
 
-from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, parameter_kind
+from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, parameter_kind, parameter_unit
 from ..errors import AvgloveError
 from ..metrics.screening import screening_estimate
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
@@ -108,7 +108,7 @@ def _config() -> dict[str, Any]:
     opt = thesis_values()["optimization"]
     variables = [
         {"name": name, "lower": lo, "upper": hi, "log": parameter_kind(name) != "mass",
-         "unit": {"mass": "kg", "stiffness": "N/m", "damping": "N s/m"}[parameter_kind(name)],
+         "unit": parameter_unit(name),
          "gel_glove": GEL_GLOVE[name]}
         for name, lo, hi in zip(opt["variables"], opt["lower"], opt["upper"])
     ]
