@@ -540,7 +540,6 @@ def _run_robust(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     import numpy as np
 
-    from .errors import AvgloveError
     from .results import atomic_write_text, write_csv
     from .studies.optimization import OptimizationSettings
     from .studies.robust import (
@@ -604,8 +603,6 @@ def _run_robust(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             lines.append(_table(["range", "design", f"{args.statistic} T_pw", f"{args.statistic} T_fw",
                                  "nominal T_pw", "nominal T_fw"],
                                 [[name, *r.values()] for r in comparison["rows"]]))
-        if not isinstance(data, dict):  # pragma: no cover
-            raise AvgloveError("no range was run")
         return data, "" if args.quiet else "\n".join(lines)
     finally:
         if client is not None:
