@@ -296,11 +296,15 @@ def plot_time_histories(checks: dict[str, Any], title: str = "") -> Any:
     return fig
 
 
-def plot_sweeps(sweeps: list[Any], site: str, kind: str, *, logx: bool = False, logy: bool = False,
-                reference: bool = False, title: str = "") -> Any:
-    """One panel per :class:`SweepResult`: ``kind`` transmissibility at ``site`` for each value."""
+def plot_sweeps(sweeps: list[Any], site: str | list[str] | tuple[str, ...], kind: str, *, logx: bool = False,
+                logy: bool = False, reference: bool = False, title: str = "") -> Any:
+    """One panel per :class:`SweepResult`: ``kind`` transmissibility at ``site`` for each value.
+
+    ``site`` is one site for every panel, or one per panel.
+    """
     fig, axes = _panels(len(sweeps))
-    for letter, panel, result in zip("abcdefghij", axes, sweeps):
+    sites = [site] * len(sweeps) if isinstance(site, str) else list(site)
+    for letter, panel, result, site in zip("abcdefghij", axes, sweeps, sites):
         curves = getattr(result.site(site), kind)
         unit = parameter_unit(result.names[0])
         for value, row in zip(result.values, curves):

@@ -217,7 +217,8 @@ def reproduce(
                   "Fig. 4.2: palm transmissibility t_p with and without the glove for each palm-side glove "
                   "parameter, linear axes.", _sweep_data(palm, "palm", ("ungloved", "gloved")))
     logs = [sweep("m_g4", _spread("m_g4"), f_log), sweep("m_g3", _spread("m_g3"), f_log)]
-    fig43 = _two_panel_log(logs)
+    fig43 = plot_sweeps(logs, ("palm", "finger"), "gloved", logx=True, logy=True, reference=True,
+                        title="Transmissibility with different glove masses, logarithmic axes")
     data43 = {**_sweep_data(logs[:1], "palm", ("ungloved", "gloved")),
               **{k: v for k, v in _sweep_data(logs[1:], "finger", ("ungloved", "gloved")).items() if k != "frequency_hz"}}
     report.figure("fig_4_3_log_axes", fig43,
@@ -424,23 +425,3 @@ def reproduce(
     tick(10, steps, "report")
     return ReproduceResult(out=out, figures=tuple(report.figures()), comparison=comparison.rows)
 
-
-def _two_panel_log(logs: list[Any]) -> Any:
-    """Fig. 4.3: (a) palm for m_g4, (b) finger for m_g3, with and without glove, log axes."""
-    import matplotlib.pyplot as plt
-
-    from .plotting import tidy_log_axes
-
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
-    for panel, result, site, letter in zip(axes, logs, ("palm", "finger"), "ab"):
-        for value, row in zip(result.values, result.site(site).gloved):
-            panel.loglog(result.frequency_hz, row, lw=1.1, label=f"{result.label} = {value:.4g} kg")
-        panel.loglog(result.frequency_hz, result.site(site).ungloved[0], "k--", lw=1.2, label="without glove")
-        tidy_log_axes(panel)
-        panel.set_xlabel("frequency f (Hz)")
-        panel.set_ylabel(f"{site} transmissibility t_{site[0]} (-)")
-        panel.set_title(f"({letter}) {site}")
-        panel.grid(True, which="both", alpha=0.3)
-        panel.legend(fontsize=7)
-    fig.suptitle("Transmissibility with different glove masses, logarithmic axes")
-    return fig
