@@ -180,9 +180,9 @@ def test_cli_absorber_evaluate_and_optimize(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--mass-ratio", "0"], "m_a = 0.0 is outside its physical range"),
-    (["--optimize", "--max-mass-ratio", "2"], "max_mass_ratio = 2.0 is not allowed"),
-    (["--variant", "nltva", "--f-range", "30", "10"], "need 0 < start < stop"),
+    (["--mass-ratio", "0"], "--mass-ratio '0' is not allowed: a number >= 0.001 and <= 1"),
+    (["--optimize", "--max-mass-ratio", "2"], "--max-mass-ratio '2' is not allowed: a number > 0.001 and <= 1"),
+    (["--variant", "nltva", "--f-range", "30", "10"], "--f-range 30 10 is not allowed: need LO < HI"),
 ])
 def test_cli_absorber_errors(capsys, argv, message):
     from avglove.cli import main

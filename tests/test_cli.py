@@ -18,11 +18,8 @@ def run(capsys, *argv):
 
 
 def run_exit(capsys, *argv):
-    """Run a command that argparse itself rejects (SystemExit)."""
-    with pytest.raises(SystemExit) as info:
-        main(list(argv))
-    out, err = capsys.readouterr()
-    return info.value.code, out, err
+    """Run a command that argparse itself rejects: main returns its exit code, it does not raise."""
+    return run(capsys, *argv)
 
 
 @pytest.mark.parametrize("range_name, set_name", SETS)
@@ -88,11 +85,11 @@ ERRORS = [
     (["screen", "--set", "k_4=abc"], "'abc' is not a number"),
     (["screen", "--set", "k_4"], "--set 'k_4' is not NAME=VALUE"),
     (["screen", "--set", "k_4=1", "k_4=2"], "--set names 'k_4' twice"),
-    (["weighted", "--set", "k_4=-5"], "k_4 = -5.0 is outside its physical range: a stiffness must be >= 0 N/m"),
-    (["weighted", "--set", "m_g3=0"], "m_g3 = 0.0 is outside its physical range: a mass must be > 0 kg"),
+    (["weighted", "--set", "k_4=-5"], "--set k_4=-5: k_4 = -5.0 is outside its physical range: a stiffness must be >= 0 and <= 1e+15 N/m"),
+    (["weighted", "--set", "m_g3=0"], "--set m_g3=0: m_g3 = 0.0 is outside its physical range: a mass must be > 0 and <= 10000 kg"),
     (["weighted", "--set", "c_6=nan"], "c_6 = nan is not finite"),
-    (["transmissibility", "--freq", "-3"], "f_hz = -3.0 is not allowed: frequencies must be finite and >= 0 Hz"),
-    (["transmissibility", "--freq", "inf"], "f_hz = inf is not allowed"),
+    (["transmissibility", "--freq", "-3"], "--freq '-3' is not allowed: a number >= 0 and <= 100000 Hz"),
+    (["transmissibility", "--freq", "inf"], "--freq 'inf' is not allowed"),
 ]
 
 
@@ -106,11 +103,11 @@ def test_errors_are_one_line_and_exit_2(capsys, argv, message):
 
 
 ARGPARSE_ERRORS = [
-    (["weighted", "--range", "mid"], "argument --range: invalid choice: 'mid'"),
+    (["weighted", "--range", "mid"], "--range 'mid' is not allowed: one of low, medium, high, all"),
     (["transmissibility"], "the following arguments are required: --freq"),
-    (["transmissibility", "--freq", "ten"], "argument --freq: invalid float value: 'ten'"),
+    (["transmissibility", "--freq", "ten"], "--freq 'ten' is not a number"),
     ([], "the following arguments are required: COMMAND"),
-    (["optimise"], "argument COMMAND: invalid choice: 'optimise'"),
+    (["optimise"], "COMMAND 'optimise' is not allowed: one of transmissibility"),
     (["screen", "--bogus"], "unrecognized arguments: --bogus"),
 ]
 

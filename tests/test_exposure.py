@@ -82,7 +82,7 @@ def _csv(tmp_path, text, name="data.csv"):
 
 
 def test_cli_exposure_json_contract(capsys, tmp_path):
-    t = np.arange(20000) / 2000.0
+    t = np.arange(50000) / 5000.0
     rows = "\n".join(f"{float(ti)!r},{float(4 * np.sin(2 * np.pi * 31.5 * ti))!r}" for ti in t)
     path = _csv(tmp_path, "time_s,acceleration_m_s2\n" + rows)
     code = main(["exposure", "--signal", path, "--at", "base", "--hours", "6", "--json"])
@@ -99,7 +99,7 @@ def test_cli_exposure_json_contract(capsys, tmp_path):
     code = main(["exposure", "--spectrum", spectrum])
     out, _ = capsys.readouterr()
     assert code == 0 and "a_hw" in out and "EU 2002/44/EC" in out
-    values = main(["exposure", "--signal", _csv(tmp_path, "acceleration_m_s2\n1\n2\n1\n0\n", "f.csv"), "--fs", "100"])
+    values = main(["exposure", "--signal", _csv(tmp_path, "acceleration_m_s2\n1\n2\n1\n0\n", "f.csv"), "--fs", "5000"])
     assert values == 0
     capsys.readouterr()
 
@@ -125,9 +125,8 @@ def test_cli_exposure_errors(capsys, tmp_path, argv, content, message):
 def test_cli_exposure_argument_conflicts(capsys, tmp_path):
     path = _csv(tmp_path, "time_s,acceleration_m_s2\n0,1\n0.1,2\n0.2,1\n")
     assert main(["exposure", "--signal", path, "--fs", "10"]) == 2
-    assert "do not give --fs as well" in capsys.readouterr().err
+    assert "--fs does not apply: --signal has a time_s column" in capsys.readouterr().err
     assert main(["exposure", "--signal", str(tmp_path / "missing.csv"), "--fs", "10"]) == 2
     assert "no such file" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
-        main(["exposure", "--signal", path, "--spectrum", path])
+    assert main(["exposure", "--signal", path, "--spectrum", path]) == 2
     assert "not allowed with argument" in capsys.readouterr().err

@@ -88,7 +88,7 @@ def test_singular_design_in_a_batch_is_named():
 
 
 @pytest.mark.parametrize("f, message", [
-    ([-1.0], "= -1.0 is not allowed: frequencies must be finite and >= 0 Hz"),
+    ([-1.0], "= -1.0 is not allowed: frequencies must be from 0 to 100000 Hz"),
     ([np.nan], "= nan is not allowed"),
     ([], "non-empty 1-D"),
     ([[1.0, 2.0]], "non-empty 1-D"),

@@ -76,9 +76,9 @@ def test_design_space_errors(bounds, message):
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"pop_size": 0}, "pop_size = 0 is not allowed: it must be an integer >= 2"),
+    ({"pop_size": 0}, "pop_size = 0 is not allowed: it must be a whole number from 2 to 10000"),
     ({"pop_size": -3}, "pop_size = -3"),
-    ({"n_generations": 0}, "n_generations = 0 is not allowed: it must be an integer >= 1"),
+    ({"n_generations": 0}, "n_generations = 0 is not allowed: it must be a whole number from 1 to 100000"),
     ({"checkpoint_every": 0}, "checkpoint_every = 0"),
     ({"seed": -1}, "seed = -1 is not allowed"),
     ({"pop_size": 10.5}, "pop_size = 10.5"),

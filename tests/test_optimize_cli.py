@@ -138,11 +138,12 @@ def test_config_file_sets_variables_ranges_and_settings(capsys, tmp_path):
     np.testing.assert_allclose(rows[0, 2:], [w.T_pw, w.T_fw], rtol=1e-12)
 
 
-def test_progress_is_quiet_off_a_terminal(capsys, tmp_path):
+def test_progress_off_a_terminal_is_plain_lines_and_quiet_silences_it(capsys, tmp_path):
     code, out, err = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3", "--out", tmp_path)
-    assert code == 0 and err == "" and "hypervolume" in out
+    assert code == 0 and "hypervolume" in out
+    assert err.splitlines()[-1].startswith("low: 3/3 generations, ") and "\r" not in err, err
     code, out, err = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3",
-                         "--out", tmp_path, "--quiet")
+                         "--out", tmp_path, "--quiet", "--overwrite")
     assert code == 0 and out == "" and err == ""
 
 
@@ -151,13 +152,25 @@ def test_progress_bar_draws_on_a_terminal():
 
     from avglove.progress import Progress
 
-    stream = io.StringIO()
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    stream = Terminal()
     bar = Progress(10, "low", "generations", enabled=True, stream=stream)
     bar.update(5)
     bar.close()
     assert "[###############...............] 5/10 generations" in stream.getvalue()
+    plain = io.StringIO()  # not a terminal: one line per stage, every interval_s, and at the end
+    bar = Progress(10, "reproduce", "steps", stream=plain, interval_s=3600)
+    for i, note in ((1, "modal"), (2, "modal"), (3, "sweeps"), (10, "report")):
+        bar.update(i, note)
+    bar.close()
+    lines = plain.getvalue().splitlines()
+    assert [line.split(",")[0] for line in lines] == ["reproduce: 1/10 steps", "reproduce: 3/10 steps",
+                                                      "reproduce: 10/10 steps"]
     silent = io.StringIO()
-    Progress(10, stream=silent).update(3)  # StringIO is not a terminal
+    Progress(10, enabled=False, stream=silent).update(3)
     assert silent.getvalue() == ""
 
 
@@ -178,13 +191,13 @@ ERRORS = [
     (lambda p: ["--config", _toml(p, "[ranges]\nx = [30, 20]")], "need 0 <= first <= last <= 43"),
     (lambda p: ["--config", _toml(p, "[reference_points]\nnope = [1, 1]")], "'nope' is not a range"),
     (lambda p: ["--config", p / "missing.toml"], "no such file"),
-    (lambda p: ["--pop", "0"], "pop_size = 0 is not allowed: it must be an integer >= 2"),
-    (lambda p: ["--pop", "-4"], "pop_size = -4 is not allowed"),
-    (lambda p: ["--generations", "0"], "n_generations = 0 is not allowed: it must be an integer >= 1"),
-    (lambda p: ["--generations", "-1"], "n_generations = -1"),
-    (lambda p: ["--seed", "-1"], "seed = -1 is not allowed"),
-    (lambda p: ["--checkpoint-every", "0"], "checkpoint_every = 0"),
-    (lambda p: ["--range", "middle"], "--range 'middle' is not a range; allowed: low, medium, high, all"),
+    (lambda p: ["--pop", "0"], "--pop '0' is not allowed: a whole number from 2 to 10000"),
+    (lambda p: ["--pop", "-4"], "--pop '-4' is not allowed"),
+    (lambda p: ["--generations", "0"], "--generations '0' is not allowed: a whole number from 1 to 100000"),
+    (lambda p: ["--generations", "-1"], "--generations '-1'"),
+    (lambda p: ["--seed", "-1"], "--seed '-1' is not allowed"),
+    (lambda p: ["--checkpoint-every", "0"], "--checkpoint-every '0' is not allowed"),
+    (lambda p: ["--range", "middle"], "--range 'middle' is not allowed: one of low, medium, high, all"),
 ]
 
 
@@ -213,11 +226,10 @@ def test_output_folder_that_cannot_be_written(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["optimize", "--pop", "many", "--out", "x"], "argument --pop: invalid int value: 'many'"),
+    (["optimize", "--pop", "many", "--out", "x"], "--pop 'many' is not a whole number"),
     (["optimize"], "the following arguments are required: --out"),
 ])
 def test_usage_errors(capsys, argv, message):
-    with pytest.raises(SystemExit) as info:
-        main(argv)
+    code = main(argv)
     _, err = capsys.readouterr()
-    assert info.value.code == 2 and message in err and err.count("\n") == 1
+    assert code == 2 and message in err and err.count("\n") == 1

@@ -73,14 +73,14 @@ def test_replace_tied_moves_partner_both_ways():
 @pytest.mark.parametrize(
     "changes, message",
     [
-        ({"m_g3": 0.0}, "m_g3 = 0.0 is outside its physical range: a mass must be > 0 kg"),
-        ({"m_0": -1.0}, "m_0 = -1.0 is outside its physical range: a mass must be > 0 kg"),
-        ({"k_4": -1.0}, "k_4 = -1.0 is outside its physical range: a stiffness must be >= 0 N/m"),
-        ({"c_s": -0.5}, "c_s = -0.5 is outside its physical range: a damping must be >= 0 N s/m"),
+        ({"m_g3": 0.0}, "m_g3 = 0.0 is outside its physical range: a mass must be > 0 and <= 10000 kg"),
+        ({"m_0": -1.0}, "m_0 = -1.0 is outside its physical range: a mass must be > 0 and <= 10000 kg"),
+        ({"k_4": -1.0}, "k_4 = -1.0 is outside its physical range: a stiffness must be >= 0 and <= 1e+15 N/m"),
+        ({"c_s": -0.5}, "c_s = -0.5 is outside its physical range: a damping must be >= 0 and <= 1e+12 N s/m"),
         ({"k_6": float("nan")}, "k_6 = nan is not finite"),
         ({"c_6": float("inf")}, "c_6 = inf is not finite"),
         ({"k_4": "stiff"}, "k_4 = 'stiff' is not a number"),
-        ({"k_44": 1.0}, "unknown parameter 'k_44' in replace(); did you mean k_4"),
+        ({"k_44": 1.0}, "unknown parameter 'k_44'; did you mean k_4"),
         ({"mg3": 1.0}, "unknown parameter 'mg3'"),
     ],
 )

@@ -77,7 +77,7 @@ def test_default_random_estimate_within_2_percent_from_10_to_500_hz(default_esti
 
 
 def test_cli_simulate_random_json_and_files(capsys, tmp_path):
-    code = main(["simulate", "random", "--duration", "8", "--seed", "4", "--json", "--out", str(tmp_path)])
+    code = main(["simulate", "random", "--duration", "8", "--seed", "4", "--json", "--quiet", "--out", str(tmp_path)])
     out, err = capsys.readouterr()
     assert code == 0 and err == ""
     data = json.loads(out)
@@ -90,10 +90,10 @@ def test_cli_simulate_random_json_and_files(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--fs", "2000"], "cannot resolve the band up to 1250.0 Hz"),
-    (["--duration", "1"], "too short for 1.25 Hz resolution"),
-    (["--band", "300", "100"], "band = (300.0, 100.0) Hz is not allowed"),
-    (["--psd", "-3"], "psd = -3.0 is not allowed"),
+    (["--fs", "2000"], "--fs 2000 is not allowed with --band up to 1250 Hz: need --fs > 2500 (Nyquist)"),
+    (["--duration", "1"], "--duration 1 is too short for --resolution 1.25: need at least"),
+    (["--band", "300", "100"], "--band 300 100 is not allowed: need LO < HI"),
+    (["--psd", "-3"], "--psd '-3' is not allowed: a number > 0 and <= 1e+06 (m/s^2)^2/Hz"),
     (["--set", "k_9=1"], "unknown parameter 'k_9'"),
 ])
 def test_cli_simulate_random_errors(capsys, tmp_path, argv, message):

@@ -160,10 +160,10 @@ def test_cli_robust_optimize_writes_and_resumes(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["optimize", "--statistic", "median", "--out", "x"], "statistic = 'median' is not allowed"),
-    (["evaluate", "--cv", "-1"], "cv = -1.0 is not allowed"),
-    (["evaluate", "--workers", "0"], "--workers 0 is not allowed"),
-    (["evaluate", "--subjects", "0", "--in-process"], "subjects = 0 is not allowed"),
+    (["optimize", "--statistic", "median", "--out", "x"], "--statistic 'median' is not allowed: mean or p0 ... p100"),
+    (["evaluate", "--cv", "-1"], "--cv '-1' is not allowed: a number >= 0 and <= 1"),
+    (["evaluate", "--workers", "0"], "--workers '0' is not allowed: a whole number from 1 to 64"),
+    (["evaluate", "--subjects", "0", "--in-process"], "--subjects '0' is not allowed: a whole number from 1 to 1000000"),
 ])
 def test_cli_robust_errors(capsys, argv, message):
     code = main(["robust", *argv])

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from .core.parameters import GEL_GLOVE, Parameters
-from .errors import ConfigError
+from .errors import ConfigError, ParameterError
 
 __all__ = [
     "parse_assignments",
@@ -178,8 +178,17 @@ def parameters_from(
     Only the named parameters change (no ties). Unknown names and values out
     of range raise :class:`~avglove.errors.ParameterError`.
     """
-    changes: dict[str, Any] = {}
+    params = base
     if config is not None:
-        changes.update(read_parameter_file(config))
-    changes.update(parse_assignments(assignments))
-    return base.replace(**changes)
+        try:
+            params = params.replace(**read_parameter_file(config))
+        except ParameterError as error:
+            raise ParameterError(f"--config {str(config)!r}: {error}") from None
+    items = list(assignments)
+    typed = {item.partition("=")[0].strip(): item.strip() for item in items}
+    for name, value in parse_assignments(items).items():
+        try:
+            params = params.replace(**{name: value})
+        except ParameterError as error:
+            raise ParameterError(f"--set {typed[name]}: {error}") from None
+    return params

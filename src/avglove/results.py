@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["TabularResult", "flat_table", "write_csv", "atomic_write_bytes", "atomic_write_text", "to_pandas", "jsonable", "scalar_or_array"]
+__all__ = ["TabularResult", "flat_table", "write_csv", "atomic_write_bytes", "atomic_write_text", "remove_partial_writes", "to_pandas", "jsonable", "scalar_or_array"]
 
 
 def flat_table(
@@ -58,6 +58,31 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def remove_partial_writes(folder: str | os.PathLike[str]) -> list[Path]:
+    """Remove what interrupted atomic writes left in ``folder`` (their ``.NAME.*.tmp`` files).
+
+    A run killed between creating a temporary file and renaming it leaves
+    such a file; resuming calls this first. Returns the paths removed.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> _ = (folder / ".summary.json.x1y2.tmp").write_text("partial")
+    >>> [p.name for p in remove_partial_writes(folder)]
+    ['.summary.json.x1y2.tmp']
+    """
+    target = Path(folder)
+    if not target.is_dir():
+        return []
+    removed = []
+    for path in sorted(target.glob(".*.tmp")):
+        if path.is_file():
+            path.unlink(missing_ok=True)
+            removed.append(path)
+    return removed
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:

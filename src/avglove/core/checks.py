@@ -8,11 +8,14 @@ import numpy as np
 
 from ..errors import AvgloveError, FrequencyError
 
-__all__ = ["as_frequencies_hz", "as_positive_float"]
+__all__ = ["as_frequencies_hz", "as_positive_float", "MAX_FREQUENCY_HZ"]
+
+MAX_FREQUENCY_HZ = 1e5
+"""The highest frequency accepted (Hz): 80 times the top of the W_h band, far past the lumped model's range."""
 
 
 def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:
-    """Return ``f_hz`` as a 1-D float array of finite frequencies >= 0 Hz.
+    """Return ``f_hz`` as a 1-D float array of finite frequencies from 0 to :data:`MAX_FREQUENCY_HZ`.
 
     Raises
     ------
@@ -26,9 +29,10 @@ def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:
     array = np.atleast_1d(array)
     if array.ndim != 1 or array.size == 0:
         raise FrequencyError(f"{name} must be a non-empty 1-D list of frequencies; got shape {array.shape}")
-    bad = ~np.isfinite(array) | (array < 0)
+    bad = ~np.isfinite(array) | (array < 0) | (array > MAX_FREQUENCY_HZ)
     if np.any(bad):
-        raise FrequencyError(f"{name} = {float(array[bad][0])!r} is not allowed: frequencies must be finite and >= 0 Hz")
+        raise FrequencyError(f"{name} = {float(array[bad][0])!r} is not allowed: frequencies must be "
+                             f"from 0 to {MAX_FREQUENCY_HZ:g} Hz")
     return array
 
 

@@ -8,7 +8,9 @@ named parameters, or :meth:`Parameters.replace_tied`, which also moves the
 partners of the thesis's Sec. 4.1 ties (``m_g2 = m_g1`` ...).
 
 Validation raises :class:`~avglove.errors.ParameterError`: masses must be
-finite and > 0, stiffness and damping finite and >= 0, names must be known.
+finite and > 0, stiffness and damping finite and >= 0, names must be known,
+and no value may exceed :data:`PHYSICAL_MAX` (a ceiling far above any hand,
+glove or wheel, below which every solve stays finite in double precision).
 """
 
 from __future__ import annotations
@@ -33,9 +35,13 @@ __all__ = [
     "GLOVE_NAMES",
     "parameter_kind",
     "parameter_unit",
+    "PHYSICAL_MAX",
 ]
 
 _UNITS = {"mass": "kg", "stiffness": "N/m", "damping": "N s/m"}
+
+PHYSICAL_MAX = {"mass": 1e4, "stiffness": 1e15, "damping": 1e12}
+"""The largest value of each kind accepted: 10 t, 1e15 N/m, 1e12 N s/m."""
 
 
 def _p(kind: str, doc: str) -> Any:
@@ -142,7 +148,7 @@ class Parameters:
         return PARAMETER_NAMES
 
     def __getitem__(self, name: str) -> Any:
-        _check_name(name, "name")
+        _check_name(name)
         return getattr(self, name)
 
     def __iter__(self) -> Iterator[str]:
@@ -188,7 +194,7 @@ class Parameters:
         0.0651
         """
         for name in changes:
-            _check_name(name, "replace()")
+            _check_name(name)
         return dataclasses.replace(self, **changes)
 
     def replace_tied(self, **changes: Any) -> Parameters:
@@ -206,7 +212,7 @@ class Parameters:
         (100000.0, 100000.0)
         """
         for name in changes:
-            _check_name(name, "replace_tied()")
+            _check_name(name)
         expanded = dict(changes)
         for name, value in changes.items():
             for member in _tie_group(name):
@@ -232,12 +238,13 @@ def _checked_value(name: str, value: Any) -> Any:
         raise ParameterError(f"{name} = {value!r} is not a number") from None
     if not np.all(np.isfinite(array)):
         raise ParameterError(f"{name} = {_show(array)} is not finite; a {kind} must be finite")
+    ceiling = PHYSICAL_MAX[kind]
     if kind == "mass":
-        bad = array <= 0
-        allowed = "> 0 kg"
+        bad = (array <= 0) | (array > ceiling)
+        allowed = f"> 0 and <= {ceiling:g} kg"
     else:
-        bad = array < 0
-        allowed = f">= 0 {_UNITS[kind]}"
+        bad = (array < 0) | (array > ceiling)
+        allowed = f">= 0 and <= {ceiling:g} {_UNITS[kind]}"
     if np.any(bad):
         shown = _show(array[bad].flat[0]) if array.ndim else _show(array)
         raise ParameterError(f"{name} = {shown} is outside its physical range: a {kind} must be {allowed}")
@@ -254,11 +261,11 @@ def _show(value: Any) -> str:
     return f"array of shape {array.shape}"
 
 
-def _check_name(name: str, where: str) -> None:
+def _check_name(name: str) -> None:
     if name not in _KINDS:
         close = difflib.get_close_matches(name, PARAMETER_NAMES, n=3)
-        hint = f"; did you mean {', '.join(close)}?" if close else "; see Parameters.names()"
-        raise ParameterError(f"unknown parameter {name!r} in {where}{hint}")
+        hint = f"; did you mean {', '.join(close)}?" if close else f"; the names are the thesis's symbols, {PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]}"
+        raise ParameterError(f"unknown parameter {name!r}{hint}")
 
 
 def parameter_kind(name: str) -> str:
@@ -269,7 +276,7 @@ def parameter_kind(name: str) -> str:
     >>> parameter_kind("c_7")
     'damping'
     """
-    _check_name(name, "parameter_kind()")
+    _check_name(name)
     return _KINDS[name]
 
 

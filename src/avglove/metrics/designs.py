@@ -118,6 +118,7 @@ def evaluate_designs(
     responses: bool = False,
     backend: str = "auto",
     chunk_size: int = 20000,
+    check_finite: bool = True,
 ) -> DesignEvaluation:
     """Evaluate ``T_pw`` and ``T_fw`` for every row of ``X`` over a band range.
 
@@ -144,6 +145,8 @@ def evaluate_designs(
         ``"auto"`` uses numba when it is installed.
     chunk_size : int, default 20000
         Designs per chunk: memory stays bounded for any N.
+    check_finite : bool, default True
+        Raise where a response is not finite; ``False`` returns NaN or inf there.
 
     Returns
     -------
@@ -184,8 +187,9 @@ def evaluate_designs(
     else:
         h = harmonic_response(UNGLOVED.assemble(base), f)
         reference = np.array([[np.sum(gain * np.abs(h.dof(s)) ** 2) for s in SITES]])
-    T = np.sqrt(gloved / reference)
-    if not np.all(np.isfinite(T)):
+    with np.errstate(all="ignore"):
+        T = np.sqrt(gloved / reference)
+    if check_finite and not np.all(np.isfinite(T)):
         i = int(np.argmax(~np.all(np.isfinite(T), axis=1)))
         raise SingularSystemError(f"design row {i} gives a non-finite response (a singular system)")
     return DesignEvaluation(

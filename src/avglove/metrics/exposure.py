@@ -36,6 +36,7 @@ from .weighting import wh_weighting
 __all__ = [
     "ACTION_VALUE",
     "LIMIT_VALUE",
+    "MIN_SIGNAL_RATE_HZ",
     "Exposure",
     "ExposureResult",
     "weighted_rms_spectrum",
@@ -49,6 +50,8 @@ ACTION_VALUE = 2.5
 """Directive 2002/44/EC daily exposure action value A(8), m/s^2."""
 LIMIT_VALUE = 5.0
 """Directive 2002/44/EC daily exposure limit value A(8), m/s^2."""
+MIN_SIGNAL_RATE_HZ = 2500.0
+"""The lowest sample rate of an acceleration record (Hz): W_h weights content up to 1250 Hz."""
 
 _PLACES = ("handle", "base")
 _CHUNK = 20000
@@ -202,6 +205,7 @@ def predict_exposure(
     t_s: Any = None,
     at: str = "handle",
     hours: float = 8.0,
+    option: str = "signal",
 ) -> ExposureResult:
     """Predict ``a_hw`` and ``A(8)`` at the handle, palm and fingers, without and with the glove.
 
@@ -218,6 +222,13 @@ def predict_exposure(
         Where it was measured: the steering wheel or the column base.
     hours : float, default 8
         Daily exposure duration (h).
+    option : str, default "signal"
+        How messages name the record.
+
+    Raises
+    ------
+    AvgloveError
+        For a record sampled below :data:`MIN_SIGNAL_RATE_HZ`, bad values or times.
 
     Returns
     -------
@@ -245,6 +256,9 @@ def predict_exposure(
             raise AvgloveError("the acceleration record must be 1-D, at least 2 samples, finite")
         t = as_uniform_time(t_s, fs_hz, a.size)
         fs = (t.size - 1) / (t[-1] - t[0])
+        if not fs >= MIN_SIGNAL_RATE_HZ * (1 - 1e-9):
+            raise AvgloveError(f"{option} is sampled at {fs:.6g} Hz: W_h weights content up to 1250 Hz, "
+                               f"so it needs a sample rate >= {MIN_SIGNAL_RATE_HZ:g} Hz")
         f = np.fft.rfftfreq(a.size, 1 / fs)
         A = np.fft.rfft(a)
         ratios = _transfer(params, f, at)

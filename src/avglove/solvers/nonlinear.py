@@ -212,6 +212,12 @@ def continue_branch(
     Returns
     -------
     HBBranch
+
+    Raises
+    ------
+    AvgloveError
+        If the start does not converge, the continuation stalls, turns back
+        below half the start frequency, or uses ``max_points`` before ``f_stop_hz``.
     """
     if not (0 < f_start_hz < f_stop_hz):
         raise AvgloveError(f"frequencies ({f_start_hz!r}, {f_stop_hz!r}) Hz: need 0 < start < stop")
@@ -251,11 +257,17 @@ def continue_branch(
             h /= 2
             if h < 1e-8:
                 raise AvgloveError(f"continuation stalled near {w / (2 * np.pi):.6g} Hz")
+        if not wn > 0.5 * w0:
+            raise AvgloveError(f"the branch turns back below {f_start_hz!r} Hz (to {wn / (2 * np.pi):.4g} Hz): "
+                               "start the range lower or narrow it")
         y, w = yn, wn
         points_y.append(y)
         points_w.append(w)
         tangent_prev = t
         h = min(h * (1.5 if iterations <= 3 else 1.0 if iterations <= 6 else 0.5), max_step)
+    if w < w1:
+        raise AvgloveError(f"continuation used its {max_points} points and stopped at {w / (2 * np.pi):.6g} Hz "
+                           f"before {f_stop_hz!r} Hz: narrow the frequency range")
     Y = np.array(points_y)
     W = np.array(points_w)
     n = model.n_dof

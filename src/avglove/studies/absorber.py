@@ -58,9 +58,31 @@ __all__ = [
     "absorber_space",
     "AbsorberBenefit",
     "absorber_benefit",
+    "ABSORBER_LIMITS",
 ]
 
 ABSORBER_KINDS = {"m_a": "mass", "k_a": "stiffness", "c_a": "damping", "b_a": "damping"}
+
+def _tuning_limits() -> tuple[float, float]:
+    from ..metrics.weighting import RANGES, band_centre_hz
+
+    first = min(b[0] for b in RANGES.values())
+    last = max(b[-1] for b in RANGES.values())
+    return float(band_centre_hz(first)) / 2, float(band_centre_hz(last)) * 2
+
+
+ABSORBER_LIMITS: dict[str, tuple[float, float]] = {
+    "mass_ratio": (1e-3, 1.0),
+    "f_a_hz": _tuning_limits(),
+    "zeta_a": (0.01, 0.5),
+    "inertance_ratio": (0.0, 0.5),
+}
+"""The widest absorber a design may have, as the optimizer bounds it (any range):
+mass ratio ``m_a / m_H`` up to 1 (:func:`absorber_space` caps it lower by
+``max_mass_ratio``), tuning frequency from half the lowest range's first band
+centre to twice the highest range's last (Hz), damping ratio, inertance ratio
+``b_a / m_H``."""
+
 _EXTRA_VARIABLES = {"mass_ratio": "positive", "f_a_hz": "positive", "zeta_a": "positive",
                     "inertance_ratio": "nonnegative"}
 
@@ -156,13 +178,16 @@ def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_r
     from ..metrics.weighting import band_centre_hz
 
     lo, hi = band_centre_hz(np.asarray(range_bands)[[0, -1]])
+    least, most = ABSORBER_LIMITS["mass_ratio"]
+    if not least < max_mass_ratio <= most:
+        raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}")
     bounds: dict[str, tuple[float, float]] = {
-        "mass_ratio": (1e-3, float(max_mass_ratio)),
+        "mass_ratio": (least, float(max_mass_ratio)),
         "f_a_hz": (float(lo) / 2, float(hi) * 2),
-        "zeta_a": (0.01, 0.5),
+        "zeta_a": ABSORBER_LIMITS["zeta_a"],
     }
     if inerter:
-        bounds["inertance_ratio"] = (0.0, 0.5)
+        bounds["inertance_ratio"] = ABSORBER_LIMITS["inertance_ratio"]
     names = list(bounds)
     lower = [b[0] for b in bounds.values()]
     upper = [b[1] for b in bounds.values()]
@@ -241,8 +266,9 @@ def absorber_benefit(range_name: str, settings: OptimizationSettings | None = No
                      inerter: bool = False, max_mass_ratio: float = 0.1) -> AbsorberBenefit:
     """Optimize the glove alone, the absorber alone and both, for one named range (default settings)."""
     settings = settings if settings is not None else OptimizationSettings()
-    if not 0 < max_mass_ratio <= 1:
-        raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need 0 < ratio <= 1")
+    least, most = ABSORBER_LIMITS["mass_ratio"]
+    if not least < max_mass_ratio <= most:
+        raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}")
     reference = REFERENCE_POINTS.get(range_name, DEFAULT_REFERENCE_POINT)
     glove = run_nsga2(GloveProblem(range_name), settings, range_name=range_name)
     alone = run_nsga2(AbsorberProblem(range_name, inerter=inerter, max_mass_ratio=max_mass_ratio), settings,

@@ -56,6 +56,7 @@ __all__ = [
     "GloveProblem",
     "OptimizationSettings",
     "OptimizationResult",
+    "LIMITS",
     "REFERENCE_POINTS",
     "DEFAULT_REFERENCE_POINT",
     "choose_sets",
@@ -236,6 +237,15 @@ class GloveProblem(Problem):
         }
 
 
+LIMITS: dict[str, tuple[int, int]] = {
+    "pop_size": (2, 10_000),
+    "n_generations": (1, 100_000),
+    "seed": (0, 2**63 - 1),
+    "checkpoint_every": (1, 100_000),
+}
+"""The allowed range of each :class:`OptimizationSettings` field (inclusive)."""
+
+
 @dataclass(frozen=True)
 class OptimizationSettings:
     """NSGA-II settings.
@@ -243,9 +253,9 @@ class OptimizationSettings:
     Attributes
     ----------
     pop_size : int, default 100
-        Population size (>= 2).
+        Population size (2 to 10,000; :data:`LIMITS`).
     n_generations : int, default 250
-        Generations, the initial population counting as the first (>= 1).
+        Generations, the initial population counting as the first (1 to 100,000).
     seed : int, default 1
         Seed of the run; each range draws from its own generator
         (:func:`range_generator`).
@@ -259,12 +269,11 @@ class OptimizationSettings:
     checkpoint_every: int = 10
 
     def __post_init__(self) -> None:
-        for name, least in (("pop_size", 2), ("n_generations", 1), ("checkpoint_every", 1)):
+        for name, (least, most) in LIMITS.items():
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-                raise AvgloveError(f"{name} = {value!r} is not allowed: it must be an integer >= {least}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
-            raise AvgloveError(f"seed = {self.seed!r} is not allowed: it must be an integer >= 0")
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not least <= value <= most:
+                raise AvgloveError(f"{name} = {value!r} is not allowed: it must be a whole number from "
+                                   f"{least} to {most}")
 
     def as_dict(self) -> dict[str, int]:
         return {f.name: int(getattr(self, f.name)) for f in dataclasses.fields(self)}
@@ -536,7 +545,7 @@ def run_nsga2(
     while algorithm.has_next():
         algorithm.next()
         archive.add(algorithm.off.get("X"), algorithm.off.get("F"))
-        generation = int(algorithm.n_gen)
+        generation = int(algorithm.n_gen) - 1  # pymoo's n_gen counts the generation to come
         if path is not None and (generation % settings.checkpoint_every == 0) and algorithm.has_next():
             state = {"fingerprint": fingerprint, "algorithm": algorithm, "archive": archive,
                      "wall_time_s": spent + time.perf_counter() - start}

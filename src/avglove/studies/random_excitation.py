@@ -95,14 +95,17 @@ class RandomTransmissibility(TabularResult):
         return out
 
     def worst_error(self, f_min_hz: float = 10.0, f_max_hz: float = 500.0, min_coherence: float = 0.99) -> float:
-        """Largest ``|estimated / analytical - 1|`` over both sites where coherence exceeds the threshold."""
-        worst = 0.0
+        """Largest ``|estimated / analytical - 1|`` over both sites where coherence exceeds the threshold.
+
+        NaN where no frequency in the range has that coherence.
+        """
+        worst = float("nan")
         inside = (self.frequency_hz >= f_min_hz) & (self.frequency_hz <= f_max_hz)
         for site in SITES:
             r = self.site(site)
             use = inside & (r.coherence > min_coherence)
             if np.any(use):
-                worst = max(worst, float(np.max(np.abs(r.estimated[use] / r.analytical[use] - 1))))
+                worst = float(np.fmax(worst, np.max(np.abs(r.estimated[use] / r.analytical[use] - 1))))
         return worst
 
     def plot(self) -> Any:

@@ -42,6 +42,7 @@ __all__ = [
     "Subjects",
     "lognormal_subjects",
     "subjects_from_csv",
+    "check_subjects",
     "PopulationResult",
     "evaluate_rows",
     "evaluate_population",
@@ -131,6 +132,27 @@ def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subject
     n = len(next(iter(columns.values())))
     values = np.column_stack([columns.get(name, np.full(n, base[name])) for name in HAND_ARM_NAMES])
     return Subjects(HAND_ARM_NAMES, values)
+
+
+def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: str = "subject") -> None:
+    """Check that the gel glove's response is finite for every subject, before any long run.
+
+    Raises
+    ------
+    AvgloveError
+        Naming the first subject (1-based, as ``where`` counts them) whose
+        hand-arm parameters give a non-finite or singular response.
+    """
+    names = list(subjects.names)
+    for bands in RANGES.values():
+        T = evaluate_designs(subjects.values, names, bands, base=base, check_finite=False)
+        ok = np.isfinite(T.T_pw) & np.isfinite(T.T_fw)
+        if not np.all(ok):
+            i = int(np.argmin(ok))
+            shown = ", ".join(f"{n} = {subjects.values[i, j]:.6g}" for j, n in enumerate(names)
+                              if subjects.values[i, j] != base[n])
+            raise AvgloveError(f"{where} {i + 1} gives a non-finite response ({shown or 'nominal values'}): "
+                               "check its hand-arm parameters")
 
 
 def _chunk(args: tuple[np.ndarray, Sequence[str], Subjects, tuple[int, int], Mapping[str, float], int, int]) -> np.ndarray:

@@ -31,7 +31,7 @@ from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
 from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
-from ..results import atomic_write_text, write_csv
+from ..results import atomic_write_text, remove_partial_writes, write_csv
 from .optimization import (
     DEFAULT_REFERENCE_POINT,
     REFERENCE_POINTS,
@@ -110,7 +110,7 @@ def plan_ranges(
     elif selected in ranges:
         names = [selected]
     else:
-        raise AvgloveError(f"--range {selected!r} is not a range; allowed: {', '.join([*ranges, 'all'])}")
+        raise AvgloveError(f"--range {selected!r} is not allowed: one of {', '.join([*ranges, 'all'])}")
     space = space if space is not None else DesignSpace.thesis()
     jobs = []
     for name in names:
@@ -120,24 +120,50 @@ def plan_ranges(
     return jobs
 
 
-def check_output_dir(path: str | os.PathLike[str]) -> Path:
-    """Check that ``path`` is, or can be made, a writable folder; create nothing.
+def check_output_dir(path: str | os.PathLike[str], option: str = "--out") -> Path:
+    """Check that ``path`` is, or can be made, a writable folder; leave nothing behind.
+
+    The folders missing below the nearest existing one are made and a file
+    is created in the deepest, then all of it is removed again: what the
+    operating system refuses (no such device, a read-only or virtual file
+    system, a name too long) is found here, before any work.
 
     Raises
     ------
     AvgloveError
         Naming the path and why it cannot be written.
     """
-    target = Path(path)
+    import tempfile
+
+    text = os.fspath(path)
+    if not text or "\0" in text:
+        raise AvgloveError(f"{option} {text!r} is not allowed: give a folder name")
+    target = Path(text)
     if target.exists() and not target.is_dir():
-        raise AvgloveError(f"--out {str(target)!r} exists and is not a folder")
-    ancestor = target
-    while not ancestor.exists():
-        ancestor = ancestor.parent
-    if not ancestor.is_dir():
-        raise AvgloveError(f"--out {str(target)!r} cannot be created: {str(ancestor)!r} is not a folder")
-    if not os.access(ancestor, os.W_OK | os.X_OK):
-        raise AvgloveError(f"--out {str(target)!r} cannot be written: {str(ancestor)!r} is not writable")
+        raise AvgloveError(f"{option} {text!r} exists and is not a folder")
+    made: list[Path] = []
+    try:
+        missing = []
+        ancestor = target
+        while not ancestor.exists():
+            missing.append(ancestor)
+            ancestor = ancestor.parent
+        if not ancestor.is_dir():
+            raise AvgloveError(f"{option} {text!r} cannot be created: {str(ancestor)!r} is not a folder")
+        for folder in reversed(missing):
+            folder.mkdir()
+            made.append(folder)
+        fd, probe = tempfile.mkstemp(prefix=".avglove-probe.", dir=target)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as error:
+        raise AvgloveError(f"{option} {text!r} cannot be written: {error.strerror or error}") from None
+    finally:
+        for folder in reversed(made):
+            try:
+                folder.rmdir()
+            except OSError:
+                pass
     return target
 
 
@@ -167,6 +193,7 @@ def run_range(
     folder = out / job.name
     fingerprint = job.fingerprint
     if resume:
+        remove_partial_writes(folder)
         done = _completed(folder, fingerprint)
         if done is not None:
             return done, True

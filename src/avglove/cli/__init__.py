@@ -1,0 +1,198 @@
+"""The ``avglove`` command line: one module per command, one contract for all.
+
+Every command either exits 0 with complete output (a table, or with
+``--json`` JSON that parses with NaN and Infinity forbidden; files written
+atomically), or prints one line on stderr naming the option as typed, its
+value and what is allowed, exits 2 and leaves nothing new on disk. An
+interruption (Ctrl-C) exits 130 and keeps checkpoints for ``--resume``.
+
+Each command module declares a :class:`~avglove.cli._common.Command`: its
+options (``add_arguments``) and its work (``run``); the options every command
+shares (parameters, output folder, JSON, quiet) are declared once in
+:mod:`avglove.cli._common`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from .. import __version__
+from ..errors import AvgloveError
+from . import (
+    absorber,
+    compare,
+    exposure,
+    optimize,
+    reproduce,
+    robust,
+    screen,
+    serve,
+    simulate,
+    transmissibility,
+    weighted,
+)
+from ._common import EXIT_USAGE, Command, Parser
+
+__all__ = ["main", "build_parser", "COMMANDS", "EXIT_USAGE", "EXIT_INTERNAL", "EXIT_INTERRUPTED"]
+
+EXIT_INTERNAL = 1
+EXIT_INTERRUPTED = 130
+
+COMMANDS: dict[str, Command | tuple[str, str, dict[str, Command]]] = {
+    "transmissibility": transmissibility.COMMAND,
+    "weighted": weighted.COMMAND,
+    "screen": screen.COMMAND,
+    "optimize": optimize.COMMAND,
+    "simulate": ("simulation", "time simulation of the models under base excitation",
+                 {"random": simulate.COMMAND}),
+    "exposure": exposure.COMMAND,
+    "compare": compare.COMMAND,
+    "absorber": absorber.COMMAND,
+    "robust": ("mode", "glove design across hand-arm variability (populations of subjects), optionally on Dask",
+               {"evaluate": robust.EVALUATE, "optimize": robust.OPTIMIZE}),
+    "serve": serve.COMMAND,
+    "reproduce": reproduce.COMMAND,
+}
+"""Every command by name; a group (``simulate``, ``robust``) is ``(dest, help, {name: Command})``."""
+
+
+def _add(commands: Any, command: Command, prog: str) -> None:
+    parser = commands.add_parser(command.name, help=command.help, description=command.description)
+    command.add_arguments(parser)
+    parser.set_defaults(_command=command, _label=f"{prog} {command.name}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the ``avglove`` argument parser, built from every command's own declarations."""
+    parser = Parser(
+        prog="avglove",
+        description="Analyse anti-vibration gloves on a base-excited steering wheel "
+        "(Dong et al. hand-arm model, 4 DOF without and 6 DOF with a glove).",
+    )
+    parser.add_argument("--version", action="version", version=f"avglove {__version__}",
+                        help="print the version and exit")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for name, entry in COMMANDS.items():
+        if isinstance(entry, Command):
+            _add(commands, entry, "avglove")
+            continue
+        dest, help_text, members = entry
+        group = commands.add_parser(name, help=help_text, description=help_text)
+        kinds = group.add_subparsers(dest=dest, metavar=dest.upper(), required=True)
+        for command in members.values():
+            _add(kinds, command, f"avglove {name}")
+    return parser
+
+
+def _one_line(error: BaseException) -> str:
+    return " ".join(str(error).split()) or type(error).__name__
+
+
+def _non_finite(data: Any, path: str = "") -> str | None:
+    """The first place in ``data`` holding NaN or an infinity, as ``a.b[3]``; None if there is none."""
+    if isinstance(data, float):
+        return None if math.isfinite(data) else (path or "the result")
+    if isinstance(data, dict):
+        for key, value in data.items():
+            found = _non_finite(value, f"{path}.{key}" if path else str(key))
+            if found:
+                return found
+    elif isinstance(data, (list, tuple)):
+        for i, value in enumerate(data):
+            found = _non_finite(value, f"{path}[{i}]")
+            if found:
+                return found
+    return None
+
+
+class _NewFiles:
+    """What a run adds under ``--out``: removed again when the run fails, so nothing new is left."""
+
+    def __init__(self, out: str | None) -> None:
+        self.root = Path(out) if out else None
+        self.before: set[Path] | None = None
+        if self.root is not None and self.root.is_dir():
+            self.before = set(self._walk())
+
+    def _walk(self) -> list[Path]:
+        found: list[Path] = []
+        for folder, dirs, files in os.walk(self.root or "."):
+            base = Path(folder)
+            found += [base / d for d in dirs] + [base / f for f in files]
+        return found
+
+    def remove(self) -> None:
+        if self.root is None or not self.root.exists() or not self.root.is_dir():
+            return
+        before = self.before or set()
+        added = [p for p in self._walk() if p not in before]
+        for path in sorted(added, key=lambda p: len(p.parts), reverse=True):
+            try:
+                path.rmdir() if path.is_dir() and not path.is_symlink() else path.unlink()
+            except OSError:
+                pass
+        if self.before is None:
+            try:
+                self.root.rmdir()
+            except OSError:
+                pass
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``avglove`` command line; return the exit code (0, 2 for a usage error, 130 interrupted).
+
+    Examples
+    --------
+    >>> main(["weighted", "--range", "nope"])
+    2
+    """
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as stop:
+        return stop.code if isinstance(stop.code, int) else EXIT_USAGE
+    command: Command = args._command
+    label: str = args._label
+    files = _NewFiles(getattr(args, "out", None))
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            data, text = command.run(args)
+        where = _non_finite(data)
+        if where is not None:
+            raise AvgloveError(f"{where} is not finite for these inputs: the model is singular or overflows there")
+        payload = json.dumps(data, indent=2, allow_nan=False) if args.json else None
+    except AvgloveError as error:
+        files.remove()
+        print(f"{label}: error: {_one_line(error)}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        hint = "; the last checkpoint is kept: rerun with --resume" if hasattr(args, "resume") else ""
+        print(f"\n{label}: interrupted{hint}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except OSError as error:
+        files.remove()
+        name = f" {str(error.filename)!r}" if error.filename else ""
+        print(f"{label}: error:{name} {error.strerror or _one_line(error)}", file=sys.stderr)
+        return EXIT_USAGE
+    except Exception as error:  # noqa: BLE001 - the contract: never a traceback
+        files.remove()
+        if os.environ.get("AVGLOVE_DEBUG"):
+            raise
+        print(f"{label}: internal error: {type(error).__name__}: {_one_line(error)[:300]} "
+              "(a bug: please report it with the command line; AVGLOVE_DEBUG=1 shows the traceback)",
+              file=sys.stderr)
+        return EXIT_INTERNAL
+    if payload is not None:
+        print(payload)
+    elif text and not args.quiet:
+        print(text)
+    return 0

@@ -1,0 +1,262 @@
+"""What every ``avglove`` command shares: the parser class, typed options, shared options, tables.
+
+Option values are checked by the ``type`` callables below, so that every
+mistake is reported by argparse as one line naming the option as typed, the
+value and what is allowed (:class:`Parser` rewrites argparse's wording into
+that one style).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import re
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..errors import AvgloveError
+
+__all__ = [
+    "EXIT_USAGE",
+    "Command",
+    "Parser",
+    "real",
+    "integer",
+    "choice",
+    "add_parameter_options",
+    "add_output_options",
+    "add_report_options",
+    "parameters",
+    "output_folder",
+    "table",
+    "given",
+    "refuse_with",
+]
+
+EXIT_USAGE = 2
+
+
+@dataclass(frozen=True)
+class Command:
+    """One subcommand: its name, one-line help, description, option declarations and run function.
+
+    ``run(args)`` returns ``(data, text)``: ``data`` is printed as JSON with
+    ``--json``, ``text`` otherwise. ``finished`` lists glob patterns (relative
+    to ``--out``) whose presence marks a folder holding a previous run.
+    """
+
+    name: str
+    help: str
+    description: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], tuple[Any, str]]
+    finished: tuple[str, ...] = ()
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line on stderr and exit code 2.
+
+    Abbreviated options are refused (``--tun`` is not ``--tuning-hz``), so the
+    option named in a message is the one the user typed.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        message = re.sub(r"^argument ([^:]+): ", r"\1 ", message)
+        choices = re.search(r"invalid choice: (.*) \(choose from (.*)\)$", message)
+        if choices:
+            allowed = ", ".join(v.strip(" '") for v in choices.group(2).split(","))
+            message = message[: choices.start()] + f"{choices.group(1)} is not allowed: one of {allowed}"
+        message = " ".join(message.split())
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def _show(text: str) -> str:
+    return repr(text)
+
+
+def real(
+    low: float | None = None,
+    high: float | None = None,
+    *,
+    unit: str = "",
+    low_open: bool = False,
+    high_open: bool = False,
+) -> Callable[[str], float]:
+    """An option type: a finite number within ``[low, high]`` (ends open where asked).
+
+    Examples
+    --------
+    >>> check = real(0, 1250, unit="Hz", low_open=True)
+    >>> check("10")
+    10.0
+    >>> check("0")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: '0' is not allowed: a number > 0 and <= 1250 Hz
+    """
+    parts = []
+    if low is not None:
+        parts.append(f"{'>' if low_open else '>='} {low:g}")
+    if high is not None:
+        parts.append(f"{'<' if high_open else '<='} {high:g}")
+    allowed = "a number" + (" " + " and ".join(parts) if parts else "") + (f" {unit}" if unit else "")
+
+    def check(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{_show(text)} is not a number") from None
+        bad = not math.isfinite(value)
+        if low is not None:
+            bad |= value <= low if low_open else value < low
+        if high is not None:
+            bad |= value >= high if high_open else value > high
+        if bad:
+            raise argparse.ArgumentTypeError(f"{_show(text)} is not allowed: {allowed}")
+        return value
+
+    check.__name__ = "number"
+    return check
+
+
+def integer(low: int, high: int) -> Callable[[str], int]:
+    """An option type: a whole number from ``low`` to ``high``.
+
+    Examples
+    --------
+    >>> integer(2, 10)("4")
+    4
+    """
+    allowed = f"a whole number from {low} to {high}"
+
+    def check(text: str) -> int:
+        try:
+            value = int(text.strip())
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{_show(text)} is not a whole number") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{_show(text)} is not allowed: {allowed}")
+        return value
+
+    check.__name__ = "integer"
+    return check
+
+
+def choice(*values: str) -> Callable[[str], str]:
+    """An option type: one of ``values``, reported in the same style as every other option.
+
+    Examples
+    --------
+    >>> choice("low", "high")("low")
+    'low'
+    """
+    allowed = "one of " + ", ".join(values)
+
+    def check(text: str) -> str:
+        if text not in values:
+            raise argparse.ArgumentTypeError(f"{_show(text)} is not allowed: {allowed}")
+        return text
+
+    check.__name__ = "choice"
+    return check
+
+
+def add_parameter_options(parser: argparse.ArgumentParser) -> None:
+    """``--set NAME=VALUE ...`` and ``--config FILE``: the parameter set used."""
+    parser.add_argument(
+        "--set", dest="assignments", nargs="+", action="extend", default=[], metavar="NAME=VALUE",
+        help="change parameters of the gel-glove preset (Table 4.1), SI units (kg, N/m, N s/m), "
+             "e.g. --set m_g3=0.1302 k_4=1000 (default: none)",
+    )
+    parser.add_argument(
+        "--config", metavar="FILE",
+        help="TOML file of NAME = value parameter pairs, applied before --set (default: none)",
+    )
+
+
+def add_output_options(parser: argparse.ArgumentParser, *, required: bool, what: str,
+                       resume: bool = False) -> None:
+    """``--out DIR``, ``--overwrite`` and, for resumable commands, ``--resume``."""
+    parser.add_argument("--out", required=required, metavar="DIR",
+                        help=f"output folder for {what}" + ("" if required else " (default: write nothing)"))
+    parser.add_argument("--overwrite", action="store_true",
+                        help="replace the results of a previous run in --out (default: refuse)")
+    if resume:
+        parser.add_argument("--resume", action="store_true",
+                            help="continue an interrupted run in --out from its checkpoints and skip "
+                                 "completed parts (default: off)")
+
+
+def add_report_options(parser: argparse.ArgumentParser) -> None:
+    """``--json`` and ``--quiet``."""
+    parser.add_argument("--json", action="store_true", help="print JSON instead of a table (default: off)")
+    parser.add_argument("--quiet", action="store_true",
+                        help="no progress on stderr and no table (JSON is still printed with --json)")
+
+
+def parameters(args: argparse.Namespace, base: Any = None) -> Any:
+    """The parameter set of ``--config`` then ``--set``, on ``base`` (default the gel glove)."""
+    from ..config import parameters_from
+    from ..core.parameters import GEL_GLOVE
+
+    return parameters_from(args.assignments, args.config, base=GEL_GLOVE if base is None else base)
+
+
+def output_folder(args: argparse.Namespace, finished: Iterable[str] = ()) -> Path | None:
+    """Check ``--out`` (writable, not a previous run unless ``--overwrite``/``--resume``); create nothing."""
+    if getattr(args, "out", None) is None:
+        return None
+    from ..studies.runs import check_output_dir
+
+    target = check_output_dir(args.out)
+    if target.is_dir() and not args.overwrite and not getattr(args, "resume", False):
+        found = sorted(str(p.relative_to(target)) for pattern in finished for p in target.glob(pattern))
+        if found:
+            hint = "--resume to continue it, " if hasattr(args, "resume") else ""
+            raise AvgloveError(f"--out {args.out!r} already holds a previous run ({found[0]}): "
+                               f"give {hint}--overwrite to replace it, or another folder")
+    return target
+
+
+def given(args: argparse.Namespace, *names: str) -> list[str]:
+    """The options among ``names`` (attribute names) that the user gave (not left at ``None``/off)."""
+    out = []
+    for name in names:
+        value = getattr(args, name, None)
+        if value is not None and value is not False and value != []:
+            out.append("--" + name.replace("_", "-"))
+    return out
+
+
+def refuse_with(args: argparse.Namespace, names: Sequence[str], reason: str) -> None:
+    """Raise naming the first of ``names`` the user gave, which does not apply because ``reason``."""
+    extra = given(args, *names)
+    if extra:
+        raise AvgloveError(f"{extra[0]} does not apply {reason}")
+
+
+def table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    """A right-aligned plain-text table; floats to 6 significant digits."""
+    cells = [[_fmt(v) for v in row] for row in rows]
+    widths = [max(len(h), *(len(r[i]) for r in cells)) if cells else len(h) for i, h in enumerate(header)]
+    lines = ["  ".join(h.rjust(wd) for h, wd in zip(header, widths))]
+    lines += ["  ".join(c.rjust(wd) for c, wd in zip(row, widths)) for row in cells]
+    return "\n".join(lines)
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def folder_name(path: os.PathLike[str] | str) -> str:
+    """``path`` with a trailing separator, for messages."""
+    return f"{path}{os.sep}"

@@ -1,0 +1,211 @@
+"""``avglove absorber``: a vibration absorber on the steering wheel, evaluated or optimized."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..errors import AvgloveError
+from ..studies.absorber import ABSORBER_LIMITS
+from ..studies.optimization import LIMITS
+from ._common import (
+    Command,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    choice,
+    integer,
+    output_folder,
+    parameters,
+    real,
+    refuse_with,
+    table,
+)
+
+VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
+FINISHED = ("absorber_transmissibility.csv", "absorber_joint_front_*.csv")
+DEFAULTS = {"mass_ratio": 0.05, "tuning_hz": 10.0, "damping_ratio": 0.05, "inertance_ratio": 0.05,
+            "k_nl": 1e8, "levels": (0.002, 0.005, 0.01), "f_range": (4.0, 40.0), "at": "handle",
+            "range_name": "all", "max_mass_ratio": 0.1, "pop": 60, "generations": 100, "seed": 1}
+MAX_K_NL = 1e12
+"""The largest cubic stiffness accepted (N/m^3)."""
+MAX_LEVEL_M = 0.05
+"""The largest base displacement amplitude of harmonic balance (m)."""
+MAX_BALANCE_HZ = 1250.0
+"""The top of the harmonic-balance frequency range (Hz)."""
+
+_EVALUATE_ONLY = ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio", "k_nl", "levels", "f_range", "at")
+_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "seed")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    d = DEFAULTS
+    mass, tuning, zeta, inertance = (ABSORBER_LIMITS[k] for k in ("mass_ratio", "f_a_hz", "zeta_a", "inertance_ratio"))
+    parser.add_argument("--variant", type=choice(*VARIANTS), default="tva", metavar="VARIANT",
+                        help="tva (mass-spring-damper), tva-inerter, nltva or nltva-inerter (with a cubic "
+                             "spring); with --optimize tva or tva-inerter (default: tva)")
+    parser.add_argument("--at", type=choice("handle", "base"), metavar="PLACE",
+                        help=f"attach to the handle or the base (default: {d['at']})")
+    parser.add_argument("--mass-ratio", type=real(*mass), metavar="MU",
+                        help=f"absorber mass / handle mass m_a/m_H, {mass[0]:g} to {mass[1]:g} "
+                             f"(default: {d['mass_ratio']:g})")
+    parser.add_argument("--tuning-hz", type=real(*tuning, unit="Hz"), metavar="HZ",
+                        help=f"absorber tuning frequency in Hz, {tuning[0]:.3g} to {tuning[1]:.4g} "
+                             f"(default: {d['tuning_hz']:g})")
+    parser.add_argument("--damping-ratio", type=real(*zeta), metavar="ZETA",
+                        help=f"absorber damping ratio, {zeta[0]:g} to {zeta[1]:g} (default: {d['damping_ratio']:g})")
+    parser.add_argument("--inertance-ratio", type=real(*inertance), metavar="R",
+                        help=f"inertance / handle mass b_a/m_H of the inerter variants, {inertance[0]:g} to "
+                             f"{inertance[1]:g} (default: {d['inertance_ratio']:g})")
+    parser.add_argument("--k-nl", type=real(0, MAX_K_NL, unit="N/m^3"), metavar="K",
+                        help=f"cubic stiffness in N/m^3 of the nonlinear variants, 0 to {MAX_K_NL:g} "
+                             f"(default: {d['k_nl']:g})")
+    parser.add_argument("--levels", type=real(0, MAX_LEVEL_M, unit="m", low_open=True), nargs="+", metavar="Z0",
+                        help=f"base displacement amplitudes in m for the harmonic balance of the nonlinear "
+                             f"variants, up to {MAX_LEVEL_M:g} (default: 0.002 0.005 0.01)")
+    parser.add_argument("--f-range", type=real(0, MAX_BALANCE_HZ, unit="Hz", low_open=True), nargs=2,
+                        metavar=("LO", "HI"),
+                        help=f"frequency range in Hz of the harmonic balance of the nonlinear variants, "
+                             f"LO < HI <= {MAX_BALANCE_HZ:g} (default: 4 40)")
+    parser.add_argument("--optimize", action="store_true",
+                        help="optimize the absorber alone and with the glove, NSGA-II (default: evaluate one)")
+    parser.add_argument("--range", dest="range_name", type=choice("low", "medium", "high", "all"), metavar="RANGE",
+                        help="with --optimize: low, medium, high or all (default: all)")
+    parser.add_argument("--max-mass-ratio", type=real(mass[0], mass[1], low_open=True), metavar="MU",
+                        help=f"with --optimize: bound on m_a/m_H, above {mass[0]:g} and up to {mass[1]:g} "
+                             f"(default: {d['max_mass_ratio']:g})")
+    parser.add_argument("--pop", type=integer(*LIMITS["pop_size"]),
+                        help=f"with --optimize: population size (default: {d['pop']})")
+    parser.add_argument("--generations", type=integer(*LIMITS["n_generations"]),
+                        help=f"with --optimize: generations (default: {d['generations']})")
+    parser.add_argument("--seed", type=integer(*LIMITS["seed"]),
+                        help=f"with --optimize: random seed (default: {d['seed']})")
+    add_output_options(parser, required=False, what="the CSV data and figures")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def _value(args: argparse.Namespace, name: str) -> Any:
+    value = getattr(args, name)
+    return DEFAULTS[name] if value is None else value
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    if args.optimize:
+        refuse_with(args, _EVALUATE_ONLY, "with --optimize (the design is optimized, attached to the handle)")
+        if args.variant.startswith("nl"):
+            raise AvgloveError(f"--variant {args.variant} does not apply with --optimize: "
+                               "the optimized absorber is linear (tva or tva-inerter)")
+        out = output_folder(args, FINISHED)
+        return _optimize(args, out)
+    refuse_with(args, _OPTIMIZE_ONLY, "without --optimize")
+    if "inerter" not in args.variant:
+        refuse_with(args, ("inertance_ratio",), f"to --variant {args.variant} (it has no inerter)")
+    if not args.variant.startswith("nl"):
+        refuse_with(args, ("k_nl", "levels", "f_range"),
+                    f"to --variant {args.variant} (it is linear: no cubic spring, no harmonic balance)")
+    lo, hi = _value(args, "f_range")
+    if not lo < hi:
+        raise AvgloveError(f"--f-range {lo:g} {hi:g} is not allowed: need LO < HI")
+    params = parameters(args)
+    out = output_folder(args, FINISHED)
+    return _evaluate(args, params, out)
+
+
+def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
+    from ..metrics.weighting import RANGES
+    from ..results import write_csv
+    from ..studies.absorber import absorber_benefit
+    from ..studies.optimization import OptimizationSettings
+
+    if args.assignments or args.config:
+        option = "--set" if args.assignments else "--config"
+        raise AvgloveError(f"{option} does not apply with --optimize: it designs for the gel glove of Table 4.1")
+    settings = OptimizationSettings(pop_size=_value(args, "pop"), n_generations=_value(args, "generations"),
+                                    seed=_value(args, "seed"))
+    range_name = _value(args, "range_name")
+    names = list(RANGES) if range_name == "all" else [range_name]
+    data: dict[str, Any] = {}
+    rows = []
+    for name in names:
+        benefit = absorber_benefit(name, settings, inerter="inerter" in args.variant,
+                                   max_mass_ratio=_value(args, "max_mass_ratio"))
+        data[name] = {"routes": [dict(zip(("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw",
+                                            "hypervolume"), r)) for r in benefit.rows()],
+                      "gain_beyond_optimized_glove": benefit.gain}
+        rows += [[name, *r] for r in benefit.rows()]
+        if out is not None:
+            write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
+    header = ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"]
+    gains = "\n".join(f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
+                      f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
+                      "optimized glove" for n, d in data.items())
+    return data, table(header, rows) + "\n" + gains
+
+
+def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:
+    import numpy as np
+
+    from ..core.absorber import AbsorberParameters, with_absorber
+    from ..core.handarm import GLOVED
+    from ..core.model import BASE
+    from ..metrics.transmissibility import SITES, transmissibility, weighted_transmissibility
+    from ..metrics.weighting import RANGES
+    from ..results import write_csv
+
+    nonlinear = args.variant.startswith("nl")
+    inerter = _value(args, "inertance_ratio") if "inerter" in args.variant else 0.0
+    k_nl = _value(args, "k_nl") if nonlinear else 0.0
+    absorber = AbsorberParameters.tuned(params.m_H, _value(args, "mass_ratio"), _value(args, "tuning_hz"),
+                                        _value(args, "damping_ratio"), b_a=inerter * params.m_H, k_nl=k_nl)
+    values = {**params.as_dict(), **absorber.as_dict()}
+    at = _value(args, "at")
+    attach = "z_H" if at == "handle" else BASE
+    model = with_absorber(GLOVED, args.variant, attach=attach)
+    linear_model = with_absorber(GLOVED, args.variant.removeprefix("nl"), attach=attach)
+    data: dict[str, Any] = {"absorber": absorber.as_dict(), "variant": args.variant, "at": at,
+                            "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear", "ranges": {}}
+    rows = []
+    for name in RANGES:
+        without = weighted_transmissibility(params, name)
+        with_ = weighted_transmissibility(values, name, model=linear_model)
+        data["ranges"][name] = {"without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
+                                "with": {"T_pw": with_.T_pw, "T_fw": with_.T_fw}}
+        rows.append([name, without.T_pw, with_.T_pw, without.T_fw, with_.T_fw])
+    text = table(["range", "T_pw glove", "T_pw + absorber", "T_fw glove", "T_fw + absorber"], rows)
+    branches = None
+    if nonlinear:
+        from ..solvers.nonlinear import continue_branch
+
+        text += "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0)"
+        lo, hi = _value(args, "f_range")
+        branches = {z: continue_branch(model, values, lo, hi, Z_0=z) for z in _value(args, "levels")}
+        data["nonlinear"] = {str(z): {"frequency_hz": b.frequency_hz.tolist(),
+                                       "palm_amplitude_per_Z0": (b.amplitude("palm") / z).tolist(),
+                                       "absorber_amplitude_per_Z0": (b.amplitude("z_a") / z).tolist(),
+                                       "folds_hz": b.frequency_hz[b.folds].tolist()} for z, b in branches.items()}
+        text += "\nharmonic balance: " + ", ".join(
+            f"Z0 = {z:g} m: {len(b.omega_rad_s)} points, {len(b.folds)} folds" for z, b in branches.items())
+    if out is not None:
+        from ..plotting import plot_absorber, save_figure
+
+        f = np.geomspace(1.0, 1250.0, 400)
+        curves = {"gel glove": transmissibility(params, f),
+                  "gel glove + absorber": transmissibility(values, f, model=linear_model)}
+        write_csv({"frequency_hz": f, **{f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
+                                         for k, c in curves.items() for site in SITES}},
+                  out / "absorber_transmissibility.csv")
+        save_figure(plot_absorber(curves, branches), out / "absorber.png")
+    return data, text
+
+
+COMMAND = Command(
+    "absorber",
+    "a vibration absorber on the steering wheel (TVA, inerter, nonlinear), or its optimization",
+    "Evaluate an absorber on the handle (linear variants by the harmonic solver, nonlinear ones by harmonic "
+    "balance with continuation at several excitation levels), or with --optimize design it alone and jointly "
+    "with the glove (NSGA-II) and report its benefit beyond the optimized glove.",
+    add_arguments,
+    run,
+    FINISHED,
+)

@@ -1,0 +1,57 @@
+"""``avglove compare``: the model against measured transmissibility."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ._common import (
+    Command,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    output_folder,
+    parameters,
+    table,
+)
+
+FINISHED = ("measured_comparison.csv",)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--measured", required=True, metavar="CSV",
+                        help="measured transmissibility: frequency_hz and any of palm_relative, finger_relative, "
+                             "palm, finger, palm_ungloved, finger_ungloved (required)")
+    add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..studies.measured import compare_measured, read_measured
+
+    params = parameters(args)
+    out = output_folder(args, FINISHED)
+    f, measured = read_measured(args.measured)
+    result = compare_measured(params, f, measured)
+    if out is not None:
+        from ..plotting import plot_measured_errors, plot_measured_overlay, save_figure
+        from ..results import write_csv
+
+        write_csv(result.columns(), out / "measured_comparison.csv")
+        save_figure(plot_measured_overlay(result), out / "measured_overlay.png")
+        save_figure(plot_measured_errors(result), out / "measured_errors.png")
+    rows = [[name, c.rms_log10_error, 20 * c.rms_log10_error, c.max_deviation]
+            for name, c in result.comparisons.items()]
+    return result.to_dict(), table(["column", "rms log10 error", "rms error (dB)", "largest deviation"], rows)
+
+
+COMMAND = Command(
+    "compare",
+    "compare the model with measured transmissibility",
+    "Read frequency_hz and any of palm_relative, finger_relative, palm, finger, palm_ungloved, "
+    "finger_ungloved; report r.m.s. log error and the largest deviation per band.",
+    add_arguments,
+    run,
+    FINISHED,
+)

@@ -1,0 +1,107 @@
+"""``avglove optimize``: NSGA-II glove optimization over the low, medium and high ranges."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..studies.optimization import LIMITS, OptimizationSettings
+from ._common import (
+    Command,
+    add_output_options,
+    add_report_options,
+    folder_name,
+    integer,
+    output_folder,
+    table,
+)
+
+FINISHED = ("*/summary.json", "*/checkpoint.*")
+
+_DEFAULTS = OptimizationSettings()
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--range", dest="range_name", default="all", metavar="RANGE",
+                        help="low, medium, high, a range of --config, or all (default: all)")
+    parser.add_argument("--pop", type=integer(*LIMITS["pop_size"]),
+                        help=f"population size, {LIMITS['pop_size'][0]} to {LIMITS['pop_size'][1]} "
+                             f"(default: {_DEFAULTS.pop_size}, or the --config file's)")
+    parser.add_argument("--generations", type=integer(*LIMITS["n_generations"]),
+                        help=f"generations, 1 to {LIMITS['n_generations'][1]} "
+                             f"(default: {_DEFAULTS.n_generations}, or the --config file's)")
+    parser.add_argument("--seed", type=integer(*LIMITS["seed"]),
+                        help=f"random seed, 0 to {LIMITS['seed'][1]} (default: {_DEFAULTS.seed})")
+    parser.add_argument("--checkpoint-every", type=integer(*LIMITS["checkpoint_every"]), dest="checkpoint_every",
+                        help=f"generations between checkpoints (default: {_DEFAULTS.checkpoint_every})")
+    parser.add_argument("--config", metavar="FILE",
+                        help="TOML: pop, generations, seed, checkpoint_every, [parameters], [variables], "
+                             "[ranges], [reference_points] (default: none)")
+    parser.add_argument("--set", dest="assignments", nargs="+", action="extend", default=[], metavar="NAME=VALUE",
+                        help="change fixed parameters of the gel glove, after the --config file's "
+                             "[parameters], SI units (default: none)")
+    add_output_options(parser, required=True, what="<range>/pareto.csv, summary.json and figures", resume=True)
+    add_report_options(parser)
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..config import parse_assignments, read_optimize_config
+    from ..core.parameters import GEL_GLOVE
+    from ..progress import Progress
+    from ..studies.optimization import DesignSpace
+    from ..studies.runs import plan_ranges, run_range
+
+    config = read_optimize_config(args.config) if args.config else None
+    chosen = dict(config.settings) if config else {}
+    for key in ("pop", "generations", "seed", "checkpoint_every"):
+        if getattr(args, key) is not None:
+            chosen[key] = getattr(args, key)
+    settings = OptimizationSettings(
+        pop_size=chosen.get("pop", _DEFAULTS.pop_size),
+        n_generations=chosen.get("generations", _DEFAULTS.n_generations),
+        seed=chosen.get("seed", _DEFAULTS.seed),
+        checkpoint_every=chosen.get("checkpoint_every", _DEFAULTS.checkpoint_every),
+    )
+    fixed = {**(config.parameters if config else {}), **parse_assignments(args.assignments)}
+    base = GEL_GLOVE.replace(**fixed)
+    space = DesignSpace.from_bounds(config.variables) if config and config.variables is not None else None
+    jobs = plan_ranges(
+        args.range_name, settings, space=space, base=base,
+        extra_ranges=config.ranges if config else None,
+        reference_points=config.reference_points if config else None,
+    )
+    out = output_folder(args, FINISHED)
+    rows = []
+    data: dict[str, Any] = {"out": str(out), "settings": settings.as_dict(), "ranges": {}}
+    for job in jobs:
+        bar = Progress(settings.n_generations, f"{job.name:>8s}", "generations", enabled=False if args.quiet else None)
+        try:
+            summary, skipped = run_range(job, out, resume=args.resume,
+                                         on_generation=lambda g, n, bar=bar: bar.update(g))
+        finally:
+            bar.close()
+        sets = summary["sets"]
+        folder = out / job.name
+        data["ranges"][job.name] = {
+            "folder": str(folder), "skipped": skipped,
+            "files": sorted(p.name for p in folder.iterdir() if not p.name.startswith(".")),
+            "n_front": summary["n_front"], "hypervolume": summary["hypervolume"],
+            "reference_point": summary["reference_point"], "wall_time_s": summary["wall_time_s"],
+            "sets": {k: {"T_pw": v["T_pw"], "T_fw": v["T_fw"]} for k, v in sets.items()},
+        }
+        rows.append([job.name, "done before" if skipped else f"{summary['wall_time_s']:.1f} s",
+                     summary["n_front"], f"{summary['hypervolume']:.6g}",
+                     *(f"{sets[k]['T_pw']:.4f}/{sets[k]['T_fw']:.4f}" for k in ("set1", "set2", "set3"))])
+    header = ["range", "time", "front", "hypervolume", "Set 1 T_pw/T_fw", "Set 2", "Set 3"]
+    return data, table(header, rows) + f"\nwritten to {folder_name(out)}<range>/"
+
+
+COMMAND = Command(
+    "optimize",
+    "NSGA-II optimization of the glove over the low, medium and high ranges",
+    "Minimise (T_pw, T_fw) with pymoo's NSGA-II over the nine glove variables of Sec. 5.2 "
+    "(or those of --config), and write DIR/<range>/pareto.csv, summary.json and figures.",
+    add_arguments,
+    run,
+    FINISHED,
+)

@@ -1,0 +1,50 @@
+"""``avglove reproduce``: every study of the thesis and the report."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ._common import Command, add_output_options, add_report_options, folder_name, output_folder
+
+FINISHED = ("report.html", "comparison.csv")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_output_options(parser, required=True, what="report.html, report.md, figures/, data/ and comparison.csv")
+    parser.add_argument("--quick", action="store_true",
+                        help="smaller optimization budget and coarser grids (default: the full run)")
+    add_report_options(parser)
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..progress import Progress
+    from ..reproduce import reproduce
+
+    out = output_folder(args, FINISHED)
+    bar = Progress(10, "reproduce", "steps", enabled=False if args.quiet else None)
+    try:
+        result = reproduce(out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label))
+    finally:
+        bar.close()
+    worst = max((abs(r["rel_diff"]) for r in result.comparison if "tabulated parameters" in r["quantity"]),
+                default=0.0)
+    data = {"out": str(out), "report": str(out / "report.html"), "markdown": str(out / "report.md"),
+            "comparison": str(out / "comparison.csv"), "comparison_rows": len(result.comparison),
+            "figures": [str(f) for f in result.figures], "quick": args.quick,
+            "tables_5_1_to_5_3_largest_abs_rel_diff": worst}
+    text = (f"wrote {len(result.figures)} figures, {len(result.comparison)} comparison rows to {folder_name(out)}\n"
+            f"  open {out / 'report.html'}\n"
+            f"  Tables 5.1-5.3 objectives at the tabulated parameters: largest |rel_diff| {worst:.3%}")
+    return data, text
+
+
+COMMAND = Command(
+    "reproduce",
+    "run every study of the thesis and write the report",
+    "Write DIR/report.html, DIR/report.md, DIR/figures/*.png, DIR/data/*.csv and DIR/comparison.csv "
+    "(every number the thesis states against avglove).",
+    add_arguments,
+    run,
+    FINISHED,
+)

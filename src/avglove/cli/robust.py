@@ -1,0 +1,262 @@
+"""``avglove robust evaluate|optimize``: glove design across hand-arm variability, optionally on Dask."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..core.parameters import HAND_ARM_NAMES
+from ..errors import AvgloveError
+from ..studies.optimization import LIMITS
+from ._common import (
+    Command,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    choice,
+    integer,
+    output_folder,
+    parameters,
+    real,
+    refuse_with,
+    table,
+)
+
+DEFAULTS = {"subjects": 200, "cv": 0.2, "correlation": 0.0, "seed": 1, "workers": 2, "pop": 60,
+            "generations": 100, "range_name": "all"}
+MAX_SUBJECTS = 1_000_000
+MAX_WORKERS = 64
+CONNECT_TIMEOUT_S = 10.0
+"""How long a connection to ``--scheduler`` may take, handshake included (s)."""
+
+_LEAST_CORRELATION = -1.0 / (len(HAND_ARM_NAMES) - 1)
+FINISHED = {"evaluate": ("population.json",), "optimize": ("*/summary.json", "*/checkpoint*")}
+
+
+def _add_common(parser: argparse.ArgumentParser, mode: str) -> None:
+    d = DEFAULTS
+    parser.add_argument("--subjects", type=integer(1, MAX_SUBJECTS),
+                        help=f"number of subjects drawn, 1 to {MAX_SUBJECTS:,} (default: {d['subjects']})")
+    parser.add_argument("--cv", type=real(0, 1),
+                        help=f"coefficient of variation of each drawn hand-arm parameter, 0 to 1 "
+                             f"(default: {d['cv']:g})")
+    parser.add_argument("--correlation", type=real(_LEAST_CORRELATION, 1, low_open=True, high_open=True),
+                        help=f"correlation between the drawn log-parameters, above {_LEAST_CORRELATION:.4g} "
+                             f"and below 1 (default: {d['correlation']:g})")
+    parser.add_argument("--samples", metavar="CSV",
+                        help="subjects from a CSV of hand-arm parameters instead of drawing them (default: draw)")
+    seed_help = "random seed of the subjects drawn" + (" and of NSGA-II" if mode == "optimize" else "")
+    parser.add_argument("--seed", type=integer(*LIMITS["seed"]), help=f"{seed_help} (default: {d['seed']})")
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
+    where.add_argument("--in-process", action="store_true", help="no Dask: evaluate in this process (default: off)")
+    parser.add_argument("--workers", type=integer(1, MAX_WORKERS),
+                        help=f"LocalCluster workers, 1 to {MAX_WORKERS} (default: {d['workers']})")
+
+
+def add_evaluate_arguments(parser: argparse.ArgumentParser) -> None:
+    _add_common(parser, "evaluate")
+    add_output_options(parser, required=False, what="population.json and population.csv")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
+    d = DEFAULTS
+    _add_common(parser, "optimize")
+    parser.add_argument("--range", dest="range_name", type=choice("low", "medium", "high", "all"), metavar="RANGE",
+                        help="low, medium, high or all (default: all)")
+    parser.add_argument("--statistic", default="mean",
+                        help="statistic over the subjects: mean or a percentile p0 ... p100, e.g. p95 "
+                             "(default: mean)")
+    parser.add_argument("--pop", type=integer(*LIMITS["pop_size"]), help=f"population size (default: {d['pop']})")
+    parser.add_argument("--generations", type=integer(*LIMITS["n_generations"]),
+                        help=f"generations (default: {d['generations']})")
+    add_output_options(parser, required=True, what="<range>/robust_pareto.csv, nominal_pareto.csv, summary.json",
+                       resume=True)
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def _value(args: argparse.Namespace, name: str) -> Any:
+    value = getattr(args, name)
+    return DEFAULTS[name] if value is None else value
+
+
+def check_scheduler(address: str) -> str:
+    """``address`` as ``tcp://HOST:PORT``, or a one-line error saying what is allowed."""
+    import re
+
+    text = address.strip()
+    if "://" not in text:
+        text = "tcp://" + text
+    match = re.fullmatch(r"tcp://(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9.-]+):([0-9]{1,5})", text)
+    if match is None or not 0 < int(match.group(2)) < 65536:
+        raise AvgloveError(f"--scheduler {address!r} is not allowed: a Dask scheduler address tcp://HOST:PORT "
+                           "(port 1 to 65535)")
+    return text
+
+
+def _client(args: argparse.Namespace) -> tuple[Any, Any]:
+    """A client for --scheduler, a LocalCluster by default, or none with --in-process."""
+    if args.in_process:
+        return None, None
+    from dask.distributed import Client, LocalCluster
+
+    if args.scheduler is not None:
+        import dask
+
+        address = check_scheduler(args.scheduler)
+        timeout = f"{CONNECT_TIMEOUT_S:g}s"
+        try:
+            with dask.config.set({"distributed.comm.timeouts.connect": timeout,
+                                  "distributed.comm.retry.count": 0}):
+                return Client(address, timeout=timeout), None
+        except (OSError, TimeoutError, ValueError, TypeError, MemoryError, RuntimeError) as error:
+            reason = " ".join(str(error).split()) or type(error).__name__
+            raise AvgloveError(f"--scheduler {args.scheduler!r} cannot be used: {reason[:200]}") from None
+    cluster = LocalCluster(n_workers=_value(args, "workers"), threads_per_worker=1, dashboard_address=None,
+                           env={"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"})
+    return Client(cluster), cluster
+
+
+def _subjects(args: argparse.Namespace, params: Any) -> Any:
+    import numpy as np
+
+    from ..studies.robust import check_subjects, lognormal_subjects, subjects_from_csv
+
+    if args.samples is not None:
+        refuse_with(args, ("subjects", "cv", "correlation"), "with --samples (the subjects are read, not drawn)")
+        if args.mode == "evaluate":
+            refuse_with(args, ("seed",), "with --samples (nothing is drawn)")
+        subjects = subjects_from_csv(args.samples, params)
+        where = "--samples row"
+    else:
+        subjects = lognormal_subjects(_value(args, "subjects"), rng=np.random.default_rng(_value(args, "seed")),
+                                      cv=_value(args, "cv"), correlation=_value(args, "correlation"), base=params)
+        where = "drawn subject"
+    check_subjects(subjects, params, where=where)
+    return subjects
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    if args.scheduler is not None or args.in_process:
+        refuse_with(args, ("workers",), "with --scheduler or --in-process (no LocalCluster is started)")
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler)
+    params = parameters(args)
+    if args.mode == "optimize":
+        import numpy as np
+
+        from ..studies.optimization import OptimizationSettings
+        from ..studies.robust import statistic
+
+        try:
+            statistic(np.zeros((1, 2)), args.statistic)
+        except AvgloveError:
+            raise AvgloveError(f"--statistic {args.statistic!r} is not allowed: mean or p0 ... p100 (e.g. p95)") from None
+        from ..core.parameters import GEL_GLOVE
+
+        fixed = [n for n in params if n not in HAND_ARM_NAMES and params[n] != GEL_GLOVE[n]]
+        if fixed:
+            raise AvgloveError(f"--set/--config {fixed[0]} does not apply to robust optimize: it designs the "
+                               "glove; only hand-arm parameters (the subjects' medians) may be set")
+        settings = OptimizationSettings(pop_size=_value(args, "pop"), n_generations=_value(args, "generations"),
+                                        seed=_value(args, "seed"))
+    subjects = _subjects(args, params)
+    out = output_folder(args, FINISHED[args.mode])
+    client, cluster = _client(args)
+    try:
+        if args.mode == "evaluate":
+            return _evaluate(args, params, subjects, out, client)
+        return _optimize(args, subjects, settings, out, client)
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
+    import json
+
+    import numpy as np
+
+    from ..metrics.weighting import RANGES
+    from ..results import atomic_write_text, write_csv
+    from ..studies.robust import evaluate_population
+    from ..thesis import thesis_values
+
+    names = thesis_values()["optimization"]["variables"]
+    X = np.array([[params[n] for n in names]])
+    result = evaluate_population(X, names, subjects, base=params, client=client)
+    data = result.summary(0)
+    rows = [[r, o, *data[r][o].values()] for r in RANGES for o in ("T_pw", "T_fw")]
+    text = table(["range", "objective", "mean", "P5", "P50", "P95"], rows)
+    text += f"\nscreening estimate passes for {data['screening_pass_share']:.1%} of {subjects.n} subjects"
+    if out is not None:
+        atomic_write_text(out / "population.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
+        write_csv({"subject": np.arange(subjects.n),
+                   **{f"{r}_{o}": result.F[r][0, :, j] for r in RANGES for j, o in enumerate(("T_pw", "T_fw"))}},
+                  out / "population.csv")
+    return data, text
+
+
+def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
+    import json
+
+    from ..metrics.weighting import RANGES
+    from ..progress import Progress
+    from ..results import atomic_write_text, remove_partial_writes, write_csv
+    from ..studies.robust import robust_comparison
+
+    range_name = _value(args, "range_name")
+    names = list(RANGES) if range_name == "all" else [range_name]
+    data = {}
+    lines = []
+    for name in names:
+        bar = Progress(settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None)
+        folder = out / name
+        if args.resume:
+            remove_partial_writes(folder)
+        try:
+            comparison = robust_comparison(name, subjects, settings, statistic_name=args.statistic,
+                                           client=client, checkpoint_dir=folder, resume=args.resume,
+                                           on_generation=lambda g, n, bar=bar: bar.update(g))
+        finally:
+            bar.close()
+        robust = comparison["robust"]
+        write_csv(robust.columns(), folder / "robust_pareto.csv")
+        write_csv(comparison["nominal"].columns(), folder / "nominal_pareto.csv")
+        summary = {"range": name, "statistic": args.statistic, "subjects": subjects.n,
+                   "cv": None if args.samples else _value(args, "cv"), "samples": args.samples,
+                   "seed": _value(args, "seed"), "settings": settings.as_dict(), "comparison": comparison["rows"],
+                   "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point)}
+        atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
+        data[name] = summary
+        lines.append(table(["range", "design", f"{args.statistic} T_pw", f"{args.statistic} T_fw",
+                            "nominal T_pw", "nominal T_fw"],
+                           [[name, *r.values()] for r in comparison["rows"]]))
+    return data, "\n".join(lines)
+
+
+EVALUATE = Command(
+    "evaluate",
+    "distribution of T_pw, T_fw of one glove over a population of subjects",
+    "Hand-arm parameters drawn lognormal (median nominal, --cv) or read from --samples; the glove of "
+    "--set/--config evaluated for every subject, on a Dask LocalCluster by default.",
+    add_evaluate_arguments,
+    run,
+    FINISHED["evaluate"],
+)
+
+OPTIMIZE = Command(
+    "optimize",
+    "robust against nominal optimum, NSGA-II",
+    "NSGA-II on a statistic of (T_pw, T_fw) over the population, beside the nominal optimum evaluated on "
+    "the same population; designs evaluated in chunks, on a Dask LocalCluster by default.",
+    add_optimize_arguments,
+    run,
+    FINISHED["optimize"],
+)

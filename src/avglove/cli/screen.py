@@ -1,0 +1,38 @@
+"""``avglove screen``: the model-based ISO 10819 screening estimate."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..metrics.screening import screening_estimate
+from ._common import Command, add_parameter_options, add_report_options, parameters
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    result = screening_estimate(parameters(args))
+    lines = ["ISO 10819 screening estimate (model-based, not a certification)"]
+    for criterion, (m, h) in ((result.weighted, ("T_M", "T_H")), (result.band_mean, ("TR_M", "TR_H"))):
+        lines.append(f"  {criterion.label}")
+        for name, value, limit in ((m, criterion.medium, criterion.medium_max),
+                                   (h, criterion.high, criterion.high_max)):
+            mark = "pass" if value <= limit else "fail"
+            lines.append(f"    {name} = {value:.4f}  (limit <= {limit:.2f}: {mark})")
+        lines.append(f"    -> {'pass' if criterion.passed else 'fail'}")
+    lines.append(f"verdict (thesis's weighted form): {result.verdict}")
+    return result.to_dict(), "\n".join(lines)
+
+
+COMMAND = Command(
+    "screen",
+    "model-based ISO 10819 screening estimate and verdict",
+    "ISO 10819 screening estimate: palm transmissibility <= 0.90 (25-200 Hz) and <= 0.60 (200-1250 Hz), "
+    "in the thesis's weighted form and the ISO 10819:2013 band-mean form.",
+    add_arguments,
+    run,
+)

@@ -1,0 +1,65 @@
+"""``avglove serve``: the interactive glove designer in the browser."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from ..errors import AvgloveError
+from ._common import Command, add_report_options, integer
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--host", default="127.0.0.1",
+                        help="address to bind (default: 127.0.0.1, loopback only)")
+    parser.add_argument("--port", type=integer(1, 65535), default=8765, help="port, 1 to 65535 (default: 8765)")
+    parser.add_argument("--data", default=".", metavar="DIR",
+                        help="folder of finished optimize runs shown by the page (default: .)")
+    add_report_options(parser)
+
+
+THREADS = 8
+"""Worker threads of the server: at most this many requests are handled at once."""
+CHANNEL_TIMEOUT_S = 30
+"""An idle or half-sent connection is closed after this many seconds."""
+
+
+def make_server(args: argparse.Namespace) -> Any:
+    """Bind a waitress server (nothing is served yet): a busy port or a bad host is a one-line error here."""
+    from waitress.server import create_server
+
+    from ..serve.app import create_app
+
+    if not args.host or "\0" in args.host or args.host != args.host.strip():
+        raise AvgloveError(f"--host {args.host!r} is not allowed: an address such as 127.0.0.1")
+    app = create_app(args.data)
+    try:
+        return create_server(app, host=args.host, port=args.port, threads=THREADS,
+                             channel_timeout=CHANNEL_TIMEOUT_S, ident="avglove")
+    except (OSError, ValueError, UnicodeError) as error:
+        reason = getattr(error, "strerror", None) or " ".join(str(error).split())
+        raise AvgloveError(f"--port {args.port} on --host {args.host}: cannot serve there: {reason}") from None
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    server = make_server(args)
+    url = f"http://{args.host}:{server.effective_port}/"
+    if not args.quiet:
+        print(f"avglove designer on {url} (Ctrl-C to stop)", file=sys.stderr, flush=True)
+    try:
+        server.run()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.close()
+    return {"url": url, "stopped": True}, ""
+
+
+COMMAND = Command(
+    "serve",
+    "the interactive glove designer in the browser",
+    "Serve the glove designer page and its JSON API (loopback only unless --host says otherwise).",
+    add_arguments,
+    run,
+)

@@ -1,0 +1,39 @@
+"""``avglove transmissibility``: unweighted and relative transmissibility at given frequencies."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..core.checks import MAX_FREQUENCY_HZ
+from ..metrics.transmissibility import SITES, transmissibility
+from ._common import Command, add_parameter_options, add_report_options, parameters, real, table
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--freq", nargs="+", type=real(0, MAX_FREQUENCY_HZ, unit="Hz"), required=True,
+                        metavar="F", help=f"frequencies in Hz, 0 to {MAX_FREQUENCY_HZ:g} (required)")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    result = transmissibility(parameters(args), args.freq)
+    header = ["f (Hz)"] + [f"{s} {k}" for s in SITES for k in ("t_no_glove", "t_glove", "T")]
+    rows = []
+    for i, f in enumerate(result.frequency_hz):
+        row: list[Any] = [float(f)]
+        for site in SITES:
+            r = result.site(site)
+            row += [float(r.ungloved[i]), float(r.gloved[i]), float(r.relative[i])]
+        rows.append(row)
+    return result.to_dict(), table(header, rows)
+
+
+COMMAND = Command(
+    "transmissibility",
+    "unweighted and relative palm/finger transmissibility at given frequencies",
+    "Unweighted t = |z|/Z_0 without and with the glove, and relative T = t_glove/t_no_glove.",
+    add_arguments,
+    run,
+)
