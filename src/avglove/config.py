@@ -53,6 +53,8 @@ def parse_assignments(items: Iterable[str], option: str = "--set") -> dict[str, 
 def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
     """Parse a TOML file; every failure is a one-line :class:`ConfigError` naming ``option``."""
     file = Path(path)
+    if not str(path):
+        raise ConfigError(f"{option} '' is not allowed: give a TOML file")
     try:
         with file.open("rb") as handle:
             return tomllib.load(handle)
@@ -62,7 +64,7 @@ def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
         raise ConfigError(f"{option} {str(file)!r} is a directory, not a TOML file") from None
     except OSError as error:
         raise ConfigError(f"{option} {str(file)!r} cannot be read: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
         raise ConfigError(f"{option} {str(file)!r} is not valid TOML: {error}") from None
 
 

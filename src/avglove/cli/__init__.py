@@ -119,8 +119,11 @@ class _NewFiles:
     def __init__(self, out: str | None) -> None:
         self.root = Path(out) if out else None
         self.before: set[Path] | None = None
-        if self.root is not None and self.root.is_dir():
-            self.before = set(self._walk())
+        try:
+            if self.root is not None and self.root.is_dir():
+                self.before = set(self._walk())
+        except (OSError, ValueError):  # a name the system refuses: check_output_dir says so
+            self.root = None
 
     def _walk(self) -> list[Path]:
         found: list[Path] = []
@@ -130,7 +133,10 @@ class _NewFiles:
         return found
 
     def remove(self) -> None:
-        if self.root is None or not self.root.exists() or not self.root.is_dir():
+        try:
+            if self.root is None or not self.root.is_dir():
+                return
+        except (OSError, ValueError):
             return
         before = self.before or set()
         added = [p for p in self._walk() if p not in before]

@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..metrics.transmissibility import SITES
 
     params = parameters(args)
-    if args.spectrum:
+    if args.spectrum is not None:
         if args.fs is not None:
             raise AvgloveError("--fs does not apply with --spectrum, only with --signal")
         data = read_csv_columns(args.spectrum, ("frequency_hz", "acceleration_rms_m_s2"),

@@ -98,6 +98,41 @@ def check_scheduler(address: str) -> str:
     return text
 
 
+def _connect(option_value: str) -> Any:
+    """A client of the scheduler at ``--scheduler``, or a one-line error within :data:`CONNECT_TIMEOUT_S`.
+
+    The connection is made in a helper thread that is given up on at the deadline: a peer that accepts
+    and then says nothing (or garbage) would otherwise hold the handshake for minutes.
+    """
+    import queue
+    import threading
+
+    import dask
+    from dask.distributed import Client
+
+    address = check_scheduler(option_value)
+    timeout = f"{CONNECT_TIMEOUT_S:g}s"
+    answer: queue.Queue = queue.Queue()
+
+    def connect() -> None:
+        try:
+            with dask.config.set({"distributed.comm.timeouts.connect": timeout}):
+                answer.put(Client(address, timeout=timeout, set_as_default=False))
+        except BaseException as error:  # noqa: BLE001 - handed to the caller, who reports it
+            answer.put(error)
+
+    threading.Thread(target=connect, name="avglove-scheduler-connect", daemon=True).start()
+    try:
+        result = answer.get(timeout=CONNECT_TIMEOUT_S + 5)
+    except queue.Empty:
+        raise AvgloveError(f"--scheduler {option_value!r} cannot be used: no Dask scheduler answered within "
+                           f"{CONNECT_TIMEOUT_S + 5:g} s") from None
+    if isinstance(result, BaseException):
+        reason = " ".join(str(result).split()) or type(result).__name__
+        raise AvgloveError(f"--scheduler {option_value!r} cannot be used: {reason[:200]}") from None
+    return result
+
+
 def _client(args: argparse.Namespace) -> tuple[Any, Any]:
     """A client for --scheduler, a LocalCluster by default, or none with --in-process."""
     if args.in_process:
@@ -105,17 +140,7 @@ def _client(args: argparse.Namespace) -> tuple[Any, Any]:
     from dask.distributed import Client, LocalCluster
 
     if args.scheduler is not None:
-        import dask
-
-        address = check_scheduler(args.scheduler)
-        timeout = f"{CONNECT_TIMEOUT_S:g}s"
-        try:
-            with dask.config.set({"distributed.comm.timeouts.connect": timeout,
-                                  "distributed.comm.retry.count": 0}):
-                return Client(address, timeout=timeout), None
-        except (OSError, TimeoutError, ValueError, TypeError, MemoryError, RuntimeError) as error:
-            reason = " ".join(str(error).split()) or type(error).__name__
-            raise AvgloveError(f"--scheduler {args.scheduler!r} cannot be used: {reason[:200]}") from None
+        return _connect(args.scheduler), None
     cluster = LocalCluster(n_workers=_value(args, "workers"), threads_per_worker=1, dashboard_address=None,
                            env={"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"})
     return Client(cluster), cluster

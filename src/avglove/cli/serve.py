@@ -25,6 +25,26 @@ CHANNEL_TIMEOUT_S = 30
 """An idle or half-sent connection is closed after this many seconds."""
 
 
+def _bound_socket(host: str, port: int) -> Any:
+    """A listening socket on ``host:port``; every failure is a one-line error and closes the socket."""
+    import socket
+
+    try:
+        family, kind, proto, _, address = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0]
+    except (OSError, UnicodeError, ValueError) as error:
+        reason = getattr(error, "strerror", None) or " ".join(str(error).split())
+        raise AvgloveError(f"--host {host!r} is not allowed: it does not resolve ({reason})") from None
+    sock = socket.socket(family, kind, proto)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind(address)
+        sock.listen(64)
+    except OSError as error:
+        sock.close()
+        raise AvgloveError(f"--port {port} on --host {host}: cannot serve there: {error.strerror or error}") from None
+    return sock
+
+
 def make_server(args: argparse.Namespace) -> Any:
     """Bind a waitress server (nothing is served yet): a busy port or a bad host is a one-line error here."""
     from waitress.server import create_server
@@ -34,12 +54,13 @@ def make_server(args: argparse.Namespace) -> Any:
     if not args.host or "\0" in args.host or args.host != args.host.strip():
         raise AvgloveError(f"--host {args.host!r} is not allowed: an address such as 127.0.0.1")
     app = create_app(args.data)
+    sock = _bound_socket(args.host, args.port)
     try:
-        return create_server(app, host=args.host, port=args.port, threads=THREADS,
-                             channel_timeout=CHANNEL_TIMEOUT_S, ident="avglove")
-    except (OSError, ValueError, UnicodeError) as error:
-        reason = getattr(error, "strerror", None) or " ".join(str(error).split())
-        raise AvgloveError(f"--port {args.port} on --host {args.host}: cannot serve there: {reason}") from None
+        return create_server(app, sockets=[sock], threads=THREADS, channel_timeout=CHANNEL_TIMEOUT_S,
+                             ident="avglove")
+    except BaseException:
+        sock.close()
+        raise
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:

@@ -139,10 +139,10 @@ def check_output_dir(path: str | os.PathLike[str], option: str = "--out") -> Pat
     if not text or "\0" in text:
         raise AvgloveError(f"{option} {text!r} is not allowed: give a folder name")
     target = Path(text)
-    if target.exists() and not target.is_dir():
-        raise AvgloveError(f"{option} {text!r} exists and is not a folder")
     made: list[Path] = []
     try:
+        if target.exists() and not target.is_dir():
+            raise AvgloveError(f"{option} {text!r} exists and is not a folder")
         missing = []
         ancestor = target
         while not ancestor.exists():

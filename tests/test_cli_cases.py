@@ -1,0 +1,273 @@
+"""The command-line contract, case by case: each mistake a user made, each now one line and exit 2."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import socket
+import threading
+import time
+from contextlib import redirect_stderr, redirect_stdout
+from pathlib import Path
+
+import pytest
+
+from avglove.cli import COMMANDS, build_parser, main
+from avglove.cli._common import Command
+
+SMALL = ["--pop", "4", "--generations", "2", "--quiet"]
+
+
+def run(*argv):
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        code = main([str(a) for a in argv])
+    return code, out.getvalue(), err.getvalue()
+
+
+def one_line_error(result, *fragments):
+    code, out, err = result
+    assert code == 2 and out == "", (code, out, err)
+    assert err.count("\n") == 1 and "Traceback" not in err and "Warning" not in err, err
+    for fragment in fragments:
+        assert fragment in err, err
+    return err
+
+
+OUT_COMMANDS = [
+    ["reproduce", "--quick"],
+    ["optimize", *SMALL],
+    ["simulate", "random", "--duration", "5"],
+    ["compare", "--measured", "MEASURED"],
+    ["absorber"],
+    ["robust", "evaluate", "--subjects", "2", "--in-process"],
+    ["robust", "optimize", "--subjects", "2", "--in-process", *SMALL],
+]
+
+
+@pytest.mark.parametrize("argv", OUT_COMMANDS, ids=lambda a: " ".join(a[:2]))
+@pytest.mark.parametrize("out", ["/proc/nope", "/proc/nope/deeper", "x" * 300])
+def test_out_that_cannot_be_made_is_one_line(tmp_path, argv, out):
+    measured = tmp_path / "m.csv"
+    measured.write_text("frequency_hz,palm_relative\n16,1.0\n31.5,0.9\n")
+    argv = [str(measured) if a == "MEASURED" else a for a in argv]
+    target = tmp_path / out if out.startswith("x") else out
+    one_line_error(run(*argv, "--out", target), "--out", "cannot be written")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.csv"]
+
+
+@pytest.mark.parametrize("argv, fragments", [
+    (["--tuning-hz", "1e200"], ["--tuning-hz '1e200' is not allowed: a number >= 1.99054 and <= 2517.85 Hz"]),
+    (["--tuning-hz", "-5"], ["--tuning-hz '-5' is not allowed"]),
+    (["--tuning-hz", "0"], ["--tuning-hz '0' is not allowed"]),
+    (["--mass-ratio", "1e10"], ["--mass-ratio '1e10' is not allowed: a number >= 0.001 and <= 1"]),
+    (["--mass-ratio", "-0.1"], ["--mass-ratio '-0.1' is not allowed"]),
+    (["--k-nl", "1e6"], ["--k-nl does not apply to --variant tva"]),
+    (["--inertance-ratio", "0.1"], ["--inertance-ratio does not apply to --variant tva"]),
+    (["--variant", "nltva", "--levels", "0"], ["--levels '0' is not allowed: a number > 0 and <= 0.05 m"]),
+    (["--variant", "nltva", "--levels", "-0.01"], ["--levels '-0.01' is not allowed"]),
+    (["--variant", "nltva", "--levels", "nan"], ["--levels 'nan' is not allowed"]),
+    (["--variant", "nltva", "--f-range", "4", "1e9"], ["--f-range '1e9' is not allowed: a number > 0 and <= 1250 Hz"]),
+    (["--levels", "0.01"], ["--levels does not apply to --variant tva"]),
+    (["--optimize", "--tuning-hz", "10"], ["--tuning-hz does not apply with --optimize"]),
+    (["--optimize", "--variant", "nltva"], ["--variant nltva does not apply with --optimize"]),
+    (["--pop", "10"], ["--pop does not apply without --optimize"]),
+    (["--variant", "TVA"], ["--variant 'TVA' is not allowed: one of tva, tva-inerter, nltva, nltva-inerter"]),
+])
+def test_absorber_values_are_checked_before_any_work(argv, fragments):
+    one_line_error(run("absorber", *argv), *fragments)
+
+
+def test_absorber_nonlinear_output_says_its_ranges_are_linear():
+    code, out, _ = run("absorber", "--variant", "nltva", "--levels", "0.002", "--f-range", "4", "8", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["ranges_model"] == "linear (k_nl = 0)" and list(data["nonlinear"]) == ["0.002"]
+
+
+@pytest.mark.parametrize("address", ["notaurl", "http://127.0.0.1:8786", "tls://127.0.0.1:8786", "", " ",
+                                     "tcp://127.0.0.1:99999"])
+def test_scheduler_addresses_that_are_not_tcp_are_refused(address):
+    one_line_error(run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
+                   "--scheduler", "is not allowed: a Dask scheduler address tcp://HOST:PORT")
+
+
+def _peer(reply: bytes | None):
+    """A loopback TCP server that accepts and then says nothing (None) or ``reply``."""
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen(8)
+    held = []
+
+    def serve():
+        while True:
+            try:
+                connection, _ = server.accept()
+            except OSError:
+                return
+            held.append(connection)
+            if reply:
+                try:
+                    connection.sendall(reply)
+                except OSError:
+                    pass
+
+    threading.Thread(target=serve, daemon=True).start()
+    return server
+
+
+@pytest.mark.parametrize("reply", [None, b"\xff" * 64 + b"garbage" * 100], ids=["silent", "garbage"])
+def test_a_peer_that_is_not_a_scheduler_is_an_error_within_30_s(reply):
+    server = _peer(reply)
+    try:
+        start = time.monotonic()
+        address = f"tcp://127.0.0.1:{server.getsockname()[1]}"
+        one_line_error(run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
+                       f"--scheduler {address!r} cannot be used")
+        assert time.monotonic() - start < 30
+    finally:
+        server.close()
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["--samples", "S", "--subjects", "10"], "--subjects does not apply with --samples"),
+    (["--samples", "S", "--cv", "0.3"], "--cv does not apply with --samples"),
+    (["--samples", "S", "--seed", "3"], "--seed does not apply with --samples"),
+    (["--cv", "1e10"], "--cv '1e10' is not allowed: a number >= 0 and <= 1"),
+    (["--workers", "3", "--in-process"], "--workers does not apply with --scheduler or --in-process"),
+    (["--samples", "HUGE"], "--samples row 1 gives a non-finite response"),
+])
+def test_robust_options_that_do_not_apply_or_do_not_fit(tmp_path, argv, fragment):
+    samples = tmp_path / "s.csv"
+    samples.write_text("m_p,k_3\n0.03,30000\n")
+    huge = tmp_path / "h.csv"
+    huge.write_text("m_p\n0.03\n")
+    argv = [str(samples) if a == "S" else a for a in argv]
+    if "HUGE" in argv:  # a hand mass within the ceiling but a hand-arm spring of 0: the hand is free
+        huge.write_text("k_0,k_w,k_1,k_2,k_3,c_0,c_w,c_1,c_2,c_3\n" + ",".join(["1e-300"] * 10) + "\n")
+        argv = [str(huge) if a == "HUGE" else a for a in argv]
+    if "--in-process" not in argv:
+        argv.append("--in-process")
+    one_line_error(run("robust", "evaluate", *argv), fragment)
+
+
+def test_a_hand_mass_of_1e300_is_refused_before_any_work():
+    one_line_error(run("robust", "evaluate", "--set", "m_0=1e300", "--in-process"),
+                   "--set m_0=1e300: m_0 = 1e+300 is outside its physical range: a mass must be > 0 and <= 10000 kg")
+
+
+def test_exposure_refuses_a_record_too_slow_for_w_h(tmp_path):
+    signal = tmp_path / "x.csv"
+    signal.write_text("acceleration_m_s2\n" + "\n".join(str(i % 3) for i in range(500)) + "\n")
+    one_line_error(run("exposure", "--signal", signal, "--fs", "100"),
+                   "--fs 100 is not allowed: W_h weights content up to 1250 Hz", ">= 2500 Hz")
+    timed = tmp_path / "t.csv"
+    timed.write_text("time_s,acceleration_m_s2\n" + "\n".join(f"{i / 100!r},{i % 3}" for i in range(500)) + "\n")
+    one_line_error(run("exposure", "--signal", timed), "--signal is sampled at 100 Hz")
+
+
+def test_exposure_hours_beyond_a_day_are_not_printed_as_hours(tmp_path):
+    spectrum = tmp_path / "s.csv"
+    spectrum.write_text("frequency_hz,acceleration_rms_m_s2\n31.5,0.05\n")
+    code, out, _ = run("exposure", "--spectrum", spectrum)
+    assert code == 0 and "> 24" in out
+    assert not any(len(word) > 4 and word.replace(",", "").replace(".", "").isdigit() and float(word) > 24
+                   for line in out.splitlines()[1:6] for word in line.split()[-2:]), out
+
+
+def test_serve_on_a_busy_port_is_one_line_and_says_nothing_about_serving():
+    busy = socket.socket()
+    busy.bind(("127.0.0.1", 0))
+    busy.listen(1)
+    try:
+        err = one_line_error(run("serve", "--port", busy.getsockname()[1]), "--port", "cannot serve there")
+        assert "designer on" not in err
+    finally:
+        busy.close()
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["weighted", "--set", "k6=1"], "--set k6=1: unknown parameter 'k6'; did you mean k_6"),
+    (["weighted", "--set", "k_6=-1"], "--set k_6=-1: k_6 = -1.0 is outside"),
+])
+def test_messages_name_the_option_and_no_internals(argv, fragment):
+    err = one_line_error(run(*argv), fragment)
+    assert "replace()" not in err and "np.float64" not in err
+
+
+def test_optimize_into_a_finished_folder_needs_overwrite_or_resume(tmp_path):
+    assert run("optimize", "--range", "low", *SMALL, "--out", tmp_path)[0] == 0
+    before = (tmp_path / "low" / "pareto.csv").read_bytes()
+    one_line_error(run("optimize", "--range", "low", *SMALL, "--seed", "5", "--out", tmp_path),
+                   "already holds a previous run (low/summary.json)", "--resume", "--overwrite")
+    assert (tmp_path / "low" / "pareto.csv").read_bytes() == before
+    assert run("optimize", "--range", "low", *SMALL, "--seed", "5", "--out", tmp_path, "--overwrite")[0] == 0
+    assert (tmp_path / "low" / "pareto.csv").read_bytes() != before
+
+
+def test_resume_removes_what_an_interrupted_atomic_write_left(tmp_path):
+    folder = tmp_path / "low"
+    folder.mkdir()
+    leftover = folder / ".checkpoint.pkl.abc123.tmp"
+    leftover.write_bytes(b"half a checkpoint")
+    assert run("optimize", "--range", "low", *SMALL, "--out", tmp_path, "--resume")[0] == 0
+    assert not leftover.exists() and (folder / "pareto.csv").exists()
+
+
+def test_optimize_takes_set_and_prints_a_json_summary(tmp_path):
+    code, out, _ = run("optimize", "--range", "high", *SMALL, "--set", "m_H=1.5", "--out", tmp_path, "--json")
+    data = json.loads(out)
+    assert code == 0 and data["out"] == str(tmp_path) and set(data["ranges"]) == {"high"}
+    high = data["ranges"]["high"]
+    assert {"pareto.csv", "summary.json", "front.png"} <= set(high["files"]) and not high["skipped"]
+    summary = json.loads((tmp_path / "high" / "summary.json").read_text())
+    assert summary["fingerprint"]["base"]["m_H"] == 1.5
+
+
+def test_a_failed_run_leaves_nothing_new_in_its_folder(tmp_path):
+    kept = tmp_path / "notes.txt"
+    kept.write_text("mine")
+    one_line_error(run("simulate", "random", "--duration", "1", "--out", tmp_path / "new"), "--duration 1 is too short")
+    one_line_error(run("compare", "--measured", tmp_path / "missing.csv", "--out", tmp_path), "no such file")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"] and kept.read_text() == "mine"
+
+
+def _leaves():
+    for name, entry in COMMANDS.items():
+        if isinstance(entry, Command):
+            yield [name]
+        else:
+            yield from ([name, sub] for sub in entry[2])
+
+
+@pytest.mark.parametrize("path", list(_leaves()), ids=" ".join)
+def test_every_command_has_json_quiet_and_help_on_every_option(path):
+    parser = build_parser()
+    for word in path:
+        parser = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction").choices[word]
+    options = {s for a in parser._actions for s in a.option_strings}
+    assert {"--json", "--quiet"} <= options
+    for action in parser._actions:
+        assert action.help and action.help.strip(), (path, action.option_strings)
+        if action.option_strings and action.default not in (None, False, [], "==SUPPRESS==") \
+                and action.option_strings[0] != "--help":
+            assert "default" in action.help, (path, action.option_strings, action.help)
+    if "--out" in options and path != ["serve"]:
+        assert "--overwrite" in options
+
+
+def test_long_commands_report_progress_off_a_terminal(tmp_path):
+    code, _, err = run("simulate", "random", "--duration", "5", "--out", tmp_path)
+    stages = [line for line in err.splitlines() if line.startswith("simulate: ")]
+    assert code == 0 and len(stages) == 4 and stages[-1].startswith("simulate: 4/4 stages"), err
+
+
+def test_module_entry_point_contract_without_a_terminal(tmp_path):
+    import subprocess
+    import sys
+
+    env = {**os.environ, "PYTHONWARNINGS": "default"}
+    bad = subprocess.run([sys.executable, "-m", "avglove", "absorber", "--tuning-hz", "1e200"],
+                         capture_output=True, text=True, env=env)
+    assert bad.returncode == 2 and bad.stdout == "" and bad.stderr.count("\n") == 1
+    assert Path(tmp_path).exists()
