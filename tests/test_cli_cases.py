@@ -271,3 +271,10 @@ def test_module_entry_point_contract_without_a_terminal(tmp_path):
                          capture_output=True, text=True, env=env)
     assert bad.returncode == 2 and bad.stdout == "" and bad.stderr.count("\n") == 1
     assert Path(tmp_path).exists()
+
+
+def test_readme_embeds_the_generated_reference():
+    from avglove.cli._reference import reference_markdown
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text("utf-8")
+    assert reference_markdown() in readme, "README's command reference is stale: paste reference_markdown()"
