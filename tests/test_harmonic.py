@@ -14,6 +14,7 @@ from avglove import (
     SpringDamper,
     harmonic_response,
 )
+from avglove.errors import ModelError
 
 F_HZ = np.concatenate([[0.0], np.geomspace(1.0, 1250.0, 120)])
 
@@ -77,14 +78,14 @@ def test_undamped_resonance_is_reported_as_singular():
     with pytest.raises(SingularSystemError, match=r"the undamped model is singular at f = .* Hz"):
         harmonic_response(model.assemble({"m": m, "k": k, "c": 0.0}), [1.0, f_n])
     free = Model("free", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
-    with pytest.raises(SingularSystemError, match="at f = 0.0 Hz"):
-        harmonic_response(free.assemble({"m": 1.0, "k": 0.0, "c": 0.0}), [0.0, 10.0])
+    with pytest.raises(ModelError, match="model 'free': x is not tied to ground or the base"):
+        free.assemble({"m": 1.0, "k": 0.0, "c": 0.0})  # a free mass: refused before any solve
 
 
 def test_singular_design_in_a_batch_is_named():
-    model = Model("free", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
+    model = Model("spring", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
     with pytest.raises(SingularSystemError, match=r"for design \(1,\)"):
-        harmonic_response(model.assemble({"m": 1.0, "k": np.array([1.0, 0.0]), "c": 0.0}), [0.0])
+        harmonic_response(model.assemble({"m": 1.0, "k": np.array([1.0, 4.0]), "c": 0.0}), [1 / np.pi])
 
 
 @pytest.mark.parametrize("f, message", [

@@ -173,3 +173,34 @@ def test_assembly_input_errors():
     with pytest.raises(ModelError, match="not a DOF or output"):
         UNGLOVED.index("z_tf")
     assert GLOVED.index("palm") == GLOVED.index("z_p") == 2
+
+
+NO_GLOVE = {name: 0.0 for name in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_6", "c_7")}
+
+
+def test_a_hand_the_glove_does_not_connect_to_the_handle_is_a_model_error():
+    from avglove import GEL_GLOVE, GLOVED, ModelError, transmissibility
+
+    with pytest.raises(ModelError, match=r"z_0, z_f, z_p, z_tp, z_tf are not tied to the base: .*"
+                                         r"\(c_6, c_7, k_6, k_7\)"):
+        GLOVED.assemble(GEL_GLOVE.replace(**NO_GLOVE))
+    with pytest.raises(ModelError, match="not tied to the base"):
+        transmissibility(GEL_GLOVE.replace(k_6=0.0, k_7=0.0, c_6=0.0, c_7=0.0), [10.0])
+    GLOVED.assemble(GEL_GLOVE.replace(k_6=0.0, c_6=0.0))  # the palm side still holds the hand
+
+
+def test_the_disconnected_design_of_a_batch_is_named():
+    from avglove import GEL_GLOVE, GLOVED, ModelError
+
+    with pytest.raises(ModelError, match=r"for design \(2,\)"):
+        GLOVED.assemble(GEL_GLOVE.replace(k_6=[1e5, 1e5, 0.0], k_7=[1e5, 1e5, 0.0], c_6=0.0, c_7=0.0))
+
+
+def test_cli_refuses_a_glove_that_is_not_there(capsys):
+    from avglove.cli import main
+
+    for command in ("screen", "weighted", "transmissibility"):
+        argv = [command, "--set", *(f"{k}=0" for k in NO_GLOVE)] + (["--freq", "10"] if command == "transmissibility" else [])
+        assert main(argv) == 2
+        out, err = capsys.readouterr()
+        assert out == "" and err.count("\n") == 1 and "not tied to the base" in err and "pass" not in err

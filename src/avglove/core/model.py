@@ -316,6 +316,58 @@ class Model:
                     out.append(Stamp(matrix, ends[0], None, 1.0, symbols))
         return tuple(out)
 
+    def _check_connected(self, total: Any, batch: tuple[int, ...]) -> None:
+        """Raise :class:`ModelError` where the links with a non-zero coefficient leave a part loose.
+
+        Every DOF must be tied to ground or the base; where the model has a
+        link to the base, every output DOF must be tied to the base. An output
+        the moving base cannot reach has no response: its transmissibility
+        would be 0 (a glove with every stiffness and damping 0 would "pass"
+        a screening), so it is refused.
+        """
+        names = self.dof_names
+        n = len(names)
+        node = {name: i for i, name in enumerate(names)}
+        node[BASE], node[GROUND] = n, n + 1
+        adjacency = np.zeros(batch + (n + 2, n + 2), dtype=bool)
+        excited = False
+        for link in self.links:
+            carries = np.zeros(batch, dtype=bool)
+            for symbols in link.coefficients().values():
+                if symbols:
+                    carries = carries | (total(symbols) != 0)
+            i, j = node[link.a], node[link.b]
+            adjacency[..., i, j] |= carries
+            adjacency[..., j, i] |= carries
+            excited |= BASE in (link.a, link.b)
+
+        def reached(*sources: int) -> np.ndarray:
+            reach = np.zeros(batch + (n + 2,), dtype=bool)
+            reach[..., list(sources)] = True
+            for _ in range(n):
+                reach = reach | np.any(adjacency & reach[..., None, :], axis=-1)
+            return reach
+
+        for reach, required, what in (
+            (reached(n, n + 1), list(range(n)), "ground or the base"),
+            (reached(n) if excited else None, sorted({node[d] for d in self.outputs.values() if d in node}), "the base"),
+        ):
+            if reach is None or np.all(reach[..., required]):
+                continue
+            where = np.argwhere(~reach[..., required])[0]
+            element = tuple(int(i) for i in where[:-1])
+            tied = reach[element]
+            free = [name for name in names if not tied[node[name]]]
+            cut = sorted({" + ".join(symbols) for link in self.links
+                          if tied[node[link.a]] != tied[node[link.b]] and (link.a in free or link.b in free)
+                          for symbols in link.coefficients().values() if symbols})
+            design = f" for design {element}" if element else ""
+            raise ModelError(
+                f"model {self.name!r}: {', '.join(free)} {'is' if len(free) == 1 else 'are'} not tied to {what}"
+                f"{design}: every link between them and it has coefficient 0 ({', '.join(cut) or 'no link'}); "
+                "give one a stiffness or damping > 0"
+            )
+
     def assemble(self, values: Mapping[str, Any]) -> LinearSystem:
         """Assemble M, C, K and the base vectors from parameter values.
 
@@ -335,6 +387,9 @@ class Model:
         ParameterError
             If a symbol has no value, a value is not finite, a DOF's mass is
             not > 0, or a link coefficient is negative.
+        ModelError
+            If a DOF is not tied to the base through links with a non-zero
+            coefficient (its response would be identically 0).
         """
         read: dict[str, np.ndarray] = {}
         for symbol in sorted(self.symbols):
@@ -372,6 +427,7 @@ class Model:
                     raise ParameterError(
                         f"{' + '.join(symbols)} of link {link.a}-{link.b} must be >= 0; got {np.min(total(symbols))!r}"
                     )
+        self._check_connected(total, batch)
         matrices = {m: np.zeros(batch + (n, n)) for m in _MATRICES}
         base = {m: np.zeros(batch + (n,)) for m in _MATRICES}
         for stamp in self.stamps:
