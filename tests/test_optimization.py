@@ -137,7 +137,7 @@ def test_same_seed_same_front_different_seed_different_front():
 def test_interrupted_run_resumes_to_the_same_front(tmp_path):
     settings = OptimizationSettings(pop_size=16, n_generations=30, seed=2, checkpoint_every=5)
     whole = run_nsga2(GloveProblem("medium"), settings)
-    checkpoint = tmp_path / "checkpoint.pkl"
+    checkpoint = tmp_path / "checkpoint.npz"
 
     def stop(generation, total):
         if generation == 23:
@@ -154,7 +154,7 @@ def test_interrupted_run_resumes_to_the_same_front(tmp_path):
 
 
 def test_checkpoint_of_other_settings_is_refused(tmp_path):
-    checkpoint = tmp_path / "checkpoint.pkl"
+    checkpoint = tmp_path / "checkpoint.npz"
 
     def stop(generation, total):
         if generation == 6:
@@ -166,7 +166,7 @@ def test_checkpoint_of_other_settings_is_refused(tmp_path):
     with pytest.raises(AvgloveError, match=r"was written with other settings \(pop_size\)"):
         run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=12, n_generations=10, checkpoint_every=5),
                   checkpoint=checkpoint, resume=True)
-    checkpoint.write_bytes(b"not a pickle")
-    with pytest.raises(AvgloveError, match="cannot be read"):
+    checkpoint.write_bytes(b"not a checkpoint")
+    with pytest.raises(AvgloveError, match="is not an avglove checkpoint"):
         run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=10, n_generations=10),
                   checkpoint=checkpoint, resume=True)

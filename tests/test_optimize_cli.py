@@ -78,7 +78,7 @@ def test_summary_json_contents(default_run):
     assert summary["wall_time_s"] > 0
     for name in ("front.png", "relative_transmissibility.png"):
         assert (default_run / "high" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert not (default_run / "high" / "checkpoint.pkl").exists()
+    assert not (default_run / "high" / "checkpoint.npz").exists()
 
 
 def test_same_seed_gives_byte_identical_pareto_csv(capsys, tmp_path):
@@ -92,7 +92,7 @@ def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path):
             "--checkpoint-every", "5", "--seed", "3", "--quiet"]
     assert run(capsys, *args, "--out", tmp_path / "whole")[0] == 0
     killed = tmp_path / "killed"
-    checkpoint = killed / "high" / "checkpoint.pkl"
+    checkpoint = killed / "high" / "checkpoint.npz"
     process = subprocess.Popen([sys.executable, "-m", "avglove", *args, "--out", str(killed)])
     deadline = time.monotonic() + 60
     while not checkpoint.exists() and process.poll() is None and time.monotonic() < deadline:

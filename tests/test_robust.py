@@ -113,7 +113,7 @@ def test_robust_optimization_is_seeded_and_resumable(tmp_path):
         if generation == 9:
             raise KeyboardInterrupt
 
-    checkpoint = tmp_path / "checkpoint.pkl"
+    checkpoint = tmp_path / "checkpoint.npz"
     with pytest.raises(KeyboardInterrupt):
         run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, on_generation=stop)
     resumed = run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, resume=True)

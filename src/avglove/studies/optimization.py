@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import pickle
 import time
 import zlib
 from collections.abc import Callable, Mapping
@@ -48,8 +47,9 @@ from ..errors import AvgloveError, ParameterError
 from ..metrics.designs import evaluate_designs
 from ..metrics.transmissibility import weighted_transmissibility
 from ..metrics.weighting import RANGES, band_numbers
-from ..results import TabularResult, atomic_write_bytes, jsonable
+from ..results import TabularResult, jsonable
 from ..thesis import table_set, thesis_values
+from .checkpoint import load_checkpoint, restore_nsga2, save_checkpoint
 
 __all__ = [
     "DesignSpace",
@@ -464,31 +464,6 @@ def run_fingerprint(problem: GloveProblem, settings: OptimizationSettings, range
     }
 
 
-def load_checkpoint(path: Path, fingerprint: dict[str, Any]) -> tuple[Any, ParetoArchive, float] | None:
-    """Return ``(algorithm, archive, wall_time_s)`` from a checkpoint, or None where there is none.
-
-    Raises
-    ------
-    AvgloveError
-        If the checkpoint cannot be read or was written for other settings.
-    """
-    if not path.exists():
-        return None
-    try:
-        with path.open("rb") as handle:
-            payload = pickle.load(handle)
-        stored = payload["fingerprint"]
-    except (OSError, pickle.UnpicklingError, EOFError, KeyError, TypeError, AttributeError) as error:
-        raise AvgloveError(f"checkpoint {str(path)!r} cannot be read ({error}); rerun without --resume") from None
-    if stored != fingerprint:
-        differ = sorted(k for k in fingerprint if stored.get(k) != fingerprint[k])
-        raise AvgloveError(
-            f"checkpoint {str(path)!r} was written with other settings ({', '.join(differ)}); "
-            "rerun with the same settings or without --resume"
-        )
-    return payload["algorithm"], payload["archive"], float(payload["wall_time_s"])
-
-
 def run_nsga2(
     problem: GloveProblem,
     settings: OptimizationSettings = OptimizationSettings(),
@@ -513,7 +488,8 @@ def run_nsga2(
         else :data:`DEFAULT_REFERENCE_POINT`.
     checkpoint : path, optional
         Where to write the state every ``settings.checkpoint_every``
-        generations (atomically). Deleted when the run completes.
+        generations (atomically), as data (:mod:`avglove.studies.checkpoint`:
+        ``.npz``, no pickle). Deleted when the run completes.
     resume : bool
         Continue from ``checkpoint`` if it exists (it must match the settings).
     on_generation : callable, optional
@@ -532,24 +508,27 @@ def run_nsga2(
     name = range_name or problem.range_name or f"bands_{problem.bands[0]}_{problem.bands[-1]}"
     fingerprint = run_fingerprint(problem, settings, name)
     path = Path(checkpoint) if checkpoint is not None else None
-    restored = load_checkpoint(path, fingerprint) if (resume and path is not None) else None
-    if restored is not None:
-        algorithm, archive, spent = restored
-        algorithm.problem = problem  # the caller's problem: same fingerprint, live resources (a Dask client)
-    else:
-        algorithm = NSGA2(pop_size=settings.pop_size, seed=range_generator(settings.seed, name))
-        algorithm.setup(problem, termination=("n_gen", settings.n_generations), verbose=False)
-        archive = ParetoArchive(problem.n_var)
-        spent = 0.0
+    algorithm = NSGA2(pop_size=settings.pop_size, seed=range_generator(settings.seed, name))
+    algorithm.setup(problem, termination=("n_gen", settings.n_generations), verbose=False)
+    archive = ParetoArchive(problem.n_var)
+    spent = 0.0
+    if resume and path is not None:
+        if path.with_suffix(".pkl").exists():
+            raise AvgloveError(f"checkpoint {str(path.with_suffix('.pkl'))!r} is a pickle of an older avglove and is "
+                               "not read (unpickling can run code); rerun without --resume, or with --overwrite")
+        restored = load_checkpoint(path, fingerprint, n_var=problem.n_var, pop_size=settings.pop_size,
+                                   lower=problem.xl, upper=problem.xu, n_generations=settings.n_generations)
+        if restored is not None:
+            restore_nsga2(algorithm, restored)
+            archive.X, archive.F = restored.arrays["archive_X"], restored.arrays["archive_F"]
+            spent = restored.wall_time_s
     start = time.perf_counter()
     while algorithm.has_next():
         algorithm.next()
         archive.add(algorithm.off.get("X"), algorithm.off.get("F"))
         generation = int(algorithm.n_gen) - 1  # pymoo's n_gen counts the generation to come
         if path is not None and (generation % settings.checkpoint_every == 0) and algorithm.has_next():
-            state = {"fingerprint": fingerprint, "algorithm": algorithm, "archive": archive,
-                     "wall_time_s": spent + time.perf_counter() - start}
-            atomic_write_bytes(path, pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+            save_checkpoint(path, algorithm, archive, fingerprint, spent + time.perf_counter() - start)
         if on_generation is not None:
             on_generation(generation, settings.n_generations)
     wall = spent + time.perf_counter() - start

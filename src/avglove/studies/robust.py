@@ -277,7 +277,7 @@ def evaluate_population(
 class RobustProblem(GloveProblem):
     """``(stat T_pw, stat T_fw)`` over a population of subjects, for NSGA-II.
 
-    The Dask client (if any) is not pickled with checkpoints; attach one with
+    The Dask client (if any) is not part of a checkpoint; attach one with
     :meth:`attach`.
     """
 
@@ -332,10 +332,10 @@ def robust_comparison(
 
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
     nominal = run_nsga2(GloveProblem(range_name), settings, range_name=range_name,
-                        checkpoint=None if folder is None else folder / "checkpoint_nominal.pkl", resume=resume)
+                        checkpoint=None if folder is None else folder / "checkpoint_nominal.npz", resume=resume)
     problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
     robust = run_nsga2(problem, settings, range_name=f"{range_name}-robust",
-                       checkpoint=None if folder is None else folder / "checkpoint.pkl", resume=resume,
+                       checkpoint=None if folder is None else folder / "checkpoint.npz", resume=resume,
                        on_generation=on_generation)
     rows = []
     for label, result in (("nominal optimum", nominal), ("robust optimum", robust)):

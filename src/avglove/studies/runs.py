@@ -11,8 +11,8 @@
 - ``front.png`` (Fig. 5.4) and ``relative_transmissibility.png``
   (Figs. 5.5-5.7: Set 2 against the gel glove).
 
-While it runs, ``DIR/<range>/checkpoint.pkl`` holds the state every few
-generations, written atomically; ``resume=True`` continues from it, and
+While it runs, ``DIR/<range>/checkpoint.npz`` holds the state every few
+generations as data (:mod:`~avglove.studies.checkpoint`), written atomically; ``resume=True`` continues from it, and
 skips a range whose ``summary.json`` was written with the same settings.
 """
 
@@ -45,7 +45,7 @@ from .optimization import (
 
 __all__ = ["RangeJob", "plan_ranges", "run_range", "check_output_dir"]
 
-CHECKPOINT = "checkpoint.pkl"
+CHECKPOINT = "checkpoint.npz"
 
 
 @dataclass(frozen=True)
