@@ -1,47 +1,84 @@
-"""Latency of one update of the glove designer: request to redrawn curves, 400 frequencies.
+"""The glove designer's server under load, and the latency of one update, 400 frequencies.
 
-Run: ``python benchmarks/bench_serve.py [--screenshot PATH]``.
+Run: ``python benchmarks/bench_serve.py [--clients 16] [--requests 100] [--screenshot PATH]``.
 
-Starts the app on a loopback port and measures (1) the HTTP round trip of
-``POST /api/evaluate`` for 50 designs (k_6 swept), and (2) with Playwright and
-Chromium installed, the in-page time from a slider ``input`` event to the
-redrawn curves (the page's update counter), over 30 moves. Prints the median
-and the 95th percentile; the target is 50 ms.
+Starts ``avglove serve``'s real server (waitress, 8 threads) on a loopback port
+and measures (1) the HTTP round trip of ``POST /api/evaluate`` for 50 designs
+(k_6 swept), one client; (2) ``--clients`` concurrent clients sending
+``--requests`` evaluations each: throughput, p50/p95/p99 latency and the
+count of errors (any reply but 200); (3) with Playwright and Chromium
+installed, the in-page time from a slider ``input`` event to the redrawn
+curves, over 30 moves. The one-update target is 50 ms.
 """
 
 from __future__ import annotations
 
 import argparse
+import http.client
 import json
 import logging
 import shutil
 import tempfile
 import threading
 import time
-import urllib.request
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-from werkzeug.serving import make_server
 
-from avglove.serve.app import create_app
+from avglove.cli.serve import CHANNEL_TIMEOUT_S, THREADS, make_server
+
+
+def _load(port: int, clients: int, requests: int) -> dict[str, float]:
+    """``clients`` threads, each on its own keep-alive connection, ``requests`` evaluations each."""
+
+    def client(seed: int) -> tuple[list[float], int]:
+        rng = np.random.default_rng(seed)
+        connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+        times, errors = [], 0
+        for _ in range(requests):
+            body = json.dumps({"parameters": {"k_6": float(10 ** rng.uniform(5, 6)),
+                                              "c_7": float(10 ** rng.uniform(1, 2.3))}, "n_frequencies": 400})
+            start = time.perf_counter()
+            connection.request("POST", "/api/evaluate", body=body, headers={"Content-Type": "application/json"})
+            response = connection.getresponse()
+            reply = response.read()
+            times.append(time.perf_counter() - start)
+            errors += response.status != 200 or not reply.startswith(b"{")
+        connection.close()
+        return times, errors
+
+    start = time.perf_counter()
+    with ThreadPoolExecutor(clients) as pool:
+        results = list(pool.map(client, range(clients)))
+    wall = time.perf_counter() - start
+    latency = np.concatenate([np.array(t) for t, _ in results]) * 1e3
+    return {"clients": clients, "requests": int(latency.size), "errors": int(sum(e for _, e in results)),
+            "throughput_per_s": latency.size / wall, "p50_ms": float(np.percentile(latency, 50)),
+            "p95_ms": float(np.percentile(latency, 95)), "p99_ms": float(np.percentile(latency, 99))}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--screenshot", help="also save a screenshot of the page here")
     parser.add_argument("--data", help="serve this folder of optimize runs (default: an empty one)")
+    parser.add_argument("--clients", type=int, default=16, help="concurrent clients (default 16)")
+    parser.add_argument("--requests", type=int, default=100, help="evaluations per client (default 100)")
     args = parser.parse_args()
-    logging.getLogger("werkzeug").setLevel(logging.ERROR)
+    logging.getLogger("waitress.queue").setLevel(logging.ERROR)  # "task queue depth": the load is the point here
     folder = args.data or tempfile.mkdtemp()
-    server = make_server("127.0.0.1", 0, create_app(folder), threaded=True)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    url = f"http://127.0.0.1:{server.server_port}"
+    server = make_server(argparse.Namespace(host="127.0.0.1", port=0, data=folder, allow_hosts=[], threads=THREADS,
+                                            channel_timeout=CHANNEL_TIMEOUT_S))
+    threading.Thread(target=server.run, daemon=True).start()
+    url = f"http://127.0.0.1:{server.effective_port}"
+    connection = http.client.HTTPConnection("127.0.0.1", server.effective_port, timeout=60)
 
     def post(k6: float) -> None:
-        body = json.dumps({"parameters": {"k_6": k6}, "n_frequencies": 400}).encode()
-        request = urllib.request.Request(url + "/api/evaluate", data=body, headers={"Content-Type": "application/json"})
-        with urllib.request.urlopen(request) as response:
-            response.read()
+        body = json.dumps({"parameters": {"k_6": k6}, "n_frequencies": 400})
+        connection.request("POST", "/api/evaluate", body=body, headers={"Content-Type": "application/json"})
+        response = connection.getresponse()
+        response.read()
+        if response.status != 200:
+            raise SystemExit(f"evaluate answered {response.status}")
 
     post(4e5)
     times = []
@@ -49,10 +86,15 @@ def main() -> None:
         start = time.perf_counter()
         post(float(k6))
         times.append(time.perf_counter() - start)
-    http = np.array(times) * 1e3
-    print(f"HTTP round trip of /api/evaluate (400 frequencies): median {np.median(http):.1f} ms, "
-          f"p95 {np.percentile(http, 95):.1f} ms")
-    result = {"http_median_ms": float(np.median(http)), "http_p95_ms": float(np.percentile(http, 95))}
+    round_trip = np.array(times) * 1e3
+    print(f"HTTP round trip of /api/evaluate (400 frequencies): median {np.median(round_trip):.1f} ms, "
+          f"p95 {np.percentile(round_trip, 95):.1f} ms")
+    result = {"http_median_ms": float(np.median(round_trip)), "http_p95_ms": float(np.percentile(round_trip, 95))}
+    load = _load(server.effective_port, args.clients, args.requests)
+    print(f"{load['clients']} concurrent clients x {args.requests} evaluations (400 frequencies), {THREADS} server "
+          f"threads: {load['throughput_per_s']:.0f} evaluations/s, latency p50 {load['p50_ms']:.1f} ms, "
+          f"p95 {load['p95_ms']:.1f} ms, p99 {load['p99_ms']:.1f} ms, {load['errors']} errors")
+    result["load"] = load
 
     executable = shutil.which("chromium")
     try:
@@ -91,8 +133,10 @@ def main() -> None:
                 page.wait_for_timeout(300)
                 page.screenshot(path=args.screenshot, full_page=True)
             browser.close()
-    server.shutdown()
+    server.close()
     print(json.dumps(result))
+    if load["errors"]:
+        raise SystemExit(f"{load['errors']} requests failed under load")
 
 
 if __name__ == "__main__":

@@ -277,4 +277,14 @@ def test_readme_embeds_the_generated_reference():
     from avglove.cli._reference import reference_markdown
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text("utf-8")
-    assert reference_markdown() in readme, "README's command reference is stale: paste reference_markdown()"
+    assert reference_markdown() in readme, "README is stale: python -m avglove.cli._reference README.md"
+
+
+def test_optimizer_bounds_that_let_the_hand_loose_are_refused(tmp_path):
+    config = tmp_path / "loose.toml"
+    config.write_text("[variables]\nk_6 = [0, 1e6]\nk_7 = [0, 1e6]\nc_6 = [0, 200]\nc_7 = [0, 200]\n")
+    one_line_error(run("optimize", "--config", config, *SMALL, "--out", tmp_path / "o"),
+                   "the lower bounds (0 for k_6, k_7, c_6, c_7) allow a glove that does not tie the hand")
+    assert not (tmp_path / "o").exists()
+    config.write_text("[variables]\nk_6 = [0, 1e6]\nc_6 = [0, 200]\n")  # the palm side still holds the hand
+    assert run("optimize", "--config", config, "--range", "low", *SMALL, "--out", tmp_path / "ok")[0] == 0

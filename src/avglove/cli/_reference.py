@@ -62,3 +62,23 @@ def reference_markdown() -> str:
             _leaf(lines, f"avglove {name}", parser)
     lines.append(END)
     return "\n".join(lines)
+
+
+def update(path: str) -> bool:
+    """Replace the reference between :data:`START` and :data:`END` in the file ``path``; True if it changed."""
+    from pathlib import Path
+
+    file = Path(path)
+    text = file.read_text("utf-8")
+    start, end = text.index(START), text.index(END) + len(END)
+    new = text[:start] + reference_markdown() + text[end:]
+    if new != text:
+        file.write_text(new, "utf-8")
+    return new != text
+
+
+if __name__ == "__main__":  # python -m avglove.cli._reference README.md
+    import sys
+
+    for name in sys.argv[1:]:
+        print(f"{name}: {'updated' if update(name) else 'up to date'}")

@@ -9,6 +9,11 @@ from typing import Any
 from ..errors import AvgloveError
 from ._common import Command, add_report_options, integer
 
+THREADS = 8
+"""Worker threads of the server: at most this many requests are handled at once."""
+CHANNEL_TIMEOUT_S = 30
+"""An idle or half-sent connection is closed after this many seconds."""
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--host", default="127.0.0.1",
@@ -16,13 +21,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--port", type=integer(1, 65535), default=8765, help="port, 1 to 65535 (default: 8765)")
     parser.add_argument("--data", default=".", metavar="DIR",
                         help="folder of finished optimize runs shown by the page (default: .)")
+    parser.add_argument("--allow-host", dest="allow_hosts", action="append", default=[], metavar="NAME",
+                        help="a further host name browsers may use in the Host header, beside the bound host, "
+                             "localhost, 127.0.0.1 and [::1]; repeatable (default: none)")
+    parser.add_argument("--threads", type=integer(1, 64), default=THREADS,
+                        help=f"worker threads: requests handled at once, 1 to 64 (default: {THREADS})")
+    parser.add_argument("--channel-timeout", dest="channel_timeout", type=integer(1, 3600),
+                        default=CHANNEL_TIMEOUT_S,
+                        help=f"seconds after which an idle or half-sent connection is closed "
+                             f"(default: {CHANNEL_TIMEOUT_S})")
     add_report_options(parser)
-
-
-THREADS = 8
-"""Worker threads of the server: at most this many requests are handled at once."""
-CHANNEL_TIMEOUT_S = 30
-"""An idle or half-sent connection is closed after this many seconds."""
 
 
 def _bound_socket(host: str, port: int) -> Any:
@@ -53,11 +61,14 @@ def make_server(args: argparse.Namespace) -> Any:
 
     if not args.host or "\0" in args.host or args.host != args.host.strip():
         raise AvgloveError(f"--host {args.host!r} is not allowed: an address such as 127.0.0.1")
-    app = create_app(args.data)
+    for name in args.allow_hosts:
+        if not name or any(c in name for c in " /\\\0@"):
+            raise AvgloveError(f"--allow-host {name!r} is not allowed: a host name such as designer.lab.example")
+    app = create_app(args.data, host=args.host, allow_hosts=tuple(args.allow_hosts))
     sock = _bound_socket(args.host, args.port)
     try:
-        return create_server(app, sockets=[sock], threads=THREADS, channel_timeout=CHANNEL_TIMEOUT_S,
-                             ident="avglove")
+        return create_server(app, sockets=[sock], threads=args.threads, channel_timeout=args.channel_timeout,
+                             cleanup_interval=min(30, args.channel_timeout), ident="avglove")
     except BaseException:
         sock.close()
         raise

@@ -345,7 +345,10 @@ class Model:
             reach = np.zeros(batch + (n + 2,), dtype=bool)
             reach[..., list(sources)] = True
             for _ in range(n):
-                reach = reach | np.any(adjacency & reach[..., None, :], axis=-1)
+                grown = reach | np.any(adjacency & reach[..., None, :], axis=-1)
+                if np.array_equal(grown, reach):
+                    break
+                reach = grown
             return reach
 
         for reach, required, what in (

@@ -1,25 +1,35 @@
 """The interactive glove designer: a Flask app over the same core as the CLI.
 
-Endpoints (JSON; every error is ``400 {"error": "<one line>"}``):
+Endpoints (JSON; every error is ``4xx {"error": "<one line>"}``, described by
+``GET /api/openapi.json``):
 
-- ``GET /``: the page (self-contained HTML, no external resources);
+- ``GET /``: the page; its script and style are static files (``/designer.js``,
+  ``/designer.css``), so the Content-Security-Policy allows no inline script;
 - ``GET /api/config``: the gel-glove parameters, the nine design variables
   with their optimization bounds and slider scales, the ranges and limits;
 - ``POST /api/evaluate`` ``{"parameters": {name: value}, "n_frequencies": 400,
   "f_min_hz": 1, "f_max_hz": 1250}``: relative palm and finger
   transmissibility of the design and of the gel glove, ``T_pw`` and ``T_fw``
-  per range, and the screening estimate;
+  per range, and the screening estimate; a design whose response is not
+  finite, or whose glove does not connect the hand to the handle, is a 422;
 - ``GET /api/runs``: the finished ``avglove optimize`` runs under the served
-  folder;
+  folder (a run whose real path leaves the folder is not listed);
 - ``GET /api/pareto?run=<folder>&range=<name>``: the points of one front.
 
-No request reads a path outside the folder given at start; request bodies
-are capped at 16 KiB and frequency counts at :data:`MAX_FREQUENCIES`.
+Protection: no request reads a path outside the folder given at start;
+request bodies are capped at :data:`MAX_BODY_BYTES`, frequency counts at
+:data:`MAX_FREQUENCIES`, JSON nesting at :data:`MAX_JSON_DEPTH`; a ``Host``
+header not in the allow-list is refused (DNS rebinding); every reply carries
+``X-Content-Type-Options: nosniff``, ``X-Frame-Options: DENY``,
+``Referrer-Policy: no-referrer`` and the Content-Security-Policy
+:data:`CONTENT_SECURITY_POLICY`; API replies ``Cache-Control: no-store``.
+Replies are serialised with NaN and Infinity forbidden.
 """
 
 from __future__ import annotations
 
 import csv
+import json
 import math
 from functools import lru_cache
 from importlib import resources
@@ -27,32 +37,79 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from flask import Flask, Response, jsonify, request
+from flask import Flask, Response, request
+from werkzeug.exceptions import HTTPException
 
+from .. import __version__
 from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, parameter_kind, parameter_unit
-from ..errors import AvgloveError
+from ..errors import AvgloveError, ModelError, SingularSystemError
 from ..metrics.screening import screening_estimate
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
 from ..metrics.weighting import RANGES
 from ..thesis import thesis_values
 
-__all__ = ["create_app", "MAX_FREQUENCIES", "MAX_BODY_BYTES", "MAX_PARETO_POINTS"]
+__all__ = ["create_app", "openapi", "MAX_FREQUENCIES", "MAX_BODY_BYTES", "MAX_PARETO_POINTS", "MAX_JSON_DEPTH",
+           "CONTENT_SECURITY_POLICY", "LOOPBACK_HOSTS"]
 
 MAX_FREQUENCIES = 2000
 MAX_BODY_BYTES = 16 * 1024
 MAX_PARETO_POINTS = 2000
+MAX_JSON_DEPTH = 8
+"""The deepest nesting of a request body accepted (objects and arrays)."""
+MAX_NUMBER = 1e300
+"""The largest magnitude of a number in a request."""
+CONTENT_SECURITY_POLICY = ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
+                           "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "[::1]", "::1")
+"""Host names always allowed in the ``Host`` header, beside the bound host and ``allow_hosts``."""
+_STATIC = {"designer.js": "text/javascript", "designer.css": "text/css"}
 
 
 class BadRequest(AvgloveError):
     """A request the API refuses (400)."""
 
+    status = 400
+
+
+class Unprocessable(BadRequest):
+    """A well-formed design the model cannot evaluate (422): not finite, or a glove that is not there."""
+
+    status = 422
+
 
 def _number(value: Any, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise BadRequest(f"{name} = {value!r} is not a number")
+        raise BadRequest(f"{name} = {_short(value)} is not a number")
+    if isinstance(value, int) and abs(value) > MAX_NUMBER:
+        raise BadRequest(f"{name} is an integer of {len(str(abs(value)))} digits: at most {MAX_NUMBER:g} in magnitude")
     if not math.isfinite(value):
         raise BadRequest(f"{name} = {value!r} is not finite")
     return float(value)
+
+
+def _short(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _depth(value: Any, limit: int = MAX_JSON_DEPTH) -> int:
+    """Nesting depth of parsed JSON, stopping past ``limit``."""
+    if limit < 0 or not isinstance(value, (dict, list)):
+        return 0
+    children = value.values() if isinstance(value, dict) else value
+    return 1 + max((_depth(v, limit - 1) for v in children), default=0)
+
+
+def _non_finite(data: Any, path: str = "") -> str | None:
+    """The first place in ``data`` holding NaN or an infinity; None if there is none."""
+    if isinstance(data, float):
+        return None if math.isfinite(data) else (path or "the result")
+    items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
+    for key, value in items:
+        found = _non_finite(value, f"{path}.{key}" if isinstance(key, str) else f"{path}[{key}]")
+        if found:
+            return found
+    return None
 
 
 def design_from(changes: Any) -> Any:
@@ -61,6 +118,10 @@ def design_from(changes: Any) -> Any:
         return GEL_GLOVE
     if not isinstance(changes, dict):
         raise BadRequest("parameters must be an object of NAME: number")
+    unknown = [name for name in changes if name not in PARAMETER_NAMES]
+    if unknown:
+        raise BadRequest(f"unknown parameter {_short(unknown[0])}; the names are the thesis's symbols "
+                         f"({PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]})")
     if len(changes) > len(PARAMETER_NAMES):
         raise BadRequest(f"parameters has {len(changes)} entries; at most {len(PARAMETER_NAMES)}")
     values = {name: _number(value, name) for name, value in changes.items()}
@@ -88,12 +149,15 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
     if not 0 < f_min < f_max <= 20000:
         raise BadRequest(f"frequencies ({f_min!r}, {f_max!r}) Hz: need 0 < f_min_hz < f_max_hz <= 20000")
     f = np.geomspace(f_min, f_max, n)
-    # every link of the hand-arm model is damped: no singular system, and non-finite results still raise
-    result = transmissibility(design, f, check_singular=False)
+    changed = ", ".join(f"{k} = {v!r}" for k, v in sorted((body.get("parameters") or {}).items())) or "the gel glove"
+    try:  # assembly refuses a loose hand; a singular solve shows as a non-finite reply, refused below
+        result = transmissibility(design, f, check_singular=False)
+        weighted = {name: weighted_transmissibility(design, name, check_singular=False) for name in RANGES}
+        screen = screening_estimate(design)
+    except (ModelError, SingularSystemError) as error:
+        raise Unprocessable(f"the design ({_short(changed)}) cannot be evaluated: {error}") from None
     reference = _gel_glove_curves(n, f_min, f_max)
-    weighted = {name: weighted_transmissibility(design, name, check_singular=False) for name in RANGES}
-    screen = screening_estimate(design)
-    return {
+    reply = {
         "frequency_hz": f.tolist(),
         "palm": {"relative": result.palm.relative.tolist(), "gel_glove": reference["palm"]},
         "finger": {"relative": result.finger.relative.tolist(), "gel_glove": reference["finger"]},
@@ -102,6 +166,10 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
         "screen": screen.to_dict(),
         "parameters": {name: design[name] for name in PARAMETER_NAMES},
     }
+    where = _non_finite(reply)
+    if where is not None:
+        raise Unprocessable(f"the design ({_short(changed)}) gives a non-finite response at {where}")
+    return reply
 
 
 def _config() -> dict[str, Any]:
@@ -117,26 +185,35 @@ def _config() -> dict[str, Any]:
 
 
 def _inside(root: Path, relative: Any) -> Path:
-    if not isinstance(relative, str) or not relative or len(relative) > 500:
+    if not isinstance(relative, str) or not relative or len(relative) > 500 or "\0" in relative:
         raise BadRequest("run must be a folder name under the served folder")
-    candidate = (root / relative).resolve()
+    try:
+        candidate = (root / relative).resolve()
+    except (OSError, ValueError, RuntimeError):
+        raise BadRequest(f"run = {_short(relative)} is not a folder name this system accepts") from None
     if candidate != root and root not in candidate.parents:
-        raise BadRequest(f"run = {relative!r} is outside the served folder")
+        raise BadRequest(f"run = {_short(relative)} is outside the served folder")
     return candidate
 
 
 def _runs(root: Path) -> list[dict[str, Any]]:
+    """Finished runs under ``root``: folders with ``<range>/pareto.csv`` whose real path stays inside."""
     out: list[dict[str, Any]] = []
     found = sorted(p for depth in range(1, 5) for p in root.glob("/".join(["*"] * depth) + "/pareto.csv"))
     for pareto in found:
         folder = pareto.parent
-        if folder.name in RANGES:
-            run = folder.parent.relative_to(root).as_posix() or "."
-            entry = next((e for e in out if e["run"] == run), None)
-            if entry is None:
-                entry = {"run": run, "ranges": []}
-                out.append(entry)
-            entry["ranges"].append(folder.name)
+        try:
+            real = pareto.resolve()
+        except (OSError, RuntimeError):
+            continue
+        if folder.name not in RANGES or root not in real.parents:
+            continue
+        run = folder.parent.relative_to(root).as_posix() or "."
+        entry = next((e for e in out if e["run"] == run), None)
+        if entry is None:
+            entry = {"run": run, "ranges": []}
+            out.append(entry)
+        entry["ranges"].append(folder.name)
     order = list(RANGES)
     for entry in out:
         entry["ranges"].sort(key=order.index)
@@ -145,75 +222,215 @@ def _runs(root: Path) -> list[dict[str, Any]]:
 
 def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
     if range_name not in RANGES:
-        raise BadRequest(f"range = {range_name!r} is not allowed; allowed: {', '.join(RANGES)}")
-    path = _inside(root, run) / range_name / "pareto.csv"
-    if not path.is_file():
-        raise BadRequest(f"no finished run {run!r} with range {range_name!r} under the served folder")
-    with path.open(newline="") as handle:
-        rows = list(csv.reader(handle))
+        raise BadRequest(f"range = {_short(range_name)} is not allowed; allowed: {', '.join(RANGES)}")
+    folder = _inside(root, run)
+    path = folder / range_name / "pareto.csv"
+    try:
+        if not path.is_file() or root not in path.resolve().parents:
+            raise BadRequest(f"no finished run {_short(run)} with range {range_name!r} under the served folder")
+        with path.open(newline="", encoding="utf-8") as handle:
+            rows = [row for row in csv.reader(handle) if row]
+    except (OSError, UnicodeDecodeError, csv.Error):
+        raise BadRequest(f"pareto.csv of run {_short(run)} cannot be read") from None
+    where = f"pareto.csv of run {_short(run)}, range {range_name}"
+    if not rows:
+        raise Unprocessable(f"{where} is empty: the run did not finish")
     header, data = rows[0], rows[1:]
-    if data and len(data) > MAX_PARETO_POINTS:
+    if len(header) < 3 or header[-2:] != ["T_pw", "T_fw"]:
+        raise Unprocessable(f"{where} is not an avglove front: its header must end with T_pw,T_fw")
+    if not data:
+        raise Unprocessable(f"{where} has no points")
+    for i, row in enumerate(data, start=2):
+        if len(row) != len(header):
+            raise Unprocessable(f"{where}, line {i}: {len(row)} cells, the header has {len(header)}")
+    if len(data) > MAX_PARETO_POINTS:
         keep = np.unique(np.linspace(0, len(data) - 1, MAX_PARETO_POINTS).round().astype(int))
         data = [data[i] for i in keep]
     try:
-        values = [[float(v) for v in row] for row in data]
+        values = np.array([[float(v) for v in row] for row in data])
     except ValueError:
-        raise BadRequest(f"{path.name} of run {run!r} is not a numeric pareto.csv") from None
+        raise Unprocessable(f"{where} is not numeric") from None
+    if not np.all(np.isfinite(values)):
+        line = int(np.argmax(~np.all(np.isfinite(values), axis=1))) + 2
+        raise Unprocessable(f"{where}, line {line}: a value is not finite")
     names = header[:-2]
+    unknown = [n for n in names if n not in PARAMETER_NAMES]
+    if unknown:
+        raise Unprocessable(f"{where}: unknown variable {_short(unknown[0])}")
     return {"run": run, "range": range_name, "variables": names,
-            "points": [{"parameters": dict(zip(names, row[:-2])), "T_pw": row[-2], "T_fw": row[-1]} for row in values]}
+            "points": [{"parameters": dict(zip(names, row[:-2])), "T_pw": row[-2], "T_fw": row[-1]}
+                       for row in values.tolist()]}
 
 
-def create_app(data_dir: str | Path = ".") -> Flask:
+def openapi() -> dict[str, Any]:
+    """The OpenAPI 3.1 description of the JSON API (served at ``/api/openapi.json``)."""
+    error = {"description": "a refused request", "content": {"application/json": {"schema": {
+        "$ref": "#/components/schemas/Error"}}}}
+
+    def errors(*codes: int) -> dict[str, Any]:
+        return {str(code): error for code in codes}
+
+    number = {"type": "number"}
+    return {
+        "openapi": "3.1.0",
+        "info": {"title": "avglove glove designer API", "version": __version__,
+                 "description": "Every reply is JSON; every error is {\"error\": \"<one line>\"}."},
+        "paths": {
+            "/api/config": {"get": {"summary": "gel-glove parameters, design variables, ranges and limits",
+                                    "responses": {"200": {"description": "the configuration"}, **errors(400, 405)}}},
+            "/api/evaluate": {"post": {
+                "summary": "transmissibility, T_pw/T_fw per range and the screening estimate of a design",
+                "requestBody": {"required": True, "content": {"application/json": {"schema": {
+                    "type": "object", "additionalProperties": False, "properties": {
+                        "parameters": {"type": "object", "additionalProperties": number,
+                                       "propertyNames": {"enum": list(PARAMETER_NAMES)}},
+                        "n_frequencies": {"type": "integer", "minimum": 2, "maximum": MAX_FREQUENCIES},
+                        "f_min_hz": {"type": "number", "exclusiveMinimum": 0},
+                        "f_max_hz": {"type": "number", "maximum": 20000}}}}}},
+                "responses": {"200": {"description": "the design evaluated", "content": {"application/json": {
+                    "schema": {"type": "object", "required": ["frequency_hz", "palm", "finger", "weighted",
+                                                              "screen", "parameters"]}}}},
+                              **errors(400, 405, 413, 422)}}},
+            "/api/runs": {"get": {"summary": "finished optimize runs under the served folder",
+                                  "responses": {"200": {"description": "the runs", "content": {"application/json": {
+                                      "schema": {"type": "object", "required": ["runs"]}}}}, **errors(400, 405)}}},
+            "/api/pareto": {"get": {
+                "summary": "the points of one front",
+                "parameters": [{"name": "run", "in": "query", "required": True, "schema": {"type": "string"}},
+                               {"name": "range", "in": "query", "required": True,
+                                "schema": {"enum": list(RANGES)}}],
+                "responses": {"200": {"description": "the front", "content": {"application/json": {"schema": {
+                    "type": "object", "required": ["run", "range", "variables", "points"]}}}},
+                    **errors(400, 405, 422)}}},
+            "/api/openapi.json": {"get": {"summary": "this description",
+                                          "responses": {"200": {"description": "OpenAPI 3.1"}, **errors(405)}}},
+        },
+        "components": {"schemas": {"Error": {"type": "object", "required": ["error"],
+                                             "properties": {"error": {"type": "string"}}}}},
+    }
+
+
+def _json(data: Any, status: int = 200) -> Response:
+    return Response(json.dumps(data, allow_nan=False, separators=(",", ":")) + "\n", status=status,
+                    mimetype="application/json")
+
+
+def _error(message: str, status: int) -> Response:
+    return _json({"error": " ".join(str(message).split())[:500]}, status)
+
+
+def _host_name(header: str) -> str:
+    """The host of a ``Host`` header, without its port, lower case (``[::1]`` keeps its brackets)."""
+    text = header.strip().lower()
+    if text.startswith("["):
+        return text[: text.find("]") + 1] if "]" in text else text
+    return text.rsplit(":", 1)[0] if text.count(":") == 1 else text
+
+
+def create_app(data_dir: str | Path = ".", *, host: str = "127.0.0.1",
+               allow_hosts: tuple[str, ...] = ()) -> Flask:
     """Build the app serving runs under ``data_dir`` (nothing outside it is read).
+
+    Parameters
+    ----------
+    data_dir : path
+        The folder of finished ``avglove optimize`` runs.
+    host : str
+        The address the server binds; allowed in the ``Host`` header beside
+        :data:`LOOPBACK_HOSTS` and ``allow_hosts``.
+    allow_hosts : tuple of str
+        More host names a browser may use to reach the server.
 
     Examples
     --------
     >>> app = create_app(".")
     >>> app.test_client().get("/api/config").status_code
     200
+    >>> app.test_client().get("/api/config", headers={"Host": "evil.example"}).status_code
+    421
     """
     root = Path(data_dir).resolve()
     if not root.is_dir():
         raise AvgloveError(f"--data {str(data_dir)!r} is not a folder")
+    allowed = {_host_name(h) for h in (*LOOPBACK_HOSTS, host, *allow_hosts) if h}
+    allowed |= {f"[{h}]" for h in allowed if ":" in h and not h.startswith("[")}
     app = Flask("avglove.serve")
     app.config["MAX_CONTENT_LENGTH"] = MAX_BODY_BYTES
-    app.json.sort_keys = False  # ranges in their order: low, medium, high
-    page = resources.files("avglove.serve").joinpath("index.html").read_text("utf-8")
+    files = resources.files("avglove.serve")
+    page = files.joinpath("index.html").read_text("utf-8")
+    static = {name: files.joinpath(name).read_text("utf-8") for name in _STATIC}
+
+    @app.before_request
+    def _check_host() -> Response | None:
+        name = _host_name(request.headers.get("Host", ""))
+        if name not in allowed:
+            return _error(f"Host {_short(name)} is not served here; allowed: {', '.join(sorted(allowed))} "
+                          "(avglove serve --allow-host NAME adds one)", 421)
+        return None
+
+    @app.after_request
+    def _headers(response: Response) -> Response:
+        response.headers["Content-Security-Policy"] = CONTENT_SECURITY_POLICY
+        response.headers["X-Content-Type-Options"] = "nosniff"
+        response.headers["X-Frame-Options"] = "DENY"
+        response.headers["Referrer-Policy"] = "no-referrer"
+        response.headers["Cross-Origin-Resource-Policy"] = "same-origin"
+        if request.path.startswith("/api/"):
+            response.headers["Cache-Control"] = "no-store"
+        return response
 
     @app.errorhandler(AvgloveError)
-    def _bad(error: AvgloveError) -> tuple[Response, int]:
-        return jsonify(error=str(error)), 400
+    def _bad(error: AvgloveError) -> Response:
+        return _error(str(error), getattr(error, "status", 400))
 
-    @app.errorhandler(413)
-    def _too_large(_: Any) -> tuple[Response, int]:
-        return jsonify(error=f"request body over {MAX_BODY_BYTES} bytes"), 413
+    @app.errorhandler(HTTPException)
+    def _http(error: HTTPException) -> Response:
+        code = error.code or 500
+        messages = {404: f"no such endpoint: {_short(request.path)}",
+                    405: f"{request.method} is not allowed on {_short(request.path)}",
+                    413: f"request body over {MAX_BODY_BYTES} bytes"}
+        return _error(messages.get(code, error.description or error.name), code)
 
-    @app.errorhandler(404)
-    def _missing(_: Any) -> tuple[Response, int]:
-        return jsonify(error=f"no such endpoint: {request.path}"), 404
+    @app.errorhandler(Exception)
+    def _internal(error: Exception) -> Response:  # a bug: still one line of JSON, never a traceback page
+        app.logger.exception("internal error")
+        return _error(f"internal error ({type(error).__name__}); the server keeps serving", 500)
 
     @app.get("/")
     def _page() -> Response:
         return Response(page, mimetype="text/html")
 
+    @app.get("/<any(designer.js, designer.css):name>")
+    def _static(name: str) -> Response:
+        return Response(static[name], mimetype=_STATIC[name])
+
     @app.get("/api/config")
     def _config_endpoint() -> Response:
-        return jsonify(_config())
+        return _json(_config())
 
     @app.post("/api/evaluate")
     def _evaluate() -> Response:
-        body = request.get_json(silent=True)
+        raw = request.get_data(cache=False)
+        try:
+            body = json.loads(raw, parse_constant=lambda name: float(name))
+        except (ValueError, RecursionError):
+            raise BadRequest("the body must be a JSON object") from None
         if not isinstance(body, dict):
             raise BadRequest("the body must be a JSON object")
-        return jsonify(evaluate(body))
+        if _depth(body) > MAX_JSON_DEPTH:
+            raise BadRequest(f"the body nests deeper than {MAX_JSON_DEPTH} levels")
+        return _json(evaluate(body))
 
     @app.get("/api/runs")
     def _runs_endpoint() -> Response:
-        return jsonify(runs=_runs(root))
+        return _json({"runs": _runs(root)})
 
     @app.get("/api/pareto")
     def _pareto_endpoint() -> Response:
-        return jsonify(_pareto(root, request.args.get("run"), request.args.get("range")))
+        return _json(_pareto(root, request.args.get("run"), request.args.get("range")))
+
+    @app.get("/api/openapi.json")
+    def _openapi() -> Response:
+        return _json(openapi())
 
     return app

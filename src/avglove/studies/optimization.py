@@ -201,6 +201,12 @@ class GloveProblem(Problem):
     backend : {"auto", "numpy", "numba"}
         The kernel's executor.
 
+    Raises
+    ------
+    ParameterError
+        If the bounds admit a design whose glove leaves the hand loose (the
+        lower corner of the bounds is checked: it has the fewest links).
+
     Examples
     --------
     >>> import numpy as np
@@ -215,9 +221,28 @@ class GloveProblem(Problem):
         self.space = space if space is not None else DesignSpace.thesis()
         self.base = base
         self.bands = band_numbers(bands)
+        self._check_lower_corner()
         self.range_name = name or (bands if isinstance(bands, str) else None)
         self.backend = backend
         super().__init__(n_var=len(self.space.names), n_obj=2, xl=self.space.lower, xu=self.space.upper)
+
+    def _check_lower_corner(self) -> None:
+        """Refuse bounds that let a design leave the hand loose (every glove link of a path at 0).
+
+        A link carries force where its coefficient is non-zero, and the lower
+        corner of the bounds has the fewest non-zero coefficients: where it
+        ties the hand to the handle, every design does.
+        """
+        from ..core.handarm import GLOVED
+        from ..errors import ModelError
+
+        corner = {n: float(lo) for n, lo in zip(self.space.names, self.space.lower) if n in self.base.names()}
+        try:
+            GLOVED.assemble(self.base.replace(**corner))
+        except ModelError as error:
+            zero = ", ".join(n for n, v in corner.items() if v == 0) or "none"
+            raise ParameterError(f"variables: the lower bounds (0 for {zero}) allow a glove that does not tie the "
+                                 f"hand to the handle ({error}); raise one of them above 0") from None
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
         """Return ``[T_pw, T_fw]`` for each row of ``X``, shape (N, 2) (:func:`evaluate_designs`)."""
