@@ -20,3 +20,18 @@ def thesis():
     from avglove.thesis import thesis_values
 
     return thesis_values()
+
+
+@pytest.fixture
+def chromium():
+    """``(sync_playwright, path to Chromium)`` for the real-browser tests; skipped, saying why, without them."""
+    import shutil
+
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        pytest.skip("the browser test needs playwright (pip install playwright); skipped")
+    executable = shutil.which("chromium") or shutil.which("chromium-browser")
+    if executable is None:
+        pytest.skip("the browser test needs Chromium (apt-get install chromium); none found, skipped")
+    return sync_playwright, executable

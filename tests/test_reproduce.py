@@ -61,3 +61,67 @@ def test_reproduce_rejects_an_unwritable_folder(capsys, tmp_path):
     assert main(["reproduce", "--quick", "--out", str(blocker / "out")]) == 2
     err = capsys.readouterr().err
     assert "is not a folder" in err and err.count("\n") == 1
+
+
+def _claims(quick):
+    with open(quick / "claims.csv", newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_claims_cover_every_figure_of_chapters_4_and_5(quick):
+    rows = _claims(quick)
+    assert list(rows[0]) == ["figure", "claim", "holds", "evidence"] and len(rows) >= 30
+    assert {r["holds"] for r in rows} == {"true", "false"}
+    figures = " ".join(r["figure"] for r in rows)
+    for number in ("4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "4.7", "5.2", "5.3", "5.4", "5.5", "5.6", "5.7", "5.8"):
+        assert f"Fig. {number}" in figures, number
+
+
+def _numbers(text):
+    return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", text)]
+
+
+def test_the_m_g1_and_c_4_claims_fail_with_their_numbers(quick):
+    rows = {(r["figure"], r["claim"]): r for r in _claims(quick)}
+    peak = rows["Fig. 4.5c", "increasing m_g1 moves the dominant resonance peak to a higher frequency"]
+    low, high = (float(x) for x in re.findall(r"at ([\d.]+) Hz for 0.25x m_g1, ([\d.]+) Hz for 4x", peak["evidence"])[0])
+    assert peak["holds"] == "false" and 150 < low < 170 and 90 < high < 105, peak["evidence"]
+    c4 = rows["Fig. 4.7a", "only low c_4 gives better palm isolation at f_A"]
+    f_a, start, end = _numbers(c4["evidence"])[:3]
+    assert c4["holds"] == "false" and f_a == 31.8 and start == pytest.approx(1.01, abs=0.01) and end < start
+
+
+def test_section_4_2_trend_boundaries_within_2_percent(quick):
+    with open(quick / "comparison.csv", newline="") as handle:
+        rows = [r for r in csv.DictReader(handle) if "trend boundary" in r["quantity"]]
+    assert len(rows) == 3
+    for row in rows:
+        assert abs(float(row["rel_diff"])) < 0.02, row
+
+
+def test_the_report_opens_with_the_summary_and_the_disagreements(quick):
+    markdown = (quick / "report.md").read_text()
+    assert markdown.index("## Summary") < markdown.index("## Where the model and the thesis's text disagree") \
+        < markdown.index("## Parameters (Table 4.1)")
+    section = markdown.split("## Where the model and the thesis's text disagree")[1].split("\n## ")[0]
+    false = [r for r in _claims(quick) if r["holds"] == "false"]
+    assert false and all(r["evidence"].replace("|", "\\|") in section for r in false)
+    assert f"**{len(false)} do not**" in markdown
+
+
+def test_report_renders_offline_in_a_real_browser(quick, tmp_path, chromium):
+    sync_playwright, executable = chromium
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=executable, args=["--headless", "--no-sandbox", "--disable-gpu"])
+        context = browser.new_context(offline=True)
+        page = context.new_page()
+        requested = []
+        page.on("request", lambda r: requested.append(r.url) if not r.url.startswith(("file:", "data:")) else None)
+        page.goto((quick / "report.html").as_uri())
+        headings = page.eval_on_selector_all("h2", "els => els.map(e => e.textContent)")
+        assert headings[:2] == ["Summary", "Where the model and the thesis's text disagree"]
+        loaded = page.eval_on_selector_all("img", "els => els.map(e => e.complete && e.naturalWidth > 0)")
+        assert len(loaded) == len(FIGURES) and all(loaded)
+        page.screenshot(path=str(tmp_path / "report.png"))
+        browser.close()
+    assert requested == []

@@ -125,17 +125,6 @@ def test_serve_binds_loopback_by_default():
     assert (args.host, args.port) == ("127.0.0.1", 8765)
 
 
-def _browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        pytest.skip("the browser test needs playwright (pip install playwright); skipped")
-    executable = shutil.which("chromium") or shutil.which("chromium-browser")
-    if executable is None:
-        pytest.skip("the browser test needs Chromium (apt-get install chromium); none found, skipped")
-    return sync_playwright, executable
-
-
 EVIL = "<img src=x onerror=window.__x=1>"
 QUOTED = "run \"one\" 'two'"
 
@@ -143,8 +132,8 @@ WAIT_UPDATED = "([n]) => Number(document.body.dataset.updates) > n && !document.
 WAIT_FAILED = "([n]) => Number(document.body.dataset.failures || 0) > n && !document.body.dataset.busy"
 
 
-def test_page_in_a_real_browser(served, tmp_path):
-    sync_playwright, executable = _browser()
+def test_page_in_a_real_browser(served, tmp_path, chromium):
+    sync_playwright, executable = chromium
     root, _ = served
     hostile = tmp_path / "hostile"
     for name in (EVIL, QUOTED, "run1"):

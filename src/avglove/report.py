@@ -39,6 +39,11 @@ def _inline_html(text: str) -> str:
     return re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", escaped)
 
 
+def _md_cell(text: str) -> str:
+    """A Markdown table cell: ``|`` escaped so that it does not split the cell."""
+    return text.replace("|", "\\|")
+
+
 def _cell(value: Any) -> str:
     if isinstance(value, (float, np.floating)):
         if not np.isfinite(value):
@@ -104,9 +109,9 @@ class Report:
                 header, rows, caption = value
                 if caption:
                     lines += [f"*{caption}*", ""]
-                lines.append("| " + " | ".join(header) + " |")
+                lines.append("| " + " | ".join(_md_cell(h) for h in header) + " |")
                 lines.append("|" + "|".join("---" for _ in header) + "|")
-                lines += ["| " + " | ".join(row) + " |" for row in rows]
+                lines += ["| " + " | ".join(_md_cell(c) for c in row) + " |" for row in rows]
                 lines.append("")
             else:
                 name, caption, has_data = value
