@@ -25,18 +25,38 @@ def test_every_figure_and_its_data_exist(quick):
 def test_comparison_has_every_table_objective(quick):
     with open(quick / "comparison.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
-    assert list(rows[0]) == ["quantity", "thesis", "avglove", "rel_diff"]
+    assert list(rows[0]) == ["section", "quantity", "source", "reference", "avglove", "rel_diff", "tolerance",
+                             "status", "note"]
     quantities = {r["quantity"]: r for r in rows}
     tables = thesis_values()["tables_5_1_to_5_3"]
     for number, name in (("5.1", "low"), ("5.2", "medium"), ("5.3", "high")):
         for set_name in ("set1", "set2", "set3"):
             for j, objective in ((9, "T_pw"), (10, "T_fw")):
                 row = quantities[f"Table {number} {set_name} {objective} (avglove at tabulated parameters)"]
-                assert float(row["thesis"]) == tables[name][set_name][j]
+                assert float(row["reference"]) == tables[name][set_name][j] and row["source"] == "thesis"
                 assert abs(float(row["rel_diff"])) < 5e-3
                 assert f"Table {number} {set_name} {objective} (avglove front, its {set_name})" in quantities
     assert abs(float(quantities["zone boundary finger (Hz)"]["rel_diff"])) < 1e-3
-    assert sum("Table A.2" in q for q in quantities) == 24
+    assert quantities["zone boundary finger (Hz)"]["status"] == "agrees"
+    assert sum(r["source"] == "ISO 5349-1 Table A.2" for r in rows) == 24
+
+
+def test_comparison_statuses_are_honest(quick):
+    from avglove.studies.comparison import STATUSES
+
+    with open(quick / "comparison.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert {r["status"] for r in rows} <= set(STATUSES) and "agrees" in {r["status"] for r in rows}
+    for r in rows:
+        rel, tol = float(r["rel_diff"]), float(r["tolerance"])
+        if r["status"] == "agrees":
+            assert abs(rel) <= tol, r
+        else:
+            assert not abs(rel) <= tol, r
+        if r["status"] == "insensitive":
+            assert float(r["note"].split("change by ")[1].split("%")[0]) < 0.1, r
+    palm = next(r for r in rows if r["quantity"] == "zone boundary palm (Hz)")
+    assert palm["status"] == "documented choice" and "sqrt(k_3 / m_p)" in palm["note"]
 
 
 def test_report_is_self_contained_and_shows_every_row(quick):
@@ -125,3 +145,17 @@ def test_report_renders_offline_in_a_real_browser(quick, tmp_path, chromium):
         page.screenshot(path=str(tmp_path / "report.png"))
         browser.close()
     assert requested == []
+
+
+def test_optimized_gloves_shown_over_1_1250_hz_with_their_trade_offs(quick):
+    for name in ("fig_5_5_optimized_low", "fig_5_6_optimized_medium", "fig_5_7_optimized_high"):
+        with open(quick / "data" / f"{name}.csv", newline="") as handle:
+            f = [float(r["frequency_hz"]) for r in csv.DictReader(handle)]
+        assert f[0] == pytest.approx(1.0) and f[-1] == pytest.approx(1250.0), name
+    with open(quick / "tradeoffs.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 10 and sum(r["optimized_for"] != "" for r in rows) == 9
+    high2 = next(r for r in rows if r["glove"].startswith("high set2"))
+    # the high-range Set 2 buys its high-range T_fw with a finger resonance below the band (Sec. 5.2 does not say)
+    assert float(high2["max_T_f"]) > 2 and 80 < float(high2["max_T_f_at_hz"]) < 95
+    assert "What the optimized gloves cost outside their band" in (quick / "report.md").read_text()

@@ -27,9 +27,9 @@ from .metrics.screening import screening_estimate
 from .metrics.transmissibility import transmissibility, weighted_transmissibility
 from .metrics.weighting import RANGES, band_centre_hz, wh_weighting
 from .report import Report
-from .results import write_csv
 from .solvers.time import time_domain_check
 from .studies import claims as thesis_claims
+from .studies.comparison import Comparison, insensitive_variables
 from .studies.modal import modal_analysis, zone_boundaries
 from .studies.optimization import GloveProblem, OptimizationSettings, compare_with_thesis, run_nsga2
 from .studies.parametric import ONE_DOF_MASSES, SPREAD, damping_study, one_dof, sweep
@@ -72,18 +72,6 @@ class ReproduceResult:
     figures: tuple[str, ...]
     comparison: list[dict[str, Any]]
     claims: list[Any] = field(default_factory=list)
-
-
-class _Comparison:
-    def __init__(self) -> None:
-        self.rows: list[dict[str, Any]] = []
-
-    def add(self, quantity: str, thesis: float, avglove: float) -> None:
-        rel = avglove / thesis - 1 if thesis != 0 else float("nan")
-        self.rows.append({"quantity": quantity, "thesis": float(thesis), "avglove": float(avglove), "rel_diff": rel})
-
-    def write(self, path: Path) -> None:
-        write_csv({k: np.array([r[k] for r in self.rows]) for k in ("quantity", "thesis", "avglove", "rel_diff")}, path)
 
 
 def _spread(name: str) -> np.ndarray:
@@ -149,7 +137,7 @@ def reproduce(
     tick = on_step or (lambda i, n, label: None)
     n_f = 200 if quick else 500
     report = Report("avglove: reproducing the thesis", out)
-    comparison = _Comparison()
+    comparison = Comparison()
     book = thesis_claims.ClaimBook()
     values = thesis_values()
     report.text(
@@ -221,15 +209,25 @@ def reproduce(
                       for i in range(len(modes.dofs))],
                      caption=f"Modes of the {model.name} model ({model.n_dof} DOF), base held fixed.")
     boundaries = zone_boundaries(GEL_GLOVE)
-    report.table(["site", "definition of f_n", "f_n (Hz)", "boundary sqrt(2) f_n (Hz)", "thesis (Hz)",
-                  "rel. diff", "dominant mode (Hz)", "relative-T peak (Hz)"],
-                 [[b.site, b.definition, b.natural_hz, b.boundary_hz, b.thesis_boundary_hz, b.rel_diff,
-                   b.dominant_mode_hz, b.relative_peak_hz] for b in boundaries.values()],
-                 caption="Isolation where f / f_n > sqrt(2). The thesis does not define f_n; the bone-on-tissue "
-                 "definition reproduces its 322 Hz; the relative-T peak of the palm (x sqrt 2 = 43.1 Hz) is "
-                 "closest to its 43 Hz.")
+    report.table(["site", "f_n = bone mass on its tissue spring (Hz)", "boundary sqrt(2) f_n (Hz)", "thesis (Hz)",
+                  "rel. diff"],
+                 [[b.site, b.natural_hz, b.boundary_hz, b.thesis_boundary_hz, f"{b.rel_diff:+.2%}"]
+                  for b in boundaries.values()],
+                 caption="Isolation where f / f_n > sqrt(2). The thesis does not define f_n; one definition holds for "
+                 "both sites: the bone mass on its tissue spring, sqrt(k_2 / m_f) for the fingers and sqrt(k_3 / "
+                 "m_p) for the palm. It gives the thesis's 322 Hz for the fingers. Alternatives, not used: "
+                 + "; ".join(f"{b.site}: sqrt(2) x the ungloved model's dominant mode {np.sqrt(2) * b.dominant_mode_hz:.4g} "
+                             f"Hz, sqrt(2) x the relative-T peak {np.sqrt(2) * b.relative_peak_hz:.4g} Hz"
+                             for b in boundaries.values()) + ".")
     for b in boundaries.values():
-        comparison.add(f"zone boundary {b.site} (Hz)", b.thesis_boundary_hz, b.boundary_hz)
+        comparison.add("Sec. 4.3 zone boundaries", f"zone boundary {b.site} (Hz)", b.thesis_boundary_hz, b.boundary_hz,
+                       tolerance=5e-3, status="documented choice",
+                       note=f"f_n = {b.definition}; sqrt(2) x the relative-T peak would give "
+                            f"{np.sqrt(2) * b.relative_peak_hz:.4g} Hz")
+        study = values["damping_study_hz"][b.site]
+        book.add("Figs. 4.6-4.7", f"{b.site}: f_A = {study['f_A']:g} Hz lies in the amplification zone and "
+                 f"f_I = {study['f_I']:g} Hz in the isolation zone", study["f_A"] < b.boundary_hz < study["f_I"],
+                 f"zone boundary sqrt(2) f_n = {b.boundary_hz:.4g} Hz")
     tick(4, steps, "modal analysis")
 
     # -- Figs. 4.2-4.5 ----------------------------------------------------------
@@ -265,8 +263,9 @@ def reproduce(
                                     {r.label: r for r in logs})
     for name, stated in thesis_claims.STATED_CROSSOVERS_HZ.items():
         site = "palm" if name in PALM_SIDE else "finger"
-        comparison.add(f"Sec. 4.2 trend boundary of {name} (T_{site[0]} turns from falling to rising with {name} "
-                       "at the preset) (Hz)", stated, _trend_boundary(name, site, stated))
+        comparison.add("Sec. 4.2 trend boundaries", f"trend boundary of {name} (T_{site[0]} turns from falling to "
+                       f"rising with {name} at the preset) (Hz)", stated, _trend_boundary(name, site, stated),
+                       tolerance=0.02, note="the zero of dT/dp at the preset (Table 4.1)")
     tick(5, steps, "parametric study")
 
     # -- Figs. 4.6-4.7 ----------------------------------------------------------
@@ -351,8 +350,9 @@ def reproduce(
         "Fig. 5.8: hand-arm frequency weighting W_h as defined in ISO 5349-1:2001, formula and Table A.2.",
         {"frequency_hz": f_w, "W_h": wh_weighting(f_w)})
     for b in bands:
-        comparison.add(f"W_h band {b} ({band_centre_hz(b):.4g} Hz), ISO 5349-1 Table A.2", table_a2[b],
-                       float(wh_weighting(band_centre_hz(b))))
+        comparison.add("Fig. 5.8 frequency weighting", f"W_h band {b} ({band_centre_hz(b):.4g} Hz)", table_a2[b],
+                       float(wh_weighting(band_centre_hz(b))), tolerance=5e-3, source="ISO 5349-1 Table A.2",
+                       note="ISO 8041 filter at the exact centre 10^(n/10) Hz; the table prints three digits")
     thesis_claims.wh_claim(book, {int(b): table_a2[b] for b in bands},
                            {int(b): float(wh_weighting(band_centre_hz(b))) for b in bands})
     tick(8, steps, "W_h")
@@ -376,14 +376,15 @@ def reproduce(
                       f"Fig. 5.4 ({name} range): Pareto front of T_pw and T_fw with avglove's Sets 1-3 and the "
                       f"thesis's (Table {table_numbers[name]}).", result.columns())
         lo, hi = band_centre_hz(result.bands[[0, -1]]) * 10 ** np.array([-0.05, 0.05])
-        f = np.geomspace(lo / 2, hi * 2, n_f)
+        f = np.geomspace(1.0, 1250.0, 2 * n_f)
         curves = {"gel-filled glove (Table 4.1)": transmissibility(GEL_GLOVE, f),
                   "optimized glove (avglove Set 2)": transmissibility(result.set_design("set2"), f)}
         report.figure(f"fig_{figure_numbers[name].replace('.', '_')}_optimized_{name}",
                       plot_relative_comparison(curves, band_hz=(lo, hi),
                                                title=f"Optimized glove, {name} range"),
                       f"Fig. {figure_numbers[name]}: relative (a) finger and (b) palm transmissibility of the "
-                      f"optimized glove (Set 2) and the gel glove, {name} range shaded.",
+                      f"optimized glove (Set 2) and the gel glove over 1-1250 Hz, the {name} range (its band edges) "
+                      "shaded: what the glove does outside the band it was optimized for is in view.",
                       {"frequency_hz": f, **{f"{site}_{label.split(' (')[0].replace(' ', '_')}": r.site(site).relative
                                              for label, r in curves.items() for site in ("palm", "finger")}})
         in_band = np.geomspace(*band_centre_hz(result.bands[[0, -1]]), n_f)
@@ -402,18 +403,44 @@ def reproduce(
             rows.append(["  avglove at thesis parameters", *["" for _ in params], entry["avglove"]["T_pw"],
                          entry["avglove"]["T_fw"], entry["excess"], "yes" if entry["within_0.1%"] else "no"])
             rows.append([f"avglove {set_name}", *ours.values(), result.F[i, 0], result.F[i, 1], "", ""])
-            for objective in ("T_pw", "T_fw"):
-                comparison.add(f"Table {table_numbers[name]} {set_name} {objective} (avglove at tabulated parameters)",
-                               tabulated[objective], entry["avglove"][objective])
-                comparison.add(f"Table {table_numbers[name]} {set_name} {objective} (avglove front, its {set_name})",
-                               tabulated[objective], float(result.F[i, 0 if objective == "T_pw" else 1]))
+            section = f"Table {table_numbers[name]} ({name} range)"
+            for j, objective in enumerate(("T_pw", "T_fw")):
+                comparison.add(section, f"Table {table_numbers[name]} {set_name} {objective} (avglove at tabulated "
+                               "parameters)", tabulated[objective], entry["avglove"][objective], tolerance=5e-3,
+                               note="the same design: what remains is the rounding of the printed parameters")
+                ours_F = float(result.F[i, j])
+                comparison.add(section, f"Table {table_numbers[name]} {set_name} {objective} (avglove front, its "
+                               f"{set_name})", tabulated[objective], ours_F, tolerance=1e-3,
+                               note="avglove's own set on its front" + (
+                                   f": lower (better) than the thesis's by {1 - ours_F / tabulated[objective]:.2%}, "
+                                   "its front reaches further" if ours_F < tabulated[objective] else ""))
+            X = np.array([[ours[v] for v in result.space.names]])
+            change = insensitive_variables(X[0], result.space.names, result.space.lower, result.space.upper,
+                                           GloveProblem(name).evaluate_designs, 1e-3)
             for variable, value in params.items():
-                comparison.add(f"Table {table_numbers[name]} {set_name} {variable} (avglove front, its {set_name})",
-                               value, ours[variable])
+                free = change[variable] < 1e-3
+                comparison.add(section, f"Table {table_numbers[name]} {set_name} {variable} (avglove front, its "
+                               f"{set_name})", value, ours[variable], tolerance=0.01,
+                               status="insensitive" if free else None,
+                               note=f"objectives change by {change[variable]:.2%} across {variable}'s bounds")
         report.table(["row", *result.space.names, "T_pw", "T_fw", "excess", "within 0.1%"], rows,
                      caption=f"Table {table_numbers[name]} ({name} range, bands {result.bands[0]}-{result.bands[-1]}): "
                      f"front of {len(result.F)} points, hypervolume {result.hypervolume:.6g} from "
                      f"{result.reference_point}.")
+    from .studies.tradeoffs import trade_offs
+
+    report.heading("What the optimized gloves cost outside their band")
+    costs = trade_offs()
+    costs.to_csv(out / "tradeoffs.csv")
+    report.table(["glove", "largest T_p (Hz)", "largest T_f (Hz)", "low T_pw / T_fw", "medium T_pw / T_fw",
+                  "high T_pw / T_fw"],
+                 [[r["glove"], f"{r['max_T_p']:.3f} ({r['max_T_p_at_hz']:.4g})",
+                   f"{r['max_T_f']:.3f} ({r['max_T_f_at_hz']:.4g})",
+                   *(f"{r[f'{n}_T_pw']:.4f} / {r[f'{n}_T_fw']:.4f}" for n in RANGES)] for r in costs.rows],
+                 caption="The nine sets of Tables 5.1-5.3 (tabulated parameters) and the gel glove: the largest "
+                 "relative palm and finger transmissibility over 4-1250 Hz (4,000 log-spaced frequencies) and where, "
+                 "and T_pw / T_fw in every range. Steering-wheel vibration lies mostly below 100 Hz. Also in "
+                 "tradeoffs.csv.")
     tick(9, steps, "optimization")
 
     # -- Chapter 6: absorbers ---------------------------------------------------
@@ -484,10 +511,16 @@ def reproduce(
     report.blocks[summary_at:summary_at] = summary.blocks
     report.heading("Every number the thesis states, against avglove")
     comparison.write(out / "comparison.csv")
-    report.table(["quantity", "thesis", "avglove", "rel_diff"],
-                 [[r["quantity"], r["thesis"], r["avglove"], r["rel_diff"]] for r in comparison.rows],
-                 caption="Also in comparison.csv. Set parameter values can differ a lot where the front is flat in "
-                 "them (e.g. c_4, c_5 near 0); the objectives are what the optimization is judged by.")
+    counts = comparison.counts()
+    report.text("Status counts: " + ", ".join(f"{k} {v}" for k, v in counts.items()) + ". Within each section the "
+                "rows that disagree come first. Statuses (avglove.studies.comparison): agrees within the tolerance; "
+                "thesis rounding; insensitive (the objectives change by less than 0.1% across the parameter's "
+                "bounds, measured); documented choice; disagrees.")
+    for section, rows in comparison.grouped():
+        report.table(["quantity", "source", "reference", "avglove", "rel. diff", "tolerance", "status", "note"],
+                     [[r["quantity"], r["source"], r["reference"], r["avglove"],
+                       f"{r['rel_diff']:+.3%}" if np.isfinite(r["rel_diff"]) else "- (reference 0)",
+                       f"{r['tolerance']:.1%}", r["status"], r["note"]] for r in rows], caption=section)
     report.write()
     tick(10, steps, "report")
     return ReproduceResult(out=out, figures=tuple(report.figures()), comparison=comparison.rows, claims=book.claims)

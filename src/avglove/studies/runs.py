@@ -219,7 +219,7 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
     write_csv(result.columns(), folder / "pareto.csv")
     save_figure(plot_pareto_front(result, summary.get("thesis_sets")), folder / "front.png")
     lo, hi = band_centre_hz(result.bands[[0, -1]]) * 10 ** np.array([-0.05, 0.05])
-    f = np.geomspace(lo / 2, hi * 2, 400)
+    f = np.geomspace(1.0, 1250.0, 800)  # the whole range: what the glove does outside its band shows
     curves = {
         "gel-filled glove (Table 4.1)": transmissibility(result.base, f),
         "optimized glove (Set 2)": transmissibility(result.set_design("set2"), f),

@@ -1,0 +1,72 @@
+"""What an optimized glove costs outside its band: the trade-offs of the thesis's nine sets.
+
+Each set of Tables 5.1-5.3 is optimized for one range. For each, this gives
+the largest relative palm and finger transmissibility over 4-1250 Hz and the
+frequency where it occurs (a resonance the optimization band may hide), and
+``T_pw``, ``T_fw`` of that glove in every range, beside the gel glove's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..core.parameters import GEL_GLOVE
+from ..metrics.transmissibility import transmissibility, weighted_transmissibility
+from ..metrics.weighting import RANGES
+from ..results import TabularResult
+from ..thesis import table_set
+
+__all__ = ["TradeOffs", "trade_offs", "F_MIN_HZ", "F_MAX_HZ"]
+
+F_MIN_HZ = 4.0
+F_MAX_HZ = 1250.0
+
+
+@dataclass(frozen=True, eq=False)
+class TradeOffs(TabularResult):
+    """One row per glove: the gel glove, then Sets 1-3 of each range."""
+
+    rows: list[dict[str, Any]]
+
+    def columns(self) -> dict[str, np.ndarray]:
+        return {key: np.array([r[key] for r in self.rows]) for key in self.rows[0]}
+
+
+def trade_offs(n_frequencies: int = 4000) -> TradeOffs:
+    """The nine sets of Tables 5.1-5.3 (tabulated parameters) and the gel glove, over 4-1250 Hz and every range.
+
+    Parameters
+    ----------
+    n_frequencies : int, default 4000
+        Log-spaced frequencies over 4-1250 Hz (resolution 0.14%: fine enough for every resonance peak).
+
+    Examples
+    --------
+    >>> t = trade_offs(400)
+    >>> t.rows[0]["glove"], len(t.rows)
+    ('gel glove (Table 4.1)', 10)
+    """
+    f = np.geomspace(F_MIN_HZ, F_MAX_HZ, int(n_frequencies))
+    gloves = [("gel glove (Table 4.1)", "", GEL_GLOVE)]
+    for range_name in RANGES:
+        for set_name in ("set1", "set2", "set3"):
+            params, _ = table_set(range_name, set_name)
+            gloves.append((f"{range_name} {set_name} (Tables 5.1-5.3)", range_name, GEL_GLOVE.replace(**params)))
+    rows = []
+    for label, optimized_for, design in gloves:
+        t = transmissibility(design, f)
+        row: dict[str, Any] = {"glove": label, "optimized_for": optimized_for}
+        for site in ("palm", "finger"):
+            T = t.site(site).relative
+            i = int(np.argmax(T))
+            row[f"max_T_{site[0]}"] = float(T[i])
+            row[f"max_T_{site[0]}_at_hz"] = float(f[i])
+        for range_name in RANGES:
+            w = weighted_transmissibility(design, range_name)
+            row[f"{range_name}_T_pw"] = w.T_pw
+            row[f"{range_name}_T_fw"] = w.T_fw
+        rows.append(row)
+    return TradeOffs(rows)
