@@ -126,7 +126,7 @@ def test_the_report_opens_with_the_summary_and_the_disagreements(quick):
     section = markdown.split("## Where the model and the thesis's text disagree")[1].split("\n## ")[0]
     false = [r for r in _claims(quick) if r["holds"] == "false"]
     assert false and all(r["evidence"].replace("|", "\\|") in section for r in false)
-    assert f"**{len(false)} do not**" in markdown
+    assert f"**{len(false)} do not**" in markdown and "**What reproduces.**" in markdown
 
 
 def test_report_renders_offline_in_a_real_browser(quick, tmp_path, chromium):

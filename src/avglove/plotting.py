@@ -290,7 +290,7 @@ def plot_time_histories(checks: dict[str, Any], title: str = "") -> Any:
         panel.set_ylabel(f"{dof} (m)")
         panel.set_title(f"{label}: max error {check.relative_error(dof):.1e} of amplitude", fontsize=9)
         panel.grid(True, alpha=0.3)
-        panel.legend(fontsize=7, loc="upper right")
+        panel.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, frameon=False)
     if title:
         fig.suptitle(title)
     return fig
@@ -300,15 +300,20 @@ def plot_sweeps(sweeps: list[Any], site: str | list[str] | tuple[str, ...], kind
                 logy: bool = False, reference: bool = False, title: str = "") -> Any:
     """One panel per :class:`SweepResult`: ``kind`` transmissibility at ``site`` for each value.
 
-    ``site`` is one site for every panel, or one per panel.
+    ``site`` is one site for every panel, or one per panel. The swept values are ordered, so their curves
+    take sequential colours (viridis, dark for the smallest value).
     """
+    import matplotlib
+
     fig, axes = _panels(len(sweeps))
     sites = [site] * len(sweeps) if isinstance(site, str) else list(site)
     for letter, panel, result, site in zip("abcdefghij", axes, sweeps, sites):
         curves = getattr(result.site(site), kind)
         unit = parameter_unit(result.names[0])
-        for value, row in zip(result.values, curves):
-            panel.plot(result.frequency_hz, row, lw=1.2, label=f"{result.label} = {value:.4g} {unit}")
+        order = np.argsort(np.argsort(result.values))
+        colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.85, max(len(result.values), 2)))
+        for rank, value, row in zip(order, result.values, curves):
+            panel.plot(result.frequency_hz, row, lw=1.2, color=colours[rank], label=f"{result.label} = {value:.4g} {unit}")
         if reference:
             panel.plot(result.frequency_hz, result.site(site).ungloved[0], "k--", lw=1.2, label="without glove")
         panel.set_xscale("log" if logx else "linear")
@@ -341,11 +346,18 @@ def plot_damping(studies: list[Any], title: str = "") -> Any:
 
 
 def plot_curves(panels: list[dict[str, Any]], title: str = "") -> Any:
-    """Generic line panels: each ``{"x", "lines": {label: y}, "xlabel", "ylabel", "title", "logx", "logy"}``."""
+    """Generic line panels: each ``{"x", "lines": {label: y}, "xlabel", "ylabel", "title", "logx", "logy"}``.
+
+    ``"colormap"`` (a matplotlib name) colours ordered lines sequentially; ``"styles"`` sets per-line styles.
+    """
+    import matplotlib
+
     fig, axes = _panels(len(panels), ncols=min(3, len(panels)))
     for panel, spec in zip(axes, panels):
-        for label, y in spec["lines"].items():
-            style = spec.get("styles", {}).get(label, {})
+        colours = matplotlib.colormaps[spec["colormap"]](np.linspace(0.05, 0.85, len(spec["lines"]))) \
+            if "colormap" in spec else [None] * len(spec["lines"])
+        for (label, y), colour in zip(spec["lines"].items(), colours):
+            style = {**({"color": colour} if colour is not None else {}), **spec.get("styles", {}).get(label, {})}
             panel.plot(spec["x"], y, label=label, **style)
         for label, (x, y) in spec.get("points", {}).items():
             panel.plot(x, y, "o", ms=4, mfc="none", label=label)

@@ -31,7 +31,13 @@ from .solvers.time import time_domain_check
 from .studies import claims as thesis_claims
 from .studies.comparison import Comparison, insensitive_variables
 from .studies.modal import modal_analysis, zone_boundaries
-from .studies.optimization import GloveProblem, OptimizationSettings, compare_with_thesis, run_nsga2
+from .studies.optimization import (
+    REFERENCE_POINTS,
+    GloveProblem,
+    OptimizationSettings,
+    compare_with_thesis,
+    run_nsga2,
+)
 from .studies.parametric import ONE_DOF_MASSES, SPREAD, damping_study, one_dof, sweep
 from .studies.random_excitation import random_transmissibility
 from .thesis import table_set, thesis_values
@@ -52,6 +58,7 @@ FIGURES = (
     "fig_5_4_front_low",
     "fig_5_4_front_medium",
     "fig_5_4_front_high",
+    "fig_5_4_convergence",
     "fig_5_5_optimized_low",
     "fig_5_6_optimized_medium",
     "fig_5_7_optimized_high",
@@ -236,7 +243,8 @@ def reproduce(
     report.heading("Parametric study (Figs. 4.2-4.5)")
     report.text(f"Each glove parameter at {', '.join(f'{x:g}' for x in SPREAD)} times its Table 4.1 value, one at a "
                 "time, every other parameter at the preset; 0-500 Hz.")
-    f_lin = np.linspace(1.0, 500.0, n_f)
+    # linear axes, but log-spaced points too, so that the 4 Hz resonance is drawn from enough of them
+    f_lin = np.union1d(np.linspace(1.0, 500.0, n_f), np.geomspace(1.0, 500.0, n_f))
     f_log = np.geomspace(1.0, 500.0, n_f)
     palm = [sweep(name, _spread(name), f_lin) for name in PALM_SIDE]
     finger = [sweep(name, _spread(name), f_lin) for name in FINGER_SIDE]
@@ -325,8 +333,10 @@ def reproduce(
     tc = one_dof("palm", f_high, GEL_GLOVE.replace(c_7=c7))
     report.figure("fig_5_3_one_dof_sweep", plot_curves([
         {"x": f_high, "lines": {f"k_7 = {k:.3g} N/m": row for k, row in zip(k7, tk)}, "logx": True, "logy": True,
+         "colormap": "viridis",
          "xlabel": "frequency f (Hz)", "ylabel": "1-DOF palm transmissibility (-)", "title": "(a) varying k_7"},
         {"x": f_high, "lines": {f"c_7 = {c:.3g} N s/m": row for c, row in zip(c7, tc)}, "logx": True, "logy": True,
+         "colormap": "viridis",
          "xlabel": "frequency f (Hz)", "ylabel": "1-DOF palm transmissibility (-)", "title": "(b) varying c_7"},
     ], "1-DOF palm model over the high range"),
         "Fig. 5.3: transmissibility of the palm's 1-DOF model over 200-1250 Hz for (a) k_7 and (b) c_7 across "
@@ -369,8 +379,10 @@ def reproduce(
                 "(as avglove evaluates it) the best front point is, in its worse objective.")
     figure_numbers = {"low": "5.5", "medium": "5.6", "high": "5.7"}
     table_numbers = {"low": "5.1", "medium": "5.2", "high": "5.3"}
+    runs: dict[str, dict[int, Any]] = {}
     for name in RANGES:
-        result = run_nsga2(GloveProblem(name), settings)
+        result = run_nsga2(GloveProblem(name), settings, track_hypervolume=True)
+        runs[name] = {settings.seed: result}
         thesis_sets = compare_with_thesis(result)
         report.figure(f"fig_5_4_front_{name}", plot_pareto_front(result, thesis_sets),
                       f"Fig. 5.4 ({name} range): Pareto front of T_pw and T_fw with avglove's Sets 1-3 and the "
@@ -427,6 +439,34 @@ def reproduce(
                      caption=f"Table {table_numbers[name]} ({name} range, bands {result.bands[0]}-{result.bands[-1]}): "
                      f"front of {len(result.F)} points, hypervolume {result.hypervolume:.6g} from "
                      f"{result.reference_point}.")
+    report.heading("Convergence of NSGA-II: five seeds per range")
+    seeds = (1, 2, 3, 4, 5)
+    generations = np.arange(1, settings.n_generations + 1)
+    data_c: dict[str, np.ndarray] = {"generation": generations}
+    panels, spread_rows = [], []
+    for name in RANGES:
+        for seed in seeds:
+            if seed not in runs[name]:
+                other = OptimizationSettings(pop_size=settings.pop_size, n_generations=settings.n_generations, seed=seed)
+                runs[name][seed] = run_nsga2(GloveProblem(name), other, track_hypervolume=True)
+            data_c[f"{name}_seed{seed}"] = runs[name][seed].hypervolume_history
+        panels.append({"x": generations, "lines": {f"seed {s_}": runs[name][s_].hypervolume_history for s_ in seeds},
+                       "xlabel": "generation", "ylabel": f"hypervolume from {runs[name][1].reference_point}",
+                       "title": f"{name} range", "colormap": "viridis"})
+        for set_name in ("set1", "set2", "set3"):
+            F = np.array([r.F[r.sets[set_name]] for r in runs[name].values()])
+            spread_rows.append([name, set_name, f"{F[:, 0].min():.5f}-{F[:, 0].max():.5f}",
+                                f"{np.ptp(F[:, 0]) / F[:, 0].min():.3%}", f"{F[:, 1].min():.5f}-{F[:, 1].max():.5f}",
+                                f"{np.ptp(F[:, 1]) / F[:, 1].min():.3%}"])
+        finals = np.array([r.hypervolume for r in runs[name].values()])
+        spread_rows.append([name, "hypervolume", f"{finals.min():.6g}-{finals.max():.6g}",
+                            f"{np.ptp(finals) / finals.max():.3%}", "", ""])
+    report.figure("fig_5_4_convergence", plot_curves(panels, "Hypervolume of the archive against generations"),
+                  f"Hypervolume of avglove's archive front after each generation for seeds {seeds[0]}-{seeds[-1]} "
+                  f"(population {settings.pop_size}, {settings.n_generations} generations), per range, from the "
+                  "reference points of the tables above (each bounds its front).", data_c)
+    report.table(["range", "set", "T_pw over seeds", "spread", "T_fw over seeds", "spread"], spread_rows,
+                 caption="Sets 1-3 and the final hypervolume over seeds 1-5: how much of a set's value is the seed.")
     from .studies.tradeoffs import trade_offs
 
     report.heading("What the optimized gloves cost outside their band")
@@ -461,13 +501,16 @@ def reproduce(
     rows = []
     for name in RANGES:
         benefit = absorber_benefit(name, absorber_settings)
+        reference = REFERENCE_POINTS[name]
         for route in benefit.rows():
-            rows.append([name, *route])
+            hv = route[-1]
+            rows.append([name, *route[:-1], f"{hv:.6g}" if hv > 0 else f"0: the front lies beyond {reference}"])
         rows.append([name, "gain of the absorber beyond the optimized glove", benefit.gain["T_pw"],
                      benefit.gain["T_fw"], "", "", ""])
     report.table(["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"], rows,
                  caption="The absorber's benefit per range: least objectives on each front; 'gain' is the relative "
-                 "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove.")
+                 "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove. Hypervolumes "
+                 "are from the range's reference point; a front that the point does not bound has none.")
     absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, b_a=0.05 * GEL_GLOVE.m_H, k_nl=1e8)
     values_a = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
     f_a = np.geomspace(1.0, 1250.0, n_f)
@@ -489,7 +532,11 @@ def reproduce(
     screen = screening_estimate(GEL_GLOVE)
     report.table(["form", "medium (25-200 Hz)", "high (200-1250 Hz)", "verdict"],
                  [[c.label, c.medium, c.high, "pass" if c.passed else "fail"] for c in (screen.weighted, screen.band_mean)],
-                 caption="The gel glove of Table 4.1; limits 0.90 and 0.60. A model-based estimate, not a certification.")
+                 caption="The gel glove of Table 4.1, a model-based estimate, not a certification. Both forms use the "
+                 "limits the thesis quotes (Sec. 2.3), 0.90 over the medium and 0.60 over the high range, over "
+                 "bands 14-23 (25-200 Hz) and 23-31 (200-1250 Hz), the ranges and limits of ISO 10819:2013. The "
+                 "weighted form is the thesis's (W_h-weighted ratios, Eqs. 5.1-5.3, in the style of the 1996 "
+                 "edition's spectra M and H); the band-mean form is the 2013 edition's unweighted band mean.")
     report.heading("Every statement of the thesis's text about its figures, checked")
     book.write(out / "claims.csv")
     report.table(["figure", "claim", "holds", "evidence"],
@@ -501,9 +548,19 @@ def reproduce(
     summary = Report(report.title, out)
     disagree = book.disagreements
     summary.heading("Summary")
-    summary.text(f"Of the thesis's {len(book.claims)} statements about its figures that avglove checks, "
-                 f"**{len(book.claims) - len(disagree)} hold** and **{len(disagree)} do not** for the model "
-                 f"(claims.csv); the {len(comparison.rows)} numbers it states are compared in comparison.csv.")
+    tabulated = [r for r in comparison.rows if "tabulated parameters" in r["quantity"]]
+    worst_table = max(abs(r["rel_diff"]) for r in tabulated)
+    counts = comparison.counts()
+    summary.text(f"**What reproduces.** The {len(tabulated)} objectives of Tables 5.1-5.3, evaluated at the "
+                 f"tabulated parameters, agree within {worst_table:.3%} (largest |rel_diff|). Of the "
+                 f"{len(comparison.rows)} numbers the thesis states that avglove computes (comparison.csv): "
+                 + ", ".join(f"{v} {k}" for k, v in counts.items() if v) + ".")
+    summary.text(f"**What disagrees.** Of the thesis's {len(book.claims)} statements about its figures that avglove "
+                 f"checks, **{len(book.claims) - len(disagree)} hold** and **{len(disagree)} do not** for the model "
+                 "(claims.csv, and the next section).")
+    summary.text("**Beyond the thesis.** The checks of its text (claims.csv); NSGA-II's convergence over five seeds; "
+                 "what each optimized glove does outside its band (tradeoffs.csv); vibration absorbers on the "
+                 "steering wheel (its Chapter 6).")
     summary.heading("Where the model and the thesis's text disagree")
     summary.table(["figure", "the thesis's text (in short)", "the model gives"], [[c.figure, c.claim, c.evidence] for c in disagree],
                   caption="Generated from claims.csv: every statement that does not hold for the model, with the "

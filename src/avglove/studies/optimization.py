@@ -365,6 +365,9 @@ class OptimizationResult(TabularResult):
         Seconds spent in the run, summed over resumed parts.
     base : Parameters
         The fixed parameters.
+    hypervolume_history : ndarray or None
+        With ``track_hypervolume``, the archive's hypervolume after each
+        generation (NaN for generations before a resume).
     """
 
     range_name: str
@@ -379,6 +382,7 @@ class OptimizationResult(TabularResult):
     n_evaluations: int
     wall_time_s: float
     base: Parameters
+    hypervolume_history: np.ndarray | None = None
 
     def columns(self) -> dict[str, np.ndarray]:
         """``m_g3, ..., c_7, T_pw, T_fw``: one row per front point."""
@@ -498,6 +502,7 @@ def run_nsga2(
     checkpoint: str | os.PathLike[str] | None = None,
     resume: bool = False,
     on_generation: Callable[[int, int], None] | None = None,
+    track_hypervolume: bool = False,
 ) -> OptimizationResult:
     """Run NSGA-II on a :class:`GloveProblem` and return the front.
 
@@ -519,6 +524,9 @@ def run_nsga2(
         Continue from ``checkpoint`` if it exists (it must match the settings).
     on_generation : callable, optional
         Called as ``on_generation(generation, n_generations)`` after each one.
+    track_hypervolume : bool
+        Record the archive's hypervolume after every generation (convergence
+        evidence; :attr:`OptimizationResult.hypervolume_history`).
 
     Returns
     -------
@@ -547,6 +555,11 @@ def run_nsga2(
             restore_nsga2(algorithm, restored)
             archive.X, archive.F = restored.arrays["archive_X"], restored.arrays["archive_F"]
             spent = restored.wall_time_s
+    if reference_point is None:
+        reference_point = REFERENCE_POINTS.get(name, DEFAULT_REFERENCE_POINT)
+    reference = tuple(float(r) for r in reference_point)
+    indicator = HV(ref_point=np.asarray(reference, dtype=float))
+    history = np.full(settings.n_generations, np.nan) if track_hypervolume else None
     start = time.perf_counter()
     while algorithm.has_next():
         algorithm.next()
@@ -554,14 +567,13 @@ def run_nsga2(
         generation = int(algorithm.n_gen) - 1  # pymoo's n_gen counts the generation to come
         if path is not None and (generation % settings.checkpoint_every == 0) and algorithm.has_next():
             save_checkpoint(path, algorithm, archive, fingerprint, spent + time.perf_counter() - start)
+        if history is not None and 1 <= generation <= history.size:
+            history[generation - 1] = float(indicator(archive.F))
         if on_generation is not None:
             on_generation(generation, settings.n_generations)
     wall = spent + time.perf_counter() - start
 
     X, F = archive.X, archive.F
-    if reference_point is None:
-        reference_point = REFERENCE_POINTS.get(name, DEFAULT_REFERENCE_POINT)
-    reference = tuple(float(r) for r in reference_point)
     result = OptimizationResult(
         range_name=name,
         bands=problem.bands,
@@ -569,12 +581,13 @@ def run_nsga2(
         X=X,
         F=F,
         sets=choose_sets(F),
-        hypervolume=float(HV(ref_point=np.asarray(reference, dtype=float))(F)),
+        hypervolume=float(indicator(F)),
         reference_point=reference,
         settings=settings,
         n_evaluations=int(algorithm.evaluator.n_eval),
         wall_time_s=wall,
         base=problem.base,
+        hypervolume_history=history,
     )
     if path is not None:
         path.unlink(missing_ok=True)
