@@ -288,3 +288,9 @@ def test_optimizer_bounds_that_let_the_hand_loose_are_refused(tmp_path):
     assert not (tmp_path / "o").exists()
     config.write_text("[variables]\nk_6 = [0, 1e6]\nc_6 = [0, 200]\n")  # the palm side still holds the hand
     assert run("optimize", "--config", config, "--range", "low", *SMALL, "--out", tmp_path / "ok")[0] == 0
+
+
+def test_robust_refuses_a_glove_that_is_not_there():
+    zeros = [f"{k}=0" for k in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_6", "c_7")]
+    one_line_error(run("robust", "evaluate", "--subjects", "3", "--in-process", "--set", *zeros),
+                   "are not tied to the base")

@@ -208,3 +208,25 @@ def test_every_request_gets_json_and_the_server_keeps_serving(site, method, path
 def test_the_server_still_answers_after_the_generated_requests(site):
     _, url = site
     assert api(url, "GET", "/api/config")[0] == 200
+
+
+def test_a_reply_that_would_hold_nan_is_a_422_naming_the_design(monkeypatch):
+    import avglove.serve.app as app_module
+    from avglove.serve.app import create_app
+
+    real = app_module.screening_estimate
+
+    class Broken:
+        def __init__(self, design):
+            self.inner = real(design)
+
+        def to_dict(self):
+            data = self.inner.to_dict()
+            data["weighted"]["T_M"] = float("nan")
+            return data
+
+    monkeypatch.setattr(app_module, "screening_estimate", Broken)
+    reply = create_app(".").test_client().post("/api/evaluate", json={"parameters": {"k_6": 3e5}})
+    assert reply.status_code == 422 and reply.is_json
+    assert "the design (k_6 = 300000.0) gives a non-finite response at screen.weighted.T_M" in reply.get_json()["error"]
+    assert b"NaN" not in reply.data

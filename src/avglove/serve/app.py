@@ -106,7 +106,8 @@ def _non_finite(data: Any, path: str = "") -> str | None:
         return None if math.isfinite(data) else (path or "the result")
     items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
     for key, value in items:
-        found = _non_finite(value, f"{path}.{key}" if isinstance(key, str) else f"{path}[{key}]")
+        where = (f"{path}.{key}" if path else str(key)) if isinstance(key, str) else f"{path}[{key}]"
+        found = _non_finite(value, where)
         if found:
             return found
     return None
@@ -150,12 +151,13 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
         raise BadRequest(f"frequencies ({f_min!r}, {f_max!r}) Hz: need 0 < f_min_hz < f_max_hz <= 20000")
     f = np.geomspace(f_min, f_max, n)
     changed = ", ".join(f"{k} = {v!r}" for k, v in sorted((body.get("parameters") or {}).items())) or "the gel glove"
+    changed = changed if len(changed) <= 80 else changed[:77] + "..."
     try:  # assembly refuses a loose hand; a singular solve shows as a non-finite reply, refused below
         result = transmissibility(design, f, check_singular=False)
         weighted = {name: weighted_transmissibility(design, name, check_singular=False) for name in RANGES}
         screen = screening_estimate(design)
     except (ModelError, SingularSystemError) as error:
-        raise Unprocessable(f"the design ({_short(changed)}) cannot be evaluated: {error}") from None
+        raise Unprocessable(f"the design ({changed}) cannot be evaluated: {error}") from None
     reference = _gel_glove_curves(n, f_min, f_max)
     reply = {
         "frequency_hz": f.tolist(),
@@ -168,7 +170,7 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
     }
     where = _non_finite(reply)
     if where is not None:
-        raise Unprocessable(f"the design ({_short(changed)}) gives a non-finite response at {where}")
+        raise Unprocessable(f"the design ({changed}) gives a non-finite response at {where}")
     return reply
 
 

@@ -139,10 +139,15 @@ def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: s
 
     Raises
     ------
+    ModelError
+        If the glove of ``base`` does not tie the hand to the handle.
     AvgloveError
         Naming the first subject (1-based, as ``where`` counts them) whose
         hand-arm parameters give a non-finite or singular response.
     """
+    from ..core.handarm import GLOVED
+
+    GLOVED.assemble(base)  # a glove that leaves the hand loose is a ModelError for every subject
     names = list(subjects.names)
     for bands in RANGES.values():
         T = evaluate_designs(subjects.values, names, bands, base=base, check_finite=False)
