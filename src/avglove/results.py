@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import os
 import tempfile
 from collections.abc import Mapping
@@ -11,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["TabularResult", "flat_table", "write_csv", "atomic_write_bytes", "atomic_write_text", "remove_partial_writes", "to_pandas", "jsonable", "scalar_or_array"]
+__all__ = ["TabularResult", "flat_table", "write_csv", "atomic_write_bytes", "atomic_write_text", "remove_partial_writes", "first_non_finite", "to_pandas", "jsonable", "scalar_or_array"]
 
 
 def flat_table(
@@ -115,6 +116,31 @@ def to_pandas(columns: Mapping[str, np.ndarray]):  # noqa: ANN201 - pandas is op
     except ImportError:  # pragma: no cover - depends on the environment
         raise ImportError("to_pandas() needs pandas: pip install pandas") from None
     return pd.DataFrame(dict(columns))
+
+
+def first_non_finite(data: object, path: str = "") -> str | None:
+    """Where JSON-like ``data`` (dicts, lists, floats) first holds NaN or an infinity, as ``a.b[3]``; else None.
+
+    Examples
+    --------
+    >>> first_non_finite({"low": {"T_pw": 0.9, "T_fw": [0.8, float("nan")]}})
+    'low.T_fw[1]'
+    >>> first_non_finite({"ok": [1.0, 2]}) is None
+    True
+    """
+    if isinstance(data, float):
+        return None if math.isfinite(data) else (path or "the result")
+    if isinstance(data, dict):
+        items = ((f"{path}.{key}" if path else str(key), value) for key, value in data.items())
+    elif isinstance(data, (list, tuple)):
+        items = ((f"{path}[{i}]", value) for i, value in enumerate(data))
+    else:
+        return None
+    for where, value in items:
+        found = first_non_finite(value, where)
+        if found:
+            return found
+    return None
 
 
 def jsonable(value: object) -> object:

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import sys
 import warnings
@@ -26,6 +25,7 @@ from typing import Any
 
 from .. import __version__
 from ..errors import AvgloveError
+from ..results import first_non_finite
 from . import (
     absorber,
     compare,
@@ -96,23 +96,6 @@ def _one_line(error: BaseException) -> str:
     return " ".join(str(error).split()) or type(error).__name__
 
 
-def _non_finite(data: Any, path: str = "") -> str | None:
-    """The first place in ``data`` holding NaN or an infinity, as ``a.b[3]``; None if there is none."""
-    if isinstance(data, float):
-        return None if math.isfinite(data) else (path or "the result")
-    if isinstance(data, dict):
-        for key, value in data.items():
-            found = _non_finite(value, f"{path}.{key}" if path else str(key))
-            if found:
-                return found
-    elif isinstance(data, (list, tuple)):
-        for i, value in enumerate(data):
-            found = _non_finite(value, f"{path}[{i}]")
-            if found:
-                return found
-    return None
-
-
 class _NewFiles:
     """What a run adds under ``--out``: removed again when the run fails, so nothing new is left."""
 
@@ -172,7 +155,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         with warnings.catch_warnings():
             warnings.simplefilter("error")
             data, text = command.run(args)
-        where = _non_finite(data)
+        where = first_non_finite(data)
         if where is not None:
             raise AvgloveError(f"{where} is not finite for these inputs: the model is singular or overflows there")
         payload = json.dumps(data, indent=2, allow_nan=False) if args.json else None

@@ -33,6 +33,7 @@ __all__ = [
     "output_folder",
     "table",
     "given",
+    "or_default",
     "refuse_with",
 ]
 
@@ -233,6 +234,16 @@ def given(args: argparse.Namespace, *names: str) -> list[str]:
         if value is not None and value is not False and value != []:
             out.append("--" + name.replace("_", "-"))
     return out
+
+
+def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) -> Any:
+    """The value of option ``name``, or its documented default where the user left it out (``None``).
+
+    Options whose defaults are ``None`` in the parser can be told apart from ones the user gave (for
+    :func:`refuse_with`); this resolves them afterwards.
+    """
+    value = getattr(args, name)
+    return defaults[name] if value is None else value
 
 
 def refuse_with(args: argparse.Namespace, names: Sequence[str], reason: str) -> None:

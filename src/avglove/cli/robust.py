@@ -15,6 +15,7 @@ from ._common import (
     add_report_options,
     choice,
     integer,
+    or_default,
     output_folder,
     parameters,
     real,
@@ -80,8 +81,7 @@ def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _value(args: argparse.Namespace, name: str) -> Any:
-    value = getattr(args, name)
-    return DEFAULTS[name] if value is None else value
+    return or_default(args, name, DEFAULTS)
 
 
 def check_scheduler(address: str) -> str:

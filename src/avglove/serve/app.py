@@ -46,6 +46,7 @@ from ..errors import AvgloveError, ModelError, SingularSystemError
 from ..metrics.screening import screening_estimate
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
 from ..metrics.weighting import RANGES
+from ..results import first_non_finite
 from ..thesis import thesis_values
 
 __all__ = ["create_app", "openapi", "MAX_FREQUENCIES", "MAX_BODY_BYTES", "MAX_PARETO_POINTS", "MAX_JSON_DEPTH",
@@ -98,19 +99,6 @@ def _depth(value: Any, limit: int = MAX_JSON_DEPTH) -> int:
         return 0
     children = value.values() if isinstance(value, dict) else value
     return 1 + max((_depth(v, limit - 1) for v in children), default=0)
-
-
-def _non_finite(data: Any, path: str = "") -> str | None:
-    """The first place in ``data`` holding NaN or an infinity; None if there is none."""
-    if isinstance(data, float):
-        return None if math.isfinite(data) else (path or "the result")
-    items = data.items() if isinstance(data, dict) else enumerate(data) if isinstance(data, list) else ()
-    for key, value in items:
-        where = (f"{path}.{key}" if path else str(key)) if isinstance(key, str) else f"{path}[{key}]"
-        found = _non_finite(value, where)
-        if found:
-            return found
-    return None
 
 
 def design_from(changes: Any) -> Any:
@@ -168,7 +156,7 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
         "screen": screen.to_dict(),
         "parameters": {name: design[name] for name in PARAMETER_NAMES},
     }
-    where = _non_finite(reply)
+    where = first_non_finite(reply)
     if where is not None:
         raise Unprocessable(f"the design ({changed}) gives a non-finite response at {where}")
     return reply
