@@ -176,3 +176,14 @@ def test_cli_robust_samples_errors(capsys, tmp_path):
     bad.write_text("m_p,k_6\n1.2,50000\n")
     assert main(["robust", "evaluate", "--samples", str(bad), "--in-process"]) == 2
     assert "unknown columns ['k_6']" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("range_name", ["low", "medium", "high"])
+def test_robust_sets_never_lose_to_nominal_on_the_same_population(range_name):
+    subjects = lognormal_subjects(60, rng=np.random.default_rng(11))
+    c = robust_comparison(range_name, subjects, OptimizationSettings(pop_size=20, n_generations=10))
+    rows = {r["design"]: r for r in c["rows"]}
+    assert rows["robust optimum set1"]["mean_T_pw"] <= rows["nominal optimum set1"]["mean_T_pw"]
+    assert rows["robust optimum set3"]["mean_T_fw"] <= rows["nominal optimum set3"]["mean_T_fw"]
+    d = c["dominance"]
+    assert d["nominal_points_weakly_dominated"] == d["nominal_front_points"] > 0

@@ -256,7 +256,7 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
         write_csv(comparison["nominal"].columns(), folder / "nominal_pareto.csv")
         summary = {"range": name, "statistic": args.statistic, "subjects": subjects.n,
                    "cv": None if args.samples else _value(args, "cv"), "samples": args.samples,
-                   "seed": _value(args, "seed"), "settings": settings.as_dict(), "comparison": comparison["rows"],
+                   "seed": _value(args, "seed"), "settings": settings.as_dict(), "comparison": comparison["rows"], "dominance": comparison["dominance"],
                    "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point)}
         atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
         data[name] = summary

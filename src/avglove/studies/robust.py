@@ -329,9 +329,11 @@ def robust_comparison(
 ) -> dict[str, Any]:
     """The nominal and the robust optimum of one range, both evaluated on the same population.
 
-    Returns the two :class:`OptimizationResult` (``"nominal"``, ``"robust"``)
-    and ``"rows"``: for Sets 1-3 of each, the statistic of ``T_pw`` and ``T_fw``
-    over the population and the nominal-subject values.
+    Returns the two :class:`OptimizationResult` (``"nominal"``, ``"robust"``),
+    ``"rows"``: for Sets 1-3 of each, the statistic of ``T_pw`` and ``T_fw``
+    over the population and the nominal-subject values, and ``"dominance"``:
+    the robust front holds the nominal front's designs evaluated on the
+    population, so it weakly dominates every one of them (the counts say so).
     """
     from .optimization import run_nsga2
 
@@ -339,9 +341,10 @@ def robust_comparison(
     nominal = run_nsga2(GloveProblem(range_name), settings, range_name=range_name,
                         checkpoint=None if folder is None else folder / "checkpoint_nominal.npz", resume=resume)
     problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
-    robust = run_nsga2(problem, settings, range_name=f"{range_name}-robust",
-                       checkpoint=None if folder is None else folder / "checkpoint.npz", resume=resume,
-                       on_generation=on_generation)
+    searched = run_nsga2(problem, settings, range_name=f"{range_name}-robust",
+                         checkpoint=None if folder is None else folder / "checkpoint.npz", resume=resume,
+                         on_generation=on_generation)
+    robust, dominance = _with_nominal_front(searched, nominal, problem)
     rows = []
     for label, result in (("nominal optimum", nominal), ("robust optimum", robust)):
         X = np.array([result.X[result.sets[k]] for k in ("set1", "set2", "set3")])
@@ -352,4 +355,31 @@ def robust_comparison(
             rows.append({"design": f"{label} {set_name}", f"{statistic_name}_T_pw": float(on_population[k, 0]),
                          f"{statistic_name}_T_fw": float(on_population[k, 1]),
                          "nominal_T_pw": float(on_nominal[k, 0]), "nominal_T_fw": float(on_nominal[k, 1])})
-    return {"nominal": nominal, "robust": robust, "rows": rows}
+    return {"nominal": nominal, "robust": robust, "rows": rows, "dominance": dominance}
+
+
+def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tuple[Any, dict[str, int]]:
+    """The robust front merged with the nominal front's designs evaluated on the population.
+
+    The robust search may miss a design the nominal one found; archiving the
+    nominal designs, scored by the same statistic on the same subjects, makes
+    the robust front weakly dominate them, so its Sets 1 and 3 are never worse
+    than the nominal optimum's on that population.
+    """
+    import dataclasses
+
+    from pymoo.indicators.hv import HV
+
+    from .optimization import ParetoArchive, choose_sets
+
+    on_population = problem.evaluate_designs(nominal.X)
+    archive = ParetoArchive(problem.n_var)
+    archive.add(robust.X, robust.F)
+    archive.add(nominal.X, on_population)
+    merged = dataclasses.replace(robust, X=archive.X, F=archive.F, sets=choose_sets(archive.F),
+                                 hypervolume=float(HV(ref_point=np.asarray(robust.reference_point))(archive.F)))
+    weakly = np.all(archive.F[None, :, :] <= on_population[:, None, :], axis=2).any(axis=1)
+    from_nominal = sum(any(np.array_equal(x, y) for y in nominal.X) for x in archive.X)
+    return merged, {"nominal_front_points": int(len(nominal.X)), "robust_front_points": int(len(archive.X)),
+                    "robust_points_from_the_nominal_front": int(from_nominal),
+                    "nominal_points_weakly_dominated": int(weakly.sum())}
