@@ -1,4 +1,5 @@
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -187,3 +188,17 @@ def test_robust_sets_never_lose_to_nominal_on_the_same_population(range_name):
     assert rows["robust optimum set3"]["mean_T_fw"] <= rows["nominal optimum set3"]["mean_T_fw"]
     d = c["dominance"]
     assert d["nominal_points_weakly_dominated"] == d["nominal_front_points"] > 0
+
+
+def test_the_pass_shares_the_readme_cites(capsys):
+    from avglove.thesis import table_set
+
+    params, _ = table_set("high", "set2")
+    shares = {}
+    for label, assignments in (("gel", []), ("high set2", [f"{k}={v!r}" for k, v in params.items()])):
+        argv = ["robust", "evaluate", "--in-process", "--json"] + (["--set", *assignments] if assignments else [])
+        assert main(argv) == 0
+        shares[label] = json.loads(capsys.readouterr().out)["screening_pass_share"]
+    assert shares == {"gel": 0.0, "high set2": 0.05}
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    assert "the share is 0% for the gel glove and\n5.0% for the thesis's high-range Set 2" in readme
