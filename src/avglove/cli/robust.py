@@ -31,7 +31,7 @@ CONNECT_TIMEOUT_S = 10.0
 """How long a connection to ``--scheduler`` may take, handshake included (s)."""
 
 _LEAST_CORRELATION = -1.0 / (len(HAND_ARM_NAMES) - 1)
-FINISHED = {"evaluate": ("population.json",), "optimize": ("*/summary.json", "*/checkpoint*")}
+FINISHED = {"evaluate": ("population.json",), "optimize": ("*/summary.json", "*/checkpoint*", "*/nominal_front.npz")}
 
 
 def _add_common(parser: argparse.ArgumentParser, mode: str) -> None:
@@ -228,9 +228,25 @@ def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, cl
     return data, text
 
 
-def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
+def _finished(folder: Any, fingerprint: dict[str, Any]) -> dict[str, Any] | None:
+    """A range's summary.json written with the same settings and subjects (its outputs present); else None."""
     import json
 
+    try:
+        summary = json.loads((folder / "summary.json").read_text("utf-8"))
+    except (OSError, ValueError):
+        return None
+    complete = all((folder / f).is_file() for f in ("robust_pareto.csv", "nominal_pareto.csv"))
+    return summary if complete and isinstance(summary, dict) and summary.get("fingerprint") == fingerprint else None
+
+
+def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
+    import hashlib
+    import json
+
+    import numpy as np
+
+    from .. import __version__
     from ..metrics.weighting import RANGES
     from ..progress import Progress
     from ..results import atomic_write_text, remove_partial_writes, write_csv
@@ -243,8 +259,16 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
     for name in names:
         bar = Progress(settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None)
         folder = out / name
+        fingerprint = {"range": name, "statistic": args.statistic, "settings": settings.as_dict(),
+                       "subjects_sha256": hashlib.sha256(np.ascontiguousarray(subjects.values).tobytes()).hexdigest(),
+                       "avglove_version": __version__}
         if args.resume:
             remove_partial_writes(folder)
+            done = _finished(folder, fingerprint)
+            if done is not None:
+                data[name] = done
+                lines.append(f"{name}: done before (summary.json kept)")
+                continue
         try:
             comparison = robust_comparison(name, subjects, settings, statistic_name=args.statistic,
                                            client=client, checkpoint_dir=folder, resume=args.resume,
@@ -257,7 +281,8 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
         summary = {"range": name, "statistic": args.statistic, "subjects": subjects.n,
                    "cv": None if args.samples else _value(args, "cv"), "samples": args.samples,
                    "seed": _value(args, "seed"), "settings": settings.as_dict(), "comparison": comparison["rows"], "dominance": comparison["dominance"],
-                   "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point)}
+                   "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point),
+                   "fingerprint": fingerprint}
         atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
         data[name] = summary
         lines.append(table(["range", "design", f"{args.statistic} T_pw", f"{args.statistic} T_fw",

@@ -335,11 +335,16 @@ def robust_comparison(
     the robust front holds the nominal front's designs evaluated on the
     population, so it weakly dominates every one of them (the counts say so).
     """
-    from .optimization import run_nsga2
+    from .optimization import run_fingerprint, run_nsga2
 
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
-    nominal = run_nsga2(GloveProblem(range_name), settings, range_name=range_name,
-                        checkpoint=None if folder is None else folder / "checkpoint_nominal.npz", resume=resume)
+    nominal_problem = GloveProblem(range_name)
+    nominal = _finished_nominal(folder, nominal_problem, settings, range_name) if resume else None
+    if nominal is None:
+        nominal = run_nsga2(nominal_problem, settings, range_name=range_name,
+                            checkpoint=None if folder is None else folder / "checkpoint_nominal.npz", resume=resume)
+        if folder is not None:
+            _keep_nominal(folder, nominal, run_fingerprint(nominal_problem, settings, range_name))
     problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
     searched = run_nsga2(problem, settings, range_name=f"{range_name}-robust",
                          checkpoint=None if folder is None else folder / "checkpoint.npz", resume=resume,
@@ -356,6 +361,53 @@ def robust_comparison(
                          f"{statistic_name}_T_fw": float(on_population[k, 1]),
                          "nominal_T_pw": float(on_nominal[k, 0]), "nominal_T_fw": float(on_nominal[k, 1])})
     return {"nominal": nominal, "robust": robust, "rows": rows, "dominance": dominance}
+
+
+NOMINAL_FRONT = "nominal_front.npz"
+"""A finished nominal run of ``robust optimize`` (kept so that ``--resume`` does not redo it)."""
+
+
+def _keep_nominal(folder: Path, result: Any, fingerprint: dict[str, Any]) -> None:
+    import io
+    import json
+
+    from ..results import atomic_write_bytes
+    from .checkpoint import settings_sha256
+
+    meta = {"fingerprint": fingerprint, "settings_sha256": settings_sha256(fingerprint),
+            "n_evaluations": int(result.n_evaluations), "wall_time_s": float(result.wall_time_s)}
+    buffer = io.BytesIO()
+    np.savez(buffer, X=np.asarray(result.X, float), F=np.asarray(result.F, float), meta=np.array(json.dumps(meta)))
+    atomic_write_bytes(folder / NOMINAL_FRONT, buffer.getvalue())
+
+
+def _finished_nominal(folder: Path | None, problem: GloveProblem, settings: Any, range_name: str) -> Any:
+    """The nominal run kept in ``folder`` for these settings, rebuilt; None where there is none (or it differs)."""
+    import json
+    import zipfile
+
+    from pymoo.indicators.hv import HV
+
+    from .optimization import REFERENCE_POINTS, OptimizationResult, choose_sets, run_fingerprint
+
+    if folder is None or not (folder / NOMINAL_FRONT).is_file():
+        return None
+    try:
+        with (folder / NOMINAL_FRONT).open("rb") as handle, np.load(handle, allow_pickle=False) as data:
+            X, F, meta = np.array(data["X"]), np.array(data["F"]), json.loads(str(data["meta"]))
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        return None  # not usable: the nominal run is redone
+    if meta.get("fingerprint") != run_fingerprint(problem, settings, range_name):
+        return None
+    ok = (X.ndim == 2 and X.shape[1] == problem.n_var and F.shape == (len(X), 2) and len(X) > 0
+          and np.all(np.isfinite(X)) and np.all(np.isfinite(F)) and np.all(X >= problem.xl) and np.all(X <= problem.xu))
+    if not ok:
+        return None
+    reference = tuple(float(v) for v in REFERENCE_POINTS[range_name])
+    return OptimizationResult(range_name=range_name, bands=problem.bands, space=problem.space, X=X, F=F,
+                              sets=choose_sets(F), hypervolume=float(HV(ref_point=np.asarray(reference))(F)),
+                              reference_point=reference, settings=settings, n_evaluations=int(meta["n_evaluations"]),
+                              wall_time_s=float(meta["wall_time_s"]), base=problem.base)
 
 
 def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tuple[Any, dict[str, int]]:
