@@ -35,3 +35,22 @@ def chromium():
     if executable is None:
         pytest.skip("the browser test needs Chromium (apt-get install chromium); none found, skipped")
     return sync_playwright, executable
+
+
+@pytest.fixture
+def kill_9_when():
+    """``kill_9_when(argv, path)``: run ``python -m avglove argv`` and SIGKILL it once ``path`` exists (or at 120 s)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    def run(argv, path):
+        process = subprocess.Popen([sys.executable, "-m", "avglove", *map(str, argv)])
+        deadline = time.monotonic() + 120
+        while not path.exists() and process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.002)
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait()
+
+    return run

@@ -3,10 +3,6 @@
 import csv
 import json
 import os
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 import pytest
@@ -87,18 +83,13 @@ def test_same_seed_gives_byte_identical_pareto_csv(capsys, tmp_path):
     assert (tmp_path / "a/medium/pareto.csv").read_bytes() == (tmp_path / "b/medium/pareto.csv").read_bytes()
 
 
-def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path):
+def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill_9_when):
     args = ["optimize", "--range", "high", "--pop", "40", "--generations", "200",
             "--checkpoint-every", "5", "--seed", "3", "--quiet"]
     assert run(capsys, *args, "--out", tmp_path / "whole")[0] == 0
     killed = tmp_path / "killed"
     checkpoint = killed / "high" / "checkpoint.npz"
-    process = subprocess.Popen([sys.executable, "-m", "avglove", *args, "--out", str(killed)])
-    deadline = time.monotonic() + 60
-    while not checkpoint.exists() and process.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.005)
-    os.kill(process.pid, signal.SIGKILL)
-    process.wait()
+    kill_9_when([*args, "--out", killed], checkpoint)
     assert checkpoint.exists() and not (killed / "high" / "pareto.csv").exists(), "killed before completing"
     assert run(capsys, *args, "--out", killed, "--resume")[0] == 0
     assert (killed / "high/pareto.csv").read_bytes() == (tmp_path / "whole/high/pareto.csv").read_bytes()

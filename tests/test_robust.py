@@ -204,24 +204,13 @@ def test_the_pass_shares_the_readme_cites(capsys):
     assert "the share is 0% for the gel glove and\n5.0% for the thesis's high-range Set 2" in readme
 
 
-def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_path):
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
-
+def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_path, kill_9_when):
     args = ["robust", "optimize", "--range", "all", "--subjects", "40", "--pop", "12", "--generations", "150",
             "--seed", "2", "--in-process", "--quiet"]
     assert main(args + ["--out", str(tmp_path / "whole")]) == 0
     killed = tmp_path / "killed"
     marker = killed / "medium" / "nominal_front.npz"  # medium's nominal run is done: its robust run is under way
-    process = subprocess.Popen([sys.executable, "-m", "avglove", *args, "--out", str(killed)])
-    deadline = time.monotonic() + 120
-    while not marker.exists() and process.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.002)
-    os.kill(process.pid, signal.SIGKILL)
-    process.wait()
+    kill_9_when([*args, "--out", killed], marker)
     assert marker.exists() and not (killed / "medium" / "summary.json").exists(), "killed inside the second range"
     kept = {p: (p.stat().st_mtime_ns, p.read_bytes()) for p in (killed / "low" / "summary.json", marker)}
     assert main(args + ["--out", str(killed), "--resume"]) == 0
