@@ -65,7 +65,7 @@ def test_out_that_cannot_be_made_is_one_line(tmp_path, argv, out):
     (["--mass-ratio", "-0.1"], ["--mass-ratio '-0.1' is not allowed"]),
     (["--k-nl", "1e6"], ["--k-nl does not apply to --variant tva"]),
     (["--inertance-ratio", "0.1"], ["--inertance-ratio does not apply to --variant tva"]),
-    (["--variant", "nltva", "--levels", "0"], ["--levels '0' is not allowed: a number > 0 and <= 0.05 m"]),
+    (["--variant", "nltva", "--levels", "0"], ["--levels '0' is not allowed: a number >= 1e-06 and <= 0.05 m"]),
     (["--variant", "nltva", "--levels", "-0.01"], ["--levels '-0.01' is not allowed"]),
     (["--variant", "nltva", "--levels", "nan"], ["--levels 'nan' is not allowed"]),
     (["--variant", "nltva", "--f-range", "4", "1e9"], ["--f-range '1e9' is not allowed: a number > 0 and <= 1250 Hz"]),

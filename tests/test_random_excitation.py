@@ -93,7 +93,7 @@ def test_cli_simulate_random_json_and_files(capsys, tmp_path):
     (["--fs", "2000"], "--fs 2000 is not allowed with --band up to 1250 Hz: need --fs > 2500 (Nyquist)"),
     (["--duration", "1"], "--duration 1 is too short for --resolution 1.25: need at least"),
     (["--band", "300", "100"], "--band 300 100 is not allowed: need LO < HI"),
-    (["--psd", "-3"], "--psd '-3' is not allowed: a number > 0 and <= 1e+06 (m/s^2)^2/Hz"),
+    (["--psd", "-3"], "--psd '-3' is not allowed: a number >= 1e-09 and <= 1e+06 (m/s^2)^2/Hz"),
     (["--set", "k_9=1"], "unknown parameter 'k_9'"),
 ])
 def test_cli_simulate_random_errors(capsys, tmp_path, argv, message):

@@ -30,6 +30,8 @@ DEFAULTS = {"mass_ratio": 0.05, "tuning_hz": 10.0, "damping_ratio": 0.05, "inert
             "range_name": "all", "max_mass_ratio": 0.1, "pop": 60, "generations": 100, "seed": 1}
 MAX_K_NL = 1e12
 """The largest cubic stiffness accepted (N/m^3)."""
+MIN_LEVEL_M = 1e-6
+"""The smallest base displacement amplitude of harmonic balance (m): 1 micrometre."""
 MAX_LEVEL_M = 0.05
 """The largest base displacement amplitude of harmonic balance (m)."""
 MAX_BALANCE_HZ = 1250.0
@@ -61,9 +63,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--k-nl", type=real(0, MAX_K_NL, unit="N/m^3"), metavar="K",
                         help=f"cubic stiffness in N/m^3 of the nonlinear variants, 0 to {MAX_K_NL:g} "
                              f"(default: {d['k_nl']:g})")
-    parser.add_argument("--levels", type=real(0, MAX_LEVEL_M, unit="m", low_open=True), nargs="+", metavar="Z0",
+    parser.add_argument("--levels", type=real(MIN_LEVEL_M, MAX_LEVEL_M, unit="m"), nargs="+", metavar="Z0",
                         help=f"base displacement amplitudes in m for the harmonic balance of the nonlinear "
-                             f"variants, up to {MAX_LEVEL_M:g} (default: 0.002 0.005 0.01)")
+                             f"variants, {MIN_LEVEL_M:g} to {MAX_LEVEL_M:g} (default: 0.002 0.005 0.01)")
     parser.add_argument("--f-range", type=real(0, MAX_BALANCE_HZ, unit="Hz", low_open=True), nargs=2,
                         metavar=("LO", "HI"),
                         help=f"frequency range in Hz of the harmonic balance of the nonlinear variants, "

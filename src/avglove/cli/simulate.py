@@ -31,8 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--fs", type=real(0, 1e6, unit="Hz", low_open=True), default=DEFAULTS["fs_hz"],
                         metavar="HZ", help=f"sample rate in Hz, above twice the band's top "
                                            f"(default: {DEFAULTS['fs_hz']:g})")
-    parser.add_argument("--psd", type=real(0, 1e6, unit="(m/s^2)^2/Hz", low_open=True), default=DEFAULTS["psd"],
-                        metavar="V", help=f"one-sided PSD in (m/s^2)^2/Hz (default: {DEFAULTS['psd']:g})")
+    parser.add_argument("--psd", type=real(1e-9, 1e6, unit="(m/s^2)^2/Hz"), default=DEFAULTS["psd"],
+                        metavar="V", help=f"one-sided PSD in (m/s^2)^2/Hz, 1e-9 to 1e6 (default: {DEFAULTS['psd']:g})")
     parser.add_argument("--band", type=real(0, 1e5, unit="Hz"), nargs=2, default=DEFAULTS["band_hz"],
                         metavar=("LO", "HI"), help="excitation band in Hz, LO < HI (default: 4 1250)")
     parser.add_argument("--resolution", type=real(0, 1e4, unit="Hz", low_open=True),
