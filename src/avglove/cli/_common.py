@@ -78,10 +78,6 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
-def _show(text: str) -> str:
-    return repr(text)
-
-
 def real(
     low: float | None = None,
     high: float | None = None,
@@ -113,14 +109,14 @@ def real(
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{_show(text)} is not a number") from None
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
         bad = not math.isfinite(value)
         if low is not None:
             bad |= value <= low if low_open else value < low
         if high is not None:
             bad |= value >= high if high_open else value > high
         if bad:
-            raise argparse.ArgumentTypeError(f"{_show(text)} is not allowed: {allowed}")
+            raise argparse.ArgumentTypeError(f"{text!r} is not allowed: {allowed}")
         return value
 
     check.__name__ = "number"
@@ -141,9 +137,9 @@ def integer(low: int, high: int) -> Callable[[str], int]:
         try:
             value = int(text.strip())
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{_show(text)} is not a whole number") from None
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
         if not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"{_show(text)} is not allowed: {allowed}")
+            raise argparse.ArgumentTypeError(f"{text!r} is not allowed: {allowed}")
         return value
 
     check.__name__ = "integer"
@@ -162,7 +158,7 @@ def choice(*values: str) -> Callable[[str], str]:
 
     def check(text: str) -> str:
         if text not in values:
-            raise argparse.ArgumentTypeError(f"{_show(text)} is not allowed: {allowed}")
+            raise argparse.ArgumentTypeError(f"{text!r} is not allowed: {allowed}")
         return text
 
     check.__name__ = "choice"

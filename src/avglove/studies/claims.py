@@ -24,7 +24,6 @@ The decision rules, stated once:
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -116,9 +115,6 @@ class ClaimBook:
         """``claims.csv``: ``figure,claim,holds,evidence``."""
         return write_csv(self.columns(), path)
 
-    def figures(self) -> Sequence[str]:
-        return list(dict.fromkeys(c.figure for c in self.claims))
-
 
 def spread(T: np.ndarray) -> np.ndarray:
     """``max / min`` across the swept values, per frequency."""
@@ -132,16 +128,6 @@ def peak_hz(f_hz: np.ndarray, T: np.ndarray) -> float:
 
 def _value(v: float | None) -> str:
     return "none (at an end of the range)" if v is None else f"{v:.4g}"
-
-
-def crossover_hz(f_hz: np.ndarray, T: np.ndarray, near_hz: float) -> float:
-    """Where the curves of the smallest and largest swept value cross, nearest ``near_hz`` (linear interpolation)."""
-    d = T[0] - T[-1]
-    idx = np.flatnonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)
-    if idx.size == 0:
-        return float("nan")
-    roots = f_hz[idx] - d[idx] * (f_hz[idx + 1] - f_hz[idx]) / (d[idx + 1] - d[idx])
-    return float(roots[int(np.argmin(np.abs(roots - near_hz)))])
 
 
 def describe(values: Any) -> str:
