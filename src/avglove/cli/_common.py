@@ -12,7 +12,7 @@ import argparse
 import math
 import os
 import re
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -206,15 +206,19 @@ def parameters(args: argparse.Namespace, base: Any = None) -> Any:
     return parameters_from(args.assignments, args.config, base=GEL_GLOVE if base is None else base)
 
 
-def output_folder(args: argparse.Namespace, finished: Iterable[str] = ()) -> Path | None:
-    """Check ``--out`` (writable, not a previous run unless ``--overwrite``/``--resume``); create nothing."""
+def output_folder(args: argparse.Namespace) -> Path | None:
+    """Check ``--out`` (writable, not a previous run unless ``--overwrite``/``--resume``); create nothing.
+
+    A previous run is recognised by the command's :attr:`Command.finished` patterns.
+    """
     if getattr(args, "out", None) is None:
         return None
     from ..studies.runs import check_output_dir
 
     target = check_output_dir(args.out)
     if target.is_dir() and not args.overwrite and not getattr(args, "resume", False):
-        found = sorted(str(p.relative_to(target)) for pattern in finished for p in target.glob(pattern))
+        found = sorted(str(p.relative_to(target)) for pattern in args._command.finished
+                       for p in target.glob(pattern))
         if found:
             hint = "--resume to continue it, " if hasattr(args, "resume") else ""
             raise AvgloveError(f"--out {args.out!r} already holds a previous run ({found[0]}): "

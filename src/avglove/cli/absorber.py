@@ -98,7 +98,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         if args.variant.startswith("nl"):
             raise AvgloveError(f"--variant {args.variant} does not apply with --optimize: "
                                "the optimized absorber is linear (tva or tva-inerter)")
-        out = output_folder(args, FINISHED)
+        out = output_folder(args)
         return _optimize(args, out)
     refuse_with(args, _OPTIMIZE_ONLY, "without --optimize")
     if "inerter" not in args.variant:
@@ -110,7 +110,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if not lo < hi:
         raise AvgloveError(f"--f-range {lo:g} {hi:g} is not allowed: need LO < HI")
     params = parameters(args)
-    out = output_folder(args, FINISHED)
+    out = output_folder(args)
     return _evaluate(args, params, out)
 
 

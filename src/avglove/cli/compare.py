@@ -31,7 +31,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..studies.measured import compare_measured, read_measured
 
     params = parameters(args)
-    out = output_folder(args, FINISHED)
+    out = output_folder(args)
     f, measured = read_measured(args.measured)
     result = compare_measured(params, f, measured)
     if out is not None:

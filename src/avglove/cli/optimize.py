@@ -70,7 +70,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         extra_ranges=config.ranges if config else None,
         reference_points=config.reference_points if config else None,
     )
-    out = output_folder(args, FINISHED)
+    out = output_folder(args)
     rows = []
     data: dict[str, Any] = {"out": str(out), "settings": settings.as_dict(), "ranges": {}}
     for job in jobs:

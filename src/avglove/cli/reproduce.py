@@ -21,7 +21,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..progress import Progress
     from ..reproduce import reproduce
 
-    out = output_folder(args, FINISHED)
+    out = output_folder(args)
     bar = Progress(10, "reproduce", "steps", enabled=False if args.quiet else None)
     try:
         result = reproduce(out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label))

@@ -190,7 +190,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         settings = OptimizationSettings(pop_size=_value(args, "pop"), n_generations=_value(args, "generations"),
                                         seed=_value(args, "seed"))
     subjects = _subjects(args, params)
-    out = output_folder(args, FINISHED[args.mode])
+    out = output_folder(args)
     client, cluster = _client(args)
     try:
         if args.mode == "evaluate":

@@ -80,7 +80,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     params = parameters(args)
     check(args)
-    out = output_folder(args, FINISHED)
+    out = output_folder(args)
     bar = Progress(4, "simulate", "stages", enabled=False if args.quiet else None)
     try:
         result = random_transmissibility(
