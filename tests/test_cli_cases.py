@@ -64,6 +64,7 @@ def test_out_that_cannot_be_made_is_one_line(tmp_path, argv, out):
     (["--mass-ratio", "1e10"], ["--mass-ratio '1e10' is not allowed: a number >= 0.001 and <= 1"]),
     (["--mass-ratio", "-0.1"], ["--mass-ratio '-0.1' is not allowed"]),
     (["--k-nl", "1e6"], ["--k-nl does not apply to --variant tva"]),
+    (["--k-nl", "0"], ["--k-nl does not apply to --variant tva"]),
     (["--inertance-ratio", "0.1"], ["--inertance-ratio does not apply to --variant tva"]),
     (["--variant", "nltva", "--levels", "0"], ["--levels '0' is not allowed: a number >= 1e-06 and <= 0.05 m"]),
     (["--variant", "nltva", "--levels", "-0.01"], ["--levels '-0.01' is not allowed"]),
@@ -73,6 +74,7 @@ def test_out_that_cannot_be_made_is_one_line(tmp_path, argv, out):
     (["--optimize", "--tuning-hz", "10"], ["--tuning-hz does not apply with --optimize"]),
     (["--optimize", "--variant", "nltva"], ["--variant nltva does not apply with --optimize"]),
     (["--pop", "10"], ["--pop does not apply without --optimize"]),
+    (["--range", "low"], ["--range does not apply without --optimize"]),
     (["--variant", "TVA"], ["--variant 'TVA' is not allowed: one of tva, tva-inerter, nltva, nltva-inerter"]),
 ])
 def test_absorber_values_are_checked_before_any_work(argv, fragments):

@@ -67,7 +67,8 @@ COMMANDS: dict[str, Command | tuple[str, str, dict[str, Command]]] = {
 def _add(commands: Any, command: Command, prog: str) -> None:
     parser = commands.add_parser(command.name, help=command.help, description=command.description)
     command.add_arguments(parser)
-    parser.set_defaults(_command=command, _label=f"{prog} {command.name}")
+    options = {action.dest: action.option_strings[-1] for action in parser._actions if action.option_strings}
+    parser.set_defaults(_command=command, _label=f"{prog} {command.name}", _options=options)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -227,13 +227,9 @@ def output_folder(args: argparse.Namespace) -> Path | None:
 
 
 def given(args: argparse.Namespace, *names: str) -> list[str]:
-    """The options among ``names`` (attribute names) that the user gave (not left at ``None``/off)."""
-    out = []
-    for name in names:
-        value = getattr(args, name, None)
-        if value is not None and value is not False and value != []:
-            out.append("--" + name.replace("_", "-"))
-    return out
+    """The options among ``names`` (attribute names) that the user gave (not left at ``None``/off), as typed."""
+    values = {name: getattr(args, name, None) for name in names}
+    return [args._options[n] for n, v in values.items() if v is not None and v is not False and v != []]
 
 
 def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) -> Any:
