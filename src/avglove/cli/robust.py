@@ -228,18 +228,6 @@ def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, cl
     return data, text
 
 
-def _finished(folder: Any, fingerprint: dict[str, Any]) -> dict[str, Any] | None:
-    """A range's summary.json written with the same settings and subjects (its outputs present); else None."""
-    import json
-
-    try:
-        summary = json.loads((folder / "summary.json").read_text("utf-8"))
-    except (OSError, ValueError):
-        return None
-    complete = all((folder / f).is_file() for f in ("robust_pareto.csv", "nominal_pareto.csv"))
-    return summary if complete and isinstance(summary, dict) and summary.get("fingerprint") == fingerprint else None
-
-
 def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
     import hashlib
     import json
@@ -251,6 +239,7 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
     from ..progress import Progress
     from ..results import atomic_write_text, remove_partial_writes, write_csv
     from ..studies.robust import robust_comparison
+    from ..studies.runs import completed_summary
 
     range_name = _value(args, "range_name")
     names = list(RANGES) if range_name == "all" else [range_name]
@@ -264,7 +253,7 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
                        "avglove_version": __version__}
         if args.resume:
             remove_partial_writes(folder)
-            done = _finished(folder, fingerprint)
+            done = completed_summary(folder, fingerprint, ("robust_pareto.csv", "nominal_pareto.csv"))
             if done is not None:
                 data[name] = done
                 lines.append(f"{name}: done before (summary.json kept)")

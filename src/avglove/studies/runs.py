@@ -43,7 +43,7 @@ from .optimization import (
     run_nsga2,
 )
 
-__all__ = ["RangeJob", "plan_ranges", "run_range", "check_output_dir"]
+__all__ = ["RangeJob", "plan_ranges", "run_range", "check_output_dir", "completed_summary"]
 
 CHECKPOINT = "checkpoint.npz"
 
@@ -167,15 +167,19 @@ def check_output_dir(path: str | os.PathLike[str], option: str = "--out") -> Pat
     return target
 
 
-def _completed(folder: Path, fingerprint: dict[str, Any]) -> dict[str, Any] | None:
-    summary = folder / "summary.json"
-    if not summary.exists() or not (folder / "pareto.csv").exists():
+def completed_summary(folder: Path, fingerprint: dict[str, Any],
+                      outputs: tuple[str, ...] = ("pareto.csv",)) -> dict[str, Any] | None:
+    """``folder/summary.json`` where it was written with ``fingerprint`` and ``outputs`` exist; else None.
+
+    What ``--resume`` skips: a part of a run that finished with the same settings.
+    """
+    if not all((folder / name).is_file() for name in outputs):
         return None
     try:
-        data = json.loads(summary.read_text("utf-8"))
+        data = json.loads((folder / "summary.json").read_text("utf-8"))
     except (OSError, ValueError):
         return None
-    return data if data.get("fingerprint") == fingerprint else None
+    return data if isinstance(data, dict) and data.get("fingerprint") == fingerprint else None
 
 
 def run_range(
@@ -194,7 +198,7 @@ def run_range(
     fingerprint = job.fingerprint
     if resume:
         remove_partial_writes(folder)
-        done = _completed(folder, fingerprint)
+        done = completed_summary(folder, fingerprint)
         if done is not None:
             return done, True
     result = run_nsga2(
