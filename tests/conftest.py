@@ -54,3 +54,19 @@ def kill_9_when():
         process.wait()
 
     return run
+
+
+@pytest.fixture
+def interrupt_at():
+    """``interrupt_at(problem, settings, checkpoint, generation)``: run NSGA-II and stop it (Ctrl-C) there."""
+    from avglove.studies.optimization import run_nsga2
+
+    def run(problem, settings, checkpoint, generation):
+        def stop(done, total):
+            if done == generation:
+                raise KeyboardInterrupt
+
+        with pytest.raises(KeyboardInterrupt):
+            run_nsga2(problem, settings, checkpoint=checkpoint, on_generation=stop)
+
+    return run

@@ -54,16 +54,10 @@ def test_a_pickle_under_any_checkpoint_name_is_refused_and_never_run(tmp_path, a
 
 
 @pytest.fixture
-def interrupted(tmp_path):
-    """A valid checkpoint of an interrupted run, and the uninterrupted run's front."""
+def interrupted(tmp_path, interrupt_at):
+    """A valid checkpoint of a run interrupted at generation 7."""
     path = tmp_path / "checkpoint.npz"
-
-    def stop(generation, total):
-        if generation == 7:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        run_nsga2(GloveProblem("high"), SETTINGS, checkpoint=path, on_generation=stop)
+    interrupt_at(GloveProblem("high"), SETTINGS, path, 7)
     return path
 
 

@@ -134,17 +134,11 @@ def test_same_seed_same_front_different_seed_different_front():
     assert a.n_evaluations == 16 * 8
 
 
-def test_interrupted_run_resumes_to_the_same_front(tmp_path):
+def test_interrupted_run_resumes_to_the_same_front(tmp_path, interrupt_at):
     settings = OptimizationSettings(pop_size=16, n_generations=30, seed=2, checkpoint_every=5)
     whole = run_nsga2(GloveProblem("medium"), settings)
     checkpoint = tmp_path / "checkpoint.npz"
-
-    def stop(generation, total):
-        if generation == 23:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        run_nsga2(GloveProblem("medium"), settings, checkpoint=checkpoint, on_generation=stop)
+    interrupt_at(GloveProblem("medium"), settings, checkpoint, 23)
     assert checkpoint.exists()
     resumed = run_nsga2(GloveProblem("medium"), settings, checkpoint=checkpoint, resume=True)
     np.testing.assert_array_equal(resumed.X, whole.X)
@@ -153,16 +147,10 @@ def test_interrupted_run_resumes_to_the_same_front(tmp_path):
     assert not checkpoint.exists()  # removed once complete
 
 
-def test_checkpoint_of_other_settings_is_refused(tmp_path):
+def test_checkpoint_of_other_settings_is_refused(tmp_path, interrupt_at):
     checkpoint = tmp_path / "checkpoint.npz"
-
-    def stop(generation, total):
-        if generation == 6:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=10, n_generations=10, checkpoint_every=5),
-                  checkpoint=checkpoint, on_generation=stop)
+    interrupt_at(GloveProblem("low"), OptimizationSettings(pop_size=10, n_generations=10, checkpoint_every=5),
+                 checkpoint, 6)
     with pytest.raises(AvgloveError, match=r"was written with other settings \(pop_size\)"):
         run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=12, n_generations=10, checkpoint_every=5),
                   checkpoint=checkpoint, resume=True)

@@ -103,25 +103,19 @@ def test_statistics():
         statistic(values, "p120")
 
 
-def test_robust_optimization_is_seeded_and_resumable(tmp_path):
+def test_robust_optimization_is_seeded_and_resumable(tmp_path, interrupt_at):
     subjects = lognormal_subjects(30, rng=np.random.default_rng(6))
     settings = OptimizationSettings(pop_size=12, n_generations=12, seed=3, checkpoint_every=4)
     whole = run_nsga2(RobustProblem("high", subjects, "p95"), settings)
     again = run_nsga2(RobustProblem("high", subjects, "p95"), settings)
     np.testing.assert_array_equal(whole.F, again.F)
 
-    def stop(generation, total):
-        if generation == 9:
-            raise KeyboardInterrupt
-
     checkpoint = tmp_path / "checkpoint.npz"
-    with pytest.raises(KeyboardInterrupt):
-        run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, on_generation=stop)
+    interrupt_at(RobustProblem("high", subjects, "p95"), settings, checkpoint, 9)
     resumed = run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, resume=True)
     np.testing.assert_array_equal(resumed.F, whole.F)
     other = Subjects(subjects.names, subjects.values * 1.01)
-    with pytest.raises(KeyboardInterrupt):
-        run_nsga2(RobustProblem("high", subjects, "p95"), settings, checkpoint=checkpoint, on_generation=stop)
+    interrupt_at(RobustProblem("high", subjects, "p95"), settings, checkpoint, 9)
     with pytest.raises(AvgloveError, match="other settings"):
         run_nsga2(RobustProblem("high", other, "p95"), settings, checkpoint=checkpoint, resume=True)
 
