@@ -3,16 +3,27 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from avglove import GEL_GLOVE, AvgloveError, weighted_transmissibility
 from avglove.cli import main
 from avglove.core.parameters import HAND_ARM_NAMES
+from avglove.studies.cluster import (
+    MAX_TASK_ROWS,
+    MIN_TASK_ROW_BANDS,
+    TASKS_PER_SLOT,
+    DaskRunner,
+    local_cluster,
+    plan_chunks,
+)
 from avglove.studies.optimization import DesignSpace, OptimizationSettings, run_nsga2
 from avglove.studies.robust import (
     RobustProblem,
     Subjects,
     evaluate_population,
     evaluate_rows,
+    evaluate_statistic,
     lognormal_subjects,
     robust_comparison,
     statistic,
@@ -25,7 +36,7 @@ NAMES = DesignSpace.thesis().names
 @pytest.fixture(scope="module")
 def client():
     distributed = pytest.importorskip("dask.distributed")
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = local_cluster(2)
     c = distributed.Client(cluster)
     yield c
     c.close()
@@ -193,9 +204,10 @@ def test_the_pass_shares_the_readme_cites(capsys):
         argv = ["robust", "evaluate", "--in-process", "--json"] + (["--set", *assignments] if assignments else [])
         assert main(argv) == 0
         shares[label] = json.loads(capsys.readouterr().out)["screening_pass_share"]
-    assert shares == {"gel": 0.0, "high set2": 0.05}
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    assert "the share is 0% for the gel glove and\n5.0% for the thesis's high-range Set 2" in readme
+    assert shares == {"gel": 0.0, "high set2": 0.046}
+    readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    assert ("With the defaults (1,000 subjects, cv 20%, seed 1) the share is 0% for the gel glove and 4.6% for the "
+            "thesis's high-range Set 2") in readme
 
 
 def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_path, kill_9_when):
@@ -213,3 +225,60 @@ def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_pa
     for name in ("low", "medium", "high"):
         for csv_name in ("robust_pareto.csv", "nominal_pareto.csv"):
             assert (killed / name / csv_name).read_bytes() == (tmp_path / "whole" / name / csv_name).read_bytes()
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(rows=st.integers(0, 10**8), bands=st.integers(1, 40), slots=st.integers(0, 2000))
+def test_the_chunk_plan_covers_every_row_in_tasks_sized_to_the_cluster(rows, bands, slots):
+    plan = plan_chunks(rows, bands, slots)
+    starts, stops = np.array(plan.bounds).T
+    assert starts[0] == 0 and stops[-1] == rows and np.array_equal(starts[1:], stops[:-1])
+    sizes = stops - starts
+    assert sizes.max() - sizes.min() <= 1 and sizes.max() <= MAX_TASK_ROWS
+    if slots == 0:
+        assert not plan.on_cluster
+    elif not plan.on_cluster:  # in process only where the work does not fill min(slots, 2) least tasks
+        assert rows * bands < min(slots, 2) * (MIN_TASK_ROW_BANDS + bands), plan.reason
+    else:
+        assert plan.tasks >= min(slots, 2), plan.reason
+        assert sizes.min() * bands >= MIN_TASK_ROW_BANDS, "a task too small to amortise its overhead"
+        room = rows * bands // MIN_TASK_ROW_BANDS
+        assert plan.tasks >= min(TASKS_PER_SLOT * slots, room // 2), "work that allows it is spread over the slots"
+
+
+def test_any_cut_and_any_place_give_identical_numbers(client):
+    subjects = lognormal_subjects(1000, rng=np.random.default_rng(12))
+    space = DesignSpace.thesis()
+    X = space.lower + np.random.default_rng(13).random((120, 9)) * (space.upper - space.lower)
+    whole = evaluate_rows(X, NAMES, subjects, (14, 23))
+    for chunk_rows in (1, 333, 10_000, 10**6):
+        np.testing.assert_array_equal(evaluate_rows(X[:3] if chunk_rows == 1 else X, NAMES, subjects, (14, 23),
+                                                    chunk_rows=chunk_rows), whole[:3] if chunk_rows == 1 else whole)
+    runner = DaskRunner(client)
+    try:
+        for name in ("mean", "p95"):
+            expected = statistic(whole, name)
+            np.testing.assert_array_equal(evaluate_statistic(X, NAMES, subjects, (14, 23), name), expected)
+            np.testing.assert_array_equal(evaluate_statistic(X, NAMES, subjects, (14, 23), name, client=runner), expected)
+        assert runner.last_plan.on_cluster and runner.last_plan.tasks == 4, runner.last_plan
+        assert sorted(runner.tasks_per_worker.values()) == [4, 4], "each worker ran two tasks of each call"
+        summary = runner.summary()
+        assert summary["workers"] == 2 and summary["numba_threads_per_worker"] == [1] and summary["calls_on_cluster"] == 2
+    finally:
+        runner.close()
+    with pytest.raises(ValueError, match="not workers of this client"):
+        DaskRunner(client, workers=["tcp://nowhere:1"])
+
+
+def test_a_default_robust_optimize_runs_tasks_on_both_workers(client, capsys, tmp_path):
+    from dask.distributed import get_task_stream
+
+    # the defaults of the population and of NSGA-II (pop 60, 1,000 subjects); two generations keep it short
+    with get_task_stream(client) as stream:
+        code = main(["robust", "optimize", "--range", "high", "--generations", "2", "--scheduler",
+                     client.scheduler.address, "--json", "--quiet", "--out", str(tmp_path)])
+    assert code == 0
+    data = json.loads(capsys.readouterr().out)["high"]
+    workers = {record["worker"] for record in stream.data if "_run_task" in str(record["key"])}
+    assert workers == set(client.scheduler_info()["workers"]), "the scheduler saw tasks on both workers"
+    assert data["cluster"]["calls_on_cluster"] >= 2 and len(data["cluster"]["tasks_per_worker"]) == 2

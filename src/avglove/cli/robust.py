@@ -23,7 +23,7 @@ from ._common import (
     table,
 )
 
-DEFAULTS = {"subjects": 200, "cv": 0.2, "correlation": 0.0, "seed": 1, "workers": 2, "pop": 60,
+DEFAULTS = {"subjects": 1000, "cv": 0.2, "correlation": 0.0, "seed": 1, "workers": 2, "pop": 60,
             "generations": 100, "range_name": "all"}
 MAX_SUBJECTS = 1_000_000
 MAX_WORKERS = 64
@@ -137,13 +137,29 @@ def _client(args: argparse.Namespace) -> tuple[Any, Any]:
     """A client for --scheduler, a LocalCluster by default, or none with --in-process."""
     if args.in_process:
         return None, None
-    from dask.distributed import Client, LocalCluster
+    from dask.distributed import Client
+
+    from ..studies.cluster import local_cluster
 
     if args.scheduler is not None:
         return _connect(args.scheduler), None
-    cluster = LocalCluster(n_workers=_value(args, "workers"), threads_per_worker=1, dashboard_address=None,
-                           env={"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"})
+    cluster = local_cluster(_value(args, "workers"))
     return Client(cluster), cluster
+
+
+def _where(runner: Any) -> tuple[dict[str, Any], str]:
+    """Where the work ran, for the summary (JSON) and in words."""
+    if runner is None:
+        return {"in_process": True}, "ran in process (--in-process)"
+    data = runner.summary()
+    spread = ", ".join(str(n) for n in data["tasks_per_worker"].values()) or "none"
+    text = (f"Dask: {data['workers']} worker(s) x {'/'.join(map(str, data['threads_per_worker']))} thread(s), "
+            f"numba threads per worker {'/'.join(map(str, data['numba_threads_per_worker']))}; "
+            f"{data['calls_on_cluster']} call(s) on the cluster (tasks per worker: {spread}), "
+            f"{data['calls_in_process']} in process")
+    if data["last_plan"] is not None:
+        text += f"; last call: {data['last_plan']['reason']}"
+    return {"in_process": False, **data}, text
 
 
 def _subjects(args: argparse.Namespace, params: Any) -> Any:
@@ -192,11 +208,18 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     subjects = _subjects(args, params)
     out = output_folder(args)
     client, cluster = _client(args)
+    runner = None
     try:
+        if client is not None:
+            from ..studies.cluster import DaskRunner
+
+            runner = DaskRunner(client)
         if args.mode == "evaluate":
-            return _evaluate(args, params, subjects, out, client)
-        return _optimize(args, subjects, settings, out, client)
+            return _evaluate(args, params, subjects, out, runner)
+        return _optimize(args, subjects, settings, out, runner)
     finally:
+        if runner is not None:
+            runner.close()
         if client is not None:
             client.close()
         if cluster is not None:
@@ -220,6 +243,8 @@ def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, cl
     rows = [[r, o, *data[r][o].values()] for r in RANGES for o in ("T_pw", "T_fw")]
     text = table(["range", "objective", "mean", "P5", "P50", "P95"], rows)
     text += f"\nscreening estimate passes for {data['screening_pass_share']:.1%} of {subjects.n} subjects"
+    data["cluster"], where = _where(client)
+    text += f"\n{where}"
     if out is not None:
         atomic_write_text(out / "population.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
         write_csv({"subject": np.arange(subjects.n),
@@ -258,6 +283,8 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
                 data[name] = done
                 lines.append(f"{name}: done before (summary.json kept)")
                 continue
+        if client is not None:
+            client.reset_counts()
         try:
             comparison = robust_comparison(name, subjects, settings, statistic_name=args.statistic,
                                            client=client, checkpoint_dir=folder, resume=args.resume,
@@ -267,16 +294,18 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
         robust = comparison["robust"]
         write_csv(robust.columns(), folder / "robust_pareto.csv")
         write_csv(comparison["nominal"].columns(), folder / "nominal_pareto.csv")
+        cluster_summary, where = _where(client)
         summary = {"range": name, "statistic": args.statistic, "subjects": subjects.n,
                    "cv": None if args.samples else _value(args, "cv"), "samples": args.samples,
                    "seed": _value(args, "seed"), "settings": settings.as_dict(), "comparison": comparison["rows"], "dominance": comparison["dominance"],
                    "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point),
-                   "fingerprint": fingerprint}
+                   "fingerprint": fingerprint, "cluster": cluster_summary}
         atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
         data[name] = summary
         lines.append(table(["range", "design", f"{args.statistic} T_pw", f"{args.statistic} T_fw",
                             "nominal T_pw", "nominal T_fw"],
                            [[name, *r.values()] for r in comparison["rows"]]))
+        lines.append(f"{name}: {where}")
     return data, "\n".join(lines)
 
 

@@ -13,11 +13,12 @@
 - **Robust optimization** (:class:`RobustProblem`): NSGA-II on a statistic of
   ``(T_pw, T_fw)`` over the population (``"mean"`` or a percentile such as
   ``"p95"``).
-- **Scale-out**: the subjects x designs evaluation is cut into fixed chunks of
-  rows (:data:`CHUNK_ROWS`); each chunk is one kernel call. In process they
-  run in a loop; with a ``dask.distributed.Client`` they run as tasks on its
-  workers. The chunks and the arithmetic are the same, so the numbers are
-  identical (tested on a real ``LocalCluster``).
+- **Scale-out** (:mod:`avglove.studies.cluster`): the subjects x designs
+  rows are cut into chunks sized to the cluster's worker threads, each one
+  kernel call; in process they run in a loop, with a Dask client as tasks on
+  its workers (in process where the work is too small to pay for the tasks).
+  Every row is computed alone, so the numbers are identical whatever the
+  cut and wherever it runs (tested on a real ``LocalCluster``).
 """
 
 from __future__ import annotations
@@ -35,25 +36,22 @@ from ..io import read_csv_columns
 from ..metrics.designs import evaluate_designs
 from ..metrics.screening import LIMITS
 from ..metrics.weighting import RANGES
+from .cluster import KERNEL_ROWS, plan_chunks, runner_for
 from .optimization import DesignSpace, GloveProblem
 
 __all__ = [
-    "CHUNK_ROWS",
     "Subjects",
     "lognormal_subjects",
     "subjects_from_csv",
     "check_subjects",
     "PopulationResult",
     "evaluate_rows",
+    "evaluate_statistic",
     "evaluate_population",
     "statistic",
     "RobustProblem",
     "robust_comparison",
 ]
-
-CHUNK_ROWS = 50_000
-"""Subject-design rows per chunk (one kernel call, one Dask task)."""
-
 
 @dataclass(frozen=True, eq=False)
 class Subjects:
@@ -160,14 +158,21 @@ def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: s
                                "check its hand-arm parameters")
 
 
-def _chunk(args: tuple[np.ndarray, Sequence[str], Subjects, tuple[int, int], Mapping[str, float], int, int]) -> np.ndarray:
-    """One chunk of rows ``start .. stop`` of designs x subjects: objectives (rows, 2)."""
-    X, names, subjects, bands, base_values, start, stop = args
-    rows = np.arange(start, stop)
-    d, s = np.divmod(rows, subjects.n)
-    Y = np.column_stack([X[d], subjects.values[s]])
+def _rows(subjects: Subjects, X: np.ndarray, names: tuple[str, ...], bands: tuple[int, int],
+          base_values: Mapping[str, float], start: int, stop: int) -> np.ndarray:
+    """Rows ``start .. stop`` of designs x subjects: objectives (rows, 2). One task.
+
+    The rows go to the kernel :data:`~avglove.studies.cluster.KERNEL_ROWS` at a
+    time, so that the working set stays in cache whatever the task's size.
+    """
     base = Parameters(**base_values)
-    return evaluate_designs(Y, list(names) + list(subjects.names), bands, base=base, chunk_size=stop - start).F
+    variables = list(names) + list(subjects.names)
+    parts = []
+    for a in range(start, stop, KERNEL_ROWS):
+        d, s = np.divmod(np.arange(a, min(stop, a + KERNEL_ROWS)), subjects.n)
+        Y = np.column_stack([X[d], subjects.values[s]])
+        parts.append(evaluate_designs(Y, variables, bands, base=base, chunk_size=KERNEL_ROWS).F)
+    return np.concatenate(parts) if parts else np.empty((0, 2))
 
 
 def evaluate_rows(
@@ -178,32 +183,92 @@ def evaluate_rows(
     *,
     base: Parameters = GEL_GLOVE,
     client: Any = None,
-    chunk_rows: int = CHUNK_ROWS,
+    chunk_rows: int | None = None,
 ) -> np.ndarray:
     """Objectives of every design for every subject, shape (D, S, 2), in process or on Dask.
 
-    The designs x subjects rows are cut into chunks of ``chunk_rows``; with a
-    ``dask.distributed.Client`` each chunk is a task on its workers.
+    Parameters
+    ----------
+    X : ndarray, shape (D, k)
+        Designs over the variables ``names``.
+    names : sequence of str
+    subjects : Subjects
+    bands : (int, int)
+        First and last band numbers.
+    base : Parameters
+        Every parameter that is neither a design variable nor a subject's.
+    client : dask.distributed.Client or DaskRunner, optional
+        Where the tasks run; the rows are cut by :func:`~avglove.studies.cluster.plan_chunks`
+        for its worker threads (in process where the work is too small to pay
+        for the tasks). None: in process.
+    chunk_rows : int, optional
+        A fixed chunk size instead of the plan.
+
+    The cut never changes a number: every row is computed alone.
     """
     X = np.atleast_2d(np.asarray(X, dtype=float))
     overlap = set(names) & set(subjects.names)
     if overlap:
         raise AvgloveError(f"design variables {sorted(overlap)} are also subject parameters")
-    total = X.shape[0] * subjects.n
-    bounds = [(i, min(total, i + chunk_rows)) for i in range(0, total, chunk_rows)]
+    runner = runner_for(client)
+    total, n_bands = X.shape[0] * subjects.n, int(bands[1]) - int(bands[0]) + 1
+    plan = plan_chunks(total, n_bands, 0, chunk_rows=chunk_rows) if runner is None else \
+        runner.plan(total, n_bands, chunk_rows)
     base_values = {k: float(v) for k, v in base.as_dict().items()}
-    if client is None:
-        parts = [_chunk((X, tuple(names), subjects, bands, base_values, a, b)) for a, b in bounds]
+    args = [(X, tuple(names), (int(bands[0]), int(bands[1])), base_values, a, b) for a, b in plan.bounds]
+    if runner is None:
+        parts = [_rows(subjects, *a) for a in args]
     else:
-        shared = client.scatter([X, subjects], broadcast=True, hash=False)
-        futures = [client.submit(_chunk_remote, shared[0], tuple(names), shared[1], bands, base_values, a, b,
-                                 pure=False) for a, b in bounds]
-        parts = client.gather(futures)
+        parts = runner.map(plan, _rows, subjects, args)
     return np.concatenate(parts).reshape(X.shape[0], subjects.n, 2)
 
 
-def _chunk_remote(X, names, subjects, bands, base_values, start, stop):  # pragma: no cover - runs on workers
-    return _chunk((X, names, subjects, bands, base_values, start, stop))
+def _design_statistics(subjects: Subjects, X: np.ndarray, names: tuple[str, ...], bands: tuple[int, int],
+                       base_values: Mapping[str, float], statistic_name: str, start: int, stop: int) -> np.ndarray:
+    """The statistic over the subjects of designs ``start .. stop``: (designs, 2). One task."""
+    F = _rows(subjects, X[start:stop], names, bands, base_values, 0, (stop - start) * subjects.n)
+    return statistic(F.reshape(stop - start, subjects.n, 2), statistic_name, axis=1)
+
+
+def evaluate_statistic(
+    X: np.ndarray,
+    names: Sequence[str],
+    subjects: Subjects,
+    bands: tuple[int, int],
+    statistic_name: str = "mean",
+    *,
+    base: Parameters = GEL_GLOVE,
+    client: Any = None,
+) -> np.ndarray:
+    """The statistic of ``(T_pw, T_fw)`` over the subjects for every design, (D, 2), in process or on Dask.
+
+    The same numbers as ``statistic(evaluate_rows(...), statistic_name)``, but
+    each task reduces its designs' rows itself, so only (D, 2) values travel
+    back from the workers (the objective of :class:`RobustProblem`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(30, rng=np.random.default_rng(1))
+    >>> X = np.array([[1e5], [2e5]])
+    >>> a = evaluate_statistic(X, ["k_6"], subjects, (23, 31), "p95")
+    >>> bool(np.array_equal(a, statistic(evaluate_rows(X, ["k_6"], subjects, (23, 31)), "p95")))
+    True
+    """
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    statistic(np.zeros((1, 2)), statistic_name)  # validates the name
+    runner = runner_for(client)
+    designs, n_bands = X.shape[0], int(bands[1]) - int(bands[0]) + 1
+    plan = plan_chunks(designs * subjects.n, n_bands, 0 if runner is None else runner.slots)
+    per_design = plan.by_items(designs)
+    base_values = {k: float(v) for k, v in base.as_dict().items()}
+    args = [(X, tuple(names), (int(bands[0]), int(bands[1])), base_values, statistic_name, a, b)
+            for a, b in per_design.bounds]
+    if runner is None:
+        parts = [_design_statistics(subjects, *a) for a in args]
+    else:
+        parts = runner.map(per_design, _design_statistics, subjects, args)
+    return np.concatenate(parts)
 
 
 def statistic(values: np.ndarray, name: str, axis: int = 1) -> np.ndarray:
@@ -272,7 +337,8 @@ def evaluate_population(
     >>> r.F["high"].shape
     (1, 50, 2)
     """
-    F = {name: evaluate_rows(X, names, subjects, RANGES[name], base=base, client=client) for name in ranges}
+    runner = runner_for(client)
+    F = {name: evaluate_rows(X, names, subjects, RANGES[name], base=base, client=runner) for name in ranges}
     passes = None
     if "medium" in F and "high" in F:
         passes = (F["medium"][..., 0] <= LIMITS["medium"]) & (F["high"][..., 0] <= LIMITS["high"])
@@ -302,7 +368,8 @@ class RobustProblem(GloveProblem):
                 "subjects_sha256": digest}
 
     def attach(self, client: Any) -> RobustProblem:
-        self._client = client
+        """Evaluate on ``client`` (a Dask client or :class:`~avglove.studies.cluster.DaskRunner`; None: in process)."""
+        self._client = runner_for(client)
         return self
 
     def __getstate__(self) -> dict[str, Any]:
@@ -311,9 +378,8 @@ class RobustProblem(GloveProblem):
         return state
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
-        F = evaluate_rows(X, self.space.names, self.subjects, (int(self.bands[0]), int(self.bands[-1])),
-                          base=self.base, client=self._client)
-        return statistic(F, self.statistic_name, axis=1)
+        return evaluate_statistic(X, self.space.names, self.subjects, (int(self.bands[0]), int(self.bands[-1])),
+                                  self.statistic_name, base=self.base, client=self._client)
 
 
 def robust_comparison(
@@ -338,6 +404,7 @@ def robust_comparison(
     from .optimization import run_fingerprint, run_nsga2
 
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
+    client = runner_for(client)
     nominal_problem = GloveProblem(range_name)
     nominal = _finished_nominal(folder, nominal_problem, settings, range_name) if resume else None
     if nominal is None:
@@ -353,8 +420,8 @@ def robust_comparison(
     rows = []
     for label, result in (("nominal optimum", nominal), ("robust optimum", robust)):
         X = np.array([result.X[result.sets[k]] for k in ("set1", "set2", "set3")])
-        on_population = statistic(evaluate_rows(X, result.space.names, subjects, RANGES[range_name], client=client),
-                                  statistic_name, axis=1)
+        on_population = evaluate_statistic(X, result.space.names, subjects, RANGES[range_name], statistic_name,
+                                           client=client)
         on_nominal = evaluate_designs(X, result.space.names, range_name).F
         for k, set_name in enumerate(("set1", "set2", "set3")):
             rows.append({"design": f"{label} {set_name}", f"{statistic_name}_T_pw": float(on_population[k, 0]),
