@@ -64,8 +64,8 @@ def test_pareto_csv_is_sorted_non_dominated_and_reevaluates(default_run, range_n
 def test_summary_json_contents(default_run):
     summary = json.loads((default_run / "high" / "summary.json").read_text())
     assert summary["seed"] == 1 and summary["range"] == "high" and summary["bands"] == list(range(23, 32))
-    assert summary["settings"]["pop_size"] == 100 and summary["settings"]["n_generations"] == 250
-    assert summary["n_evaluations"] == 100 * 250
+    assert summary["settings"]["pop_size"] == 200 and summary["settings"]["n_generations"] == 500
+    assert summary["n_evaluations"] == 200 * 500
     assert summary["reference_point"] == [0.5, 0.5] and 0 < summary["hypervolume"] < 0.25
     assert set(summary["sets"]) == {"set1", "set2", "set3"}
     s1, s3 = summary["sets"]["set1"], summary["sets"]["set3"]
