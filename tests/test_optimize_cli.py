@@ -77,15 +77,18 @@ def test_summary_json_contents(default_run):
     assert not (default_run / "high" / "checkpoint.npz").exists()
 
 
-def test_same_seed_gives_byte_identical_pareto_csv(capsys, tmp_path):
+@pytest.mark.parametrize("objectives", ["weighted", "vpa"])
+def test_same_seed_gives_byte_identical_pareto_csv(capsys, tmp_path, objectives):
     for name in ("a", "b"):
-        assert run(capsys, "optimize", "--range", "medium", *SMALL, "--seed", 7, "--out", tmp_path / name)[0] == 0
+        assert run(capsys, "optimize", "--range", "medium", *SMALL, "--seed", 7, "--objectives", objectives,
+                   "--out", tmp_path / name)[0] == 0
     assert (tmp_path / "a/medium/pareto.csv").read_bytes() == (tmp_path / "b/medium/pareto.csv").read_bytes()
 
 
-def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill_9_when):
+@pytest.mark.parametrize("objectives", ["weighted", "vpa"])
+def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill_9_when, objectives):
     args = ["optimize", "--range", "high", "--pop", "40", "--generations", "200",
-            "--checkpoint-every", "5", "--seed", "3", "--quiet"]
+            "--checkpoint-every", "5", "--seed", "3", "--objectives", objectives, "--quiet"]
     assert run(capsys, *args, "--out", tmp_path / "whole")[0] == 0
     killed = tmp_path / "killed"
     checkpoint = killed / "high" / "checkpoint.npz"

@@ -125,8 +125,11 @@ def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any
                     label=f"thesis {name.replace('set', 'Set ')} (tabulated)")
     bands = result.bands
     ax.set_title(f"Pareto front, {result.range_name} range (bands {bands[0]}-{bands[-1]}), cf. Fig. 5.4")
-    ax.set_xlabel("relative weighted palm transmissibility T_pw (-)")
-    ax.set_ylabel("relative weighted finger transmissibility T_fw (-)")
+    from .studies.optimization import OBJECTIVE_LABELS, OBJECTIVES
+
+    objectives = getattr(result, "objectives", OBJECTIVES)
+    ax.set_xlabel(OBJECTIVE_LABELS.get(objectives[0], objectives[0]))
+    ax.set_ylabel(OBJECTIVE_LABELS.get(objectives[1], objectives[1]))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, ncols=2)
     return fig
@@ -390,4 +393,34 @@ def plot_absorber(curves: dict[str, Any], branches: dict[float, Any] | None = No
         _finish(panel, "frequency f (Hz)", "absorber amplitude |z_a| / Z_0 (-)",
                 "(c) nonlinear absorber, harmonic balance (x: folds)")
     fig.suptitle(title or "Vibration absorber on the steering wheel")
+    return fig
+
+
+def plot_power_shares(panels: list[dict[str, Any]], title: str = "") -> Any:
+    """Stacked bars of where the power goes, per band: each panel ``{"band_hz", "power": {group: W}, "title"}``.
+
+    Each bar is one band, split into the groups' shares (%) of the power
+    absorbed in that band; the panel's title should give the total.
+    """
+    fig, axes = _panels(len(panels), ncols=min(3, len(panels)), size=(4.6, 3.4))
+    groups = list(dict.fromkeys(g for spec in panels for g in spec["power"]))
+    colours = {g: f"C{i}" for i, g in enumerate(groups)}
+    for panel, spec in zip(axes, panels):
+        f = np.asarray(spec["band_hz"], dtype=float)
+        total = np.sum([np.asarray(p) for p in spec["power"].values()], axis=0)
+        x = np.arange(f.size)
+        bottom = np.zeros(f.size)
+        for group, power in spec["power"].items():
+            share = 100 * np.asarray(power) / total
+            panel.bar(x, share, bottom=bottom, width=0.85, color=colours[group], label=group)
+            bottom += share
+        ticks = x[:: max(1, f.size // 6)]
+        panel.set_xticks(ticks, [f"{v:.3g}" for v in f[ticks]])
+        panel.set_ylim(0, 100)
+        panel.set_xlabel("one-third-octave band centre (Hz)")
+        panel.set_ylabel("share of the absorbed power (%)")
+        panel.set_title(spec.get("title", ""), fontsize=9)
+        panel.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4, frameon=False)
+    if title:
+        fig.suptitle(title)
     return fig

@@ -64,6 +64,7 @@ FIGURES = (
     "fig_5_7_optimized_high",
     "fig_5_8_wh",
     "fig_6_absorber",
+    "fig_vpa_shares",
 )
 """Every figure ``reproduce`` writes (``figures/<name>.png`` and ``data/<name>.csv``)."""
 
@@ -140,7 +141,7 @@ def reproduce(
     ReproduceResult
     """
     out = Path(out)
-    steps = 10  # progress steps (the absorber section reports with the optimization)
+    steps = 11  # progress steps (the absorber section reports with the optimization)
     tick = on_step or (lambda i, n, label: None)
     n_f = 200 if quick else 500
     report = Report("avglove: reproducing the thesis", out)
@@ -527,6 +528,10 @@ def reproduce(
                   "N/m^3): harmonic balance with arclength continuation at three base amplitudes, folds marked.",
                   data_a)
 
+    # -- beyond the thesis: vibration power absorption ----------------------------
+    _power_section(report, runs, settings)
+    tick(10, steps, "vibration power")
+
     # -- screening and comparison -------------------------------------------------
     report.heading("ISO 10819 screening estimate")
     screen = screening_estimate(GEL_GLOVE)
@@ -560,7 +565,7 @@ def reproduce(
                  "(claims.csv, and the next section).")
     summary.text("**Beyond the thesis.** The checks of its text (claims.csv); NSGA-II's convergence over five seeds; "
                  "what each optimized glove does outside its band (tradeoffs.csv); vibration absorbers on the "
-                 "steering wheel (its Chapter 6).")
+                 "steering wheel (its Chapter 6); where the vibration power goes, and gloves optimized for it.")
     summary.heading("Where the model and the thesis's text disagree")
     summary.table(["figure", "the thesis's text (in short)", "the model gives"], [[c.figure, c.claim, c.evidence] for c in disagree],
                   caption="Generated from claims.csv: every statement that does not hold for the model, with the "
@@ -579,6 +584,72 @@ def reproduce(
                        f"{r['rel_diff']:+.3%}" if np.isfinite(r["rel_diff"]) else "- (reference 0)",
                        f"{r['tolerance']:.1%}", r["status"], r["note"]] for r in rows], caption=section)
     report.write()
-    tick(10, steps, "report")
+    tick(11, steps, "report")
     return ReproduceResult(out=out, figures=tuple(report.figures()), comparison=comparison.rows, claims=book.claims)
 
+
+
+def _power_section(report: Report, runs: dict[str, dict[int, Any]], settings: Any) -> None:
+    """Where the vibration power goes (bare hand, gel glove, Set 2 of each range) and the VPA-optimized gloves."""
+    from .cli.power import settings_of
+    from .metrics.power import DEFAULT_GROUPS, damper_power, vibration_power, vpa_transmissibility
+    from .plotting import plot_power_shares
+    from .studies.optimization import VPAProblem
+
+    conventions = settings_of("flat")
+    report.heading("Beyond the thesis: where the vibration power goes")
+    report.text(
+        "Each damper dissipates the mean power 0.5 c omega^2 |X_a - X_b|^2; the dampers are grouped into "
+        + "; ".join(f"{name} ({', '.join(symbols)})" for name, symbols in DEFAULT_GROUPS.items() if name != "absorber")
+        + f". Unit: {conventions['unit']}. Spectrum: 1 m/s^2 rms in every one-third-octave band ('flat'); a band "
+        f"then carries {conventions['band_power'].split(' in W')[0]}. The VPA-based transmissibility of a "
+        "substructure is its gloved over its ungloved power over a range's bands (after Dong et al., Vibration "
+        "4(1), 2021). The input power of the base equals the dampers' sum (tested to 1e-10).")
+    bands = (6, 31)
+    f = band_centre_hz(np.arange(bands[0], bands[1] + 1))
+    gloves = {"bare hand": None, "gel glove": GEL_GLOVE,
+              **{f"Set 2, {name} range": runs[name][1].set_design("set2") for name in RANGES}}
+    panels, rows = [], []
+    data: dict[str, np.ndarray] = {"band_hz": f}
+    hand = ("fingers", "palm", "arm", "glove")
+    for label, params in gloves.items():
+        values = (GEL_GLOVE if params is None else params).as_dict()
+        power = damper_power(values, f, UNGLOVED if params is None else GLOVED)
+        groups = {name: 2 * power.of(symbols)[0] for name, symbols in DEFAULT_GROUPS.items()
+                  if power.of(symbols) is not None}
+        total = 2 * power.input[0]
+        for name, p in groups.items():
+            data[f"{label}: {name} (W)"] = p
+        absorbed = {g: groups[g] for g in hand if g in groups}
+        panels.append({"band_hz": f, "power": absorbed,
+                       "title": f"{label}: {np.sum(list(absorbed.values())):.3g} W in the hand-arm"
+                                + (" and glove" if "glove" in absorbed else "")})
+        rows.append([label, f"{np.sum(total):.4g}", f"{100 * np.sum(groups['pad']) / np.sum(total):.1f}%",
+                     *(f"{np.sum(groups[g]):.3g}" if g in groups else "-" for g in hand)])
+    report.figure("fig_vpa_shares", plot_power_shares(panels, "Where the vibration power absorbed by the hand-arm "
+                                                               "system and the glove goes, per band"),
+                  "Share of each band's power absorbed by the fingers, the palm, the arm and the glove (the steering "
+                  "column pad's, most of the input, is in the table), 4-1250 Hz at 1 m/s^2 rms per band, for the "
+                  "bare hand, the gel glove and the weighted-transmissibility Set 2 of each range. Data (every group, "
+                  "the pad's included) in W.", data)
+    report.table(["hand", "input (W)", "pad's share", "fingers (W)", "palm (W)", "arm (W)", "glove (W)"], rows,
+                 caption="Power over bands 6-31 (4-1250 Hz, flat spectrum): the input, the share the steering column "
+                 "pad absorbs, and the power each part of the hand-arm system and the glove absorbs.")
+    compare_rows = []
+    for name in RANGES:
+        vpa_run = run_nsga2(VPAProblem(name), settings)
+        for label, result in (("T_pw, T_fw front", runs[name][1]), ("VPA front", vpa_run)):
+            design = result.set_design("set2")
+            w = weighted_transmissibility(design, name)
+            t = vpa_transmissibility(vibration_power(design, bands=name), "flat", name)["groups"]
+            compare_rows.append([name, f"Set 2 of the {label} ({len(result.F)} points)", w.T_pw, w.T_fw,
+                                 t["palm"]["transmissibility"], t["fingers"]["transmissibility"]])
+        gel = vpa_transmissibility(vibration_power(GEL_GLOVE, bands=name), "flat", name)["groups"]
+        w = weighted_transmissibility(GEL_GLOVE, name)
+        compare_rows.append([name, "gel glove", w.T_pw, w.T_fw, gel["palm"]["transmissibility"],
+                             gel["fingers"]["transmissibility"]])
+    report.table(["range", "glove", "T_pw", "T_fw", "VPA palm", "VPA fingers"], compare_rows,
+                 caption=f"optimize --objectives vpa (population {settings.pop_size}, {settings.n_generations} "
+                 "generations, seed 1) against the default objectives: each front's Set 2 evaluated in both pairs of "
+                 "objectives. VPA columns: gloved over ungloved power of the substructure over the range's bands, "
+                 "flat spectrum; below 1 the glove lowers the power the substructure absorbs.")

@@ -5,11 +5,12 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..studies.optimization import LIMITS, OptimizationSettings
+from ..studies.optimization import LIMITS, PROBLEMS, OptimizationSettings
 from ._common import (
     Command,
     add_output_options,
     add_report_options,
+    choice,
     folder_name,
     integer,
     output_folder,
@@ -34,6 +35,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help=f"random seed, 0 to {LIMITS['seed'][1]} (default: {_DEFAULTS.seed})")
     parser.add_argument("--checkpoint-every", type=integer(*LIMITS["checkpoint_every"]), dest="checkpoint_every",
                         help=f"generations between checkpoints (default: {_DEFAULTS.checkpoint_every})")
+    parser.add_argument("--objectives", type=choice(*PROBLEMS), metavar="OBJECTIVES",
+                        help="weighted: (T_pw, T_fw); vpa: the VPA-based palm and finger transmissibility, "
+                             "gloved over ungloved absorbed power, flat band spectrum (default: weighted)")
     parser.add_argument("--config", metavar="FILE",
                         help="TOML: pop, generations, seed, checkpoint_every, [parameters], [variables], "
                              "[ranges], [reference_points] (default: none)")
@@ -69,7 +73,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         args.range_name, settings, space=space, base=base,
         extra_ranges=config.ranges if config else None,
         reference_points=config.reference_points if config else None,
+        objectives=args.objectives or "weighted",
     )
+    objectives = jobs[0].problem.objectives
     out = output_folder(args)
     rows = []
     data: dict[str, Any] = {"out": str(out), "settings": settings.as_dict(), "ranges": {}}
@@ -87,12 +93,13 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "files": sorted(p.name for p in folder.iterdir() if not p.name.startswith(".")),
             "n_front": summary["n_front"], "hypervolume": summary["hypervolume"],
             "reference_point": summary["reference_point"], "wall_time_s": summary["wall_time_s"],
-            "sets": {k: {"T_pw": v["T_pw"], "T_fw": v["T_fw"]} for k, v in sets.items()},
+            "objectives": list(objectives),
+            "sets": {k: {o: v[o] for o in dict.fromkeys((*objectives, "T_pw", "T_fw"))} for k, v in sets.items()},
         }
         rows.append([job.name, "done before" if skipped else f"{summary['wall_time_s']:.1f} s",
                      summary["n_front"], f"{summary['hypervolume']:.6g}",
-                     *(f"{sets[k]['T_pw']:.4f}/{sets[k]['T_fw']:.4f}" for k in ("set1", "set2", "set3"))])
-    header = ["range", "time", "front", "hypervolume", "Set 1 T_pw/T_fw", "Set 2", "Set 3"]
+                     *(f"{sets[k][objectives[0]]:.4f}/{sets[k][objectives[1]]:.4f}" for k in ("set1", "set2", "set3"))])
+    header = ["range", "time", "front", "hypervolume", f"Set 1 {'/'.join(objectives)}", "Set 2", "Set 3"]
     return data, table(header, rows) + f"\nwritten to {folder_name(out)}<range>/"
 
 

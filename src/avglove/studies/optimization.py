@@ -46,7 +46,7 @@ from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError, ParameterError
 from ..metrics.designs import evaluate_designs
 from ..metrics.transmissibility import weighted_transmissibility
-from ..metrics.weighting import RANGES, band_numbers
+from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 from ..results import TabularResult, jsonable
 from ..thesis import table_set, thesis_values
 from .checkpoint import load_checkpoint, restore_nsga2, save_checkpoint
@@ -59,6 +59,10 @@ __all__ = [
     "LIMITS",
     "REFERENCE_POINTS",
     "DEFAULT_REFERENCE_POINT",
+    "OBJECTIVES",
+    "VPA_OBJECTIVES",
+    "VPAProblem",
+    "PROBLEMS",
     "choose_sets",
     "range_generator",
     "run_nsga2",
@@ -66,6 +70,18 @@ __all__ = [
 ]
 
 OBJECTIVES = ("T_pw", "T_fw")
+"""The default objectives: relative W_h-weighted palm and finger transmissibility."""
+
+VPA_OBJECTIVES = ("VPA_palm", "VPA_fingers")
+"""The VPA objectives: gloved over ungloved vibration power absorbed by the palm and the fingers."""
+
+OBJECTIVE_LABELS = {
+    "T_pw": "relative weighted palm transmissibility T_pw (-)",
+    "T_fw": "relative weighted finger transmissibility T_fw (-)",
+    "VPA_palm": "VPA-based palm transmissibility, gloved / ungloved power (-)",
+    "VPA_fingers": "VPA-based finger transmissibility, gloved / ungloved power (-)",
+}
+"""Axis labels of the objectives."""
 
 REFERENCE_POINTS: Mapping[str, tuple[float, float]] = {
     "low": (1.0, 1.0),
@@ -216,6 +232,9 @@ class GloveProblem(Problem):
     (2, 2)
     """
 
+    objectives: tuple[str, str] = OBJECTIVES
+    """The names of the two objectives, in the order of ``F``'s columns."""
+
     def __init__(self, bands: Any = "medium", space: DesignSpace | None = None,
                  base: Parameters = GEL_GLOVE, name: str | None = None, backend: str = "auto") -> None:
         self.space = space if space is not None else DesignSpace.thesis()
@@ -252,6 +271,10 @@ class GloveProblem(Problem):
     def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
         out["F"] = self.evaluate_designs(X)
 
+    def default_reference_point(self, range_name: str) -> tuple[float, float]:
+        """The hypervolume reference point of ``range_name`` for these objectives."""
+        return tuple(REFERENCE_POINTS.get(range_name, DEFAULT_REFERENCE_POINT))
+
     def fingerprint(self) -> dict[str, Any]:
         """Everything about the problem that shapes a front (for checkpoints)."""
         return {
@@ -260,6 +283,61 @@ class GloveProblem(Problem):
             "variables": self.space.as_dict(),
             "base": {k: jsonable(v) for k, v in self.base.as_dict().items()},
         }
+
+
+class VPAProblem(GloveProblem):
+    """Minimise the VPA-based transmissibility of the palm and of the fingers over a band range.
+
+    Each objective is the power absorbed by the substructure with the glove
+    over the power it absorbs without (:mod:`avglove.metrics.power`), both
+    summed over the range's bands for a band spectrum (``"flat"``: 1 m/s^2
+    rms per band; ``"wh"``: W_h-weighted). The ungloved power is computed once.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> problem = VPAProblem("high")
+    >>> F = problem.evaluate(np.vstack([problem.xl, problem.xu]))
+    >>> F.shape, problem.objectives
+    ((2, 2), ('VPA_palm', 'VPA_fingers'))
+    """
+
+    objectives = VPA_OBJECTIVES
+
+    def __init__(self, bands: Any = "medium", space: DesignSpace | None = None, base: Parameters = GEL_GLOVE,
+                 name: str | None = None, backend: str = "auto", spectrum: str = "flat") -> None:
+        from ..core.handarm import UNGLOVED
+        from ..metrics.power import DEFAULT_GROUPS, band_spectrum, damper_power
+
+        super().__init__(bands, space, base, name=name, backend=backend)
+        self.spectrum = spectrum
+        a = band_spectrum(spectrum, (int(self.bands[0]), int(self.bands[-1])))
+        self._weight = 2 * a**2
+        self._groups = (DEFAULT_GROUPS["palm"], DEFAULT_GROUPS["fingers"])
+        reference = damper_power(base.as_dict(), band_centre_hz(self.bands), UNGLOVED)
+        self._ungloved = np.array([np.sum(self._weight * reference.of(g)[0]) for g in self._groups])
+
+    def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
+        """``[VPA_palm, VPA_fingers]`` for each row of ``X``, shape (N, 2)."""
+        from ..core.handarm import GLOVED
+        from ..metrics.power import damper_power
+
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        values = self.base.as_dict()
+        values.update({name: X[:, j] for j, name in enumerate(self.space.names)})
+        power = damper_power(values, band_centre_hz(self.bands), GLOVED, n_designs=X.shape[0])
+        gloved = np.column_stack([power.of(g) @ self._weight for g in self._groups])
+        return gloved / self._ungloved
+
+    def default_reference_point(self, range_name: str) -> tuple[float, float]:
+        return DEFAULT_REFERENCE_POINT
+
+    def fingerprint(self) -> dict[str, Any]:
+        return {**super().fingerprint(), "spectrum": self.spectrum}
+
+
+PROBLEMS: dict[str, type[GloveProblem]] = {"weighted": GloveProblem, "vpa": VPAProblem}
+"""The objectives ``optimize --objectives`` offers, by name."""
 
 
 LIMITS: dict[str, tuple[int, int]] = {
@@ -370,6 +448,8 @@ class OptimizationResult(TabularResult):
     hypervolume_history : ndarray or None
         With ``track_hypervolume``, the archive's hypervolume after each
         generation (NaN for generations before a resume).
+    objectives : (str, str)
+        The names of ``F``'s columns (default ``("T_pw", "T_fw")``).
     """
 
     range_name: str
@@ -385,11 +465,12 @@ class OptimizationResult(TabularResult):
     wall_time_s: float
     base: Parameters
     hypervolume_history: np.ndarray | None = None
+    objectives: tuple[str, str] = OBJECTIVES
 
     def columns(self) -> dict[str, np.ndarray]:
-        """``m_g3, ..., c_7, T_pw, T_fw``: one row per front point."""
+        """``m_g3, ..., c_7`` and the two objectives (``T_pw, T_fw``): one row per front point."""
         out = {name: self.X[:, j] for j, name in enumerate(self.space.names)}
-        out.update({name: self.F[:, j] for j, name in enumerate(OBJECTIVES)})
+        out.update({name: self.F[:, j] for j, name in enumerate(self.objectives)})
         return out
 
     def set_parameters(self, name: str) -> dict[str, float]:
@@ -406,16 +487,24 @@ class OptimizationResult(TabularResult):
         sets = {
             name: {
                 "parameters": self.set_parameters(name),
-                "T_pw": float(self.F[i, 0]),
-                "T_fw": float(self.F[i, 1]),
+                self.objectives[0]: float(self.F[i, 0]),
+                self.objectives[1]: float(self.F[i, 1]),
             }
             for name, i in self.sets.items()
         }
+        if self.objectives != OBJECTIVES:  # what the default objectives say of these sets
+            X = np.array([self.X[i] for i in self.sets.values()])
+            weighted = evaluate_designs(X, self.space.names, (int(self.bands[0]), int(self.bands[-1])),
+                                        base=self.base).F
+            for k, name in enumerate(self.sets):
+                sets[name].update({"T_pw": float(weighted[k, 0]), "T_fw": float(weighted[k, 1])})
         out: dict[str, Any] = {
             "range": self.range_name,
             "bands": [int(b) for b in self.bands],
             "sets": sets,
-            "set2_rule": "nearest the ideal point after normalising T_pw and T_fw to [0, 1] over the front",
+            "objectives": list(self.objectives),
+            "set2_rule": f"nearest the ideal point after normalising {' and '.join(self.objectives)} to [0, 1] "
+                         "over the front",
             "hypervolume": self.hypervolume,
             "reference_point": list(self.reference_point),
             "n_front": int(len(self.F)),
@@ -425,7 +514,7 @@ class OptimizationResult(TabularResult):
             "wall_time_s": self.wall_time_s,
             "avglove_version": __version__,
         }
-        if self.range_name in RANGES:
+        if self.range_name in RANGES and self.objectives == OBJECTIVES:
             out["thesis_sets"] = compare_with_thesis(self)
         return out
 
@@ -558,7 +647,7 @@ def run_nsga2(
             archive.X, archive.F = restored.arrays["archive_X"], restored.arrays["archive_F"]
             spent = restored.wall_time_s
     if reference_point is None:
-        reference_point = REFERENCE_POINTS.get(name, DEFAULT_REFERENCE_POINT)
+        reference_point = problem.default_reference_point(name)
     reference = tuple(float(r) for r in reference_point)
     indicator = HV(ref_point=np.asarray(reference, dtype=float))
     history = np.full(settings.n_generations, np.nan) if track_hypervolume else None
@@ -590,6 +679,7 @@ def run_nsga2(
         wall_time_s=wall,
         base=problem.base,
         hypervolume_history=history,
+        objectives=tuple(problem.objectives),
     )
     if path is not None:
         path.unlink(missing_ok=True)

@@ -33,8 +33,7 @@ from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 from ..results import atomic_write_text, remove_partial_writes, write_csv
 from .optimization import (
-    DEFAULT_REFERENCE_POINT,
-    REFERENCE_POINTS,
+    PROBLEMS,
     DesignSpace,
     GloveProblem,
     OptimizationResult,
@@ -71,6 +70,7 @@ def plan_ranges(
     base: Parameters = GEL_GLOVE,
     extra_ranges: Mapping[str, tuple[int, int]] | None = None,
     reference_points: Mapping[str, tuple[float, float]] | None = None,
+    objectives: str = "weighted",
 ) -> list[RangeJob]:
     """Validate everything and return the jobs; nothing is run or written.
 
@@ -87,6 +87,9 @@ def plan_ranges(
         More named ranges, ``{name: (first_band, last_band)}``.
     reference_points : mapping, optional
         Hypervolume reference points by range name, overriding the defaults.
+    objectives : str
+        A key of :data:`~avglove.studies.optimization.PROBLEMS`: ``"weighted"``
+        (``T_pw, T_fw``) or ``"vpa"`` (the VPA-based palm and finger transmissibility).
 
     Raises
     ------
@@ -111,11 +114,13 @@ def plan_ranges(
         names = [selected]
     else:
         raise AvgloveError(f"--range {selected!r} is not allowed: one of {', '.join([*ranges, 'all'])}")
+    if objectives not in PROBLEMS:
+        raise AvgloveError(f"--objectives {objectives!r} is not allowed: one of {', '.join(PROBLEMS)}")
     space = space if space is not None else DesignSpace.thesis()
     jobs = []
     for name in names:
-        problem = GloveProblem(name if name in RANGES else ranges[name], space, base, name=name)
-        point = points.get(name, REFERENCE_POINTS.get(name, DEFAULT_REFERENCE_POINT))
+        problem = PROBLEMS[objectives](name if name in RANGES else ranges[name], space, base, name=name)
+        point = points.get(name, problem.default_reference_point(name))
         jobs.append(RangeJob(name, problem, settings, tuple(float(v) for v in point)))
     return jobs
 

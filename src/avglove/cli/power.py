@@ -1,0 +1,105 @@
+"""``avglove power``: vibration power absorbed by each substructure, without and with the glove."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..core.checks import MAX_FREQUENCY_HZ
+from ..metrics.power import MIN_FREQUENCY_HZ, SPECTRA
+from ._common import (
+    Command,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    choice,
+    output_folder,
+    parameters,
+    real,
+    refuse_with,
+    table,
+)
+
+FINISHED = ("power.json",)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--freq", nargs="+", type=real(MIN_FREQUENCY_HZ, MAX_FREQUENCY_HZ, unit="Hz"), metavar="F",
+                       help=f"frequencies in Hz, {MIN_FREQUENCY_HZ:g} to {MAX_FREQUENCY_HZ:g}")
+    where.add_argument("--range", dest="range_name", type=choice("low", "medium", "high"), metavar="RANGE",
+                       help="low, medium or high: the band centres, with band powers, totals and the VPA-based "
+                            "transmissibility for --spectrum")
+    parser.add_argument("--spectrum", type=choice(*SPECTRA), metavar="SPECTRUM",
+                        help="band spectrum with --range: flat (1 m/s^2 rms per band) or wh (the same, "
+                             "W_h-weighted) (default: flat)")
+    add_output_options(parser, required=False, what="power.json and power.csv")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def settings_of(spectrum: str | None) -> dict[str, Any]:
+    """The conventions of the numbers, said in the JSON (units, normalisation, groups)."""
+    from ..metrics.power import DEFAULT_GROUPS
+
+    out: dict[str, Any] = {
+        "unit": "W per (m/s^2)^2: mean power per unit base acceleration amplitude (1 m/s^2 peak)",
+        "damper_power": "0.5 c omega^2 |X_a - X_b|^2 per damping symbol; parallel coefficients split in proportion",
+        "input": "0.5 Re{F conj(V)} of the base's links: equals the sum over every damper",
+        "ratio": "gloved / ungloved power of the group",
+        "groups": {name: list(symbols) for name, symbols in DEFAULT_GROUPS.items()},
+    }
+    if spectrum is not None:
+        out["spectrum"] = spectrum
+        out["band_power"] = "2 a_rms^2 P(f_band) in W, for the band rms acceleration a_rms (m/s^2)"
+        out["transmissibility"] = "the gloved over the ungloved total power of the group over the range's bands"
+    return out
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    import json
+
+    from ..metrics.power import vibration_power, vpa_transmissibility
+    from ..results import atomic_write_text
+
+    if args.range_name is None:
+        refuse_with(args, ("spectrum",), "with --freq (a band spectrum needs --range)")
+    params = parameters(args)
+    out = output_folder(args)
+    spectrum = None if args.range_name is None else (args.spectrum or "flat")
+    if args.range_name is not None:
+        result = vibration_power(params, bands=args.range_name)
+    else:
+        result = vibration_power(params, f_hz=args.freq)
+    data = result.to_dict()
+    names = list(data["groups"])
+    rows = []
+    for i, f in enumerate(result.frequency_hz):
+        row: list[Any] = [float(f), data["input"]["ungloved"][i], data["input"]["gloved"][i]]
+        row += [data["groups"][n]["ratio"][i] if "ratio" in data["groups"][n] else "-" for n in names]
+        rows.append(row)
+    text = table(["f (Hz)", "input ungloved", "input gloved", *(f"{n} ratio" for n in names)], rows)
+    if spectrum is not None:
+        bands = vpa_transmissibility(result, spectrum, args.range_name)
+        data["range"] = {"name": args.range_name, **bands}
+        summary_rows = [[n, g.get("ungloved_total_w", "-"), g.get("gloved_total_w", "-"), g.get("transmissibility", "-")]
+                        for n, g in bands["groups"].items()]
+        text += (f"\n\n{args.range_name} range, {spectrum} spectrum: total power (W) and VPA-based transmissibility\n"
+                 + table(["group", "ungloved", "gloved", "gloved/ungloved"], summary_rows))
+    data["settings"] = settings_of(spectrum)
+    if out is not None:
+        result.to_csv(out / "power.csv")
+        atomic_write_text(out / "power.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
+    return data, text
+
+
+COMMAND = Command(
+    "power",
+    "vibration power absorbed by the fingers, palm, arm, glove and pad, without and with the glove",
+    "Mean power dissipated in every damper and substructure per unit base acceleration amplitude, in W per "
+    "(m/s^2)^2, ungloved and gloved, with their ratio and the input power of the base; with --range, per "
+    "one-third-octave band, in total and as a VPA-based glove transmissibility.",
+    add_arguments,
+    run,
+    FINISHED,
+)

@@ -1,0 +1,361 @@
+"""Vibration power absorption (VPA): where the vibration energy goes, damper by damper.
+
+In the harmonic steady state a viscous damper ``c`` between coordinates ``a``
+and ``b`` dissipates the mean power ``0.5 c omega^2 |X_a - X_b|^2``; springs,
+masses and inerters store energy but dissipate none, so the mean power the
+moving base delivers equals the sum over the dampers (a check that the tests
+make to 1e-10). Following Dong et al. (Vibration 4(1), 2021) the dampers are
+grouped into the substructures of the hand-arm system, and the ratio of the
+gloved to the ungloved power of a substructure is a VPA-based glove
+transmissibility.
+
+Conventions
+-----------
+- Every power is **per unit base acceleration amplitude**: the base moves as
+  ``Re{A e^(i omega t)} / (-omega^2)`` with ``A = 1 m/s^2``, so the unit is
+  W per (m/s^2)^2. A band of rms acceleration ``a`` (amplitude ``sqrt(2) a``)
+  delivers ``2 a^2`` times it.
+- :data:`DEFAULT_GROUPS`: ``fingers`` = ``c_1, c_2``; ``palm`` = ``c_3``;
+  ``arm`` = ``c_w, c_0``; ``glove`` = ``c_4 ... c_7``; ``pad`` = ``c_s``;
+  ``absorber`` = ``c_a`` (where the model has one). A link that carries two
+  coefficients in parallel (``z_p - z_f`` carries ``c_1 + c_4``) splits its
+  power in proportion to them: each symbol dissipates ``0.5 c_sym omega^2
+  |dX|^2``.
+- The input power is computed independently, from the force of the base's
+  links and the base velocity: ``0.5 Re{F conj(i omega Z)}``.
+- Over a band range, with a band spectrum ``a_b`` (rms, m/s^2): the power is
+  ``sum_b 2 a_b^2 P(f_b)`` at the band centres, and the VPA-based
+  transmissibility of a substructure is the gloved power over the ungloved
+  one. ``"flat"`` is 1 m/s^2 rms in every band; ``"wh"`` is that spectrum
+  W_h-weighted (``a_b = W_h(f_b)``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..core.handarm import GLOVED, UNGLOVED
+from ..core.model import BASE, GROUND, Model
+from ..core.parameters import GEL_GLOVE
+from ..errors import AvgloveError, ModelError
+from ..results import TabularResult
+from .weighting import band_centre_hz, band_numbers, wh_weighting
+
+__all__ = [
+    "DEFAULT_GROUPS",
+    "SPECTRA",
+    "MIN_FREQUENCY_HZ",
+    "DamperPower",
+    "damper_power",
+    "VPAResult",
+    "vibration_power",
+    "band_spectrum",
+    "vpa_transmissibility",
+]
+
+DEFAULT_GROUPS: dict[str, tuple[str, ...]] = {
+    "fingers": ("c_1", "c_2"),
+    "palm": ("c_3",),
+    "arm": ("c_w", "c_0"),
+    "glove": ("c_4", "c_5", "c_6", "c_7"),
+    "pad": ("c_s",),
+    "absorber": ("c_a",),
+}
+"""The substructures and the damping symbols whose power each sums."""
+
+MIN_FREQUENCY_HZ = 0.01
+"""The lowest frequency of a power (Hz): per unit acceleration the base moves 1 / omega^2 (2.5 km at 0.01 Hz)."""
+
+SPECTRA = ("flat", "wh")
+"""Named band spectra: 1 m/s^2 rms per band, and the same W_h-weighted."""
+
+
+def _dampers(model: Model) -> list[tuple[str, str, str]]:
+    """``(symbol, a, b)`` of every damping coefficient of ``model``'s links."""
+    if not model.is_linear:
+        raise ModelError(f"model {model.name!r} has cubic springs: the power of a nonlinear model depends on the "
+                         "excitation level and is not computed here; use a linear variant")
+    return [(symbol, link.a, link.b) for link in model.links for symbol in link.coefficients().get("C", ())]
+
+
+@dataclass(frozen=True, eq=False)
+class DamperPower(TabularResult):
+    """Mean power dissipated in each damper of one model, per unit base acceleration amplitude.
+
+    Attributes
+    ----------
+    model : str
+        The model's name.
+    frequency_hz : ndarray, shape (F,)
+    dampers : dict of str to ndarray, shape (N, F)
+        Power of each damping symbol, W per (m/s^2)^2.
+    input : ndarray, shape (N, F)
+        Power delivered by the base, W per (m/s^2)^2.
+    """
+
+    model: str
+    frequency_hz: np.ndarray
+    dampers: dict[str, np.ndarray]
+    input: np.ndarray
+
+    def of(self, symbols: Sequence[str]) -> np.ndarray | None:
+        """The summed power of ``symbols`` that this model has, (N, F); None where it has none of them."""
+        present = [self.dampers[s] for s in symbols if s in self.dampers]
+        return np.sum(present, axis=0) if present else None
+
+    @property
+    def dissipated(self) -> np.ndarray:
+        """The sum over every damper, (N, F): equal to :attr:`input`."""
+        return np.sum(list(self.dampers.values()), axis=0)
+
+    def columns(self) -> dict[str, np.ndarray]:
+        return {"frequency_hz": self.frequency_hz, "input": self.input[0],
+                **{symbol: power[0] for symbol, power in self.dampers.items()}}
+
+
+def damper_power(values: Mapping[str, Any], f_hz: Any, model: Model = GLOVED, *, n_designs: int = 1) -> DamperPower:
+    """The mean power of every damper of ``model`` and the input power, per unit base acceleration amplitude.
+
+    The motion is solved twice from the same matrix: absolute, and relative
+    to the base, ``y = x - z`` (``M y'' + C y' + K y = -(masses) z'' -
+    (ground links) z``, built from the model's masses and ground links, so no
+    row sum cancels). The motion across each damper is taken from the frame
+    in which its two ends move less, so it keeps its digits where it is a
+    small part of the motion: across the pad at low frequency (relative
+    frame), across the arm's ground link at high frequency (absolute).
+
+    Parameters
+    ----------
+    values : mapping
+        Parameter values: scalars, or arrays of shape (N,) for N designs.
+    f_hz : array_like, shape (F,)
+        Frequencies (Hz), >= :data:`MIN_FREQUENCY_HZ`.
+    model : Model
+        A linear model (absorber variants included; cubic springs are refused).
+    n_designs : int
+        N.
+
+    Examples
+    --------
+    A 1-DOF oscillator on the base at its natural frequency: ``|X - Z| = |Z| / (2 zeta)``.
+
+    >>> from avglove.core.model import BASE, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
+    >>> m, k, c = 1.0, 4e4, 20.0
+    >>> f_n = np.sqrt(k / m) / (2 * np.pi)
+    >>> p = damper_power({"m": m, "k": k, "c": c}, [f_n], one)
+    >>> omega, zeta = 2 * np.pi * f_n, c / (2 * np.sqrt(k * m))
+    >>> bool(np.isclose(p.dampers["c"][0, 0], 0.5 * c * omega**2 * (1 / omega**2 / (2 * zeta)) ** 2))
+    True
+    """
+    f = np.atleast_1d(np.asarray(f_hz, dtype=float))
+    if f.ndim != 1 or not np.all(np.isfinite(f) & (f >= MIN_FREQUENCY_HZ)):
+        raise AvgloveError(f"f_hz must be a 1-D array of finite frequencies >= {MIN_FREQUENCY_HZ:g} Hz")
+    dampers = _dampers(model)
+    omega = 2 * np.pi * f
+    names = model.dof_names
+    n = int(n_designs)
+    system = model.assemble({k: v for k, v in values.items() if k in model.symbols})  # checks, and ties
+    batch = (n,)
+
+    def value(symbol: str) -> np.ndarray:
+        """A symbol's value as (N, 1), to broadcast over frequencies."""
+        return np.broadcast_to(np.asarray(values[symbol], dtype=float), batch)[:, None]
+
+    def impedance(link: Any) -> np.ndarray:
+        coefficients = link.coefficients()
+        total = np.zeros(batch + f.shape, dtype=complex)
+        for matrix, factor in (("K", 1.0), ("C", 1j * omega), ("M", -(omega**2))):
+            for symbol in coefficients.get(matrix, ()):
+                total = total + factor * value(symbol)
+        return total
+
+    rhs = np.zeros(batch + f.shape + (len(names), 2), dtype=complex)  # per unit base displacement
+    for i, dof in enumerate(model.dofs):  # column 0: y = x - z
+        rhs[..., i, 0] += omega**2 * sum(value(s) for s in dof.mass)
+    for link in model.links:
+        if GROUND in (link.a, link.b):
+            rhs[..., names.index(link.b if link.a == GROUND else link.a), 0] -= impedance(link)
+    w = omega[:, None]
+    rhs[..., 1] = np.broadcast_to(system.k_base, batch + (len(names),))[:, None, :] + 1j * w * np.broadcast_to(
+        system.c_base, batch + (len(names),))[:, None, :] - w**2 * np.broadcast_to(system.m_base, batch + (len(names),))[
+        :, None, :]  # column 1: x
+    A = np.broadcast_to(system.dynamic_stiffness(omega), batch + f.shape + (len(names),) * 2)
+    Z = -1.0 / omega**2  # base displacement per unit base acceleration amplitude
+    solved = np.linalg.solve(A, rhs) * Z[:, None, None]  # per unit base acceleration
+    Y, X = solved[..., 0], solved[..., 1]
+
+    def motion(end: str) -> tuple[Any, Any]:
+        """The motion of ``end`` relative to the base and absolute."""
+        if end == BASE:
+            return 0.0, Z
+        if end == GROUND:
+            return -Z, 0.0
+        i = names.index(end)
+        return Y[..., i], X[..., i]
+
+    def across(a: str, b: str) -> np.ndarray:
+        """``x_a - x_b``, from the frame in which both are the smaller (the difference cancels less)."""
+        (ra, xa), (rb, xb) = motion(a), motion(b)
+        use_relative = np.abs(ra) + np.abs(rb) <= np.abs(xa) + np.abs(xb)
+        return np.where(use_relative, ra - rb, xa - xb)
+
+    power: dict[str, np.ndarray] = {}
+    for symbol, a, b in dampers:
+        dissipated = 0.5 * value(symbol) * omega**2 * np.abs(across(a, b)) ** 2
+        power[symbol] = power.get(symbol, 0.0) + dissipated
+    force = np.zeros(batch + f.shape, dtype=complex)  # on the system, through the base's links
+    for link in model.links:
+        if BASE in (link.a, link.b):
+            force = force - impedance(link) * motion(link.b if link.a == BASE else link.a)[0]
+    supplied = 0.5 * np.real(force * np.conj(1j * omega * Z))
+    return DamperPower(model.name, f, {s: np.array(p) for s, p in power.items()}, supplied)
+
+
+def _check_groups(groups: Mapping[str, Sequence[str]], *models: Model) -> dict[str, tuple[str, ...]]:
+    known = {s for model in models for s, _, _ in _dampers(model)}
+    out = {}
+    for name, symbols in groups.items():
+        symbols = tuple(symbols)
+        if not symbols:
+            raise AvgloveError(f"group {name!r} has no damping symbols")
+        out[name] = symbols
+    unknown = sorted({s for symbols in out.values() for s in symbols} - known - set(DEFAULT_GROUPS["absorber"]))
+    if unknown:
+        raise AvgloveError(f"groups name {unknown}, which are not damping coefficients of the models; "
+                           f"allowed: {', '.join(sorted(known))}")
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class VPAResult(TabularResult):
+    """The power of each substructure with and without the glove, and their ratio.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (F,)
+    ungloved, gloved : DamperPower
+    groups : dict of str to tuple of str
+    """
+
+    frequency_hz: np.ndarray
+    ungloved: DamperPower
+    gloved: DamperPower
+    groups: dict[str, tuple[str, ...]]
+
+    def group(self, name: str) -> dict[str, np.ndarray | None]:
+        """``{"ungloved", "gloved", "ratio"}`` of group ``name`` (first design), None where a model lacks it."""
+        if name not in self.groups:
+            raise AvgloveError(f"group = {name!r} is not allowed; allowed: {', '.join(self.groups)}")
+        ungloved, gloved = self.ungloved.of(self.groups[name]), self.gloved.of(self.groups[name])
+        ratio = None if ungloved is None or gloved is None else gloved / ungloved
+        return {"ungloved": None if ungloved is None else ungloved[0], "gloved": None if gloved is None else gloved[0],
+                "ratio": None if ratio is None else ratio[0]}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form (lists; a group the ungloved model lacks has no ungloved value and no ratio)."""
+        groups = {}
+        for name in self.groups:
+            g = self.group(name)
+            if g["gloved"] is None and g["ungloved"] is None:
+                continue
+            groups[name] = {key: value.tolist() for key, value in g.items() if value is not None}
+        return {"frequency_hz": self.frequency_hz.tolist(),
+                "input": {"ungloved": self.ungloved.input[0].tolist(), "gloved": self.gloved.input[0].tolist()},
+                "groups": groups}
+
+    def columns(self) -> dict[str, np.ndarray]:
+        out: dict[str, np.ndarray] = {"frequency_hz": self.frequency_hz, "input_ungloved": self.ungloved.input[0],
+                                      "input_gloved": self.gloved.input[0]}
+        for name in self.groups:
+            for key, value in self.group(name).items():
+                if value is not None:
+                    out[f"{name}_{key}"] = value
+        return out
+
+
+def vibration_power(params: Mapping[str, Any] = GEL_GLOVE, f_hz: Any = None, *, model: Model = GLOVED,
+                    reference: Model = UNGLOVED, groups: Mapping[str, Sequence[str]] = DEFAULT_GROUPS,
+                    bands: Any = None) -> VPAResult:
+    """The VPA of each substructure, ungloved (``reference``) and gloved (``model``), per unit base acceleration.
+
+    Parameters
+    ----------
+    params : mapping
+        Parameter values (a :class:`~avglove.core.parameters.Parameters`, or a
+        mapping that also holds an absorber's symbols).
+    f_hz : array_like, optional
+        Frequencies (Hz); or give ``bands``.
+    bands : str or (int, int), optional
+        A range: the band centres of ``"low"``, ``"medium"``, ``"high"`` or band numbers.
+    groups : mapping of str to sequence of str
+        Substructures (default :data:`DEFAULT_GROUPS`).
+
+    Examples
+    --------
+    >>> r = vibration_power(f_hz=[16.0, 250.0])
+    >>> g = r.group("palm")
+    >>> bool(np.all(g["ratio"] > 0)), r.group("glove")["ungloved"] is None
+    (True, True)
+    """
+    if (f_hz is None) == (bands is None):
+        raise AvgloveError("give f_hz or bands, not both and not neither")
+    f = band_centre_hz(band_numbers(bands)) if bands is not None else np.asarray(f_hz, dtype=float)
+    checked = _check_groups(groups, model, reference)
+    values = params.as_dict() if hasattr(params, "as_dict") else dict(params)
+    return VPAResult(np.atleast_1d(f), damper_power(values, f, reference), damper_power(values, f, model), checked)
+
+
+def band_spectrum(spectrum: Any, bands: Any) -> np.ndarray:
+    """Band rms accelerations (m/s^2) of ``"flat"``, ``"wh"`` or given values, over ``bands``.
+
+    Examples
+    --------
+    >>> band_spectrum("flat", "high").tolist() == [1.0] * 9
+    True
+    """
+    numbers = band_numbers(bands)
+    if isinstance(spectrum, str):
+        if spectrum == "flat":
+            return np.ones(numbers.size)
+        if spectrum == "wh":
+            return wh_weighting(band_centre_hz(numbers))
+        raise AvgloveError(f"spectrum = {spectrum!r} is not allowed; allowed: {', '.join(SPECTRA)} or band values")
+    a = np.asarray(spectrum, dtype=float)
+    if a.shape != numbers.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.any(a > 0):
+        raise AvgloveError(f"a band spectrum needs {numbers.size} finite values >= 0, not all 0; got shape {a.shape}")
+    return a
+
+
+def vpa_transmissibility(result: VPAResult, spectrum: Any = "flat", bands: Any = None) -> dict[str, Any]:
+    """Band powers, totals and the VPA-based transmissibility of each substructure for a band spectrum.
+
+    ``result`` must be evaluated at the band centres of ``bands`` (as
+    :func:`vibration_power` with ``bands=`` does). Band power: ``2 a_b^2
+    P(f_b)``, in W for the band rms accelerations ``a_b`` of ``spectrum``.
+    """
+    if bands is None:
+        raise AvgloveError("bands must be given: the range whose band centres the result holds")
+    a = band_spectrum(spectrum, bands)
+    f = band_centre_hz(band_numbers(bands))
+    if result.frequency_hz.shape != f.shape or not np.allclose(result.frequency_hz, f, rtol=1e-12):
+        raise AvgloveError("the result is not evaluated at the band centres of bands")
+    weight = 2 * a**2
+    out: dict[str, Any] = {"band_hz": f.tolist(), "a_rms_m_s2": a.tolist(), "groups": {}}
+    for name in result.groups:
+        g = result.group(name)
+        entry: dict[str, Any] = {}
+        for key in ("ungloved", "gloved"):
+            if g[key] is not None:
+                entry[f"{key}_band_w"] = (weight * g[key]).tolist()
+                entry[f"{key}_total_w"] = float(np.sum(weight * g[key]))
+        if g["ungloved"] is not None and g["gloved"] is not None:
+            entry["transmissibility"] = entry["gloved_total_w"] / entry["ungloved_total_w"]
+        if entry:
+            out["groups"][name] = entry
+    out["input_total_w"] = {key: float(np.sum(weight * getattr(result, key).input[0])) for key in ("ungloved", "gloved")}
+    return out
