@@ -296,3 +296,16 @@ def test_robust_refuses_a_glove_that_is_not_there():
     zeros = [f"{k}=0" for k in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_6", "c_7")]
     one_line_error(run("robust", "evaluate", "--subjects", "3", "--in-process", "--set", *zeros),
                    "are not tied to the base")
+
+
+def test_a_reader_that_leaves_early_gets_no_traceback():
+    import subprocess
+    import sys
+
+    process = subprocess.Popen([sys.executable, "-m", "avglove", "power", "--freq", *map(str, range(1, 400)), "--json"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.read(10)  # like `| head -c 10`
+    process.stdout.close()
+    with process.stderr:
+        err = process.stderr.read().decode()
+    assert process.wait() == 0 and "Traceback" not in err and "Broken pipe" not in err, err

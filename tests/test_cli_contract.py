@@ -182,6 +182,9 @@ def invocations(draw, path: list[str], fixtures: Path, work: Path) -> list[str]:
         argv.append("--in-process")  # a LocalCluster per example would take seconds; test_robust starts real ones
     if path[0] == "serve" and "--quiet" not in argv:
         argv.append("--quiet")
+    if path[0] == "sensitivity":  # at most 16 as the base sample: seconds, not minutes; test_sensitivity runs real sizes
+        argv += [] if "--max-samples" in argv else ["--max-samples", "16"]
+        argv += [] if "--samples" in argv else ["--samples", "4"]
     return argv
 
 
@@ -220,9 +223,9 @@ def check_contract(argv: list[str], fixtures: Path, work: Path) -> None:
 
 
 LEAVES = _leaf_commands()
-CHEAP = {"transmissibility", "weighted", "screen", "exposure", "compare", "serve"}
+CHEAP = {"transmissibility", "weighted", "screen", "exposure", "compare", "serve", "power"}
 EXAMPLES = {"cheap": 220, "costly": 120}
-"""Examples per command: 6 cheap x 220 + 7 costly x 120 = 2,160 invocations a run (the same ones each
+"""Examples per command: 7 cheap x 220 + 8 costly x 120 = 2,500 invocations a run (the same ones each
 run, derandomized; ``AVGLOVE_CONTRACT_SCALE=N`` draws N times as many at random, to explore)."""
 SCALE = int(os.environ.get("AVGLOVE_CONTRACT_SCALE", "0") or 0)
 

@@ -282,3 +282,18 @@ def test_a_default_robust_optimize_runs_tasks_on_both_workers(client, capsys, tm
     workers = {record["worker"] for record in stream.data if "_run_task" in str(record["key"])}
     assert workers == set(client.scheduler_info()["workers"]), "the scheduler saw tasks on both workers"
     assert data["cluster"]["calls_on_cluster"] >= 2 and len(data["cluster"]["tasks_per_worker"]) == 2
+
+
+def test_at_the_defaults_robust_sets_never_lose_to_nominal(tmp_path, capsys):
+    # robust optimize at its defaults (1,000 subjects, pop 60 x 100 generations, seed 1), in process
+    assert main(["robust", "optimize", "--in-process", "--json", "--quiet", "--out", str(tmp_path)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    for range_name in ("low", "medium", "high"):
+        summary = data[range_name]
+        assert summary["subjects"] == 1000 and summary["settings"]["pop_size"] == 60
+        rows = {r["design"]: r for r in summary["comparison"]}
+        assert rows["robust optimum set1"]["mean_T_pw"] <= rows["nominal optimum set1"]["mean_T_pw"], range_name
+        assert rows["robust optimum set3"]["mean_T_fw"] <= rows["nominal optimum set3"]["mean_T_fw"], range_name
+        d = summary["dominance"]
+        assert d["nominal_points_weakly_dominated"] == d["nominal_front_points"] > 0, range_name
+        assert summary["cluster"] == {"in_process": True}

@@ -33,6 +33,7 @@ from .studies.comparison import Comparison, insensitive_variables
 from .studies.modal import modal_analysis, zone_boundaries
 from .studies.optimization import (
     REFERENCE_POINTS,
+    DesignSpace,
     GloveProblem,
     OptimizationSettings,
     compare_with_thesis,
@@ -42,7 +43,10 @@ from .studies.parametric import ONE_DOF_MASSES, SPREAD, damping_study, one_dof, 
 from .studies.random_excitation import random_transmissibility
 from .thesis import table_set, thesis_values
 
-__all__ = ["reproduce", "FIGURES", "ReproduceResult"]
+__all__ = ["reproduce", "FIGURES", "ReproduceResult", "STEPS"]
+
+STEPS = 11
+"""Progress steps of :func:`reproduce` (the absorber section reports with the optimization)."""
 
 FIGURES = (
     "fig_3_2_random_excitation",
@@ -65,6 +69,8 @@ FIGURES = (
     "fig_5_8_wh",
     "fig_6_absorber",
     "fig_vpa_shares",
+    "fig_sobol",
+    "fig_sobol_heatmap",
 )
 """Every figure ``reproduce`` writes (``figures/<name>.png`` and ``data/<name>.csv``)."""
 
@@ -141,7 +147,7 @@ def reproduce(
     ReproduceResult
     """
     out = Path(out)
-    steps = 11  # progress steps (the absorber section reports with the optimization)
+    steps = STEPS
     tick = on_step or (lambda i, n, label: None)
     n_f = 200 if quick else 500
     report = Report("avglove: reproducing the thesis", out)
@@ -530,7 +536,8 @@ def reproduce(
 
     # -- beyond the thesis: vibration power absorption ----------------------------
     _power_section(report, runs, settings)
-    tick(10, steps, "vibration power")
+    _sensitivity_section(report, quick)
+    tick(10, steps, "vibration power and sensitivity")
 
     # -- screening and comparison -------------------------------------------------
     report.heading("ISO 10819 screening estimate")
@@ -565,7 +572,8 @@ def reproduce(
                  "(claims.csv, and the next section).")
     summary.text("**Beyond the thesis.** The checks of its text (claims.csv); NSGA-II's convergence over five seeds; "
                  "what each optimized glove does outside its band (tradeoffs.csv); vibration absorbers on the "
-                 "steering wheel (its Chapter 6); where the vibration power goes, and gloves optimized for it.")
+                 "steering wheel (its Chapter 6); where the vibration power goes, and gloves optimized for it; which glove parameters matter "
+                 "across the whole design space (Sobol indices).")
     summary.heading("Where the model and the thesis's text disagree")
     summary.table(["figure", "the thesis's text (in short)", "the model gives"], [[c.figure, c.claim, c.evidence] for c in disagree],
                   caption="Generated from claims.csv: every statement that does not hold for the model, with the "
@@ -653,3 +661,74 @@ def _power_section(report: Report, runs: dict[str, dict[int, Any]], settings: An
                  "generations, seed 1) against the default objectives: each front's Set 2 evaluated in both pairs of "
                  "objectives. VPA columns: gloved over ungloved power of the substructure over the range's bands, "
                  "flat spectrum; below 1 the glove lowers the power the substructure absorbs.")
+
+
+IMPORTANT_ST = 0.05
+"""A total Sobol index from which the report calls a parameter important."""
+IMPORTANT_OAT = 0.01
+"""A one-at-a-time change (relative, across the bounds, around the gel glove) from which it does."""
+
+
+def _sensitivity_section(report: Report, quick: bool) -> None:
+    """Sobol indices over the design space of Sec. 5.2 beside the one-at-a-time study, compared in words."""
+    from .metrics.designs import evaluate_designs
+    from .plotting import plot_sobol, plot_sobol_heatmap
+    from .studies.sensitivity import DEFAULT_TOLERANCE, MAX_SAMPLES, glove_sensitivity
+
+    most = 2048 if quick else MAX_SAMPLES
+    rng = np.random.default_rng(1)
+    results = {name: glove_sensitivity(name, rng=rng, max_samples=most) for name in RANGES}
+    report.heading("Beyond the thesis: which glove parameters matter across the design space")
+    report.text(
+        "Sobol indices (SALib: Saltelli's Sobol sequence, seed 1, 95% bootstrap intervals) of T_pw and T_fw over "
+        "the design space of Sec. 5.2, m_g3 uniform and stiffness and damping log-uniform within their bounds. "
+        "The first-order index S1 is the share of an objective's variance a parameter explains alone, the total "
+        "index ST with all its interactions. The base sample N was doubled until every ST_conf was below "
+        f"{DEFAULT_TOLERANCE:g} or N reached {most}: "
+        + "; ".join(f"{name} N = {r.samples} ({'converged' if r.converged else 'largest ST_conf '}"
+                    f"{'' if r.converged else f'{r.history[-1][1]:.3f}'})" for name, r in results.items()) + ".")
+    data: dict[str, Any] = {"variable": np.array(next(iter(results.values())).names)}
+    for name, r in results.items():
+        for output, values in r.indices.items():
+            for key in ("S1", "S1_conf", "ST", "ST_conf"):
+                data[f"{name}_{output}_{key}"] = values[key]
+    report.figure("fig_sobol", plot_sobol(results, "Sobol indices of T_pw and T_fw (95% intervals)"),
+                  "First-order and total Sobol indices of T_pw and T_fw per range over the design space of Sec. 5.2.",
+                  data)
+    report.figure("fig_sobol_heatmap", plot_sobol_heatmap(results),
+                  "The total indices ST across ranges and objectives.",
+                  {key: value for key, value in data.items() if key == "variable" or key.endswith("_ST")})
+    space = DesignSpace.thesis()
+    X = np.clip([GEL_GLOVE[n] for n in space.names], space.lower, space.upper)
+    rows = []
+    for name, r in results.items():
+        at = evaluate_designs(X[None, :], space.names, name).F[0]
+        spans = {n: evaluate_designs(_span(X, space, n), space.names, name).F for n in space.names}
+        for j, output in enumerate(("T_pw", "T_fw")):
+            ST = r.indices[output]["ST"]
+            oat = {n: float(np.max(np.abs(F[:, j] / at[j] - 1))) for n, F in spans.items()}
+            sobol_set = {n for n, v in zip(r.names, ST) if v >= IMPORTANT_ST}
+            oat_set = {n for n, v in oat.items() if v >= IMPORTANT_OAT}
+            order = list(space.names)
+            rows.append([name, output, _names(sobol_set & oat_set, order), _names(sobol_set - oat_set, order),
+                         _names(oat_set - sobol_set, order), _names(set(order) - sobol_set - oat_set, order)])
+    report.table(["range", "objective", "both call important", "only Sobol (ST)", "only one-at-a-time",
+                  "neither"], rows,
+                 caption=f"Important: ST >= {IMPORTANT_ST:g}, or a one-at-a-time change of the objective of at least "
+                 f"{IMPORTANT_OAT:.0%} as the parameter spans its bounds (log-uniformly for stiffness and damping) "
+                 "around the gel glove (its values clipped into the bounds, k_5 = 0 to 1000 N/m). A parameter only "
+                 "Sobol calls important matters elsewhere in the design space; one only one-at-a-time calls "
+                 "important matters at the gel glove but little across the space.")
+
+
+def _span(X: np.ndarray, space: DesignSpace, name: str, n: int = 25) -> np.ndarray:
+    """Designs ``X`` with variable ``name`` spanning its bounds (log-uniform for stiffness and damping)."""
+    j = space.names.index(name)
+    lo, hi = float(space.lower[j]), float(space.upper[j])
+    Y = np.repeat(np.asarray(X, dtype=float)[None, :], n, axis=0)
+    Y[:, j] = np.linspace(lo, hi, n) if name.startswith("m_") else np.geomspace(lo, hi, n)
+    return Y
+
+
+def _names(names: set[str], order: list[str]) -> str:
+    return ", ".join(n for n in order if n in names) or "-"

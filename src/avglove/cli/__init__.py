@@ -35,6 +35,7 @@ from . import (
     reproduce,
     robust,
     screen,
+    sensitivity,
     serve,
     simulate,
     transmissibility,
@@ -58,6 +59,7 @@ COMMANDS: dict[str, Command | tuple[str, str, dict[str, Command]]] = {
     "compare": compare.COMMAND,
     "absorber": absorber.COMMAND,
     "power": power.COMMAND,
+    "sensitivity": sensitivity.COMMAND,
     "robust": ("mode", "glove design across hand-arm variability (populations of subjects), optionally on Dask",
                {"evaluate": robust.EVALUATE, "optimize": robust.OPTIMIZE}),
     "serve": serve.COMMAND,
@@ -183,8 +185,13 @@ def main(argv: Sequence[str] | None = None) -> int:
               "(a bug: please report it with the command line; AVGLOVE_DEBUG=1 shows the traceback)",
               file=sys.stderr)
         return EXIT_INTERNAL
-    if payload is not None:
-        print(payload)
-    elif text and not args.quiet:
-        print(text)
+    try:
+        if payload is not None:
+            print(payload)
+        elif text and not args.quiet:
+            print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # the reader (| head) left: the results are written; say nothing more
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
     return 0

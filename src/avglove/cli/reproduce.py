@@ -19,10 +19,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..progress import Progress
-    from ..reproduce import reproduce
+    from ..reproduce import STEPS, reproduce
 
     out = output_folder(args)
-    bar = Progress(10, "reproduce", "steps", enabled=False if args.quiet else None)
+    bar = Progress(STEPS, "reproduce", "steps", enabled=False if args.quiet else None)
     try:
         result = reproduce(out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label))
     finally:

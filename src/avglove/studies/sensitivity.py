@@ -1,0 +1,325 @@
+"""Global sensitivity of ``T_pw`` and ``T_fw``: Sobol indices over the design space, with SALib.
+
+The thesis varies one parameter at a time around the gel glove (Figs. 4.2-4.7);
+this module asks, over the whole design space of Sec. 5.2, how much of the
+variance of each objective each parameter explains alone (first order,
+``S1``) and with all its interactions (total, ``ST``).
+
+- **Inputs.** ``m_g3`` uniform within its bounds; stiffness and damping
+  log-uniform within theirs (:class:`~avglove.studies.optimization.DesignSpace`).
+  With ``include_hand`` the hand-arm parameters join, each lognormal with
+  median its nominal value and the robust study's coefficient of variation
+  (:func:`~avglove.studies.robust.lognormal_subjects`; a distribution, not bounds).
+- **Sampling and analysis.** SALib's Sobol sequence (Saltelli's scheme,
+  scrambled, seeded) on the unit hypercube, mapped to each input by its
+  inverse distribution function; ``SALib.analyze.sobol.analyze`` with
+  bootstrap confidence intervals (95%). The indices of a monotone map of one
+  input are those of the input, so the unit-cube design carries over.
+- **Convergence.** The base sample ``N`` (a power of 2) is doubled until
+  every ``ST_conf`` is below ``tolerance`` or ``max_samples`` is reached; the
+  ``N`` reached is reported. The rounds estimate first and total order
+  (``N (k + 2)`` runs); the second-order indices come from one more design
+  of base ``min(N, SECOND_ORDER_SAMPLES)`` (``N (2k + 2)`` runs).
+- **Glove and subject.** With the hand, a second analysis of the two groups
+  (glove, hand) says how much of the variance is the glove's and how much
+  the subject's.
+
+Every random step takes the seed (a ``numpy.random.Generator`` is derived
+from it), so the same seed gives the same indices.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..core.parameters import GEL_GLOVE, HAND_ARM_NAMES, Parameters
+from ..errors import AvgloveError
+from ..metrics.designs import evaluate_designs
+from ..metrics.weighting import RANGES
+from .optimization import DesignSpace
+
+__all__ = [
+    "Variable",
+    "design_variables",
+    "hand_variables",
+    "SobolResult",
+    "sobol_indices",
+    "glove_sensitivity",
+    "DEFAULT_SAMPLES",
+    "DEFAULT_TOLERANCE",
+    "MAX_SAMPLES",
+]
+
+DEFAULT_SAMPLES = 1024
+"""The first base sample N (Saltelli's N; the model runs N (2k + 2) times)."""
+DEFAULT_TOLERANCE = 0.02
+"""Doubling N stops once every ST_conf is below this."""
+MAX_SAMPLES = 32768
+"""The largest base sample N the doubling reaches by default."""
+SECOND_ORDER_SAMPLES = 4096
+"""The base sample of the second-order analysis, after the doubling (at most the N reached)."""
+RESAMPLES = 100
+"""Bootstrap resamples of each confidence interval (95%)."""
+OBJECTIVES = ("T_pw", "T_fw")
+_EDGE = 1e-12
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One input: its name and distribution (``"uniform"``, ``"loguniform"`` within bounds, or ``"lognormal"``).
+
+    For ``"lognormal"``, ``low`` is the median and ``high`` the coefficient of variation.
+    """
+
+    name: str
+    distribution: str
+    low: float
+    high: float
+
+    def from_unit(self, u: np.ndarray) -> np.ndarray:
+        """Map unit-interval values ``u`` to the variable by its inverse distribution function."""
+        from scipy.special import ndtri
+
+        u = np.clip(u, _EDGE, 1 - _EDGE)
+        if self.distribution == "uniform":
+            return self.low + u * (self.high - self.low)
+        if self.distribution == "loguniform":
+            return np.exp(np.log(self.low) + u * (np.log(self.high) - np.log(self.low)))
+        if self.distribution == "lognormal":
+            return self.low * np.exp(np.sqrt(np.log1p(self.high**2)) * ndtri(u))
+        raise AvgloveError(f"distribution = {self.distribution!r} is not allowed; allowed: uniform, loguniform, "
+                           "lognormal")
+
+
+def design_variables(names: Sequence[str] | None = None, space: DesignSpace | None = None) -> list[Variable]:
+    """The glove variables of Sec. 5.2 (or those of ``names``): masses uniform, the rest log-uniform."""
+    space = space if space is not None else DesignSpace.thesis()
+    chosen = list(space.names) if names is None else list(names)
+    unknown = [n for n in chosen if n not in space.names]
+    if unknown or not chosen or len(set(chosen)) != len(chosen):
+        raise AvgloveError(f"--variables {' '.join(chosen)!r} is not allowed: distinct names among "
+                           f"{', '.join(space.names)}")
+    out = []
+    for name in chosen:
+        j = space.names.index(name)
+        kind = "uniform" if name.startswith("m_") else "loguniform"
+        out.append(Variable(name, kind, float(space.lower[j]), float(space.upper[j])))
+    return out
+
+
+def hand_variables(base: Parameters = GEL_GLOVE, cv: float = 0.2) -> list[Variable]:
+    """The hand-arm parameters, lognormal with median ``base`` and coefficient of variation ``cv``."""
+    return [Variable(name, "lognormal", float(base[name]), float(cv)) for name in HAND_ARM_NAMES]
+
+
+@dataclass(frozen=True, eq=False)
+class SobolResult:
+    """Sobol indices of several outputs over the same inputs.
+
+    Attributes
+    ----------
+    names : tuple of str
+        The inputs.
+    indices : dict
+        Per output: ``S1``, ``ST``, ``S1_conf``, ``ST_conf`` (arrays over
+        ``names``) and ``S2``, ``S2_conf`` (k x k, upper triangle).
+    samples : int
+        The base sample N reached.
+    converged : bool
+        Whether every ``ST_conf`` is below the tolerance.
+    history : list of (int, float)
+        ``(N, largest ST_conf)`` after each doubling.
+    groups : dict or None
+        Per output, ``{"S1": {group: v}, "ST": {...}, "S1_conf": ..., "ST_conf": ...}``.
+    """
+
+    names: tuple[str, ...]
+    indices: dict[str, dict[str, np.ndarray]]
+    samples: int
+    converged: bool
+    history: list[tuple[int, float]]
+    groups: dict[str, dict[str, dict[str, float]]] | None = None
+
+    def top_pairs(self, output: str, n: int = 5) -> list[dict[str, Any]]:
+        """The ``n`` largest second-order indices of ``output``, with their intervals."""
+        S2, conf = self.indices[output]["S2"], self.indices[output]["S2_conf"]
+        k = len(self.names)
+        pairs = [(i, j) for i in range(k) for j in range(i + 1, k)]
+        pairs.sort(key=lambda p: -np.nan_to_num(S2[p], nan=-np.inf))
+        return [{"pair": [self.names[i], self.names[j]], "S2": float(S2[i, j]), "S2_conf": float(conf[i, j])}
+                for i, j in pairs[:n]]
+
+    def to_dict(self) -> dict[str, Any]:
+        """``{output: {"S1": {NAME: v}, "ST": ..., "S1_conf": ..., "ST_conf": ..., "S2": [...]}, ...}``."""
+        out: dict[str, Any] = {}
+        for output, values in self.indices.items():
+            out[output] = {key: {n: float(v) for n, v in zip(self.names, values[key])}
+                           for key in ("S1", "ST", "S1_conf", "ST_conf")}
+            out[output]["S2"] = self.top_pairs(output)
+            if self.groups is not None:
+                out[output]["groups"] = self.groups[output]
+        out["samples"] = self.samples
+        out["converged"] = self.converged
+        out["history"] = [{"samples": n, "largest_ST_conf": c} for n, c in self.history]
+        return out
+
+
+def _analyse(problem: dict[str, Any], Y: np.ndarray, seed: int, second: bool) -> dict[str, Any]:
+    from SALib.analyze import sobol
+
+    return sobol.analyze(problem, Y, calc_second_order=second, num_resamples=RESAMPLES, conf_level=0.95, seed=seed)
+
+
+def sobol_indices(
+    evaluate: Callable[[np.ndarray], np.ndarray],
+    variables: Sequence[Variable],
+    *,
+    rng: np.random.Generator,
+    outputs: Sequence[str] = OBJECTIVES,
+    samples: int = DEFAULT_SAMPLES,
+    tolerance: float = DEFAULT_TOLERANCE,
+    max_samples: int = MAX_SAMPLES,
+    groups: Mapping[str, Sequence[str]] | None = None,
+    on_round: Callable[[int, float], None] | None = None,
+) -> SobolResult:
+    """Sobol indices of ``evaluate``'s outputs, N doubled until every ``ST_conf`` < ``tolerance``.
+
+    Parameters
+    ----------
+    evaluate : callable
+        ``evaluate(X)`` for X (n, k) in the variables' units returns (n, len(outputs)).
+    variables : sequence of Variable
+    rng : numpy.random.Generator
+        Seeds the Sobol sequence's scrambling and the bootstrap of each round.
+    samples : int
+        The first base sample N (a power of 2).
+    groups : mapping, optional
+        Also the indices of these groups of variables (``{name: [variable, ...]}``).
+    on_round : callable, optional
+        ``on_round(N, largest ST_conf)`` after each round (progress).
+
+    Examples
+    --------
+    An additive model ``y = x1 + 2 x2`` of uniform inputs: ``S1 = ST = (0.2, 0.8)``.
+
+    >>> v = [Variable("x1", "uniform", 0, 1), Variable("x2", "uniform", 0, 1)]
+    >>> r = sobol_indices(lambda X: (X[:, 0] + 2 * X[:, 1])[:, None], v, rng=np.random.default_rng(1),
+    ...                   outputs=["y"], samples=1024, tolerance=0.05)
+    >>> np.round(r.indices["y"]["ST"], 2).tolist()
+    [0.2, 0.8]
+    """
+
+    if not isinstance(rng, np.random.Generator):
+        raise AvgloveError(f"rng = {rng!r} is not a numpy.random.Generator")
+    n = int(samples)
+    if n < 2 or n & (n - 1) or n > max_samples:
+        raise AvgloveError(f"samples = {samples!r} is not allowed: a power of 2 from 2 to {max_samples}")
+    names = [v.name for v in variables]
+    problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
+    scramble_seed = int(rng.integers(2**31))
+    history: list[tuple[int, float]] = []
+    while True:  # first and total order: N (k + 2) runs a round
+        indices = _round(evaluate, variables, problem, outputs, n, scramble_seed, int(rng.integers(2**31)), False)
+        worst = float(max(np.max(i["ST_conf"]) for i in indices.values()))
+        history.append((n, worst))
+        if on_round is not None:
+            on_round(n, worst)
+        if worst < tolerance or 2 * n > max_samples:
+            break
+        n *= 2
+    bootstrap = int(rng.integers(2**31))
+    second = _round(evaluate, variables, problem, outputs, min(n, SECOND_ORDER_SAMPLES), scramble_seed, bootstrap, True)
+    for output in outputs:
+        indices[output].update({key: second[output][key] for key in ("S2", "S2_conf")})
+    grouped = None
+    if groups is not None:
+        grouped = _group_indices(evaluate, variables, groups, outputs, n, scramble_seed, bootstrap)
+    return SobolResult(tuple(names), indices, n, worst < tolerance, history, grouped)
+
+
+def _round(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequence[Variable], problem: dict[str, Any],
+           outputs: Sequence[str], n: int, scramble_seed: int, bootstrap: int, second: bool) -> dict[str, Any]:
+    """One Saltelli design of base size ``n``, evaluated and analysed for every output."""
+    from SALib.sample import sobol as sobol_sample
+
+    unit = sobol_sample.sample(problem, n, calc_second_order=second, scramble=True, seed=scramble_seed)
+    X = np.column_stack([v.from_unit(unit[:, j]) for j, v in enumerate(variables)])
+    Y = np.asarray(evaluate(X), dtype=float).reshape(len(X), len(outputs))
+    if not np.all(np.isfinite(Y)):
+        raise AvgloveError("the model gave a non-finite output for a sampled point")
+    keys = ("S1", "ST", "S1_conf", "ST_conf") + (("S2", "S2_conf") if second else ())
+    out = {}
+    for k, output in enumerate(outputs):
+        a = _analyse(problem, Y[:, k], bootstrap, second)
+        out[output] = {key: np.asarray(a[key], dtype=float) for key in keys}
+    return out
+
+
+def _group_indices(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequence[Variable],
+                   groups: Mapping[str, Sequence[str]], outputs: Sequence[str], n: int, scramble_seed: int,
+                   bootstrap: int) -> dict[str, dict[str, dict[str, float]]]:
+    """First-order (closed) and total indices of groups of variables, from SALib's grouped design."""
+    from SALib.sample import sobol as sobol_sample
+
+    names = [v.name for v in variables]
+    membership = {name: group for group, members in groups.items() for name in members}
+    missing = [name for name in names if name not in membership]
+    if missing:
+        raise AvgloveError(f"groups leave out {missing}")
+    problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names),
+               "groups": [membership[name] for name in names]}
+    unit = sobol_sample.sample(problem, n, calc_second_order=False, scramble=True, seed=scramble_seed)
+    X = np.column_stack([v.from_unit(unit[:, j]) for j, v in enumerate(variables)])
+    Y = np.asarray(evaluate(X), dtype=float).reshape(len(X), len(outputs))
+    out = {}
+    for k, output in enumerate(outputs):
+        a = _analyse(problem, Y[:, k], bootstrap, False)
+        labels = list(dict.fromkeys(problem["groups"]))
+        out[output] = {key: {g: float(v) for g, v in zip(labels, a[key])} for key in ("S1", "ST", "S1_conf", "ST_conf")}
+    return out
+
+
+def glove_sensitivity(
+    range_name: str,
+    *,
+    rng: np.random.Generator,
+    variables: Sequence[str] | None = None,
+    include_hand: bool = False,
+    cv: float = 0.2,
+    base: Parameters = GEL_GLOVE,
+    samples: int = DEFAULT_SAMPLES,
+    tolerance: float = DEFAULT_TOLERANCE,
+    max_samples: int = MAX_SAMPLES,
+    on_round: Callable[[int, float], None] | None = None,
+) -> SobolResult:
+    """Sobol indices of ``T_pw`` and ``T_fw`` over the design space of Sec. 5.2 for one range.
+
+    Parameters
+    ----------
+    range_name : {"low", "medium", "high"}
+    rng : numpy.random.Generator
+    variables : sequence of str, optional
+        A subset of the nine glove variables (default all nine).
+    include_hand : bool
+        Add the hand-arm parameters, lognormal (median ``base``, coefficient
+        of variation ``cv``), and the indices of the glove and hand groups.
+    """
+    if range_name not in RANGES:
+        raise AvgloveError(f"--range {range_name!r} is not allowed: one of {', '.join(RANGES)}")
+    inputs = design_variables(variables)
+    groups = None
+    if include_hand:
+        hand = hand_variables(base, cv)
+        groups = {"glove": [v.name for v in inputs], "hand": [v.name for v in hand]}
+        inputs = inputs + hand
+    names = [v.name for v in inputs]
+
+    def evaluate(X: np.ndarray) -> np.ndarray:
+        return evaluate_designs(X, names, range_name, base=base).F
+
+    return sobol_indices(evaluate, inputs, rng=rng, samples=samples, tolerance=tolerance, max_samples=max_samples,
+                         groups=groups, on_round=on_round)
