@@ -48,7 +48,11 @@ WORK = {
     "--seed": ["1", "7", "0"], "--cv": ["0.2", "0", "1"], "--correlation": ["0", "0.3", "-0.05"],
     "--max-mass-ratio": ["0.1", "0.5"], "--tuning-hz": ["10", "40", "2"], "--mass-ratio": ["0.05", "0.5"],
     "--damping-ratio": ["0.05", "0.2"], "--inertance-ratio": ["0.05", "0"], "--k-nl": ["1e8", "0", "1e5"],
+    "--spectrum": ["flat", "wh", "WH"], "--samples": ["4", "8", "1000"], "--max-samples": ["8", "16"],
+    "--tolerance": ["0.5", "0.02"], "--variables": ["k_6", "c_7", "k_9", "m_g3"],
 }
+"""(``--spectrum`` and ``--samples`` here are the non-path options of that name: power's band spectrum and
+sensitivity's base sample; the path options of those names draw from :func:`_path_values`.)"""
 """Ordinary values by option: small work sizes, so that a valid invocation is quick."""
 
 PAIRS = {"--band": [("4", "1250"), ("10", "200"), ("300", "100")], "--f-range": [("4", "6"), ("10", "11"), ("6", "4")]}
@@ -72,6 +76,8 @@ FILES = {
     "ranges.toml": "[ranges]\nx = [30, 20]\n",
     "spectrum.csv": "frequency_hz,acceleration_rms_m_s2\n16,1.0\n31.5,2.0\n63,1.0\n",
     "spectrum_negative.csv": "frequency_hz,acceleration_rms_m_s2\n16,-1.0\n",
+    "spectrum_high.csv": "frequency_hz,acceleration_rms_m_s2\n" + "".join(
+        f"{f},1.5\n" for f in (200, 250, 315, 400, 500, 630, 800, 1000, 1250)),
     "signal.csv": "acceleration_m_s2\n" + "\n".join(str((i % 7) - 3) for i in range(600)) + "\n",
     "signal_timed.csv": "time_s,acceleration_m_s2\n" + "\n".join(f"{i / 5000!r},{(i % 5) - 2}" for i in range(600)) + "\n",
     "signal_slow.csv": "time_s,acceleration_m_s2\n0,1\n0.01,2\n0.02,1\n",
@@ -128,7 +134,8 @@ def _path_values(option: str, fixtures: Path, work: Path) -> list[str]:
                                             "optimize.toml", "ranges.toml")] + common
     named = {"--spectrum": ["spectrum.csv", "spectrum_negative.csv", "signal.csv"],
              "--signal": ["signal.csv", "signal_timed.csv", "signal_slow.csv", "spectrum.csv"],
-             "--measured": ["measured.csv", "measured_zero.csv", "nan.csv", "ragged.csv", "header_only.csv"],
+             "--measured": ["measured.csv", "measured_zero.csv", "nan.csv", "ragged.csv", "header_only.csv",
+                            "spectrum.csv", "spectrum_high.csv"],
              "--samples": ["samples.csv", "samples_huge.csv", "measured.csv"]}[option]
     return [str(fixtures / n) for n in named] + common
 
@@ -138,7 +145,7 @@ PATH_OPTIONS = {"--out", "--data", "--config", "--spectrum", "--signal", "--meas
 
 def _values(action: argparse.Action, fixtures: Path, work: Path) -> st.SearchStrategy:
     option = action.option_strings[-1]
-    if option in PATH_OPTIONS:
+    if option in PATH_OPTIONS and action.type is None:  # a path; a typed option of the same name is not
         return st.sampled_from(_path_values(option, fixtures, work)).map(lambda v: [v])
     if option == "--set":
         return st.lists(st.sampled_from(SETS + NASTY[:6]), min_size=1, max_size=3).map(

@@ -120,3 +120,34 @@ def test_cli_power_errors(capsys, argv, message):
     code = main(["power", *argv])
     out, err = capsys.readouterr()
     assert code == 2 and out == "" and message in err and err.count("\n") == 1, err
+
+
+def test_a_measured_spectrum_is_carried_to_the_base(tmp_path, capsys):
+    from avglove.metrics.power import measured_band_spectrum
+    from avglove.metrics.weighting import nominal_band_centre_hz
+    from avglove.solvers.harmonic import harmonic_response
+
+    bands = band_numbers("high")
+    nominal = nominal_band_centre_hz(bands)
+    r = vibration_power(bands="high")
+    flat = vpa_transmissibility(r, "flat", "high")
+    doubled = vpa_transmissibility(r, measured_band_spectrum(GEL_GLOVE, nominal, np.full(9, 2.0), "high", at="base"),
+                                   "high")
+    assert doubled["groups"]["palm"]["gloved_total_w"] == pytest.approx(4 * flat["groups"]["palm"]["gloved_total_w"],
+                                                                       rel=1e-14)
+    # the handle moving as the ungloved model moves it under 1 m/s^2 at the base is the flat spectrum
+    handle = np.abs(harmonic_response(UNGLOVED.assemble(GEL_GLOVE.as_dict()), band_centre_hz(bands)).dof("z_H"))
+    np.testing.assert_allclose(measured_band_spectrum(GEL_GLOVE, nominal, handle, "high"), 1.0, rtol=1e-12)
+    csv = tmp_path / "spectrum.csv"
+    csv.write_text("frequency_hz,acceleration_rms_m_s2\n" + "".join(f"{f},{float(a)!r}\n" for f, a in zip(nominal, handle)))
+    assert main(["power", "--range", "high", "--measured", str(csv), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    np.testing.assert_allclose(data["settings"]["measured"]["base_band_rms_m_s2"], 1.0, rtol=1e-12)
+    assert data["range"]["groups"]["palm"]["transmissibility"] == pytest.approx(
+        flat["groups"]["palm"]["transmissibility"], rel=1e-12)
+    short = tmp_path / "short.csv"
+    short.write_text("frequency_hz,acceleration_rms_m_s2\n200,1\n250,1\n")
+    assert main(["power", "--range", "high", "--measured", str(short)]) == 2
+    assert "has no row for band 25" in capsys.readouterr().err
+    assert main(["power", "--range", "high", "--at", "base"]) == 2
+    assert "--at does not apply without --measured" in capsys.readouterr().err

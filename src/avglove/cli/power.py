@@ -6,6 +6,7 @@ import argparse
 from typing import Any
 
 from ..core.checks import MAX_FREQUENCY_HZ
+from ..errors import AvgloveError
 from ..metrics.power import MIN_FREQUENCY_HZ, SPECTRA
 from ._common import (
     Command,
@@ -31,8 +32,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                        help="low, medium or high: the band centres, with band powers, totals and the VPA-based "
                             "transmissibility for --spectrum")
     parser.add_argument("--spectrum", type=choice(*SPECTRA), metavar="SPECTRUM",
-                        help="band spectrum with --range: flat (1 m/s^2 rms per band) or wh (the same, "
-                             "W_h-weighted) (default: flat)")
+                        help="with --range: flat, unweighted (1 m/s^2 rms per band, or the --measured values), or "
+                             "wh, the same W_h-weighted (default: flat)")
+    parser.add_argument("--measured", metavar="CSV",
+                        help="with --range: a measured one-third-octave spectrum, columns "
+                             "frequency_hz,acceleration_rms_m_s2 as for avglove exposure, one row per band of the "
+                             "range (default: 1 m/s^2 rms per band)")
+    parser.add_argument("--at", type=choice("handle", "base"), metavar="PLACE",
+                        help="where --measured was measured: the steering wheel (handle; the base motion follows "
+                             "from the ungloved model) or the column base (default: handle)")
     add_output_options(parser, required=False, what="power.json and power.csv")
     add_parameter_options(parser)
     add_report_options(parser)
@@ -63,7 +71,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..results import atomic_write_text
 
     if args.range_name is None:
-        refuse_with(args, ("spectrum",), "with --freq (a band spectrum needs --range)")
+        refuse_with(args, ("spectrum", "measured"), "with --freq (a band spectrum needs --range)")
+    if args.measured is None:
+        refuse_with(args, ("at",), "without --measured")
     params = parameters(args)
     out = output_folder(args)
     spectrum = None if args.range_name is None else (args.spectrum or "flat")
@@ -80,13 +90,29 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         rows.append(row)
     text = table(["f (Hz)", "input ungloved", "input gloved", *(f"{n} ratio" for n in names)], rows)
     if spectrum is not None:
-        bands = vpa_transmissibility(result, spectrum, args.range_name)
+        values: Any = spectrum
+        if args.measured is not None:
+            from ..io import read_csv_columns
+            from ..metrics.power import band_spectrum, measured_band_spectrum
+
+            columns = read_csv_columns(args.measured, ("frequency_hz", "acceleration_rms_m_s2"),
+                                       required=("frequency_hz", "acceleration_rms_m_s2"), option="--measured")
+            try:
+                base = measured_band_spectrum(params, columns["frequency_hz"], columns["acceleration_rms_m_s2"],
+                                              args.range_name, at=args.at or "handle")
+            except AvgloveError as error:
+                raise AvgloveError(f"--measured {args.measured!r}: {error}") from None
+            values = base * band_spectrum(spectrum, args.range_name)
+        bands = vpa_transmissibility(result, values, args.range_name)
         data["range"] = {"name": args.range_name, **bands}
         summary_rows = [[n, g.get("ungloved_total_w", "-"), g.get("gloved_total_w", "-"), g.get("transmissibility", "-")]
                         for n, g in bands["groups"].items()]
         text += (f"\n\n{args.range_name} range, {spectrum} spectrum: total power (W) and VPA-based transmissibility\n"
                  + table(["group", "ungloved", "gloved", "gloved/ungloved"], summary_rows))
     data["settings"] = settings_of(spectrum)
+    if args.measured is not None:
+        data["settings"]["measured"] = {"file": args.measured, "at": args.at or "handle",
+                                        "base_band_rms_m_s2": base.tolist()}
     if out is not None:
         result.to_csv(out / "power.csv")
         atomic_write_text(out / "power.json", json.dumps(data, indent=2, allow_nan=False) + "\n")

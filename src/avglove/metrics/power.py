@@ -54,6 +54,7 @@ __all__ = [
     "VPAResult",
     "vibration_power",
     "band_spectrum",
+    "measured_band_spectrum",
     "vpa_transmissibility",
 ]
 
@@ -328,6 +329,62 @@ def band_spectrum(spectrum: Any, bands: Any) -> np.ndarray:
     a = np.asarray(spectrum, dtype=float)
     if a.shape != numbers.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.any(a > 0):
         raise AvgloveError(f"a band spectrum needs {numbers.size} finite values >= 0, not all 0; got shape {a.shape}")
+    return a
+
+
+BAND_MATCH = 0.02
+"""How far (relative) a measured spectrum's frequency may lie from a band's exact centre (nominal 25 Hz: 0.5%)."""
+
+
+def measured_band_spectrum(params: Mapping[str, Any], f_hz: Any, a_rms: Any, bands: Any,
+                           at: str = "handle") -> np.ndarray:
+    """The base's band rms accelerations over ``bands`` from a measured one-third-octave spectrum.
+
+    Parameters
+    ----------
+    params : mapping
+        The parameters (the ungloved model carries a handle measurement to the base).
+    f_hz, a_rms : array_like
+        Band centre frequencies (Hz, nominal or exact) and band rms accelerations (m/s^2), as
+        ``avglove exposure --spectrum`` reads them.
+    bands : str or (int, int)
+        The range: each of its bands must be in the spectrum (within :data:`BAND_MATCH` of its centre).
+    at : {"handle", "base"}
+        Where it was measured: at the steering wheel, taken as the handle motion of the ungloved
+        system (as ISO 5349-2 measures with a bare hand; the base motion follows from the
+        ungloved model, as in :func:`~avglove.metrics.exposure.predict_exposure`), or at the column base.
+
+    Examples
+    --------
+    >>> from avglove.metrics.weighting import nominal_band_centre_hz
+    >>> f = nominal_band_centre_hz(np.arange(23, 32))
+    >>> measured_band_spectrum({}, f, np.full(9, 2.0), "high", at="base").tolist() == [2.0] * 9
+    True
+    """
+    from ..solvers.harmonic import harmonic_response
+
+    if at not in ("handle", "base"):
+        raise AvgloveError(f"at = {at!r} is not allowed; allowed: handle, base")
+    f = np.asarray(f_hz, dtype=float)
+    a = np.asarray(a_rms, dtype=float)
+    if f.ndim != 1 or a.shape != f.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.all(np.isfinite(f)):
+        raise AvgloveError("a measured spectrum needs one finite acceleration_rms_m_s2 >= 0 per finite frequency_hz")
+    numbers = band_numbers(bands)
+    centres = band_centre_hz(numbers)
+    picked = []
+    for n, centre in zip(numbers, centres):
+        close = np.flatnonzero(np.abs(f / centre - 1) <= BAND_MATCH)
+        if close.size != 1:
+            what = "has no row" if close.size == 0 else f"has {close.size} rows"
+            raise AvgloveError(f"the spectrum {what} for band {int(n)} ({centre:.4g} Hz, within "
+                               f"{BAND_MATCH:.0%}): give one row per band of the range")
+        picked.append(int(close[0]))
+    a = a[picked]
+    if at == "handle":
+        values = params.as_dict() if hasattr(params, "as_dict") else dict(params)
+        a = a / np.abs(harmonic_response(UNGLOVED.assemble(values), centres).dof("z_H"))
+    if not np.any(a > 0):
+        raise AvgloveError("the measured spectrum is 0 in every band of the range")
     return a
 
 
