@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -158,3 +160,20 @@ def test_checkpoint_of_other_settings_is_refused(tmp_path, interrupt_at):
     with pytest.raises(AvgloveError, match="is not an avglove checkpoint"):
         run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=10, n_generations=10),
                   checkpoint=checkpoint, resume=True)
+
+
+def test_runs_on_several_cores_equal_runs_one_after_the_other():
+    from avglove.studies.optimization import run_many
+
+    small = OptimizationSettings(pop_size=12, n_generations=6)
+    jobs = [("weighted", "high", small, True), ("vpa", "medium", small, False),
+            ("weighted", "low", dataclasses.replace(small, seed=4), False)]
+    pooled = run_many(jobs, processes=2)
+    here = run_many(jobs, processes=1)
+    for a, b in zip(pooled, here):
+        np.testing.assert_array_equal(a.F, b.F)
+        np.testing.assert_array_equal(a.X, b.X)
+        assert a.objectives == b.objectives and a.range_name == b.range_name
+    np.testing.assert_array_equal(pooled[0].hypervolume_history, here[0].hypervolume_history)
+    with pytest.raises(AvgloveError, match="objectives = 'x'"):
+        run_many([("x", "high", small, False)])

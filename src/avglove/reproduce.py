@@ -13,6 +13,7 @@ the optimization and the random estimate for time (about 12 s instead of 20 s).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -37,7 +38,7 @@ from .studies.optimization import (
     GloveProblem,
     OptimizationSettings,
     compare_with_thesis,
-    run_nsga2,
+    run_many,
 )
 from .studies.parametric import ONE_DOF_MASSES, SPREAD, damping_study, one_dof, sweep
 from .studies.random_excitation import random_transmissibility
@@ -386,10 +387,14 @@ def reproduce(
                 "(as avglove evaluates it) the best front point is, in its worse objective.")
     figure_numbers = {"low": "5.5", "medium": "5.6", "high": "5.7"}
     table_numbers = {"low": "5.1", "medium": "5.2", "high": "5.3"}
-    runs: dict[str, dict[int, Any]] = {}
+    seeds = (1, 2, 3, 4, 5)  # seed 1 for the tables and figures, all five for the convergence study
+    jobs = [("weighted", name, dataclasses.replace(settings, seed=seed), True) for name in RANGES for seed in seeds]
+    jobs += [("vpa", name, settings, False) for name in RANGES]
+    finished = iter(run_many(jobs))  # independent seeded runs, on every core
+    runs: dict[str, dict[int, Any]] = {name: {seed: next(finished) for seed in seeds} for name in RANGES}
+    vpa_runs = {name: next(finished) for name in RANGES}
     for name in RANGES:
-        result = run_nsga2(GloveProblem(name), settings, track_hypervolume=True)
-        runs[name] = {settings.seed: result}
+        result = runs[name][settings.seed]
         thesis_sets = compare_with_thesis(result)
         report.figure(f"fig_5_4_front_{name}", plot_pareto_front(result, thesis_sets),
                       f"Fig. 5.4 ({name} range): Pareto front of T_pw and T_fw with avglove's Sets 1-3 and the "
@@ -447,15 +452,11 @@ def reproduce(
                      f"front of {len(result.F)} points, hypervolume {result.hypervolume:.6g} from "
                      f"{result.reference_point}.")
     report.heading("Convergence of NSGA-II: five seeds per range")
-    seeds = (1, 2, 3, 4, 5)
     generations = np.arange(1, settings.n_generations + 1)
     data_c: dict[str, np.ndarray] = {"generation": generations}
     panels, spread_rows = [], []
     for name in RANGES:
         for seed in seeds:
-            if seed not in runs[name]:
-                other = OptimizationSettings(pop_size=settings.pop_size, n_generations=settings.n_generations, seed=seed)
-                runs[name][seed] = run_nsga2(GloveProblem(name), other, track_hypervolume=True)
             data_c[f"{name}_seed{seed}"] = runs[name][seed].hypervolume_history
         panels.append({"x": generations, "lines": {f"seed {s_}": runs[name][s_].hypervolume_history for s_ in seeds},
                        "xlabel": "generation", "ylabel": f"hypervolume from {runs[name][1].reference_point}",
@@ -535,7 +536,7 @@ def reproduce(
                   data_a)
 
     # -- beyond the thesis: vibration power absorption ----------------------------
-    _power_section(report, runs, settings)
+    _power_section(report, runs, vpa_runs, settings)
     _sensitivity_section(report, quick)
     tick(10, steps, "vibration power and sensitivity")
 
@@ -597,13 +598,11 @@ def reproduce(
 
 
 
-def _power_section(report: Report, runs: dict[str, dict[int, Any]], settings: Any) -> None:
+def _power_section(report: Report, runs: dict[str, dict[int, Any]], vpa_runs: dict[str, Any], settings: Any) -> None:
     """Where the vibration power goes (bare hand, gel glove, Set 2 of each range) and the VPA-optimized gloves."""
     from .cli.power import settings_of
     from .metrics.power import DEFAULT_GROUPS, damper_power, vibration_power, vpa_transmissibility
     from .plotting import plot_power_shares
-    from .studies.optimization import VPAProblem
-
     conventions = settings_of("flat")
     report.heading("Beyond the thesis: where the vibration power goes")
     report.text(
@@ -645,7 +644,7 @@ def _power_section(report: Report, runs: dict[str, dict[int, Any]], settings: An
                  "pad absorbs, and the power each part of the hand-arm system and the glove absorbs.")
     compare_rows = []
     for name in RANGES:
-        vpa_run = run_nsga2(VPAProblem(name), settings)
+        vpa_run = vpa_runs[name]
         for label, result in (("T_pw, T_fw front", runs[name][1]), ("VPA front", vpa_run)):
             design = result.set_design("set2")
             w = weighted_transmissibility(design, name)

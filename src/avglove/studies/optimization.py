@@ -63,6 +63,7 @@ __all__ = [
     "VPA_OBJECTIVES",
     "VPAProblem",
     "PROBLEMS",
+    "run_many",
     "choose_sets",
     "range_generator",
     "run_nsga2",
@@ -684,3 +685,55 @@ def run_nsga2(
     if path is not None:
         path.unlink(missing_ok=True)
     return result
+
+
+def _one_thread() -> None:  # pragma: no cover - runs in the worker processes
+    from ..solvers.kernel import HAVE_NUMBA
+
+    if HAVE_NUMBA:
+        import numba
+
+        numba.set_num_threads(1)
+
+
+def _run_job(objectives: str, range_name: str, settings: OptimizationSettings, track: bool) -> OptimizationResult:
+    return run_nsga2(PROBLEMS[objectives](range_name), settings, track_hypervolume=track)
+
+
+def run_many(jobs: list[tuple[str, str, OptimizationSettings, bool]], *,
+             processes: int | None = None) -> list[OptimizationResult]:
+    """Independent NSGA-II runs ``(objectives, range_name, settings, track_hypervolume)``, on several cores.
+
+    Each run is seeded by its own settings, so the results are those of
+    :func:`run_nsga2` run one after the other (tested), in the order of
+    ``jobs``. ``processes`` (default: the cores, at most one per job) worker
+    processes are started fresh (``spawn``), each with one numba thread;
+    ``processes=1`` runs here.
+
+    Examples
+    --------
+    >>> small = OptimizationSettings(pop_size=10, n_generations=3)
+    >>> [r.range_name for r in run_many([("weighted", "high", small, False), ("vpa", "low", small, False)],
+    ...                                 processes=1)]
+    ['high', 'low']
+    """
+    for objectives, range_name, _, _ in jobs:
+        if objectives not in PROBLEMS:
+            raise AvgloveError(f"objectives = {objectives!r} is not allowed; allowed: {', '.join(PROBLEMS)}")
+        band_numbers(range_name)
+    count = min(len(jobs), os.cpu_count() or 1) if processes is None else int(processes)
+    if count <= 1 or len(jobs) <= 1:
+        return [_run_job(*job) for job in jobs]
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(max_workers=count, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_one_thread)
+    try:
+        futures = [pool.submit(_run_job, *job) for job in jobs]
+        results = [future.result() for future in futures]
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown()
+    return results
