@@ -17,10 +17,11 @@ from avglove import (
 )
 from avglove.core.absorber import AbsorberParameters, with_absorber
 from avglove.core.model import CubicSpring, Inerter
-from avglove.errors import ParameterError
+from avglove.errors import AvgloveError, ParameterError
 from avglove.solvers.nonlinear import continue_branch, hb_residual, time_steady_state
 from avglove.studies.absorber import (
     AbsorberProblem,
+    PeakProblem,
     absorber_benefit,
     den_hartog,
     h_inf_optimum,
@@ -50,19 +51,31 @@ def test_inerter_to_the_base_closed_form():
     np.testing.assert_allclose(r.X[:, 0], (k - w**2 * b) / (k - w**2 * (m + b)), rtol=1e-12)
 
 
-def test_den_hartog_recovered_for_a_small_mass_ratio():
-    tuning, zeta, _ = optimize_peak(0.002)
-    f_dh, z_dh = den_hartog(0.002)
-    assert tuning == pytest.approx(f_dh, rel=0.01) and zeta == pytest.approx(z_dh, rel=0.01)
+@pytest.mark.parametrize("mu, tuning_excess, damping_excess", [
+    (0.01, 0.0, -0.000467), (0.1, 0.000036, -0.004489), (0.5, 0.000665, -0.019289), (1.0, 0.001959, -0.033037),
+])
+def test_den_hartog_against_the_exact_optimum_in_both_conventions(mu, tuning_excess, damping_excess):
+    (f_dh, z_dh), (f_h, z_h) = den_hartog(mu), h_inf_optimum(mu)
+    assert f_dh == pytest.approx(1 / (1 + mu), rel=1e-15)
+    assert den_hartog(mu, "primary")[1] == pytest.approx(np.sqrt(3 * mu / (8 * (1 + mu) ** 3)), rel=1e-14)
+    assert den_hartog(mu, "primary")[1] == pytest.approx(z_dh * f_dh, rel=1e-14)
+    assert h_inf_optimum(mu, "primary")[1] == pytest.approx(z_h * f_h, rel=1e-14)
+    # in the same convention Den Hartog's damping is a little below the exact optimum, his tuning a little above
+    assert f_dh / f_h - 1 == pytest.approx(tuning_excess, abs=2e-6)
+    assert z_dh / z_h - 1 == pytest.approx(damping_excess, abs=2e-6)
+    with pytest.raises(AvgloveError, match="convention = 'x'"):
+        den_hartog(mu, "x")
 
 
-def test_exact_h_infinity_optimum_recovered_for_mu_0_1():
-    """Den Hartog's damping is a fixed-point approximation (10% low at mu = 0.1); his tuning is exact."""
-    tuning, zeta, peak = optimize_peak(0.1)
-    f_h, z_h = h_inf_optimum(0.1)
-    assert tuning == pytest.approx(den_hartog(0.1)[0], rel=0.01)
-    assert tuning == pytest.approx(f_h, rel=0.01) and zeta == pytest.approx(z_h, rel=0.01)
-    assert peak == pytest.approx(4.5892, rel=2e-3)  # the minimum peak |x / z|
+@pytest.mark.parametrize("mu", [0.01, 0.1, 0.5, 1.0])
+def test_nsga2_and_a_polish_find_the_exact_minimum_peak(mu):
+    tuning, zeta, peak = optimize_peak(mu, n_generations=60)
+    f_h, z_h = h_inf_optimum(mu)
+    problem = PeakProblem(mu)
+    assert np.all((problem.xl < [tuning, zeta]) & ([tuning, zeta] < problem.xu)), "the bounds do not bind"
+    assert tuning == pytest.approx(f_h, rel=1e-4) and zeta == pytest.approx(z_h, rel=1e-3)
+    exact = problem.peaks(np.array([[f_h, z_h]]), refine=True)[0]
+    assert peak == pytest.approx(exact, rel=1e-6) and peak <= exact * (1 + 1e-9)
 
 
 def _duffing():
