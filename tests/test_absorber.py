@@ -1,3 +1,5 @@
+import json
+
 import numpy as np
 import pytest
 
@@ -161,7 +163,9 @@ def test_joint_design_is_at_least_as_good_as_the_glove_alone():
     b = absorber_benefit("high", OptimizationSettings(pop_size=30, n_generations=25))
     assert b.joint.F[:, 0].min() <= b.glove.F[:, 0].min() * 1.001
     assert b.joint.hypervolume >= b.glove.hypervolume
-    assert len(b.rows()) == 3 and set(b.gain) == {"T_pw", "T_fw"}
+    assert len(b.rows()) == 4 and set(b.gain) == {"T_pw", "T_fw"}
+    assert b.rigid_mass_kg == pytest.approx(0.1 * GEL_GLOVE.m_H) and "rigid on the handle" in b.rows()[3][0]
+    assert b.gain_beyond_rigid_mass["T_pw"] == pytest.approx(1 - b.joint.F[:, 0].min() / b.rigid.F[:, 0].min())
 
 
 def test_absorber_errors():
@@ -190,6 +194,9 @@ def test_cli_absorber_evaluate_and_optimize(capsys, tmp_path):
     assert [r["route"] for r in data["low"]["routes"]] == [
         "optimized glove", "absorber on the wheel, gel glove", "optimized glove + absorber"]
     assert set(data["low"]["gain_beyond_optimized_glove"]) == {"T_pw", "T_fw"}
+    baseline = data["low"]["rigid_mass_baseline"]
+    assert set(baseline) >= set(data["low"]["routes"][0]) and baseline["mass_kg"] == pytest.approx(0.1 * GEL_GLOVE.m_H)
+    assert set(baseline["gain_of_the_absorber_beyond_it"]) == {"T_pw", "T_fw"}
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -203,3 +210,38 @@ def test_cli_absorber_errors(capsys, argv, message):
     code = main(["absorber", *argv])
     out, err = capsys.readouterr()
     assert code == 2 and out == "" and message in err and err.count("\n") == 1
+
+
+def test_a_rigid_mass_is_the_handle_made_heavier_and_zero_is_no_mass():
+    from avglove.core.absorber import RIGID_MASS, with_rigid_mass
+    from avglove.solvers.harmonic import harmonic_response
+    from avglove.studies.absorber import RigidMassProblem
+    from avglove.studies.optimization import GloveProblem
+
+    f = np.geomspace(1, 1250, 60)
+    rigid = harmonic_response(with_rigid_mass(GLOVED).assemble({**GEL_GLOVE.as_dict(), RIGID_MASS: 0.262}), f)
+    heavier = harmonic_response(GLOVED.assemble(GEL_GLOVE.replace(m_H=GEL_GLOVE.m_H + 0.262).as_dict()), f)
+    np.testing.assert_allclose(rigid.X, heavier.X, rtol=1e-12, atol=0)
+    X = np.vstack([GloveProblem("high").xl, GloveProblem("high").xu])
+    np.testing.assert_array_equal(RigidMassProblem("high", 0.0).evaluate_designs(X),
+                                  GloveProblem("high").evaluate_designs(X))
+    heavy = RigidMassProblem("high", 0.262).evaluate_designs(X)
+    assert np.all(heavy != GloveProblem("high").evaluate_designs(X))
+
+
+def test_cli_absorber_reports_the_rigid_mass_baseline(capsys):
+    from avglove.cli import main
+
+    assert main(["absorber", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    baseline = data["rigid_mass_baseline"]
+    assert baseline["mass_kg"] == pytest.approx(data["absorber"]["m_a"]) and set(baseline["ranges"]) == set(data["ranges"])
+    for name, entry in baseline["ranges"].items():
+        assert set(entry) == set(data["ranges"][name]) == {"without", "with"}
+        assert entry["without"] == data["ranges"][name]["without"]
+        tuned = data["ranges"][name]["with"]["T_pw"] / entry["without"]["T_pw"] - 1
+        rigid = 1 - entry["with"]["T_pw"] / entry["without"]["T_pw"]
+        assert abs(tuned) < 0.003 and 0.0235 <= rigid <= 0.0475, (name, tuned, rigid)  # the README's figures
+    assert main(["absorber", "--at", "base", "--json"]) == 0
+    base = json.loads(capsys.readouterr().out)["rigid_mass_baseline"]["ranges"]["high"]
+    assert base["with"] == base["without"], "a mass on the imposed base changes nothing"

@@ -515,9 +515,13 @@ def reproduce(
             rows.append([name, *route[:-1], f"{hv:.6g}" if hv > 0 else f"0: the front lies beyond {reference}"])
         rows.append([name, "gain of the absorber beyond the optimized glove", benefit.gain["T_pw"],
                      benefit.gain["T_fw"], "", "", ""])
+        rows.append([name, "gain of the absorber beyond the glove optimized with its mass rigid",
+                     benefit.gain_beyond_rigid_mass["T_pw"], benefit.gain_beyond_rigid_mass["T_fw"], "", "", ""])
     report.table(["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"], rows,
                  caption="The absorber's benefit per range: least objectives on each front; 'gain' is the relative "
-                 "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove. Hypervolumes "
+                 "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove; the rigid-mass "
+                 "route bolts the absorber's mass budget (10% of m_H) rigidly onto the handle and optimizes the glove "
+                 "with it, so the last gain is what the absorber's tuning adds beyond its mass. Hypervolumes "
                  "are from the range's reference point; a front that the point does not bound has none.")
     absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, b_a=0.05 * GEL_GLOVE.m_H, k_nl=1e8)
     values_a = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}

@@ -132,16 +132,21 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
     for name in names:
         benefit = absorber_benefit(name, settings, inerter="inerter" in args.variant,
                                    max_mass_ratio=_value(args, "max_mass_ratio"))
-        data[name] = {"routes": [dict(zip(("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw",
-                                            "hypervolume"), r)) for r in benefit.rows()],
-                      "gain_beyond_optimized_glove": benefit.gain}
+        keys = ("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw", "hypervolume")
+        routes = [dict(zip(keys, r)) for r in benefit.rows()]
+        data[name] = {"routes": routes[:3], "gain_beyond_optimized_glove": benefit.gain,
+                      "rigid_mass_baseline": {**routes[3], "mass_kg": benefit.rigid_mass_kg,
+                                              "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass}}
         rows += [[name, *r] for r in benefit.rows()]
         if out is not None:
             write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
     header = ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"]
     gains = "\n".join(f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
                       f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
-                      "optimized glove" for n, d in data.items())
+                      f"optimized glove, {d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_pw']:.1%} and "
+                      f"{d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_fw']:.1%} beyond the glove "
+                      f"optimized with its mass ({d['rigid_mass_baseline']['mass_kg']:.4g} kg) rigid on the handle"
+                      for n, d in data.items())
     return data, table(header, rows) + "\n" + gains
 
 
@@ -167,14 +172,25 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
     linear_model = with_absorber(GLOVED, args.variant.removeprefix("nl"), attach=attach)
     data: dict[str, Any] = {"absorber": absorber.as_dict(), "variant": args.variant, "at": at,
                             "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear", "ranges": {}}
+    from ..core.absorber import RIGID_MASS, with_rigid_mass
+
+    rigid_values = {**params.as_dict(), RIGID_MASS: absorber.m_a}
+    rigid_model = with_rigid_mass(GLOVED, "z_H") if at == "handle" else None
+    data["rigid_mass_baseline"] = {"mass_kg": absorber.m_a, "at": at, "ranges": {}}
     rows = []
     for name in RANGES:
         without = weighted_transmissibility(params, name)
         with_ = weighted_transmissibility(values, name, model=linear_model)
         data["ranges"][name] = {"without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
                                 "with": {"T_pw": with_.T_pw, "T_fw": with_.T_fw}}
-        rows.append([name, without.T_pw, with_.T_pw, without.T_fw, with_.T_fw])
-    text = table(["range", "T_pw glove", "T_pw + absorber", "T_fw glove", "T_fw + absorber"], rows)
+        rigid = without if rigid_model is None else weighted_transmissibility(rigid_values, name, model=rigid_model)
+        data["rigid_mass_baseline"]["ranges"][name] = {"without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
+                                                       "with": {"T_pw": rigid.T_pw, "T_fw": rigid.T_fw}}
+        rows.append([name, without.T_pw, rigid.T_pw, with_.T_pw, without.T_fw, rigid.T_fw, with_.T_fw])
+    text = table(["range", "T_pw glove", "T_pw + rigid mass", "T_pw + absorber", "T_fw glove", "T_fw + rigid mass",
+                  "T_fw + absorber"], rows)
+    text += (f"\nrigid mass: the absorber's {absorber.m_a:.4g} kg bolted onto the handle" if rigid_model is not None
+             else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)")
     branches = None
     if nonlinear:
         from ..solvers.nonlinear import continue_branch

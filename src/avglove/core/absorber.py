@@ -29,7 +29,7 @@ import numpy as np
 from ..errors import ModelError, ParameterError
 from .model import BASE, CubicSpring, Dof, Inerter, Model, SpringDamper
 
-__all__ = ["VARIANTS", "ABSORBER_DOF", "AbsorberParameters", "with_absorber"]
+__all__ = ["VARIANTS", "ABSORBER_DOF", "AbsorberParameters", "with_absorber", "with_rigid_mass", "RIGID_MASS"]
 
 VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
 ABSORBER_DOF = "z_a"
@@ -106,3 +106,26 @@ def with_absorber(model: Model, variant: str = "tva", attach: str = "z_H") -> Mo
         links=(*model.links, *links),
         outputs=model.outputs,
     )
+
+
+RIGID_MASS = "m_r"
+"""The symbol of a rigid added mass (:func:`with_rigid_mass`)."""
+
+
+def with_rigid_mass(model: Model, attach: str = "z_H") -> Model:
+    """Return ``model`` with a mass ``m_r`` bolted rigidly onto DOF ``attach``: an absorber's fair baseline.
+
+    The same mass as an absorber, without its spring and damper: what the
+    absorber's tuning adds beyond its mass is the difference.
+
+    Examples
+    --------
+    >>> from avglove import GLOVED
+    >>> with_rigid_mass(GLOVED).dofs[-1].mass
+    ('m_g5', 'm_g6', 'm_H', 'm_r')
+    """
+    if attach not in model.dof_names:
+        raise ModelError(f"attach = {attach!r} is not a DOF of {model.name!r}")
+    dofs = tuple(Dof(d.name, (*d.mass, RIGID_MASS), d.description + " and a rigid added mass") if d.name == attach
+                 else d for d in model.dofs)
+    return Model(name=f"{model.name} + rigid mass at {attach}", dofs=dofs, links=model.links, outputs=model.outputs)

@@ -312,20 +312,48 @@ class AbsorberProblem(GloveProblem):
                                 model=self.absorber_model, extra=extra, backend=self.backend).F
 
 
+class RigidMassProblem(GloveProblem):
+    """``(T_pw, T_fw)`` of the glove with a mass ``mass_kg`` bolted rigidly onto the handle: the fair baseline.
+
+    The reference stays the bare hand on the bare wheel, as for :class:`AbsorberProblem`.
+    """
+
+    def __init__(self, bands: Any = "medium", mass_kg: float = 0.0, **kwargs: Any) -> None:
+        from ..core.absorber import with_rigid_mass
+
+        super().__init__(bands, **kwargs)
+        self.mass_kg = float(mass_kg)
+        self.rigid_model = with_rigid_mass(GLOVED)
+
+    def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
+        from ..core.absorber import RIGID_MASS
+
+        return evaluate_designs(X, self.space.names, (int(self.bands[0]), int(self.bands[-1])), base=self.base,
+                                model=self.rigid_model, extra={RIGID_MASS: (self.mass_kg, "mass")},
+                                backend=self.backend).F
+
+    def fingerprint(self) -> dict[str, Any]:
+        return {**super().fingerprint(), "rigid_mass_kg": self.mass_kg}
+
+
 @dataclass(frozen=True, eq=False)
 class AbsorberBenefit:
-    """Fronts of one range: glove alone, absorber alone (gel glove), both; and the absorber's benefit."""
+    """Fronts of one range: glove alone, absorber alone (gel glove), both, and the glove with the absorber's
+    mass bolted rigidly on the handle (``rigid``: what mass alone does); and the absorber's benefit."""
 
     range_name: str
     glove: OptimizationResult
     absorber: OptimizationResult
     joint: OptimizationResult
+    rigid: OptimizationResult
+    rigid_mass_kg: float
 
     def rows(self) -> list[list[Any]]:
         """Per design route: least T_pw, least T_fw, Set 2 and hypervolume."""
         out = []
         for label, r in (("optimized glove", self.glove), ("absorber on the wheel, gel glove", self.absorber),
-                         ("optimized glove + absorber", self.joint)):
+                         ("optimized glove + absorber", self.joint),
+                         (f"optimized glove + {self.rigid_mass_kg:.4g} kg rigid on the handle", self.rigid)):
             i = r.sets["set2"]
             out.append([label, float(r.F[:, 0].min()), float(r.F[:, 1].min()), float(r.F[i, 0]), float(r.F[i, 1]),
                         r.hypervolume])
@@ -337,10 +365,17 @@ class AbsorberBenefit:
         return {"T_pw": 1 - float(self.joint.F[:, 0].min() / self.glove.F[:, 0].min()),
                 "T_fw": 1 - float(self.joint.F[:, 1].min() / self.glove.F[:, 1].min())}
 
+    @property
+    def gain_beyond_rigid_mass(self) -> dict[str, float]:
+        """Relative lowering of the least ``T_pw`` and ``T_fw`` by the absorber against its mass bolted rigidly."""
+        return {"T_pw": 1 - float(self.joint.F[:, 0].min() / self.rigid.F[:, 0].min()),
+                "T_fw": 1 - float(self.joint.F[:, 1].min() / self.rigid.F[:, 1].min())}
+
 
 def absorber_benefit(range_name: str, settings: OptimizationSettings | None = None, *,
                      inerter: bool = False, max_mass_ratio: float = 0.1) -> AbsorberBenefit:
-    """Optimize the glove alone, the absorber alone and both, for one named range (default settings)."""
+    """Optimize the glove alone, the absorber alone, both, and the glove with the absorber's mass budget
+    (``max_mass_ratio`` x ``m_H``) rigid on the handle, for one named range (default settings)."""
     settings = settings if settings is not None else OptimizationSettings()
     least, most = ABSORBER_LIMITS["mass_ratio"]
     if not least < max_mass_ratio <= most:
@@ -351,4 +386,7 @@ def absorber_benefit(range_name: str, settings: OptimizationSettings | None = No
                       range_name=f"{range_name}-absorber", reference_point=reference)
     joint = run_nsga2(AbsorberProblem(range_name, inerter=inerter, joint=True, max_mass_ratio=max_mass_ratio),
                       settings, range_name=f"{range_name}-joint", reference_point=reference)
-    return AbsorberBenefit(range_name, glove, alone, joint)
+    mass = max_mass_ratio * GEL_GLOVE.m_H  # the absorber's mass budget, bolted on rigidly
+    rigid = run_nsga2(RigidMassProblem(range_name, mass), settings, range_name=f"{range_name}-rigid",
+                      reference_point=reference)
+    return AbsorberBenefit(range_name, glove, alone, joint, rigid, mass)
