@@ -68,7 +68,8 @@ MAX_TASK_ROWS = 1_000_000
 """The most rows in one task (in process, one chunk): bounds the memory of its inputs and results."""
 
 KERNEL_ROWS = 10_000
-"""Rows per kernel call within a task: the working set stays in cache (measured fastest of 2,000-50,000)."""
+"""Rows per kernel call within a task, so that its working set stays small: of 5,000, 10,000 and 20,000,
+10,000 gave the best two-worker efficiency in bench_robust.py runs on the development machine."""
 
 TASKS_PER_SLOT = 2
 """Tasks per worker thread where the work allows (a slow worker then holds back less)."""
