@@ -6,8 +6,8 @@ reference of that subject). :func:`plan_chunks` cuts ``rows`` into tasks:
 
 - at most :data:`MAX_TASK_ROWS` rows per task (the memory of one kernel call);
 - at least :data:`MIN_TASK_ROW_BANDS` row-bands per task, so that Dask's
-  per-task cost (:data:`TASK_OVERHEAD_S`, measured) stays within
-  :data:`OVERHEAD_SHARE` of the task's compute (:data:`ROW_BAND_S`, measured);
+  per-task cost (:data:`TASK_OVERHEAD_S`, from measurements) stays within
+  :data:`OVERHEAD_SHARE` of the task's compute (:data:`ROW_BAND_S`);
 - :data:`TASKS_PER_SLOT` tasks per worker thread where the work allows that;
 - none at all, *in process*, where the work does not fill one such task per
   worker thread (at most two): one task on one worker is only overhead.
@@ -53,10 +53,12 @@ __all__ = [
 ]
 
 TASK_OVERHEAD_S = 2.0e-3
-"""Wall time Dask adds per task on a LocalCluster (s): a batch of no-op tasks, per task (bench_robust.py)."""
+"""The wall time per task the plan allows for (s). bench_robust.py measures a batch of no-op tasks on a
+2-worker LocalCluster: 1.7-1.9 ms a task when the scheduler placed them, 0.9-1.1 ms with the runner's
+round robin; 2 ms keeps a margin for a busier scheduler."""
 
 ROW_BAND_S = 8.0e-8
-"""Compute time of one row-band on one single-threaded worker (s; bench_robust.py)."""
+"""Compute time of one row-band on one single-threaded worker (s); bench_robust.py measures 72-75 ns."""
 
 OVERHEAD_SHARE = 0.1
 """The most of a task's time that the per-task overhead may take."""
@@ -191,6 +193,7 @@ class DaskRunner:
                 raise ValueError(f"workers = {list(workers)!r}: not workers of this client ({sorted(workers_info)})")
             workers_info = {a: w for a, w in workers_info.items() if a in workers}
         self._restrict = None if workers is None else sorted(workers_info)
+        self._addresses = sorted(workers_info)
         workers = workers_info
         self.workers = len(workers)
         self.threads_per_worker = sorted({int(w["nthreads"]) for w in workers.values()})
@@ -215,15 +218,25 @@ class DaskRunner:
 
     def map(self, plan: ChunkPlan, function: Callable[..., Any], shared: Any,
             args: Sequence[tuple[Any, ...]]) -> list[Any]:
-        """``function(shared, *a)`` for each ``a``: tasks on the cluster, or here where ``plan`` says so."""
+        """``function(shared, *a)`` for each ``a``: tasks on the cluster, or here where ``plan`` says so.
+
+        The tasks go to the workers in turn, as a loose restriction (a task
+        whose worker has gone runs on another), so that a call's few tasks
+        spread over the workers.
+        """
         self.last_plan = plan
         if not plan.on_cluster:
             self.in_process_calls += 1
             return [function(shared, *a) for a in args]
         self.cluster_calls += 1
         remote = self.share(shared)
-        futures = [self.client.submit(_run_task, function, remote, a, pure=False, workers=self._restrict)
-                   for a in args]
+        # round robin over the workers, a loose restriction: the scheduler alone may queue a call's few tasks on
+        # one worker (measured: both tasks of a generation on one worker now and then); a task whose worker has
+        # gone runs on another
+        futures = [self.client.submit(_run_task, function, remote, a, pure=False,
+                                      workers=[self._addresses[i % len(self._addresses)]],
+                                      allow_other_workers=self._restrict is None)
+                   for i, a in enumerate(args)]
         done = self.client.gather(futures)
         self.tasks_per_worker.update(address for address, _ in done)
         return [part for _, part in done]
