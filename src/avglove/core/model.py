@@ -485,8 +485,12 @@ class LinearSystem:
         return self.M.shape[-1]
 
     def dynamic_stiffness(self, omega_rad_s: np.ndarray) -> np.ndarray:
-        """Return ``K - omega^2 M + i omega C``, shape ``batch + (F, n, n)``."""
-        w = np.asarray(omega_rad_s, dtype=float)[:, None, None]
+        """Return ``K - omega^2 M + i omega C``, shape ``batch + (F, n, n)``.
+
+        ``omega_rad_s`` is (F,), the same frequencies for every design, or
+        ``batch + (F,)``, each design's own.
+        """
+        w = np.asarray(omega_rad_s, dtype=float)[..., None, None]
         return (
             self.K[..., None, :, :]
             - w**2 * self.M[..., None, :, :]
@@ -497,9 +501,10 @@ class LinearSystem:
         """Return the complex force per unit base displacement, shape ``batch + (F, n)``.
 
         For ``z = Re(Z_0 e^{i omega t})`` the force is
-        ``(k_b + i omega c_b - omega^2 m_b) Z_0``.
+        ``(k_b + i omega c_b - omega^2 m_b) Z_0``. ``omega_rad_s`` is (F,) or
+        ``batch + (F,)``, as for :meth:`dynamic_stiffness`.
         """
-        w = np.asarray(omega_rad_s, dtype=float)[:, None]
+        w = np.asarray(omega_rad_s, dtype=float)[..., None]
         return (
             self.k_base[..., None, :]
             + 1j * w * self.c_base[..., None, :]

@@ -160,7 +160,7 @@ def damper_power(values: Mapping[str, Any], f_hz: Any, model: Model = GLOVED, *,
     omega = 2 * np.pi * f
     names = model.dof_names
     n = int(n_designs)
-    system = model.assemble({k: v for k, v in values.items() if k in model.symbols})  # checks, and ties
+    system = model.assemble(values)  # checks the values, and that every part is tied
     batch = (n,)
 
     def value(symbol: str) -> np.ndarray:
@@ -181,10 +181,7 @@ def damper_power(values: Mapping[str, Any], f_hz: Any, model: Model = GLOVED, *,
     for link in model.links:
         if GROUND in (link.a, link.b):
             rhs[..., names.index(link.b if link.a == GROUND else link.a), 0] -= impedance(link)
-    w = omega[:, None]
-    rhs[..., 1] = np.broadcast_to(system.k_base, batch + (len(names),))[:, None, :] + 1j * w * np.broadcast_to(
-        system.c_base, batch + (len(names),))[:, None, :] - w**2 * np.broadcast_to(system.m_base, batch + (len(names),))[
-        :, None, :]  # column 1: x
+    rhs[..., 1] = system.base_force(omega)  # column 1: x
     A = np.broadcast_to(system.dynamic_stiffness(omega), batch + f.shape + (len(names),) * 2)
     Z = -1.0 / omega**2  # base displacement per unit base acceleration amplitude
     solved = np.linalg.solve(A, rhs) * Z[:, None, None]  # per unit base acceleration
@@ -381,8 +378,7 @@ def measured_band_spectrum(params: Mapping[str, Any], f_hz: Any, a_rms: Any, ban
         picked.append(int(close[0]))
     a = a[picked]
     if at == "handle":
-        values = params.as_dict() if hasattr(params, "as_dict") else dict(params)
-        a = a / np.abs(harmonic_response(UNGLOVED.assemble(values), centres).dof("z_H"))
+        a = a / np.abs(harmonic_response(UNGLOVED.assemble(params), centres).dof("z_H"))
     if not np.any(a > 0):
         raise AvgloveError("the measured spectrum is 0 in every band of the range")
     return a

@@ -201,10 +201,8 @@ class PeakProblem(Problem):
 
     def _response(self, system: Any, omega: np.ndarray) -> np.ndarray:
         """``|x / z|`` of each design (row) at its own frequencies ``omega`` (N, R), by a dense solve."""
-        w = omega[..., None, None]
-        A = system.K[:, None] - w**2 * system.M[:, None] + 1j * w * system.C[:, None]
-        b = system.k_base[:, None] + 1j * omega[..., None] * system.c_base[:, None] - omega[..., None] ** 2 * system.m_base[:, None]
-        return np.abs(np.linalg.solve(A, b[..., None])[..., 0, 0])
+        x = np.linalg.solve(system.dynamic_stiffness(omega), system.base_force(omega)[..., None])
+        return np.abs(x[..., 0, 0])
 
     def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
         out["F"] = self.peaks(X)[:, None]
