@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ConfigError
+from .errors import AvgloveError, ConfigError
 
-__all__ = ["read_csv_columns"]
+__all__ = ["read_csv_columns", "read_band_spectrum", "SPECTRUM_COLUMNS"]
 
 
 def read_csv_columns(
@@ -84,3 +84,22 @@ def read_csv_columns(
             if not np.isfinite(values[i - 2, j]):
                 raise ConfigError(f"{where} line {i}, column {header[j]}: {cell.strip()!r} is not finite")
     return {name: values[:, j] for j, name in enumerate(header)}
+
+
+SPECTRUM_COLUMNS = ("frequency_hz", "acceleration_rms_m_s2")
+"""The columns of a one-third-octave acceleration spectrum file (band centre in Hz, band rms in m/s^2)."""
+
+
+def read_band_spectrum(path: str | Path, option: str) -> tuple[np.ndarray, np.ndarray]:
+    """The band centres and band rms accelerations of a spectrum CSV (:data:`SPECTRUM_COLUMNS`).
+
+    Raises
+    ------
+    AvgloveError
+        Naming ``option`` and the file, for a file that cannot be read as such, or a negative value.
+    """
+    data = read_csv_columns(path, SPECTRUM_COLUMNS, required=SPECTRUM_COLUMNS, option=option)
+    for column in reversed(SPECTRUM_COLUMNS):  # the acceleration is checked first, as before
+        if any(data[column] < 0):
+            raise AvgloveError(f"{option} {str(path)!r}: {column} must be >= 0 in every row")
+    return data["frequency_hz"], data["acceleration_rms_m_s2"]

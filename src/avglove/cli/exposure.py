@@ -36,7 +36,7 @@ def _hours(value: float | None) -> str:
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from ..io import read_csv_columns
+    from ..io import read_band_spectrum, read_csv_columns
     from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, predict_exposure
     from ..metrics.transmissibility import SITES
 
@@ -44,14 +44,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if args.spectrum is not None:
         if args.fs is not None:
             raise AvgloveError("--fs does not apply with --spectrum, only with --signal")
-        data = read_csv_columns(args.spectrum, ("frequency_hz", "acceleration_rms_m_s2"),
-                                required=("frequency_hz", "acceleration_rms_m_s2"), option="--spectrum")
-        if any(data["acceleration_rms_m_s2"] < 0):
-            raise AvgloveError(f"--spectrum {args.spectrum!r}: acceleration_rms_m_s2 must be >= 0 in every row")
-        if any(data["frequency_hz"] < 0):
-            raise AvgloveError(f"--spectrum {args.spectrum!r}: frequency_hz must be >= 0 in every row")
-        result = predict_exposure(params, spectrum=(data["frequency_hz"], data["acceleration_rms_m_s2"]),
-                                  at=args.at, hours=args.hours)
+        f_hz, a_rms = read_band_spectrum(args.spectrum, "--spectrum")
+        result = predict_exposure(params, spectrum=(f_hz, a_rms), at=args.at, hours=args.hours)
     else:
         data = read_csv_columns(args.signal, ("time_s", "acceleration_m_s2"),
                                 required=("acceleration_m_s2",), option="--signal")

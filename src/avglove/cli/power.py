@@ -92,14 +92,12 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if spectrum is not None:
         values: Any = spectrum
         if args.measured is not None:
-            from ..io import read_csv_columns
+            from ..io import read_band_spectrum
             from ..metrics.power import band_spectrum, measured_band_spectrum
 
-            columns = read_csv_columns(args.measured, ("frequency_hz", "acceleration_rms_m_s2"),
-                                       required=("frequency_hz", "acceleration_rms_m_s2"), option="--measured")
+            f_hz, a_rms = read_band_spectrum(args.measured, "--measured")
             try:
-                base = measured_band_spectrum(params, columns["frequency_hz"], columns["acceleration_rms_m_s2"],
-                                              args.range_name, at=args.at or "handle")
+                base = measured_band_spectrum(params, f_hz, a_rms, args.range_name, at=args.at or "handle")
             except AvgloveError as error:
                 raise AvgloveError(f"--measured {args.measured!r}: {error}") from None
             values = base * band_spectrum(spectrum, args.range_name)
