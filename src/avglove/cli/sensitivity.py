@@ -14,6 +14,7 @@ from ._common import (
     choice,
     folder_name,
     integer,
+    or_default,
     output_folder,
     parameters,
     real,
@@ -22,6 +23,8 @@ from ._common import (
 )
 
 FINISHED = ("sensitivity.json",)
+COLUMNS = ("range", "objective", "variable", "S1", "S1_conf", "ST", "ST_conf")
+"""The columns of the table and of sensitivity.csv."""
 DEFAULTS = {"range_name": "all", "samples": DEFAULT_SAMPLES, "seed": 1, "tolerance": DEFAULT_TOLERANCE,
             "max_samples": MAX_SAMPLES, "cv": 0.2}
 _LIMIT = 2**20
@@ -61,8 +64,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _value(args: argparse.Namespace, name: str) -> Any:
-    value = getattr(args, name)
-    return DEFAULTS[name] if value is None else value
+    return or_default(args, name, DEFAULTS)
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
@@ -95,8 +97,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     names = list(RANGES) if range_name == "all" else [range_name]
     rng = np.random.default_rng(_value(args, "seed"))
     results = {}
+    rounds = int(np.log2(most // samples)) + 1
     for name in names:
-        rounds = int(np.log2(most // samples)) + 1
         bar = Progress(rounds, f"{name:>8s}", "rounds", enabled=False if args.quiet else None)
         try:
             results[name] = glove_sensitivity(
@@ -119,7 +121,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             for j, variable in enumerate(r.names):
                 rows.append([name, output, variable, values["S1"][j], values["S1_conf"][j], values["ST"][j],
                              values["ST_conf"][j]])
-    text = table(["range", "objective", "variable", "S1", "S1_conf", "ST", "ST_conf"], rows)
+    text = table(COLUMNS, rows)
     text += "\n" + "\n".join(f"{name}: N = {r.samples}, " + ("converged" if r.converged else
                              f"not converged (largest ST_conf {r.history[-1][1]:.3f})") for name, r in results.items())
     if args.include_hand:
@@ -127,8 +129,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             f"{name} {output}: glove S1 {g['S1']['glove']:.3f} ST {g['ST']['glove']:.3f}; hand S1 {g['S1']['hand']:.3f}"
             f" ST {g['ST']['hand']:.3f}" for name, r in results.items() for output, g in r.groups.items())
     if out is not None:
-        columns = ["range", "objective", "variable", "S1", "S1_conf", "ST", "ST_conf"]
-        write_csv({c: np.array([row[i] for row in rows]) for i, c in enumerate(columns)}, out / "sensitivity.csv")
+        write_csv({c: np.array([row[i] for row in rows]) for i, c in enumerate(COLUMNS)}, out / "sensitivity.csv")
         save_figure(plot_sobol(results, "Sobol indices of T_pw and T_fw (95% intervals)"), out / "sensitivity.png")
         save_figure(plot_sobol_heatmap(results), out / "sensitivity_heatmap.png")
         atomic_write_text(out / "sensitivity.json", json.dumps(data, indent=2, allow_nan=False) + "\n")

@@ -263,8 +263,6 @@ def _group_indices(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequ
                    groups: Mapping[str, Sequence[str]], outputs: Sequence[str], n: int, scramble_seed: int,
                    bootstrap: int) -> dict[str, dict[str, dict[str, float]]]:
     """First-order (closed) and total indices of groups of variables, from SALib's grouped design."""
-    from SALib.sample import sobol as sobol_sample
-
     names = [v.name for v in variables]
     membership = {name: group for group, members in groups.items() for name in members}
     missing = [name for name in names if name not in membership]
@@ -272,15 +270,10 @@ def _group_indices(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequ
         raise AvgloveError(f"groups leave out {missing}")
     problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names),
                "groups": [membership[name] for name in names]}
-    unit = sobol_sample.sample(problem, n, calc_second_order=False, scramble=True, seed=scramble_seed)
-    X = np.column_stack([v.from_unit(unit[:, j]) for j, v in enumerate(variables)])
-    Y = np.asarray(evaluate(X), dtype=float).reshape(len(X), len(outputs))
-    out = {}
-    for k, output in enumerate(outputs):
-        a = _analyse(problem, Y[:, k], bootstrap, False)
-        labels = list(dict.fromkeys(problem["groups"]))
-        out[output] = {key: {g: float(v) for g, v in zip(labels, a[key])} for key in ("S1", "ST", "S1_conf", "ST_conf")}
-    return out
+    labels = list(dict.fromkeys(problem["groups"]))
+    indices = _round(evaluate, variables, problem, outputs, n, scramble_seed, bootstrap, False)
+    return {output: {key: {g: float(v) for g, v in zip(labels, values[key])} for key in values}
+            for output, values in indices.items()}
 
 
 def glove_sensitivity(
