@@ -64,7 +64,7 @@ def test_what_one_at_a_time_finds_without_influence_has_no_total_index(thesis_sp
     space = DesignSpace.thesis()
     X = np.clip([GEL_GLOVE[n] for n in space.names], space.lower, space.upper)
     change = insensitive_variables(X, space.names, space.lower, space.upper,
-                                   lambda Y: evaluate_designs(Y, space.names, range_name).F, 1e-4)
+                                   lambda Y: evaluate_designs(Y, space.names, range_name).F)
     none = [n for n, v in change.items() if v < 1e-4]  # less than 0.01% across its bounds
     assert none or range_name == "medium", "the one-at-a-time study finds a parameter without influence"
     r = thesis_space[range_name]

@@ -440,7 +440,7 @@ def reproduce(
                                    "its front reaches further" if ours_F < tabulated[objective] else ""))
             X = np.array([[ours[v] for v in result.space.names]])
             change = insensitive_variables(X[0], result.space.names, result.space.lower, result.space.upper,
-                                           GloveProblem(name).evaluate_designs, 1e-3)
+                                           GloveProblem(name).evaluate_designs)
             for variable, value in params.items():
                 free = change[variable] < 1e-3
                 comparison.add(section, f"Table {table_numbers[name]} {set_name} {variable} (avglove front, its "
@@ -676,6 +676,7 @@ def _sensitivity_section(report: Report, quick: bool) -> None:
     """Sobol indices over the design space of Sec. 5.2 beside the one-at-a-time study, compared in words."""
     from .metrics.designs import evaluate_designs
     from .plotting import plot_sobol, plot_sobol_heatmap
+    from .studies.comparison import one_at_a_time_changes
     from .studies.sensitivity import DEFAULT_TOLERANCE, MAX_SAMPLES, glove_sensitivity
 
     most = 2048 if quick else MAX_SAMPLES
@@ -705,11 +706,11 @@ def _sensitivity_section(report: Report, quick: bool) -> None:
     X = np.clip([GEL_GLOVE[n] for n in space.names], space.lower, space.upper)
     rows = []
     for name, r in results.items():
-        at = evaluate_designs(X[None, :], space.names, name).F[0]
-        spans = {n: evaluate_designs(_span(X, space, n), space.names, name).F for n in space.names}
+        changes = one_at_a_time_changes(X, space.names, space.lower, space.upper,
+                                        lambda Y, name=name: evaluate_designs(Y, space.names, name).F)
         for j, output in enumerate(("T_pw", "T_fw")):
             ST = r.indices[output]["ST"]
-            oat = {n: float(np.max(np.abs(F[:, j] / at[j] - 1))) for n, F in spans.items()}
+            oat = {n: float(change[j]) for n, change in changes.items()}
             sobol_set = {n for n, v in zip(r.names, ST) if v >= IMPORTANT_ST}
             oat_set = {n for n, v in oat.items() if v >= IMPORTANT_OAT}
             order = list(space.names)
@@ -722,15 +723,6 @@ def _sensitivity_section(report: Report, quick: bool) -> None:
                  "around the gel glove (its values clipped into the bounds, k_5 = 0 to 1000 N/m). A parameter only "
                  "Sobol calls important matters elsewhere in the design space; one only one-at-a-time calls "
                  "important matters at the gel glove but little across the space.")
-
-
-def _span(X: np.ndarray, space: DesignSpace, name: str, n: int = 25) -> np.ndarray:
-    """Designs ``X`` with variable ``name`` spanning its bounds (log-uniform for stiffness and damping)."""
-    j = space.names.index(name)
-    lo, hi = float(space.lower[j]), float(space.upper[j])
-    Y = np.repeat(np.asarray(X, dtype=float)[None, :], n, axis=0)
-    Y[:, j] = np.linspace(lo, hi, n) if name.startswith("m_") else np.geomspace(lo, hi, n)
-    return Y
 
 
 def _names(names: set[str], order: list[str]) -> str:

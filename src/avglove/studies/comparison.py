@@ -26,7 +26,7 @@ import numpy as np
 
 from ..results import write_csv
 
-__all__ = ["STATUSES", "Comparison", "printed_rounding", "insensitive_variables"]
+__all__ = ["STATUSES", "Comparison", "printed_rounding", "insensitive_variables", "one_at_a_time_changes"]
 
 STATUSES = ("agrees", "thesis rounding", "insensitive", "documented choice", "disagrees")
 COLUMNS = ("section", "quantity", "source", "reference", "avglove", "rel_diff", "tolerance", "status", "note")
@@ -89,14 +89,14 @@ class Comparison:
         return {s: sum(r["status"] == s for r in self.rows) for s in STATUSES}
 
 
-def insensitive_variables(X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray,
-                          evaluate: Any, tolerance: float, n: int = 25) -> dict[str, float]:
-    """For one design ``X``, the largest relative change of the objectives as each variable spans its bounds.
+def one_at_a_time_changes(X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray,
+                          evaluate: Any, n: int = 25) -> dict[str, np.ndarray]:
+    """For one design ``X``, each objective's largest relative change as each variable spans its bounds.
 
-    ``evaluate(Y)`` returns objectives (rows, 2). A variable whose change is
-    below ``tolerance`` does not shape the front there: its value is free.
-    Stiffness and damping are spanned log-uniformly (from 1e-6 of the upper
-    bound where the lower is 0), masses linearly.
+    ``evaluate(Y)`` returns objectives (rows, k); the result holds, per
+    variable, an array of k changes. Stiffness and damping are spanned
+    log-uniformly (from 1e-6 of the upper bound where the lower is 0), masses
+    linearly, ``n`` points each.
     """
     X = np.asarray(X, dtype=float)
     base = evaluate(X[None, :])[0]
@@ -106,6 +106,17 @@ def insensitive_variables(X: np.ndarray, names: Sequence[str], lower: np.ndarray
         grid = np.linspace(lo, hi, n) if name.startswith("m_") else np.geomspace(max(lo, hi * 1e-6), hi, n)
         Y = np.repeat(X[None, :], n, axis=0)
         Y[:, j] = grid
-        F = evaluate(Y)
-        out[name] = float(np.max(np.abs(F / base - 1)))
+        out[name] = np.max(np.abs(evaluate(Y) / base - 1), axis=0)
     return out
+
+
+def insensitive_variables(X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray,
+                          evaluate: Any, n: int = 25) -> dict[str, float]:
+    """For one design ``X``, the largest relative change of the objectives as each variable spans its bounds.
+
+    The largest over the objectives of :func:`one_at_a_time_changes`. A
+    variable whose change is below a tolerance does not shape the front
+    there: its value is free.
+    """
+    return {name: float(np.max(change))
+            for name, change in one_at_a_time_changes(X, names, lower, upper, evaluate, n).items()}
