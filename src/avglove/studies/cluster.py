@@ -49,6 +49,7 @@ __all__ = [
     "plan_chunks",
     "DaskRunner",
     "runner_for",
+    "run_plan",
     "local_cluster",
 ]
 
@@ -186,19 +187,18 @@ class DaskRunner:
 
     def __init__(self, client: Any, workers: Sequence[str] | None = None) -> None:
         self.client = client
-        workers_info = client.scheduler_info()["workers"]
+        info = client.scheduler_info()["workers"]
         if workers is not None:
-            unknown = sorted(set(workers) - set(workers_info))
+            unknown = sorted(set(workers) - set(info))
             if unknown or not workers:
-                raise ValueError(f"workers = {list(workers)!r}: not workers of this client ({sorted(workers_info)})")
-            workers_info = {a: w for a, w in workers_info.items() if a in workers}
-        self._restrict = None if workers is None else sorted(workers_info)
-        self._addresses = sorted(workers_info)
-        workers = workers_info
-        self.workers = len(workers)
-        self.threads_per_worker = sorted({int(w["nthreads"]) for w in workers.values()})
-        self.slots = sum(int(w["nthreads"]) for w in workers.values())
-        self.warm = client.run(_warm_worker, workers=sorted(workers))
+                raise ValueError(f"workers = {list(workers)!r}: not workers of this client ({sorted(info)})")
+            info = {a: w for a, w in info.items() if a in workers}
+        self._addresses = sorted(info)
+        self._restricted = workers is not None
+        self.workers = len(info)
+        self.threads_per_worker = sorted({int(w["nthreads"]) for w in info.values()})
+        self.slots = sum(int(w["nthreads"]) for w in info.values())
+        self.warm = client.run(_warm_worker, workers=self._addresses)
         self.tasks_per_worker: Counter[str] = Counter()
         self.cluster_calls = 0
         self.in_process_calls = 0
@@ -212,7 +212,8 @@ class DaskRunner:
         """``value`` on every worker (scattered once per object; the object is kept alive with its future)."""
         key = id(value)
         if key not in self._shared:
-            future = self.client.scatter(value, broadcast=True, hash=False, workers=self._restrict)
+            future = self.client.scatter(value, broadcast=True, hash=False,
+                                         workers=self._addresses if self._restricted else None)
             self._shared[key] = (value, future)
         return self._shared[key][1]
 
@@ -222,7 +223,8 @@ class DaskRunner:
 
         The tasks go to the workers in turn, as a loose restriction (a task
         whose worker has gone runs on another), so that a call's few tasks
-        spread over the workers.
+        spread over the workers: left to itself the scheduler now and then
+        queued both tasks of a generation on one worker (measured).
         """
         self.last_plan = plan
         if not plan.on_cluster:
@@ -230,12 +232,9 @@ class DaskRunner:
             return [function(shared, *a) for a in args]
         self.cluster_calls += 1
         remote = self.share(shared)
-        # round robin over the workers, a loose restriction: the scheduler alone may queue a call's few tasks on
-        # one worker (measured: both tasks of a generation on one worker now and then); a task whose worker has
-        # gone runs on another
         futures = [self.client.submit(_run_task, function, remote, a, pure=False,
                                       workers=[self._addresses[i % len(self._addresses)]],
-                                      allow_other_workers=self._restrict is None)
+                                      allow_other_workers=not self._restricted)
                    for i, a in enumerate(args)]
         done = self.client.gather(futures)
         self.tasks_per_worker.update(address for address, _ in done)
@@ -264,6 +263,14 @@ class DaskRunner:
                 "last_plan": None if plan is None else {"rows": plan.rows, "bands": plan.bands, "tasks": plan.tasks,
                                                         "on_cluster": plan.on_cluster, "reason": plan.reason},
                 "min_task_row_bands": MIN_TASK_ROW_BANDS}
+
+
+def run_plan(runner: DaskRunner | None, plan: ChunkPlan, function: Callable[..., Any], shared: Any,
+             args: Sequence[tuple[Any, ...]]) -> list[Any]:
+    """``function(shared, *a)`` for each ``a``: by ``runner`` (:meth:`DaskRunner.map`), or here without one."""
+    if runner is None:
+        return [function(shared, *a) for a in args]
+    return runner.map(plan, function, shared, args)
 
 
 def runner_for(client: Any) -> DaskRunner | None:

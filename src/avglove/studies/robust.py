@@ -36,7 +36,7 @@ from ..io import read_csv_columns
 from ..metrics.designs import evaluate_designs
 from ..metrics.screening import LIMITS
 from ..metrics.weighting import RANGES
-from .cluster import KERNEL_ROWS, plan_chunks, runner_for
+from .cluster import KERNEL_ROWS, plan_chunks, run_plan, runner_for
 from .optimization import DesignSpace, GloveProblem
 
 __all__ = [
@@ -216,11 +216,7 @@ def evaluate_rows(
         runner.plan(total, n_bands, chunk_rows)
     base_values = {k: float(v) for k, v in base.as_dict().items()}
     args = [(X, tuple(names), (int(bands[0]), int(bands[1])), base_values, a, b) for a, b in plan.bounds]
-    if runner is None:
-        parts = [_rows(subjects, *a) for a in args]
-    else:
-        parts = runner.map(plan, _rows, subjects, args)
-    return np.concatenate(parts).reshape(X.shape[0], subjects.n, 2)
+    return np.concatenate(run_plan(runner, plan, _rows, subjects, args)).reshape(X.shape[0], subjects.n, 2)
 
 
 def _design_statistics(subjects: Subjects, X: np.ndarray, names: tuple[str, ...], bands: tuple[int, int],
@@ -264,11 +260,7 @@ def evaluate_statistic(
     base_values = {k: float(v) for k, v in base.as_dict().items()}
     args = [(X, tuple(names), (int(bands[0]), int(bands[1])), base_values, statistic_name, a, b)
             for a, b in per_design.bounds]
-    if runner is None:
-        parts = [_design_statistics(subjects, *a) for a in args]
-    else:
-        parts = runner.map(per_design, _design_statistics, subjects, args)
-    return np.concatenate(parts)
+    return np.concatenate(run_plan(runner, per_design, _design_statistics, subjects, args))
 
 
 def statistic(values: np.ndarray, name: str, axis: int = 1) -> np.ndarray:
