@@ -254,10 +254,7 @@ def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, cl
 
 
 def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
-    import hashlib
     import json
-
-    import numpy as np
 
     from .. import __version__
     from ..metrics.weighting import RANGES
@@ -274,7 +271,7 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
         bar = Progress(settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None)
         folder = out / name
         fingerprint = {"range": name, "statistic": args.statistic, "settings": settings.as_dict(),
-                       "subjects_sha256": hashlib.sha256(np.ascontiguousarray(subjects.values).tobytes()).hexdigest(),
+                       "subjects_sha256": subjects.sha256,
                        "avglove_version": __version__}
         if args.resume:
             remove_partial_writes(folder)

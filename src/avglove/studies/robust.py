@@ -64,6 +64,13 @@ class Subjects:
     def n(self) -> int:
         return self.values.shape[0]
 
+    @property
+    def sha256(self) -> str:
+        """The SHA-256 of the values: what a checkpoint or a finished run checks it was made with."""
+        import hashlib
+
+        return hashlib.sha256(np.ascontiguousarray(self.values).tobytes()).hexdigest()
+
 
 def lognormal_subjects(
     n: int,
@@ -353,11 +360,8 @@ class RobustProblem(GloveProblem):
         self._client: Any = None
 
     def fingerprint(self) -> dict[str, Any]:
-        import hashlib
-
-        digest = hashlib.sha256(np.ascontiguousarray(self.subjects.values).tobytes()).hexdigest()
         return {**super().fingerprint(), "statistic": self.statistic_name, "subjects": self.subjects.n,
-                "subjects_sha256": digest}
+                "subjects_sha256": self.subjects.sha256}
 
     def attach(self, client: Any) -> RobustProblem:
         """Evaluate on ``client`` (a Dask client or :class:`~avglove.studies.cluster.DaskRunner`; None: in process)."""
