@@ -372,26 +372,40 @@ def plot_curves(panels: list[dict[str, Any]], title: str = "") -> Any:
     return fig
 
 
-def plot_absorber(curves: dict[str, Any], branches: dict[float, Any] | None = None, title: str = "") -> Any:
+def plot_absorber(curves: dict[str, Any], responses: dict[float, Any] | None = None, title: str = "") -> Any:
     """Relative palm and finger transmissibility with and without an absorber and, for a nonlinear
-    absorber, the harmonic-balance amplitude of the palm against frequency at each excitation level."""
+    absorber, the balanced absorber amplitude against frequency at each excitation level.
+
+    ``responses`` maps each base amplitude ``Z_0`` (m) to a
+    :class:`~avglove.solvers.nonlinear.BalancedResponse` (or an
+    :class:`~avglove.solvers.nonlinear.HBBranch`): stable points solid,
+    unstable ones dashed, folds marked.
+    """
     import matplotlib.pyplot as plt
 
-    n = 3 if branches else 2
+    n = 3 if responses else 2
     fig, axes = plt.subplots(1, n, figsize=(5 * n, 4), constrained_layout=True)
     for panel, site, letter in zip(axes, ("palm", "finger"), "ab"):
         for label, result in curves.items():
             panel.semilogx(result.frequency_hz, result.site(site).relative, label=label)
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
         _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)", f"({letter}) {site}")
-    if branches:
+    if responses:
         panel = axes[2]
-        for level, branch in branches.items():
-            panel.plot(branch.frequency_hz, branch.amplitude("z_a") / level, label=f"Z_0 = {level:g} m")
-            if len(branch.folds):
-                panel.plot(branch.frequency_hz[branch.folds], branch.amplitude("z_a")[branch.folds] / level, "kx")
+        for k, (level, response) in enumerate(responses.items()):
+            colour = f"C{k}"
+            for j, branch in enumerate(getattr(response, "branches", (response,))):
+                f, a = branch.frequency_hz, branch.amplitude("z_a") / level
+                stable = branch.stable if branch.stable is not None else np.ones(f.size, dtype=bool)
+                panel.plot(f, np.where(stable, a, np.nan), color=colour,
+                           label=f"Z_0 = {level:g} m" if j == 0 else None)
+                # an unstable run is drawn with its stable neighbours, so that the curve stays joined
+                joined = ~stable | np.r_[False, ~stable[:-1]] | np.r_[~stable[1:], False]
+                panel.plot(f, np.where(joined, a, np.nan), color=colour, ls="--", lw=1.0)
+                if len(branch.folds):
+                    panel.plot(f[branch.folds], a[branch.folds], "kx")
         _finish(panel, "frequency f (Hz)", "absorber amplitude |z_a| / Z_0 (-)",
-                "(c) nonlinear absorber, harmonic balance (x: folds)")
+                "(c) nonlinear absorber (dashed: unstable; x: folds)")
     fig.suptitle(title or "Vibration absorber on the steering wheel")
     return fig
 

@@ -1,19 +1,38 @@
-"""Harmonic balance with arclength continuation for models with cubic springs, and its time-domain check.
+"""Multi-harmonic balance with arclength continuation for models with cubic springs, its stability and its
+time-domain check.
 
-For base motion ``z = Z_0 cos(omega t)`` each DOF is sought as
-``x = Re(X e^{i omega t})`` (the fundamental only). A cubic spring
-``k_nl u^3`` on the relative motion ``u = Re(U e^{i omega t})`` of its two
-ends contributes its fundamental, ``(3/4) k_nl |U|^2 U``, so the balance is
+For base motion ``z = Z_0 cos(omega t)`` each DOF is sought as the Fourier
+series ``x = Re sum_h X_h e^{i h omega t}`` over the odd harmonics
+``h = 1, 3, .., H`` (cubic springs, harmonic forcing and no static load keep
+the even ones at zero). The balance of harmonic ``h`` is
 
-``(K - omega^2 M + i omega C) X + G(X) = Z_0 (k_b + i omega c_b - omega^2 m_b)``.
+``(K - (h omega)^2 M + i h omega C) X_h + G_h(X) = delta_h1 Z_0 (k_b + i omega c_b - omega^2 m_b)``,
 
-:func:`continue_branch` follows its solutions ``(X, omega)`` with
-pseudo-arclength continuation (tangent predictor, Newton corrector on the
-augmented system with the analytic Jacobian, adaptive step), so the branch
-is followed through folds, where the amplitude has several values at one
-frequency. :func:`time_steady_state` integrates the full nonlinear equations
-with :func:`scipy.integrate.solve_ivp` from a harmonic-balance state and
-returns the fundamental amplitude of the settled response, the check.
+where ``G_h`` is harmonic ``h`` of the springs' force ``k_nl u(t)^3`` on the
+relative motion ``u`` of their ends. ``G`` and its Jacobian come from the
+alternating frequency-time scheme: ``u`` is sampled at ``N`` points of a period
+(``N`` a power of two above ``4 H``, so that the harmonics up to ``3 H`` of the
+cube do not alias onto ``1 .. H``), cubed, and projected back; the Jacobian is
+the same projection of ``3 k_nl u^2``, exact and analytic. With ``H = 1`` it is
+the classical ``(3/4) k_nl |U|^2 U``.
+
+- :func:`continue_branch` follows ``(X, omega)`` with pseudo-arclength
+  continuation (tangent predictor, Newton corrector on the augmented system,
+  adaptive step) until the branch leaves the frequency range, so it is
+  followed through folds, where the amplitude has several values at one
+  frequency.
+- :func:`balance_response` covers a whole range: it chooses ``H`` by a
+  convergence check unless given, follows the branch up from the bottom of
+  the range and down from its top, keeps both where they are different
+  solutions (a fold outside the range), and marks each point stable or not.
+- :func:`floquet_multipliers`: stability of a balanced solution from the
+  monodromy matrix of the equations linearised about it (a product of matrix
+  exponentials over the period); stable when every multiplier lies inside the
+  unit circle.
+- :func:`periodic_steady_state` integrates the full nonlinear equations
+  (:func:`scipy.integrate.solve_ivp`, DOP853) from a balanced state and
+  returns the harmonics of the settled response, measured over two
+  consecutive windows so that a response still drifting is seen.
 """
 
 from __future__ import annotations
@@ -24,101 +43,158 @@ from typing import Any
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.linalg import expm
 
 from ..core.model import BASE, Model
 from ..errors import AvgloveError
 from ..results import TabularResult
 
-__all__ = ["HBBranch", "continue_branch", "time_steady_state", "hb_residual"]
+__all__ = [
+    "HBBranch",
+    "BalancedResponse",
+    "PeriodicState",
+    "continue_branch",
+    "balance_response",
+    "floquet_multipliers",
+    "periodic_steady_state",
+    "time_steady_state",
+    "hb_residual",
+    "MAX_HARMONIC",
+]
+
+MAX_HARMONIC = 25
+"""The highest harmonic the balance takes (odd)."""
+
+_FLOQUET_STEPS = 64
+_PEAK_SAMPLES = 256
 
 
-@dataclass(frozen=True)
-class _Cubic:
-    i: int
-    j: int | None  # None: ground
-    to_base: bool
-    k: float
-
-
-def _cubics(model: Model, values: Mapping[str, Any]) -> list[_Cubic]:
-    names = model.dof_names
-    out = []
-    for link in model.nonlinear_links:
-        k = float(sum(float(values[s]) for s in link.k_nl))
-        ends = [e for e in (link.a, link.b)]
-        dofs = [names.index(e) for e in ends if e in names]
-        other = [e for e in ends if e not in names]
-        if len(dofs) == 2:
-            out.append(_Cubic(dofs[0], dofs[1], False, k))
-        else:
-            out.append(_Cubic(dofs[0], None, other[0] == BASE, k))
-    return out
+def _check_harmonics(harmonics: int) -> int:
+    if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) \
+            or not 1 <= harmonics <= MAX_HARMONIC or harmonics % 2 == 0:
+        raise AvgloveError(f"harmonics = {harmonics!r} is not allowed: need an odd integer from 1 to {MAX_HARMONIC}")
+    return int(harmonics)
 
 
 class _Balance:
-    """Residual and Jacobian of the harmonic balance in real unknowns ``[Re X, Im X]``."""
+    """Residual and Jacobian of the harmonic balance in real unknowns ``[Re X_h, Im X_h]`` (h = 1, 3, .., H)."""
 
-    def __init__(self, model: Model, values: Mapping[str, Any], Z_0: float) -> None:
+    def __init__(self, model: Model, values: Mapping[str, Any], Z_0: float, harmonics: int = 1) -> None:
         used = set(model.symbols) | {s for link in model.nonlinear_links for s in link.k_nl}
         if any(np.ndim(values[s]) for s in used):
             raise AvgloveError("harmonic balance needs one design (scalar parameter values)")
+        self.model = model
+        self.values = values
         self.system = model.assemble(values)
-        self.cubics = _cubics(model, values)
         self.n = model.n_dof
         self.Z_0 = float(Z_0)
+        self.H = _check_harmonics(harmonics)
+        self.h = np.arange(1, self.H + 1, 2)
+        names = model.dof_names
+        links = model.nonlinear_links
+        self.B = np.zeros((len(links), self.n))  # incidence: u_c = B_c x - base_c z
+        self.base = np.zeros(len(links))
+        self.k = np.zeros(len(links))
+        for c, link in enumerate(links):
+            self.k[c] = float(sum(float(values[s]) for s in link.k_nl))
+            for end, sign in ((link.a, 1.0), (link.b, -1.0)):
+                if end in names:
+                    self.B[c, names.index(end)] = sign
+                elif end == BASE:
+                    self.base[c] = sign
+        samples = 8
+        while samples <= 4 * self.H:
+            samples *= 2
+        theta = 2 * np.pi * np.arange(samples) / samples
+        ht = np.outer(theta, self.h)
+        self.Gamma = np.hstack([np.cos(ht), -np.sin(ht)])  # (N, 2 nh): u(theta) = Gamma @ [Re U; Im U]
+        self.P = 2.0 / samples * self.Gamma.T  # the projection back onto the harmonics
 
-    def linear(self, w: float) -> tuple[np.ndarray, np.ndarray]:
+    @property
+    def size(self) -> int:
+        return 2 * self.h.size * self.n
+
+    def harmonics_of(self, y: np.ndarray) -> np.ndarray:
+        """The complex amplitudes ``(nh, n)`` of a real unknown vector (or ``(..., nh, n)`` of ``(..., size)``)."""
+        Y = np.asarray(y).reshape(np.shape(y)[:-1] + (2, self.h.size, self.n))
+        return Y[..., 0, :, :] + 1j * Y[..., 1, :, :]
+
+    def unknowns(self, X_h: np.ndarray) -> np.ndarray:
+        """The real unknown vector of complex amplitudes ``(nh', n)``, padded or cut to this balance's harmonics."""
+        X = np.zeros((self.h.size, self.n), dtype=complex)
+        m = min(self.h.size, X_h.shape[0])
+        X[:m] = X_h[:m]
+        return np.concatenate([X.real.ravel(), X.imag.ravel()])
+
+    def forcing(self, w: float) -> np.ndarray:
         s = self.system
-        D = s.K - w**2 * s.M + 1j * w * s.C
-        F = self.Z_0 * (s.k_base + 1j * w * s.c_base - w**2 * s.m_base)
-        return D, F
+        return self.Z_0 * (s.k_base + 1j * w * s.c_base - w**2 * s.m_base)
+
+    def _dynamic(self, w: float) -> np.ndarray:
+        s = self.system
+        hw = (self.h * w)[:, None, None]
+        return s.K[None] - hw**2 * s.M[None] + 1j * hw * s.C[None]
+
+    def relative(self, X: np.ndarray) -> np.ndarray:
+        """Harmonics ``(..., nh, n_cubic)`` of each cubic spring's relative motion."""
+        U = X @ self.B.T
+        U[..., 0, :] -= self.Z_0 * self.base
+        return U
+
+    def _spring_samples(self, X: np.ndarray) -> np.ndarray:
+        U = self.relative(X)
+        return self.Gamma @ np.concatenate([U.real, U.imag])  # (N, n_cubic)
 
     def residual(self, y: np.ndarray, w: float) -> np.ndarray:
-        n = self.n
-        X = y[:n] + 1j * y[n:]
-        D, F = self.linear(w)
-        R = D @ X - F
-        for c in self.cubics:
-            U = X[c.i] - (X[c.j] if c.j is not None else (self.Z_0 if c.to_base else 0.0))
-            f = 0.75 * c.k * abs(U) ** 2 * U
-            R[c.i] += f
-            if c.j is not None:
-                R[c.j] -= f
-        return np.concatenate([R.real, R.imag])
+        X = self.harmonics_of(y)
+        R = np.einsum("hij,hj->hi", self._dynamic(w), X)
+        R[0] -= self.forcing(w)
+        if self.k.size:
+            u = self._spring_samples(X)
+            Fs = self.P @ (self.k * u**3)
+            nh = self.h.size
+            R += (Fs[:nh] + 1j * Fs[nh:]) @ self.B
+        return np.concatenate([R.real.ravel(), R.imag.ravel()])
 
     def jacobian(self, y: np.ndarray, w: float) -> tuple[np.ndarray, np.ndarray]:
-        """``dR/dy`` (2n, 2n) and ``dR/domega`` (2n,)."""
-        n = self.n
-        D, _ = self.linear(w)
-        J = np.block([[D.real, -D.imag], [D.imag, D.real]])
-        X = y[:n] + 1j * y[n:]
-        for c in self.cubics:
-            U = X[c.i] - (X[c.j] if c.j is not None else (self.Z_0 if c.to_base else 0.0))
-            a, b = U.real, U.imag
-            q = 0.75 * c.k
-            dfa = q * np.array([3 * a * a + b * b, 2 * a * b])  # d(Re f, Im f)/da
-            dfb = q * np.array([2 * a * b, a * a + 3 * b * b])  # d(Re f, Im f)/db
-            for row, sign_r in ((c.i, 1.0), (c.j, -1.0)):
-                if row is None:
-                    continue
-                for col, sign_c in ((c.i, 1.0), (c.j, -1.0)):
-                    if col is None:
-                        continue
-                    s = sign_r * sign_c
-                    J[row, col] += s * dfa[0]
-                    J[row, col + n] += s * dfb[0]
-                    J[row + n, col] += s * dfa[1]
-                    J[row + n, col + n] += s * dfb[1]
-        h = 1e-7 * max(1.0, w)
-        dw = (self.residual(y, w + h) - self.residual(y, w - h)) / (2 * h)
-        return J, dw
+        """``dR/dy`` (size, size) and ``dR/domega`` (size,), both analytic."""
+        nh, n = self.h.size, self.n
+        D = self._dynamic(w)
+        J = np.zeros((2, nh, n, 2, nh, n))
+        a = np.arange(nh)
+        J[0, a, :, 0, a, :] = D.real
+        J[0, a, :, 1, a, :] = -D.imag
+        J[1, a, :, 0, a, :] = D.imag
+        J[1, a, :, 1, a, :] = D.real
+        J = J.reshape(2 * nh * n, 2 * nh * n)
+        X = self.harmonics_of(y)
+        if self.k.size:
+            u = self._spring_samples(X)
+            Jc = np.einsum("qs,sc,sr->cqr", self.P, 3 * self.k * u**2, self.Gamma)
+            J += np.einsum("cqr,ci,cj->qirj", Jc, self.B, self.B).reshape(J.shape)
+        s = self.system
+        h = self.h[:, None, None]
+        dD = -2 * h**2 * w * s.M[None] + 1j * h * s.C[None]
+        dR = np.einsum("hij,hj->hi", dD, X)
+        dR[0] -= self.Z_0 * (1j * s.c_base - 2 * w * s.m_base)
+        return J, np.concatenate([dR.real.ravel(), dR.imag.ravel()])
+
+    def converged(self, y: np.ndarray, w: float, step: float, tol: float) -> bool:
+        force = np.linalg.norm(self.forcing(w)) + 1e-300
+        return bool(np.linalg.norm(self.residual(y, w)) < 1e-10 * force or step < tol * max(1e-300, np.linalg.norm(y)))
 
 
 def hb_residual(model: Model, values: Mapping[str, Any], X: np.ndarray, omega_rad_s: float, Z_0: float) -> np.ndarray:
-    """The complex harmonic-balance residual of a solution ``X`` (for checks)."""
-    balance = _Balance(model, values, Z_0)
-    r = balance.residual(np.concatenate([X.real, X.imag]), omega_rad_s)
-    return r[: model.n_dof] + 1j * r[model.n_dof:]
+    """The complex harmonic-balance residual of a solution (for checks).
+
+    ``X`` is the fundamental ``(n,)`` or the odd harmonics ``(nh, n)``
+    (``h = 1, 3, ..``); the residual has the same shape.
+    """
+    X = np.asarray(X, dtype=complex)
+    harmonics = 2 * X.shape[0] - 1 if X.ndim == 2 else 1
+    balance = _Balance(model, values, Z_0, harmonics)
+    r = balance.harmonics_of(balance.residual(balance.unknowns(np.atleast_2d(X)), omega_rad_s))
+    return r if X.ndim == 2 else r[0]
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,6 +212,15 @@ class HBBranch(TabularResult):
         Base amplitude (m).
     folds : ndarray of int
         Indices where the branch turns back in frequency.
+    harmonics : ndarray of int, shape (nh,)
+        The harmonics balanced, ``1, 3, .., H``.
+    X_h : ndarray, complex, shape (P, nh, n)
+        Every harmonic's complex amplitude (m); ``X_h[:, 0]`` is ``X``.
+    multiplier : ndarray, shape (P,) or None
+        The largest Floquet multiplier magnitude of each point (None when not
+        computed); a point is stable when it is below 1.
+    exit : {"top", "bottom"}
+        Which end of the frequency range the branch left by.
     """
 
     model: Model
@@ -143,18 +228,40 @@ class HBBranch(TabularResult):
     X: np.ndarray
     Z_0: float
     folds: np.ndarray
+    harmonics: np.ndarray
+    X_h: np.ndarray
+    multiplier: np.ndarray | None = None
+    exit: str = "top"
 
     @property
     def frequency_hz(self) -> np.ndarray:
         return self.omega_rad_s / (2 * np.pi)
 
+    @property
+    def stable(self) -> np.ndarray | None:
+        """Whether each point is stable (every Floquet multiplier inside the unit circle), or None."""
+        return None if self.multiplier is None else self.multiplier < 1.0
+
     def amplitude(self, dof: str) -> np.ndarray:
-        """``|X|`` of one DOF or output along the branch (m)."""
+        """``|X_1|`` of one DOF or output along the branch (m): the fundamental."""
         return np.abs(self.X[:, self.model.index(dof)])
+
+    def waveform(self, dof: str, samples: int = _PEAK_SAMPLES) -> np.ndarray:
+        """One period of the DOF's motion ``(P, samples)`` (m), at ``omega t = 2 pi k / samples``."""
+        theta = 2 * np.pi * np.arange(samples) / samples
+        return np.real(self.X_h[:, :, self.model.index(dof)] @ np.exp(1j * np.outer(self.harmonics, theta)))
+
+    def peak(self, dof: str) -> np.ndarray:
+        """The largest ``|x(t)|`` of one DOF over the period (m), every harmonic included."""
+        return np.max(np.abs(self.waveform(dof)), axis=1)
 
     def columns(self) -> dict[str, np.ndarray]:
         out = {"frequency_hz": self.frequency_hz}
         out.update({f"{d}_amplitude": np.abs(self.X[:, i]) for i, d in enumerate(self.model.dof_names)})
+        out.update({f"{d}_peak": self.peak(d) for d in self.model.dof_names})
+        if self.multiplier is not None:
+            out["floquet_multiplier"] = self.multiplier
+            out["stable"] = self.stable.astype(int)
         return out
 
 
@@ -163,20 +270,117 @@ def _newton(balance: _Balance, y: np.ndarray, w: float, tangent: np.ndarray | No
     for it in range(1, max_iter + 1):
         R = balance.residual(y, w)
         J, dw = balance.jacobian(y, w)
-        if tangent is None:
-            delta = np.linalg.solve(J, -R)
-            y = y + delta
-            step = np.linalg.norm(delta)
-        else:
-            A = np.vstack([np.column_stack([J, dw]), tangent])
-            rhs = -np.concatenate([R, [tangent @ (np.concatenate([y, [w]]) - anchor)]])
-            delta = np.linalg.solve(A, rhs)
-            y, w = y + delta[:-1], w + delta[-1]
-            step = np.linalg.norm(delta)
-        force = np.linalg.norm(balance.linear(w)[1]) + 1e-300
-        if np.linalg.norm(balance.residual(y, w)) < 1e-10 * force or step < tol * max(1e-300, np.linalg.norm(y)):
+        try:
+            if tangent is None:
+                delta = np.linalg.solve(J, -R)
+                y = y + delta
+            else:
+                A = np.vstack([np.column_stack([J, dw]), tangent])
+                rhs = -np.concatenate([R, [tangent @ (np.concatenate([y, [w]]) - anchor)]])
+                delta = np.linalg.solve(A, rhs)
+                y, w = y + delta[:-1], w + delta[-1]
+        except np.linalg.LinAlgError:
+            return y, w, it, False
+        if not np.all(np.isfinite(delta)):
+            return y, w, it, False
+        if balance.converged(y, w, float(np.linalg.norm(delta)), tol):
             return y, w, it, True
     return y, w, max_iter, False
+
+
+def _start(balance: _Balance, w: float, guess: np.ndarray | None, tol: float) -> np.ndarray:
+    """The solution at ``w``: Newton from ``guess`` (default the linear solution) or, where that fails, from the
+    linear solution at a small fraction of ``Z_0``, carried up to ``Z_0`` in steps (continuation in the level)."""
+    s = balance.system
+
+    def linear(scale: float) -> np.ndarray:
+        X1 = np.linalg.solve(s.K - w**2 * s.M + 1j * w * s.C, balance.forcing(w)) * scale
+        return balance.unknowns(X1[None])
+
+    y, _, _, ok = _newton(balance, linear(1.0) if guess is None else guess, w, None, None, tol, 50)
+    if ok:
+        return y
+    Z_0 = balance.Z_0
+    fractions = np.geomspace(1e-4, 1.0, 41)
+    try:
+        balance.Z_0 = Z_0 * fractions[0]
+        y = linear(fractions[0])
+        for previous, fraction in zip(fractions, fractions[1:]):
+            balance.Z_0 = Z_0 * fraction
+            y, _, _, ok = _newton(balance, y * (fraction / previous), w, None, None, tol, 50)
+            if not ok:
+                raise AvgloveError(f"harmonic balance did not converge at {w / (2 * np.pi):.6g} Hz: carried from a "
+                                   f"small level up to Z0 = {Z_0:g} m it stopped at {Z_0 * fraction:.3g} m (a fold "
+                                   "in the level, or too strong a nonlinearity): start the range elsewhere or lower "
+                                   "the level")
+    finally:
+        balance.Z_0 = Z_0
+    return y
+
+
+def _branch(balance: _Balance, w_from: float, w_to: float, *, start: np.ndarray | None = None, step: float = 0.01,
+            max_step: float = 0.03, max_points: int = 5000, tol: float = 1e-10) -> tuple[np.ndarray, np.ndarray, str]:
+    """Follow the branch from ``w_from`` toward ``w_to`` until it leaves ``[min, max]`` of the two."""
+    lo, hi = min(w_from, w_to), max(w_from, w_to)
+    sense = 1.0 if w_to > w_from else -1.0
+    y = _start(balance, w_from, start, tol)
+    w = w_from
+    y_scale = max(np.max(np.abs(y)), 1e-12)
+    S = np.concatenate([np.full(y.size, y_scale), [hi - lo]])
+    points_y, points_w = [y], [w]
+    tangent_prev = None
+    h = step
+    while True:
+        J, dw = balance.jacobian(y, w)
+        _, _, vt = np.linalg.svd(np.column_stack([J, dw]) * S)
+        t = vt[-1] * S
+        t = t / np.linalg.norm(t / S)
+        if (tangent_prev is None and sense * t[-1] < 0) or \
+                (tangent_prev is not None and (t / S) @ (tangent_prev / S) < 0):
+            t = -t
+        while True:
+            anchor = np.concatenate([y, [w]]) + h * t
+            yn, wn, iterations, ok = _newton(balance, anchor[:-1], anchor[-1], t / S**2, anchor, tol, 12)
+            if ok:
+                break
+            h /= 2
+            if h < 1e-8:
+                raise AvgloveError(f"continuation stalled near {w / (2 * np.pi):.6g} Hz")
+        if not lo <= wn <= hi:
+            edge = hi if wn > hi else lo
+            # end exactly on the edge where the fixed-frequency solve converges there
+            frac = (edge - w) / (wn - w)
+            ye, _, _, ok = _newton(balance, y + frac * (yn - y), edge, None, None, tol, 20)
+            points_y.append(ye if ok else yn)
+            points_w.append(edge if ok else wn)
+            return np.array(points_y), np.array(points_w), "top" if wn > hi else "bottom"
+        y, w = yn, wn
+        points_y.append(y)
+        points_w.append(w)
+        if len(points_w) >= max_points:
+            raise AvgloveError(f"continuation used its {max_points} points and stopped at {w / (2 * np.pi):.6g} Hz "
+                               f"before leaving the range: narrow the frequency range")
+        tangent_prev = t
+        h = min(h * (1.5 if iterations <= 3 else 1.0 if iterations <= 6 else 0.5), max_step)
+
+
+def _folds(W: np.ndarray) -> np.ndarray:
+    dW = np.diff(W)
+    return np.flatnonzero(np.sign(dW[:-1]) * np.sign(dW[1:]) < 0) + 1
+
+
+def _as_branch(balance: _Balance, Y: np.ndarray, W: np.ndarray, exit: str, stability: bool) -> HBBranch:
+    X_h = balance.harmonics_of(Y)
+    multiplier = np.max(np.abs(floquet_multipliers(balance.model, balance.values, X_h, W, balance.Z_0)), axis=1) \
+        if stability else None
+    return HBBranch(model=balance.model, omega_rad_s=W, X=X_h[:, 0], Z_0=balance.Z_0, folds=_folds(W),
+                    harmonics=balance.h.copy(), X_h=X_h, multiplier=multiplier, exit=exit)
+
+
+def _check_range(f_start_hz: float, f_stop_hz: float) -> None:
+    if not (np.isfinite(f_start_hz) and np.isfinite(f_stop_hz) and f_start_hz > 0 and f_stop_hz > 0
+            and f_start_hz != f_stop_hz):
+        raise AvgloveError(f"frequencies ({f_start_hz!r}, {f_stop_hz!r}) Hz: need two different positive values")
 
 
 def continue_branch(
@@ -186,12 +390,19 @@ def continue_branch(
     f_stop_hz: float,
     Z_0: float = 1.0,
     *,
+    harmonics: int = 1,
+    stability: bool = False,
     step: float = 0.01,
     max_step: float = 0.03,
     max_points: int = 5000,
     tol: float = 1e-10,
 ) -> HBBranch:
-    """Follow the harmonic-balance branch from ``f_start_hz`` to ``f_stop_hz`` (pseudo-arclength).
+    """Follow the harmonic-balance branch from ``f_start_hz`` toward ``f_stop_hz`` (pseudo-arclength).
+
+    The branch starts from the linear solution at ``f_start_hz`` and is
+    followed, through any folds, until it leaves the range between the two
+    frequencies, by either end (``HBBranch.exit``); the last point lies on
+    that end.
 
     Parameters
     ----------
@@ -200,9 +411,14 @@ def continue_branch(
     values : mapping
         Scalar parameter values, including ``k_nl``.
     f_start_hz, f_stop_hz : float
-        Frequency range (Hz); the branch starts at the lower end.
+        Where the branch starts and the other end of the range (Hz); the
+        branch sweeps down when ``f_stop_hz < f_start_hz``.
     Z_0 : float
         Base displacement amplitude (m).
+    harmonics : int, default 1
+        The highest harmonic ``H`` (odd); ``1`` is the single-harmonic balance.
+    stability : bool, default False
+        Compute each point's Floquet multipliers (:func:`floquet_multipliers`).
     step, max_step : float
         Initial and largest arclength step, relative to the scaled unknowns
         (amplitudes by their starting size, frequency by the range).
@@ -216,64 +432,379 @@ def continue_branch(
     Raises
     ------
     AvgloveError
-        If the start does not converge, the continuation stalls, turns back
-        below half the start frequency, or uses ``max_points`` before ``f_stop_hz``.
+        If the start does not converge, the continuation stalls, or uses
+        ``max_points`` before it leaves the range.
+
+    Examples
+    --------
+    A base-excited Duffing oscillator (10 Hz, 2% damping) bends to higher
+    frequency and folds twice:
+
+    >>> import numpy as np
+    >>> from avglove.core.model import BASE, CubicSpring, Dof, Model, SpringDamper
+    >>> duffing = Model("duffing", [Dof("x", "m")],
+    ...                 [SpringDamper(BASE, "x", k="k", c="c"), CubicSpring("x", BASE, k_nl="knl")])
+    >>> w = 2 * np.pi * 10
+    >>> values = {"m": 1.0, "k": w**2, "c": 2 * 0.02 * w, "knl": 2.5e4}
+    >>> branch = continue_branch(duffing, values, 5.0, 30.0, Z_0=0.01, harmonics=3)
+    >>> len(branch.folds), branch.exit
+    (2, 'top')
     """
-    if not (0 < f_start_hz < f_stop_hz):
-        raise AvgloveError(f"frequencies ({f_start_hz!r}, {f_stop_hz!r}) Hz: need 0 < start < stop")
-    balance = _Balance(model, values, Z_0)
-    w0, w1 = 2 * np.pi * f_start_hz, 2 * np.pi * f_stop_hz
-    D, F = balance.linear(w0)
-    X = np.linalg.solve(D, F)
-    y, w, _, ok = _newton(balance, np.concatenate([X.real, X.imag]), w0, None, None, tol, 50)
-    if not ok:
-        raise AvgloveError(f"harmonic balance did not converge at the start frequency {f_start_hz!r} Hz")
-    # scale unknowns so that amplitude and frequency steps are comparable
-    y_scale = max(np.max(np.abs(y)), 1e-12)
-    w_scale = w1 - w0
-    points_y, points_w = [y], [w]
-    tangent_prev = None
-    h = step
-    while len(points_w) < max_points and w < w1:
-        J, dw = balance.jacobian(y, w)
-        A = np.column_stack([J / 1.0, dw])
-        # tangent: null vector of [J, dw] in scaled variables
-        S = np.concatenate([np.full(y.size, y_scale), [w_scale]])
-        _, _, vt = np.linalg.svd(A * S)
-        t = vt[-1] * S
-        t = t / np.linalg.norm(t / S)
-        if tangent_prev is None:
-            if t[-1] < 0:
-                t = -t
-        elif (t / S) @ (tangent_prev / S) < 0:
-            t = -t
+    _check_range(f_start_hz, f_stop_hz)
+    balance = _Balance(model, values, Z_0, harmonics)
+    Y, W, exit = _branch(balance, 2 * np.pi * f_start_hz, 2 * np.pi * f_stop_hz, step=step, max_step=max_step,
+                         max_points=max_points, tol=tol)
+    return _as_branch(balance, Y, W, exit, stability)
+
+
+def floquet_multipliers(model: Model, values: Mapping[str, Any], X_h: np.ndarray, omega_rad_s: Any, Z_0: float,
+                        *, steps: int = _FLOQUET_STEPS) -> np.ndarray:
+    """Floquet multipliers of balanced periodic solutions.
+
+    The equations linearised about the solution, ``M p'' + C p' + (K + sum
+    3 k_nl u(t)^2 b b^T) p = 0``, are carried over one period as a product
+    of ``steps`` matrix exponentials, fourth-order Magnus steps from the state
+    matrix at two Gauss points each (unconditionally stable for the stiff
+    modes).
+    The solution is asymptotically stable when every multiplier (eigenvalue
+    of that monodromy matrix) lies inside the unit circle; one leaving it
+    through +1 is a fold, through -1 a period doubling, as a complex pair a
+    Neimark-Sacker bifurcation.
+
+    Parameters
+    ----------
+    model, values : Model, mapping
+        The model and its scalar parameter values.
+    X_h : ndarray, complex, shape (P, nh, n) or (nh, n)
+        The odd harmonics ``1, 3, ..`` of each solution (m).
+    omega_rad_s : float or ndarray, shape (P,)
+        Their frequencies (rad/s).
+    Z_0 : float
+        Base displacement amplitude (m).
+    steps : int
+        Exponentials per period.
+
+    Returns
+    -------
+    ndarray, complex, shape (P, 2 n) or (2 n,)
+    """
+    X_h = np.asarray(X_h, dtype=complex)
+    single = X_h.ndim == 2
+    X_h = np.atleast_3d(X_h) if not single else X_h[None]
+    w = np.broadcast_to(np.asarray(omega_rad_s, dtype=float), X_h.shape[:1])
+    balance = _Balance(model, values, Z_0, 2 * X_h.shape[1] - 1)
+    s = balance.system
+    n = balance.n
+    h_step = 2 * np.pi / steps
+    gauss = np.array([0.5 - np.sqrt(3) / 6, 0.5 + np.sqrt(3) / 6])
+    theta = h_step * (np.arange(steps)[:, None] + gauss).ravel()  # two Gauss points per step
+    basis = np.exp(1j * np.outer(balance.h, theta))  # (nh, 2 steps)
+    Minv = np.linalg.inv(s.M)
+    out = np.empty((X_h.shape[0], 2 * n), dtype=complex)
+    chunk = max(1, 20_000 // steps)
+    for start in range(0, X_h.shape[0], chunk):
+        part = slice(start, start + chunk)
+        U = balance.relative(X_h[part])  # (p, nh, c)
+        u = np.real(np.einsum("phc,hs->psc", U, basis))  # (p, 2 steps, c)
+        K_t = s.K + np.einsum("psc,ci,cj->psij", 3 * balance.k * u**2, balance.B, balance.B)
+        A = np.zeros(K_t.shape[:2] + (2 * n, 2 * n))
+        A[..., :n, n:] = np.eye(n)
+        A[..., n:, :n] = -Minv @ K_t
+        A[..., n:, n:] = -Minv @ s.C
+        A = (A / w[part, None, None, None]).reshape(A.shape[0], steps, 2, 2 * n, 2 * n)
+        A1, A2 = A[:, :, 0], A[:, :, 1]
+        # fourth-order Magnus step: h (A1 + A2) / 2 + sqrt(3) h^2 / 12 [A2, A1]
+        E = expm(h_step / 2 * (A1 + A2) + np.sqrt(3) / 12 * h_step**2 * (A2 @ A1 - A1 @ A2))
+        Phi = E[:, 0]
+        for k in range(1, steps):
+            Phi = E[:, k] @ Phi
+        out[part] = np.linalg.eigvals(Phi)
+    return out[0] if single else out
+
+
+@dataclass(frozen=True, eq=False)
+class BalancedResponse:
+    """The harmonic-balance response over a frequency range, every solution curve found and its stability.
+
+    Attributes
+    ----------
+    branches : tuple of HBBranch
+        The branch followed up from the bottom of the range and, where it is
+        a different solution curve, the one followed down from the top.
+    f_range_hz : (float, float)
+    Z_0 : float
+        Base displacement amplitude (m).
+    harmonics : int
+        The highest harmonic ``H`` balanced.
+    harmonic_change : float or None
+        With ``H`` chosen by the convergence check, the largest change of any
+        DOF's peak amplitude from ``H - 2`` to ``H``, relative to that DOF's
+        largest peak on the branch (None when ``H`` was given).
+    end_state : str
+        In words: one curve over the range, or two coexisting at an end and
+        the amplitude each has there.
+    """
+
+    branches: tuple[HBBranch, ...]
+    f_range_hz: tuple[float, float]
+    Z_0: float
+    harmonics: int
+    harmonic_change: float | None
+    end_state: str
+
+    @property
+    def folds_hz(self) -> np.ndarray:
+        """Every fold's frequency (Hz), over all branches, ascending."""
+        return np.sort(np.concatenate([b.frequency_hz[b.folds] for b in self.branches]))
+
+    def to_dict(self, dofs: Any = None) -> dict[str, Any]:
+        """JSON-ready: per branch the frequencies, the amplitude per ``Z_0`` (fundamental and peak) of ``dofs``
+        (default every DOF), the Floquet multiplier and stability; the folds, ``H`` and the end state."""
+        model = self.branches[0].model
+        names = list(dofs) if dofs is not None else list(model.dof_names)
+        return {
+            "Z0_m": self.Z_0, "harmonics": self.harmonics, "harmonic_change": self.harmonic_change,
+            "folds_hz": self.folds_hz.tolist(), "end_state": self.end_state,
+            "branches": [{
+                "followed_from": "bottom" if i == 0 else "top",
+                "exit": b.exit,
+                "frequency_hz": b.frequency_hz.tolist(),
+                **{f"{d}_amplitude_per_Z0": (b.amplitude(d) / self.Z_0).tolist() for d in names},
+                **{f"{d}_peak_per_Z0": (b.peak(d) / self.Z_0).tolist() for d in names},
+                "floquet_multiplier": None if b.multiplier is None else b.multiplier.tolist(),
+                "stable": None if b.stable is None else b.stable.tolist(),
+            } for i, b in enumerate(self.branches)],
+        }
+
+
+def _peak_change(coarse: HBBranch, balance: _Balance, tol: float) -> float:
+    """Re-solve the coarse branch's points with the finer balance (arclength-constrained along the secant)."""
+    dofs = coarse.model.dof_names
+    W = coarse.omega_rad_s
+    scale = {d: max(np.max(coarse.peak(d)), 1e-300) for d in dofs}
+    fine = []
+    for p in range(len(W)):
+        q = min(p + 1, len(W) - 1)
+        r = max(p - 1, 0)
+        y0 = balance.unknowns(coarse.X_h[p])
+        secant = np.concatenate([balance.unknowns(coarse.X_h[q]) - balance.unknowns(coarse.X_h[r]), [W[q] - W[r]]])
+        anchor = np.concatenate([y0, [W[p]]])
+        y, w, _, ok = _newton(balance, y0, W[p], secant, anchor, tol, 30)
+        if not ok:
+            return np.inf
+        fine.append(y)
+    refined = _as_branch(balance, np.array(fine), W, coarse.exit, False)
+    return float(max(np.max(np.abs(refined.peak(d) - coarse.peak(d))) / scale[d] for d in dofs))
+
+
+def _approach(balance: _Balance, w: float, approach_from_hz: float | None, continuation: Mapping[str, Any]
+              ) -> np.ndarray | None:
+    """The start at ``w``: None (from the linear solution) where that converges, else the end of the branch
+    followed up from ``approach_from_hz``."""
+    tol = continuation.get("tol", 1e-10)
+    try:
+        return _start(balance, w, None, tol)
+    except AvgloveError:
+        if approach_from_hz is None or not 0 < 2 * np.pi * approach_from_hz < w:
+            raise
+    Y, W, exit = _branch(balance, 2 * np.pi * approach_from_hz, w, **continuation)
+    if exit != "top" or not np.isclose(W[-1], w, rtol=1e-12):
+        raise AvgloveError(f"harmonic balance: the branch followed up from {approach_from_hz:g} Hz did not reach "
+                           f"{w / (2 * np.pi):.6g} Hz")
+    return Y[-1]
+
+
+def balance_response(
+    model: Model,
+    values: Mapping[str, Any],
+    f_lo_hz: float,
+    f_hi_hz: float,
+    Z_0: float,
+    *,
+    harmonics: int | None = None,
+    harmonic_tol: float = 1e-3,
+    stability: bool = True,
+    approach_from_hz: float | None = None,
+    **continuation: Any,
+) -> BalancedResponse:
+    """The harmonic-balance response over ``[f_lo_hz, f_hi_hz]``: every branch reached from either end.
+
+    The branch is followed up from ``f_lo_hz`` until it leaves the range. A
+    second branch is followed down from ``f_hi_hz`` (from the linear
+    solution there); where it starts on the first branch's end it is the same
+    curve and dropped, otherwise the two coexist at ``f_hi_hz`` (the fold that
+    joins them lies beyond the range) and both are kept, as ``end_state``
+    says. Solution curves reached from neither end (isolas) are not sought.
+
+    Parameters
+    ----------
+    model, values : Model, mapping
+        A model with cubic springs and its scalar parameter values.
+    f_lo_hz, f_hi_hz : float
+        The frequency range (Hz), ``0 < f_lo_hz < f_hi_hz``.
+    Z_0 : float
+        Base displacement amplitude (m).
+    harmonics : int, optional
+        The highest harmonic ``H`` (odd). By default it is chosen: ``H = 1,
+        3, 5, ..`` until every DOF's peak amplitude along the branch changes
+        by less than ``harmonic_tol`` (relative to its largest) from ``H - 2``
+        to ``H``; the branch of that ``H`` is returned.
+    harmonic_tol : float
+        Tolerance of that check.
+    stability : bool, default True
+        Floquet multipliers of every point.
+    approach_from_hz : float, optional
+        Where the solution at ``f_lo_hz`` cannot be reached from the linear one
+        (not even by raising the level in steps: a fold in the level), follow
+        the branch up from this lower frequency to ``f_lo_hz`` and start there.
+    **continuation
+        ``step``, ``max_step``, ``max_points``, ``tol`` of :func:`continue_branch`.
+
+    Returns
+    -------
+    BalancedResponse
+
+    Raises
+    ------
+    AvgloveError
+        If the continuation fails, or ``H`` does not converge by
+        :data:`MAX_HARMONIC`.
+    """
+    if not (np.isfinite(f_lo_hz) and np.isfinite(f_hi_hz) and 0 < f_lo_hz < f_hi_hz):
+        raise AvgloveError(f"frequencies ({f_lo_hz!r}, {f_hi_hz!r}) Hz: need 0 < lo < hi")
+    w_lo, w_hi = 2 * np.pi * f_lo_hz, 2 * np.pi * f_hi_hz
+    tol = continuation.get("tol", 1e-10)
+    change: float | None = None
+    if harmonics is None:
+        previous = None
+        H = 1
         while True:
-            anchor = np.concatenate([y, [w]]) + h * t
-            guess_y, guess_w = anchor[:-1], anchor[-1]
-            ty = (t / S**2)
-            yn, wn, iterations, ok = _newton(balance, guess_y, guess_w, ty, anchor, tol, 12)
-            if ok:
-                break
-            h /= 2
-            if h < 1e-8:
-                raise AvgloveError(f"continuation stalled near {w / (2 * np.pi):.6g} Hz")
-        if not wn > 0.5 * w0:
-            raise AvgloveError(f"the branch turns back below {f_start_hz!r} Hz (to {wn / (2 * np.pi):.4g} Hz): "
-                               "start the range lower or narrow it")
-        y, w = yn, wn
-        points_y.append(y)
-        points_w.append(w)
-        tangent_prev = t
-        h = min(h * (1.5 if iterations <= 3 else 1.0 if iterations <= 6 else 0.5), max_step)
-    if w < w1:
-        raise AvgloveError(f"continuation used its {max_points} points and stopped at {w / (2 * np.pi):.6g} Hz "
-                           f"before {f_stop_hz!r} Hz: narrow the frequency range")
-    Y = np.array(points_y)
-    W = np.array(points_w)
+            balance = _Balance(model, values, Z_0, H)
+            Y, W, exit = _branch(balance, w_lo, w_hi, start=_approach(balance, w_lo, approach_from_hz, continuation),
+                                 **continuation)
+            if previous is not None:
+                change = _peak_change(previous, balance, tol)
+                if change < harmonic_tol:
+                    break
+            if H + 2 > MAX_HARMONIC:
+                what = (f"the peak amplitudes still change by {change:.3g}" if np.isfinite(change)
+                        else "the branch could not be re-solved")
+                raise AvgloveError(f"harmonic balance did not converge in H: {what} from H = {H - 2} to {H} "
+                                   f"(tolerance {harmonic_tol:g}); give harmonics")
+            previous = _as_branch(balance, Y, W, exit, False)
+            H += 2
+    else:
+        balance = _Balance(model, values, Z_0, harmonics)
+        Y, W, exit = _branch(balance, w_lo, w_hi, start=_approach(balance, w_lo, approach_from_hz, continuation),
+                             **continuation)
+    up = _as_branch(balance, Y, W, exit, stability)
+    branches = [up]
+    y_top = _start(balance, w_hi, None, tol)
+    top_end = Y[-1] if (exit == "top" and np.isclose(W[-1], w_hi, rtol=1e-12)) else None
+    scale = np.max(np.abs(Y))
+    same = top_end is not None and np.max(np.abs(y_top - top_end)) <= 1e-6 * scale
+    if same:
+        end_state = (f"one solution curve from {f_lo_hz:g} to {f_hi_hz:g} Hz (followed up from {f_lo_hz:g} Hz; "
+                     f"it ends on the solution reached from {f_hi_hz:g} Hz)")
+    else:
+        Yd, Wd, exit_d = _branch(balance, w_hi, w_lo, start=y_top, **continuation)
+        down = _as_branch(balance, Yd, Wd, exit_d, stability)
+        branches.append(down)
+        size = {"up": float(np.linalg.norm(Y[-1])), "down": float(np.linalg.norm(Yd[0]))}
+        where = "above" if size["up"] > size["down"] else "below"
+        end_state = (f"two solutions at {f_hi_hz:g} Hz: the branch followed up from {f_lo_hz:g} Hz ends "
+                     f"{where} the one reached from {f_hi_hz:g} Hz (response norms {size['up']:.4g} and "
+                     f"{size['down']:.4g} m); "
+                     + ("the fold joining them lies above the range" if exit == "top"
+                        else f"the first branch turned back and left the range at {W[-1] / (2 * np.pi):.4g} Hz"))
+    return BalancedResponse(branches=tuple(branches), f_range_hz=(float(f_lo_hz), float(f_hi_hz)), Z_0=float(Z_0),
+                            harmonics=balance.H, harmonic_change=change, end_state=end_state)
+
+
+@dataclass(frozen=True, eq=False)
+class PeriodicState:
+    """The settled response of a time integration, as harmonics.
+
+    Attributes
+    ----------
+    harmonics : ndarray of int
+        ``1, 2, .., H``.
+    X_h : ndarray, complex, shape (H, n)
+        Each harmonic's complex amplitude over the last window (m).
+    drift : float
+        The largest change of any harmonic between the two last windows,
+        relative to the largest amplitude: how far from steady the response was.
+    """
+
+    harmonics: np.ndarray
+    X_h: np.ndarray
+    drift: float
+
+    @property
+    def fundamental(self) -> np.ndarray:
+        return self.X_h[0]
+
+
+def periodic_steady_state(
+    model: Model,
+    values: Mapping[str, Any],
+    omega_rad_s: float,
+    Z_0: float,
+    X_h: np.ndarray,
+    *,
+    settle_periods: int = 60,
+    measure_periods: int = 10,
+    harmonics: int = 9,
+    perturbation: np.ndarray | None = None,
+    rtol: float = 1e-9,
+    atol: float = 1e-12,
+) -> PeriodicState:
+    """Integrate the nonlinear equations from a balanced state; return the harmonics of the settled response.
+
+    The start is ``x(0) = Re sum X_h``, ``x'(0) = Re sum i h omega X_h`` over the
+    odd harmonics given (plus ``perturbation``, a ``(2 n,)`` state offset).
+    After ``settle_periods`` the harmonics ``1 .. harmonics`` are measured by
+    Fourier projection over two consecutive windows of ``measure_periods``
+    each (DOP853); their difference is the ``drift``.
+    """
+    X_h = np.atleast_2d(np.asarray(X_h, dtype=complex))
+    odd = np.arange(1, 2 * X_h.shape[0], 2)
+    system = model.assemble(values)
+    balance = _Balance(model, values, Z_0)
     n = model.n_dof
-    dW = np.diff(W)
-    folds = np.flatnonzero(np.sign(dW[:-1]) * np.sign(dW[1:]) < 0) + 1
-    return HBBranch(model=model, omega_rad_s=W, X=Y[:, :n] + 1j * Y[:, n:], Z_0=float(Z_0), folds=folds)
+    Minv = np.linalg.inv(system.M)
+    w = float(omega_rad_s)
+
+    def rhs(t: float, s: np.ndarray) -> np.ndarray:
+        x, v = s[:n], s[n:]
+        z = Z_0 * np.cos(w * t)
+        dz = -Z_0 * w * np.sin(w * t)
+        ddz = -Z_0 * w * w * np.cos(w * t)
+        force = system.k_base * z + system.c_base * dz + system.m_base * ddz - system.K @ x - system.C @ v
+        if balance.k.size:
+            u = balance.B @ x - balance.base * z
+            force -= (balance.k * u**3) @ balance.B
+        return np.concatenate([v, Minv @ force])
+
+    period = 2 * np.pi / w
+    t0 = settle_periods * period
+    t1 = (settle_periods + 2 * measure_periods) * period
+    per = 64 * max(1, harmonics)
+    t_eval = np.linspace(t0, t1, 2 * per * measure_periods + 1)
+    s0 = np.concatenate([np.real(np.sum(X_h, axis=0)), np.real(np.sum(1j * w * odd[:, None] * X_h, axis=0))])
+    if perturbation is not None:
+        s0 = s0 + np.asarray(perturbation, dtype=float)
+    sol = solve_ivp(rhs, (0.0, t1), s0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+    if not sol.success:  # pragma: no cover
+        raise AvgloveError(f"solve_ivp failed: {sol.message}")
+    h = np.arange(1, harmonics + 1)
+    windows = []
+    for k in range(2):
+        part = slice(k * per * measure_periods, (k + 1) * per * measure_periods)
+        x, t = sol.y[:n, part], t_eval[part]
+        windows.append(2 * np.mean(x[None] * np.exp(-1j * np.outer(h, w * t))[:, None, :], axis=2))
+    size = max(np.max(np.abs(windows[1])), 1e-300)
+    return PeriodicState(harmonics=h, X_h=windows[1], drift=float(np.max(np.abs(windows[1] - windows[0])) / size))
 
 
 def time_steady_state(
@@ -288,39 +819,10 @@ def time_steady_state(
     rtol: float = 1e-9,
     atol: float = 1e-12,
 ) -> np.ndarray:
-    """Integrate the nonlinear equations from ``x = Re(X0)``, ``x' = Re(i omega X0)``; return the fundamental.
+    """Integrate the nonlinear equations from a balanced state; return the settled fundamental ``(n,)``.
 
-    After ``settle_periods`` the complex fundamental amplitude of every DOF is
-    measured over ``measure_periods`` by Fourier projection (DOP853).
+    ``X0`` is the fundamental ``(n,)`` or the odd harmonics ``(nh, n)``; see
+    :func:`periodic_steady_state`.
     """
-    system = model.assemble(values)
-    cubics = _cubics(model, values)
-    n = model.n_dof
-    Minv = np.linalg.inv(system.M)
-    w = float(omega_rad_s)
-
-    def rhs(t: float, s: np.ndarray) -> np.ndarray:
-        x, v = s[:n], s[n:]
-        z = Z_0 * np.cos(w * t)
-        dz = -Z_0 * w * np.sin(w * t)
-        ddz = -Z_0 * w * w * np.cos(w * t)
-        force = system.k_base * z + system.c_base * dz + system.m_base * ddz - system.K @ x - system.C @ v
-        for c in cubics:
-            u = x[c.i] - (x[c.j] if c.j is not None else (z if c.to_base else 0.0))
-            g = c.k * u**3
-            force[c.i] -= g
-            if c.j is not None:
-                force[c.j] += g
-        return np.concatenate([v, Minv @ force])
-
-    period = 2 * np.pi / w
-    t0, t1 = settle_periods * period, (settle_periods + measure_periods) * period
-    t_eval = np.linspace(t0, t1, 64 * measure_periods + 1)
-    s0 = np.concatenate([X0.real, (1j * w * X0).real])
-    sol = solve_ivp(rhs, (0.0, t1), s0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
-    if not sol.success:  # pragma: no cover
-        raise AvgloveError(f"solve_ivp failed: {sol.message}")
-    x = sol.y[:n, :-1]
-    t = t_eval[:-1]
-    phase = np.exp(-1j * w * t)
-    return 2 * np.mean(x * phase, axis=1)
+    return periodic_steady_state(model, values, omega_rad_s, Z_0, X0, settle_periods=settle_periods,
+                                 measure_periods=measure_periods, harmonics=1, rtol=rtol, atol=atol).fundamental
