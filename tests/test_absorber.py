@@ -160,12 +160,21 @@ def test_absorber_problem_equals_the_core_metric():
 
 
 def test_joint_design_is_at_least_as_good_as_the_glove_alone():
-    b = absorber_benefit("high", OptimizationSettings(pop_size=30, n_generations=25))
+    """And the README's high-range figures (60 x 100, the report's settings)."""
+    b = absorber_benefit("high", OptimizationSettings(pop_size=60, n_generations=100))
     assert b.joint.F[:, 0].min() <= b.glove.F[:, 0].min() * 1.001
     assert b.joint.hypervolume >= b.glove.hypervolume
     assert len(b.rows()) == 4 and set(b.gain) == {"T_pw", "T_fw"}
     assert b.rigid_mass_kg == pytest.approx(0.1 * GEL_GLOVE.m_H) and "rigid on the handle" in b.rows()[3][0]
     assert b.gain_beyond_rigid_mass["T_pw"] == pytest.approx(1 - b.joint.F[:, 0].min() / b.rigid.F[:, 0].min())
+    least = {route[0]: (round(route[1], 3), round(route[2], 3)) for route in b.rows()}
+    assert list(least.values()) == [(0.304, 0.214), (0.709, 0.614), (0.248, 0.171), (0.277, 0.194)], least
+    assert [round(100 * b.gain_beyond_rigid_mass[k], 1) for k in ("T_pw", "T_fw")] == [10.7, 12.2]
+    assert [round(100 * b.gain[k], 1) for k in ("T_pw", "T_fw")] == [18.6, 20.4]
+    _, absorber = b.joint_set2()
+    inertia = absorber["m_a"] + absorber["b_a"]
+    assert absorber["c_a"] / (2 * np.sqrt(absorber["k_a"] * inertia)) == pytest.approx(0.05, rel=0.01)
+    assert np.sqrt(absorber["k_a"] / inertia) / (2 * np.pi) == pytest.approx(254, rel=0.01)
 
 
 def test_absorber_errors():
@@ -245,3 +254,120 @@ def test_cli_absorber_reports_the_rigid_mass_baseline(capsys):
     assert main(["absorber", "--at", "base", "--json"]) == 0
     base = json.loads(capsys.readouterr().out)["rigid_mass_baseline"]["ranges"]["high"]
     assert base["with"] == base["without"], "a mass on the imposed base changes nothing"
+
+
+@pytest.mark.parametrize("inertance", [0.0, 0.05])
+@pytest.mark.parametrize("attach", ["z_H", BASE])
+def test_the_stroke_per_handle_acceleration_is_the_absorbers_own_closed_form(inertance, attach):
+    """``(m_a + b_a) r'' + c_a r' + k_a r = -m_a x''`` for ``r = x_a - x``, ``x`` the handle (whatever the host)
+    or the imposed base (whose acceleration is the handle's over the bare wheel's handle response)."""
+    from avglove.metrics.weighting import band_centre_hz, wh_weighting
+    from avglove.studies.absorber import EU_ACTION_VALUE_M_S2, absorber_stroke
+
+    variant = "tva-inerter" if inertance else "tva"
+    a = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 12.0, 0.08, b_a=inertance * GEL_GLOVE.m_H)
+    values = {**GEL_GLOVE.as_dict(), **a.as_dict()}
+    stroke = absorber_stroke(values, with_absorber(GLOVED, variant, attach=attach), "low", attach=attach)
+    w = 2 * np.pi * band_centre_hz(np.arange(6, 15))
+    expected = a.m_a / np.abs(a.k_a - (a.m_a + a.b_a) * w**2 + 1j * w * a.c_a)
+    if attach == BASE:
+        from avglove.solvers.harmonic import harmonic_response
+
+        expected /= np.abs(harmonic_response(GLOVED.assemble(values), w / (2 * np.pi)).dof("z_H"))
+    np.testing.assert_allclose(stroke.stroke_per_acceleration, expected, rtol=1e-10)
+    np.testing.assert_allclose(stroke.handle_acceleration_rms_m_s2,
+                               EU_ACTION_VALUE_M_S2 / wh_weighting(w / (2 * np.pi)), rtol=1e-12)
+    np.testing.assert_allclose(stroke.stroke_amplitude_m, np.sqrt(2) * stroke.handle_acceleration_rms_m_s2 * expected,
+                               rtol=1e-10)
+
+
+def test_the_stroke_of_a_measured_spectrum_takes_its_bands():
+    from avglove.metrics.weighting import nominal_band_centre_hz
+    from avglove.studies.absorber import absorber_stroke
+
+    a = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05)
+    values = {**GEL_GLOVE.as_dict(), **a.as_dict()}
+    f = nominal_band_centre_hz(np.arange(6, 15))
+    rms = np.linspace(0.5, 2.0, 9)
+    stroke = absorber_stroke(values, with_absorber(GLOVED, "tva"), "low", spectrum=(f[::-1], rms[::-1]))
+    np.testing.assert_array_equal(stroke.handle_acceleration_rms_m_s2, rms)
+    assert stroke.total_rms_m == pytest.approx(np.sqrt(np.sum((rms * stroke.stroke_per_acceleration) ** 2)), rel=1e-12)
+    with pytest.raises(AvgloveError, match="no row for band 14"):
+        absorber_stroke(values, with_absorber(GLOVED, "tva"), "low", spectrum=(f[:-1], rms[:-1]))
+
+
+def test_static_deflection_balances_the_weight():
+    from avglove.studies.absorber import GRAVITY_M_S2, static_deflection
+
+    assert static_deflection(0.2, 800.0) == pytest.approx(0.2 * GRAVITY_M_S2 / 800.0, rel=1e-15)
+    d = static_deflection(0.2, 800.0, 1e8)
+    assert 800.0 * d + 1e8 * d**3 == pytest.approx(0.2 * GRAVITY_M_S2, rel=1e-12)
+    assert 0 < d < 0.2 * GRAVITY_M_S2 / 800.0
+    with pytest.raises(AvgloveError, match="static deflection needs"):
+        static_deflection(0.2, 0.0)
+
+
+def test_the_optimizer_keeps_the_damping_ratio_a_damper_can_reach():
+    from avglove.metrics.weighting import band_numbers
+    from avglove.studies.absorber import MIN_DAMPING_RATIO, absorber_space
+
+    space = absorber_space(band_numbers("high"))
+    assert space.lower[space.names.index("zeta_a")] == MIN_DAMPING_RATIO == 0.05
+    assert absorber_space(band_numbers("high"), min_damping_ratio=0.01).lower[space.names.index("zeta_a")] == 0.01
+    with pytest.raises(AvgloveError, match="min_damping_ratio = 0.5 is not allowed"):
+        absorber_space(band_numbers("high"), min_damping_ratio=0.5)
+
+
+def test_cli_absorber_gives_the_designer_stroke_deflection_and_damping(capsys, tmp_path):
+    from avglove.cli import main
+    from avglove.studies.absorber import static_deflection
+
+    assert main(["absorber", "--damping-ratio", "0.02", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    a = data["absorber"]
+    assert data["static_deflection_m"] == pytest.approx(static_deflection(a["m_a"], a["k_a"]), rel=1e-12)
+    assert data["damping_ratio"]["within"] is False and data["damping_ratio"]["lower_bound"] == 0.05
+    low = data["stroke"]["ranges"]["low"]
+    assert low["max_at_hz"] == pytest.approx(10.0, rel=0.01) and len(low["stroke_amplitude_m"]) == 9
+    assert main(["absorber", "--damping-ratio", "0.02"]) == 0
+    assert "below 0.05, the least an elastomer or a fluid damper reaches" in capsys.readouterr().out
+    spectrum = tmp_path / "spectrum.csv"
+    from avglove.metrics.weighting import nominal_band_centre_hz
+
+    spectrum.write_text("frequency_hz,acceleration_rms_m_s2\n" + "".join(
+        f"{f},1.0\n" for f in nominal_band_centre_hz(np.arange(6, 32))))
+    assert main(["absorber", "--handle-spectrum", str(spectrum), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["stroke"]["ranges"]["high"]["handle_acceleration_rms_m_s2"] == [1.0] * 9
+    assert main(["absorber", "--optimize", "--range", "high", "--pop", "12", "--generations", "3", "--json"]) == 0
+    set2 = json.loads(capsys.readouterr().out)["high"]["joint_set2_absorber"]
+    assert set2["damping_ratio"]["value"] >= 0.05 and set2["damping_ratio"]["within"]
+    assert set2["stroke"]["max_stroke_amplitude_m"] > 0 and set2["static_deflection_m"] > 0
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--variant", "nltva", "--harmonics", "4"], "--harmonics '4' is not allowed: an odd whole number from 1 to 25"),
+    (["--variant", "nltva", "--harmonics", "x"], "--harmonics 'x' is not allowed: an odd whole number from 1 to 25"),
+    (["--harmonics", "3"], "--harmonics does not apply to --variant tva"),
+    (["--handle-accel", "0"], "--handle-accel '0' is not allowed: a number > 0 and <= 1000 m/s^2"),
+    (["--handle-accel", "2", "--handle-spectrum", "x.csv"], "--handle-accel does not apply with --handle-spectrum"),
+    (["--min-damping-ratio", "0.5"], "--min-damping-ratio '0.5' is not allowed: a number >= 0.01 and < 0.5"),
+    (["--optimize", "--handle-accel", "2"], "--handle-accel does not apply with --optimize"),
+])
+def test_cli_absorber_designer_options_are_checked(capsys, argv, message):
+    from avglove.cli import main
+
+    code = main(["absorber", *argv])
+    out, err = capsys.readouterr()
+    assert code == 2 and out == "" and message in err and err.count("\n") == 1, err
+
+
+def test_cli_absorber_refuses_a_spectrum_without_every_band(capsys, tmp_path):
+    from avglove.cli import main
+
+    spectrum = tmp_path / "s.csv"
+    spectrum.write_text("frequency_hz,acceleration_rms_m_s2\n16,1.0\n31.5,2.0\n")
+    code = main(["absorber", "--handle-spectrum", str(spectrum), "--out", str(tmp_path / "out")])
+    out, err = capsys.readouterr()
+    assert code == 2 and f"--handle-spectrum '{spectrum}'" in err and "has no row for band" in err
+    assert not (tmp_path / "out").exists()

@@ -50,6 +50,7 @@ WORK = {
     "--damping-ratio": ["0.05", "0.2"], "--inertance-ratio": ["0.05", "0"], "--k-nl": ["1e8", "0", "1e5"],
     "--spectrum": ["flat", "wh", "WH"], "--samples": ["4", "8", "1000"], "--max-samples": ["8", "16"],
     "--tolerance": ["0.5", "0.02"], "--variables": ["k_6", "c_7", "k_9", "m_g3"],
+    "--harmonics": ["1", "3", "4"], "--handle-accel": ["2.5", "10"], "--min-damping-ratio": ["0.05", "0.01"],
 }
 """(``--spectrum`` and ``--samples`` here are the non-path options of that name: power's band spectrum and
 sensitivity's base sample; the path options of those names draw from :func:`_path_values`.)"""

@@ -493,9 +493,10 @@ def reproduce(
 
     # -- Chapter 6: absorbers ---------------------------------------------------
     from .core.absorber import AbsorberParameters, with_absorber
+    from .metrics.balanced import level_transmissibility
     from .plotting import plot_absorber
-    from .solvers.nonlinear import continue_branch
-    from .studies.absorber import absorber_benefit
+    from .solvers.nonlinear import balance_response
+    from .studies.absorber import EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO, absorber_benefit
 
     report.heading("Beyond the thesis: vibration absorbers on the steering wheel (Chapter 6)")
     absorber_settings = OptimizationSettings(pop_size=30, n_generations=30) if quick else \
@@ -507,6 +508,7 @@ def reproduce(
         "variables; the absorber mass is bounded by 10% of m_H. The reference stays the bare hand on the bare "
         "wheel, so T counts glove and absorber together.")
     rows = []
+    designs = []
     for name in RANGES:
         benefit = absorber_benefit(name, absorber_settings)
         reference = REFERENCE_POINTS[name]
@@ -517,27 +519,57 @@ def reproduce(
                      benefit.gain["T_fw"], "", "", ""])
         rows.append([name, "gain of the absorber beyond the glove optimized with its mass rigid",
                      benefit.gain_beyond_rigid_mass["T_pw"], benefit.gain_beyond_rigid_mass["T_fw"], "", "", ""])
+        designs.append([name, *_absorber_design_row(benefit, name)])
     report.table(["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"], rows,
                  caption="The absorber's benefit per range: least objectives on each front; 'gain' is the relative "
                  "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove; the rigid-mass "
                  "route bolts the absorber's mass budget (10% of m_H) rigidly onto the handle and optimizes the glove "
                  "with it, so the last gain is what the absorber's tuning adds beyond its mass. Hypervolumes "
-                 "are from the range's reference point; a front that the point does not bound has none.")
+                 "are from the range's reference point; a front that the point does not bound has none. The "
+                 f"absorber's damping ratio is bounded below by {MIN_DAMPING_RATIO:g}, what an elastomer or a fluid "
+                 "damper reaches.")
+    report.table(["range", "f_a (Hz)", "m_a / m_H", "zeta_a", "largest stroke (mm)", "at (Hz)",
+                  "static deflection (mm)"], designs,
+                 caption="What it takes to build the joint front's Set 2 absorber: its stroke (relative displacement "
+                 "amplitude to the handle) with each band of the range alone at the EU exposure action value, "
+                 f"{EU_ACTION_VALUE_M_S2:g} m/s^2 W_h-weighted at the handle, and its spring's sag under its weight. "
+                 + _bound_note(designs))
     absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, b_a=0.05 * GEL_GLOVE.m_H, k_nl=1e8)
     values_a = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
     f_a = np.geomspace(1.0, 1250.0, n_f)
+    linear_model = with_absorber(GLOVED, "tva-inerter")
+    nonlinear_model = with_absorber(GLOVED, "nltva-inerter")
     curves_a = {"gel glove": transmissibility(GEL_GLOVE, f_a),
                 "gel glove + absorber (10 Hz, mu = 0.05, inerter 0.05 m_H)":
-                    transmissibility(values_a, f_a, model=with_absorber(GLOVED, "tva-inerter"))}
-    branches = {z: continue_branch(with_absorber(GLOVED, "nltva-inerter"), values_a, 4.0, 40.0, Z_0=z)
-                for z in (0.002, 0.005, 0.01)}
+                    transmissibility(values_a, f_a, model=linear_model)}
+    levels = (0.002, 0.005, 0.01)
+    responses = {z: balance_response(nonlinear_model, values_a, 4.0, 40.0, z) for z in levels}
     data_a = {"frequency_hz": f_a, **{f"{site}_relative_{i}": c.site(site).relative
                                       for i, c in enumerate(curves_a.values()) for site in ("palm", "finger")}}
-    report.figure("fig_6_absorber", plot_absorber(curves_a, branches),
+    report.figure("fig_6_absorber", plot_absorber(curves_a, responses),
                   "Chapter 6 (future work): relative (a) palm and (b) finger transmissibility with and without a "
                   "tuned absorber-inerter on the handle; (c) the same absorber with a cubic spring (k_nl = 1e8 "
-                  "N/m^3): harmonic balance with arclength continuation at three base amplitudes, folds marked.",
+                  "N/m^3): multi-harmonic balance with arclength continuation at three base amplitudes, Floquet "
+                  "stability (dashed: unstable), folds marked. " + " ".join(
+                      f"Z0 = {z:g} m: H = {r.harmonics}, folds at {', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'}"
+                      f" Hz; {r.end_state}." for z, r in responses.items()),
                   data_a)
+    level_rows = []
+    for name in RANGES:
+        linear = weighted_transmissibility(values_a, name, model=linear_model)
+        for z in levels:
+            level = level_transmissibility(values_a, name, z, nonlinear_model)
+            v = {k: "-" if x is None else x for k, x in level.values.items()}
+            level_rows.append([name, z, linear.T_pw, v["T_pw"], v["T_pw_upper"], v["T_pw_with_harmonics"], linear.T_fw,
+                               v["T_fw"], v["T_fw_upper"], ", ".join(map(str, level.multi_valued_bands)) or "-",
+                               float(np.max(level.spring_stroke_m["upper"])) * 1e3])
+    report.table(["range", "Z0 (m)", "T_pw linear", "T_pw", "T_pw upper", "T_pw + harmonics", "T_fw linear", "T_fw",
+                  "T_fw upper", "bands with two", "largest stroke (mm)"], level_rows,
+                 caption="The nonlinear absorber-inerter of the figure, level by level: each band centre excited at "
+                 "base amplitude Z0, the balanced response's fundamental of the stable solution of least response "
+                 "(T) and of largest (upper) where a band has two, every harmonic added at its own W_h weight "
+                 "(+ harmonics), beside the linearised absorber (k_nl = 0). The stroke is the cubic spring's largest "
+                 "relative displacement over the period, of the upper solution, at any band of the range.")
 
     # -- beyond the thesis: vibration power absorption ----------------------------
     _power_section(report, runs, vpa_runs, settings)
@@ -727,3 +759,26 @@ def _sensitivity_section(report: Report, quick: bool) -> None:
 
 def _names(names: set[str], order: list[str]) -> str:
     return ", ".join(n for n in order if n in names) or "-"
+
+
+def _absorber_design_row(benefit: Any, range_name: str) -> list[Any]:
+    """The joint front's Set 2 absorber: tuning, mass ratio, damping ratio, stroke at the action value, sag."""
+    from .studies.absorber import absorber_stroke, static_deflection
+
+    params, absorber = benefit.joint_set2()
+    inertia = absorber["m_a"] + absorber["b_a"]
+    stroke = absorber_stroke(params, benefit.joint_problem.absorber_model, range_name).to_dict()
+    return [float(np.sqrt(absorber["k_a"] / inertia) / (2 * np.pi)), absorber["m_a"] / params["m_H"],
+            absorber["c_a"] / (2 * np.sqrt(absorber["k_a"] * inertia)), stroke["max_stroke_amplitude_m"] * 1e3,
+            stroke["max_at_hz"], static_deflection(absorber["m_a"], absorber["k_a"]) * 1e3]
+
+
+def _bound_note(designs: list[list[Any]]) -> str:
+    """Which ranges' absorbers sit on the damping ratio's lower bound, in words (from the table's numbers)."""
+    from .studies.absorber import MIN_DAMPING_RATIO
+
+    on = [row[0] for row in designs if row[3] <= MIN_DAMPING_RATIO * 1.01]
+    if not on:
+        return "No absorber sits on the damping bound."
+    return (f"In the {', '.join(on)} range{'s' if len(on) > 1 else ''} the damping ratio sits on its lower bound "
+            f"{MIN_DAMPING_RATIO:g}: the optimizer would take less damping than a damper can give.")

@@ -6,7 +6,8 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ..studies.absorber import ABSORBER_LIMITS
+from ..solvers.nonlinear import MAX_HARMONIC
+from ..studies.absorber import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO
 from ..studies.optimization import LIMITS
 from ._common import (
     Command,
@@ -27,7 +28,8 @@ VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
 FINISHED = ("absorber_transmissibility.csv", "absorber_joint_front_*.csv")
 DEFAULTS = {"mass_ratio": 0.05, "tuning_hz": 10.0, "damping_ratio": 0.05, "inertance_ratio": 0.05,
             "k_nl": 1e8, "levels": (0.002, 0.005, 0.01), "f_range": (4.0, 40.0), "at": "handle",
-            "range_name": "all", "max_mass_ratio": 0.1, "pop": 60, "generations": 100, "seed": 1}
+            "range_name": "all", "max_mass_ratio": 0.1, "pop": 60, "generations": 100, "seed": 1,
+            "handle_accel": EU_ACTION_VALUE_M_S2, "min_damping_ratio": MIN_DAMPING_RATIO}
 MAX_K_NL = 1e12
 """The largest cubic stiffness accepted (N/m^3)."""
 MIN_LEVEL_M = 1e-6
@@ -36,9 +38,25 @@ MAX_LEVEL_M = 0.05
 """The largest base displacement amplitude of harmonic balance (m)."""
 MAX_BALANCE_HZ = 1250.0
 """The top of the harmonic-balance frequency range (Hz)."""
+MAX_HANDLE_ACCEL = 1000.0
+"""The largest W_h-weighted handle acceleration accepted for the stroke (m/s^2)."""
 
-_EVALUATE_ONLY = ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio", "k_nl", "levels", "f_range", "at")
+_EVALUATE_ONLY = ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio", "k_nl", "levels", "f_range", "at",
+                  "harmonics", "handle_accel", "handle_spectrum")
+_NONLINEAR_ONLY = ("k_nl", "levels", "f_range", "harmonics")
+
+
+def _harmonics(text: str) -> int:
+    allowed = f"an odd whole number from 1 to {MAX_HARMONIC}"
+    try:
+        value = integer(1, MAX_HARMONIC)(text)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: {allowed}") from None
+    if value % 2 == 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: {allowed}")
+    return value
 _OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "seed")
+"""(``--min-damping-ratio`` applies in both modes: the optimizer's bound, or the check of ``--damping-ratio``.)"""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -70,6 +88,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         metavar=("LO", "HI"),
                         help=f"frequency range in Hz of the harmonic balance of the nonlinear variants, "
                              f"LO < HI <= {MAX_BALANCE_HZ:g} (default: 4 40)")
+    parser.add_argument("--harmonics", type=_harmonics, metavar="H",
+                        help=f"highest harmonic of the balance of the nonlinear variants, odd, 1 to {MAX_HARMONIC} "
+                             "(default: chosen per level, H = 1, 3, .. until every peak amplitude changes by less "
+                             "than 1e-3 of its largest from H - 2 to H)")
+    parser.add_argument("--handle-accel", type=real(0, MAX_HANDLE_ACCEL, unit="m/s^2", low_open=True), metavar="A",
+                        help=f"W_h-weighted r.m.s. handle acceleration in m/s^2 at which each band alone gives the "
+                             f"absorber's stroke, above 0 and up to {MAX_HANDLE_ACCEL:g} (default: "
+                             f"{EU_ACTION_VALUE_M_S2:g}, the EU exposure action value)")
+    parser.add_argument("--handle-spectrum", metavar="CSV",
+                        help="a measured one-third-octave spectrum of the handle for the stroke instead, columns "
+                             "frequency_hz, acceleration_rms_m_s2 (band r.m.s.), a row for every band 6-31")
+    parser.add_argument("--min-damping-ratio", type=real(*zeta, high_open=True), metavar="ZETA",
+                        help=f"the least damping ratio the absorber's damper can reach (an elastomer or a fluid "
+                             f"damper): the optimizer's lower bound, and the check of --damping-ratio, "
+                             f"{zeta[0]:g} to below {zeta[1]:g} (default: {MIN_DAMPING_RATIO:g})")
     parser.add_argument("--optimize", action="store_true",
                         help="optimize the absorber alone and with the glove, NSGA-II (default: evaluate one)")
     parser.add_argument("--range", dest="range_name", type=choice("low", "medium", "high", "all"), metavar="RANGE",
@@ -104,14 +137,59 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if "inerter" not in args.variant:
         refuse_with(args, ("inertance_ratio",), f"to --variant {args.variant} (it has no inerter)")
     if not args.variant.startswith("nl"):
-        refuse_with(args, ("k_nl", "levels", "f_range"),
+        refuse_with(args, _NONLINEAR_ONLY,
                     f"to --variant {args.variant} (it is linear: no cubic spring, no harmonic balance)")
+    if args.handle_spectrum is not None:
+        refuse_with(args, ("handle_accel",), "with --handle-spectrum (the spectrum states the acceleration)")
     lo, hi = _value(args, "f_range")
     if not lo < hi:
         raise AvgloveError(f"--f-range {lo:g} {hi:g} is not allowed: need LO < HI")
     params = parameters(args)
     out = output_folder(args)
     return _evaluate(args, params, out)
+
+
+def _damping_check(zeta: float, lower: float) -> dict[str, Any]:
+    upper = ABSORBER_LIMITS["zeta_a"][1]
+    return {"value": zeta, "lower_bound": lower, "upper_bound": upper, "within": bool(lower <= zeta <= upper),
+            "lower_bound_is": "the least an elastomer (loss factor 2 zeta) or a fluid damper reaches"}
+
+
+def _designer(args: argparse.Namespace, data: dict[str, Any], values: dict[str, Any], model: Any,
+              absorber: Any, attach: str) -> str:
+    """The stroke per range, the static deflection and the damping-ratio check: into ``data``, and as text."""
+    from ..metrics.weighting import RANGES
+    from ..studies.absorber import absorber_stroke, static_deflection
+
+    spectrum = None
+    if args.handle_spectrum is not None:
+        from ..io import read_band_spectrum
+
+        spectrum = read_band_spectrum(args.handle_spectrum, "--handle-spectrum")
+    strokes = {}
+    for name in RANGES:
+        try:
+            strokes[name] = absorber_stroke(values, model, name, spectrum=spectrum, attach=attach,
+                                            handle_acceleration_m_s2=_value(args, "handle_accel"))
+        except AvgloveError as error:
+            if spectrum is None:
+                raise
+            raise AvgloveError(f"--handle-spectrum {args.handle_spectrum!r}: {error}") from None
+    data["stroke"] = {"model": "linear" if not args.variant.startswith("nl")
+                      else "linearised (k_nl = 0); the balanced stroke per level is in level_dependent",
+                      "ranges": {n: s.to_dict() for n, s in strokes.items()}}
+    data["static_deflection_m"] = static_deflection(absorber.m_a, absorber.k_a, absorber.k_nl)
+    data["damping_ratio"] = _damping_check(_value(args, "damping_ratio"), _value(args, "min_damping_ratio"))
+    first = next(iter(strokes.values()))
+    lines = [f"stroke ({first.basis}): largest amplitude " + ", ".join(
+        f"{n} {s.to_dict()['max_stroke_amplitude_m'] * 1e3:.3g} mm at {s.to_dict()['max_at_hz']:.4g} Hz"
+        for n, s in strokes.items()),
+        f"static deflection under the absorber's weight: {data['static_deflection_m'] * 1e3:.3g} mm"]
+    check = data["damping_ratio"]
+    if not check["within"]:
+        lines.append(f"damping ratio {check['value']:g} is below {check['lower_bound']:g}, the least an elastomer "
+                     "or a fluid damper reaches (--min-damping-ratio)")
+    return "\n" + "\n".join(lines)
 
 
 def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
@@ -131,12 +209,14 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
     rows = []
     for name in names:
         benefit = absorber_benefit(name, settings, inerter="inerter" in args.variant,
-                                   max_mass_ratio=_value(args, "max_mass_ratio"))
+                                   max_mass_ratio=_value(args, "max_mass_ratio"),
+                                   min_damping_ratio=_value(args, "min_damping_ratio"))
         keys = ("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw", "hypervolume")
         routes = [dict(zip(keys, r)) for r in benefit.rows()]
         data[name] = {"routes": routes[:3], "gain_beyond_optimized_glove": benefit.gain,
                       "rigid_mass_baseline": {**routes[3], "mass_kg": benefit.rigid_mass_kg,
-                                              "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass}}
+                                              "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass},
+                      "joint_set2_absorber": _set2_absorber(benefit, name, _value(args, "min_damping_ratio"))}
         rows += [[name, *r] for r in benefit.rows()]
         if out is not None:
             write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
@@ -148,6 +228,21 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
                       f"optimized with its mass ({d['rigid_mass_baseline']['mass_kg']:.4g} kg) rigid on the handle"
                       for n, d in data.items())
     return data, table(header, rows) + "\n" + gains
+
+
+def _set2_absorber(benefit: Any, range_name: str, min_damping_ratio: float) -> dict[str, Any]:
+    """The joint front's Set 2 absorber: its parameters, stroke at the action value, static deflection, damping."""
+    import numpy as np
+
+    from ..studies.absorber import absorber_stroke, static_deflection
+
+    params, absorber = benefit.joint_set2()
+    stroke = absorber_stroke(params, benefit.joint_problem.absorber_model, range_name)
+    inertia = absorber["m_a"] + absorber["b_a"]
+    zeta = absorber["c_a"] / (2 * np.sqrt(absorber["k_a"] * inertia))
+    return {**absorber, "f_a_hz": float(np.sqrt(absorber["k_a"] / inertia) / (2 * np.pi)),
+            "stroke": stroke.to_dict(), "static_deflection_m": static_deflection(absorber["m_a"], absorber["k_a"]),
+            "damping_ratio": _damping_check(float(zeta), min_damping_ratio)}
 
 
 def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:
@@ -191,19 +286,53 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
                   "T_fw + absorber"], rows)
     text += (f"\nrigid mass: the absorber's {absorber.m_a:.4g} kg bolted onto the handle" if rigid_model is not None
              else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)")
-    branches = None
+    text += _designer(args, data, values, linear_model, absorber, attach)
+    responses = None
     if nonlinear:
-        from ..solvers.nonlinear import continue_branch
+        from ..metrics.balanced import level_transmissibility
+        from ..solvers.nonlinear import balance_response
 
-        text += "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0)"
+        text += "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0); the balanced ones follow"
         lo, hi = _value(args, "f_range")
-        branches = {z: continue_branch(model, values, lo, hi, Z_0=z) for z in _value(args, "levels")}
-        data["nonlinear"] = {str(z): {"frequency_hz": b.frequency_hz.tolist(),
-                                       "palm_amplitude_per_Z0": (b.amplitude("palm") / z).tolist(),
-                                       "absorber_amplitude_per_Z0": (b.amplitude("z_a") / z).tolist(),
-                                       "folds_hz": b.frequency_hz[b.folds].tolist()} for z, b in branches.items()}
-        text += "\nharmonic balance: " + ", ".join(
-            f"Z0 = {z:g} m: {len(b.omega_rad_s)} points, {len(b.folds)} folds" for z, b in branches.items())
+        levels = _value(args, "levels")
+        responses = {z: balance_response(model, values, lo, hi, z, harmonics=args.harmonics) for z in levels}
+        data["nonlinear"] = {}
+        for z, r in responses.items():
+            first = r.branches[0]
+            data["nonlinear"][str(z)] = {"frequency_hz": first.frequency_hz.tolist(),
+                                         "palm_amplitude_per_Z0": (first.amplitude("palm") / z).tolist(),
+                                         "absorber_amplitude_per_Z0": (first.amplitude("z_a") / z).tolist(),
+                                         **r.to_dict(dofs=("palm", "finger", "z_a"))}
+        text += "\nharmonic balance:\n" + "\n".join(
+            f"  Z0 = {z:g} m: H = {r.harmonics}, {sum(len(b.omega_rad_s) for b in r.branches)} points "
+            f"({sum(int(np.sum(~b.stable)) for b in r.branches)} unstable), folds at "
+            f"{', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'} Hz; {r.end_state}"
+            for z, r in responses.items())
+        data["level_dependent"] = {"definition": "each band centre excited at the base displacement amplitude Z0 "
+                                                 "(the level); T_pw, T_fw from the fundamental of the stable solution "
+                                                 "of least response, *_upper of the largest, *_with_harmonics adding "
+                                                 "every harmonic weighted at its own frequency",
+                                   "ranges": {}}
+        level_rows = []
+        for name in RANGES:
+            linear = data["ranges"][name]["with"]
+            entry: dict[str, Any] = {"linear": linear, "levels": {}}
+            for z in levels:
+                level = level_transmissibility(values, name, z, model, harmonics=args.harmonics)
+                entry["levels"][str(z)] = level.to_dict()
+                v = {k: "-" if x is None else x for k, x in level.values.items()}
+                level_rows.append([name, z, linear["T_pw"], v["T_pw"], v["T_pw_upper"], v["T_pw_with_harmonics"],
+                                   linear["T_fw"], v["T_fw"], v["T_fw_upper"],
+                                   ", ".join(map(str, level.multi_valued_bands)) or "-",
+                                   ", ".join(map(str, level.bands_without_stable_solution)) or "-"])
+            data["level_dependent"]["ranges"][name] = entry
+        text += "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; "\
+                "upper: the stable solution of largest response where a band has two):\n" + table(
+            ["range", "Z0 (m)", "T_pw linear", "T_pw", "T_pw upper", "T_pw + harmonics", "T_fw linear", "T_fw",
+             "T_fw upper", "bands with two", "bands with none"], level_rows)
+        if any(row[-1] != "-" for row in level_rows):
+            text += ("\nbands with none: every balanced (odd-harmonic) solution there is unstable; the response "
+                     "breaks symmetry (even harmonics) or is not periodic, so T is not given")
     if out is not None:
         from ..plotting import plot_absorber, save_figure
 
@@ -213,16 +342,18 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
         write_csv({"frequency_hz": f, **{f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
                                          for k, c in curves.items() for site in SITES}},
                   out / "absorber_transmissibility.csv")
-        save_figure(plot_absorber(curves, branches), out / "absorber.png")
+        save_figure(plot_absorber(curves, responses), out / "absorber.png")
     return data, text
 
 
 COMMAND = Command(
     "absorber",
     "a vibration absorber on the steering wheel (TVA, inerter, nonlinear), or its optimization",
-    "Evaluate an absorber on the handle (linear variants by the harmonic solver, nonlinear ones by harmonic "
-    "balance with continuation at several excitation levels), or with --optimize design it alone and jointly "
-    "with the glove (NSGA-II) and report its benefit beyond the optimized glove.",
+    "Evaluate an absorber on the handle (linear variants by the harmonic solver, nonlinear ones by multi-harmonic "
+    "balance with continuation and Floquet stability at several excitation levels, and their level-dependent "
+    "T_pw, T_fw), with its stroke, static deflection and damping against what a damper reaches; or with "
+    "--optimize design it alone and jointly with the glove (NSGA-II) and report its benefit beyond the optimized "
+    "glove and beyond its mass bolted on rigidly.",
     add_arguments,
     run,
     FINISHED,

@@ -48,6 +48,7 @@ from .weighting import band_centre_hz, band_numbers, wh_weighting
 __all__ = [
     "DEFAULT_GROUPS",
     "SPECTRA",
+    "spectrum_in_bands",
     "MIN_FREQUENCY_HZ",
     "DamperPower",
     "damper_power",
@@ -333,6 +334,33 @@ BAND_MATCH = 0.02
 """How far (relative) a measured spectrum's frequency may lie from a band's exact centre (nominal 25 Hz: 0.5%)."""
 
 
+def spectrum_in_bands(f_hz: Any, a_rms: Any, bands: Any) -> np.ndarray:
+    """The rows of a measured one-third-octave spectrum that are the bands of a range, in band order.
+
+    Each band must have exactly one row within :data:`BAND_MATCH` of its exact centre.
+
+    Examples
+    --------
+    >>> from avglove.metrics.weighting import nominal_band_centre_hz
+    >>> spectrum_in_bands(nominal_band_centre_hz([24, 23, 25]), [2.0, 1.0, 3.0], (23, 25)).tolist()
+    [1.0, 2.0, 3.0]
+    """
+    f = np.asarray(f_hz, dtype=float)
+    a = np.asarray(a_rms, dtype=float)
+    if f.ndim != 1 or a.shape != f.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.all(np.isfinite(f)):
+        raise AvgloveError("a measured spectrum needs one finite acceleration_rms_m_s2 >= 0 per finite frequency_hz")
+    numbers = band_numbers(bands)
+    picked = []
+    for n, centre in zip(numbers, band_centre_hz(numbers)):
+        close = np.flatnonzero(np.abs(f / centre - 1) <= BAND_MATCH)
+        if close.size != 1:
+            what = "has no row" if close.size == 0 else f"has {close.size} rows"
+            raise AvgloveError(f"the spectrum {what} for band {int(n)} ({centre:.4g} Hz, within "
+                               f"{BAND_MATCH:.0%}): give one row per band of the range")
+        picked.append(int(close[0]))
+    return a[picked]
+
+
 def measured_band_spectrum(params: Mapping[str, Any], f_hz: Any, a_rms: Any, bands: Any,
                            at: str = "handle") -> np.ndarray:
     """The base's band rms accelerations over ``bands`` from a measured one-third-octave spectrum.
@@ -362,21 +390,8 @@ def measured_band_spectrum(params: Mapping[str, Any], f_hz: Any, a_rms: Any, ban
 
     if at not in ("handle", "base"):
         raise AvgloveError(f"at = {at!r} is not allowed; allowed: handle, base")
-    f = np.asarray(f_hz, dtype=float)
-    a = np.asarray(a_rms, dtype=float)
-    if f.ndim != 1 or a.shape != f.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.all(np.isfinite(f)):
-        raise AvgloveError("a measured spectrum needs one finite acceleration_rms_m_s2 >= 0 per finite frequency_hz")
-    numbers = band_numbers(bands)
-    centres = band_centre_hz(numbers)
-    picked = []
-    for n, centre in zip(numbers, centres):
-        close = np.flatnonzero(np.abs(f / centre - 1) <= BAND_MATCH)
-        if close.size != 1:
-            what = "has no row" if close.size == 0 else f"has {close.size} rows"
-            raise AvgloveError(f"the spectrum {what} for band {int(n)} ({centre:.4g} Hz, within "
-                               f"{BAND_MATCH:.0%}): give one row per band of the range")
-        picked.append(int(close[0]))
-    a = a[picked]
+    a = spectrum_in_bands(f_hz, a_rms, bands)
+    centres = band_centre_hz(band_numbers(bands))
     if at == "handle":
         a = a / np.abs(harmonic_response(UNGLOVED.assemble(params), centres).dof("z_H"))
     if not np.any(a > 0):

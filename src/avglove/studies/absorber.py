@@ -23,6 +23,12 @@
 - :func:`absorber_benefit`: per range, the fronts of the glove alone, the
   absorber alone (gel glove) and both, and what the absorber adds beyond the
   optimized glove.
+- What a designer needs to build one: :func:`absorber_stroke`, the relative
+  displacement amplitude per band for a stated handle acceleration (by
+  default each band alone at the EU exposure action value), and
+  :func:`static_deflection` under the absorber's weight. The damping ratio
+  an elastomer or a fluid damper reaches is bounded below
+  (:data:`MIN_DAMPING_RATIO`, the optimizer's default lower bound).
 """
 
 from __future__ import annotations
@@ -63,6 +69,11 @@ __all__ = [
     "AbsorberBenefit",
     "absorber_benefit",
     "ABSORBER_LIMITS",
+    "MIN_DAMPING_RATIO",
+    "EU_ACTION_VALUE_M_S2",
+    "AbsorberStroke",
+    "absorber_stroke",
+    "static_deflection",
 ]
 
 ABSORBER_KINDS = {"m_a": "mass", "k_a": "stiffness", "c_a": "damping", "b_a": "damping"}
@@ -86,6 +97,16 @@ mass ratio ``m_a / m_H`` up to 1 (:func:`absorber_space` caps it lower by
 ``max_mass_ratio``), tuning frequency from half the lowest range's first band
 centre to twice the highest range's last (Hz), damping ratio, inertance ratio
 ``b_a / m_H``."""
+
+MIN_DAMPING_RATIO = 0.05
+"""The least absorber damping ratio a design may have by default: an elastomer's loss factor ``eta = 2 zeta``
+is seldom below 0.1, and a fluid damper reaches more (the optimizer's default lower bound)."""
+
+EU_ACTION_VALUE_M_S2 = 2.5
+"""The daily exposure action value for hand-arm vibration of Directive 2002/44/EC, ``A(8)`` (m/s^2, W_h-weighted)."""
+
+GRAVITY_M_S2 = 9.80665
+"""Standard gravity (m/s^2)."""
 
 _EXTRA_VARIABLES = {"mass_ratio": "positive", "f_a_hz": "positive", "zeta_a": "positive",
                     "inertance_ratio": "nonnegative"}
@@ -243,11 +264,21 @@ def optimize_peak(mu: float, *, pop_size: int = 60, n_generations: int = 200, se
     return float(best[0]), float(best[1]), float(polished.fun)
 
 
+def _check_min_damping(min_damping_ratio: float) -> float:
+    least, most = ABSORBER_LIMITS["zeta_a"]
+    if not (np.isfinite(min_damping_ratio) and least <= min_damping_ratio < most):
+        raise AvgloveError(f"min_damping_ratio = {min_damping_ratio!r} is not allowed: need {least:g} <= ratio < "
+                           f"{most:g}")
+    return float(min_damping_ratio)
+
+
 def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_ratio: float = 0.1,
-                   joint: bool = False) -> DesignSpace:
+                   joint: bool = False, min_damping_ratio: float = MIN_DAMPING_RATIO) -> DesignSpace:
     """Absorber variables (and, with ``joint``, the glove's nine) with their bounds.
 
-    The tuning frequency spans the range's band edges widened by a factor 2.
+    The tuning frequency spans the range's band edges widened by a factor 2;
+    the damping ratio runs from ``min_damping_ratio`` (what the damper can
+    reach) to the upper limit of :data:`ABSORBER_LIMITS`.
     """
     from ..metrics.weighting import band_centre_hz
 
@@ -258,7 +289,7 @@ def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_r
     bounds: dict[str, tuple[float, float]] = {
         "mass_ratio": (least, float(max_mass_ratio)),
         "f_a_hz": (float(lo) / 2, float(hi) * 2),
-        "zeta_a": ABSORBER_LIMITS["zeta_a"],
+        "zeta_a": (_check_min_damping(min_damping_ratio), ABSORBER_LIMITS["zeta_a"][1]),
     }
     if inerter:
         bounds["inertance_ratio"] = ABSORBER_LIMITS["inertance_ratio"]
@@ -277,12 +308,13 @@ class AbsorberProblem(GloveProblem):
     """``(T_pw, T_fw)`` of the hand-arm model with an absorber on the handle (and, jointly, the glove)."""
 
     def __init__(self, bands: Any = "medium", *, inerter: bool = False, joint: bool = False,
-                 max_mass_ratio: float = 0.1, base: Parameters = GEL_GLOVE, name: str | None = None,
-                 backend: str = "auto") -> None:
+                 max_mass_ratio: float = 0.1, min_damping_ratio: float = MIN_DAMPING_RATIO,
+                 base: Parameters = GEL_GLOVE, name: str | None = None, backend: str = "auto") -> None:
         from ..metrics.weighting import band_numbers
 
         numbers = band_numbers(bands)
-        space = absorber_space(numbers, inerter=inerter, max_mass_ratio=max_mass_ratio, joint=joint)
+        space = absorber_space(numbers, inerter=inerter, max_mass_ratio=max_mass_ratio, joint=joint,
+                               min_damping_ratio=min_damping_ratio)
         self.variant = "tva-inerter" if inerter else "tva"
         self.absorber_model = with_absorber(GLOVED, self.variant)
         super().__init__(bands, space, base, name=name, backend=backend)
@@ -345,6 +377,16 @@ class AbsorberBenefit:
     joint: OptimizationResult
     rigid: OptimizationResult
     rigid_mass_kg: float
+    joint_problem: AbsorberProblem
+
+    def joint_set2(self) -> tuple[dict[str, float], dict[str, float]]:
+        """The joint front's Set 2 design: its parameters (glove and absorber) and its absorber's ``m_a .. b_a``."""
+        i = self.joint.sets["set2"]
+        X = np.asarray(self.joint.X[i : i + 1], dtype=float)
+        absorber = {k: float(v[0]) for k, v in self.joint_problem.absorber_values(X).items()}
+        glove = {n: float(X[0, j]) for j, n in enumerate(self.joint_problem.space.names) if n not in _EXTRA_VARIABLES}
+        params = {**self.joint_problem.base.as_dict(), **glove, **absorber}
+        return params, absorber
 
     def rows(self) -> list[list[Any]]:
         """Per design route: least T_pw, least T_fw, Set 2 and hypervolume."""
@@ -371,20 +413,149 @@ class AbsorberBenefit:
 
 
 def absorber_benefit(range_name: str, settings: OptimizationSettings | None = None, *,
-                     inerter: bool = False, max_mass_ratio: float = 0.1) -> AbsorberBenefit:
+                     inerter: bool = False, max_mass_ratio: float = 0.1,
+                     min_damping_ratio: float = MIN_DAMPING_RATIO) -> AbsorberBenefit:
     """Optimize the glove alone, the absorber alone, both, and the glove with the absorber's mass budget
-    (``max_mass_ratio`` x ``m_H``) rigid on the handle, for one named range (default settings)."""
+    (``max_mass_ratio`` x ``m_H``) rigid on the handle, for one named range (default settings); the
+    absorber's damping ratio is at least ``min_damping_ratio``."""
     settings = settings if settings is not None else OptimizationSettings()
     least, most = ABSORBER_LIMITS["mass_ratio"]
     if not least < max_mass_ratio <= most:
         raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}")
     reference = REFERENCE_POINTS.get(range_name, DEFAULT_REFERENCE_POINT)
     glove = run_nsga2(GloveProblem(range_name), settings, range_name=range_name)
-    alone = run_nsga2(AbsorberProblem(range_name, inerter=inerter, max_mass_ratio=max_mass_ratio), settings,
-                      range_name=f"{range_name}-absorber", reference_point=reference)
-    joint = run_nsga2(AbsorberProblem(range_name, inerter=inerter, joint=True, max_mass_ratio=max_mass_ratio),
-                      settings, range_name=f"{range_name}-joint", reference_point=reference)
+    options = {"inerter": inerter, "max_mass_ratio": max_mass_ratio, "min_damping_ratio": min_damping_ratio}
+    alone = run_nsga2(AbsorberProblem(range_name, **options), settings, range_name=f"{range_name}-absorber",
+                      reference_point=reference)
+    joint_problem = AbsorberProblem(range_name, joint=True, **options)
+    joint = run_nsga2(joint_problem, settings, range_name=f"{range_name}-joint", reference_point=reference)
     mass = max_mass_ratio * GEL_GLOVE.m_H  # the absorber's mass budget, bolted on rigidly
     rigid = run_nsga2(RigidMassProblem(range_name, mass), settings, range_name=f"{range_name}-rigid",
                       reference_point=reference)
-    return AbsorberBenefit(range_name, glove, alone, joint, rigid, mass)
+    return AbsorberBenefit(range_name, glove, alone, joint, rigid, mass, joint_problem)
+
+
+@dataclass(frozen=True, eq=False)
+class AbsorberStroke:
+    """The absorber's relative displacement amplitude per band for a stated handle acceleration.
+
+    Attributes
+    ----------
+    bands : ndarray of int
+    frequency_hz : ndarray
+        Band centres (Hz).
+    handle_acceleration_rms_m_s2 : ndarray
+        The unweighted band r.m.s. acceleration of the handle (m/s^2).
+    stroke_per_acceleration : ndarray
+        ``|X_a - X_attach| / (omega^2 |X_H|)``: stroke amplitude per handle
+        acceleration amplitude (m per m/s^2), from the linear model.
+    basis : str
+        How the handle acceleration was stated, in words.
+    """
+
+    bands: np.ndarray
+    frequency_hz: np.ndarray
+    handle_acceleration_rms_m_s2: np.ndarray
+    stroke_per_acceleration: np.ndarray
+    basis: str
+
+    @property
+    def stroke_amplitude_m(self) -> np.ndarray:
+        """The stroke amplitude per band (m): ``sqrt(2)`` x band r.m.s. x stroke per acceleration."""
+        return np.sqrt(2) * self.handle_acceleration_rms_m_s2 * self.stroke_per_acceleration
+
+    @property
+    def total_rms_m(self) -> float:
+        """The r.m.s. stroke of all the bands together (m), for a spectrum of simultaneous bands."""
+        return float(np.sqrt(np.sum((self.handle_acceleration_rms_m_s2 * self.stroke_per_acceleration) ** 2)))
+
+    def to_dict(self) -> dict[str, Any]:
+        amplitude = self.stroke_amplitude_m
+        return {"basis": self.basis, "bands": self.bands.tolist(), "frequency_hz": self.frequency_hz.tolist(),
+                "handle_acceleration_rms_m_s2": self.handle_acceleration_rms_m_s2.tolist(),
+                "stroke_per_acceleration_m_per_m_s2": self.stroke_per_acceleration.tolist(),
+                "stroke_amplitude_m": amplitude.tolist(), "max_stroke_amplitude_m": float(np.max(amplitude)),
+                "max_at_hz": float(self.frequency_hz[int(np.argmax(amplitude))])}
+
+
+def absorber_stroke(values: Any, model: Model, bands: Any, *, handle_acceleration_m_s2: float = EU_ACTION_VALUE_M_S2,
+                    spectrum: Any = None, attach: str = "z_H") -> AbsorberStroke:
+    """The stroke (relative displacement amplitude of absorber and handle) per band of a range.
+
+    Parameters
+    ----------
+    values : mapping
+        Scalar parameter values of a linear model with an absorber.
+    model : Model
+        The model with the absorber (a linear variant; a cubic spring is left out).
+    bands : str or (int, int)
+        The band range.
+    handle_acceleration_m_s2 : float
+        Without ``spectrum``: each band alone at this W_h-weighted r.m.s.
+        handle acceleration (default the EU action value, 2.5 m/s^2), that is
+        at ``a / W_h(f_b)`` unweighted.
+    spectrum : (f_hz, a_rms), optional
+        A measured one-third-octave spectrum of the handle (band centres and
+        band r.m.s. accelerations, m/s^2), with a row for each band of the range.
+    attach : str
+        What the absorber ``z_a`` hangs on: the handle ``"z_H"`` (default) or
+        the base; the stroke is relative to it, the acceleration always the handle's.
+
+    Returns
+    -------
+    AbsorberStroke
+
+    Examples
+    --------
+    A 10 Hz absorber on the gel glove's handle, each low-range band at the action value:
+
+    >>> from avglove.core.absorber import AbsorberParameters, with_absorber
+    >>> a = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05)
+    >>> s = absorber_stroke({**GEL_GLOVE.as_dict(), **a.as_dict()}, with_absorber(GLOVED, "tva"), "low")
+    >>> bool(1e-4 < s.stroke_amplitude_m.max() < 1e-1), round(s.to_dict()["max_at_hz"], 1)
+    (True, 10.0)
+    """
+    from ..metrics.power import spectrum_in_bands
+    from ..metrics.weighting import band_centre_hz, band_numbers, wh_weighting
+    from ..solvers.harmonic import harmonic_response
+
+    numbers = band_numbers(bands)
+    centres = band_centre_hz(numbers)
+    if spectrum is None:
+        if not (np.isfinite(handle_acceleration_m_s2) and handle_acceleration_m_s2 > 0):
+            raise AvgloveError(f"handle_acceleration_m_s2 = {handle_acceleration_m_s2!r} is not allowed: need > 0")
+        a = float(handle_acceleration_m_s2) / wh_weighting(centres)
+        basis = (f"each band alone at a W_h-weighted r.m.s. handle acceleration of {handle_acceleration_m_s2:g} m/s^2"
+                 + (" (the EU exposure action value)" if handle_acceleration_m_s2 == EU_ACTION_VALUE_M_S2 else ""))
+    else:
+        a = spectrum_in_bands(*spectrum, (int(numbers[0]), int(numbers[-1])))
+        basis = "the given handle spectrum (band r.m.s. accelerations, all bands together)"
+    linear = model if model.is_linear else Model(model.name, model.dofs, [k for k in model.links
+                                                                         if k not in model.nonlinear_links],
+                                                 outputs=model.outputs)
+    r = harmonic_response(linear.assemble(values), centres)
+    X_a = r.dof("z_a")
+    X_attach = r.Z_0 if attach == BASE else r.dof(attach)
+    per = np.abs(X_a - X_attach) / ((2 * np.pi * centres) ** 2 * np.abs(r.dof("z_H")))
+    return AbsorberStroke(numbers, centres, np.asarray(a, dtype=float), per, basis)
+
+
+def static_deflection(m_a: float, k_a: float, k_nl: float = 0.0, g: float = GRAVITY_M_S2) -> float:
+    """The absorber spring's deflection under the absorber's weight along gravity (m).
+
+    The root of ``k_a d + k_nl d^3 = m_a g`` (an inerter carries no static load).
+
+    Examples
+    --------
+    A linear 10 Hz absorber sags by ``g / omega^2``:
+
+    >>> round(static_deflection(0.1, 0.1 * (2 * np.pi * 10) ** 2) * 1e3, 3)
+    2.484
+    """
+    if not (m_a > 0 and k_a > 0 and k_nl >= 0):
+        raise AvgloveError(f"static deflection needs m_a > 0, k_a > 0, k_nl >= 0; got {m_a!r}, {k_a!r}, {k_nl!r}")
+    load = m_a * g
+    if k_nl == 0:
+        return float(load / k_a)
+    roots = np.roots([k_nl, 0.0, k_a, -load])
+    return float(np.max(roots[np.abs(roots.imag) < 1e-9 * np.abs(roots).max()].real))
