@@ -51,8 +51,21 @@ from .solvers.time import TimeDomainCheck, time_domain_check
 
 __version__ = "0.1.0"
 
+_LAZY = {"fit_glove": "studies.fitting", "Measurement": "studies.fitting"}
+"""Names whose modules load on first use (pymoo and scipy.optimize are not needed to import avglove)."""
+
+
+def __getattr__(name: str):  # noqa: ANN202 - module attribute hook
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 __all__ = [
     "AvgloveError",
+    "Measurement",
+    "fit_glove",
     "BASE",
     "ConfigError",
     "Dof",
