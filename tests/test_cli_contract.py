@@ -50,7 +50,9 @@ WORK = {
     "--damping-ratio": ["0.05", "0.2"], "--inertance-ratio": ["0.05", "0"], "--k-nl": ["1e8", "0", "1e5"],
     "--spectrum": ["flat", "wh", "WH"], "--samples": ["4", "8", "1000"], "--max-samples": ["8", "16"],
     "--tolerance": ["0.5", "0.02"], "--variables": ["k_6", "c_7", "k_9", "m_g3"],
-    "--harmonics": ["1", "3", "4"], "--handle-accel": ["2.5", "10"], "--min-damping-ratio": ["0.05", "0.01"],
+    "--harmonics": ["1", "3", "4"], "--starts": ["1", "2"], "--candidates": ["8", "16"], "--bootstrap": ["0", "2"],
+    "--params": ["k_6", "c_6", "k_7", "m_p", "k6", "k_6=1"], "--bounds": ["k_6=1e5,5e5", "k_6=5e5,1e5", "k_6=-1,2",
+                                                                        "c_6=1", "k_7=1e5,2e5"], "--handle-accel": ["2.5", "10"], "--min-damping-ratio": ["0.05", "0.01"],
 }
 """(``--spectrum`` and ``--samples`` here are the non-path options of that name: power's band spectrum and
 sensitivity's base sample; the path options of those names draw from :func:`_path_values`.)"""
@@ -90,6 +92,10 @@ FILES = {
     "header_only.csv": "frequency_hz,palm_relative\n",
     "ragged.csv": "frequency_hz,palm_relative\n16,1,3\n",
     "nan.csv": "frequency_hz,palm_relative\nnan,1\n",
+    "fit.csv": "frequency_hz,T_p,T_f\n" + "".join(f"{f},{1 - i / 40},{1 + i / 50}\n" for i, f in enumerate(
+        (25, 31.5, 40, 50, 63, 80, 100, 125, 160, 200, 250, 315))),
+    "fit_std.csv": "frequency_hz,T_p,T_p_std\n25,1.0,0.03\n50,0.9,0.03\n100,0.8,0.0\n",
+    "fit_descending.csv": "frequency_hz,T_p\n100,1.0\n50,0.9\n",
 }
 
 
@@ -136,7 +142,8 @@ def _path_values(option: str, fixtures: Path, work: Path) -> list[str]:
     named = {"--spectrum": ["spectrum.csv", "spectrum_negative.csv", "signal.csv"],
              "--signal": ["signal.csv", "signal_timed.csv", "signal_slow.csv", "spectrum.csv"],
              "--measured": ["measured.csv", "measured_zero.csv", "nan.csv", "ragged.csv", "header_only.csv",
-                            "spectrum.csv", "spectrum_high.csv"],
+                            "spectrum.csv", "spectrum_high.csv", "fit.csv", "fit.csv", "fit_std.csv",
+                            "fit_descending.csv"],
              "--samples": ["samples.csv", "samples_huge.csv", "measured.csv"]}[option]
     return [str(fixtures / n) for n in named] + common
 
@@ -193,6 +200,9 @@ def invocations(draw, path: list[str], fixtures: Path, work: Path) -> list[str]:
     if path[0] == "sensitivity":  # at most 16 as the base sample: seconds, not minutes; test_sensitivity runs real sizes
         argv += [] if "--max-samples" in argv else ["--max-samples", "16"]
         argv += [] if "--samples" in argv else ["--samples", "4"]
+    if path[0] == "fit":  # a few candidates and starts: a fit in milliseconds; test_fitting runs the defaults
+        argv += [] if "--candidates" in argv else ["--candidates", "8"]
+        argv += [] if "--starts" in argv else ["--starts", "1"]
     return argv
 
 

@@ -482,3 +482,61 @@ def plot_sobol_heatmap(results: dict[str, Any], title: str = "") -> Any:
     fig.colorbar(image, ax=ax, label="total Sobol index ST")
     ax.set_title(title or "Total Sobol indices across ranges", fontsize=10)
     return fig
+
+
+def plot_fit(fit: Any, title: str = "") -> Any:
+    """A glove fit: each measured curve (with its std where given) and the fitted one, and the residuals (%)."""
+    m = fit.measurement
+    f = m.frequency_hz
+    curves = m.curves
+    fig, axes = _panels(len(curves) + 1, ncols=len(curves) + 1, size=(4.4, 3.6))
+    columns = fit.columns()
+    for panel, curve in zip(axes, curves):
+        measured = getattr(m, curve)
+        std = getattr(m, f"{curve}_std")
+        panel.errorbar(f, measured, yerr=None if std is None else 1.96 * std, fmt="o", ms=3.5, capsize=2,
+                       label="measured" + ("" if std is None else " (95%: 1.96 std)"))
+        panel.semilogx(f, columns[f"{curve}_fitted"], "-", label="fitted")
+        panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
+        site = "palm" if curve == "T_p" else "finger"
+        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility {curve} (-)", f"{site}: measured and fitted")
+    panel = axes[len(curves)]
+    for curve in curves:
+        panel.semilogx(f, 100 * (10 ** columns[f"{curve}_residual_log10"] - 1), "o-", ms=3, label=curve)
+    panel.axhline(0.0, color="0.3", lw=0.8)
+    _finish(panel, "frequency f (Hz)", "fitted / measured - 1 (%)",
+            f"residuals (RMS {fit.residual_rms_percent:.2g}%)")
+    fig.suptitle(title or "Glove model fitted to the measured transmissibility")
+    return fig
+
+
+def plot_prediction(fit: Any, title: str = "") -> Any:
+    """The fitted glove on the steering wheel: relative T_p, T_f over 1-1250 Hz with their 95% band and the
+    measured points, and T_pw, T_fw per range with their 95% intervals."""
+    fig, axes = _panels(3, ncols=3, size=(4.4, 3.6))
+    c = fit.curves
+    for panel, site, curve in zip(axes, ("palm", "finger"), ("T_p", "T_f")):
+        lo, hi = c[f"{site}_ci95"]
+        panel.fill_between(c["frequency_hz"], lo, hi, alpha=0.3, label="95% band")
+        panel.semilogx(c["frequency_hz"], c[site], label="fitted glove")
+        if curve in fit.measurement.curves:
+            panel.plot(fit.measurement.frequency_hz, getattr(fit.measurement, curve), "o", ms=3, label="measured")
+        panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
+        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility {curve} (-)", f"{site}, 1-1250 Hz")
+    panel = axes[2]
+    names = list(fit.performance)
+    x = np.arange(len(names))
+    for k, key in enumerate(("T_pw", "T_fw")):
+        value = np.array([fit.performance[n][key] for n in names])
+        ci = np.array([fit.performance[n][f"{key}_ci95"] for n in names])
+        # an interval of parameter sets need not hold the best fit's value: the bars stop at it
+        panel.errorbar(x + (k - 0.5) * 0.2, value, yerr=np.clip([value - ci[:, 0], ci[:, 1] - value], 0, None),
+                       fmt="o", capsize=3, label=key)
+    panel.set_xticks(x, names)
+    panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
+    panel.set_ylabel("relative weighted transmissibility (-)")
+    panel.set_title("per range, with 95% intervals", fontsize=10)
+    panel.grid(True, alpha=0.3)
+    panel.legend(fontsize=7)
+    fig.suptitle(title or "The fitted glove on the steering wheel")
+    return fig

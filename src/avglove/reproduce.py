@@ -72,6 +72,8 @@ FIGURES = (
     "fig_vpa_shares",
     "fig_sobol",
     "fig_sobol_heatmap",
+    "fig_fit",
+    "fig_fit_prediction",
 )
 """Every figure ``reproduce`` writes (``figures/<name>.png`` and ``data/<name>.csv``)."""
 
@@ -574,6 +576,7 @@ def reproduce(
     # -- beyond the thesis: vibration power absorption ----------------------------
     _power_section(report, runs, vpa_runs, settings)
     _sensitivity_section(report, quick)
+    _fit_section(report, quick)
     tick(10, steps, "vibration power and sensitivity")
 
     # -- screening and comparison -------------------------------------------------
@@ -609,8 +612,10 @@ def reproduce(
                  "(claims.csv, and the next section).")
     summary.text("**Beyond the thesis.** The checks of its text (claims.csv); NSGA-II's convergence over five seeds; "
                  "what each optimized glove does outside its band (tradeoffs.csv); vibration absorbers on the "
-                 "steering wheel (its Chapter 6); where the vibration power goes, and gloves optimized for it; which glove parameters matter "
-                 "across the whole design space (Sobol indices).")
+                 "steering wheel (its Chapter 6), with their stability, stroke and what they add beyond their mass; "
+                 "where the vibration power goes, and gloves optimized for it; which glove parameters matter "
+                 "across the whole design space (Sobol indices); a glove model identified from a measured "
+                 "transmissibility and predicted on the wheel.")
     summary.heading("Where the model and the thesis's text disagree")
     summary.table(["figure", "the thesis's text (in short)", "the model gives"], [[c.figure, c.claim, c.evidence] for c in disagree],
                   caption="Generated from claims.csv: every statement that does not hold for the model, with the "
@@ -755,6 +760,59 @@ def _sensitivity_section(report: Report, quick: bool) -> None:
                  "around the gel glove (its values clipped into the bounds, k_5 = 0 to 1000 N/m). A parameter only "
                  "Sobol calls important matters elsewhere in the design space; one only one-at-a-time calls "
                  "important matters at the gel glove but little across the space.")
+
+
+FIT_EXAMPLE = {"m_g3": 0.05, "k_4": 1500.0, "k_5": 1500.0, "k_6": 3e5, "k_7": 5e5, "c_4": 0.01, "c_5": 0.01,
+               "c_6": 60.0, "c_7": 40.0}
+"""The worked example's "measured" glove: the nine glove variables of Sec. 5.2, inside its bounds."""
+
+
+def _fit_section(report: Report, quick: bool) -> None:
+    """A worked example of ``avglove fit``: a synthetic measured glove, its recovered parameters beside the true."""
+    from .metrics.weighting import nominal_band_centre_hz
+    from .plotting import plot_fit, plot_prediction
+    from .studies.fitting import fit_glove, synthetic_measurement
+
+    true = GEL_GLOVE.replace(**FIT_EXAMPLE)
+    bands = np.arange(14, 32)
+    data = synthetic_measurement(true, band_centre_hz(bands), noise=0.03, rng=1, std=True)
+    bootstrap = 20 if quick else 200
+    fit = fit_glove(data, bootstrap=bootstrap, rng=np.random.default_rng(1))
+    report.heading("Beyond the thesis: a glove model from a measured transmissibility (avglove fit)")
+    report.text(
+        "A worked example on a synthetic 'measured' glove: the model's relative T_p and T_f of the gel glove with "
+        + ", ".join(f"{k} = {v:g}" for k, v in FIT_EXAMPLE.items())
+        + f", in the {bands.size} one-third-octave bands {nominal_band_centre_hz(bands[0]):g}-"
+        f"{nominal_band_centre_hz(bands[-1]):g} Hz, times 3% multiplicative noise (seed 1), with std columns. The nine "
+        f"glove variables of Sec. 5.2 are fitted (weighted least squares on log10 T, {fit.settings['candidates']} "
+        f"Sobol candidates screened, the best {fit.n_starts} refined) with a {bootstrap}-refit residual bootstrap. "
+        f"Residual RMS {fit.residual_rms_percent:.2g}%; "
+        f"{int(fit.identifiable.sum())} of {len(fit.names)} parameters identified.")
+    rows = []
+    for j, name in enumerate(fit.names):
+        value = float(true[name])
+        lo, hi = fit.ci95[j]
+        rows.append([name, value, float(fit.values[j]), f"{lo:.4g}-{hi:.4g}", "yes" if lo <= value <= hi else "no",
+                     "yes" if fit.identifiable[j] else "no", fit.reasons[j]])
+    report.table(["parameter", "true", "fitted", "95% interval (bootstrap)", "holds the true", "identifiable", "why"],
+                 rows, caption="The recovered parameters beside the true ones. A parameter the data cannot identify "
+                 "has a wide interval or none worth the name; its fitted value is not a measurement of it.")
+    truth = {name: weighted_transmissibility(true, name) for name in RANGES}
+    report.table(["range", "T_pw true", "T_pw fitted", "95%", "T_fw true", "T_fw fitted", "95%"],
+                 [[name, truth[name].T_pw, v["T_pw"], f"{v['T_pw_ci95'][0]:.4g}-{v['T_pw_ci95'][1]:.4g}",
+                   truth[name].T_fw, v["T_fw"], f"{v['T_fw_ci95'][0]:.4g}-{v['T_fw_ci95'][1]:.4g}"]
+                  for name, v in fit.performance.items()],
+                 caption="The prediction on the steering wheel: T_pw and T_fw per range of the fitted glove, with 95% "
+                 "intervals from the bootstrap's parameter sets, beside those of the true glove.")
+    columns = fit.columns()
+    report.figure("fig_fit", plot_fit(fit), "The synthetic measurement (95%: 1.96 std) and the fitted curves, and "
+                  "the residuals.", columns)
+    curves = {"frequency_hz": fit.curves["frequency_hz"]}
+    for site in ("palm", "finger"):
+        curves[site] = fit.curves[site]
+        curves[f"{site}_low"], curves[f"{site}_high"] = fit.curves[f"{site}_ci95"]
+    report.figure("fig_fit_prediction", plot_prediction(fit), "The fitted glove over 1-1250 Hz with its 95% band, "
+                  "and its T_pw, T_fw per range with their 95% intervals.", curves)
 
 
 def _names(names: set[str], order: list[str]) -> str:
