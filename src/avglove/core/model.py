@@ -464,6 +464,13 @@ class LinearSystem:
     m_base, c_base, k_base : ndarray, shape (..., n)
         Base-forcing vectors multiplying the base acceleration, velocity and
         displacement.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> system = GLOVED.assemble(GEL_GLOVE)
+    >>> system.M.shape, float(system.k_base[GLOVED.index("z_H")]) == GEL_GLOVE.k_s
+    ((6, 6), True)
     """
 
     model: Model

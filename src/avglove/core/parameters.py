@@ -60,16 +60,16 @@ class Parameters:
     m_0, m_p, m_f, m_tp, m_tf : float or array_like
         Arm (fore-arm and upper arm), palm-wrist, finger, palm tissue and
         finger tissue masses (kg).
-    m_g1 ... m_g6 : float or array_like
+    m_g1, m_g2, m_g3, m_g4, m_g5, m_g6 : float or array_like
         Glove masses (kg): ``m_g1`` on the finger side and ``m_g2`` on the palm
         side of the back layer, ``m_g3``/``m_g4`` at the finger/palm tissue,
         ``m_g5``/``m_g6`` on the handle.
     m_H : float or array_like
         Steering-wheel handle mass (kg).
-    k_0, k_w, k_1 ... k_7, k_s : float or array_like
+    k_0, k_w, k_1, k_2, k_3, k_4, k_5, k_6, k_7, k_s : float or array_like
         Stiffnesses (N/m): shoulder-trunk, wrist-arm, hand-arm links ``k_1..k_3``,
         glove links ``k_4..k_7`` and the steering column's rubber pad ``k_s``.
-    c_0, c_w, c_1 ... c_7, c_s : float or array_like
+    c_0, c_w, c_1, c_2, c_3, c_4, c_5, c_6, c_7, c_s : float or array_like
         Viscous damping coefficients (N s/m), paired with the stiffnesses.
 
     Raises
@@ -270,6 +270,21 @@ def _check_name(name: str) -> None:
 
 def parameter_kind(name: str) -> str:
     """Return ``"mass"``, ``"stiffness"`` or ``"damping"`` for a parameter symbol.
+
+    Parameters
+    ----------
+    name : str
+        A parameter symbol of :data:`PARAMETER_NAMES`.
+
+    Returns
+    -------
+    str
+        Its kind.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown symbol.
 
     Examples
     --------

@@ -83,6 +83,20 @@ class ScreeningResult:
     """The screening estimate in both conventions.
 
     The overall :attr:`verdict` follows the thesis's ``weighted`` form.
+
+    Attributes
+    ----------
+    weighted : ScreeningCriterion
+        The thesis's form: W_h-weighted ``T_pw`` over the medium and high ranges.
+    band_mean : ScreeningCriterion
+        The ISO 10819:2013 form: the arithmetic band mean of the unweighted ``T_p``.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, screening_estimate
+    >>> result = screening_estimate(GEL_GLOVE)
+    >>> result.verdict, round(float(result.band_mean.high), 3)
+    ('fail', 0.57)
     """
 
     weighted: ScreeningCriterion

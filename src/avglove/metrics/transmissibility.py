@@ -75,8 +75,16 @@ class TransmissibilityResult(TabularResult):
     Attributes
     ----------
     frequency_hz : ndarray, shape (F,)
+        The frequencies (Hz).
     palm, finger : SiteTransmissibility
         Arrays of shape batch + (F,).
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> r = transmissibility(GEL_GLOVE, [10.0, 100.0])
+    >>> r.palm.relative.shape, r.site("finger") is r.finger
+    ((2,), True)
     """
 
     frequency_hz: np.ndarray
@@ -137,6 +145,13 @@ class WeightedTransmissibility:
         ``T_pw`` (palm) or ``T_fw`` (finger). Shape: the batch shape.
     bands_name : str or None
         The range name (``"low"``, ``"medium"``, ``"high"``) when one was given.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, weighted_transmissibility
+    >>> w = weighted_transmissibility(GEL_GLOVE, "high")
+    >>> w.bands.tolist()[:3], round(w.T_pw, 4) == round(float(w.palm.relative), 4)
+    ([23, 24, 25], True)
     """
 
     bands: np.ndarray
@@ -239,6 +254,20 @@ def weighted_ratio(t: Any, f_hz: Any, axis: int = -1) -> np.ndarray:
 
     ``sqrt(sum((t omega^2 W_h)^2) / sum((omega^2 W_h)^2))`` over ``axis``, which
     holds the bands (``f_hz`` matches its length).
+
+    Parameters
+    ----------
+    t : array_like
+        Transmissibilities, the bands along ``axis``.
+    f_hz : array_like, shape (B,)
+        The band centre frequencies (Hz).
+    axis : int, default -1
+        The axis of ``t`` that holds the bands.
+
+    Returns
+    -------
+    ndarray
+        The weighted ratio, ``t``'s shape without ``axis``.
 
     Examples
     --------

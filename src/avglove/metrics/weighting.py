@@ -144,6 +144,16 @@ def wh_weighting(f_hz: Any) -> np.ndarray:
 def band_centre_hz(n: Any) -> np.ndarray:
     """Exact one-third-octave centre frequency ``10**(n/10)`` Hz of band number ``n``.
 
+    Parameters
+    ----------
+    n : int or array_like
+        Band numbers (band 20 is 100 Hz).
+
+    Returns
+    -------
+    ndarray
+        Centre frequencies (Hz), the shape of ``n``.
+
     Examples
     --------
     >>> float(band_centre_hz(20))
@@ -154,6 +164,16 @@ def band_centre_hz(n: Any) -> np.ndarray:
 
 def nominal_band_centre_hz(n: Any) -> np.ndarray:
     """Nominal (preferred-number) centre frequency of band ``n``: 6.3, 8, 10, 12.5 ... Hz.
+
+    Parameters
+    ----------
+    n : int or array_like
+        Band numbers.
+
+    Returns
+    -------
+    ndarray
+        The nominal centres (Hz) that standards and measurements print, the shape of ``n``.
 
     Examples
     --------
@@ -173,6 +193,11 @@ def band_numbers(bands: Any) -> np.ndarray:
     bands : {"low", "medium", "high"} or (int, int)
         A named range of :data:`RANGES` or first and last band numbers,
         within :data:`BAND_LIMITS`.
+
+    Returns
+    -------
+    ndarray of int
+        The band numbers, first to last.
 
     Raises
     ------

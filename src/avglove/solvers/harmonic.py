@@ -47,6 +47,13 @@ class HarmonicResponse(TabularResult):
         Complex displacement amplitudes (m): ``x(t) = Re(X e^{i omega t})``.
     Z_0 : float
         Base displacement amplitude (m).
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, GLOVED, harmonic_response
+    >>> r = harmonic_response(GLOVED.assemble(GEL_GLOVE), [1.0, 100.0])
+    >>> r.X.shape, r.dof("palm").shape
+    ((2, 6), (2,))
     """
 
     model: Model

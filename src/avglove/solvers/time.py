@@ -41,9 +41,18 @@ class TimeDomainCheck(TabularResult):
     omega_rad_s, Z_0 : float
         The excitation.
     method : str
-        The ``solve_ivp`` method; ``rtol``, ``atol`` its tolerances.
+        The ``solve_ivp`` method.
+    rtol, atol : float
+        Its tolerances.
     n_steps : int
         Number of right-hand-side evaluations ``solve_ivp`` made.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, GLOVED, time_domain_check
+    >>> check = time_domain_check(GLOVED.assemble(GEL_GLOVE), 40.0)
+    >>> check.relative_error("palm") < 1e-8
+    True
     """
 
     model: Model

@@ -380,7 +380,7 @@ class AbsorberBenefit:
     joint_problem: AbsorberProblem
 
     def joint_set2(self) -> tuple[dict[str, float], dict[str, float]]:
-        """The joint front's Set 2 design: its parameters (glove and absorber) and its absorber's ``m_a .. b_a``."""
+        """The joint front's Set 2 design: its parameters (glove and absorber), and its absorber's m_a, k_a, c_a, b_a."""
         i = self.joint.sets["set2"]
         X = np.asarray(self.joint.X[i : i + 1], dtype=float)
         absorber = {k: float(v[0]) for k, v in self.joint_problem.absorber_values(X).items()}

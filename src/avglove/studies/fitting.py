@@ -95,6 +95,16 @@ class Measurement:
         Standard deviations (> 0), used as weights; give them for every curve or none.
     source : str
         Where the data came from (named in messages).
+
+    Examples
+    --------
+    >>> m = Measurement([25.0, 50.0, 100.0], [1.0, 0.95, 0.9], T_p_std=[0.03, 0.03, 0.03])
+    >>> m.curves, m.n_values, m.weighted
+    (('T_p',), 3, True)
+    >>> Measurement([50.0, 25.0], [1.0, 1.0])
+    Traceback (most recent call last):
+    ...
+    avglove.errors.AvgloveError: the measurement: frequency_hz must increase; row 2 (25) follows 50
     """
 
     frequency_hz: np.ndarray
