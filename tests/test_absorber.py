@@ -160,7 +160,7 @@ def test_absorber_problem_equals_the_core_metric():
 
 
 def test_joint_design_is_at_least_as_good_as_the_glove_alone():
-    """And the README's high-range figures (60 x 100, the report's settings)."""
+    """And the absorbers guide's high-range figures (60 x 100, the report's settings)."""
     b = absorber_benefit("high", OptimizationSettings(pop_size=60, n_generations=100))
     assert b.joint.F[:, 0].min() <= b.glove.F[:, 0].min() * 1.001
     assert b.joint.hypervolume >= b.glove.hypervolume
@@ -250,7 +250,7 @@ def test_cli_absorber_reports_the_rigid_mass_baseline(capsys):
         assert entry["without"] == data["ranges"][name]["without"]
         tuned = data["ranges"][name]["with"]["T_pw"] / entry["without"]["T_pw"] - 1
         rigid = 1 - entry["with"]["T_pw"] / entry["without"]["T_pw"]
-        assert abs(tuned) < 0.003 and 0.0235 <= rigid <= 0.0475, (name, tuned, rigid)  # the README's figures
+        assert abs(tuned) < 0.003 and 0.0235 <= rigid <= 0.0475, (name, tuned, rigid)  # the absorbers guide's figures
     assert main(["absorber", "--at", "base", "--json"]) == 0
     base = json.loads(capsys.readouterr().out)["rigid_mass_baseline"]["ranges"]["high"]
     assert base["with"] == base["without"], "a mass on the imposed base changes nothing"

@@ -275,11 +275,28 @@ def test_module_entry_point_contract_without_a_terminal(tmp_path):
     assert Path(tmp_path).exists()
 
 
-def test_readme_embeds_the_generated_reference():
+def test_the_generated_reference_has_every_command_and_option_and_the_readme_names_every_command():
+    import argparse
+
+    from avglove.cli import COMMANDS, build_parser
     from avglove.cli._reference import reference_markdown
 
+    text = reference_markdown()
+    parsers = [build_parser()]
+    seen = 0
+    while parsers:
+        parser = parsers.pop()
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                parsers += list(action.choices.values())
+            elif action.option_strings and action.option_strings[0] != "-h":
+                assert f"`{action.option_strings[-1]}" in text, (parser.prog, action.option_strings)
+                seen += 1
+    assert seen > 150
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text("utf-8")
-    assert reference_markdown() in readme, "README is stale: python -m avglove.cli._reference README.md"
+    for name, entry in COMMANDS.items():
+        shown = f"`{name}`" if not isinstance(entry, tuple) else f"`{name} {'|'.join(entry[2])}`"
+        assert shown in readme and (f"**`avglove {name}`**" in text or f"**`avglove {name} " in text), name
 
 
 def test_optimizer_bounds_that_let_the_hand_loose_are_refused(tmp_path):

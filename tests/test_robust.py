@@ -195,7 +195,7 @@ def test_robust_sets_never_lose_to_nominal_on_the_same_population(range_name):
     assert d["nominal_points_weakly_dominated"] == d["nominal_front_points"] > 0
 
 
-def test_the_pass_shares_the_readme_cites(capsys):
+def test_the_pass_shares_the_guide_cites(capsys):
     from avglove.thesis import table_set
 
     params, _ = table_set("high", "set2")
@@ -205,9 +205,9 @@ def test_the_pass_shares_the_readme_cites(capsys):
         assert main(argv) == 0
         shares[label] = json.loads(capsys.readouterr().out)["screening_pass_share"]
     assert shares == {"gel": 0.0, "high set2": 0.046}
-    readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    guide = " ".join((Path(__file__).resolve().parents[1] / "docs" / "guide" / "robust.md").read_text().split())
     assert ("With the defaults (1,000 subjects, cv 20%, seed 1) the share is 0% for the gel glove and 4.6% for the "
-            "thesis's high-range Set 2") in readme
+            "thesis's high-range Set 2") in guide
 
 
 def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_path, kill_9_when):

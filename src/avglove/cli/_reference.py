@@ -1,4 +1,8 @@
-"""The command-line reference in Markdown, generated from the parsers themselves (the README embeds it)."""
+"""The command-line reference in Markdown, generated from the parsers themselves.
+
+The documentation's reference page is written from it at build time (``docs/_ext/avglove_docs.py``);
+``python -m avglove.cli._reference FILE`` refreshes the block between :data:`START` and :data:`END` in a file.
+"""
 
 from __future__ import annotations
 
@@ -53,7 +57,9 @@ def reference_markdown() -> str:
     from . import build_parser
 
     lines = [START, ""]
-    for name, parser in _subparsers(build_parser()).items():
+    top = build_parser()
+    _leaf(lines, "avglove", top)
+    for name, parser in _subparsers(top).items():
         members = _subparsers(parser)
         if members:
             for sub, leaf in members.items():
@@ -77,7 +83,7 @@ def update(path: str) -> bool:
     return new != text
 
 
-if __name__ == "__main__":  # python -m avglove.cli._reference README.md
+if __name__ == "__main__":  # python -m avglove.cli._reference FILE
     import sys
 
     for name in sys.argv[1:]:
