@@ -45,6 +45,9 @@ _EVALUATE_ONLY = ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio",
                   "harmonics", "handle_accel", "handle_spectrum")
 _NONLINEAR_ONLY = ("k_nl", "levels", "f_range", "harmonics")
 
+_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "seed")
+"""(``--min-damping-ratio`` applies in both modes: the optimizer's bound, or the check of ``--damping-ratio``.)"""
+
 
 def _harmonics(text: str) -> int:
     allowed = f"an odd whole number from 1 to {MAX_HARMONIC}"
@@ -55,8 +58,6 @@ def _harmonics(text: str) -> int:
     if value % 2 == 0:
         raise argparse.ArgumentTypeError(f"{text!r} is not allowed: {allowed}")
     return value
-_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "seed")
-"""(``--min-damping-ratio`` applies in both modes: the optimizer's bound, or the check of ``--damping-ratio``.)"""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
