@@ -1,4 +1,5 @@
-"""numpydoc's validation of the public API (every name of ``avglove.__all__``), as python-control checks its own.
+"""numpydoc's validation of the public API, as python-control checks its own: every function and class of
+``avglove.__all__`` and of the modules in :data:`MODULES`.
 
 Each public function and class has a summary, every parameter documented (a dataclass's fields as its
 Attributes), no documented parameter it does not take, a Returns section (functions) and an Examples section.
@@ -6,13 +7,12 @@ Attributes), no documented parameter it does not take, a Returns section (functi
 
 from __future__ import annotations
 
+import importlib
 import inspect
 
 import pytest
 from numpydoc.docscrape import ClassDoc
 from numpydoc.validate import validate
-
-import avglove
 
 CHECKS = {
     "GL08": "no docstring",
@@ -23,18 +23,28 @@ CHECKS = {
     "EX01": "no Examples section",
 }
 
-PUBLIC = [name for name in avglove.__all__
-          if inspect.isfunction(getattr(avglove, name)) or inspect.isclass(getattr(avglove, name))]
+MODULES = ("avglove.studies.fitting", "avglove.solvers.nonlinear", "avglove.metrics.balanced")
+"""Modules validated beyond the package's own names (those of the newest work; the others are not yet)."""
+
+
+def _public(module: str) -> list[str]:
+    mod = importlib.import_module(module)
+    return [f"{module}.{name}" for name in mod.__all__
+            if inspect.isfunction(getattr(mod, name)) or inspect.isclass(getattr(mod, name))]
+
+
+PUBLIC = sorted(set(_public("avglove")) | {n for m in MODULES for n in _public(m)})
 
 
 def test_the_public_api_is_checked():
-    assert len(PUBLIC) >= 25 and "fit_glove" in PUBLIC and "Model" in PUBLIC
+    assert len(PUBLIC) >= 40 and "avglove.fit_glove" in PUBLIC and "avglove.solvers.nonlinear.balance_response" in PUBLIC
 
 
-@pytest.mark.parametrize("name", PUBLIC)
-def test_numpydoc_validation(name):
-    obj = getattr(avglove, name)
-    report = validate(f"avglove.{name}")
+@pytest.mark.parametrize("qualified", PUBLIC)
+def test_numpydoc_validation(qualified):
+    module, name = qualified.rsplit(".", 1)
+    obj = getattr(importlib.import_module(module), name)
+    report = validate(qualified)
     errors = [(code, message) for code, message in report["errors"] if code in CHECKS]
     if inspect.isclass(obj):
         attributes = {a.name for a in ClassDoc(obj)["Attributes"]} | {

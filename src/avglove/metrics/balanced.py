@@ -76,6 +76,10 @@ class LevelTransmissibility:
         ``{"lower": (B, nh, n), "upper": (B, nh, n)}``: the odd harmonics of
         the two picked solutions at each band centre (m; zero at a band
         without a stable solution).
+
+    Examples
+    --------
+    See :func:`level_transmissibility`.
     """
 
     Z_0: float
@@ -156,10 +160,25 @@ def level_transmissibility(
         The linear bare-hand reference (default the 4-DOF model).
     harmonics : int, optional
         The highest harmonic; by default :func:`balance_response` chooses it.
+    tol : float
+        Newton's relative step tolerance.
 
     Returns
     -------
     LevelTransmissibility
+
+    Examples
+    --------
+    As the level vanishes, the nonlinear absorber's values are the linearised ones:
+
+    >>> from avglove import GEL_GLOVE, GLOVED, weighted_transmissibility
+    >>> from avglove.core.absorber import AbsorberParameters, with_absorber
+    >>> a = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, k_nl=1e8)
+    >>> values = {**GEL_GLOVE.as_dict(), **a.as_dict()}
+    >>> level = level_transmissibility(values, "medium", 1e-6, with_absorber(GLOVED, "nltva"))
+    >>> linear = weighted_transmissibility(values, "medium", model=with_absorber(GLOVED, "tva"))
+    >>> round(level.values["T_pw"], 6) == round(linear.T_pw, 6), level.multi_valued_bands
+    (True, [])
     """
     if model.is_linear:
         raise AvgloveError(f"model {model.name!r} has no cubic spring: use weighted_transmissibility")

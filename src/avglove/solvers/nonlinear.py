@@ -187,8 +187,31 @@ class _Balance:
 def hb_residual(model: Model, values: Mapping[str, Any], X: np.ndarray, omega_rad_s: float, Z_0: float) -> np.ndarray:
     """The complex harmonic-balance residual of a solution (for checks).
 
-    ``X`` is the fundamental ``(n,)`` or the odd harmonics ``(nh, n)``
-    (``h = 1, 3, ..``); the residual has the same shape.
+    Parameters
+    ----------
+    model, values : Model, mapping
+        The model and its scalar parameter values.
+    X : ndarray, complex, shape (n,) or (nh, n)
+        The fundamental, or the odd harmonics ``h = 1, 3, ..`` (m).
+    omega_rad_s : float
+        The frequency (rad/s).
+    Z_0 : float
+        Base displacement amplitude (m).
+
+    Returns
+    -------
+    ndarray, complex
+        The residual force (N), the shape of ``X``; zero at a solution.
+
+    Examples
+    --------
+    Without a cubic spring, the linear solution balances:
+
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, GLOVED, harmonic_response
+    >>> X = harmonic_response(GLOVED.assemble(GEL_GLOVE), [50.0]).X[0]
+    >>> bool(np.max(np.abs(hb_residual(GLOVED, GEL_GLOVE.as_dict(), X, 2 * np.pi * 50.0, 1.0))) < 1e-9)
+    True
     """
     X = np.asarray(X, dtype=complex)
     harmonics = 2 * X.shape[0] - 1 if X.ndim == 2 else 1
@@ -221,6 +244,11 @@ class HBBranch(TabularResult):
         computed); a point is stable when it is below 1.
     exit : {"top", "bottom"}
         Which end of the frequency range the branch left by.
+
+    Examples
+    --------
+    See :func:`continue_branch`; ``branch.peak("z_a")`` is the largest
+    ``|x(t)|`` of the absorber along it, every harmonic included.
     """
 
     model: Model
@@ -424,6 +452,8 @@ def continue_branch(
         (amplitudes by their starting size, frequency by the range).
     max_points : int
         Safety limit on the number of points.
+    tol : float
+        Newton's relative step tolerance.
 
     Returns
     -------
@@ -487,6 +517,19 @@ def floquet_multipliers(model: Model, values: Mapping[str, Any], X_h: np.ndarray
     Returns
     -------
     ndarray, complex, shape (P, 2 n) or (2 n,)
+
+    Examples
+    --------
+    A linear 1-DOF oscillator's multipliers are ``exp(s T)`` of its two poles ``s``:
+
+    >>> import numpy as np
+    >>> from avglove.core.model import BASE, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
+    >>> values = {"m": 1.0, "k": 100.0, "c": 0.4}
+    >>> mu = floquet_multipliers(one, values, np.zeros((1, 1)), 5.0, 1e-3)
+    >>> poles = np.roots([1.0, 0.4, 100.0])
+    >>> bool(np.allclose(np.sort(np.abs(mu)), np.sort(np.abs(np.exp(poles * 2 * np.pi / 5.0))), rtol=1e-6))
+    True
     """
     X_h = np.asarray(X_h, dtype=complex)
     single = X_h.ndim == 2
@@ -543,6 +586,10 @@ class BalancedResponse:
     end_state : str
         In words: one curve over the range, or two coexisting at an end and
         the amplitude each has there.
+
+    Examples
+    --------
+    See :func:`balance_response`.
     """
 
     branches: tuple[HBBranch, ...]
@@ -664,6 +711,20 @@ def balance_response(
     -------
     BalancedResponse
 
+    Examples
+    --------
+    The base-excited Duffing oscillator of :func:`continue_branch`, whose
+    resonant branch folds back inside 5-30 Hz:
+
+    >>> import numpy as np
+    >>> from avglove.core.model import BASE, CubicSpring, Dof, Model, SpringDamper
+    >>> duffing = Model("duffing", [Dof("x", "m")],
+    ...                 [SpringDamper(BASE, "x", k="k", c="c"), CubicSpring("x", BASE, k_nl="knl")])
+    >>> w = 2 * np.pi * 10
+    >>> r = balance_response(duffing, {"m": 1.0, "k": w**2, "c": 2 * 0.02 * w, "knl": 2.5e4}, 5.0, 30.0, 0.01)
+    >>> len(r.folds_hz), len(r.branches), bool(r.branches[0].stable[0])
+    (2, 1, True)
+
     Raises
     ------
     AvgloveError
@@ -734,6 +795,10 @@ class PeriodicState:
     drift : float
         The largest change of any harmonic between the two last windows,
         relative to the largest amplitude: how far from steady the response was.
+
+    Examples
+    --------
+    See :func:`periodic_steady_state`.
     """
 
     harmonics: np.ndarray
@@ -766,6 +831,42 @@ def periodic_steady_state(
     After ``settle_periods`` the harmonics ``1 .. harmonics`` are measured by
     Fourier projection over two consecutive windows of ``measure_periods``
     each (DOP853); their difference is the ``drift``.
+
+    Parameters
+    ----------
+    model, values : Model, mapping
+        The model and its scalar parameter values.
+    omega_rad_s : float
+        The excitation frequency (rad/s).
+    Z_0 : float
+        Base displacement amplitude (m).
+    X_h : ndarray, complex, shape (nh, n) or (n,)
+        The start: odd harmonics ``1, 3, ..`` (or the fundamental) of a balanced solution (m).
+    settle_periods, measure_periods : int
+        Periods integrated before measuring, and the length of each window.
+    harmonics : int
+        The highest harmonic measured.
+    perturbation : ndarray, shape (2 n,), optional
+        Added to the start state ``[x, x']``.
+    rtol, atol : float
+        DOP853's tolerances.
+
+    Returns
+    -------
+    PeriodicState
+
+    Examples
+    --------
+    A linear oscillator started on its steady state stays there:
+
+    >>> import numpy as np
+    >>> from avglove.core.model import BASE, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
+    >>> values = {"m": 1.0, "k": 100.0, "c": 2.0}
+    >>> X = np.array([[(100.0 + 10j) / (100.0 - 25.0 + 10j)]])  # (k + i w c) / (k - m w^2 + i w c)
+    >>> s = periodic_steady_state(one, values, 5.0, 1.0, X, settle_periods=5, measure_periods=2)
+    >>> bool(abs(s.fundamental[0] / X[0, 0] - 1) < 1e-6 and s.drift < 1e-6)
+    True
     """
     X_h = np.atleast_2d(np.asarray(X_h, dtype=complex))
     odd = np.arange(1, 2 * X_h.shape[0], 2)
@@ -821,8 +922,33 @@ def time_steady_state(
 ) -> np.ndarray:
     """Integrate the nonlinear equations from a balanced state; return the settled fundamental ``(n,)``.
 
-    ``X0`` is the fundamental ``(n,)`` or the odd harmonics ``(nh, n)``; see
-    :func:`periodic_steady_state`.
+    Parameters
+    ----------
+    model, values : Model, mapping
+        The model and its scalar parameter values.
+    omega_rad_s : float
+        The excitation frequency (rad/s).
+    Z_0 : float
+        Base displacement amplitude (m).
+    X0 : ndarray, complex, shape (n,) or (nh, n)
+        The fundamental or the odd harmonics of the start (m).
+    settle_periods, measure_periods, rtol, atol
+        As for :func:`periodic_steady_state`.
+
+    Returns
+    -------
+    ndarray, complex, shape (n,)
+        The settled fundamental (m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove.core.model import BASE, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")])
+    >>> X = np.array([(100.0 + 10j) / (100.0 - 25.0 + 10j)])
+    >>> x = time_steady_state(one, {"m": 1.0, "k": 100.0, "c": 2.0}, 5.0, 1.0, X, settle_periods=5)
+    >>> bool(abs(x[0] / X[0] - 1) < 1e-6)
+    True
     """
     return periodic_steady_state(model, values, omega_rad_s, Z_0, X0, settle_periods=settle_periods,
                                  measure_periods=measure_periods, harmonics=1, rtol=rtol, atol=atol).fundamental

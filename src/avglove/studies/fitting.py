@@ -180,7 +180,23 @@ class Measurement:
 
 @dataclass(frozen=True, eq=False)
 class FitSpace:
-    """The fitted parameters, their bounds and which are fitted as ``log10`` (stiffness and damping)."""
+    """The fitted parameters, their bounds and which are fitted as ``log10`` (stiffness and damping).
+
+    Attributes
+    ----------
+    names : tuple of str
+        The fitted parameters.
+    lower, upper : ndarray
+        Their bounds (SI units).
+    log : ndarray of bool
+        Which are fitted as ``log10`` of their value.
+
+    Examples
+    --------
+    >>> space = fit_space(["k_6", "m_g3"])
+    >>> space.to_u([1e5, 0.05]).tolist(), space.from_u([5.0, 0.05]).tolist()
+    ([5.0, 0.05], [100000.0, 0.05])
+    """
 
     names: tuple[str, ...]
     lower: np.ndarray
@@ -212,6 +228,19 @@ def fit_space(params: Sequence[str] | None = None, bounds: Mapping[str, tuple[fl
     ``bounds`` overrides a fitted parameter's bounds; a parameter outside
     the nine, named without bounds, spans its ``base`` value divided and
     multiplied by :data:`HAND_BOUND_FACTOR`.
+
+    Parameters
+    ----------
+    params : sequence of str, optional
+        The parameters to fit (default the nine glove variables).
+    bounds : mapping of str to (float, float), optional
+        Bounds (SI units) of fitted parameters.
+    base : Parameters
+        The parameter set whose values centre the default bounds of parameters outside the nine.
+
+    Returns
+    -------
+    FitSpace
 
     Raises
     ------
@@ -328,6 +357,16 @@ class GloveFit(TabularResult):
     curves : dict
         ``frequency_hz`` over 1-1250 Hz and per site the fitted relative curve and its 95% band.
     settings : dict
+        How the fit was made, in words and numbers (``fit.json``'s ``settings``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove.metrics.weighting import band_centre_hz
+    >>> data = synthetic_measurement(GEL_GLOVE.replace(k_6=3e5), band_centre_hz(np.arange(14, 32)), rng=2)
+    >>> fit = fit_glove(data, params=["k_6", "c_6"], starts=2, predict=False)
+    >>> sorted(fit.to_dict()["parameters"]), bool(fit.identifiable.all())
+    (['c_6', 'k_6'], True)
     """
 
     names: tuple[str, ...]
@@ -634,9 +673,34 @@ def synthetic_measurement(true: Mapping[str, Any], f_hz: Any, *, noise: float = 
                           rng: np.random.Generator | int | None = None, std: bool = False) -> Measurement:
     """A "measured" glove made by the model plus multiplicative noise: ``T 10^(e log10(1 + noise))``.
 
-    ``e`` is standard normal per value (seeded by ``rng``); ``std=True`` adds
-    std columns ``noise x T``. For tests, the documentation and the report's
-    worked example.
+    ``e`` is standard normal per value (seeded by ``rng``). For tests, the
+    documentation and the report's worked example.
+
+    Parameters
+    ----------
+    true : Parameters or mapping
+        The glove the "measurement" is made of.
+    f_hz : array_like
+        Increasing frequencies (Hz).
+    noise : float, default 0.03
+        The multiplicative noise (0 for exact model data).
+    fingers : bool, default True
+        Also ``T_f``.
+    rng : numpy.random.Generator or int, optional
+        The noise's seed.
+    std : bool, default False
+        Add std columns ``noise x T``.
+
+    Returns
+    -------
+    Measurement
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> m = synthetic_measurement(GEL_GLOVE, [25.0, 100.0, 400.0], rng=1, std=True)
+    >>> m.curves, m.weighted
+    (('T_p', 'T_f'), True)
     """
     from ..metrics.transmissibility import transmissibility
 
