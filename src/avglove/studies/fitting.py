@@ -299,16 +299,15 @@ class _Model:
             bare = harmonic_response(UNGLOVED.assemble(base.as_dict()), self.f)
             self.bare = {s: np.abs(bare.dof(s)) for s in self.sites}
 
-    def log10_T(self, U: np.ndarray, f_hz: np.ndarray | None = None) -> np.ndarray:
+    def log10_T(self, U: np.ndarray) -> np.ndarray:
         """``(N, F x curves)`` for ``(N, p)`` parameter vectors in fitting coordinates."""
         from ..metrics.designs import _design_values, site_responses
 
         U = np.atleast_2d(U)
-        f = self.f if f_hz is None else f_hz
         values, n = _design_values(self.space.from_u(U), self.space.names, self.base, {})
-        gloved = site_responses(values, n, f, GLOVED)
-        if self.hand or f_hz is not None:
-            bare = {s: np.abs(x) for s, x in site_responses(values, n, f, UNGLOVED).items()}
+        gloved = site_responses(values, n, self.f, GLOVED)
+        if self.hand:
+            bare = {s: np.abs(x) for s, x in site_responses(values, n, self.f, UNGLOVED).items()}
         else:
             bare = self.bare
         with np.errstate(all="ignore"):
@@ -546,7 +545,9 @@ def fit_glove(
             on_progress(k + 1, total, "starts")
     u = best.x
     residual = best.fun
-    J = model.jacobian(np.clip(u, lo + steps, hi - steps), steps) / sigma[:, None]
+    fitted_log = model.log10_T(u)[0]
+    misfit = fitted_log - y
+    J = best.jac  # the weighted Jacobian at the fit, as _refine computed it
     dof = n - p
     scale = 1.0 if measurement.weighted else float(np.sum(residual**2) / dof)
     cov_u = np.linalg.pinv(J.T @ J) * scale
@@ -562,7 +563,6 @@ def fit_glove(
     correlation = np.where(np.outer(se_u, se_u) > 0, correlation, 0.0)
     np.fill_diagonal(correlation, 1.0)
     # the bootstrap: the fitted curve plus resampled residuals, refitted from the fit
-    fitted_log = model.log10_T(u)[0]
     samples_u = None
     if bootstrap:
         centred = residual - residual.mean()
@@ -574,7 +574,8 @@ def fit_glove(
                 on_progress(starts + b + 1, total, "bootstrap")
     ci95 = _percentiles(space.from_u(samples_u)) if samples_u is not None else ci_jacobian
     # identifiability
-    noise = float(np.median(sigma)) if measurement.weighted else float(np.sqrt(np.mean((residual * sigma) ** 2)))
+    rms = float(np.sqrt(np.mean(misfit**2)))
+    noise = float(np.median(sigma)) if measurement.weighted else rms
     noise = max(noise, RESOLUTION_LOG10)
     sensitivity = _sensitivity(model, u)
     identifiable, reasons = [], []
@@ -626,8 +627,8 @@ def fit_glove(
     fitted = 10.0**fitted_log
     return GloveFit(names=space.names, values=theta, stderr=stderr, ci95=ci95, ci95_jacobian=ci_jacobian,
                     identifiable=np.array(identifiable), reasons=tuple(reasons), correlation=correlation,
-                    measurement=measurement, fitted=fitted, residual_rms_log10=float(np.sqrt(np.mean(
-                        np.log10(fitted / 10.0**y) ** 2))), n_starts=int(starts), bootstrap=int(bootstrap),
+                    measurement=measurement, fitted=fitted, residual_rms_log10=rms, n_starts=int(starts),
+                    bootstrap=int(bootstrap),
                     performance=performance, screening=screening, curves=curves, settings=settings)
 
 
