@@ -34,7 +34,7 @@ from ..core.handarm import UNGLOVED
 from ..core.model import Model
 from ..errors import AvgloveError
 from ..solvers.harmonic import harmonic_response
-from ..solvers.nonlinear import _Balance, _newton, balance_response, floquet_multipliers
+from ..solvers.nonlinear import _Balance, _floquet, _solve_between, balance_response
 from .weighting import band_centre_hz, band_numbers, wh_weighting
 
 __all__ = ["LevelTransmissibility", "level_transmissibility"]
@@ -120,12 +120,7 @@ def _band_solutions(balance: _Balance, branches: Any, omega: float, tol: float) 
         W = b.omega_rad_s
         Y = np.array([balance.unknowns(x) for x in b.X_h])
         for k in np.flatnonzero((W[:-1] - omega) * (W[1:] - omega) <= 0):
-            if W[k + 1] == W[k]:
-                guess = Y[k]
-            else:
-                frac = (omega - W[k]) / (W[k + 1] - W[k])
-                guess = Y[k] + frac * (Y[k + 1] - Y[k])
-            y, _, _, ok = _newton(balance, guess, omega, None, None, tol, 30)
+            y, ok = _solve_between(balance, (Y[k], W[k]), (Y[k + 1], W[k + 1]), omega, tol, 30)
             if not ok:
                 raise AvgloveError(f"harmonic balance did not converge at the band centre {omega / (2 * np.pi):.4g} Hz")
             scale = max(np.max(np.abs(y)), 1e-300)
@@ -198,7 +193,7 @@ def level_transmissibility(
     for w in omega:
         found = _band_solutions(balance, response.branches, w, tol)
         X_h = balance.harmonics_of(np.array(found))
-        stable = np.max(np.abs(floquet_multipliers(model, values, X_h, w, Z_0)), axis=1) < 1.0
+        stable = np.max(np.abs(_floquet(balance, X_h, np.full(len(found), w))), axis=1) < 1.0
         stable_count.append(int(stable.sum()))
         unstable_count.append(int((~stable).sum()))
         if not stable.any():

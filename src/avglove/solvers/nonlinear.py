@@ -84,7 +84,6 @@ class _Balance:
         if any(np.ndim(values[s]) for s in used):
             raise AvgloveError("harmonic balance needs one design (scalar parameter values)")
         self.model = model
-        self.values = values
         self.system = model.assemble(values)
         self.n = model.n_dof
         self.Z_0 = float(Z_0)
@@ -316,6 +315,16 @@ def _newton(balance: _Balance, y: np.ndarray, w: float, tangent: np.ndarray | No
     return y, w, max_iter, False
 
 
+def _solve_between(balance: _Balance, a: tuple[np.ndarray, float], b: tuple[np.ndarray, float], w: float,
+                   tol: float, max_iter: int) -> tuple[np.ndarray, bool]:
+    """The solution at ``w`` between two branch points ``(y, omega)``: Newton at that fixed frequency from the
+    linear interpolation of the two (from the first where they share a frequency)."""
+    (ya, wa), (yb, wb) = a, b
+    guess = ya if wb == wa else ya + (w - wa) / (wb - wa) * (yb - ya)
+    y, _, _, ok = _newton(balance, guess, w, None, None, tol, max_iter)
+    return y, ok
+
+
 def _start(balance: _Balance, w: float, guess: np.ndarray | None, tol: float) -> np.ndarray:
     """The solution at ``w``: Newton from ``guess`` (default the linear solution) or, where that fails, from the
     linear solution at a small fraction of ``Z_0``, carried up to ``Z_0`` in steps (continuation in the level)."""
@@ -377,8 +386,7 @@ def _branch(balance: _Balance, w_from: float, w_to: float, *, start: np.ndarray 
         if not lo <= wn <= hi:
             edge = hi if wn > hi else lo
             # end exactly on the edge where the fixed-frequency solve converges there
-            frac = (edge - w) / (wn - w)
-            ye, _, _, ok = _newton(balance, y + frac * (yn - y), edge, None, None, tol, 20)
+            ye, ok = _solve_between(balance, (y, w), (yn, wn), edge, tol, 20)
             points_y.append(ye if ok else yn)
             points_w.append(edge if ok else wn)
             return np.array(points_y), np.array(points_w), "top" if wn > hi else "bottom"
@@ -399,8 +407,7 @@ def _folds(W: np.ndarray) -> np.ndarray:
 
 def _as_branch(balance: _Balance, Y: np.ndarray, W: np.ndarray, exit: str, stability: bool) -> HBBranch:
     X_h = balance.harmonics_of(Y)
-    multiplier = np.max(np.abs(floquet_multipliers(balance.model, balance.values, X_h, W, balance.Z_0)), axis=1) \
-        if stability else None
+    multiplier = np.max(np.abs(_floquet(balance, X_h, W)), axis=1) if stability else None
     return HBBranch(model=balance.model, omega_rad_s=W, X=X_h[:, 0], Z_0=balance.Z_0, folds=_folds(W),
                     harmonics=balance.h.copy(), X_h=X_h, multiplier=multiplier, exit=exit)
 
@@ -533,9 +540,14 @@ def floquet_multipliers(model: Model, values: Mapping[str, Any], X_h: np.ndarray
     """
     X_h = np.asarray(X_h, dtype=complex)
     single = X_h.ndim == 2
-    X_h = np.atleast_3d(X_h) if not single else X_h[None]
+    X_h = X_h[None] if single else X_h
     w = np.broadcast_to(np.asarray(omega_rad_s, dtype=float), X_h.shape[:1])
-    balance = _Balance(model, values, Z_0, 2 * X_h.shape[1] - 1)
+    out = _floquet(_Balance(model, values, Z_0, 2 * X_h.shape[1] - 1), X_h, w, steps)
+    return out[0] if single else out
+
+
+def _floquet(balance: _Balance, X_h: np.ndarray, w: np.ndarray, steps: int = _FLOQUET_STEPS) -> np.ndarray:
+    """:func:`floquet_multipliers` of solutions ``(P, nh, n)`` at ``w`` ``(P,)`` of this balance's harmonics."""
     s = balance.system
     n = balance.n
     h_step = 2 * np.pi / steps
@@ -562,7 +574,7 @@ def floquet_multipliers(model: Model, values: Mapping[str, Any], X_h: np.ndarray
         for k in range(1, steps):
             Phi = E[:, k] @ Phi
         out[part] = np.linalg.eigvals(Phi)
-    return out[0] if single else out
+    return out
 
 
 @dataclass(frozen=True, eq=False)
