@@ -521,7 +521,7 @@ def reproduce(
                      benefit.gain["T_fw"], "", "", ""])
         rows.append([name, "gain of the absorber beyond the glove optimized with its mass rigid",
                      benefit.gain_beyond_rigid_mass["T_pw"], benefit.gain_beyond_rigid_mass["T_fw"], "", "", ""])
-        designs.append([name, *_absorber_design_row(benefit, name)])
+        designs.append([name, *_absorber_design_row(benefit)])
     report.table(["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"], rows,
                  caption="The absorber's benefit per range: least objectives on each front; 'gain' is the relative "
                  "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove; the rigid-mass "
@@ -819,16 +819,12 @@ def _names(names: set[str], order: list[str]) -> str:
     return ", ".join(n for n in order if n in names) or "-"
 
 
-def _absorber_design_row(benefit: Any, range_name: str) -> list[Any]:
+def _absorber_design_row(benefit: Any) -> list[Any]:
     """The joint front's Set 2 absorber: tuning, mass ratio, damping ratio, stroke at the action value, sag."""
-    from .studies.absorber import absorber_stroke, static_deflection
-
-    params, absorber = benefit.joint_set2()
-    inertia = absorber["m_a"] + absorber["b_a"]
-    stroke = absorber_stroke(params, benefit.joint_problem.absorber_model, range_name).to_dict()
-    return [float(np.sqrt(absorber["k_a"] / inertia) / (2 * np.pi)), absorber["m_a"] / params["m_H"],
-            absorber["c_a"] / (2 * np.sqrt(absorber["k_a"] * inertia)), stroke["max_stroke_amplitude_m"] * 1e3,
-            stroke["max_at_hz"], static_deflection(absorber["m_a"], absorber["k_a"]) * 1e3]
+    design = benefit.joint_set2_design()
+    stroke = design["stroke"].to_dict()
+    return [design["absorber"].f_a_hz, design["mass_ratio"], design["absorber"].zeta,
+            stroke["max_stroke_amplitude_m"] * 1e3, stroke["max_at_hz"], design["static_deflection_m"] * 1e3]
 
 
 def _bound_note(designs: list[list[Any]]) -> str:

@@ -217,7 +217,7 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
         data[name] = {"routes": routes[:3], "gain_beyond_optimized_glove": benefit.gain,
                       "rigid_mass_baseline": {**routes[3], "mass_kg": benefit.rigid_mass_kg,
                                               "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass},
-                      "joint_set2_absorber": _set2_absorber(benefit, name, _value(args, "min_damping_ratio"))}
+                      "joint_set2_absorber": _set2_absorber(benefit, _value(args, "min_damping_ratio"))}
         rows += [[name, *r] for r in benefit.rows()]
         if out is not None:
             write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
@@ -231,19 +231,12 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
     return data, table(header, rows) + "\n" + gains
 
 
-def _set2_absorber(benefit: Any, range_name: str, min_damping_ratio: float) -> dict[str, Any]:
+def _set2_absorber(benefit: Any, min_damping_ratio: float) -> dict[str, Any]:
     """The joint front's Set 2 absorber: its parameters, stroke at the action value, static deflection, damping."""
-    import numpy as np
-
-    from ..studies.absorber import absorber_stroke, static_deflection
-
-    params, absorber = benefit.joint_set2()
-    stroke = absorber_stroke(params, benefit.joint_problem.absorber_model, range_name)
-    inertia = absorber["m_a"] + absorber["b_a"]
-    zeta = absorber["c_a"] / (2 * np.sqrt(absorber["k_a"] * inertia))
-    return {**absorber, "f_a_hz": float(np.sqrt(absorber["k_a"] / inertia) / (2 * np.pi)),
-            "stroke": stroke.to_dict(), "static_deflection_m": static_deflection(absorber["m_a"], absorber["k_a"]),
-            "damping_ratio": _damping_check(float(zeta), min_damping_ratio)}
+    design = benefit.joint_set2_design()
+    return {**design["values"], "f_a_hz": design["absorber"].f_a_hz, "stroke": design["stroke"].to_dict(),
+            "static_deflection_m": design["static_deflection_m"],
+            "damping_ratio": _damping_check(design["absorber"].zeta, min_damping_ratio)}
 
 
 def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:

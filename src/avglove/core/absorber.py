@@ -77,6 +77,23 @@ class AbsorberParameters:
         k_a = inertia * (2 * np.pi * float(f_a_hz)) ** 2
         return cls(m_a=m_a, k_a=k_a, c_a=2 * float(zeta) * np.sqrt(k_a * inertia), b_a=b_a, k_nl=k_nl)
 
+    @property
+    def f_a_hz(self) -> float:
+        """The tuning frequency ``sqrt(k_a / (m_a + b_a)) / (2 pi)`` (Hz): :meth:`tuned`'s, recovered.
+
+        Examples
+        --------
+        >>> p = AbsorberParameters.tuned(3.0, 0.1, 10.0, 0.1, b_a=0.2)
+        >>> round(p.f_a_hz, 12), round(p.zeta, 12)
+        (10.0, 0.1)
+        """
+        return float(np.sqrt(self.k_a / (self.m_a + self.b_a)) / (2 * np.pi))
+
+    @property
+    def zeta(self) -> float:
+        """The damping ratio ``c_a / (2 sqrt(k_a (m_a + b_a)))``: :meth:`tuned`'s, recovered (inf without a spring)."""
+        return float("inf") if self.k_a == 0 else float(self.c_a / (2 * np.sqrt(self.k_a * (self.m_a + self.b_a))))
+
     def as_dict(self) -> dict[str, float]:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 

@@ -388,6 +388,21 @@ class AbsorberBenefit:
         params = {**self.joint_problem.base.as_dict(), **glove, **absorber}
         return params, absorber
 
+    def joint_set2_design(self) -> dict[str, Any]:
+        """The joint front's Set 2 absorber as a designer needs it, over this range.
+
+        ``values`` (its ``m_a .. b_a``), ``absorber`` (as :class:`AbsorberParameters`, with its tuning and
+        damping ratio), ``mass_ratio`` (to ``m_H``), ``stroke`` (:func:`absorber_stroke` at the EU action
+        value) and ``static_deflection_m`` (:func:`static_deflection`).
+        """
+        from ..core.absorber import AbsorberParameters
+
+        params, values = self.joint_set2()
+        absorber = AbsorberParameters(**values)
+        return {"values": values, "absorber": absorber, "mass_ratio": absorber.m_a / params["m_H"],
+                "stroke": absorber_stroke(params, self.joint_problem.absorber_model, self.range_name),
+                "static_deflection_m": static_deflection(absorber.m_a, absorber.k_a)}
+
     def rows(self) -> list[list[Any]]:
         """Per design route: least T_pw, least T_fw, Set 2 and hypervolume."""
         out = []
