@@ -556,6 +556,8 @@ def plot_model(model: Any, title: str = "") -> Any:
     >>> len(fig.axes)
     1
     """
+    import dataclasses
+
     import matplotlib.pyplot as plt
 
     from .core.model import BASE, GROUND
@@ -611,9 +613,9 @@ def plot_model(model: Any, title: str = "") -> Any:
         kind = type(link).__name__
         style = {"SpringDamper": "-", "Inerter": "--", "CubicSpring": ":"}.get(kind, "-")
         ax.plot([xa + dx, xb + dx], [ya + dy, yb + dy], style, color="0.35", lw=1.4, zorder=1)
-        symbols = ", ".join(" + ".join(v) for v in (
-            [link.k, link.c] if kind == "SpringDamper" else [getattr(link, "inertance", ()) or
-                                                            getattr(link, "k_nl", ())]) if v)
+        # every coefficient field of the link (k and c, an inertance, a cubic stiffness), its ends left out
+        symbols = ", ".join(" + ".join(getattr(link, f.name)) for f in dataclasses.fields(link)
+                            if f.name not in ("a", "b") and getattr(link, f.name))
         t = 0.5 if len(group) == 1 else 0.35 + 0.3 * group.index(model.links.index(link)) / (len(group) - 1)
         ax.text(xa + dx + t * (xb - xa), ya + dy + t * (yb - ya), symbols, fontsize=7.5, ha="center",
                 va="center", zorder=3, bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.9})
