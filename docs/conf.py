@@ -7,7 +7,6 @@ writes the command-line reference from the parsers themselves (``reference/cli.m
 
 from __future__ import annotations
 
-import os
 import sys
 from pathlib import Path
 
@@ -71,6 +70,3 @@ sphinx_gallery_conf = {
     "show_memory": False,
     "show_signature": False,
 }
-
-REPRODUCE = HERE / "_build" / "reproduce"
-os.environ.setdefault("AVGLOVE_DOCS_REPRODUCE", str(REPRODUCE))

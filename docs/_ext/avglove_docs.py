@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any
 
@@ -23,8 +22,9 @@ def _cli_reference(app: Any) -> None:
 
 
 def _reproduce(app: Any) -> None:
-    """Run ``avglove reproduce --quick`` once into ``_build/reproduce`` for the tables the guide embeds."""
-    folder = Path(os.environ["AVGLOVE_DOCS_REPRODUCE"])
+    """Run ``avglove reproduce --quick`` once into ``_build/reproduce`` (beside the sources: the guide embeds its
+    tables by that path)."""
+    folder = Path(app.srcdir) / "_build" / "reproduce"
     if (folder / "claims.csv").exists() and (folder / "comparison.csv").exists():
         return
     from avglove.reproduce import reproduce
