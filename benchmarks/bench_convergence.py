@@ -42,8 +42,10 @@ def main() -> None:
     defaults = OptimizationSettings(pop_size=args.pop, n_generations=args.generations)
     out: dict[str, object] = {"defaults": defaults.as_dict(), "long_run": LONG.as_dict()}
     total = 0.0
-    print(f"settings: population {defaults.pop_size} x {defaults.n_generations} generations; "
-          f"reference: {LONG.pop_size} x {LONG.n_generations}")
+    print(
+        f"settings: population {defaults.pop_size} x {defaults.n_generations} generations; "
+        f"reference: {LONG.pop_size} x {LONG.n_generations}"
+    )
     for name in ("low", "medium", "high"):
         start = time.perf_counter()
         long_run = run_nsga2(GloveProblem(name), LONG)
@@ -52,7 +54,9 @@ def main() -> None:
         reference = normalised_hypervolume(long_run.F, ideal, nadir)
         ratios, walls = {}, {}
         for seed in args.seeds:
-            settings = OptimizationSettings(pop_size=defaults.pop_size, n_generations=defaults.n_generations, seed=seed)
+            settings = OptimizationSettings(
+                pop_size=defaults.pop_size, n_generations=defaults.n_generations, seed=seed
+            )
             start = time.perf_counter()
             result = run_nsga2(GloveProblem(name), settings)
             walls[seed] = time.perf_counter() - start

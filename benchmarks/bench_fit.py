@@ -59,22 +59,46 @@ def main() -> None:
     starts = sample[np.argsort(np.sum((model.log10_T(sample) - y) ** 2, axis=1))[:8]]
 
     def baseline() -> float:
-        return min(least_squares(lambda u: dense_log10_T(space, u) - y, u0, bounds=(lo, hi), method="trf",
-                                 x_scale=hi - lo, ftol=1e-15, xtol=1e-15, gtol=1e-15, max_nfev=600).cost
-                   for u0 in starts)
+        return min(
+            least_squares(
+                lambda u: dense_log10_T(space, u) - y,
+                u0,
+                bounds=(lo, hi),
+                method="trf",
+                x_scale=hi - lo,
+                ftol=1e-15,
+                xtol=1e-15,
+                gtol=1e-15,
+                max_nfev=600,
+            ).cost
+            for u0 in starts
+        )
 
     start = time.perf_counter()
     baseline_cost = baseline()
     plain = time.perf_counter() - start + dense_screen
     ours_cost = 0.5 * np.sum((np.log10(fit.fitted) - y) ** 2)
     print(f"palm-only fit, {len(NAMES)} parameters, {BANDS.size} bands, 4,096 candidates, 8 starts:")
-    print(f"  fit_glove        {ours:7.3f} s   (screening {screen * 1e3:.1f} ms: "
-          f"{4096 / screen:,.0f} candidates/s batched, {4096 / dense_screen:,.0f}/s dense)")
+    print(
+        f"  fit_glove        {ours:7.3f} s   (screening {screen * 1e3:.1f} ms: "
+        f"{4096 / screen:,.0f} candidates/s batched, {4096 / dense_screen:,.0f}/s dense)"
+    )
     print(f"  plain baseline   {plain:7.3f} s   (dense screening and 2-point least squares)")
     print(f"  ratio            {plain / ours:7.1f} x;  costs {ours_cost:.6g} and {baseline_cost:.6g}")
-    print(json.dumps({"fit_s": ours, "baseline_s": plain, "ratio": plain / ours, "screen_per_s": 4096 / screen,
-                      "dense_screen_per_s": 4096 / dense_screen, "cost": ours_cost, "baseline_cost": baseline_cost,
-                      "within_10_s": ours < 10.0}))
+    print(
+        json.dumps(
+            {
+                "fit_s": ours,
+                "baseline_s": plain,
+                "ratio": plain / ours,
+                "screen_per_s": 4096 / screen,
+                "dense_screen_per_s": 4096 / dense_screen,
+                "cost": ours_cost,
+                "baseline_cost": baseline_cost,
+                "within_10_s": ours < 10.0,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

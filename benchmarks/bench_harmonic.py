@@ -33,7 +33,9 @@ def main() -> None:
 
     def loop_designs() -> None:
         for i in range(n):
-            harmonic_response(GLOVED.assemble(GEL_GLOVE.replace(k_6=k6[i], c_6=c6[i])), f, check_singular=False)
+            harmonic_response(
+                GLOVED.assemble(GEL_GLOVE.replace(k_6=k6[i], c_6=c6[i])), f, check_singular=False
+            )
 
     def loop_frequencies() -> None:
         for i in range(n):

@@ -45,16 +45,15 @@ def designs(n: int, seed: int = 0) -> np.ndarray:
     return SPACE.lower + rng.random((n, SPACE.lower.size)) * (SPACE.upper - SPACE.lower)
 
 
-
-
 def reference() -> np.ndarray:
     h = harmonic_response(UNGLOVED.assemble(GEL_GLOVE), F_HZ)
     return np.array([np.sqrt(np.sum((GAIN * np.abs(h.dof(s))) ** 2)) for s in ("palm", "finger")])
 
 
 def objectives(x_palm: np.ndarray, x_finger: np.ndarray, ref: np.ndarray) -> np.ndarray:
-    return np.column_stack([np.sqrt(np.sum((GAIN * np.abs(x)) ** 2, axis=-1)) / r
-                            for x, r in zip((x_palm, x_finger), ref)])
+    return np.column_stack(
+        [np.sqrt(np.sum((GAIN * np.abs(x)) ** 2, axis=-1)) / r for x, r in zip((x_palm, x_finger), ref)]
+    )
 
 
 def numpy_batched(X: np.ndarray, ref: np.ndarray) -> np.ndarray:
@@ -128,8 +127,15 @@ def main() -> None:
     print(f"{'method':46s} {'time (s)':>10s} {'x kernel':>9s} {'max rel diff':>13s}")
     rows = [
         (f"kernel ({backend})", kernel_s, 0.0),
-        ("kernel (numpy executor)", numpy_kernel_s, float(np.max(np.abs(
-            evaluate_designs(X[:5000], bands="high", backend="numpy").F / kernel_F[:5000] - 1)))),
+        (
+            "kernel (numpy executor)",
+            numpy_kernel_s,
+            float(
+                np.max(
+                    np.abs(evaluate_designs(X[:5000], bands="high", backend="numpy").F / kernel_F[:5000] - 1)
+                )
+            ),
+        ),
         ("numpy (N, F, 6, 6) + numpy.linalg.solve", numpy_s, diff),
         (f"loop over designs (extrapolated from {m})", loop_s, loop_diff),
         (f"python-control (extrapolated from {min(args.control_sample, n)})", control_s, control_diff),
@@ -145,8 +151,10 @@ def main() -> None:
         evaluate_designs(Xs, bands="high", backend=backend)
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        print(f"  N = {size:>9,d}: {seconds:8.4f} s  {seconds / size * 1e9:7.1f} ns/design  "
-              f"peak {peak / 2**20:7.1f} MiB (X itself {Xs.nbytes / 2**20:.1f} MiB)")
+        print(
+            f"  N = {size:>9,d}: {seconds:8.4f} s  {seconds / size * 1e9:7.1f} ns/design  "
+            f"peak {peak / 2**20:7.1f} MiB (X itself {Xs.nbytes / 2**20:.1f} MiB)"
+        )
     print("scaling with the number of frequencies (N = 10,000):")
     X4 = designs(10_000, seed=2)
     for n_bands in ((20, 22), (14, 23), (0, 43)):
@@ -154,11 +162,21 @@ def main() -> None:
         count = n_bands[1] - n_bands[0] + 1
         print(f"  {count:2d} bands: {seconds:8.4f} s  {seconds / (10_000 * count) * 1e9:6.1f} ns per solve")
 
-    print(json.dumps({
-        "n_designs": n, "n_bands": int(F_HZ.size), "kernel_s": kernel_s, "numpy_batched_s": numpy_s,
-        "loop_s": loop_s, "python_control_s": control_s, "ratio_numpy": numpy_s / kernel_s,
-        "ratio_loop": loop_s / kernel_s, "max_rel_diff": diff,
-    }))
+    print(
+        json.dumps(
+            {
+                "n_designs": n,
+                "n_bands": int(F_HZ.size),
+                "kernel_s": kernel_s,
+                "numpy_batched_s": numpy_s,
+                "loop_s": loop_s,
+                "python_control_s": control_s,
+                "ratio_numpy": numpy_s / kernel_s,
+                "ratio_loop": loop_s / kernel_s,
+                "max_rel_diff": diff,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

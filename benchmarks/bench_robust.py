@@ -81,10 +81,22 @@ def main() -> None:
         first = sorted(client.scheduler_info()["workers"])[0]
         runners = [DaskRunner(client, workers=[first]), DaskRunner(client)]
         local = evaluate_rows(X, space.names, subjects, BANDS)  # loads the compiled kernel
-        results = [evaluate_rows(X, space.names, subjects, BANDS, client=r) for r in runners]  # subjects shared
+        results = [
+            evaluate_rows(X, space.names, subjects, BANDS, client=r) for r in runners
+        ]  # subjects shared
         means = [evaluate_statistic(X, space.names, subjects, BANDS, client=r) for r in (None, *runners)]
-        times: dict[str, list[float]] = {k: [] for k in ("in_process", "dask_1", "dask_2", "noop",
-                                                          "mean_in_process", "mean_dask_1", "mean_dask_2")}
+        times: dict[str, list[float]] = {
+            k: []
+            for k in (
+                "in_process",
+                "dask_1",
+                "dask_2",
+                "noop",
+                "mean_in_process",
+                "mean_dask_1",
+                "mean_dask_2",
+            )
+        }
         noop_plan = plan_chunks(NOOP_TASKS, MIN_TASK_ROW_BANDS, runners[1].slots)
         noop_args = [(i,) for i in range(NOOP_TASKS)]
         for _ in range(REPEAT):
@@ -92,9 +104,15 @@ def main() -> None:
             _timed(lambda: evaluate_rows(X, space.names, subjects, BANDS, client=runners[0]), times["dask_1"])
             _timed(lambda: evaluate_rows(X, space.names, subjects, BANDS, client=runners[1]), times["dask_2"])
             _timed(lambda: runners[1].map(noop_plan, _noop, subjects, noop_args), times["noop"])
-            for key, runner in (("mean_in_process", None), ("mean_dask_1", runners[0]), ("mean_dask_2", runners[1])):
-                _timed(lambda runner=runner: evaluate_statistic(X, space.names, subjects, BANDS, client=runner),
-                       times[key])
+            for key, runner in (
+                ("mean_in_process", None),
+                ("mean_dask_1", runners[0]),
+                ("mean_dask_2", runners[1]),
+            ):
+                _timed(
+                    lambda runner=runner: evaluate_statistic(X, space.names, subjects, BANDS, client=runner),
+                    times[key],
+                )
         plan = runners[1].plan(rows, bands)
         spread = runners[1].tasks_per_worker
     finally:
@@ -111,25 +129,38 @@ def main() -> None:
     numba.set_num_threads(1)
     part = max(1, args.designs // 10)
     row_band_s = best(lambda: evaluate_rows(X[:part], space.names, subjects, BANDS), repeat=REPEAT) / (
-        part * args.subjects * bands)
+        part * args.subjects * bands
+    )
     numba.set_num_threads(threads)
     efficiency_2 = dask_1_s / (2 * dask_2_s)
-    identical = bool(all(np.array_equal(local, r) for r in results) and all(np.array_equal(means[0], m) for m in means))
+    identical = bool(
+        all(np.array_equal(local, r) for r in results) and all(np.array_equal(means[0], m) for m in means)
+    )
     mean_s = [min(times[k]) for k in ("mean_in_process", "mean_dask_1", "mean_dask_2")]
     mean_efficiency_2 = mean_s[1] / (2 * mean_s[2])
 
     print(f"{args.designs} designs x {args.subjects} subjects x {bands} bands = {n_eval:,} evaluations")
-    print(f"  in process (numba, {threads} threads):  {in_process_s:7.3f} s  {n_eval / in_process_s:14,.0f} /s")
+    print(
+        f"  in process (numba, {threads} threads):  {in_process_s:7.3f} s  {n_eval / in_process_s:14,.0f} /s"
+    )
     print(f"  LocalCluster, 1 of 2 workers:   {dask_1_s:7.3f} s  {n_eval / dask_1_s:14,.0f} /s")
-    print(f"  LocalCluster, 2 workers:         {dask_2_s:7.3f} s  {n_eval / dask_2_s:14,.0f} /s  "
-          f"({plan.tasks} tasks a run; all tasks per worker: {sorted(spread.values())})")
+    print(
+        f"  LocalCluster, 2 workers:         {dask_2_s:7.3f} s  {n_eval / dask_2_s:14,.0f} /s  "
+        f"({plan.tasks} tasks a run; all tasks per worker: {sorted(spread.values())})"
+    )
     print(f"  efficiency on 2 workers, dask_1 / (2 dask_2): {efficiency_2:.1%}")
-    print(f"  the robust objective (the mean over the subjects, reduced on the workers): in process "
-          f"{mean_s[0]:.3f} s, 1 worker {mean_s[1]:.3f} s, 2 workers {mean_s[2]:.3f} s; efficiency {mean_efficiency_2:.1%}")
-    print(f"  per-task overhead ({NOOP_TASKS} no-op tasks): {overhead * 1e3:.2f} ms; one evaluation on one "
-          f"thread: {row_band_s * 1e9:.0f} ns")
-    print(f"  least task for <= {OVERHEAD_SHARE:.0%} overhead: {overhead / (OVERHEAD_SHARE * row_band_s):,.0f} "
-          f"evaluations measured, {MIN_TASK_ROW_BANDS:,} in the code (avglove.studies.cluster)")
+    print(
+        f"  the robust objective (the mean over the subjects, reduced on the workers): in process "
+        f"{mean_s[0]:.3f} s, 1 worker {mean_s[1]:.3f} s, 2 workers {mean_s[2]:.3f} s; efficiency {mean_efficiency_2:.1%}"
+    )
+    print(
+        f"  per-task overhead ({NOOP_TASKS} no-op tasks): {overhead * 1e3:.2f} ms; one evaluation on one "
+        f"thread: {row_band_s * 1e9:.0f} ns"
+    )
+    print(
+        f"  least task for <= {OVERHEAD_SHARE:.0%} overhead: {overhead / (OVERHEAD_SHARE * row_band_s):,.0f} "
+        f"evaluations measured, {MIN_TASK_ROW_BANDS:,} in the code (avglove.studies.cluster)"
+    )
     print(f"  identical results in process and on one and two workers: {identical}")
     print("  model (see the docstring): W workers, compute / W + tasks x overhead")
     scaling = {}
@@ -139,13 +170,28 @@ def main() -> None:
             wall = size * row_band_s / W + tasks * overhead
             efficiency = size * row_band_s / (W * wall)
             scaling[f"{size}@{W}"] = {"tasks": tasks, "wall_s": wall, "efficiency": efficiency}
-            print(f"    {size:>16,} evaluations on {W:>4} workers: {tasks:5} tasks, {wall:9.3f} s, "
-                  f"efficiency {efficiency:.0%}")
-    print(json.dumps({"evaluations": n_eval, "in_process_s": in_process_s, "dask_1_s": dask_1_s, "dask_2_s": dask_2_s,
-                      "efficiency_2": efficiency_2,
-                      "objective_s": dict(zip(("in_process", "dask_1", "dask_2"), mean_s)),
-                      "objective_efficiency_2": mean_efficiency_2, "task_overhead_s": overhead, "tasks": plan.tasks,
-                      "row_band_s": row_band_s, "identical": identical, "model": scaling}))
+            print(
+                f"    {size:>16,} evaluations on {W:>4} workers: {tasks:5} tasks, {wall:9.3f} s, "
+                f"efficiency {efficiency:.0%}"
+            )
+    print(
+        json.dumps(
+            {
+                "evaluations": n_eval,
+                "in_process_s": in_process_s,
+                "dask_1_s": dask_1_s,
+                "dask_2_s": dask_2_s,
+                "efficiency_2": efficiency_2,
+                "objective_s": dict(zip(("in_process", "dask_1", "dask_2"), mean_s)),
+                "objective_efficiency_2": mean_efficiency_2,
+                "task_overhead_s": overhead,
+                "tasks": plan.tasks,
+                "row_band_s": row_band_s,
+                "identical": identical,
+                "model": scaling,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

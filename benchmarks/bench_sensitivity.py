@@ -32,10 +32,16 @@ def run() -> tuple[dict, float]:
 def main() -> None:
     results, wall = run()
     again, _ = run()
-    identical = all(np.array_equal(results[n].indices[o][k], again[n].indices[o][k], equal_nan=True)
-                    for n in results for o in results[n].indices for k in results[n].indices[o])
+    identical = all(
+        np.array_equal(results[n].indices[o][k], again[n].indices[o][k], equal_nan=True)
+        for n in results
+        for o in results[n].indices
+        for k in results[n].indices[o]
+    )
     k = 9
-    rows = sum(sum(N * (k + 2) for N, _ in r.history) + min(r.samples, 4096) * (2 * k + 2) for r in results.values())
+    rows = sum(
+        sum(N * (k + 2) for N, _ in r.history) + min(r.samples, 4096) * (2 * k + 2) for r in results.values()
+    )
     space = DesignSpace.thesis()
     X = space.lower + np.random.default_rng(0).random((rows // 3, k)) * (space.upper - space.lower)
     start = time.perf_counter()
@@ -43,12 +49,25 @@ def main() -> None:
         evaluate_designs(X, space.names, name)
     evaluate_s = time.perf_counter() - start
     for name, r in results.items():
-        print(f"  {name:>6s}: N = {r.samples} ({'converged' if r.converged else 'not converged'}), "
-              f"rounds {[n for n, _ in r.history]}")
-    print(f"--range all at the defaults: {wall:.1f} s for {rows:,} model runs; the runs alone {evaluate_s:.2f} s, "
-          f"SALib's sampling and analysis the rest; same seed, identical indices: {identical}")
-    print(json.dumps({"wall_s": wall, "model_runs": rows, "evaluate_s": evaluate_s, "identical": identical,
-                      "samples": {n: r.samples for n, r in results.items()}}))
+        print(
+            f"  {name:>6s}: N = {r.samples} ({'converged' if r.converged else 'not converged'}), "
+            f"rounds {[n for n, _ in r.history]}"
+        )
+    print(
+        f"--range all at the defaults: {wall:.1f} s for {rows:,} model runs; the runs alone {evaluate_s:.2f} s, "
+        f"SALib's sampling and analysis the rest; same seed, identical indices: {identical}"
+    )
+    print(
+        json.dumps(
+            {
+                "wall_s": wall,
+                "model_runs": rows,
+                "evaluate_s": evaluate_s,
+                "identical": identical,
+                "samples": {n: r.samples for n, r in results.items()},
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -36,10 +36,19 @@ def _load(port: int, clients: int, requests: int) -> dict[str, float]:
         connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
         times, errors = [], 0
         for _ in range(requests):
-            body = json.dumps({"parameters": {"k_6": float(10 ** rng.uniform(5, 6)),
-                                              "c_7": float(10 ** rng.uniform(1, 2.3))}, "n_frequencies": 400})
+            body = json.dumps(
+                {
+                    "parameters": {
+                        "k_6": float(10 ** rng.uniform(5, 6)),
+                        "c_7": float(10 ** rng.uniform(1, 2.3)),
+                    },
+                    "n_frequencies": 400,
+                }
+            )
             start = time.perf_counter()
-            connection.request("POST", "/api/evaluate", body=body, headers={"Content-Type": "application/json"})
+            connection.request(
+                "POST", "/api/evaluate", body=body, headers={"Content-Type": "application/json"}
+            )
             response = connection.getresponse()
             reply = response.read()
             times.append(time.perf_counter() - start)
@@ -52,9 +61,15 @@ def _load(port: int, clients: int, requests: int) -> dict[str, float]:
         results = list(pool.map(client, range(clients)))
     wall = time.perf_counter() - start
     latency = np.concatenate([np.array(t) for t, _ in results]) * 1e3
-    return {"clients": clients, "requests": int(latency.size), "errors": int(sum(e for _, e in results)),
-            "throughput_per_s": latency.size / wall, "p50_ms": float(np.percentile(latency, 50)),
-            "p95_ms": float(np.percentile(latency, 95)), "p99_ms": float(np.percentile(latency, 99))}
+    return {
+        "clients": clients,
+        "requests": int(latency.size),
+        "errors": int(sum(e for _, e in results)),
+        "throughput_per_s": latency.size / wall,
+        "p50_ms": float(np.percentile(latency, 50)),
+        "p95_ms": float(np.percentile(latency, 95)),
+        "p99_ms": float(np.percentile(latency, 99)),
+    }
 
 
 def main() -> None:
@@ -64,10 +79,20 @@ def main() -> None:
     parser.add_argument("--clients", type=int, default=16, help="concurrent clients (default 16)")
     parser.add_argument("--requests", type=int, default=100, help="evaluations per client (default 100)")
     args = parser.parse_args()
-    logging.getLogger("waitress.queue").setLevel(logging.ERROR)  # "task queue depth": the load is the point here
+    logging.getLogger("waitress.queue").setLevel(
+        logging.ERROR
+    )  # "task queue depth": the load is the point here
     folder = args.data or tempfile.mkdtemp()
-    server = make_server(argparse.Namespace(host="127.0.0.1", port=0, data=folder, allow_hosts=[], threads=THREADS,
-                                            channel_timeout=CHANNEL_TIMEOUT_S))
+    server = make_server(
+        argparse.Namespace(
+            host="127.0.0.1",
+            port=0,
+            data=folder,
+            allow_hosts=[],
+            threads=THREADS,
+            channel_timeout=CHANNEL_TIMEOUT_S,
+        )
+    )
     threading.Thread(target=server.run, daemon=True).start()
     url = f"http://127.0.0.1:{server.effective_port}"
     connection = http.client.HTTPConnection("127.0.0.1", server.effective_port, timeout=60)
@@ -87,13 +112,20 @@ def main() -> None:
         post(float(k6))
         times.append(time.perf_counter() - start)
     round_trip = np.array(times) * 1e3
-    print(f"HTTP round trip of /api/evaluate (400 frequencies): median {np.median(round_trip):.1f} ms, "
-          f"p95 {np.percentile(round_trip, 95):.1f} ms")
-    result = {"http_median_ms": float(np.median(round_trip)), "http_p95_ms": float(np.percentile(round_trip, 95))}
+    print(
+        f"HTTP round trip of /api/evaluate (400 frequencies): median {np.median(round_trip):.1f} ms, "
+        f"p95 {np.percentile(round_trip, 95):.1f} ms"
+    )
+    result = {
+        "http_median_ms": float(np.median(round_trip)),
+        "http_p95_ms": float(np.percentile(round_trip, 95)),
+    }
     load = _load(server.effective_port, args.clients, args.requests)
-    print(f"{load['clients']} concurrent clients x {args.requests} evaluations (400 frequencies), {THREADS} server "
-          f"threads: {load['throughput_per_s']:.0f} evaluations/s, latency p50 {load['p50_ms']:.1f} ms, "
-          f"p95 {load['p95_ms']:.1f} ms, p99 {load['p99_ms']:.1f} ms, {load['errors']} errors")
+    print(
+        f"{load['clients']} concurrent clients x {args.requests} evaluations (400 frequencies), {THREADS} server "
+        f"threads: {load['throughput_per_s']:.0f} evaluations/s, latency p50 {load['p50_ms']:.1f} ms, "
+        f"p95 {load['p95_ms']:.1f} ms, p99 {load['p99_ms']:.1f} ms, {load['errors']} errors"
+    )
     result["load"] = load
 
     executable = shutil.which("chromium")
@@ -105,15 +137,25 @@ def main() -> None:
         print("browser timing skipped: needs playwright and Chromium")
     else:
         with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=executable, args=[
-                "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                "--disable-component-update", "--disable-sync", "--no-first-run"])
+            browser = p.chromium.launch(
+                executable_path=executable,
+                args=[
+                    "--headless",
+                    "--no-sandbox",
+                    "--disable-gpu",
+                    "--disable-background-networking",
+                    "--disable-component-update",
+                    "--disable-sync",
+                    "--no-first-run",
+                ],
+            )
             page = browser.new_page(viewport={"width": 1300, "height": 820})
             page.goto(url + "/")
             page.wait_for_selector("body[data-ready='1']")
             updates = []
             for step in np.linspace(100, 900, 30).astype(int):
-                ms = page.evaluate("""async (step) => {
+                ms = page.evaluate(
+                    """async (step) => {
                     const before = Number(document.body.dataset.updates);
                     const slider = document.getElementById('slider-k_6');
                     const t0 = performance.now();
@@ -121,15 +163,20 @@ def main() -> None:
                     while (Number(document.body.dataset.updates) === before || document.body.dataset.busy)
                         await new Promise(r => setTimeout(r, 1));
                     await new Promise(r => requestAnimationFrame(r));
-                    return performance.now() - t0; }""", int(step))
+                    return performance.now() - t0; }""",
+                    int(step),
+                )
                 updates.append(ms)
             ui = np.array(updates)
-            print(f"in the browser, slider input to redrawn curves: median {np.median(ui):.1f} ms, "
-                  f"p95 {np.percentile(ui, 95):.1f} ms ")
+            print(
+                f"in the browser, slider input to redrawn curves: median {np.median(ui):.1f} ms, "
+                f"p95 {np.percentile(ui, 95):.1f} ms "
+            )
             result.update(browser_median_ms=float(np.median(ui)), browser_p95_ms=float(np.percentile(ui, 95)))
             if args.screenshot:
                 page.locator("#slider-k_6").evaluate(
-                    "el => { el.value = 250; el.dispatchEvent(new Event('input')); }")
+                    "el => { el.value = 250; el.dispatchEvent(new Event('input')); }"
+                )
                 page.wait_for_timeout(300)
                 page.screenshot(path=args.screenshot, full_page=True)
             browser.close()

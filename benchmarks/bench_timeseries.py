@@ -65,14 +65,26 @@ def main() -> None:
     ivp_s = ivp_part * (u.size - 1) / (n_ivp - 1)
     diff = float(np.max(np.abs(reference - exact.x[:n_ivp])) / np.max(np.abs(exact.x[:n_ivp])))
 
-    print(f"gloved 6-DOF model, {args.seconds:g} s at {args.fs:g} Hz = {u.size} samples of random base acceleration")
+    print(
+        f"gloved 6-DOF model, {args.seconds:g} s at {args.fs:g} Hz = {u.size} samples of random base acceleration"
+    )
     print(f"{'method':44s} {'time (s)':>10s} {'ratio':>8s}")
     print(f"{'exact FOH discretization (avglove.simulate)':44s} {exact_s:10.3f} {1.0:8.1f}")
     note = "" if n_ivp == u.size else f" (extrapolated from {args.ivp_seconds:g} s)"
     print(f"{'solve_ivp RK45, rtol 1e-10' + note:44s} {ivp_s:10.1f} {ivp_s / exact_s:8.0f}")
     print(f"largest difference / response amplitude: {diff:.2e}")
-    print(json.dumps({"samples": int(u.size), "exact_s": exact_s, "rk45_s": ivp_s, "ratio": ivp_s / exact_s,
-                      "rk45_extrapolated": n_ivp != u.size, "max_rel_diff": diff}))
+    print(
+        json.dumps(
+            {
+                "samples": int(u.size),
+                "exact_s": exact_s,
+                "rk45_s": ivp_s,
+                "ratio": ivp_s / exact_s,
+                "rk45_extrapolated": n_ivp != u.size,
+                "max_rel_diff": diff,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -12,8 +12,9 @@ import matplotlib.pyplot as plt
 
 from avglove.studies.optimization import GloveProblem, OptimizationSettings, run_nsga2
 
-result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=60, n_generations=60, seed=1),
-                   range_name="high")
+result = run_nsga2(
+    GloveProblem("high"), OptimizationSettings(pop_size=60, n_generations=60, seed=1), range_name="high"
+)
 set2 = result.sets["set2"]
 
 fig, ax = plt.subplots(figsize=(5, 4), constrained_layout=True)

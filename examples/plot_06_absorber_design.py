@@ -27,8 +27,9 @@ f_hz = np.geomspace(2.0, 100.0, 400)
 curves = {
     "gel glove": transmissibility(GEL_GLOVE, f_hz),
     "+ absorber (10 Hz, mu = 0.05)": transmissibility(values, f_hz, model=with_absorber(GLOVED, "tva")),
-    "+ the same mass, rigid": transmissibility({**GEL_GLOVE.as_dict(), RIGID_MASS: absorber.m_a}, f_hz,
-                                               model=with_rigid_mass(GLOVED)),
+    "+ the same mass, rigid": transmissibility(
+        {**GEL_GLOVE.as_dict(), RIGID_MASS: absorber.m_a}, f_hz, model=with_rigid_mass(GLOVED)
+    ),
 }
 fig, ax = plt.subplots(figsize=(6, 3.6), constrained_layout=True)
 for label, result in curves.items():

@@ -13,8 +13,11 @@ import numpy as np
 from avglove import BASE, Dof, Model, SpringDamper, harmonic_response
 from avglove.plotting import plot_model
 
-model = Model("two-mass", [Dof("x1", "m1"), Dof("x2", "m2")],
-              [SpringDamper(BASE, "x1", k="k1", c="c1"), SpringDamper("x1", "x2", k="k2", c="c2")])
+model = Model(
+    "two-mass",
+    [Dof("x1", "m1"), Dof("x2", "m2")],
+    [SpringDamper(BASE, "x1", k="k1", c="c1"), SpringDamper("x1", "x2", k="k2", c="c2")],
+)
 values = {"m1": 1.0, "m2": 0.5, "k1": 4e4, "c1": 20.0, "k2": 1e4, "c2": 5.0}
 plot_model(model)
 

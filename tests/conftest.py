@@ -8,7 +8,6 @@ matplotlib.use("Agg")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 
-
 @pytest.fixture(scope="session")
 def shared_values_path():
     """The project's shared/thesis-values.json beside the checkout (absent in some clones)."""

@@ -34,12 +34,17 @@ from avglove.studies.optimization import OptimizationSettings
 
 def test_inerter_to_ground_adds_its_inertance_to_the_apparent_mass():
     m, b, k, c = 2.0, 0.7, 5.0e3, 3.0
-    with_inerter = Model("i", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c"), Inerter("x", GROUND, inertance="b")])
+    with_inerter = Model(
+        "i", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c"), Inerter("x", GROUND, inertance="b")]
+    )
     heavier = Model("h", [Dof("x", ("m", "b"))], [SpringDamper(BASE, "x", k="k", c="c")])
     f = np.geomspace(0.5, 50, 80)
     values = {"m": m, "b": b, "k": k, "c": c}
-    np.testing.assert_allclose(harmonic_response(with_inerter.assemble(values), f).X,
-                               harmonic_response(heavier.assemble(values), f).X, rtol=1e-13)
+    np.testing.assert_allclose(
+        harmonic_response(with_inerter.assemble(values), f).X,
+        harmonic_response(heavier.assemble(values), f).X,
+        rtol=1e-13,
+    )
     assert with_inerter.assemble(values).M[0, 0] == m + b
 
 
@@ -53,9 +58,15 @@ def test_inerter_to_the_base_closed_form():
     np.testing.assert_allclose(r.X[:, 0], (k - w**2 * b) / (k - w**2 * (m + b)), rtol=1e-12)
 
 
-@pytest.mark.parametrize("mu, tuning_excess, damping_excess", [
-    (0.01, 0.0, -0.000467), (0.1, 0.000036, -0.004489), (0.5, 0.000665, -0.019289), (1.0, 0.001959, -0.033037),
-])
+@pytest.mark.parametrize(
+    "mu, tuning_excess, damping_excess",
+    [
+        (0.01, 0.0, -0.000467),
+        (0.1, 0.000036, -0.004489),
+        (0.5, 0.000665, -0.019289),
+        (1.0, 0.001959, -0.033037),
+    ],
+)
 def test_den_hartog_against_the_exact_optimum_in_both_conventions(mu, tuning_excess, damping_excess):
     (f_dh, z_dh), (f_h, z_h) = den_hartog(mu), h_inf_optimum(mu)
     assert f_dh == pytest.approx(1 / (1 + mu), rel=1e-15)
@@ -81,7 +92,11 @@ def test_nsga2_and_a_polish_find_the_exact_minimum_peak(mu):
 
 
 def _duffing():
-    model = Model("duffing", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c"), CubicSpring("x", BASE, k_nl="knl")])
+    model = Model(
+        "duffing",
+        [Dof("x", "m")],
+        [SpringDamper(BASE, "x", k="k", c="c"), CubicSpring("x", BASE, k_nl="knl")],
+    )
     w_n = 2 * np.pi * 10
     return model, {"m": 1.0, "k": w_n**2, "c": 2 * 0.02 * w_n, "knl": 2.5e4}
 
@@ -131,7 +146,9 @@ def test_nonlinear_absorber_on_the_gloved_hand():
         assert abs(settled[k]) == pytest.approx(abs(branch.X[i, k]), rel=0.01), dof
     linear = continue_branch(with_absorber(GLOVED, "tva-inerter"), values, 4.0, 40.0, Z_0=0.005)
     j = int(np.argmin(np.abs(linear.frequency_hz - 12.0)))
-    exact = harmonic_response(with_absorber(GLOVED, "tva-inerter").assemble(values), [linear.frequency_hz[j]], 0.005)
+    exact = harmonic_response(
+        with_absorber(GLOVED, "tva-inerter").assemble(values), [linear.frequency_hz[j]], 0.005
+    )
     np.testing.assert_allclose(linear.X[j], exact.X[0], rtol=1e-9)  # no cubic: the linear solution
 
 
@@ -154,7 +171,9 @@ def test_absorber_problem_equals_the_core_metric():
     for k, x in enumerate(X):
         glove = {n: x[j] for j, n in enumerate(problem.space.names) if n in GEL_GLOVE.names()}
         values = {**GEL_GLOVE.replace(**glove).as_dict(), **{n: v[k] for n, v in absorber.items()}}
-        w = weighted_transmissibility(values, "medium", reference=UNGLOVED, model=with_absorber(GLOVED, "tva-inerter"))
+        w = weighted_transmissibility(
+            values, "medium", reference=UNGLOVED, model=with_absorber(GLOVED, "tva-inerter")
+        )
         np.testing.assert_allclose(F[k], [w.T_pw, w.T_fw], rtol=1e-10)
     assert problem.space.upper[problem.space.names.index("mass_ratio")] == 0.1
 
@@ -166,7 +185,9 @@ def test_joint_design_is_at_least_as_good_as_the_glove_alone():
     assert b.joint.hypervolume >= b.glove.hypervolume
     assert len(b.rows()) == 4 and set(b.gain) == {"T_pw", "T_fw"}
     assert b.rigid_mass_kg == pytest.approx(0.1 * GEL_GLOVE.m_H) and "rigid on the handle" in b.rows()[3][0]
-    assert b.gain_beyond_rigid_mass["T_pw"] == pytest.approx(1 - b.joint.F[:, 0].min() / b.rigid.F[:, 0].min())
+    assert b.gain_beyond_rigid_mass["T_pw"] == pytest.approx(
+        1 - b.joint.F[:, 0].min() / b.rigid.F[:, 0].min()
+    )
     least = {route[0]: (round(route[1], 3), round(route[2], 3)) for route in b.rows()}
     assert list(least.values()) == [(0.304, 0.214), (0.709, 0.614), (0.248, 0.171), (0.277, 0.194)], least
     assert [round(100 * b.gain_beyond_rigid_mass[k], 1) for k in ("T_pw", "T_fw")] == [10.7, 12.2]
@@ -193,26 +214,41 @@ def test_cli_absorber_evaluate_and_optimize(capsys, tmp_path):
 
     from avglove.cli import main
 
-    assert main(["absorber", "--variant", "nltva", "--levels", "0.005", "--json", "--out", str(tmp_path)]) == 0
+    assert (
+        main(["absorber", "--variant", "nltva", "--levels", "0.005", "--json", "--out", str(tmp_path)]) == 0
+    )
     data = json.loads(capsys.readouterr().out)
     assert data["variant"] == "nltva" and set(data["ranges"]) == {"low", "medium", "high"}
     assert set(data["ranges"]["low"]) == {"without", "with"} and "0.005" in data["nonlinear"]
     assert (tmp_path / "absorber.png").exists() and (tmp_path / "absorber_transmissibility.csv").exists()
-    assert main(["absorber", "--optimize", "--range", "low", "--pop", "12", "--generations", "4", "--json"]) == 0
+    assert (
+        main(["absorber", "--optimize", "--range", "low", "--pop", "12", "--generations", "4", "--json"]) == 0
+    )
     data = json.loads(capsys.readouterr().out)
     assert [r["route"] for r in data["low"]["routes"]] == [
-        "optimized glove", "absorber on the wheel, gel glove", "optimized glove + absorber"]
+        "optimized glove",
+        "absorber on the wheel, gel glove",
+        "optimized glove + absorber",
+    ]
     assert set(data["low"]["gain_beyond_optimized_glove"]) == {"T_pw", "T_fw"}
     baseline = data["low"]["rigid_mass_baseline"]
-    assert set(baseline) >= set(data["low"]["routes"][0]) and baseline["mass_kg"] == pytest.approx(0.1 * GEL_GLOVE.m_H)
+    assert set(baseline) >= set(data["low"]["routes"][0]) and baseline["mass_kg"] == pytest.approx(
+        0.1 * GEL_GLOVE.m_H
+    )
     assert set(baseline["gain_of_the_absorber_beyond_it"]) == {"T_pw", "T_fw"}
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--mass-ratio", "0"], "--mass-ratio '0' is not allowed: a number >= 0.001 and <= 1"),
-    (["--optimize", "--max-mass-ratio", "2"], "--max-mass-ratio '2' is not allowed: a number > 0.001 and <= 1"),
-    (["--variant", "nltva", "--f-range", "30", "10"], "--f-range 30 10 is not allowed: need LO < HI"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--mass-ratio", "0"], "--mass-ratio '0' is not allowed: a number >= 0.001 and <= 1"),
+        (
+            ["--optimize", "--max-mass-ratio", "2"],
+            "--max-mass-ratio '2' is not allowed: a number > 0.001 and <= 1",
+        ),
+        (["--variant", "nltva", "--f-range", "30", "10"], "--f-range 30 10 is not allowed: need LO < HI"),
+    ],
+)
 def test_cli_absorber_errors(capsys, argv, message):
     from avglove.cli import main
 
@@ -232,8 +268,9 @@ def test_a_rigid_mass_is_the_handle_made_heavier_and_zero_is_no_mass():
     heavier = harmonic_response(GLOVED.assemble(GEL_GLOVE.replace(m_H=GEL_GLOVE.m_H + 0.262).as_dict()), f)
     np.testing.assert_allclose(rigid.X, heavier.X, rtol=1e-12, atol=0)
     X = np.vstack([GloveProblem("high").xl, GloveProblem("high").xu])
-    np.testing.assert_array_equal(RigidMassProblem("high", 0.0).evaluate_designs(X),
-                                  GloveProblem("high").evaluate_designs(X))
+    np.testing.assert_array_equal(
+        RigidMassProblem("high", 0.0).evaluate_designs(X), GloveProblem("high").evaluate_designs(X)
+    )
     heavy = RigidMassProblem("high", 0.262).evaluate_designs(X)
     assert np.all(heavy != GloveProblem("high").evaluate_designs(X))
 
@@ -244,13 +281,19 @@ def test_cli_absorber_reports_the_rigid_mass_baseline(capsys):
     assert main(["absorber", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     baseline = data["rigid_mass_baseline"]
-    assert baseline["mass_kg"] == pytest.approx(data["absorber"]["m_a"]) and set(baseline["ranges"]) == set(data["ranges"])
+    assert baseline["mass_kg"] == pytest.approx(data["absorber"]["m_a"]) and set(baseline["ranges"]) == set(
+        data["ranges"]
+    )
     for name, entry in baseline["ranges"].items():
         assert set(entry) == set(data["ranges"][name]) == {"without", "with"}
         assert entry["without"] == data["ranges"][name]["without"]
         tuned = data["ranges"][name]["with"]["T_pw"] / entry["without"]["T_pw"] - 1
         rigid = 1 - entry["with"]["T_pw"] / entry["without"]["T_pw"]
-        assert abs(tuned) < 0.003 and 0.0235 <= rigid <= 0.0475, (name, tuned, rigid)  # the absorbers guide's figures
+        assert abs(tuned) < 0.003 and 0.0235 <= rigid <= 0.0475, (
+            name,
+            tuned,
+            rigid,
+        )  # the absorbers guide's figures
     assert main(["absorber", "--at", "base", "--json"]) == 0
     base = json.loads(capsys.readouterr().out)["rigid_mass_baseline"]["ranges"]["high"]
     assert base["with"] == base["without"], "a mass on the imposed base changes nothing"
@@ -275,10 +318,12 @@ def test_the_stroke_per_handle_acceleration_is_the_absorbers_own_closed_form(ine
 
         expected /= np.abs(harmonic_response(GLOVED.assemble(values), w / (2 * np.pi)).dof("z_H"))
     np.testing.assert_allclose(stroke.stroke_per_acceleration, expected, rtol=1e-10)
-    np.testing.assert_allclose(stroke.handle_acceleration_rms_m_s2,
-                               EU_ACTION_VALUE_M_S2 / wh_weighting(w / (2 * np.pi)), rtol=1e-12)
-    np.testing.assert_allclose(stroke.stroke_amplitude_m, np.sqrt(2) * stroke.handle_acceleration_rms_m_s2 * expected,
-                               rtol=1e-10)
+    np.testing.assert_allclose(
+        stroke.handle_acceleration_rms_m_s2, EU_ACTION_VALUE_M_S2 / wh_weighting(w / (2 * np.pi)), rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        stroke.stroke_amplitude_m, np.sqrt(2) * stroke.handle_acceleration_rms_m_s2 * expected, rtol=1e-10
+    )
 
 
 def test_the_stroke_of_a_measured_spectrum_takes_its_bands():
@@ -291,7 +336,9 @@ def test_the_stroke_of_a_measured_spectrum_takes_its_bands():
     rms = np.linspace(0.5, 2.0, 9)
     stroke = absorber_stroke(values, with_absorber(GLOVED, "tva"), "low", spectrum=(f[::-1], rms[::-1]))
     np.testing.assert_array_equal(stroke.handle_acceleration_rms_m_s2, rms)
-    assert stroke.total_rms_m == pytest.approx(np.sqrt(np.sum((rms * stroke.stroke_per_acceleration) ** 2)), rel=1e-12)
+    assert stroke.total_rms_m == pytest.approx(
+        np.sqrt(np.sum((rms * stroke.stroke_per_acceleration) ** 2)), rel=1e-12
+    )
     with pytest.raises(AvgloveError, match="no row for band 14"):
         absorber_stroke(values, with_absorber(GLOVED, "tva"), "low", spectrum=(f[:-1], rms[:-1]))
 
@@ -313,7 +360,10 @@ def test_the_optimizer_keeps_the_damping_ratio_a_damper_can_reach():
 
     space = absorber_space(band_numbers("high"))
     assert space.lower[space.names.index("zeta_a")] == MIN_DAMPING_RATIO == 0.05
-    assert absorber_space(band_numbers("high"), min_damping_ratio=0.01).lower[space.names.index("zeta_a")] == 0.01
+    assert (
+        absorber_space(band_numbers("high"), min_damping_ratio=0.01).lower[space.names.index("zeta_a")]
+        == 0.01
+    )
     with pytest.raises(AvgloveError, match="min_damping_ratio = 0.5 is not allowed"):
         absorber_space(band_numbers("high"), min_damping_ratio=0.5)
 
@@ -334,26 +384,46 @@ def test_cli_absorber_gives_the_designer_stroke_deflection_and_damping(capsys, t
     spectrum = tmp_path / "spectrum.csv"
     from avglove.metrics.weighting import nominal_band_centre_hz
 
-    spectrum.write_text("frequency_hz,acceleration_rms_m_s2\n" + "".join(
-        f"{f},1.0\n" for f in nominal_band_centre_hz(np.arange(6, 32))))
+    spectrum.write_text(
+        "frequency_hz,acceleration_rms_m_s2\n"
+        + "".join(f"{f},1.0\n" for f in nominal_band_centre_hz(np.arange(6, 32)))
+    )
     assert main(["absorber", "--handle-spectrum", str(spectrum), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["stroke"]["ranges"]["high"]["handle_acceleration_rms_m_s2"] == [1.0] * 9
-    assert main(["absorber", "--optimize", "--range", "high", "--pop", "12", "--generations", "3", "--json"]) == 0
+    assert (
+        main(["absorber", "--optimize", "--range", "high", "--pop", "12", "--generations", "3", "--json"])
+        == 0
+    )
     set2 = json.loads(capsys.readouterr().out)["high"]["joint_set2_absorber"]
     assert set2["damping_ratio"]["value"] >= 0.05 and set2["damping_ratio"]["within"]
     assert set2["stroke"]["max_stroke_amplitude_m"] > 0 and set2["static_deflection_m"] > 0
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--variant", "nltva", "--harmonics", "4"], "--harmonics '4' is not allowed: an odd whole number from 1 to 25"),
-    (["--variant", "nltva", "--harmonics", "x"], "--harmonics 'x' is not allowed: an odd whole number from 1 to 25"),
-    (["--harmonics", "3"], "--harmonics does not apply to --variant tva"),
-    (["--handle-accel", "0"], "--handle-accel '0' is not allowed: a number > 0 and <= 1000 m/s^2"),
-    (["--handle-accel", "2", "--handle-spectrum", "x.csv"], "--handle-accel does not apply with --handle-spectrum"),
-    (["--min-damping-ratio", "0.5"], "--min-damping-ratio '0.5' is not allowed: a number >= 0.01 and < 0.5"),
-    (["--optimize", "--handle-accel", "2"], "--handle-accel does not apply with --optimize"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (
+            ["--variant", "nltva", "--harmonics", "4"],
+            "--harmonics '4' is not allowed: an odd whole number from 1 to 25",
+        ),
+        (
+            ["--variant", "nltva", "--harmonics", "x"],
+            "--harmonics 'x' is not allowed: an odd whole number from 1 to 25",
+        ),
+        (["--harmonics", "3"], "--harmonics does not apply to --variant tva"),
+        (["--handle-accel", "0"], "--handle-accel '0' is not allowed: a number > 0 and <= 1000 m/s^2"),
+        (
+            ["--handle-accel", "2", "--handle-spectrum", "x.csv"],
+            "--handle-accel does not apply with --handle-spectrum",
+        ),
+        (
+            ["--min-damping-ratio", "0.5"],
+            "--min-damping-ratio '0.5' is not allowed: a number >= 0.01 and < 0.5",
+        ),
+        (["--optimize", "--handle-accel", "2"], "--handle-accel does not apply with --optimize"),
+    ],
+)
 def test_cli_absorber_designer_options_are_checked(capsys, argv, message):
     from avglove.cli import main
 

@@ -36,11 +36,22 @@ def _cli(*argv):
     return code, out.getvalue(), err.getvalue()
 
 
-@pytest.mark.parametrize("argv, names", [
-    (["optimize", "--range", "low"], ["low/checkpoint.npz", "low/checkpoint.pkl"]),
-    (["robust", "optimize", "--range", "low", "--subjects", "3", "--in-process"],
-     ["low/checkpoint_nominal.npz", "low/checkpoint.npz", "low/checkpoint.pkl", "low/checkpoint_nominal.pkl"]),
-], ids=["optimize", "robust optimize"])
+@pytest.mark.parametrize(
+    "argv, names",
+    [
+        (["optimize", "--range", "low"], ["low/checkpoint.npz", "low/checkpoint.pkl"]),
+        (
+            ["robust", "optimize", "--range", "low", "--subjects", "3", "--in-process"],
+            [
+                "low/checkpoint_nominal.npz",
+                "low/checkpoint.npz",
+                "low/checkpoint.pkl",
+                "low/checkpoint_nominal.pkl",
+            ],
+        ),
+    ],
+    ids=["optimize", "robust optimize"],
+)
 def test_a_pickle_under_any_checkpoint_name_is_refused_and_never_run(tmp_path, argv, names):
     for name in names:
         out = tmp_path / name.replace("/", "_")
@@ -48,7 +59,9 @@ def test_a_pickle_under_any_checkpoint_name_is_refused_and_never_run(tmp_path, a
         target.parent.mkdir(parents=True)
         marker = tmp_path / f"pwned-{target.name}"
         target.write_bytes(pickle.dumps(_Trap(str(marker))))
-        code, stdout, err = _cli(*argv, "--pop", "4", "--generations", "3", "--quiet", "--out", out, "--resume")
+        code, stdout, err = _cli(
+            *argv, "--pop", "4", "--generations", "3", "--quiet", "--out", out, "--resume"
+        )
         assert code == 2 and stdout == "" and err.count("\n") == 1, (name, err)
         assert "checkpoint" in err and not marker.exists(), (name, err)
 
@@ -122,16 +135,19 @@ def _dtype(contents, meta):
     contents["pop_rank"] = contents["pop_rank"].astype(float)
 
 
-@pytest.mark.parametrize("damage, message", [
-    (_truncate, "is not an avglove checkpoint"),
-    (_shape, "has pop_X of shape (8, 3)"),
-    (_nan, "has pop_F values that are not finite"),
-    (_bounds, "has pop_X outside the variables' bounds"),
-    (_version, "was written by pymoo '0.0.1'"),
-    (_format_version, "has format version 99"),
-    (_hash, "has settings that do not match their hash"),
-    (_dtype, "has pop_rank of shape (8,) and dtype float64"),
-])
+@pytest.mark.parametrize(
+    "damage, message",
+    [
+        (_truncate, "is not an avglove checkpoint"),
+        (_shape, "has pop_X of shape (8, 3)"),
+        (_nan, "has pop_F values that are not finite"),
+        (_bounds, "has pop_X outside the variables' bounds"),
+        (_version, "was written by pymoo '0.0.1'"),
+        (_format_version, "has format version 99"),
+        (_hash, "has settings that do not match their hash"),
+        (_dtype, "has pop_rank of shape (8,) and dtype float64"),
+    ],
+)
 def test_each_defect_is_one_line_naming_it(interrupted, damage, message):
     if damage is _truncate:
         damage(interrupted)

@@ -25,14 +25,27 @@ def run_exit(capsys, *argv):
 @pytest.mark.parametrize("range_name, set_name", SETS)
 def test_weighted_json_reproduces_tables_5_1_to_5_3(capsys, range_name, set_name):
     params, objectives = table_set(range_name, set_name)
-    code, out, err = run(capsys, "weighted", "--range", range_name, "--set",
-                         *(f"{k}={v!r}" for k, v in params.items()), "--json")
+    code, out, err = run(
+        capsys,
+        "weighted",
+        "--range",
+        range_name,
+        "--set",
+        *(f"{k}={v!r}" for k, v in params.items()),
+        "--json",
+    )
     assert code == 0 and err == ""
     data = json.loads(out)
     assert list(data) == [range_name]
-    assert data[range_name]["bands"] == list(range(*{"low": (6, 15), "medium": (14, 24), "high": (23, 32)}[range_name]))
+    assert data[range_name]["bands"] == list(
+        range(*{"low": (6, 15), "medium": (14, 24), "high": (23, 32)}[range_name])
+    )
     for name in ("T_pw", "T_fw"):
-        assert data[range_name][name] == pytest.approx(objectives[name], rel=5e-3), (range_name, set_name, name)
+        assert data[range_name][name] == pytest.approx(objectives[name], rel=5e-3), (
+            range_name,
+            set_name,
+            name,
+        )
 
 
 def test_weighted_all_ranges_and_table(capsys):
@@ -70,7 +83,9 @@ def test_config_file_then_set(capsys, tmp_path):
     assert json.loads(out_file) == json.loads(out_set)
     flat = tmp_path / "flat.toml"
     flat.write_text("k_6 = 1000000\n")
-    _, out_flat, _ = run(capsys, "weighted", "--range", "low", "--config", str(flat), "--set", "c_6=62", "--json")
+    _, out_flat, _ = run(
+        capsys, "weighted", "--range", "low", "--config", str(flat), "--set", "c_6=62", "--json"
+    )
     assert json.loads(out_flat) == json.loads(out_set)
 
 
@@ -85,8 +100,14 @@ ERRORS = [
     (["screen", "--set", "k_4=abc"], "'abc' is not a number"),
     (["screen", "--set", "k_4"], "--set 'k_4' is not NAME=VALUE"),
     (["screen", "--set", "k_4=1", "k_4=2"], "--set names 'k_4' twice"),
-    (["weighted", "--set", "k_4=-5"], "--set k_4=-5: k_4 = -5.0 is outside its physical range: a stiffness must be >= 0 and <= 1e+15 N/m"),
-    (["weighted", "--set", "m_g3=0"], "--set m_g3=0: m_g3 = 0.0 is outside its physical range: a mass must be > 0 and <= 10000 kg"),
+    (
+        ["weighted", "--set", "k_4=-5"],
+        "--set k_4=-5: k_4 = -5.0 is outside its physical range: a stiffness must be >= 0 and <= 1e+15 N/m",
+    ),
+    (
+        ["weighted", "--set", "m_g3=0"],
+        "--set m_g3=0: m_g3 = 0.0 is outside its physical range: a mass must be > 0 and <= 10000 kg",
+    ),
     (["weighted", "--set", "c_6=nan"], "c_6 = nan is not finite"),
     (["transmissibility", "--freq", "-3"], "--freq '-3' is not allowed: a number >= 0 and <= 100000 Hz"),
     (["transmissibility", "--freq", "inf"], "--freq 'inf' is not allowed"),
@@ -119,15 +140,18 @@ def test_usage_errors_are_one_line_and_exit_2(capsys, argv, message):
     assert err.count("\n") == 1 and message in err, err
 
 
-@pytest.mark.parametrize("content, message", [
-    (None, "no such file"),
-    ("k_6 = = 1", "is not valid TOML"),
-    ("k_66 = 1.0", "unknown parameter 'k_66'"),
-    ('k_6 = "stiff"', "k_6 = 'stiff' is not a number"),
-    ("k_6 = true", "k_6 = True is not a number"),
-    ("[parameters]\nk_6 = 1.0\n[other]\nx = 1", "unknown keys ['other'] beside [parameters]"),
-    ("k_6 = -1.0", "k_6 = -1.0 is outside its physical range"),
-])
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        (None, "no such file"),
+        ("k_6 = = 1", "is not valid TOML"),
+        ("k_66 = 1.0", "unknown parameter 'k_66'"),
+        ('k_6 = "stiff"', "k_6 = 'stiff' is not a number"),
+        ("k_6 = true", "k_6 = True is not a number"),
+        ("[parameters]\nk_6 = 1.0\n[other]\nx = 1", "unknown keys ['other'] beside [parameters]"),
+        ("k_6 = -1.0", "k_6 = -1.0 is outside its physical range"),
+    ],
+)
 def test_bad_config_files(capsys, tmp_path, content, message):
     path = tmp_path / "glove.toml"
     if content is not None:
@@ -146,7 +170,9 @@ def test_console_script_and_module_entry_points():
     exe = shutil.which("avglove")
     commands = [[sys.executable, "-m", "avglove"]] + ([[exe]] if exe else [])
     for command in commands:
-        ok = subprocess.run(command + ["weighted", "--range", "low", "--json"], capture_output=True, text=True)
+        ok = subprocess.run(
+            command + ["weighted", "--range", "low", "--json"], capture_output=True, text=True
+        )
         assert ok.returncode == 0 and "T_pw" in json.loads(ok.stdout)["low"]
         bad = subprocess.run(command + ["screen", "--set", "k_4=-1"], capture_output=True, text=True)
         assert bad.returncode == 2 and bad.stdout == ""

@@ -57,26 +57,41 @@ def test_out_that_cannot_be_made_is_one_line(tmp_path, argv, out):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m.csv"]
 
 
-@pytest.mark.parametrize("argv, fragments", [
-    (["--tuning-hz", "1e200"], ["--tuning-hz '1e200' is not allowed: a number >= 1.99054 and <= 2517.85 Hz"]),
-    (["--tuning-hz", "-5"], ["--tuning-hz '-5' is not allowed"]),
-    (["--tuning-hz", "0"], ["--tuning-hz '0' is not allowed"]),
-    (["--mass-ratio", "1e10"], ["--mass-ratio '1e10' is not allowed: a number >= 0.001 and <= 1"]),
-    (["--mass-ratio", "-0.1"], ["--mass-ratio '-0.1' is not allowed"]),
-    (["--k-nl", "1e6"], ["--k-nl does not apply to --variant tva"]),
-    (["--k-nl", "0"], ["--k-nl does not apply to --variant tva"]),
-    (["--inertance-ratio", "0.1"], ["--inertance-ratio does not apply to --variant tva"]),
-    (["--variant", "nltva", "--levels", "0"], ["--levels '0' is not allowed: a number >= 1e-06 and <= 0.05 m"]),
-    (["--variant", "nltva", "--levels", "-0.01"], ["--levels '-0.01' is not allowed"]),
-    (["--variant", "nltva", "--levels", "nan"], ["--levels 'nan' is not allowed"]),
-    (["--variant", "nltva", "--f-range", "4", "1e9"], ["--f-range '1e9' is not allowed: a number > 0 and <= 1250 Hz"]),
-    (["--levels", "0.01"], ["--levels does not apply to --variant tva"]),
-    (["--optimize", "--tuning-hz", "10"], ["--tuning-hz does not apply with --optimize"]),
-    (["--optimize", "--variant", "nltva"], ["--variant nltva does not apply with --optimize"]),
-    (["--pop", "10"], ["--pop does not apply without --optimize"]),
-    (["--range", "low"], ["--range does not apply without --optimize"]),
-    (["--variant", "TVA"], ["--variant 'TVA' is not allowed: one of tva, tva-inerter, nltva, nltva-inerter"]),
-])
+@pytest.mark.parametrize(
+    "argv, fragments",
+    [
+        (
+            ["--tuning-hz", "1e200"],
+            ["--tuning-hz '1e200' is not allowed: a number >= 1.99054 and <= 2517.85 Hz"],
+        ),
+        (["--tuning-hz", "-5"], ["--tuning-hz '-5' is not allowed"]),
+        (["--tuning-hz", "0"], ["--tuning-hz '0' is not allowed"]),
+        (["--mass-ratio", "1e10"], ["--mass-ratio '1e10' is not allowed: a number >= 0.001 and <= 1"]),
+        (["--mass-ratio", "-0.1"], ["--mass-ratio '-0.1' is not allowed"]),
+        (["--k-nl", "1e6"], ["--k-nl does not apply to --variant tva"]),
+        (["--k-nl", "0"], ["--k-nl does not apply to --variant tva"]),
+        (["--inertance-ratio", "0.1"], ["--inertance-ratio does not apply to --variant tva"]),
+        (
+            ["--variant", "nltva", "--levels", "0"],
+            ["--levels '0' is not allowed: a number >= 1e-06 and <= 0.05 m"],
+        ),
+        (["--variant", "nltva", "--levels", "-0.01"], ["--levels '-0.01' is not allowed"]),
+        (["--variant", "nltva", "--levels", "nan"], ["--levels 'nan' is not allowed"]),
+        (
+            ["--variant", "nltva", "--f-range", "4", "1e9"],
+            ["--f-range '1e9' is not allowed: a number > 0 and <= 1250 Hz"],
+        ),
+        (["--levels", "0.01"], ["--levels does not apply to --variant tva"]),
+        (["--optimize", "--tuning-hz", "10"], ["--tuning-hz does not apply with --optimize"]),
+        (["--optimize", "--variant", "nltva"], ["--variant nltva does not apply with --optimize"]),
+        (["--pop", "10"], ["--pop does not apply without --optimize"]),
+        (["--range", "low"], ["--range does not apply without --optimize"]),
+        (
+            ["--variant", "TVA"],
+            ["--variant 'TVA' is not allowed: one of tva, tva-inerter, nltva, nltva-inerter"],
+        ),
+    ],
+)
 def test_absorber_values_are_checked_before_any_work(argv, fragments):
     one_line_error(run("absorber", *argv), *fragments)
 
@@ -87,11 +102,15 @@ def test_absorber_nonlinear_output_says_its_ranges_are_linear():
     assert code == 0 and data["ranges_model"] == "linear (k_nl = 0)" and list(data["nonlinear"]) == ["0.002"]
 
 
-@pytest.mark.parametrize("address", ["notaurl", "http://127.0.0.1:8786", "tls://127.0.0.1:8786", "", " ",
-                                     "tcp://127.0.0.1:99999"])
+@pytest.mark.parametrize(
+    "address", ["notaurl", "http://127.0.0.1:8786", "tls://127.0.0.1:8786", "", " ", "tcp://127.0.0.1:99999"]
+)
 def test_scheduler_addresses_that_are_not_tcp_are_refused(address):
-    one_line_error(run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
-                   "--scheduler", "is not allowed: a Dask scheduler address tcp://HOST:PORT")
+    one_line_error(
+        run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
+        "--scheduler",
+        "is not allowed: a Dask scheduler address tcp://HOST:PORT",
+    )
 
 
 def _peer(reply: bytes | None):
@@ -124,21 +143,26 @@ def test_a_peer_that_is_not_a_scheduler_is_an_error_within_30_s(reply):
     try:
         start = time.monotonic()
         address = f"tcp://127.0.0.1:{server.getsockname()[1]}"
-        one_line_error(run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
-                       f"--scheduler {address!r} cannot be used")
+        one_line_error(
+            run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
+            f"--scheduler {address!r} cannot be used",
+        )
         assert time.monotonic() - start < 30
     finally:
         server.close()
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["--samples", "S", "--subjects", "10"], "--subjects does not apply with --samples"),
-    (["--samples", "S", "--cv", "0.3"], "--cv does not apply with --samples"),
-    (["--samples", "S", "--seed", "3"], "--seed does not apply with --samples"),
-    (["--cv", "1e10"], "--cv '1e10' is not allowed: a number >= 0 and <= 1"),
-    (["--workers", "3", "--in-process"], "--workers does not apply with --scheduler or --in-process"),
-    (["--samples", "HUGE"], "--samples row 1 gives a non-finite response"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["--samples", "S", "--subjects", "10"], "--subjects does not apply with --samples"),
+        (["--samples", "S", "--cv", "0.3"], "--cv does not apply with --samples"),
+        (["--samples", "S", "--seed", "3"], "--seed does not apply with --samples"),
+        (["--cv", "1e10"], "--cv '1e10' is not allowed: a number >= 0 and <= 1"),
+        (["--workers", "3", "--in-process"], "--workers does not apply with --scheduler or --in-process"),
+        (["--samples", "HUGE"], "--samples row 1 gives a non-finite response"),
+    ],
+)
 def test_robust_options_that_do_not_apply_or_do_not_fit(tmp_path, argv, fragment):
     samples = tmp_path / "s.csv"
     samples.write_text("m_p,k_3\n0.03,30000\n")
@@ -154,17 +178,24 @@ def test_robust_options_that_do_not_apply_or_do_not_fit(tmp_path, argv, fragment
 
 
 def test_a_hand_mass_of_1e300_is_refused_before_any_work():
-    one_line_error(run("robust", "evaluate", "--set", "m_0=1e300", "--in-process"),
-                   "--set m_0=1e300: m_0 = 1e+300 is outside its physical range: a mass must be > 0 and <= 10000 kg")
+    one_line_error(
+        run("robust", "evaluate", "--set", "m_0=1e300", "--in-process"),
+        "--set m_0=1e300: m_0 = 1e+300 is outside its physical range: a mass must be > 0 and <= 10000 kg",
+    )
 
 
 def test_exposure_refuses_a_record_too_slow_for_w_h(tmp_path):
     signal = tmp_path / "x.csv"
     signal.write_text("acceleration_m_s2\n" + "\n".join(str(i % 3) for i in range(500)) + "\n")
-    one_line_error(run("exposure", "--signal", signal, "--fs", "100"),
-                   "--fs 100 is not allowed: W_h weights content up to 1250 Hz", ">= 2500 Hz")
+    one_line_error(
+        run("exposure", "--signal", signal, "--fs", "100"),
+        "--fs 100 is not allowed: W_h weights content up to 1250 Hz",
+        ">= 2500 Hz",
+    )
     timed = tmp_path / "t.csv"
-    timed.write_text("time_s,acceleration_m_s2\n" + "\n".join(f"{i / 100!r},{i % 3}" for i in range(500)) + "\n")
+    timed.write_text(
+        "time_s,acceleration_m_s2\n" + "\n".join(f"{i / 100!r},{i % 3}" for i in range(500)) + "\n"
+    )
     one_line_error(run("exposure", "--signal", timed), "--signal is sampled at 100 Hz")
 
 
@@ -173,8 +204,11 @@ def test_exposure_hours_beyond_a_day_are_not_printed_as_hours(tmp_path):
     spectrum.write_text("frequency_hz,acceleration_rms_m_s2\n31.5,0.05\n")
     code, out, _ = run("exposure", "--spectrum", spectrum)
     assert code == 0 and "> 24" in out
-    assert not any(len(word) > 4 and word.replace(",", "").replace(".", "").isdigit() and float(word) > 24
-                   for line in out.splitlines()[1:6] for word in line.split()[-2:]), out
+    assert not any(
+        len(word) > 4 and word.replace(",", "").replace(".", "").isdigit() and float(word) > 24
+        for line in out.splitlines()[1:6]
+        for word in line.split()[-2:]
+    ), out
 
 
 def test_serve_on_a_busy_port_is_one_line_and_says_nothing_about_serving():
@@ -188,10 +222,13 @@ def test_serve_on_a_busy_port_is_one_line_and_says_nothing_about_serving():
         busy.close()
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["weighted", "--set", "k6=1"], "--set k6=1: unknown parameter 'k6'; did you mean k_6"),
-    (["weighted", "--set", "k_6=-1"], "--set k_6=-1: k_6 = -1.0 is outside"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["weighted", "--set", "k6=1"], "--set k6=1: unknown parameter 'k6'; did you mean k_6"),
+        (["weighted", "--set", "k_6=-1"], "--set k_6=-1: k_6 = -1.0 is outside"),
+    ],
+)
 def test_messages_name_the_option_and_no_internals(argv, fragment):
     err = one_line_error(run(*argv), fragment)
     assert "replace()" not in err and "np.float64" not in err
@@ -200,8 +237,12 @@ def test_messages_name_the_option_and_no_internals(argv, fragment):
 def test_optimize_into_a_finished_folder_needs_overwrite_or_resume(tmp_path):
     assert run("optimize", "--range", "low", *SMALL, "--out", tmp_path)[0] == 0
     before = (tmp_path / "low" / "pareto.csv").read_bytes()
-    one_line_error(run("optimize", "--range", "low", *SMALL, "--seed", "5", "--out", tmp_path),
-                   "already holds a previous run (low/summary.json)", "--resume", "--overwrite")
+    one_line_error(
+        run("optimize", "--range", "low", *SMALL, "--seed", "5", "--out", tmp_path),
+        "already holds a previous run (low/summary.json)",
+        "--resume",
+        "--overwrite",
+    )
     assert (tmp_path / "low" / "pareto.csv").read_bytes() == before
     assert run("optimize", "--range", "low", *SMALL, "--seed", "5", "--out", tmp_path, "--overwrite")[0] == 0
     assert (tmp_path / "low" / "pareto.csv").read_bytes() != before
@@ -229,7 +270,9 @@ def test_optimize_takes_set_and_prints_a_json_summary(tmp_path):
 def test_a_failed_run_leaves_nothing_new_in_its_folder(tmp_path):
     kept = tmp_path / "notes.txt"
     kept.write_text("mine")
-    one_line_error(run("simulate", "random", "--duration", "1", "--out", tmp_path / "new"), "--duration 1 is too short")
+    one_line_error(
+        run("simulate", "random", "--duration", "1", "--out", tmp_path / "new"), "--duration 1 is too short"
+    )
     one_line_error(run("compare", "--measured", tmp_path / "missing.csv", "--out", tmp_path), "no such file")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"] and kept.read_text() == "mine"
 
@@ -251,8 +294,11 @@ def test_every_command_has_json_quiet_and_help_on_every_option(path):
     assert {"--json", "--quiet"} <= options
     for action in parser._actions:
         assert action.help and action.help.strip(), (path, action.option_strings)
-        if action.option_strings and action.default not in (None, False, [], "==SUPPRESS==") \
-                and action.option_strings[0] != "--help":
+        if (
+            action.option_strings
+            and action.default not in (None, False, [], "==SUPPRESS==")
+            and action.option_strings[0] != "--help"
+        ):
             assert "default" in action.help, (path, action.option_strings, action.help)
     if "--out" in options and path != ["serve"]:
         assert "--overwrite" in options
@@ -269,8 +315,12 @@ def test_module_entry_point_contract_without_a_terminal(tmp_path):
     import sys
 
     env = {**os.environ, "PYTHONWARNINGS": "default"}
-    bad = subprocess.run([sys.executable, "-m", "avglove", "absorber", "--tuning-hz", "1e200"],
-                         capture_output=True, text=True, env=env)
+    bad = subprocess.run(
+        [sys.executable, "-m", "avglove", "absorber", "--tuning-hz", "1e200"],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     assert bad.returncode == 2 and bad.stdout == "" and bad.stderr.count("\n") == 1
     assert Path(tmp_path).exists()
 
@@ -302,8 +352,10 @@ def test_the_generated_reference_has_every_command_and_option_and_the_readme_nam
 def test_optimizer_bounds_that_let_the_hand_loose_are_refused(tmp_path):
     config = tmp_path / "loose.toml"
     config.write_text("[variables]\nk_6 = [0, 1e6]\nk_7 = [0, 1e6]\nc_6 = [0, 200]\nc_7 = [0, 200]\n")
-    one_line_error(run("optimize", "--config", config, *SMALL, "--out", tmp_path / "o"),
-                   "the lower bounds (0 for k_6, k_7, c_6, c_7) allow a glove that does not tie the hand")
+    one_line_error(
+        run("optimize", "--config", config, *SMALL, "--out", tmp_path / "o"),
+        "the lower bounds (0 for k_6, k_7, c_6, c_7) allow a glove that does not tie the hand",
+    )
     assert not (tmp_path / "o").exists()
     config.write_text("[variables]\nk_6 = [0, 1e6]\nc_6 = [0, 200]\n")  # the palm side still holds the hand
     assert run("optimize", "--config", config, "--range", "low", *SMALL, "--out", tmp_path / "ok")[0] == 0
@@ -311,16 +363,21 @@ def test_optimizer_bounds_that_let_the_hand_loose_are_refused(tmp_path):
 
 def test_robust_refuses_a_glove_that_is_not_there():
     zeros = [f"{k}=0" for k in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_6", "c_7")]
-    one_line_error(run("robust", "evaluate", "--subjects", "3", "--in-process", "--set", *zeros),
-                   "are not tied to the base")
+    one_line_error(
+        run("robust", "evaluate", "--subjects", "3", "--in-process", "--set", *zeros),
+        "are not tied to the base",
+    )
 
 
 def test_a_reader_that_leaves_early_gets_no_traceback():
     import subprocess
     import sys
 
-    process = subprocess.Popen([sys.executable, "-m", "avglove", "power", "--freq", *map(str, range(1, 400)), "--json"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "avglove", "power", "--freq", *map(str, range(1, 400)), "--json"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     process.stdout.read(10)  # like `| head -c 10`
     process.stdout.close()
     with process.stderr:

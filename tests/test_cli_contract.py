@@ -33,35 +33,99 @@ from hypothesis import strategies as st
 from avglove.cli import COMMANDS, build_parser, main
 from avglove.cli._common import Command
 
-NASTY = ["0", "-1", "-0.5", "nan", "inf", "-inf", "1e308", "1e400", str(10**30), str(-(10**30)), "", " ",
-         "abc", "1,5", "0x10", "--", "1e-320"]
+NASTY = [
+    "0",
+    "-1",
+    "-0.5",
+    "nan",
+    "inf",
+    "-inf",
+    "1e308",
+    "1e400",
+    str(10**30),
+    str(-(10**30)),
+    "",
+    " ",
+    "abc",
+    "1,5",
+    "0x10",
+    "--",
+    "1e-320",
+]
 """Values that every option must either accept or refuse in one line."""
 
 WORK = {
-    "--pop": ["4", "6"], "--generations": ["1", "2"], "--subjects": ["1", "3"], "--checkpoint-every": ["1"],
-    "--duration": ["5", "8"], "--fs": ["5000", "3000"], "--resolution": ["1.25", "5"], "--workers": ["1"],
-    "--levels": ["0.002", "0.01"], "--psd": ["3", "0.1"], "--hours": ["8", "0.5", "24"],
-    "--freq": ["10", "100", "0", "1250"], "--statistic": ["mean", "p95", "p0", "median", "p101"],
+    "--pop": ["4", "6"],
+    "--generations": ["1", "2"],
+    "--subjects": ["1", "3"],
+    "--checkpoint-every": ["1"],
+    "--duration": ["5", "8"],
+    "--fs": ["5000", "3000"],
+    "--resolution": ["1.25", "5"],
+    "--workers": ["1"],
+    "--levels": ["0.002", "0.01"],
+    "--psd": ["3", "0.1"],
+    "--hours": ["8", "0.5", "24"],
+    "--freq": ["10", "100", "0", "1250"],
+    "--statistic": ["mean", "p95", "p0", "median", "p101"],
     "--host": ["127.0.0.1", "localhost", "", "no such host.invalid", "::1"],
-    "--scheduler": ["notaurl", "", "http://127.0.0.1:8786", "tls://127.0.0.1:8786", "tcp://127.0.0.1:99999",
-                    "tcp://:1", " "],
-    "--seed": ["1", "7", "0"], "--cv": ["0.2", "0", "1"], "--correlation": ["0", "0.3", "-0.05"],
-    "--max-mass-ratio": ["0.1", "0.5"], "--tuning-hz": ["10", "40", "2"], "--mass-ratio": ["0.05", "0.5"],
-    "--damping-ratio": ["0.05", "0.2"], "--inertance-ratio": ["0.05", "0"], "--k-nl": ["1e8", "0", "1e5"],
-    "--spectrum": ["flat", "wh", "WH"], "--samples": ["4", "8", "1000"], "--max-samples": ["8", "16"],
-    "--tolerance": ["0.5", "0.02"], "--variables": ["k_6", "c_7", "k_9", "m_g3"],
-    "--harmonics": ["1", "3", "4"], "--starts": ["1", "2"], "--candidates": ["8", "16"], "--bootstrap": ["0", "2"],
-    "--params": ["k_6", "c_6", "k_7", "m_p", "k6", "k_6=1"], "--bounds": ["k_6=1e5,5e5", "k_6=5e5,1e5", "k_6=-1,2",
-                                                                        "c_6=1", "k_7=1e5,2e5"], "--handle-accel": ["2.5", "10"], "--min-damping-ratio": ["0.05", "0.01"],
+    "--scheduler": [
+        "notaurl",
+        "",
+        "http://127.0.0.1:8786",
+        "tls://127.0.0.1:8786",
+        "tcp://127.0.0.1:99999",
+        "tcp://:1",
+        " ",
+    ],
+    "--seed": ["1", "7", "0"],
+    "--cv": ["0.2", "0", "1"],
+    "--correlation": ["0", "0.3", "-0.05"],
+    "--max-mass-ratio": ["0.1", "0.5"],
+    "--tuning-hz": ["10", "40", "2"],
+    "--mass-ratio": ["0.05", "0.5"],
+    "--damping-ratio": ["0.05", "0.2"],
+    "--inertance-ratio": ["0.05", "0"],
+    "--k-nl": ["1e8", "0", "1e5"],
+    "--spectrum": ["flat", "wh", "WH"],
+    "--samples": ["4", "8", "1000"],
+    "--max-samples": ["8", "16"],
+    "--tolerance": ["0.5", "0.02"],
+    "--variables": ["k_6", "c_7", "k_9", "m_g3"],
+    "--harmonics": ["1", "3", "4"],
+    "--starts": ["1", "2"],
+    "--candidates": ["8", "16"],
+    "--bootstrap": ["0", "2"],
+    "--params": ["k_6", "c_6", "k_7", "m_p", "k6", "k_6=1"],
+    "--bounds": ["k_6=1e5,5e5", "k_6=5e5,1e5", "k_6=-1,2", "c_6=1", "k_7=1e5,2e5"],
+    "--handle-accel": ["2.5", "10"],
+    "--min-damping-ratio": ["0.05", "0.01"],
 }
 """(``--spectrum`` and ``--samples`` here are the non-path options of that name: power's band spectrum and
 sensitivity's base sample; the path options of those names draw from :func:`_path_values`.)"""
 """Ordinary values by option: small work sizes, so that a valid invocation is quick."""
 
-PAIRS = {"--band": [("4", "1250"), ("10", "200"), ("300", "100")], "--f-range": [("4", "6"), ("10", "11"), ("6", "4")]}
+PAIRS = {
+    "--band": [("4", "1250"), ("10", "200"), ("300", "100")],
+    "--f-range": [("4", "6"), ("10", "11"), ("6", "4")],
+}
 
-SETS = ["k_6=1e6", "c_7=50", "m_g3=0.1302", "k_6=-1", "k6=1", "m_0=1e300", "c_6=nan", "k_4", "=", "k_4=1e400",
-        "k_4=1 k_4=2", "k_0=0", "m_H=1e-300", "k_5=abc"]
+SETS = [
+    "k_6=1e6",
+    "c_7=50",
+    "m_g3=0.1302",
+    "k_6=-1",
+    "k6=1",
+    "m_0=1e300",
+    "c_6=nan",
+    "k_4",
+    "=",
+    "k_4=1e400",
+    "k_4=1 k_4=2",
+    "k_0=0",
+    "m_H=1e-300",
+    "k_5=abc",
+]
 
 ALWAYS = {"--pop", "--generations", "--subjects", "--duration"}
 """Work sizes always drawn, so that their defaults (minutes of work) never run here."""
@@ -79,10 +143,12 @@ FILES = {
     "ranges.toml": "[ranges]\nx = [30, 20]\n",
     "spectrum.csv": "frequency_hz,acceleration_rms_m_s2\n16,1.0\n31.5,2.0\n63,1.0\n",
     "spectrum_negative.csv": "frequency_hz,acceleration_rms_m_s2\n16,-1.0\n",
-    "spectrum_high.csv": "frequency_hz,acceleration_rms_m_s2\n" + "".join(
-        f"{f},1.5\n" for f in (200, 250, 315, 400, 500, 630, 800, 1000, 1250)),
+    "spectrum_high.csv": "frequency_hz,acceleration_rms_m_s2\n"
+    + "".join(f"{f},1.5\n" for f in (200, 250, 315, 400, 500, 630, 800, 1000, 1250)),
     "signal.csv": "acceleration_m_s2\n" + "\n".join(str((i % 7) - 3) for i in range(600)) + "\n",
-    "signal_timed.csv": "time_s,acceleration_m_s2\n" + "\n".join(f"{i / 5000!r},{(i % 5) - 2}" for i in range(600)) + "\n",
+    "signal_timed.csv": "time_s,acceleration_m_s2\n"
+    + "\n".join(f"{i / 5000!r},{(i % 5) - 2}" for i in range(600))
+    + "\n",
     "signal_slow.csv": "time_s,acceleration_m_s2\n0,1\n0.01,2\n0.02,1\n",
     "measured.csv": "frequency_hz,palm_relative,finger_relative\n16,1.0,1.0\n31.5,0.9,1.1\n100,0.8,1.2\n",
     "measured_zero.csv": "frequency_hz,palm_relative\n16,0\n",
@@ -92,8 +158,11 @@ FILES = {
     "header_only.csv": "frequency_hz,palm_relative\n",
     "ragged.csv": "frequency_hz,palm_relative\n16,1,3\n",
     "nan.csv": "frequency_hz,palm_relative\nnan,1\n",
-    "fit.csv": "frequency_hz,T_p,T_f\n" + "".join(f"{f},{1 - i / 40},{1 + i / 50}\n" for i, f in enumerate(
-        (25, 31.5, 40, 50, 63, 80, 100, 125, 160, 200, 250, 315))),
+    "fit.csv": "frequency_hz,T_p,T_f\n"
+    + "".join(
+        f"{f},{1 - i / 40},{1 + i / 50}\n"
+        for i, f in enumerate((25, 31.5, 40, 50, 63, 80, 100, 125, 160, 200, 250, 315))
+    ),
     "fit_std.csv": "frequency_hz,T_p,T_p_std\n25,1.0,0.03\n50,0.9,0.03\n100,0.8,0.0\n",
     "fit_descending.csv": "frequency_hz,T_p\n100,1.0\n50,0.9\n",
 }
@@ -129,22 +198,63 @@ def _parser_of(path: list[str]) -> argparse.ArgumentParser:
 
 
 def _path_values(option: str, fixtures: Path, work: Path) -> list[str]:
-    common = [str(fixtures / "missing.csv"), str(fixtures / "folder"), str(fixtures / "empty.csv"),
-              str(fixtures / "binary.csv"), "", "/proc/nope/x.csv"]
+    common = [
+        str(fixtures / "missing.csv"),
+        str(fixtures / "folder"),
+        str(fixtures / "empty.csv"),
+        str(fixtures / "binary.csv"),
+        "",
+        "/proc/nope/x.csv",
+    ]
     if option == "--out":
-        return [str(work / "out"), str(work / "out" / "deeper"), str(work), str(fixtures / "glove.toml"),
-                "/proc/nope", "", str(work / ("x" * 300)), str(fixtures / "empty.csv" / "sub")]
+        return [
+            str(work / "out"),
+            str(work / "out" / "deeper"),
+            str(work),
+            str(fixtures / "glove.toml"),
+            "/proc/nope",
+            "",
+            str(work / ("x" * 300)),
+            str(fixtures / "empty.csv" / "sub"),
+        ]
     if option == "--data":
-        return [str(fixtures), str(fixtures / "folder"), str(fixtures / "missing"), str(fixtures / "glove.toml")]
+        return [
+            str(fixtures),
+            str(fixtures / "folder"),
+            str(fixtures / "missing"),
+            str(fixtures / "glove.toml"),
+        ]
     if option == "--config":
-        return [str(fixtures / n) for n in ("glove.toml", "flat.toml", "bad.toml", "unknown.toml", "negative.toml",
-                                            "optimize.toml", "ranges.toml")] + common
-    named = {"--spectrum": ["spectrum.csv", "spectrum_negative.csv", "signal.csv"],
-             "--signal": ["signal.csv", "signal_timed.csv", "signal_slow.csv", "spectrum.csv"],
-             "--measured": ["measured.csv", "measured_zero.csv", "nan.csv", "ragged.csv", "header_only.csv",
-                            "spectrum.csv", "spectrum_high.csv", "fit.csv", "fit.csv", "fit_std.csv",
-                            "fit_descending.csv"],
-             "--samples": ["samples.csv", "samples_huge.csv", "measured.csv"]}[option]
+        return [
+            str(fixtures / n)
+            for n in (
+                "glove.toml",
+                "flat.toml",
+                "bad.toml",
+                "unknown.toml",
+                "negative.toml",
+                "optimize.toml",
+                "ranges.toml",
+            )
+        ] + common
+    named = {
+        "--spectrum": ["spectrum.csv", "spectrum_negative.csv", "signal.csv"],
+        "--signal": ["signal.csv", "signal_timed.csv", "signal_slow.csv", "spectrum.csv"],
+        "--measured": [
+            "measured.csv",
+            "measured_zero.csv",
+            "nan.csv",
+            "ragged.csv",
+            "header_only.csv",
+            "spectrum.csv",
+            "spectrum_high.csv",
+            "fit.csv",
+            "fit.csv",
+            "fit_std.csv",
+            "fit_descending.csv",
+        ],
+        "--samples": ["samples.csv", "samples_huge.csv", "measured.csv"],
+    }[option]
     return [str(fixtures / n) for n in named] + common
 
 
@@ -157,10 +267,12 @@ def _values(action: argparse.Action, fixtures: Path, work: Path) -> st.SearchStr
         return st.sampled_from(_path_values(option, fixtures, work)).map(lambda v: [v])
     if option == "--set":
         return st.lists(st.sampled_from(SETS + NASTY[:6]), min_size=1, max_size=3).map(
-            lambda items: [w for item in items for w in item.split(" ")])
+            lambda items: [w for item in items for w in item.split(" ")]
+        )
     if option in PAIRS:
-        return st.one_of(st.sampled_from(PAIRS[option]).map(list),
-                         st.lists(st.sampled_from(NASTY), min_size=2, max_size=2))
+        return st.one_of(
+            st.sampled_from(PAIRS[option]).map(list), st.lists(st.sampled_from(NASTY), min_size=2, max_size=2)
+        )
     if option == "--range":
         ordinary = st.sampled_from(["low", "medium", "high", "all", "x", "mid"])
     elif option in ("--variant", "--at"):
@@ -194,10 +306,14 @@ def invocations(draw, path: list[str], fixtures: Path, work: Path) -> list[str]:
         argv.append(option)
         argv += draw(_values(action, fixtures, work))
     if path[0] == "robust" and "--scheduler" not in argv:
-        argv.append("--in-process")  # a LocalCluster per example would take seconds; test_robust starts real ones
+        argv.append(
+            "--in-process"
+        )  # a LocalCluster per example would take seconds; test_robust starts real ones
     if path[0] == "serve" and "--quiet" not in argv:
         argv.append("--quiet")
-    if path[0] == "sensitivity":  # at most 16 as the base sample: seconds, not minutes; test_sensitivity runs real sizes
+    if (
+        path[0] == "sensitivity"
+    ):  # at most 16 as the base sample: seconds, not minutes; test_sensitivity runs real sizes
         argv += [] if "--max-samples" in argv else ["--max-samples", "16"]
         argv += [] if "--samples" in argv else ["--samples", "4"]
     if path[0] == "fit":  # a few candidates and starts: a fit in milliseconds; test_fitting runs the defaults
@@ -277,9 +393,17 @@ def test_every_invocation_keeps_the_contract(path, command, fixtures, stand_ins)
     work_root = Path(tempfile.mkdtemp(prefix="avglove-work-"))
     counter = iter(range(10**9))
 
-    @settings(max_examples=examples, deadline=None, derandomize=not SCALE, database=None,
-              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
-                                     HealthCheck.function_scoped_fixture])
+    @settings(
+        max_examples=examples,
+        deadline=None,
+        derandomize=not SCALE,
+        database=None,
+        suppress_health_check=[
+            HealthCheck.too_slow,
+            HealthCheck.data_too_large,
+            HealthCheck.function_scoped_fixture,
+        ],
+    )
     @given(st.data())
     def check(data):
         work = work_root / str(next(counter))

@@ -29,15 +29,22 @@ MODULES = ("avglove.studies.fitting", "avglove.solvers.nonlinear", "avglove.metr
 
 def _public(module: str) -> list[str]:
     mod = importlib.import_module(module)
-    return [f"{module}.{name}" for name in mod.__all__
-            if inspect.isfunction(getattr(mod, name)) or inspect.isclass(getattr(mod, name))]
+    return [
+        f"{module}.{name}"
+        for name in mod.__all__
+        if inspect.isfunction(getattr(mod, name)) or inspect.isclass(getattr(mod, name))
+    ]
 
 
 PUBLIC = sorted(set(_public("avglove")) | {n for m in MODULES for n in _public(m)})
 
 
 def test_the_public_api_is_checked():
-    assert len(PUBLIC) >= 40 and "avglove.fit_glove" in PUBLIC and "avglove.solvers.nonlinear.balance_response" in PUBLIC
+    assert (
+        len(PUBLIC) >= 40
+        and "avglove.fit_glove" in PUBLIC
+        and "avglove.solvers.nonlinear.balance_response" in PUBLIC
+    )
 
 
 @pytest.mark.parametrize("qualified", PUBLIC)
@@ -48,7 +55,8 @@ def test_numpydoc_validation(qualified):
     errors = [(code, message) for code, message in report["errors"] if code in CHECKS]
     if inspect.isclass(obj):
         attributes = {a.name for a in ClassDoc(obj)["Attributes"]} | {
-            n.strip() for a in ClassDoc(obj)["Attributes"] for n in a.name.split(",")}
+            n.strip() for a in ClassDoc(obj)["Attributes"] for n in a.name.split(",")
+        }
         kept = []
         for code, message in errors:
             if code == "PR01":  # a dataclass documents its fields as Attributes

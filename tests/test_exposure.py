@@ -41,7 +41,9 @@ def test_a_hw_of_a_sine_record(f):
     t = np.arange(n) / fs
     amplitude = 3.0
     expected = wh_weighting(f) * amplitude / np.sqrt(2)
-    assert weighted_rms_signal(amplitude * np.sin(2 * np.pi * f * t), fs) == pytest.approx(expected, rel=1e-10)
+    assert weighted_rms_signal(amplitude * np.sin(2 * np.pi * f * t), fs) == pytest.approx(
+        expected, rel=1e-10
+    )
 
 
 def test_prediction_from_the_base_and_from_the_handle():
@@ -99,23 +101,32 @@ def test_cli_exposure_json_contract(capsys, tmp_path):
     code = main(["exposure", "--spectrum", spectrum])
     out, _ = capsys.readouterr()
     assert code == 0 and "a_hw" in out and "EU 2002/44/EC" in out
-    values = main(["exposure", "--signal", _csv(tmp_path, "acceleration_m_s2\n1\n2\n1\n0\n", "f.csv"), "--fs", "5000"])
+    values = main(
+        ["exposure", "--signal", _csv(tmp_path, "acceleration_m_s2\n1\n2\n1\n0\n", "f.csv"), "--fs", "5000"]
+    )
     assert values == 0
     capsys.readouterr()
 
 
-@pytest.mark.parametrize("argv, content, message", [
-    (["--spectrum"], "frequency_hz\n10\n", "missing columns ['acceleration_rms_m_s2']"),
-    (["--spectrum"], "frequency_hz,acceleration_rms_m_s2,speed\n10,1,2\n", "unknown columns ['speed']"),
-    (["--spectrum"], "frequency_hz,acceleration_rms_m_s2\n10,abc\n", "'abc' is not a number"),
-    (["--spectrum"], "frequency_hz,acceleration_rms_m_s2\n10,nan\n", "'nan' is not finite"),
-    (["--spectrum"], "", "is empty"),
-    (["--signal"], "acceleration_m_s2\n1\n2\n", "no time_s column: give its sample rate with --fs"),
-    (["--signal"], "time_s,acceleration_m_s2\n0,1\n0.1,2\n0.3,1\n0.4,2\n", "time is not uniformly spaced"),
-    (["--signal"], "time_s,acceleration_m_s2\n0,1\n0.2,2\n0.1,1\n", "time is not increasing"),
-    (["--signal"], "time_s,acceleration_m_s2\n0,1\n0.1,inf\n", "'inf' is not finite"),
-    (["--signal"], "acceleration_m_s2,time_s\n1,0\n2\n", "line 3: 1 cells, the header has 2"),
-])
+@pytest.mark.parametrize(
+    "argv, content, message",
+    [
+        (["--spectrum"], "frequency_hz\n10\n", "missing columns ['acceleration_rms_m_s2']"),
+        (["--spectrum"], "frequency_hz,acceleration_rms_m_s2,speed\n10,1,2\n", "unknown columns ['speed']"),
+        (["--spectrum"], "frequency_hz,acceleration_rms_m_s2\n10,abc\n", "'abc' is not a number"),
+        (["--spectrum"], "frequency_hz,acceleration_rms_m_s2\n10,nan\n", "'nan' is not finite"),
+        (["--spectrum"], "", "is empty"),
+        (["--signal"], "acceleration_m_s2\n1\n2\n", "no time_s column: give its sample rate with --fs"),
+        (
+            ["--signal"],
+            "time_s,acceleration_m_s2\n0,1\n0.1,2\n0.3,1\n0.4,2\n",
+            "time is not uniformly spaced",
+        ),
+        (["--signal"], "time_s,acceleration_m_s2\n0,1\n0.2,2\n0.1,1\n", "time is not increasing"),
+        (["--signal"], "time_s,acceleration_m_s2\n0,1\n0.1,inf\n", "'inf' is not finite"),
+        (["--signal"], "acceleration_m_s2,time_s\n1,0\n2\n", "line 3: 1 cells, the header has 2"),
+    ],
+)
 def test_cli_exposure_errors(capsys, tmp_path, argv, content, message):
     code = main(["exposure", *argv, _csv(tmp_path, content)])
     out, err = capsys.readouterr()

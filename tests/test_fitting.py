@@ -40,8 +40,9 @@ def test_exact_data_are_recovered():
             assert value == pytest.approx(true[name], rel=1e-4), name
     columns = fit.columns()
     for curve in ("T_p", "T_f"):
-        np.testing.assert_allclose(columns[f"{curve}_fitted"], columns[f"{curve}_measured"], rtol=1e-6,
-                                   err_msg=curve)
+        np.testing.assert_allclose(
+            columns[f"{curve}_fitted"], columns[f"{curve}_measured"], rtol=1e-6, err_msg=curve
+        )
     assert fit.residual_rms_log10 < 1e-8
 
 
@@ -83,7 +84,9 @@ def test_the_prediction_is_that_of_the_fitted_glove_with_intervals_around_it():
     glove = fit.parameters()
     for name, entry in fit.performance.items():
         w = weighted_transmissibility(glove, name)
-        assert entry["T_pw"] == pytest.approx(w.T_pw, rel=1e-12) and entry["T_fw"] == pytest.approx(w.T_fw, rel=1e-12)
+        assert entry["T_pw"] == pytest.approx(w.T_pw, rel=1e-12) and entry["T_fw"] == pytest.approx(
+            w.T_fw, rel=1e-12
+        )
         assert entry["T_pw_ci95"][0] <= entry["T_pw"] <= entry["T_pw_ci95"][1], name
     screen = screening_estimate(glove)
     assert fit.screening["band_mean"]["high"] == pytest.approx(screen.band_mean.high, rel=1e-12)
@@ -117,15 +120,26 @@ def test_the_weights_change_the_fit():
     assert "from the std columns" in b.settings["residual"]
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"frequency_hz": [10, 10], "T_p": [1, 1]}, "frequency_hz must increase; row 2 (10) follows 10"),
-    ({"frequency_hz": [0, 10], "T_p": [1, 1]}, "frequency_hz 0 (row 1) is not allowed"),
-    ({"frequency_hz": [10, 20], "T_p": [1, 0]}, "T_p 0 (row 2) is not allowed: it must be finite and > 0"),
-    ({"frequency_hz": [10, 20], "T_p": [1, np.nan]}, "T_p nan (row 2) is not allowed"),
-    ({"frequency_hz": [10, 20], "T_p": [1, 1], "T_p_std": [0.1, -0.1]}, "T_p_std -0.1 (row 2) is not allowed"),
-    ({"frequency_hz": [10, 20], "T_p": [1, 1], "T_f": [1, 1], "T_p_std": [0.1, 0.1]},
-     "give a std column for every curve or none"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"frequency_hz": [10, 10], "T_p": [1, 1]}, "frequency_hz must increase; row 2 (10) follows 10"),
+        ({"frequency_hz": [0, 10], "T_p": [1, 1]}, "frequency_hz 0 (row 1) is not allowed"),
+        (
+            {"frequency_hz": [10, 20], "T_p": [1, 0]},
+            "T_p 0 (row 2) is not allowed: it must be finite and > 0",
+        ),
+        ({"frequency_hz": [10, 20], "T_p": [1, np.nan]}, "T_p nan (row 2) is not allowed"),
+        (
+            {"frequency_hz": [10, 20], "T_p": [1, 1], "T_p_std": [0.1, -0.1]},
+            "T_p_std -0.1 (row 2) is not allowed",
+        ),
+        (
+            {"frequency_hz": [10, 20], "T_p": [1, 1], "T_f": [1, 1], "T_p_std": [0.1, 0.1]},
+            "give a std column for every curve or none",
+        ),
+    ],
+)
 def test_bad_measurements_are_refused(kwargs, message):
     with pytest.raises(AvgloveError, match=message.replace("(", r"\(").replace(")", r"\)")):
         Measurement(**kwargs)
@@ -158,8 +172,22 @@ def test_cli_fit_writes_its_files_and_json(capsys, tmp_path):
     data = synthetic_measurement(GEL_GLOVE.replace(k_6=3e5, c_6=60.0), BANDS, noise=0.03, rng=1)
     measured = _write(tmp_path / "m.csv", frequency_hz=data.frequency_hz, T_p=data.T_p, T_f=data.T_f)
     out = tmp_path / "out"
-    code, stdout, err = _run(capsys, "--measured", measured, "--params", "k_6", "c_6", "k_7", "--bounds",
-                             "k_6=1e5,8e5", "--bootstrap", "5", "--out", str(out), "--json")
+    code, stdout, err = _run(
+        capsys,
+        "--measured",
+        measured,
+        "--params",
+        "k_6",
+        "c_6",
+        "k_7",
+        "--bounds",
+        "k_6=1e5,8e5",
+        "--bootstrap",
+        "5",
+        "--out",
+        str(out),
+        "--json",
+    )
     assert code == 0, err
     printed = json.loads(stdout)
     assert printed == json.loads((out / "fit.json").read_text())
@@ -172,27 +200,64 @@ def test_cli_fit_writes_its_files_and_json(capsys, tmp_path):
     assert set(printed["screening"]) == {"weighted", "band_mean"} and "residual_rms_log10" in printed
     assert printed["settings"]["bounds"]["k_6"] == [1e5, 8e5]
     header = (out / "fit.csv").read_text().splitlines()[0].split(",")
-    assert header == ["frequency_hz", "T_p_measured", "T_p_fitted", "T_p_residual_log10", "T_f_measured",
-                      "T_f_fitted", "T_f_residual_log10"]
+    assert header == [
+        "frequency_hz",
+        "T_p_measured",
+        "T_p_fitted",
+        "T_p_residual_log10",
+        "T_f_measured",
+        "T_f_fitted",
+        "T_f_residual_log10",
+    ]
     code, stdout, err = _run(capsys, "--measured", measured, "--params", "k_6", "--out", str(out))
     assert code == 2 and "already holds a previous run (fit.json)" in err
 
 
-@pytest.mark.parametrize("columns, argv, message", [
-    ({"frequency_hz": [25, 50], "T_p": [1.0, 0.9]}, [], "2 measured values for 9 fitted parameters"),
-    ({"frequency_hz": [50, 25, 100], "T_p": [1.0, 0.9, 0.8]}, ["--params", "k_6"], "frequency_hz must increase"),
-    ({"frequency_hz": [-5, 25, 100], "T_p": [1.0, 0.9, 0.8]}, ["--params", "k_6"], "frequency_hz -5 (row 1)"),
-    ({"frequency_hz": [25, 50, 100], "T_p": [1.0, 0.0, 0.8]}, ["--params", "k_6"], "T_p 0 (row 2) is not allowed"),
-    ({"frequency_hz": [25, 50, 100], "T_p": [1.0, 0.9, 0.8], "T_p_std": [0.1, 0.0, 0.1]}, ["--params", "k_6"],
-     "T_p_std 0 (row 2) is not allowed"),
-    (None, ["--params", "k_66"], "--params k_66: unknown parameter"),
-    (None, ["--params", "k_6", "--bounds", "k_6=5e5,1e5"], "--bounds 'k_6=5e5,1e5' is not allowed: lower bound"),
-    (None, ["--params", "k_6", "--bounds", "k_6=-1,1e5"], "--bounds 'k_6=-1,1e5' is not allowed"),
-    (None, ["--params", "k_6", "--bounds", "k_6=1e5"], "--bounds 'k_6=1e5' is not allowed: give NAME=LO,HI"),
-    (None, ["--params", "k_6", "--bounds", "c_6=1,2"], "--bounds 'c_6=1,2' is not allowed: bounds for c_6 do not"),
-    (None, ["--params", "k_6", "--set", "k_6=2e5"], "--set/--config k_6 does not apply: k_6 is fitted"),
-    (None, ["--params", "k_6", "--starts", "0"], "--starts '0' is not allowed"),
-])
+@pytest.mark.parametrize(
+    "columns, argv, message",
+    [
+        ({"frequency_hz": [25, 50], "T_p": [1.0, 0.9]}, [], "2 measured values for 9 fitted parameters"),
+        (
+            {"frequency_hz": [50, 25, 100], "T_p": [1.0, 0.9, 0.8]},
+            ["--params", "k_6"],
+            "frequency_hz must increase",
+        ),
+        (
+            {"frequency_hz": [-5, 25, 100], "T_p": [1.0, 0.9, 0.8]},
+            ["--params", "k_6"],
+            "frequency_hz -5 (row 1)",
+        ),
+        (
+            {"frequency_hz": [25, 50, 100], "T_p": [1.0, 0.0, 0.8]},
+            ["--params", "k_6"],
+            "T_p 0 (row 2) is not allowed",
+        ),
+        (
+            {"frequency_hz": [25, 50, 100], "T_p": [1.0, 0.9, 0.8], "T_p_std": [0.1, 0.0, 0.1]},
+            ["--params", "k_6"],
+            "T_p_std 0 (row 2) is not allowed",
+        ),
+        (None, ["--params", "k_66"], "--params k_66: unknown parameter"),
+        (
+            None,
+            ["--params", "k_6", "--bounds", "k_6=5e5,1e5"],
+            "--bounds 'k_6=5e5,1e5' is not allowed: lower bound",
+        ),
+        (None, ["--params", "k_6", "--bounds", "k_6=-1,1e5"], "--bounds 'k_6=-1,1e5' is not allowed"),
+        (
+            None,
+            ["--params", "k_6", "--bounds", "k_6=1e5"],
+            "--bounds 'k_6=1e5' is not allowed: give NAME=LO,HI",
+        ),
+        (
+            None,
+            ["--params", "k_6", "--bounds", "c_6=1,2"],
+            "--bounds 'c_6=1,2' is not allowed: bounds for c_6 do not",
+        ),
+        (None, ["--params", "k_6", "--set", "k_6=2e5"], "--set/--config k_6 does not apply: k_6 is fitted"),
+        (None, ["--params", "k_6", "--starts", "0"], "--starts '0' is not allowed"),
+    ],
+)
 def test_cli_fit_refuses_bad_input_in_one_line_and_writes_nothing(capsys, tmp_path, columns, argv, message):
     if columns is None:
         columns = {"frequency_hz": BANDS[:6], "T_p": np.linspace(1.0, 0.5, 6)}

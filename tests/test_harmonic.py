@@ -39,7 +39,9 @@ def test_coefficients_satisfy_eq_3_17(model):
     cos_terms = A @ s.K.T - w**2 * A @ s.M.T + w * B @ s.C.T
     sin_terms = B @ s.K.T - w**2 * B @ s.M.T - w * A @ s.C.T
     force_scale = np.max(np.abs(s.K)) * np.max(np.abs(r.X))
-    np.testing.assert_allclose(cos_terms, np.broadcast_to(s.k_base, cos_terms.shape), atol=1e-12 * force_scale)
+    np.testing.assert_allclose(
+        cos_terms, np.broadcast_to(s.k_base, cos_terms.shape), atol=1e-12 * force_scale
+    )
     np.testing.assert_allclose(sin_terms, -w * s.c_base, atol=1e-12 * force_scale)
 
 
@@ -88,13 +90,16 @@ def test_singular_design_in_a_batch_is_named():
         harmonic_response(model.assemble({"m": 1.0, "k": np.array([1.0, 4.0]), "c": 0.0}), [1 / np.pi])
 
 
-@pytest.mark.parametrize("f, message", [
-    ([-1.0], "= -1.0 is not allowed: frequencies must be from 0 to 100000 Hz"),
-    ([np.nan], "= nan is not allowed"),
-    ([], "non-empty 1-D"),
-    ([[1.0, 2.0]], "non-empty 1-D"),
-    ("abc", "is not a number"),
-])
+@pytest.mark.parametrize(
+    "f, message",
+    [
+        ([-1.0], "= -1.0 is not allowed: frequencies must be from 0 to 100000 Hz"),
+        ([np.nan], "= nan is not allowed"),
+        ([], "non-empty 1-D"),
+        ([[1.0, 2.0]], "non-empty 1-D"),
+        ("abc", "is not a number"),
+    ],
+)
 def test_bad_frequencies(f, message):
     with pytest.raises(FrequencyError, match=message):
         harmonic_response(UNGLOVED.assemble(GEL_GLOVE), f)

@@ -31,8 +31,14 @@ F_RANGE = DEFAULTS["f_range"]
 def _absorber(variant: str):
     """The CLI's default absorber (mu 0.05, 10 Hz, zeta 0.05, k_nl 1e8, inertance 0.05 m_H) on the gel glove."""
     inertance = DEFAULTS["inertance_ratio"] * GEL_GLOVE.m_H if "inerter" in variant else 0.0
-    absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, DEFAULTS["mass_ratio"], DEFAULTS["tuning_hz"],
-                                        DEFAULTS["damping_ratio"], b_a=inertance, k_nl=DEFAULTS["k_nl"])
+    absorber = AbsorberParameters.tuned(
+        GEL_GLOVE.m_H,
+        DEFAULTS["mass_ratio"],
+        DEFAULTS["tuning_hz"],
+        DEFAULTS["damping_ratio"],
+        b_a=inertance,
+        k_nl=DEFAULTS["k_nl"],
+    )
     return with_absorber(GLOVED, variant), {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
 
 
@@ -49,8 +55,13 @@ def _upper_branch_point(branch, fraction: float) -> int:
 
 
 # every default level at which the branch folds inside the default range (nltva at 10 mm folds above it)
-FOLDING = [("nltva", 0.002), ("nltva", 0.005), ("nltva-inerter", 0.002), ("nltva-inerter", 0.005),
-           ("nltva-inerter", 0.01)]
+FOLDING = [
+    ("nltva", 0.002),
+    ("nltva", 0.005),
+    ("nltva-inerter", 0.002),
+    ("nltva-inerter", 0.005),
+    ("nltva-inerter", 0.01),
+]
 
 
 @pytest.mark.parametrize("fraction", [0.98, 0.995])
@@ -60,14 +71,19 @@ def test_the_balance_matches_a_long_time_integration_near_the_fold(variant, leve
     branch = response.branches[0]
     assert len(branch.folds) == 2, "the resonant branch folds twice inside the range"
     i = _upper_branch_point(branch, fraction)
-    settled = periodic_steady_state(model, values, branch.omega_rad_s[i], level, branch.X_h[i], settle_periods=40,
-                                    measure_periods=5)
+    settled = periodic_steady_state(
+        model, values, branch.omega_rad_s[i], level, branch.X_h[i], settle_periods=40, measure_periods=5
+    )
     assert settled.drift < 1e-6, f"not settled: the two windows differ by {settled.drift:.2g}"
     for dof in ("z_a", "palm"):
         k = model.index(dof)
-        np.testing.assert_allclose(abs(settled.fundamental[k]), abs(branch.X[i, k]), rtol=5e-3,
-                                   err_msg=f"{variant}, Z0 = {level} m, {dof} at {fraction:.1%} of the fold, "
-                                           f"H = {response.harmonics}")
+        np.testing.assert_allclose(
+            abs(settled.fundamental[k]),
+            abs(branch.X[i, k]),
+            rtol=5e-3,
+            err_msg=f"{variant}, Z0 = {level} m, {dof} at {fraction:.1%} of the fold, "
+            f"H = {response.harmonics}",
+        )
     assert branch.stable[i], "a point of the resonant branch below its fold is stable"
 
 
@@ -78,7 +94,10 @@ def test_one_harmonic_is_not_enough_near_the_fold():
     i = _upper_branch_point(one, 0.98)
     settled = periodic_steady_state(model, values, one.omega_rad_s[i], 0.005, one.X[i], settle_periods=150)
     assert settled.drift < 1e-6
-    errors = {d: abs(settled.fundamental[model.index(d)]) / abs(one.X[i, model.index(d)]) - 1 for d in ("z_a", "palm")}
+    errors = {
+        d: abs(settled.fundamental[model.index(d)]) / abs(one.X[i, model.index(d)]) - 1
+        for d in ("z_a", "palm")
+    }
     assert errors["z_a"] < -0.015 and errors["palm"] < -0.025, errors
     assert response.harmonics >= 5 and response.harmonic_change < 1e-3
 
@@ -95,8 +114,12 @@ def test_the_single_harmonic_balance_is_the_classical_describing_function():
     cubic = 0.75 * values["k_nl"] * abs(U) ** 2 * U
     expected[model.index("z_a")] += cubic
     expected[model.index("z_H")] -= cubic
-    np.testing.assert_allclose(balance.harmonics_of(balance.residual(y, w))[0], expected, rtol=1e-12,
-                               atol=1e-12 * np.max(np.abs(expected)))
+    np.testing.assert_allclose(
+        balance.harmonics_of(balance.residual(y, w))[0],
+        expected,
+        rtol=1e-12,
+        atol=1e-12 * np.max(np.abs(expected)),
+    )
 
 
 @pytest.mark.parametrize("harmonics", [1, 5])
@@ -109,11 +132,19 @@ def test_the_analytic_jacobian_equals_finite_differences(harmonics):
     w = branch.omega_rad_s[i]
     J, dw = balance.jacobian(y, w)
     step = 1e-7 * np.max(np.abs(y))
-    numeric = np.column_stack([(balance.residual(y + step * e, w) - balance.residual(y - step * e, w)) / (2 * step)
-                               for e in np.eye(y.size)])
+    numeric = np.column_stack(
+        [
+            (balance.residual(y + step * e, w) - balance.residual(y - step * e, w)) / (2 * step)
+            for e in np.eye(y.size)
+        ]
+    )
     np.testing.assert_allclose(J, numeric, rtol=1e-5, atol=1e-6 * np.max(np.abs(J)))
-    np.testing.assert_allclose(dw, (balance.residual(y, w + 1e-4) - balance.residual(y, w - 1e-4)) / 2e-4,
-                               rtol=1e-6, atol=1e-8 * np.max(np.abs(dw)))
+    np.testing.assert_allclose(
+        dw,
+        (balance.residual(y, w + 1e-4) - balance.residual(y, w - 1e-4)) / 2e-4,
+        rtol=1e-6,
+        atol=1e-8 * np.max(np.abs(dw)),
+    )
 
 
 def test_every_point_solves_the_balance_and_the_stability_changes_at_the_folds():
@@ -125,7 +156,7 @@ def test_every_point_solves_the_balance_and_the_stability_changes_at_the_folds()
     changes = np.flatnonzero(np.diff(branch.stable.astype(int)))
     assert len(changes) == 2
     np.testing.assert_allclose(changes, branch.folds, atol=1, err_msg="stability changes at the folds")
-    assert not branch.stable[branch.folds[0] + 1: branch.folds[1]].any(), "the middle branch is unstable"
+    assert not branch.stable[branch.folds[0] + 1 : branch.folds[1]].any(), "the middle branch is unstable"
 
 
 def _perturbed_run(model, values, branch, i, level, size):
@@ -133,8 +164,16 @@ def _perturbed_run(model, values, branch, i, level, size):
     n = model.n_dof
     push = np.zeros(2 * n)
     push[model.index("z_a")] = size * np.max(np.abs(branch.X[i]))
-    return periodic_steady_state(model, values, branch.omega_rad_s[i], level, branch.X_h[i], perturbation=push,
-                                 settle_periods=200, measure_periods=10).fundamental
+    return periodic_steady_state(
+        model,
+        values,
+        branch.omega_rad_s[i],
+        level,
+        branch.X_h[i],
+        perturbation=push,
+        settle_periods=200,
+        measure_periods=10,
+    ).fundamental
 
 
 @pytest.mark.parametrize("where", ["upper", "middle", "lower"])
@@ -166,11 +205,16 @@ def test_the_floquet_multipliers_match_an_independent_monodromy():
     k_nl = values["k_nl"]
 
     def rhs(t, s):
-        x, v = s[:n], s[n:2 * n]
-        Phi = s[2 * n:].reshape(2 * n, 2 * n)
+        x, v = s[:n], s[n : 2 * n]
+        Phi = s[2 * n :].reshape(2 * n, 2 * n)
         z = level * np.cos(w * t)
-        force = system.k_base * z - system.c_base * level * w * np.sin(w * t) \
-            - system.m_base * level * w * w * np.cos(w * t) - system.K @ x - system.C @ v
+        force = (
+            system.k_base * z
+            - system.c_base * level * w * np.sin(w * t)
+            - system.m_base * level * w * w * np.cos(w * t)
+            - system.K @ x
+            - system.C @ v
+        )
         u = x[a] - x[h]
         force[a] -= k_nl * u**3
         force[h] += k_nl * u**3
@@ -185,9 +229,15 @@ def test_the_floquet_multipliers_match_an_independent_monodromy():
     x0 = np.real(np.sum(settled.X_h, axis=0))
     v0 = np.real(np.sum(1j * w * h_k[:, None] * settled.X_h, axis=0))
     period = 2 * np.pi / w
-    sol = solve_ivp(rhs, (0, period), np.concatenate([x0, v0, np.eye(2 * n).ravel()]), method="DOP853",
-                    rtol=1e-11, atol=1e-14)
-    independent = np.sort(np.abs(np.linalg.eigvals(sol.y[2 * n:, -1].reshape(2 * n, 2 * n))))[::-1]
+    sol = solve_ivp(
+        rhs,
+        (0, period),
+        np.concatenate([x0, v0, np.eye(2 * n).ravel()]),
+        method="DOP853",
+        rtol=1e-11,
+        atol=1e-14,
+    )
+    independent = np.sort(np.abs(np.linalg.eigvals(sol.y[2 * n :, -1].reshape(2 * n, 2 * n))))[::-1]
     ours = np.sort(np.abs(floquet_multipliers(model, values, branch.X_h[i], w, level)))[::-1]
     np.testing.assert_allclose(ours[:4], independent[:4], rtol=1e-4, err_msg="the four largest multipliers")
 
@@ -203,8 +253,9 @@ def test_a_fold_above_the_range_is_said_and_both_solutions_are_kept():
     assert abs(up.X[-1, a]) > 5 * abs(down.X[0, a])
     assert up.stable[-1] and down.stable[0], "both solutions at 40 Hz are stable"
     for branch, j in ((up, -1), (down, 0)):
-        settled = periodic_steady_state(model, values, branch.omega_rad_s[j], 0.01, branch.X_h[j], settle_periods=40,
-                                        measure_periods=5)
+        settled = periodic_steady_state(
+            model, values, branch.omega_rad_s[j], 0.01, branch.X_h[j], settle_periods=40, measure_periods=5
+        )
         assert settled.drift < 1e-6
         np.testing.assert_allclose(abs(settled.fundamental[a]), abs(branch.X[j, a]), rtol=5e-3)
     np.testing.assert_allclose(response.folds_hz, down.frequency_hz[down.folds])

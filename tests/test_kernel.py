@@ -22,7 +22,10 @@ from avglove.metrics.designs import evaluate_designs, site_responses
 from avglove.solvers.kernel import HAVE_NUMBA, compile_program, solve_outputs
 from avglove.studies.optimization import DesignSpace
 
-BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed"))]
+BACKENDS = [
+    "numpy",
+    pytest.param("numba", marks=pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")),
+]
 SPACE = DesignSpace.thesis()
 
 
@@ -33,8 +36,12 @@ def random_designs(n, seed=0):
 
 def corners():
     """Every corner of the nine-variable box (512 designs)."""
-    return np.array([[SPACE.lower[j] if bit == 0 else SPACE.upper[j] for j, bit in enumerate(bits)]
-                     for bits in itertools.product((0, 1), repeat=SPACE.lower.size)])
+    return np.array(
+        [
+            [SPACE.lower[j] if bit == 0 else SPACE.upper[j] for j, bit in enumerate(bits)]
+            for bits in itertools.product((0, 1), repeat=SPACE.lower.size)
+        ]
+    )
 
 
 def dense_reference(X, f):
@@ -85,25 +92,40 @@ def test_hand_arm_variables_solve_the_reference_per_design(backend):
 
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_a_generic_one_dof_model_matches_its_closed_form(backend):
-    model = Model("1-DOF", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c")], outputs={"palm": "x", "finger": "x"})
+    model = Model(
+        "1-DOF",
+        [Dof("x", "m")],
+        [SpringDamper(BASE, "x", k="k", c="c")],
+        outputs={"palm": "x", "finger": "x"},
+    )
     program = compile_program(model, ["palm"])
     m = np.array([1.0, 2.0, 3.0])
     values = {"m": m, "k": 4.0e4, "c": np.array([10.0, 20.0, 0.5])}
     f = np.linspace(0.0, 80.0, 161)
     w = 2 * np.pi * f
     x = solve_outputs(program, values, 3, w, backend=backend)[..., 0]
-    closed = (4.0e4 + 1j * w * values["c"][:, None]) / (4.0e4 - w**2 * m[:, None] + 1j * w * values["c"][:, None])
+    closed = (4.0e4 + 1j * w * values["c"][:, None]) / (
+        4.0e4 - w**2 * m[:, None] + 1j * w * values["c"][:, None]
+    )
     np.testing.assert_allclose(x, closed, rtol=1e-12)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_a_chain_with_fill_in_matches_the_dense_solver(backend):
     """A ring of four masses forces fill-in during elimination."""
-    model = Model("ring", [Dof(n, "m") for n in "abcd"],
-                  [SpringDamper(BASE, "a", k="k", c="c"), SpringDamper("a", "b", k="k", c="c"),
-                   SpringDamper("b", "c", k="k", c="c"), SpringDamper("c", "d", k="k", c="c"),
-                   SpringDamper("d", "a", k="k", c="c"), SpringDamper(GROUND, "c", k="k", c="c")],
-                  outputs={"palm": "c", "finger": "d"})
+    model = Model(
+        "ring",
+        [Dof(n, "m") for n in "abcd"],
+        [
+            SpringDamper(BASE, "a", k="k", c="c"),
+            SpringDamper("a", "b", k="k", c="c"),
+            SpringDamper("b", "c", k="k", c="c"),
+            SpringDamper("c", "d", k="k", c="c"),
+            SpringDamper("d", "a", k="k", c="c"),
+            SpringDamper(GROUND, "c", k="k", c="c"),
+        ],
+        outputs={"palm": "c", "finger": "d"},
+    )
     program = compile_program(model, ["palm", "finger"])
     assert len(program.slots) > 4 + 4  # 4 diagonal, 4 ring edges and at least one fill-in
     values = {"m": 0.5, "k": np.array([1e3, 5e3]), "c": 2.0}
@@ -122,14 +144,17 @@ def test_program_of_the_gloved_model():
     assert compile_program(UNGLOVED, ["palm"]).n_slots < 10
 
 
-@pytest.mark.parametrize("X, names, message", [
-    (np.ones((3, 2)), None, r"X must have shape \(N, 9\)"),
-    (np.array([[0.0]]), ["m_g3"], "m_g3 = 0.0 in row 0 is not allowed: a mass must be finite and > 0"),
-    (np.array([[1.0], [-1.0]]), ["k_6"], "k_6 = -1.0 in row 1 is not allowed"),
-    (np.array([[np.nan]]), ["c_6"], "c_6 = nan in row 0"),
-    (np.array([[1.0, 2.0]]), ["k_6", "k_6"], "names repeat a variable"),
-    (np.array([[1.0]]), ["k_66"], "unknown parameter 'k_66'"),
-])
+@pytest.mark.parametrize(
+    "X, names, message",
+    [
+        (np.ones((3, 2)), None, r"X must have shape \(N, 9\)"),
+        (np.array([[0.0]]), ["m_g3"], "m_g3 = 0.0 in row 0 is not allowed: a mass must be finite and > 0"),
+        (np.array([[1.0], [-1.0]]), ["k_6"], "k_6 = -1.0 in row 1 is not allowed"),
+        (np.array([[np.nan]]), ["c_6"], "c_6 = nan in row 0"),
+        (np.array([[1.0, 2.0]]), ["k_6", "k_6"], "names repeat a variable"),
+        (np.array([[1.0]]), ["k_66"], "unknown parameter 'k_66'"),
+    ],
+)
 def test_bad_designs(X, names, message):
     with pytest.raises(ParameterError, match=message):
         evaluate_designs(X, names)

@@ -31,12 +31,14 @@ def appendix_a_ungloved(p):
     m = np.diag([p["m_0"], p["m_f"], p["m_p"], p["m_tf"] + p["m_tp"] + p["m_H"]])
 
     def block(x):
-        return np.array([
-            [x["0"] + x["w"], 0, -x["w"], 0],
-            [0, x["1"] + x["2"], -x["1"], -x["2"]],
-            [-x["w"], -x["1"], x["w"] + x["1"] + x["3"], -x["3"]],
-            [0, -x["2"], -x["3"], x["2"] + x["3"] + x["s"]],
-        ])
+        return np.array(
+            [
+                [x["0"] + x["w"], 0, -x["w"], 0],
+                [0, x["1"] + x["2"], -x["1"], -x["2"]],
+                [-x["w"], -x["1"], x["w"] + x["1"] + x["3"], -x["3"]],
+                [0, -x["2"], -x["3"], x["2"] + x["3"] + x["s"]],
+            ]
+        )
 
     k = block({s: p[f"k_{s}"] for s in "0w123s"})
     c = block({s: p[f"c_{s}"] for s in "0w123s"})
@@ -44,23 +46,33 @@ def appendix_a_ungloved(p):
 
 
 def appendix_a_gloved(p):
-    m = np.diag([
-        p["m_0"], p["m_f"] + p["m_g1"], p["m_p"] + p["m_g2"], p["m_tp"] + p["m_g4"],
-        p["m_tf"] + p["m_g3"], p["m_g5"] + p["m_g6"] + p["m_H"],
-    ])
+    m = np.diag(
+        [
+            p["m_0"],
+            p["m_f"] + p["m_g1"],
+            p["m_p"] + p["m_g2"],
+            p["m_tp"] + p["m_g4"],
+            p["m_tf"] + p["m_g3"],
+            p["m_g5"] + p["m_g6"] + p["m_H"],
+        ]
+    )
 
     def full(x):
-        b1 = np.array([
-            [x["0"] + x["w"], 0, -x["w"]],
-            [0, x["1"] + x["4"] + x["2"], -x["1"] - x["4"]],
-            [-x["w"], -x["1"] - x["4"], x["1"] + x["4"] + x["3"] + x["w"]],
-        ])
+        b1 = np.array(
+            [
+                [x["0"] + x["w"], 0, -x["w"]],
+                [0, x["1"] + x["4"] + x["2"], -x["1"] - x["4"]],
+                [-x["w"], -x["1"] - x["4"], x["1"] + x["4"] + x["3"] + x["w"]],
+            ]
+        )
         b2 = np.array([[0, 0, 0], [0, -x["2"], 0], [-x["3"], 0, 0]])
-        b3 = np.array([  # C3's last entry is printed with c_8: it is c_s
-            [x["3"] + x["5"] + x["7"], -x["5"], -x["7"]],
-            [-x["5"], x["2"] + x["5"] + x["6"], -x["6"]],
-            [-x["7"], -x["6"], x["6"] + x["7"] + x["s"]],
-        ])
+        b3 = np.array(
+            [  # C3's last entry is printed with c_8: it is c_s
+                [x["3"] + x["5"] + x["7"], -x["5"], -x["7"]],
+                [-x["5"], x["2"] + x["5"] + x["6"], -x["6"]],
+                [-x["7"], -x["6"], x["6"] + x["7"] + x["s"]],
+            ]
+        )
         return np.block([[b1, b2], [b2.T, b3]])
 
     k = full({s: p[f"k_{s}"] for s in "0w1234567s"})
@@ -68,7 +80,9 @@ def appendix_a_gloved(p):
     return m, c, k
 
 
-@pytest.mark.parametrize("model, reference, n", [(UNGLOVED, appendix_a_ungloved, 4), (GLOVED, appendix_a_gloved, 6)])
+@pytest.mark.parametrize(
+    "model, reference, n", [(UNGLOVED, appendix_a_ungloved, 4), (GLOVED, appendix_a_gloved, 6)]
+)
 def test_assembly_matches_appendix_a(model, reference, n, distinct):
     system = model.assemble(distinct)
     m, c, k = reference(distinct)
@@ -89,9 +103,16 @@ def test_gloved_stiffness_is_the_potential_energy_of_eq_3_6b(distinct):
     z0, zf, zp, ztp, ztf, zH = x = rng.normal(size=6)
     z = rng.normal()
     U = 0.5 * (
-        p["k_0"] * z0**2 + p["k_w"] * (z0 - zp) ** 2 + p["k_1"] * (zp - zf) ** 2 + p["k_2"] * (ztf - zf) ** 2
-        + p["k_3"] * (zp - ztp) ** 2 + p["k_4"] * (zp - zf) ** 2 + p["k_5"] * (ztp - ztf) ** 2
-        + p["k_6"] * (zH - ztf) ** 2 + p["k_7"] * (ztp - zH) ** 2 + p["k_s"] * (zH - z) ** 2
+        p["k_0"] * z0**2
+        + p["k_w"] * (z0 - zp) ** 2
+        + p["k_1"] * (zp - zf) ** 2
+        + p["k_2"] * (ztf - zf) ** 2
+        + p["k_3"] * (zp - ztp) ** 2
+        + p["k_4"] * (zp - zf) ** 2
+        + p["k_5"] * (ztp - ztf) ** 2
+        + p["k_6"] * (zH - ztf) ** 2
+        + p["k_7"] * (ztp - zH) ** 2
+        + p["k_s"] * (zH - z) ** 2
     )
     s = GLOVED.assemble(p)
     quadratic = 0.5 * x @ s.K @ x - z * s.k_base @ x + 0.5 * p["k_s"] * z**2
@@ -105,8 +126,9 @@ def test_one_dof_base_excitation_matches_closed_form():
     w = 2 * np.pi * f
     response = harmonic_response(model.assemble({"m": m, "k": k, "c": c}), f)
     closed = np.abs(k + 1j * w * c) / np.abs(k - w**2 * m + 1j * w * c)
-    np.testing.assert_allclose(response.amplitude[:, 0], closed, rtol=1e-12, atol=0,
-                               err_msg="1-DOF base transmissibility")
+    np.testing.assert_allclose(
+        response.amplitude[:, 0], closed, rtol=1e-12, atol=0, err_msg="1-DOF base transmissibility"
+    )
 
 
 def test_two_dof_chain_matches_cramer_rule():
@@ -146,7 +168,10 @@ def test_batched_assembly_shapes_and_shared_reference():
     "build, message",
     [
         (lambda: Model("m", [Dof("x", "a"), Dof("x", "b")], []), "repeats DOF names"),
-        (lambda: Model("m", [Dof("x", "a")], [SpringDamper("x", "y", k="k")]), "names 'y', which is not a DOF"),
+        (
+            lambda: Model("m", [Dof("x", "a")], [SpringDamper("x", "y", k="k")]),
+            "names 'y', which is not a DOF",
+        ),
         (lambda: Model("m", [Dof("x", "a")], [SpringDamper(GROUND, BASE, k="k")]), "joins no DOF"),
         (lambda: Model("m", [Dof("x", "a")], [SpringDamper("x", "x", k="k")]), "to itself"),
         (lambda: Model("m", [Dof("x", "a")], [], outputs={"palm": "z"}), "output 'palm' reads 'z'"),
@@ -181,8 +206,11 @@ NO_GLOVE = {name: 0.0 for name in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_
 def test_a_hand_the_glove_does_not_connect_to_the_handle_is_a_model_error():
     from avglove import GEL_GLOVE, GLOVED, ModelError, transmissibility
 
-    with pytest.raises(ModelError, match=r"z_0, z_f, z_p, z_tp, z_tf are not tied to the base: .*"
-                                         r"\(c_6, c_7, k_6, k_7\)"):
+    with pytest.raises(
+        ModelError,
+        match=r"z_0, z_f, z_p, z_tp, z_tf are not tied to the base: .*"
+        r"\(c_6, c_7, k_6, k_7\)",
+    ):
         GLOVED.assemble(GEL_GLOVE.replace(**NO_GLOVE))
     with pytest.raises(ModelError, match="not tied to the base"):
         transmissibility(GEL_GLOVE.replace(k_6=0.0, k_7=0.0, c_6=0.0, c_7=0.0), [10.0])
@@ -200,7 +228,9 @@ def test_cli_refuses_a_glove_that_is_not_there(capsys):
     from avglove.cli import main
 
     for command in ("screen", "weighted", "transmissibility"):
-        argv = [command, "--set", *(f"{k}=0" for k in NO_GLOVE)] + (["--freq", "10"] if command == "transmissibility" else [])
+        argv = [command, "--set", *(f"{k}=0" for k in NO_GLOVE)] + (
+            ["--freq", "10"] if command == "transmissibility" else []
+        )
         assert main(argv) == 2
         out, err = capsys.readouterr()
         assert out == "" and err.count("\n") == 1 and "not tied to the base" in err and "pass" not in err

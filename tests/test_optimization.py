@@ -62,29 +62,38 @@ def test_custom_band_range_and_base():
     np.testing.assert_allclose(F[0], [w.T_pw, w.T_fw], rtol=1e-12)
 
 
-@pytest.mark.parametrize("bounds, message", [
-    ({"k_6": (1e6, 1e5)}, "variable k_6: lower bound 1000000.0 is not below upper bound 100000.0"),
-    ({"k_6": (1e5, 1e5)}, "is not below upper bound"),
-    ({"k_66": (1.0, 2.0)}, "unknown parameter 'k_66'"),
-    ({"m_g3": (0.0, 0.1)}, "m_g3 = 0.0 is outside its physical range"),
-    ({"c_6": (-1.0, 1.0)}, "c_6 = -1.0 is outside its physical range"),
-    ({"c_6": (1.0, float("inf"))}, "must be finite"),
-    ({"c_6": ("a", 1.0)}, "must be two numbers"),
-    ({}, "at least one design variable"),
-])
+@pytest.mark.parametrize(
+    "bounds, message",
+    [
+        ({"k_6": (1e6, 1e5)}, "variable k_6: lower bound 1000000.0 is not below upper bound 100000.0"),
+        ({"k_6": (1e5, 1e5)}, "is not below upper bound"),
+        ({"k_66": (1.0, 2.0)}, "unknown parameter 'k_66'"),
+        ({"m_g3": (0.0, 0.1)}, "m_g3 = 0.0 is outside its physical range"),
+        ({"c_6": (-1.0, 1.0)}, "c_6 = -1.0 is outside its physical range"),
+        ({"c_6": (1.0, float("inf"))}, "must be finite"),
+        ({"c_6": ("a", 1.0)}, "must be two numbers"),
+        ({}, "at least one design variable"),
+    ],
+)
 def test_design_space_errors(bounds, message):
     with pytest.raises(ParameterError, match=message.replace("(", r"\(")):
         DesignSpace.from_bounds(bounds)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"pop_size": 0}, "pop_size = 0 is not allowed: it must be a whole number from 2 to 10000"),
-    ({"pop_size": -3}, "pop_size = -3"),
-    ({"n_generations": 0}, "n_generations = 0 is not allowed: it must be a whole number from 1 to 100000"),
-    ({"checkpoint_every": 0}, "checkpoint_every = 0"),
-    ({"seed": -1}, "seed = -1 is not allowed"),
-    ({"pop_size": 10.5}, "pop_size = 10.5"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"pop_size": 0}, "pop_size = 0 is not allowed: it must be a whole number from 2 to 10000"),
+        ({"pop_size": -3}, "pop_size = -3"),
+        (
+            {"n_generations": 0},
+            "n_generations = 0 is not allowed: it must be a whole number from 1 to 100000",
+        ),
+        ({"checkpoint_every": 0}, "checkpoint_every = 0"),
+        ({"seed": -1}, "seed = -1 is not allowed"),
+        ({"pop_size": 10.5}, "pop_size = 10.5"),
+    ],
+)
 def test_settings_errors(kwargs, message):
     with pytest.raises(AvgloveError, match=message):
         OptimizationSettings(**kwargs)
@@ -151,23 +160,38 @@ def test_interrupted_run_resumes_to_the_same_front(tmp_path, interrupt_at):
 
 def test_checkpoint_of_other_settings_is_refused(tmp_path, interrupt_at):
     checkpoint = tmp_path / "checkpoint.npz"
-    interrupt_at(GloveProblem("low"), OptimizationSettings(pop_size=10, n_generations=10, checkpoint_every=5),
-                 checkpoint, 6)
+    interrupt_at(
+        GloveProblem("low"),
+        OptimizationSettings(pop_size=10, n_generations=10, checkpoint_every=5),
+        checkpoint,
+        6,
+    )
     with pytest.raises(AvgloveError, match=r"was written with other settings \(pop_size\)"):
-        run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=12, n_generations=10, checkpoint_every=5),
-                  checkpoint=checkpoint, resume=True)
+        run_nsga2(
+            GloveProblem("low"),
+            OptimizationSettings(pop_size=12, n_generations=10, checkpoint_every=5),
+            checkpoint=checkpoint,
+            resume=True,
+        )
     checkpoint.write_bytes(b"not a checkpoint")
     with pytest.raises(AvgloveError, match="is not an avglove checkpoint"):
-        run_nsga2(GloveProblem("low"), OptimizationSettings(pop_size=10, n_generations=10),
-                  checkpoint=checkpoint, resume=True)
+        run_nsga2(
+            GloveProblem("low"),
+            OptimizationSettings(pop_size=10, n_generations=10),
+            checkpoint=checkpoint,
+            resume=True,
+        )
 
 
 def test_runs_on_several_cores_equal_runs_one_after_the_other():
     from avglove.studies.optimization import run_many
 
     small = OptimizationSettings(pop_size=12, n_generations=6)
-    jobs = [("weighted", "high", small, True), ("vpa", "medium", small, False),
-            ("weighted", "low", dataclasses.replace(small, seed=4), False)]
+    jobs = [
+        ("weighted", "high", small, True),
+        ("vpa", "medium", small, False),
+        ("weighted", "low", dataclasses.replace(small, seed=4), False),
+    ]
     pooled = run_many(jobs, processes=2)
     here = run_many(jobs, processes=1)
     for a, b in zip(pooled, here):

@@ -80,15 +80,43 @@ def test_summary_json_contents(default_run):
 @pytest.mark.parametrize("objectives", ["weighted", "vpa"])
 def test_same_seed_gives_byte_identical_pareto_csv(capsys, tmp_path, objectives):
     for name in ("a", "b"):
-        assert run(capsys, "optimize", "--range", "medium", *SMALL, "--seed", 7, "--objectives", objectives,
-                   "--out", tmp_path / name)[0] == 0
+        assert (
+            run(
+                capsys,
+                "optimize",
+                "--range",
+                "medium",
+                *SMALL,
+                "--seed",
+                7,
+                "--objectives",
+                objectives,
+                "--out",
+                tmp_path / name,
+            )[0]
+            == 0
+        )
     assert (tmp_path / "a/medium/pareto.csv").read_bytes() == (tmp_path / "b/medium/pareto.csv").read_bytes()
 
 
 @pytest.mark.parametrize("objectives", ["weighted", "vpa"])
 def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill_9_when, objectives):
-    args = ["optimize", "--range", "high", "--pop", "40", "--generations", "200",
-            "--checkpoint-every", "5", "--seed", "3", "--objectives", objectives, "--quiet"]
+    args = [
+        "optimize",
+        "--range",
+        "high",
+        "--pop",
+        "40",
+        "--generations",
+        "200",
+        "--checkpoint-every",
+        "5",
+        "--seed",
+        "3",
+        "--objectives",
+        objectives,
+        "--quiet",
+    ]
     assert run(capsys, *args, "--out", tmp_path / "whole")[0] == 0
     killed = tmp_path / "killed"
     checkpoint = killed / "high" / "checkpoint.npz"
@@ -100,14 +128,39 @@ def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill
 
 
 def test_resume_skips_completed_ranges_and_redoes_changed_ones(capsys, tmp_path):
-    assert run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4", "--out", tmp_path)[0] == 0
+    assert (
+        run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4", "--out", tmp_path)[0]
+        == 0
+    )
     before = (tmp_path / "low/summary.json").read_bytes()
-    code, out, _ = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4",
-                       "--out", tmp_path, "--resume")
+    code, out, _ = run(
+        capsys,
+        "optimize",
+        "--range",
+        "low",
+        "--pop",
+        "10",
+        "--generations",
+        "4",
+        "--out",
+        tmp_path,
+        "--resume",
+    )
     assert code == 0 and "done before" in out
     assert (tmp_path / "low/summary.json").read_bytes() == before
-    code, out, _ = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "5",
-                       "--out", tmp_path, "--resume")
+    code, out, _ = run(
+        capsys,
+        "optimize",
+        "--range",
+        "low",
+        "--pop",
+        "10",
+        "--generations",
+        "5",
+        "--out",
+        tmp_path,
+        "--resume",
+    )
     assert code == 0 and "done before" not in out
     assert json.loads((tmp_path / "low/summary.json").read_text())["settings"]["n_generations"] == 5
 
@@ -133,11 +186,25 @@ def test_config_file_sets_variables_ranges_and_settings(capsys, tmp_path):
 
 
 def test_progress_off_a_terminal_is_plain_lines_and_quiet_silences_it(capsys, tmp_path):
-    code, out, err = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3", "--out", tmp_path)
+    code, out, err = run(
+        capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3", "--out", tmp_path
+    )
     assert code == 0 and "hypervolume" in out
     assert err.splitlines()[-1].startswith("low: 3/3 generations, ") and "\r" not in err, err
-    code, out, err = run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "3",
-                         "--out", tmp_path, "--quiet", "--overwrite")
+    code, out, err = run(
+        capsys,
+        "optimize",
+        "--range",
+        "low",
+        "--pop",
+        "10",
+        "--generations",
+        "3",
+        "--out",
+        tmp_path,
+        "--quiet",
+        "--overwrite",
+    )
     assert code == 0 and out == "" and err == ""
 
 
@@ -161,8 +228,11 @@ def test_progress_bar_draws_on_a_terminal():
         bar.update(i, note)
     bar.close()
     lines = plain.getvalue().splitlines()
-    assert [line.split(",")[0] for line in lines] == ["reproduce: 1/10 steps", "reproduce: 3/10 steps",
-                                                      "reproduce: 10/10 steps"]
+    assert [line.split(",")[0] for line in lines] == [
+        "reproduce: 1/10 steps",
+        "reproduce: 3/10 steps",
+        "reproduce: 10/10 steps",
+    ]
     silent = io.StringIO()
     Progress(10, enabled=False, stream=silent).update(3)
     assert silent.getvalue() == ""
@@ -175,8 +245,10 @@ def _toml(tmp_path, text):
 
 
 ERRORS = [
-    (lambda p: ["--config", _toml(p, "[variables]\nk_6 = [1e6, 1e5]")],
-     "variable k_6: lower bound 1000000.0 is not below upper bound 100000.0"),
+    (
+        lambda p: ["--config", _toml(p, "[variables]\nk_6 = [1e6, 1e5]")],
+        "variable k_6: lower bound 1000000.0 is not below upper bound 100000.0",
+    ),
     (lambda p: ["--config", _toml(p, "[variables]\nk_9 = [1, 2]")], "unknown parameter 'k_9'"),
     (lambda p: ["--config", _toml(p, "[variables]\nk_6 = [1e5]")], "k_6 = [100000.0] must be two numbers"),
     (lambda p: ["--config", _toml(p, "population = 5")], "unknown keys ['population']"),
@@ -219,10 +291,13 @@ def test_output_folder_that_cannot_be_written(capsys, tmp_path):
         assert code == 2 and "is not writable" in err
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["optimize", "--pop", "many", "--out", "x"], "--pop 'many' is not a whole number"),
-    (["optimize"], "the following arguments are required: --out"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["optimize", "--pop", "many", "--out", "x"], "--pop 'many' is not a whole number"),
+        (["optimize"], "the following arguments are required: --out"),
+    ],
+)
 def test_usage_errors(capsys, argv, message):
     code = main(argv)
     _, err = capsys.readouterr()

@@ -17,9 +17,15 @@ from avglove.core.parameters import GLOVE_NAMES, HAND_ARM_NAMES
 
 def test_symbols_are_the_thesis_symbols():
     expected = (
-        ["m_0", "m_p", "m_f", "m_tp", "m_tf"] + [f"m_g{i}" for i in range(1, 7)] + ["m_H"]
-        + ["k_0", "k_w"] + [f"k_{i}" for i in range(1, 8)] + ["k_s"]
-        + ["c_0", "c_w"] + [f"c_{i}" for i in range(1, 8)] + ["c_s"]
+        ["m_0", "m_p", "m_f", "m_tp", "m_tf"]
+        + [f"m_g{i}" for i in range(1, 7)]
+        + ["m_H"]
+        + ["k_0", "k_w"]
+        + [f"k_{i}" for i in range(1, 8)]
+        + ["k_s"]
+        + ["c_0", "c_w"]
+        + [f"c_{i}" for i in range(1, 8)]
+        + ["c_s"]
     )
     assert list(PARAMETER_NAMES) == expected
     assert set(GLOVE_NAMES) | set(HAND_ARM_NAMES) | {"m_H", "k_s", "c_s"} == set(PARAMETER_NAMES)
@@ -75,8 +81,14 @@ def test_replace_tied_moves_partner_both_ways():
     [
         ({"m_g3": 0.0}, "m_g3 = 0.0 is outside its physical range: a mass must be > 0 and <= 10000 kg"),
         ({"m_0": -1.0}, "m_0 = -1.0 is outside its physical range: a mass must be > 0 and <= 10000 kg"),
-        ({"k_4": -1.0}, "k_4 = -1.0 is outside its physical range: a stiffness must be >= 0 and <= 1e+15 N/m"),
-        ({"c_s": -0.5}, "c_s = -0.5 is outside its physical range: a damping must be >= 0 and <= 1e+12 N s/m"),
+        (
+            {"k_4": -1.0},
+            "k_4 = -1.0 is outside its physical range: a stiffness must be >= 0 and <= 1e+15 N/m",
+        ),
+        (
+            {"c_s": -0.5},
+            "c_s = -0.5 is outside its physical range: a damping must be >= 0 and <= 1e+12 N s/m",
+        ),
         ({"k_6": float("nan")}, "k_6 = nan is not finite"),
         ({"c_6": float("inf")}, "c_6 = inf is not finite"),
         ({"k_4": "stiff"}, "k_4 = 'stiff' is not a number"),

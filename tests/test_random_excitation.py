@@ -29,13 +29,16 @@ def test_noise_is_seeded():
     assert not np.array_equal(a, c)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"fs_hz": 2000.0}, "fs = 2000.0 Hz cannot resolve the band up to 1250.0 Hz"),
-    ({"band_hz": (500.0, 100.0)}, r"band = \(500.0, 100.0\) Hz is not allowed"),
-    ({"psd": 0.0}, "psd = 0.0 is not allowed"),
-    ({"duration_s": -1.0}, "duration_s = -1.0 is not allowed"),
-    ({"rng": 3}, "is not a numpy.random.Generator"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"fs_hz": 2000.0}, "fs = 2000.0 Hz cannot resolve the band up to 1250.0 Hz"),
+        ({"band_hz": (500.0, 100.0)}, r"band = \(500.0, 100.0\) Hz is not allowed"),
+        ({"psd": 0.0}, "psd = 0.0 is not allowed"),
+        ({"duration_s": -1.0}, "duration_s = -1.0 is not allowed"),
+        ({"rng": 3}, "is not a numpy.random.Generator"),
+    ],
+)
 def test_noise_errors(kwargs, message):
     args = {"duration_s": 1.0, "fs_hz": 5000.0, "rng": np.random.default_rng(0), **kwargs}
     with pytest.raises(AvgloveError, match=message):
@@ -77,7 +80,9 @@ def test_default_random_estimate_within_2_percent_from_10_to_500_hz(default_esti
 
 
 def test_cli_simulate_random_json_and_files(capsys, tmp_path):
-    code = main(["simulate", "random", "--duration", "8", "--seed", "4", "--json", "--quiet", "--out", str(tmp_path)])
+    code = main(
+        ["simulate", "random", "--duration", "8", "--seed", "4", "--json", "--quiet", "--out", str(tmp_path)]
+    )
     out, err = capsys.readouterr()
     assert code == 0 and err == ""
     data = json.loads(out)
@@ -89,13 +94,16 @@ def test_cli_simulate_random_json_and_files(capsys, tmp_path):
     assert (tmp_path / "random_transmissibility.csv").read_text().startswith("frequency_hz,palm_estimated")
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--fs", "2000"], "--fs 2000 is not allowed with --band up to 1250 Hz: need --fs > 2500 (Nyquist)"),
-    (["--duration", "1"], "--duration 1 is too short for --resolution 1.25: need at least"),
-    (["--band", "300", "100"], "--band 300 100 is not allowed: need LO < HI"),
-    (["--psd", "-3"], "--psd '-3' is not allowed: a number >= 1e-09 and <= 1e+06 (m/s^2)^2/Hz"),
-    (["--set", "k_9=1"], "unknown parameter 'k_9'"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--fs", "2000"], "--fs 2000 is not allowed with --band up to 1250 Hz: need --fs > 2500 (Nyquist)"),
+        (["--duration", "1"], "--duration 1 is too short for --resolution 1.25: need at least"),
+        (["--band", "300", "100"], "--band 300 100 is not allowed: need LO < HI"),
+        (["--psd", "-3"], "--psd '-3' is not allowed: a number >= 1e-09 and <= 1e+06 (m/s^2)^2/Hz"),
+        (["--set", "k_9=1"], "unknown parameter 'k_9'"),
+    ],
+)
 def test_cli_simulate_random_errors(capsys, tmp_path, argv, message):
     code = main(["simulate", "random", *argv, "--out", str(tmp_path / "o")])
     out, err = capsys.readouterr()

@@ -25,8 +25,17 @@ def test_every_figure_and_its_data_exist(quick):
 def test_comparison_has_every_table_objective(quick):
     with open(quick / "comparison.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
-    assert list(rows[0]) == ["section", "quantity", "source", "reference", "avglove", "rel_diff", "tolerance",
-                             "status", "note"]
+    assert list(rows[0]) == [
+        "section",
+        "quantity",
+        "source",
+        "reference",
+        "avglove",
+        "rel_diff",
+        "tolerance",
+        "status",
+        "note",
+    ]
     quantities = {r["quantity"]: r for r in rows}
     tables = thesis_values()["tables_5_1_to_5_3"]
     for number, name in (("5.1", "low"), ("5.2", "medium"), ("5.3", "high")):
@@ -71,7 +80,23 @@ def test_report_is_self_contained_and_shows_every_row(quick):
         for row in csv.DictReader(handle):
             assert row["quantity"] in markdown
     assert markdown.count("gain of the absorber beyond the optimized glove") == 3  # one row per range
-    for number in ("3.2", "4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "4.7", "5.2", "5.3", "5.4", "5.5", "5.6", "5.7", "5.8"):
+    for number in (
+        "3.2",
+        "4.1",
+        "4.2",
+        "4.3",
+        "4.4",
+        "4.5",
+        "4.6",
+        "4.7",
+        "5.2",
+        "5.3",
+        "5.4",
+        "5.5",
+        "5.6",
+        "5.7",
+        "5.8",
+    ):
         assert f"Fig. {number}" in markdown, number
 
 
@@ -93,7 +118,22 @@ def test_claims_cover_every_figure_of_chapters_4_and_5(quick):
     assert list(rows[0]) == ["figure", "claim", "holds", "evidence"] and len(rows) >= 30
     assert {r["holds"] for r in rows} == {"true", "false"}
     figures = " ".join(r["figure"] for r in rows)
-    for number in ("4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "4.7", "5.2", "5.3", "5.4", "5.5", "5.6", "5.7", "5.8"):
+    for number in (
+        "4.1",
+        "4.2",
+        "4.3",
+        "4.4",
+        "4.5",
+        "4.6",
+        "4.7",
+        "5.2",
+        "5.3",
+        "5.4",
+        "5.5",
+        "5.6",
+        "5.7",
+        "5.8",
+    ):
         assert f"Fig. {number}" in figures, number
 
 
@@ -104,7 +144,10 @@ def _numbers(text):
 def test_the_m_g1_and_c_4_claims_fail_with_their_numbers(quick):
     rows = {(r["figure"], r["claim"]): r for r in _claims(quick)}
     peak = rows["Fig. 4.5c", "increasing m_g1 moves the dominant resonance peak to a higher frequency"]
-    low, high = (float(x) for x in re.findall(r"at ([\d.]+) Hz for 0.25x m_g1, ([\d.]+) Hz for 4x", peak["evidence"])[0])
+    low, high = (
+        float(x)
+        for x in re.findall(r"at ([\d.]+) Hz for 0.25x m_g1, ([\d.]+) Hz for 4x", peak["evidence"])[0]
+    )
     assert peak["holds"] == "false" and 150 < low < 170 and 90 < high < 105, peak["evidence"]
     c4 = rows["Fig. 4.7a", "only low c_4 gives better palm isolation at f_A"]
     f_a, start, end = _numbers(c4["evidence"])[:3]
@@ -121,8 +164,11 @@ def test_section_4_2_trend_boundaries_within_2_percent(quick):
 
 def test_the_report_opens_with_the_summary_and_the_disagreements(quick):
     markdown = (quick / "report.md").read_text()
-    assert markdown.index("## Summary") < markdown.index("## Where the model and the thesis's text disagree") \
+    assert (
+        markdown.index("## Summary")
+        < markdown.index("## Where the model and the thesis's text disagree")
         < markdown.index("## Parameters (Table 4.1)")
+    )
     section = markdown.split("## Where the model and the thesis's text disagree")[1].split("\n## ")[0]
     false = [r for r in _claims(quick) if r["holds"] == "false"]
     assert false and all(r["evidence"].replace("|", "\\|") in section for r in false)
@@ -132,11 +178,15 @@ def test_the_report_opens_with_the_summary_and_the_disagreements(quick):
 def test_report_renders_offline_in_a_real_browser(quick, tmp_path, chromium):
     sync_playwright, executable = chromium
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=executable, args=["--headless", "--no-sandbox", "--disable-gpu"])
+        browser = p.chromium.launch(
+            executable_path=executable, args=["--headless", "--no-sandbox", "--disable-gpu"]
+        )
         context = browser.new_context(offline=True)
         page = context.new_page()
         requested = []
-        page.on("request", lambda r: requested.append(r.url) if not r.url.startswith(("file:", "data:")) else None)
+        page.on(
+            "request", lambda r: requested.append(r.url) if not r.url.startswith(("file:", "data:")) else None
+        )
         page.goto((quick / "report.html").as_uri())
         headings = page.eval_on_selector_all("h2", "els => els.map(e => e.textContent)")
         assert headings[:2] == ["Summary", "Where the model and the thesis's text disagree"]

@@ -56,11 +56,14 @@ def test_subjects_are_lognormal_around_the_nominal_and_seeded():
     assert r[0, 1] == pytest.approx(0.6, abs=0.03)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"cv": -0.1}, "cv = -0.1 is not allowed"),
-    ({"correlation": 1.5}, "not positive definite"),
-    ({"n": 0}, "subjects = 0 is not allowed"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"cv": -0.1}, "cv = -0.1 is not allowed"),
+        ({"correlation": 1.5}, "not positive definite"),
+        ({"n": 0}, "subjects = 0 is not allowed"),
+    ],
+)
 def test_subject_errors(kwargs, message):
     args = {"n": 5, "rng": np.random.default_rng(0), **kwargs}
     with pytest.raises(AvgloveError, match=message):
@@ -69,11 +72,15 @@ def test_subject_errors(kwargs, message):
 
 def test_each_row_is_the_core_metric_for_that_subject():
     subjects = lognormal_subjects(4, rng=np.random.default_rng(8))
-    X = np.array([[0.1302, 1000, 1000, 1e5, 1e5, 1, 0, 16.6, 50.58], [0.0651, 2417, 1, 454779, 454779, 1, 0, 106, 106]])
+    X = np.array(
+        [[0.1302, 1000, 1000, 1e5, 1e5, 1, 0, 16.6, 50.58], [0.0651, 2417, 1, 454779, 454779, 1, 0, 106, 106]]
+    )
     F = evaluate_rows(X, NAMES, subjects, (23, 31))
     for d in range(2):
         for s in range(4):
-            params = GEL_GLOVE.replace(**dict(zip(NAMES, X[d])), **dict(zip(subjects.names, subjects.values[s])))
+            params = GEL_GLOVE.replace(
+                **dict(zip(NAMES, X[d])), **dict(zip(subjects.names, subjects.values[s]))
+            )
             w = weighted_transmissibility(params, "high")
             np.testing.assert_allclose(F[d, s], [w.T_pw, w.T_fw], rtol=1e-10)
 
@@ -81,7 +88,8 @@ def test_each_row_is_the_core_metric_for_that_subject():
 def test_dask_gives_identical_numbers(client):
     subjects = lognormal_subjects(300, rng=np.random.default_rng(1))
     X = DesignSpace.thesis().lower + np.random.default_rng(2).random((7, 9)) * (
-        DesignSpace.thesis().upper - DesignSpace.thesis().lower)
+        DesignSpace.thesis().upper - DesignSpace.thesis().lower
+    )
     local = evaluate_population(X, NAMES, subjects)
     remote = evaluate_population(X, NAMES, subjects, client=client)
     for name in local.F:
@@ -133,7 +141,9 @@ def test_robust_optimization_is_seeded_and_resumable(tmp_path, interrupt_at):
 
 def test_robust_against_nominal_on_the_same_population(client):
     subjects = lognormal_subjects(40, rng=np.random.default_rng(7))
-    c = robust_comparison("high", subjects, OptimizationSettings(pop_size=16, n_generations=10), client=client)
+    c = robust_comparison(
+        "high", subjects, OptimizationSettings(pop_size=16, n_generations=10), client=client
+    )
     rows = {r["design"]: r for r in c["rows"]}
     assert set(rows) == {f"{k} set{i}" for k in ("nominal optimum", "robust optimum") for i in (1, 2, 3)}
     # the robust Set 1 is chosen on the population: it is no worse there than the nominal Set 1
@@ -144,10 +154,23 @@ def test_cli_robust_evaluate_json_and_csv_samples(capsys, tmp_path):
     code = main(["robust", "evaluate", "--subjects", "50", "--in-process", "--json"])
     data = json.loads(capsys.readouterr().out)
     assert code == 0 and data["subjects"] == 50 and set(data["high"]) == {"T_pw", "T_fw"}
-    assert set(data["high"]["T_pw"]) == {"mean", "p5", "p50", "p95"} and 0 <= data["screening_pass_share"] <= 1
+    assert (
+        set(data["high"]["T_pw"]) == {"mean", "p5", "p50", "p95"} and 0 <= data["screening_pass_share"] <= 1
+    )
     samples = tmp_path / "subjects.csv"
     samples.write_text("m_p,k_3\n1.2,50000\n1.6,60000\n1.4,55000\n")
-    code = main(["robust", "evaluate", "--samples", str(samples), "--in-process", "--json", "--out", str(tmp_path / "o")])
+    code = main(
+        [
+            "robust",
+            "evaluate",
+            "--samples",
+            str(samples),
+            "--in-process",
+            "--json",
+            "--out",
+            str(tmp_path / "o"),
+        ]
+    )
     data = json.loads(capsys.readouterr().out)
     assert code == 0 and data["subjects"] == 3
     assert (tmp_path / "o" / "population.csv").exists()
@@ -155,8 +178,22 @@ def test_cli_robust_evaluate_json_and_csv_samples(capsys, tmp_path):
 
 
 def test_cli_robust_optimize_writes_and_resumes(capsys, tmp_path):
-    args = ["robust", "optimize", "--range", "low", "--subjects", "20", "--pop", "10", "--generations", "4",
-            "--in-process", "--quiet", "--out", str(tmp_path)]
+    args = [
+        "robust",
+        "optimize",
+        "--range",
+        "low",
+        "--subjects",
+        "20",
+        "--pop",
+        "10",
+        "--generations",
+        "4",
+        "--in-process",
+        "--quiet",
+        "--out",
+        str(tmp_path),
+    ]
     assert main(args) == 0
     summary = json.loads((tmp_path / "low" / "summary.json").read_text())
     assert summary["statistic"] == "mean" and len(summary["comparison"]) == 6
@@ -165,12 +202,21 @@ def test_cli_robust_optimize_writes_and_resumes(capsys, tmp_path):
     assert (tmp_path / "low" / "robust_pareto.csv").read_bytes() == first
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["optimize", "--statistic", "median", "--out", "x"], "--statistic 'median' is not allowed: mean or p0 ... p100"),
-    (["evaluate", "--cv", "-1"], "--cv '-1' is not allowed: a number >= 0 and <= 1"),
-    (["evaluate", "--workers", "0"], "--workers '0' is not allowed: a whole number from 1 to 64"),
-    (["evaluate", "--subjects", "0", "--in-process"], "--subjects '0' is not allowed: a whole number from 1 to 1000000"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (
+            ["optimize", "--statistic", "median", "--out", "x"],
+            "--statistic 'median' is not allowed: mean or p0 ... p100",
+        ),
+        (["evaluate", "--cv", "-1"], "--cv '-1' is not allowed: a number >= 0 and <= 1"),
+        (["evaluate", "--workers", "0"], "--workers '0' is not allowed: a whole number from 1 to 64"),
+        (
+            ["evaluate", "--subjects", "0", "--in-process"],
+            "--subjects '0' is not allowed: a whole number from 1 to 1000000",
+        ),
+    ],
+)
 def test_cli_robust_errors(capsys, argv, message):
     code = main(["robust", *argv])
     out, err = capsys.readouterr()
@@ -201,30 +247,56 @@ def test_the_pass_shares_the_guide_cites(capsys):
     params, _ = table_set("high", "set2")
     shares = {}
     for label, assignments in (("gel", []), ("high set2", [f"{k}={v!r}" for k, v in params.items()])):
-        argv = ["robust", "evaluate", "--in-process", "--json"] + (["--set", *assignments] if assignments else [])
+        argv = ["robust", "evaluate", "--in-process", "--json"] + (
+            ["--set", *assignments] if assignments else []
+        )
         assert main(argv) == 0
         shares[label] = json.loads(capsys.readouterr().out)["screening_pass_share"]
     assert shares == {"gel": 0.0, "high set2": 0.046}
-    guide = " ".join((Path(__file__).resolve().parents[1] / "docs" / "guide" / "robust.md").read_text().split())
-    assert ("With the defaults (1,000 subjects, cv 20%, seed 1) the share is 0% for the gel glove and 4.6% for the "
-            "thesis's high-range Set 2") in guide
+    guide = " ".join(
+        (Path(__file__).resolve().parents[1] / "docs" / "guide" / "robust.md").read_text().split()
+    )
+    assert (
+        "With the defaults (1,000 subjects, cv 20%, seed 1) the share is 0% for the gel glove and 4.6% for the "
+        "thesis's high-range Set 2"
+    ) in guide
 
 
 def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_path, kill_9_when):
-    args = ["robust", "optimize", "--range", "all", "--subjects", "40", "--pop", "12", "--generations", "150",
-            "--seed", "2", "--in-process", "--quiet"]
+    args = [
+        "robust",
+        "optimize",
+        "--range",
+        "all",
+        "--subjects",
+        "40",
+        "--pop",
+        "12",
+        "--generations",
+        "150",
+        "--seed",
+        "2",
+        "--in-process",
+        "--quiet",
+    ]
     assert main(args + ["--out", str(tmp_path / "whole")]) == 0
     killed = tmp_path / "killed"
-    marker = killed / "medium" / "nominal_front.npz"  # medium's nominal run is done: its robust run is under way
+    marker = (
+        killed / "medium" / "nominal_front.npz"
+    )  # medium's nominal run is done: its robust run is under way
     kill_9_when([*args, "--out", killed], marker)
-    assert marker.exists() and not (killed / "medium" / "summary.json").exists(), "killed inside the second range"
+    assert marker.exists() and not (killed / "medium" / "summary.json").exists(), (
+        "killed inside the second range"
+    )
     kept = {p: (p.stat().st_mtime_ns, p.read_bytes()) for p in (killed / "low" / "summary.json", marker)}
     assert main(args + ["--out", str(killed), "--resume"]) == 0
     for path, (mtime, content) in kept.items():
         assert path.stat().st_mtime_ns == mtime and path.read_bytes() == content, f"{path} was redone"
     for name in ("low", "medium", "high"):
         for csv_name in ("robust_pareto.csv", "nominal_pareto.csv"):
-            assert (killed / name / csv_name).read_bytes() == (tmp_path / "whole" / name / csv_name).read_bytes()
+            assert (killed / name / csv_name).read_bytes() == (
+                tmp_path / "whole" / name / csv_name
+            ).read_bytes()
 
 
 @settings(max_examples=300, deadline=None, derandomize=True)
@@ -243,7 +315,9 @@ def test_the_chunk_plan_covers_every_row_in_tasks_sized_to_the_cluster(rows, ban
         assert plan.tasks >= min(slots, 2), plan.reason
         assert sizes.min() * bands >= MIN_TASK_ROW_BANDS, "a task too small to amortise its overhead"
         room = rows * bands // MIN_TASK_ROW_BANDS
-        assert plan.tasks >= min(TASKS_PER_SLOT * slots, room // 2), "work that allows it is spread over the slots"
+        assert plan.tasks >= min(TASKS_PER_SLOT * slots, room // 2), (
+            "work that allows it is spread over the slots"
+        )
 
 
 def test_any_cut_and_any_place_give_identical_numbers(client):
@@ -252,19 +326,29 @@ def test_any_cut_and_any_place_give_identical_numbers(client):
     X = space.lower + np.random.default_rng(13).random((120, 9)) * (space.upper - space.lower)
     whole = evaluate_rows(X, NAMES, subjects, (14, 23))
     for chunk_rows in (1, 333, 10_000, 10**6):
-        np.testing.assert_array_equal(evaluate_rows(X[:3] if chunk_rows == 1 else X, NAMES, subjects, (14, 23),
-                                                    chunk_rows=chunk_rows), whole[:3] if chunk_rows == 1 else whole)
+        np.testing.assert_array_equal(
+            evaluate_rows(X[:3] if chunk_rows == 1 else X, NAMES, subjects, (14, 23), chunk_rows=chunk_rows),
+            whole[:3] if chunk_rows == 1 else whole,
+        )
     runner = DaskRunner(client)
     try:
         for name in ("mean", "p95"):
             expected = statistic(whole, name)
             np.testing.assert_array_equal(evaluate_statistic(X, NAMES, subjects, (14, 23), name), expected)
-            np.testing.assert_array_equal(evaluate_statistic(X, NAMES, subjects, (14, 23), name, client=runner), expected)
+            np.testing.assert_array_equal(
+                evaluate_statistic(X, NAMES, subjects, (14, 23), name, client=runner), expected
+            )
         assert runner.last_plan.on_cluster and runner.last_plan.tasks == 4, runner.last_plan
-        counts = runner.tasks_per_worker  # the scheduler places them (and may steal a queued one): both ran some
+        counts = (
+            runner.tasks_per_worker
+        )  # the scheduler places them (and may steal a queued one): both ran some
         assert len(counts) == 2 and min(counts.values()) >= 1 and sum(counts.values()) == 8, counts
         summary = runner.summary()
-        assert summary["workers"] == 2 and summary["numba_threads_per_worker"] == [1] and summary["calls_on_cluster"] == 2
+        assert (
+            summary["workers"] == 2
+            and summary["numba_threads_per_worker"] == [1]
+            and summary["calls_on_cluster"] == 2
+        )
     finally:
         runner.close()
     with pytest.raises(ValueError, match="not workers of this client"):
@@ -276,8 +360,22 @@ def test_a_default_robust_optimize_runs_tasks_on_both_workers(client, capsys, tm
 
     # the defaults of the population and of NSGA-II (pop 60, 1,000 subjects); two generations keep it short
     with get_task_stream(client) as stream:
-        code = main(["robust", "optimize", "--range", "high", "--generations", "2", "--scheduler",
-                     client.scheduler.address, "--json", "--quiet", "--out", str(tmp_path)])
+        code = main(
+            [
+                "robust",
+                "optimize",
+                "--range",
+                "high",
+                "--generations",
+                "2",
+                "--scheduler",
+                client.scheduler.address,
+                "--json",
+                "--quiet",
+                "--out",
+                str(tmp_path),
+            ]
+        )
     assert code == 0
     data = json.loads(capsys.readouterr().out)["high"]
     workers = {record["worker"] for record in stream.data if "_run_task" in str(record["key"])}
@@ -293,8 +391,12 @@ def test_at_the_defaults_robust_sets_never_lose_to_nominal(tmp_path, capsys):
         summary = data[range_name]
         assert summary["subjects"] == 1000 and summary["settings"]["pop_size"] == 60
         rows = {r["design"]: r for r in summary["comparison"]}
-        assert rows["robust optimum set1"]["mean_T_pw"] <= rows["nominal optimum set1"]["mean_T_pw"], range_name
-        assert rows["robust optimum set3"]["mean_T_fw"] <= rows["nominal optimum set3"]["mean_T_fw"], range_name
+        assert rows["robust optimum set1"]["mean_T_pw"] <= rows["nominal optimum set1"]["mean_T_pw"], (
+            range_name
+        )
+        assert rows["robust optimum set3"]["mean_T_fw"] <= rows["nominal optimum set3"]["mean_T_fw"], (
+            range_name
+        )
         d = summary["dominance"]
         assert d["nominal_points_weakly_dominated"] == d["nominal_front_points"] > 0, range_name
         assert summary["cluster"] == {"in_process": True}

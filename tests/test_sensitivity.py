@@ -13,7 +13,9 @@ from avglove.studies.comparison import insensitive_variables
 from avglove.studies.optimization import DesignSpace
 from avglove.studies.sensitivity import Variable, glove_sensitivity, sobol_indices
 
-ISHIGAMI_S1 = np.array([0.3139, 0.4424, 0.0])  # a = 7, b = 0.1 (Ishigami and Homma 1990; Saltelli et al. 2008)
+ISHIGAMI_S1 = np.array(
+    [0.3139, 0.4424, 0.0]
+)  # a = 7, b = 0.1 (Ishigami and Homma 1990; Saltelli et al. 2008)
 ISHIGAMI_ST = np.array([0.5576, 0.4424, 0.2437])
 
 
@@ -37,16 +39,25 @@ def test_ishigami_indices_are_recovered_within_the_reported_intervals():
 def test_an_additive_model_through_log_uniform_inputs():
     # y = 3 log10(k) + log10(c), k and c log-uniform over 1 and 3 decades: log10 is uniform, variances 9/12 and 9/12
     variables = [Variable("k", "loguniform", 10.0, 100.0), Variable("c", "loguniform", 1.0, 1000.0)]
-    r = sobol_indices(lambda X: (3 * np.log10(X[:, 0]) + np.log10(X[:, 1]))[:, None], variables,
-                      rng=np.random.default_rng(4), outputs=["y"], samples=1024)
+    r = sobol_indices(
+        lambda X: (3 * np.log10(X[:, 0]) + np.log10(X[:, 1]))[:, None],
+        variables,
+        rng=np.random.default_rng(4),
+        outputs=["y"],
+        samples=1024,
+    )
     for key in ("S1", "ST"):
-        np.testing.assert_allclose(r.indices["y"][key], [0.5, 0.5], atol=r.indices["y"][f"{key}_conf"].max() + 1e-3)
+        np.testing.assert_allclose(
+            r.indices["y"][key], [0.5, 0.5], atol=r.indices["y"][f"{key}_conf"].max() + 1e-3
+        )
 
 
 @pytest.fixture(scope="module")
 def thesis_space():
-    return {name: glove_sensitivity(name, rng=np.random.default_rng(1), samples=1024, max_samples=8192)
-            for name in ("low", "medium", "high")}
+    return {
+        name: glove_sensitivity(name, rng=np.random.default_rng(1), samples=1024, max_samples=8192)
+        for name in ("low", "medium", "high")
+    }
 
 
 @pytest.mark.parametrize("range_name", ["low", "medium", "high"])
@@ -63,8 +74,9 @@ def test_thesis_space_indices_sum_sensibly(thesis_space, range_name):
 def test_what_one_at_a_time_finds_without_influence_has_no_total_index(thesis_space, range_name):
     space = DesignSpace.thesis()
     X = np.clip([GEL_GLOVE[n] for n in space.names], space.lower, space.upper)
-    change = insensitive_variables(X, space.names, space.lower, space.upper,
-                                   lambda Y: evaluate_designs(Y, space.names, range_name).F)
+    change = insensitive_variables(
+        X, space.names, space.lower, space.upper, lambda Y: evaluate_designs(Y, space.names, range_name).F
+    )
     none = [n for n, v in change.items() if v < 1e-4]  # less than 0.01% across its bounds
     assert none or range_name == "medium", "the one-at-a-time study finds a parameter without influence"
     r = thesis_space[range_name]
@@ -81,7 +93,9 @@ def test_same_seed_same_indices_and_the_hand_split():
             np.testing.assert_array_equal(a.indices[output][key], b.indices[output][key])
     c = glove_sensitivity("high", rng=np.random.default_rng(10), samples=256, max_samples=512)
     assert not np.array_equal(a.indices["T_pw"]["ST"], c.indices["T_pw"]["ST"])
-    h = glove_sensitivity("high", rng=np.random.default_rng(9), samples=512, max_samples=512, include_hand=True)
+    h = glove_sensitivity(
+        "high", rng=np.random.default_rng(9), samples=512, max_samples=512, include_hand=True
+    )
     for g in h.groups.values():
         assert set(g["S1"]) == {"glove", "hand"}
         assert 0 < g["S1"]["glove"] <= g["ST"]["glove"] + 3 * g["ST_conf"]["glove"]
@@ -91,8 +105,23 @@ def test_same_seed_same_indices_and_the_hand_split():
 
 
 def test_cli_sensitivity_json_files_and_settings(capsys, tmp_path):
-    argv = ["sensitivity", "--range", "high", "--samples", "256", "--max-samples", "512", "--variables", "k_6", "k_7",
-            "c_7", "--json", "--quiet", "--out", str(tmp_path)]
+    argv = [
+        "sensitivity",
+        "--range",
+        "high",
+        "--samples",
+        "256",
+        "--max-samples",
+        "512",
+        "--variables",
+        "k_6",
+        "k_7",
+        "c_7",
+        "--json",
+        "--quiet",
+        "--out",
+        str(tmp_path),
+    ]
     assert main(argv) == 0
     data = json.loads(capsys.readouterr().out)
     assert data == json.loads((tmp_path / "sensitivity.json").read_text())
@@ -103,14 +132,20 @@ def test_cli_sensitivity_json_files_and_settings(capsys, tmp_path):
         assert (tmp_path / name).stat().st_size > 0
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--samples", "1000"], "--samples '1000' is not allowed: a power of 2"),
-    (["--cv", "0.3"], "--cv does not apply without --include-hand"),
-    (["--variables", "k_9"], "--variables 'k_9' is not allowed"),
-    (["--set", "k_6=2e5"], "--set/--config k_6 does not apply: k_6 is sampled"),
-    (["--samples", "4096", "--max-samples", "1024"], "--samples 4096 is not allowed: at most --max-samples"),
-    (["--range", "mid"], "--range 'mid' is not allowed"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--samples", "1000"], "--samples '1000' is not allowed: a power of 2"),
+        (["--cv", "0.3"], "--cv does not apply without --include-hand"),
+        (["--variables", "k_9"], "--variables 'k_9' is not allowed"),
+        (["--set", "k_6=2e5"], "--set/--config k_6 does not apply: k_6 is sampled"),
+        (
+            ["--samples", "4096", "--max-samples", "1024"],
+            "--samples 4096 is not allowed: at most --max-samples",
+        ),
+        (["--range", "mid"], "--range 'mid' is not allowed"),
+    ],
+)
 def test_cli_sensitivity_errors(capsys, argv, message):
     code = main(["sensitivity", *argv])
     out, err = capsys.readouterr()

@@ -18,8 +18,23 @@ from avglove.serve.app import MAX_FREQUENCIES
 def served(tmp_path_factory):
     """A folder with one finished optimize run, served on a free loopback port."""
     root = tmp_path_factory.mktemp("served")
-    assert main(["optimize", "--range", "low", "--pop", "10", "--generations", "3", "--quiet",
-                 "--out", str(root / "run1")]) == 0
+    assert (
+        main(
+            [
+                "optimize",
+                "--range",
+                "low",
+                "--pop",
+                "10",
+                "--generations",
+                "3",
+                "--quiet",
+                "--out",
+                str(root / "run1"),
+            ]
+        )
+        == 0
+    )
     (root.parent / "secret").mkdir(exist_ok=True)
     with start_server(root) as url:
         yield root, url
@@ -31,8 +46,14 @@ class start_server:
     def __init__(self, root, channel_timeout=30, allow_hosts=()):
         from avglove.cli.serve import make_server
 
-        args = argparse.Namespace(host="127.0.0.1", port=0, data=str(root), allow_hosts=list(allow_hosts),
-                                  threads=8, channel_timeout=channel_timeout)
+        args = argparse.Namespace(
+            host="127.0.0.1",
+            port=0,
+            data=str(root),
+            allow_hosts=list(allow_hosts),
+            threads=8,
+            channel_timeout=channel_timeout,
+        )
         self.server = make_server(args)
         self.port = self.server.effective_port
 
@@ -91,13 +112,16 @@ def test_malformed_evaluations_get_400_and_the_server_keeps_serving(served, body
     assert call(url, "/api/evaluate", {})[0] == 200
 
 
-@pytest.mark.parametrize("query, message", [
-    ("run=../secret&range=low", "is outside the served folder"),
-    ("run=/etc&range=low", "is outside the served folder"),
-    ("run=run1&range=mid", "range = 'mid' is not allowed"),
-    ("run=nothing&range=low", "no finished run 'nothing'"),
-    ("range=low", "run must be a folder name"),
-])
+@pytest.mark.parametrize(
+    "query, message",
+    [
+        ("run=../secret&range=low", "is outside the served folder"),
+        ("run=/etc&range=low", "is outside the served folder"),
+        ("run=run1&range=mid", "range = 'mid' is not allowed"),
+        ("run=nothing&range=low", "no finished run 'nothing'"),
+        ("range=low", "run must be a folder name"),
+    ],
+)
 def test_pareto_errors(served, query, message):
     _, url = served
     status, data = call(url, f"/api/pareto?{query}")
@@ -140,13 +164,23 @@ def test_page_in_a_real_browser(served, tmp_path, chromium):
         shutil.copytree(root / "run1", hostile / name)
     (hostile / "broken" / "low").mkdir(parents=True)
     (hostile / "broken" / "low" / "pareto.csv").write_text("")
-    args = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-            "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+    args = [
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+    ]
     with start_server(hostile) as url, sync_playwright() as p:
         browser = p.chromium.launch(executable_path=executable, args=args)
         page = browser.new_page(viewport={"width": 1280, "height": 900})
         violations = []
-        page.on("console", lambda m: violations.append(m.text) if "Content Security Policy" in m.text else None)
+        page.on(
+            "console", lambda m: violations.append(m.text) if "Content Security Policy" in m.text else None
+        )
         response = page.goto(url + "/")
         csp = response.headers["content-security-policy"]
         assert "script-src 'self'" in csp and "unsafe-inline" not in csp and "frame-ancestors 'none'" in csp
@@ -167,20 +201,27 @@ def test_page_in_a_real_browser(served, tmp_path, chromium):
         gel = weighted_transmissibility(GEL_GLOVE, "low")
         assert float(page.get_attribute("#T_fw-low", "data-value")) == pytest.approx(gel.T_fw, rel=1e-12)
         # the gel glove's k_5 = 0 lies below its slider: the value and a hint are shown
-        assert float(page.input_value("#value-k_5")) == 0.0 and "below the slider's range" in page.text_content("#hint-k_5")
+        assert float(
+            page.input_value("#value-k_5")
+        ) == 0.0 and "below the slider's range" in page.text_content("#hint-k_5")
         before = page.get_attribute("#curve-finger", "d")
         updates = int(page.get_attribute("body", "data-updates"))
         # move the k_6 slider to its top (1e6 N/m), as a user dragging it would
         page.locator("#slider-k_6").evaluate(
-            "el => { el.value = el.max; el.dispatchEvent(new Event('input', {bubbles: true})); }")
+            "el => { el.value = el.max; el.dispatchEvent(new Event('input', {bubbles: true})); }"
+        )
         page.wait_for_function(WAIT_UPDATED, arg=[updates])
         k6 = float(page.input_value("#value-k_6"))
         assert k6 == pytest.approx(1e6)
         assert page.get_attribute("#curve-finger", "d") != before
         for name in ("low", "medium", "high"):
             w = weighted_transmissibility(GEL_GLOVE.replace(k_6=k6), name)
-            assert float(page.get_attribute(f"#T_fw-{name}", "data-value")) == pytest.approx(w.T_fw, rel=1e-12)
-            assert float(page.get_attribute(f"#T_pw-{name}", "data-value")) == pytest.approx(w.T_pw, rel=1e-12)
+            assert float(page.get_attribute(f"#T_fw-{name}", "data-value")) == pytest.approx(
+                w.T_fw, rel=1e-12
+            )
+            assert float(page.get_attribute(f"#T_pw-{name}", "data-value")) == pytest.approx(
+                w.T_pw, rel=1e-12
+            )
         assert "k_6=1000000" in page.get_attribute("#share-link", "href")
         # an emptied field is an error, not 0: nothing is evaluated and the results are marked stale
         updates = int(page.get_attribute("body", "data-updates"))
@@ -197,7 +238,9 @@ def test_page_in_a_real_browser(served, tmp_path, chromium):
         page.fill("#value-k_4", "-5")
         page.dispatch_event("#value-k_4", "change")
         page.wait_for_function(WAIT_FAILED, arg=[failures])
-        assert "k_4 = -5.0 is outside its physical range" in page.text_content("#error") and page.is_visible("#stale")
+        assert "k_4 = -5.0 is outside its physical range" in page.text_content("#error") and page.is_visible(
+            "#stale"
+        )
         # a broken run says so
         page.select_option("#run", "broken")
         page.wait_for_function("() => document.getElementById('error').textContent.includes('broken')")
@@ -211,7 +254,8 @@ def test_page_in_a_real_browser(served, tmp_path, chromium):
         page.select_option("#range", "low")
         page.wait_for_function("() => !document.getElementById('load-point').disabled")
         page.locator("#point").evaluate(
-            f"el => {{ el.value = {len(front['points']) - 1}; el.dispatchEvent(new Event('input')); }}")
+            f"el => {{ el.value = {len(front['points']) - 1}; el.dispatchEvent(new Event('input')); }}"
+        )
         updates = int(page.get_attribute("body", "data-updates"))
         page.click("#load-point")
         page.wait_for_function(WAIT_UPDATED, arg=[updates])

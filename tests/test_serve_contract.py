@@ -21,10 +21,30 @@ from avglove.serve.app import CONTENT_SECURITY_POLICY, openapi
 def site(tmp_path_factory):
     """A served folder with a finished run and broken ones, on the real server (2 s channel timeout)."""
     root = tmp_path_factory.mktemp("site")
-    assert main(["optimize", "--range", "low", "--pop", "6", "--generations", "2", "--quiet",
-                 "--out", str(root / "run1")]) == 0
-    for name, text in {"empty": "", "ragged": "m_g3,T_pw,T_fw\n0.1,0.5\n", "nan": "m_g3,T_pw,T_fw\n0.1,nan,0.5\n",
-                       "header": "m_g3,T_pw,T_fw\n", "foreign": "a,b\n1,2\n"}.items():
+    assert (
+        main(
+            [
+                "optimize",
+                "--range",
+                "low",
+                "--pop",
+                "6",
+                "--generations",
+                "2",
+                "--quiet",
+                "--out",
+                str(root / "run1"),
+            ]
+        )
+        == 0
+    )
+    for name, text in {
+        "empty": "",
+        "ragged": "m_g3,T_pw,T_fw\n0.1,0.5\n",
+        "nan": "m_g3,T_pw,T_fw\n0.1,nan,0.5\n",
+        "header": "m_g3,T_pw,T_fw\n",
+        "foreign": "a,b\n1,2\n",
+    }.items():
         (root / name / "low").mkdir(parents=True)
         (root / name / "low" / "pareto.csv").write_text(text)
     outside = tmp_path_factory.mktemp("outside")
@@ -52,31 +72,67 @@ def api(url, method, path, body=None, headers=None):
     return status, head, data
 
 
-@pytest.mark.parametrize("method, path, body, status, fragment", [
-    ("POST", "/api/evaluate", b'{"parameters": {"k_6": 1' + b"0" * 400 + b"}}", 400, "is an integer of 401 digits"),
-    ("POST", "/api/evaluate", b"[" * 5000 + b"]" * 5000, 400, "the body must be a JSON object"),
-    ("POST", "/api/evaluate", b'{"parameters": {"k_6": {"a": {"b": {"c": {"d": {"e": {"f": {"g": {}}}}}}}}}}', 400,
-     "nests deeper than 8 levels"),
-    ("POST", "/api/evaluate", b'{"parameters": {"m_0": 1e308}}', 400, "m_0 = 1e+308 is outside its physical range"),
-    ("POST", "/api/evaluate", json.dumps({"parameters": {k: 0 for k in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5",
-                                                                           "c_6", "c_7")}}).encode(), 422,
-     "are not tied to the base"),
-    ("POST", "/api/evaluate", json.dumps({"parameters": {k: 0 for k in ("k_0", "k_w", "k_1", "k_2", "k_3", "c_0",
-                                                                           "c_w", "c_1", "c_2", "c_3")}}).encode(),
-     422, "not tied to ground or the base"),
-    ("POST", "/api/evaluate", b"\xff\xfe", 400, "the body must be a JSON object"),
-    ("GET", "/api/pareto?run=a%00b&range=low", None, 400, "run must be a folder name"),
-    ("GET", "/api/pareto?run=" + "x" * 400 + "&range=low", None, 400, "cannot be read"),
-    ("GET", "/api/pareto?run=empty&range=low", None, 422, "is empty"),
-    ("GET", "/api/pareto?run=ragged&range=low", None, 422, "line 2: 2 cells, the header has 3"),
-    ("GET", "/api/pareto?run=nan&range=low", None, 422, "line 2: a value is not finite"),
-    ("GET", "/api/pareto?run=header&range=low", None, 422, "has no points"),
-    ("GET", "/api/pareto?run=foreign&range=low", None, 422, "is not an avglove front"),
-    ("GET", "/api/pareto?run=escape&range=low", None, 400, "is outside the served folder"),
-    ("DELETE", "/api/config", None, 405, "DELETE is not allowed on '/api/config'"),
-    ("GET", "/api/evaluate", None, 405, "GET is not allowed"),
-    ("GET", "/nothing/here", None, 404, "no such endpoint: '/nothing/here'"),
-])
+@pytest.mark.parametrize(
+    "method, path, body, status, fragment",
+    [
+        (
+            "POST",
+            "/api/evaluate",
+            b'{"parameters": {"k_6": 1' + b"0" * 400 + b"}}",
+            400,
+            "is an integer of 401 digits",
+        ),
+        ("POST", "/api/evaluate", b"[" * 5000 + b"]" * 5000, 400, "the body must be a JSON object"),
+        (
+            "POST",
+            "/api/evaluate",
+            b'{"parameters": {"k_6": {"a": {"b": {"c": {"d": {"e": {"f": {"g": {}}}}}}}}}}',
+            400,
+            "nests deeper than 8 levels",
+        ),
+        (
+            "POST",
+            "/api/evaluate",
+            b'{"parameters": {"m_0": 1e308}}',
+            400,
+            "m_0 = 1e+308 is outside its physical range",
+        ),
+        (
+            "POST",
+            "/api/evaluate",
+            json.dumps(
+                {"parameters": {k: 0 for k in ("k_4", "k_5", "k_6", "k_7", "c_4", "c_5", "c_6", "c_7")}}
+            ).encode(),
+            422,
+            "are not tied to the base",
+        ),
+        (
+            "POST",
+            "/api/evaluate",
+            json.dumps(
+                {
+                    "parameters": {
+                        k: 0 for k in ("k_0", "k_w", "k_1", "k_2", "k_3", "c_0", "c_w", "c_1", "c_2", "c_3")
+                    }
+                }
+            ).encode(),
+            422,
+            "not tied to ground or the base",
+        ),
+        ("POST", "/api/evaluate", b"\xff\xfe", 400, "the body must be a JSON object"),
+        ("GET", "/api/pareto?run=a%00b&range=low", None, 400, "run must be a folder name"),
+        ("GET", "/api/pareto?run=" + "x" * 400 + "&range=low", None, 400, "cannot be read"),
+        ("GET", "/api/pareto?run=empty&range=low", None, 422, "is empty"),
+        ("GET", "/api/pareto?run=ragged&range=low", None, 422, "line 2: 2 cells, the header has 3"),
+        ("GET", "/api/pareto?run=nan&range=low", None, 422, "line 2: a value is not finite"),
+        ("GET", "/api/pareto?run=header&range=low", None, 422, "has no points"),
+        ("GET", "/api/pareto?run=foreign&range=low", None, 422, "is not an avglove front"),
+        ("GET", "/api/pareto?run=escape&range=low", None, 400, "is outside the served folder"),
+        ("DELETE", "/api/config", None, 405, "DELETE is not allowed on '/api/config'"),
+        ("GET", "/api/evaluate", None, 405, "GET is not allowed"),
+        ("GET", "/nothing/here", None, 404, "no such endpoint: '/nothing/here'"),
+    ],
+)
 def test_each_reported_case_is_a_json_4xx(site, method, path, body, status, fragment):
     _, url = site
     got, head, data = api(url, method, path, body, {"Content-Type": "application/json"})
@@ -90,11 +146,24 @@ def test_each_reported_case_is_a_json_4xx(site, method, path, body, status, frag
 def test_runs_outside_the_folder_are_not_listed(site):
     _, url = site
     status, _, data = api(url, "GET", "/api/runs")
-    assert status == 200 and "escape" not in [r["run"] for r in data["runs"]] and "run1" in [r["run"] for r in data["runs"]]
+    assert (
+        status == 200
+        and "escape" not in [r["run"] for r in data["runs"]]
+        and "run1" in [r["run"] for r in data["runs"]]
+    )
 
 
-@pytest.mark.parametrize("host, status", [("evil.example", 421), ("evil.example:8765", 421), ("127.0.0.1.evil", 421),
-                                          ("localhost", 200), ("127.0.0.1:1", 200), ("[::1]:80", 200)])
+@pytest.mark.parametrize(
+    "host, status",
+    [
+        ("evil.example", 421),
+        ("evil.example:8765", 421),
+        ("127.0.0.1.evil", 421),
+        ("localhost", 200),
+        ("127.0.0.1:1", 200),
+        ("[::1]:80", 200),
+    ],
+)
 def test_host_allow_list(site, host, status):
     _, url = site
     got, _, data = api(url, "GET", "/api/config", headers={"Host": host})
@@ -107,7 +176,10 @@ def test_security_headers_on_every_reply(site):
     _, url = site
     for path in ("/", "/designer.js", "/designer.css", "/api/config", "/nothing"):
         _, head, _ = request(url, "GET", path)
-        assert head["Content-Security-Policy"] == CONTENT_SECURITY_POLICY and "'unsafe-inline'" not in CONTENT_SECURITY_POLICY
+        assert (
+            head["Content-Security-Policy"] == CONTENT_SECURITY_POLICY
+            and "'unsafe-inline'" not in CONTENT_SECURITY_POLICY
+        )
         assert head["X-Content-Type-Options"] == "nosniff" and head["X-Frame-Options"] == "DENY"
         assert head["Referrer-Policy"] == "no-referrer"
     status, _, page = request(url, "GET", "/")
@@ -138,8 +210,12 @@ def test_openapi_describes_every_route_and_method(site):
     status, _, served = api(url, "GET", "/api/openapi.json")
     assert status == 200 and served == json.loads(json.dumps(openapi()))
     app = create_app(root)
-    routes = {(rule.rule, method) for rule in app.url_map.iter_rules() if rule.rule.startswith("/api/")
-              for method in rule.methods - {"HEAD", "OPTIONS"}}
+    routes = {
+        (rule.rule, method)
+        for rule in app.url_map.iter_rules()
+        if rule.rule.startswith("/api/")
+        for method in rule.methods - {"HEAD", "OPTIONS"}
+    }
     documented = {(path, method.upper()) for path, item in served["paths"].items() for method in item}
     assert routes == documented
     for path, item in served["paths"].items():
@@ -151,45 +227,115 @@ def test_openapi_describes_every_route_and_method(site):
     # what the description promises of /api/evaluate holds
     evaluate = served["paths"]["/api/evaluate"]["post"]
     code, _, data = api(url, "POST", "/api/evaluate", json.dumps({"parameters": {"k_6": 3e5}}).encode())
-    assert code == 200 and set(evaluate["responses"]["200"]["content"]["application/json"]["schema"]["required"]) <= set(data)
+    assert code == 200 and set(
+        evaluate["responses"]["200"]["content"]["application/json"]["schema"]["required"]
+    ) <= set(data)
     schema = evaluate["requestBody"]["content"]["application/json"]["schema"]
     assert set(schema["properties"]) == {"parameters", "n_frequencies", "f_min_hz", "f_max_hz"}
 
 
 JSONISH = st.recursive(
-    st.none() | st.booleans() | st.integers(-(10**400), 10**400) | st.floats(allow_nan=True) | st.text(max_size=20),
-    lambda children: st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=8), children, max_size=4),
+    st.none()
+    | st.booleans()
+    | st.integers(-(10**400), 10**400)
+    | st.floats(allow_nan=True)
+    | st.text(max_size=20),
+    lambda children: (
+        st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=8), children, max_size=4)
+    ),
     max_leaves=12,
 )
 NAMES = st.sampled_from(["k_6", "c_7", "m_g3", "k_0", "m_0", "c_s", "k6", "", "parameters"])
 BODIES = st.one_of(
-    st.builds(lambda p, n, lo, hi: {"parameters": p, "n_frequencies": n, "f_min_hz": lo, "f_max_hz": hi},
-              st.dictionaries(NAMES, st.one_of(st.floats(allow_nan=True), st.integers(-(10**30), 10**30),
-                                                st.sampled_from([0, -1, 1e308, 1e5, 50.0])), max_size=4),
-              st.one_of(st.integers(-5, 3000), st.just(400), st.floats()), st.sampled_from([1.0, 0.0, -1.0, 1e308]),
-              st.sampled_from([1250.0, 1.0, 2e4, 3e4])),
+    st.builds(
+        lambda p, n, lo, hi: {"parameters": p, "n_frequencies": n, "f_min_hz": lo, "f_max_hz": hi},
+        st.dictionaries(
+            NAMES,
+            st.one_of(
+                st.floats(allow_nan=True),
+                st.integers(-(10**30), 10**30),
+                st.sampled_from([0, -1, 1e308, 1e5, 50.0]),
+            ),
+            max_size=4,
+        ),
+        st.one_of(st.integers(-5, 3000), st.just(400), st.floats()),
+        st.sampled_from([1.0, 0.0, -1.0, 1e308]),
+        st.sampled_from([1250.0, 1.0, 2e4, 3e4]),
+    ),
     JSONISH,
 )
-PATHS = st.sampled_from(["/", "/api/config", "/api/evaluate", "/api/runs", "/api/pareto", "/api/openapi.json",
-                         "/designer.js", "/designer.css", "/api/", "/../etc/passwd", "/api/pareto/x", "/%00",
-                         "/favicon.ico", "/api/evaluate?x=1"])
-QUERIES = st.dictionaries(st.sampled_from(["run", "range", "x"]),
-                          st.one_of(st.sampled_from(["run1", "empty", "ragged", "nan", "escape", "../..", "/etc",
-                                                     "low", "medium", "high", "", "<img src=x>", "a\"b"]),
-                                    st.text(max_size=30)), max_size=3)
+PATHS = st.sampled_from(
+    [
+        "/",
+        "/api/config",
+        "/api/evaluate",
+        "/api/runs",
+        "/api/pareto",
+        "/api/openapi.json",
+        "/designer.js",
+        "/designer.css",
+        "/api/",
+        "/../etc/passwd",
+        "/api/pareto/x",
+        "/%00",
+        "/favicon.ico",
+        "/api/evaluate?x=1",
+    ]
+)
+QUERIES = st.dictionaries(
+    st.sampled_from(["run", "range", "x"]),
+    st.one_of(
+        st.sampled_from(
+            [
+                "run1",
+                "empty",
+                "ragged",
+                "nan",
+                "escape",
+                "../..",
+                "/etc",
+                "low",
+                "medium",
+                "high",
+                "",
+                "<img src=x>",
+                'a"b',
+            ]
+        ),
+        st.text(max_size=30),
+    ),
+    max_size=3,
+)
 
 
-@settings(max_examples=1200, deadline=None, derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
-@given(method=st.sampled_from(["GET", "POST", "PUT", "DELETE", "PATCH", "OPTIONS"]), path=PATHS, query=QUERIES,
-       body=st.one_of(BODIES, st.binary(max_size=64)), host=st.sampled_from(["127.0.0.1", "localhost", "evil.example",
-                                                                           "", "127.0.0.1:9"]),
-       content_type=st.sampled_from(["application/json", "text/plain", ""]))
-def test_every_request_gets_json_and_the_server_keeps_serving(site, method, path, query, body, host, content_type):
+@settings(
+    max_examples=1200,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(
+    method=st.sampled_from(["GET", "POST", "PUT", "DELETE", "PATCH", "OPTIONS"]),
+    path=PATHS,
+    query=QUERIES,
+    body=st.one_of(BODIES, st.binary(max_size=64)),
+    host=st.sampled_from(["127.0.0.1", "localhost", "evil.example", "", "127.0.0.1:9"]),
+    content_type=st.sampled_from(["application/json", "text/plain", ""]),
+)
+def test_every_request_gets_json_and_the_server_keeps_serving(
+    site, method, path, query, body, host, content_type
+):
     from urllib.parse import urlencode
 
     _, url = site
-    raw = body if isinstance(body, bytes) else json.dumps(body, allow_nan=True).encode() if method != "GET" else None
+    raw = (
+        body
+        if isinstance(body, bytes)
+        else json.dumps(body, allow_nan=True).encode()
+        if method != "GET"
+        else None
+    )
     target = path + (("&" if "?" in path else "?") + urlencode(query) if query else "")
     headers = {"Host": host} if host else {}
     if content_type:
@@ -200,7 +346,9 @@ def test_every_request_gets_json_and_the_server_keeps_serving(site, method, path
         return
     if method == "OPTIONS" and status < 300:
         return
-    data = json.loads(reply, parse_constant=lambda name: pytest.fail(f"{name} in a reply to {method} {target}"))
+    data = json.loads(
+        reply, parse_constant=lambda name: pytest.fail(f"{name} in a reply to {method} {target}")
+    )
     if status >= 400:
         assert isinstance(data.get("error"), str) and "\n" not in data["error"]
 
@@ -228,5 +376,8 @@ def test_a_reply_that_would_hold_nan_is_a_422_naming_the_design(monkeypatch):
     monkeypatch.setattr(app_module, "screening_estimate", Broken)
     reply = create_app(".").test_client().post("/api/evaluate", json={"parameters": {"k_6": 3e5}})
     assert reply.status_code == 422 and reply.is_json
-    assert "the design (k_6 = 300000.0) gives a non-finite response at screen.weighted.T_M" in reply.get_json()["error"]
+    assert (
+        "the design (k_6 = 300000.0) gives a non-finite response at screen.weighted.T_M"
+        in reply.get_json()["error"]
+    )
     assert b"NaN" not in reply.data

@@ -32,8 +32,11 @@ def test_one_dof_modes_are_the_closed_form():
 def test_two_dof_undamped_frequencies_are_the_closed_form():
     """ground -k1- m1 -k2- m2: omega^2 roots of m1 m2 w^4 - (m1 k2 + m2 (k1 + k2)) w^2 + k1 k2 = 0."""
     m1, m2, k1, k2 = 1.5, 0.5, 3.0e4, 1.0e4
-    model = Model("2-DOF", [Dof("a", "m1"), Dof("b", "m2")],
-                  [SpringDamper(GROUND, "a", k="k1", c="c"), SpringDamper("a", "b", k="k2", c="c")])
+    model = Model(
+        "2-DOF",
+        [Dof("a", "m1"), Dof("b", "m2")],
+        [SpringDamper(GROUND, "a", k="k1", c="c"), SpringDamper("a", "b", k="k2", c="c")],
+    )
     modes = modal_analysis(model.assemble(dict(m1=m1, m2=m2, k1=k1, k2=k2, c=0.0)))
     a, b, c = m1 * m2, -(m1 * k2 + m2 * (k1 + k2)), k1 * k2
     w2 = np.sort([(-b - np.sqrt(b * b - 4 * a * c)) / (2 * a), (-b + np.sqrt(b * b - 4 * a * c)) / (2 * a)])
@@ -59,7 +62,9 @@ def test_hand_arm_modes_match_the_damped_state_matrix():
 def test_zone_boundaries_against_the_thesis():
     b = zone_boundaries(GEL_GLOVE)
     assert b["finger"].boundary_hz == pytest.approx(322.0, rel=1e-3)
-    assert b["finger"].natural_hz == pytest.approx(np.sqrt(GEL_GLOVE.k_2 / GEL_GLOVE.m_f) / (2 * np.pi), rel=1e-14)
+    assert b["finger"].natural_hz == pytest.approx(
+        np.sqrt(GEL_GLOVE.k_2 / GEL_GLOVE.m_f) / (2 * np.pi), rel=1e-14
+    )
     assert b["palm"].boundary_hz == pytest.approx(43.0, rel=0.025)
     assert b["palm"].relative_peak_hz * np.sqrt(2) == pytest.approx(43.0, rel=0.01)
     assert b["finger"].zone(286.6) == "amplification" and b["finger"].zone(350.0) == "isolation"
@@ -110,7 +115,9 @@ def test_one_dof_is_the_closed_form(site):
     m = sum(GEL_GLOVE[name] for name in masses)
     f = np.geomspace(1, 1250, 300)
     w = 2 * np.pi * f
-    closed = np.abs(GEL_GLOVE[k] + 1j * w * GEL_GLOVE[c]) / np.abs(GEL_GLOVE[k] - w**2 * m + 1j * w * GEL_GLOVE[c])
+    closed = np.abs(GEL_GLOVE[k] + 1j * w * GEL_GLOVE[c]) / np.abs(
+        GEL_GLOVE[k] - w**2 * m + 1j * w * GEL_GLOVE[c]
+    )
     np.testing.assert_allclose(one_dof(site, f), closed, rtol=1e-12)
 
 
@@ -118,7 +125,9 @@ def test_one_dof_choice_reproduces_the_thesis_observation():
     """Sec. 5.1: the palm's 1-DOF model is fair over 400-1250 Hz, the finger's is not."""
     f = np.geomspace(400, 1250, 100)
     T = transmissibility(GEL_GLOVE, f)
-    error = {s: np.sqrt(np.mean(np.log10(one_dof(s, f) / T.site(s).relative) ** 2)) for s in ("palm", "finger")}
+    error = {
+        s: np.sqrt(np.mean(np.log10(one_dof(s, f) / T.site(s).relative) ** 2)) for s in ("palm", "finger")
+    }
     assert error["palm"] < 0.15 < error["finger"]
 
 

@@ -44,7 +44,9 @@ def test_matches_scipy_lsim(model, hold, interp, noise):
     ss = state_space(system)
     t = np.arange(noise.size) / 5000.0
     r = simulate(system, noise, t_s=t, hold=hold)
-    _, y, _ = signal.lsim(signal.StateSpace(ss.A, ss.B[:, None], ss.C, ss.D[:, None]), noise, t, interp=interp)
+    _, y, _ = signal.lsim(
+        signal.StateSpace(ss.A, ss.B[:, None], ss.C, ss.D[:, None]), noise, t, interp=interp
+    )
     scale = np.max(np.abs(y))
     np.testing.assert_allclose(r.x / scale, y / scale, atol=1e-10, err_msg=f"{model.name} {hold}")
 
@@ -74,11 +76,15 @@ def test_harmonic_input_reaches_the_analytical_steady_state(kind, factor):
     f, fs = 40.0, 40000.0
     w = 2 * np.pi * f
     t = np.arange(int(4.0 * fs)) / fs
-    base = {"displacement": np.cos(w * t), "velocity": -w * np.sin(w * t), "acceleration": -w**2 * np.cos(w * t)}
+    base = {
+        "displacement": np.cos(w * t),
+        "velocity": -w * np.sin(w * t),
+        "acceleration": -(w**2) * np.cos(w * t),
+    }
     r = simulate(system, base[kind], t_s=t, kind=kind)
     h = harmonic_response(system, [f])
     x = h.displacement(t)[0].T
-    expected = {"displacement": x, "velocity": h.velocity(t)[0].T, "acceleration": -w**2 * x}[kind]
+    expected = {"displacement": x, "velocity": h.velocity(t)[0].T, "acceleration": -(w**2) * x}[kind]
     tail = t > 3.0
     error = np.max(np.abs(r.x[tail] - expected[tail])) / np.max(np.abs(expected[tail]))
     assert error < 2e-5, f"{kind}: {error:.3g}"  # first-order hold of a cosine: (w dt)^2 / 12 = 3e-6
@@ -102,8 +108,9 @@ def test_one_dof_static_and_resonant_closed_forms():
 
 def test_base_inerter_path_matches_the_harmonic_solution():
     """A link stamping M to the base exercises beta_0 (the feedthrough of the base motion)."""
-    model = Model("inerter", [Dof("x", "m")],
-                  [SpringDamper(BASE, "x", k="k", c="c"), BaseInerter(BASE, "x", "b")])
+    model = Model(
+        "inerter", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k", c="c"), BaseInerter(BASE, "x", "b")]
+    )
     system = model.assemble({"m": 2.0, "k": 5000.0, "c": 10.0, "b": 0.5})
     assert system.m_base[0] == 0.5 and system.M[0, 0] == 2.5
     f, fs = 12.0, 20000.0
@@ -114,25 +121,31 @@ def test_base_inerter_path_matches_the_harmonic_solution():
     assert np.max(np.abs(r.dof("x")[tail] - expected[tail])) / np.max(np.abs(expected)) < 1e-4
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"t_s": [0.0, 0.1, 0.3, 0.4]}, "not uniformly spaced"),
-    ({"t_s": [0.0, 0.1, 0.1, 0.2]}, "not increasing"),
-    ({"t_s": [0.0, 0.2, 0.1, 0.3]}, "not increasing"),
-    ({"t_s": [0.0, np.nan, 0.2, 0.3]}, "NaN or infinite"),
-    ({"t_s": [0.0, 0.1, 0.2]}, "4 samples but time has 3"),
-    ({"fs_hz": -5.0}, "fs_hz = -5.0 is not allowed"),
-    ({}, "give the sample times t_s, or the sample rate fs_hz"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"t_s": [0.0, 0.1, 0.3, 0.4]}, "not uniformly spaced"),
+        ({"t_s": [0.0, 0.1, 0.1, 0.2]}, "not increasing"),
+        ({"t_s": [0.0, 0.2, 0.1, 0.3]}, "not increasing"),
+        ({"t_s": [0.0, np.nan, 0.2, 0.3]}, "NaN or infinite"),
+        ({"t_s": [0.0, 0.1, 0.2]}, "4 samples but time has 3"),
+        ({"fs_hz": -5.0}, "fs_hz = -5.0 is not allowed"),
+        ({}, "give the sample times t_s, or the sample rate fs_hz"),
+    ],
+)
 def test_bad_time(kwargs, message):
     with pytest.raises(AvgloveError, match=message):
         simulate(UNGLOVED.assemble(GEL_GLOVE), [0.0, 1.0, 0.0, 1.0], **kwargs)
 
 
-@pytest.mark.parametrize("u, message", [
-    ([0.0, np.nan, 1.0], "NaN or infinite sample at index 1"),
-    ([0.0, np.inf, 1.0], "NaN or infinite sample at index 1"),
-    ([1.0], "at least 2 samples"),
-])
+@pytest.mark.parametrize(
+    "u, message",
+    [
+        ([0.0, np.nan, 1.0], "NaN or infinite sample at index 1"),
+        ([0.0, np.inf, 1.0], "NaN or infinite sample at index 1"),
+        ([1.0], "at least 2 samples"),
+    ],
+)
 def test_bad_samples(u, message):
     with pytest.raises(AvgloveError, match=message):
         simulate(UNGLOVED.assemble(GEL_GLOVE), u, fs_hz=100.0)

@@ -48,8 +48,20 @@ def test_unweighted_and_relative_definitions():
 def test_a_glove_that_is_not_there_transmits_like_no_glove():
     """Vanishing glove masses and a rigid glove give the ungloved response."""
     rigid = GEL_GLOVE.replace(
-        m_g1=1e-12, m_g2=1e-12, m_g3=1e-12, m_g4=1e-12, m_g5=1e-12, m_g6=1e-12,
-        k_4=0.0, c_4=0.0, k_5=0.0, c_5=0.0, k_6=1e13, k_7=1e13, c_6=0.0, c_7=0.0,
+        m_g1=1e-12,
+        m_g2=1e-12,
+        m_g3=1e-12,
+        m_g4=1e-12,
+        m_g5=1e-12,
+        m_g6=1e-12,
+        k_4=0.0,
+        c_4=0.0,
+        k_5=0.0,
+        c_5=0.0,
+        k_6=1e13,
+        k_7=1e13,
+        c_6=0.0,
+        c_7=0.0,
     )
     r = transmissibility(rigid, np.geomspace(1, 1000, 40))
     np.testing.assert_allclose(r.palm.relative, 1.0, rtol=1e-5)
@@ -87,8 +99,9 @@ def test_custom_band_range_and_result_objects(tmp_path):
     assert list(r.to_dict()) == ["frequency_hz", "palm", "finger"]
     assert list(r.to_dict()["palm"]) == ["ungloved", "gloved", "relative"]
     text = r.to_csv(tmp_path / "t.csv").read_text().splitlines()
-    assert text[0] == ("frequency_hz,palm_ungloved,palm_gloved,palm_relative,"
-                       "finger_ungloved,finger_gloved,finger_relative")
+    assert text[0] == (
+        "frequency_hz,palm_ungloved,palm_gloved,palm_relative,finger_ungloved,finger_gloved,finger_relative"
+    )
     assert float(text[1].split(",")[3]) == r.palm.relative[0]
 
 

@@ -65,14 +65,17 @@ def test_named_ranges_follow_the_band_numbers():
     assert band_numbers((20, 22)).tolist() == [20, 21, 22]
 
 
-@pytest.mark.parametrize("bands, message", [
-    ("mid", "range = 'mid' is not a named range; allowed: low, medium, high"),
-    ((14.5, 20), "two integer band numbers"),
-    ((20, 14), "need 0 <= first <= last <= 43"),
-    ((-1, 5), "need 0 <= first"),
-    ((1, 50), "<= 43"),
-    (7, "give a range name or two integer band numbers"),
-])
+@pytest.mark.parametrize(
+    "bands, message",
+    [
+        ("mid", "range = 'mid' is not a named range; allowed: low, medium, high"),
+        ((14.5, 20), "two integer band numbers"),
+        ((20, 14), "need 0 <= first <= last <= 43"),
+        ((-1, 5), "need 0 <= first"),
+        ((1, 50), "<= 43"),
+        (7, "give a range name or two integer band numbers"),
+    ],
+)
 def test_bad_band_ranges(bands, message):
     with pytest.raises(FrequencyError, match=message.replace("(", r"\(").replace(")", r"\)")):
         band_numbers(bands)

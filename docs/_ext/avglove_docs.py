@@ -15,9 +15,11 @@ def _cli_reference(app: Any) -> None:
     """``reference/cli.md``: every command and option, from :func:`avglove.cli._reference.reference_markdown`."""
     from avglove.cli._reference import reference_markdown
 
-    text = ("# Command-line reference\n\nGenerated from the command's own parsers when the documentation is built "
-            "(`avglove <command> --help` prints the same). What every command does on success, on a mistake and "
-            "when interrupted is in [the command line](../guide/cli.md).\n\n" + reference_markdown() + "\n")
+    text = (
+        "# Command-line reference\n\nGenerated from the command's own parsers when the documentation is built "
+        "(`avglove <command> --help` prints the same). What every command does on success, on a mistake and "
+        "when interrupted is in [the command line](../guide/cli.md).\n\n" + reference_markdown() + "\n"
+    )
     _write_if_changed(Path(app.srcdir) / "reference" / "cli.md", text)
 
 

@@ -62,6 +62,7 @@ def __getattr__(name: str):  # noqa: ANN202 - module attribute hook
         return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
+
 __all__ = [
     "AvgloveError",
     "Measurement",

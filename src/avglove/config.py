@@ -154,8 +154,13 @@ def read_optimize_config(path: str | Path) -> OptimizeConfig:
             raise ConfigError(f"{where}: {key} must be a table")
         out = {}
         for name, pair in table.items():
-            ok = isinstance(pair, list) and len(pair) == 2 and all(
-                isinstance(v, kind if kind is int else (int, float)) and not isinstance(v, bool) for v in pair
+            ok = (
+                isinstance(pair, list)
+                and len(pair) == 2
+                and all(
+                    isinstance(v, kind if kind is int else (int, float)) and not isinstance(v, bool)
+                    for v in pair
+                )
             )
             if not ok:
                 what = "two integers" if kind is int else "two numbers"

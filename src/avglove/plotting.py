@@ -34,8 +34,15 @@ _YLABEL = {
 }
 
 
-def plot_transmissibility(result: Any, kind: str = "relative", ax: Any = None, *, logx: bool = False,
-                          logy: bool = False, label: str | None = None) -> Any:
+def plot_transmissibility(
+    result: Any,
+    kind: str = "relative",
+    ax: Any = None,
+    *,
+    logx: bool = False,
+    logy: bool = False,
+    label: str | None = None,
+) -> Any:
     """Plot palm and finger transmissibility of one kind against frequency.
 
     Parameters
@@ -115,14 +122,29 @@ def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any
     ax.plot(F[:, 0], F[:, 1], ".", ms=3, color="0.45", label=f"avglove front ({len(F)} points)")
     markers = {"set1": "s", "set2": "D", "set3": "^"}
     for name, i in result.sets.items():
-        ax.plot(F[i, 0], F[i, 1], markers[name], color="C0", ms=8, label=f"avglove {name.replace('set', 'Set ')}")
+        ax.plot(
+            F[i, 0], F[i, 1], markers[name], color="C0", ms=8, label=f"avglove {name.replace('set', 'Set ')}"
+        )
     if thesis:
         for name, entry in thesis.items():
             ev, tab = entry["avglove"], entry["tabulated"]
-            ax.plot(ev["T_pw"], ev["T_fw"], markers[name], color="C3", ms=8,
-                    label=f"thesis {name.replace('set', 'Set ')} (evaluated)")
-            ax.plot(tab["T_pw"], tab["T_fw"], markers[name], mfc="none", color="C3", ms=11,
-                    label=f"thesis {name.replace('set', 'Set ')} (tabulated)")
+            ax.plot(
+                ev["T_pw"],
+                ev["T_fw"],
+                markers[name],
+                color="C3",
+                ms=8,
+                label=f"thesis {name.replace('set', 'Set ')} (evaluated)",
+            )
+            ax.plot(
+                tab["T_pw"],
+                tab["T_fw"],
+                markers[name],
+                mfc="none",
+                color="C3",
+                ms=11,
+                label=f"thesis {name.replace('set', 'Set ')} (tabulated)",
+            )
     bands = result.bands
     ax.set_title(f"Pareto front, {result.range_name} range (bands {bands[0]}-{bands[-1]}), cf. Fig. 5.4")
     from .studies.optimization import OBJECTIVE_LABELS, OBJECTIVES
@@ -135,8 +157,9 @@ def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any
     return fig
 
 
-def plot_relative_comparison(curves: dict[str, Any], *, band_hz: tuple[float, float] | None = None,
-                             title: str = "") -> Any:
+def plot_relative_comparison(
+    curves: dict[str, Any], *, band_hz: tuple[float, float] | None = None, title: str = ""
+) -> Any:
     """Plot relative palm and finger transmissibility of several gloves (Figs. 5.5-5.7).
 
     Parameters
@@ -161,8 +184,13 @@ def plot_relative_comparison(curves: dict[str, Any], *, band_hz: tuple[float, fl
         if band_hz is not None:
             panel.axvspan(*band_hz, color="0.9", zorder=0, label="optimization range")
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
-        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)",
-                f"({'a' if site == 'finger' else 'b'}) {site}", 8)
+        _finish(
+            panel,
+            "frequency f (Hz)",
+            f"relative {site} transmissibility T_{site[0]} (-)",
+            f"({'a' if site == 'finger' else 'b'}) {site}",
+            8,
+        )
     if title:
         fig.suptitle(title)
     return fig
@@ -199,10 +227,22 @@ def plot_random_transmissibility(result: Any) -> Any:
     s = result.settings
     for panel, site, letter in zip(axes, ("palm", "finger"), "ab"):
         r = result.site(site)
-        panel.semilogx(result.frequency_hz, r.estimated, color="C1", lw=2.5, alpha=0.6,
-                       label=f"random excitation, H1 ({s.get('duration_s', 0):.0f} s, {s.get('n_averages', 0)} avg.)")
+        panel.semilogx(
+            result.frequency_hz,
+            r.estimated,
+            color="C1",
+            lw=2.5,
+            alpha=0.6,
+            label=f"random excitation, H1 ({s.get('duration_s', 0):.0f} s, {s.get('n_averages', 0)} avg.)",
+        )
         panel.semilogx(result.frequency_hz, r.analytical, color="k", lw=1.0, ls="--", label="analytical")
-        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)", f"({letter}) {site}", 8)
+        _finish(
+            panel,
+            "frequency f (Hz)",
+            f"relative {site} transmissibility T_{site[0]} (-)",
+            f"({letter}) {site}",
+            8,
+        )
     fig.suptitle("Relative transmissibility of the gel glove, random base excitation (cf. Fig. 3.2)")
     return fig
 
@@ -212,13 +252,20 @@ def plot_measured_overlay(comparison: Any) -> Any:
     import matplotlib.pyplot as plt
 
     names = list(comparison.comparisons)
-    fig, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4), constrained_layout=True, squeeze=False)
+    fig, axes = plt.subplots(
+        1, len(names), figsize=(5 * len(names), 4), constrained_layout=True, squeeze=False
+    )
     for panel, name in zip(axes[0], names):
         c = comparison.comparisons[name]
         panel.semilogx(comparison.frequency_hz, c.measured, "o", ms=3, color="C3", label="measured")
         panel.semilogx(comparison.frequency_hz, c.model, color="C0", label="model")
-        _finish(panel, "frequency f (Hz)", f"{name.replace('_', ' ')} transmissibility (-)",
-                f"{name}: r.m.s. error {20 * c.rms_log10_error:.2f} dB", 8)
+        _finish(
+            panel,
+            "frequency f (Hz)",
+            f"{name.replace('_', ' ')} transmissibility (-)",
+            f"{name}: r.m.s. error {20 * c.rms_log10_error:.2f} dB",
+            8,
+        )
     fig.suptitle("Model against measurement (cf. Fig. 3.2)")
     return fig
 
@@ -252,7 +299,10 @@ def tidy_log_axes(ax: Any) -> None:
         mantissa = round(value / 10 ** np.floor(np.log10(value)), 6) if value > 0 else 0
         return f"{value:g}" if mantissa in (2.0, 5.0) else ""
 
-    for axis, scale, limits in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()), (ax.yaxis, ax.get_yscale(), ax.get_ylim())):
+    for axis, scale, limits in (
+        (ax.xaxis, ax.get_xscale(), ax.get_xlim()),
+        (ax.yaxis, ax.get_yscale(), ax.get_ylim()),
+    ):
         if scale == "log":
             axis.set_major_formatter(FuncFormatter(major))
             decades = np.log10(max(limits) / min(limits)) if min(limits) > 0 else np.inf
@@ -274,8 +324,9 @@ def _panels(n: int, ncols: int = 3, size: tuple[float, float] = (4.2, 3.4)) -> t
 
     nrows = -(-n // ncols)
     cols = min(n, ncols)
-    fig, axes = plt.subplots(nrows, cols, figsize=(size[0] * cols, size[1] * nrows),
-                             constrained_layout=True, squeeze=False)
+    fig, axes = plt.subplots(
+        nrows, cols, figsize=(size[0] * cols, size[1] * nrows), constrained_layout=True, squeeze=False
+    )
     flat = list(axes.flat)
     for extra in flat[n:]:
         extra.set_visible(False)
@@ -288,7 +339,9 @@ def plot_time_histories(checks: dict[str, Any], title: str = "") -> Any:
     for panel, (label, (check, dof)) in zip(axes, checks.items()):
         numerical, analytical = check.dof(dof)
         panel.plot(check.t_s, analytical, color="C0", lw=2.5, alpha=0.5, label="analytical (Eq. 3.15/3.16)")
-        panel.plot(check.t_s, numerical, "k--", lw=1.0, label=f"numerical ({check.method}, tol {check.rtol:g})")
+        panel.plot(
+            check.t_s, numerical, "k--", lw=1.0, label=f"numerical ({check.method}, tol {check.rtol:g})"
+        )
         panel.set_xlabel("time t (s)")
         panel.set_ylabel(f"{dof} (m)")
         panel.set_title(f"{label}: max error {check.relative_error(dof):.1e} of amplitude", fontsize=9)
@@ -299,8 +352,16 @@ def plot_time_histories(checks: dict[str, Any], title: str = "") -> Any:
     return fig
 
 
-def plot_sweeps(sweeps: list[Any], site: str | list[str] | tuple[str, ...], kind: str, *, logx: bool = False,
-                logy: bool = False, reference: bool = False, title: str = "") -> Any:
+def plot_sweeps(
+    sweeps: list[Any],
+    site: str | list[str] | tuple[str, ...],
+    kind: str,
+    *,
+    logx: bool = False,
+    logy: bool = False,
+    reference: bool = False,
+    title: str = "",
+) -> Any:
     """One panel per :class:`SweepResult`: ``kind`` transmissibility at ``site`` for each value.
 
     ``site`` is one site for every panel, or one per panel. The swept values are ordered, so their curves
@@ -316,13 +377,24 @@ def plot_sweeps(sweeps: list[Any], site: str | list[str] | tuple[str, ...], kind
         order = np.argsort(np.argsort(result.values))
         colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.85, max(len(result.values), 2)))
         for rank, value, row in zip(order, result.values, curves):
-            panel.plot(result.frequency_hz, row, lw=1.2, color=colours[rank], label=f"{result.label} = {value:.4g} {unit}")
+            panel.plot(
+                result.frequency_hz,
+                row,
+                lw=1.2,
+                color=colours[rank],
+                label=f"{result.label} = {value:.4g} {unit}",
+            )
         if reference:
-            panel.plot(result.frequency_hz, result.site(site).ungloved[0], "k--", lw=1.2, label="without glove")
+            panel.plot(
+                result.frequency_hz, result.site(site).ungloved[0], "k--", lw=1.2, label="without glove"
+            )
         panel.set_xscale("log" if logx else "linear")
         panel.set_yscale("log" if logy else "linear")
-        ylabel = f"{site} transmissibility t (-)" if reference else _YLABEL[kind].replace(
-            "transmissibility", f"{site} transmissibility")
+        ylabel = (
+            f"{site} transmissibility t (-)"
+            if reference
+            else _YLABEL[kind].replace("transmissibility", f"{site} transmissibility")
+        )
         _finish(panel, "frequency f (Hz)", ylabel, f"({letter}) varying {result.label}", 6.5)
     if title:
         fig.suptitle(title)
@@ -341,8 +413,12 @@ def plot_damping(studies: list[Any], title: str = "") -> Any:
                 panel.plot(value, T.min(), "v", color="C3" if key == "f_A" else "C0")
         for crossing in d.crossings:
             panel.axvline(crossing, color="0.5", ls=":", lw=1)
-        _finish(panel, f"damping {d.parameter} (N s/m)", f"relative {d.site} transmissibility T_{d.site[0]} (-)",
-                f"({letter}) varying {d.parameter}")
+        _finish(
+            panel,
+            f"damping {d.parameter} (N s/m)",
+            f"relative {d.site} transmissibility T_{d.site[0]} (-)",
+            f"({letter}) varying {d.parameter}",
+        )
     if title:
         fig.suptitle(title)
     return fig
@@ -357,10 +433,16 @@ def plot_curves(panels: list[dict[str, Any]], title: str = "") -> Any:
 
     fig, axes = _panels(len(panels), ncols=min(3, len(panels)))
     for panel, spec in zip(axes, panels):
-        colours = matplotlib.colormaps[spec["colormap"]](np.linspace(0.05, 0.85, len(spec["lines"]))) \
-            if "colormap" in spec else [None] * len(spec["lines"])
+        colours = (
+            matplotlib.colormaps[spec["colormap"]](np.linspace(0.05, 0.85, len(spec["lines"])))
+            if "colormap" in spec
+            else [None] * len(spec["lines"])
+        )
         for (label, y), colour in zip(spec["lines"].items(), colours):
-            style = {**({"color": colour} if colour is not None else {}), **spec.get("styles", {}).get(label, {})}
+            style = {
+                **({"color": colour} if colour is not None else {}),
+                **spec.get("styles", {}).get(label, {}),
+            }
             panel.plot(spec["x"], y, label=label, **style)
         for label, (x, y) in spec.get("points", {}).items():
             panel.plot(x, y, "o", ms=4, mfc="none", label=label)
@@ -389,7 +471,12 @@ def plot_absorber(curves: dict[str, Any], responses: dict[float, Any] | None = N
         for label, result in curves.items():
             panel.semilogx(result.frequency_hz, result.site(site).relative, label=label)
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
-        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility T_{site[0]} (-)", f"({letter}) {site}")
+        _finish(
+            panel,
+            "frequency f (Hz)",
+            f"relative {site} transmissibility T_{site[0]} (-)",
+            f"({letter}) {site}",
+        )
     if responses:
         panel = axes[2]
         for k, (level, response) in enumerate(responses.items()):
@@ -397,15 +484,23 @@ def plot_absorber(curves: dict[str, Any], responses: dict[float, Any] | None = N
             for j, branch in enumerate(getattr(response, "branches", (response,))):
                 f, a = branch.frequency_hz, branch.amplitude("z_a") / level
                 stable = branch.stable if branch.stable is not None else np.ones(f.size, dtype=bool)
-                panel.plot(f, np.where(stable, a, np.nan), color=colour,
-                           label=f"Z_0 = {level:g} m" if j == 0 else None)
+                panel.plot(
+                    f,
+                    np.where(stable, a, np.nan),
+                    color=colour,
+                    label=f"Z_0 = {level:g} m" if j == 0 else None,
+                )
                 # an unstable run is drawn with its stable neighbours, so that the curve stays joined
                 joined = ~stable | np.r_[False, ~stable[:-1]] | np.r_[~stable[1:], False]
                 panel.plot(f, np.where(joined, a, np.nan), color=colour, ls="--", lw=1.0)
                 if len(branch.folds):
                     panel.plot(f[branch.folds], a[branch.folds], "kx")
-        _finish(panel, "frequency f (Hz)", "absorber amplitude |z_a| / Z_0 (-)",
-                "(c) nonlinear absorber (dashed: unstable; x: folds)")
+        _finish(
+            panel,
+            "frequency f (Hz)",
+            "absorber amplitude |z_a| / Z_0 (-)",
+            "(c) nonlinear absorber (dashed: unstable; x: folds)",
+        )
     fig.suptitle(title or "Vibration absorber on the steering wheel")
     return fig
 
@@ -471,14 +566,23 @@ def plot_sobol_heatmap(results: dict[str, Any], title: str = "") -> Any:
     columns = [(name, output) for name, r in results.items() for output in r.indices]
     names = list(next(iter(results.values())).names)
     ST = np.array([[results[n].indices[o]["ST"][names.index(v)] for n, o in columns] for v in names])
-    fig, ax = plt.subplots(figsize=(1.2 * len(columns) + 2.5, 0.35 * len(names) + 1.8), constrained_layout=True)
+    fig, ax = plt.subplots(
+        figsize=(1.2 * len(columns) + 2.5, 0.35 * len(names) + 1.8), constrained_layout=True
+    )
     image = ax.imshow(np.clip(ST, 0, 1), vmin=0, vmax=1, cmap="viridis", aspect="auto")
     ax.set_xticks(np.arange(len(columns)), [f"{n}\n{o}" for n, o in columns], fontsize=8)
     ax.set_yticks(np.arange(len(names)), names, fontsize=8)
     for i in range(len(names)):
         for j in range(len(columns)):
-            ax.text(j, i, f"{ST[i, j]:.2f}", ha="center", va="center", fontsize=7,
-                    color="white" if ST[i, j] < 0.5 else "black")
+            ax.text(
+                j,
+                i,
+                f"{ST[i, j]:.2f}",
+                ha="center",
+                va="center",
+                fontsize=7,
+                color="white" if ST[i, j] < 0.5 else "black",
+            )
     fig.colorbar(image, ax=ax, label="total Sobol index ST")
     ax.set_title(title or "Total Sobol indices across ranges", fontsize=10)
     return fig
@@ -494,18 +598,34 @@ def plot_fit(fit: Any, title: str = "") -> Any:
     for panel, curve in zip(axes, curves):
         measured = getattr(m, curve)
         std = getattr(m, f"{curve}_std")
-        panel.errorbar(f, measured, yerr=None if std is None else 1.96 * std, fmt="o", ms=3.5, capsize=2,
-                       label="measured" + ("" if std is None else " (95%: 1.96 std)"))
+        panel.errorbar(
+            f,
+            measured,
+            yerr=None if std is None else 1.96 * std,
+            fmt="o",
+            ms=3.5,
+            capsize=2,
+            label="measured" + ("" if std is None else " (95%: 1.96 std)"),
+        )
         panel.semilogx(f, columns[f"{curve}_fitted"], "-", label="fitted")
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
         site = "palm" if curve == "T_p" else "finger"
-        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility {curve} (-)", f"{site}: measured and fitted")
+        _finish(
+            panel,
+            "frequency f (Hz)",
+            f"relative {site} transmissibility {curve} (-)",
+            f"{site}: measured and fitted",
+        )
     panel = axes[len(curves)]
     for curve in curves:
         panel.semilogx(f, 100 * (10 ** columns[f"{curve}_residual_log10"] - 1), "o-", ms=3, label=curve)
     panel.axhline(0.0, color="0.3", lw=0.8)
-    _finish(panel, "frequency f (Hz)", "fitted / measured - 1 (%)",
-            f"residuals (RMS {fit.residual_rms_percent:.2g}%)")
+    _finish(
+        panel,
+        "frequency f (Hz)",
+        "fitted / measured - 1 (%)",
+        f"residuals (RMS {fit.residual_rms_percent:.2g}%)",
+    )
     fig.suptitle(title or "Glove model fitted to the measured transmissibility")
     return fig
 
@@ -520,9 +640,13 @@ def plot_prediction(fit: Any, title: str = "") -> Any:
         panel.fill_between(c["frequency_hz"], lo, hi, alpha=0.3, label="95% band")
         panel.semilogx(c["frequency_hz"], c[site], label="fitted glove")
         if curve in fit.measurement.curves:
-            panel.plot(fit.measurement.frequency_hz, getattr(fit.measurement, curve), "o", ms=3, label="measured")
+            panel.plot(
+                fit.measurement.frequency_hz, getattr(fit.measurement, curve), "o", ms=3, label="measured"
+            )
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
-        _finish(panel, "frequency f (Hz)", f"relative {site} transmissibility {curve} (-)", f"{site}, 1-1250 Hz")
+        _finish(
+            panel, "frequency f (Hz)", f"relative {site} transmissibility {curve} (-)", f"{site}, 1-1250 Hz"
+        )
     panel = axes[2]
     names = list(fit.performance)
     x = np.arange(len(names))
@@ -530,8 +654,14 @@ def plot_prediction(fit: Any, title: str = "") -> Any:
         value = np.array([fit.performance[n][key] for n in names])
         ci = np.array([fit.performance[n][f"{key}_ci95"] for n in names])
         # an interval of parameter sets need not hold the best fit's value: the bars stop at it
-        panel.errorbar(x + (k - 0.5) * 0.2, value, yerr=np.clip([value - ci[:, 0], ci[:, 1] - value], 0, None),
-                       fmt="o", capsize=3, label=key)
+        panel.errorbar(
+            x + (k - 0.5) * 0.2,
+            value,
+            yerr=np.clip([value - ci[:, 0], ci[:, 1] - value], 0, None),
+            fmt="o",
+            capsize=3,
+            label=key,
+        )
     panel.set_xticks(x, names)
     panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
     panel.set_ylabel("relative weighted transmissibility (-)")
@@ -589,10 +719,16 @@ def plot_model(model: Any, title: str = "") -> Any:
     for y in sorted(rows):
         row = rows[y]
         if y > 0:  # order a row by where its neighbours below sit (fewer crossings)
+
             def below(node: str, y: int = y) -> float:
-                xs = [place[o][0] for a, b in ends for here, o in ((a, b), (b, a))
-                      if here == node and o in place and place[o][1] < y]
+                xs = [
+                    place[o][0]
+                    for a, b in ends
+                    for here, o in ((a, b), (b, a))
+                    if here == node and o in place and place[o][1] < y
+                ]
                 return float(np.mean(xs)) if xs else 0.5
+
             row = sorted(row, key=below)
         for i, node in enumerate(row):
             place[node] = ((i + 1) / (len(row) + 1), y)
@@ -614,21 +750,44 @@ def plot_model(model: Any, title: str = "") -> Any:
         style = {"SpringDamper": "-", "Inerter": "--", "CubicSpring": ":"}.get(kind, "-")
         ax.plot([xa + dx, xb + dx], [ya + dy, yb + dy], style, color="0.35", lw=1.4, zorder=1)
         # every coefficient field of the link (k and c, an inertance, a cubic stiffness), its ends left out
-        symbols = ", ".join(" + ".join(getattr(link, f.name)) for f in dataclasses.fields(link)
-                            if f.name not in ("a", "b") and getattr(link, f.name))
+        symbols = ", ".join(
+            " + ".join(getattr(link, f.name))
+            for f in dataclasses.fields(link)
+            if f.name not in ("a", "b") and getattr(link, f.name)
+        )
         t = 0.5 if len(group) == 1 else 0.35 + 0.3 * group.index(model.links.index(link)) / (len(group) - 1)
-        ax.text(xa + dx + t * (xb - xa), ya + dy + t * (yb - ya), symbols, fontsize=7.5, ha="center",
-                va="center", zorder=3, bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.9})
+        ax.text(
+            xa + dx + t * (xb - xa),
+            ya + dy + t * (yb - ya),
+            symbols,
+            fontsize=7.5,
+            ha="center",
+            va="center",
+            zorder=3,
+            bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.9},
+        )
     for node, (x, y) in place.items():
         if node in names:
             text, face = f"{node}\n{masses[node]}", "#dbe8f5"
         else:
             text, face = ("moving base z(t)" if node == BASE else "ground"), "#eeeeee"
-        ax.text(x, y, text, ha="center", va="center", fontsize=8, zorder=4,
-                bbox={"boxstyle": "round,pad=0.35", "fc": face, "ec": "0.3"})
+        ax.text(
+            x,
+            y,
+            text,
+            ha="center",
+            va="center",
+            fontsize=8,
+            zorder=4,
+            bbox={"boxstyle": "round,pad=0.35", "fc": face, "ec": "0.3"},
+        )
     ax.set_xlim(0, 1)
     ax.set_ylim(-0.6, top + 1.6)
     ax.axis("off")
-    ax.set_title(title or f"{model.name} model: {len(names)} DOF, {len(model.links)} links "
-                 "(solid: spring-damper, dashed: inerter, dotted: cubic spring)", fontsize=9)
+    ax.set_title(
+        title
+        or f"{model.name} model: {len(names)} DOF, {len(model.links)} links "
+        "(solid: spring-damper, dashed: inerter, dotted: cubic spring)",
+        fontsize=9,
+    )
     return fig

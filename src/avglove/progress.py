@@ -43,8 +43,17 @@ class Progress:
     'optimize: 2/2 generations'
     """
 
-    def __init__(self, total: int, label: str = "", unit: str = "", *, enabled: bool | None = None,
-                 stream: TextIO | None = None, width: int = 30, interval_s: float = 5.0) -> None:
+    def __init__(
+        self,
+        total: int,
+        label: str = "",
+        unit: str = "",
+        *,
+        enabled: bool | None = None,
+        stream: TextIO | None = None,
+        width: int = 30,
+        interval_s: float = 5.0,
+    ) -> None:
         self.stream = stream if stream is not None else sys.stderr
         isatty = getattr(self.stream, "isatty", None)
         self.terminal = bool(isatty and isatty())
@@ -68,14 +77,20 @@ class Progress:
         if self.terminal:
             filled = int(self.width * min(done, self.total) / self.total)
             bar = "#" * filled + "." * (self.width - filled)
-            self.stream.write(f"\r{self.label} [{bar}] {done}/{self.total} {self.unit}  {elapsed:5.1f} s{extra}")
+            self.stream.write(
+                f"\r{self.label} [{bar}] {done}/{self.total} {self.unit}  {elapsed:5.1f} s{extra}"
+            )
             self._drawn = True
         else:
             now = time.perf_counter()
-            if not (note != self._last_note or done >= self.total or now - self._last_line >= self.interval_s):
+            if not (
+                note != self._last_note or done >= self.total or now - self._last_line >= self.interval_s
+            ):
                 return
             self._last_line, self._last_note = now, note
-            self.stream.write(f"{self.label.strip()}: {done}/{self.total} {self.unit}, {elapsed:.1f} s{extra}\n")
+            self.stream.write(
+                f"{self.label.strip()}: {done}/{self.total} {self.unit}, {elapsed:.1f} s{extra}\n"
+            )
         self.stream.flush()
 
     def close(self) -> None:

@@ -122,8 +122,10 @@ class Report:
         return "\n".join(lines)
 
     def _html(self) -> str:
-        parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(self.title)}</title>",
-                 f"<style>{_CSS}</style></head><body><h1>{html.escape(self.title)}</h1>"]
+        parts = [
+            f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(self.title)}</title>",
+            f"<style>{_CSS}</style></head><body><h1>{html.escape(self.title)}</h1>",
+        ]
         for kind, value in self.blocks:
             if kind == "heading":
                 level, text = value
@@ -134,7 +136,9 @@ class Report:
                 header, rows, caption = value
                 cap = f"<p class='caption'>{_inline_html(caption)}</p>" if caption else ""
                 head = "".join(f"<th>{_inline_html(h)}</th>" for h in header)
-                body = "".join("<tr>" + "".join(f"<td>{_inline_html(c)}</td>" for c in row) + "</tr>" for row in rows)
+                body = "".join(
+                    "<tr>" + "".join(f"<td>{_inline_html(c)}</td>" for c in row) + "</tr>" for row in rows
+                )
                 parts.append(f"{cap}<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
             else:
                 name, caption, has_data = value

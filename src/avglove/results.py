@@ -12,7 +12,18 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["TabularResult", "flat_table", "write_csv", "atomic_write_bytes", "atomic_write_text", "remove_partial_writes", "first_non_finite", "to_pandas", "jsonable", "scalar_or_array"]
+__all__ = [
+    "TabularResult",
+    "flat_table",
+    "write_csv",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "remove_partial_writes",
+    "first_non_finite",
+    "to_pandas",
+    "jsonable",
+    "scalar_or_array",
+]
 
 
 def flat_table(

@@ -72,9 +72,7 @@ def table_set(range_name: str, set_name: str) -> tuple[dict[str, float], dict[st
             f"range_name = {range_name!r} is not a thesis range; allowed: 'low', 'medium', 'high'"
         )
     if set_name not in tables[range_name]:
-        raise AvgloveError(
-            f"set_name = {set_name!r} is not in Table 5.x; allowed: 'set1', 'set2', 'set3'"
-        )
+        raise AvgloveError(f"set_name = {set_name!r} is not in Table 5.x; allowed: 'set1', 'set2', 'set3'")
     columns = tables["columns"]
     row = tables[range_name][set_name]
     values = dict(zip(columns, (float(v) for v in row)))

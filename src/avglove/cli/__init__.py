@@ -54,16 +54,22 @@ COMMANDS: dict[str, Command | tuple[str, str, dict[str, Command]]] = {
     "weighted": weighted.COMMAND,
     "screen": screen.COMMAND,
     "optimize": optimize.COMMAND,
-    "simulate": ("simulation", "time simulation of the models under base excitation",
-                 {"random": simulate.COMMAND}),
+    "simulate": (
+        "simulation",
+        "time simulation of the models under base excitation",
+        {"random": simulate.COMMAND},
+    ),
     "exposure": exposure.COMMAND,
     "compare": compare.COMMAND,
     "absorber": absorber.COMMAND,
     "power": power.COMMAND,
     "sensitivity": sensitivity.COMMAND,
     "fit": fit.COMMAND,
-    "robust": ("mode", "glove design across hand-arm variability (populations of subjects), optionally on Dask",
-               {"evaluate": robust.EVALUATE, "optimize": robust.OPTIMIZE}),
+    "robust": (
+        "mode",
+        "glove design across hand-arm variability (populations of subjects), optionally on Dask",
+        {"evaluate": robust.EVALUATE, "optimize": robust.OPTIMIZE},
+    ),
     "serve": serve.COMMAND,
     "reproduce": reproduce.COMMAND,
 }
@@ -84,8 +90,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Analyse anti-vibration gloves on a base-excited steering wheel "
         "(Dong et al. hand-arm model, 4 DOF without and 6 DOF with a glove).",
     )
-    parser.add_argument("--version", action="version", version=f"avglove {__version__}",
-                        help="print the version and exit")
+    parser.add_argument(
+        "--version", action="version", version=f"avglove {__version__}", help="print the version and exit"
+    )
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name, entry in COMMANDS.items():
         if isinstance(entry, Command):
@@ -164,7 +171,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             data, text = command.run(args)
         where = first_non_finite(data)
         if where is not None:
-            raise AvgloveError(f"{where} is not finite for these inputs: the model is singular or overflows there")
+            raise AvgloveError(
+                f"{where} is not finite for these inputs: the model is singular or overflows there"
+            )
         payload = json.dumps(data, indent=2, allow_nan=False) if args.json else None
     except AvgloveError as error:
         files.remove()
@@ -183,9 +192,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         files.remove()
         if os.environ.get("AVGLOVE_DEBUG"):
             raise
-        print(f"{label}: internal error: {type(error).__name__}: {_one_line(error)[:300]} "
-              "(a bug: please report it with the command line; AVGLOVE_DEBUG=1 shows the traceback)",
-              file=sys.stderr)
+        print(
+            f"{label}: internal error: {type(error).__name__}: {_one_line(error)[:300]} "
+            "(a bug: please report it with the command line; AVGLOVE_DEBUG=1 shows the traceback)",
+            file=sys.stderr,
+        )
         return EXIT_INTERNAL
     try:
         if payload is not None:

@@ -168,34 +168,54 @@ def choice(*values: str) -> Callable[[str], str]:
 def add_parameter_options(parser: argparse.ArgumentParser) -> None:
     """``--set NAME=VALUE ...`` and ``--config FILE``: the parameter set used."""
     parser.add_argument(
-        "--set", dest="assignments", nargs="+", action="extend", default=[], metavar="NAME=VALUE",
+        "--set",
+        dest="assignments",
+        nargs="+",
+        action="extend",
+        default=[],
+        metavar="NAME=VALUE",
         help="change parameters of the gel-glove preset (Table 4.1), SI units (kg, N/m, N s/m), "
-             "e.g. --set m_g3=0.1302 k_4=1000 (default: none)",
+        "e.g. --set m_g3=0.1302 k_4=1000 (default: none)",
     )
     parser.add_argument(
-        "--config", metavar="FILE",
+        "--config",
+        metavar="FILE",
         help="TOML file of NAME = value parameter pairs, applied before --set (default: none)",
     )
 
 
-def add_output_options(parser: argparse.ArgumentParser, *, required: bool, what: str,
-                       resume: bool = False) -> None:
+def add_output_options(
+    parser: argparse.ArgumentParser, *, required: bool, what: str, resume: bool = False
+) -> None:
     """``--out DIR``, ``--overwrite`` and, for resumable commands, ``--resume``."""
-    parser.add_argument("--out", required=required, metavar="DIR",
-                        help=f"output folder for {what}" + ("" if required else " (default: write nothing)"))
-    parser.add_argument("--overwrite", action="store_true",
-                        help="replace the results of a previous run in --out (default: refuse)")
+    parser.add_argument(
+        "--out",
+        required=required,
+        metavar="DIR",
+        help=f"output folder for {what}" + ("" if required else " (default: write nothing)"),
+    )
+    parser.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace the results of a previous run in --out (default: refuse)",
+    )
     if resume:
-        parser.add_argument("--resume", action="store_true",
-                            help="continue an interrupted run in --out from its checkpoints and skip "
-                                 "completed parts (default: off)")
+        parser.add_argument(
+            "--resume",
+            action="store_true",
+            help="continue an interrupted run in --out from its checkpoints and skip "
+            "completed parts (default: off)",
+        )
 
 
 def add_report_options(parser: argparse.ArgumentParser) -> None:
     """``--json`` and ``--quiet``."""
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table (default: off)")
-    parser.add_argument("--quiet", action="store_true",
-                        help="no progress on stderr and no table (JSON is still printed with --json)")
+    parser.add_argument(
+        "--quiet",
+        action="store_true",
+        help="no progress on stderr and no table (JSON is still printed with --json)",
+    )
 
 
 def parameters(args: argparse.Namespace, base: Any = None) -> Any:
@@ -217,12 +237,15 @@ def output_folder(args: argparse.Namespace) -> Path | None:
 
     target = check_output_dir(args.out)
     if target.is_dir() and not args.overwrite and not getattr(args, "resume", False):
-        found = sorted(str(p.relative_to(target)) for pattern in args._command.finished
-                       for p in target.glob(pattern))
+        found = sorted(
+            str(p.relative_to(target)) for pattern in args._command.finished for p in target.glob(pattern)
+        )
         if found:
             hint = "--resume to continue it, " if hasattr(args, "resume") else ""
-            raise AvgloveError(f"--out {args.out!r} already holds a previous run ({found[0]}): "
-                               f"give {hint}--overwrite to replace it, or another folder")
+            raise AvgloveError(
+                f"--out {args.out!r} already holds a previous run ({found[0]}): "
+                f"give {hint}--overwrite to replace it, or another folder"
+            )
     return target
 
 

@@ -40,7 +40,11 @@ def _leaf(lines: list[str], title: str, parser: argparse.ArgumentParser) -> None
     for action in parser._actions:
         if not action.option_strings or action.option_strings[0] == "-h":
             continue
-        required = " (required)" if getattr(action, "required", False) and "required" not in (action.help or "") else ""
+        required = (
+            " (required)"
+            if getattr(action, "required", False) and "required" not in (action.help or "")
+            else ""
+        )
         lines.append(f"- {_option(action)}: {action.help}{required}")
     lines.append("")
 

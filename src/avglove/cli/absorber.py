@@ -26,10 +26,23 @@ from ._common import (
 
 VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
 FINISHED = ("absorber_transmissibility.csv", "absorber_joint_front_*.csv")
-DEFAULTS = {"mass_ratio": 0.05, "tuning_hz": 10.0, "damping_ratio": 0.05, "inertance_ratio": 0.05,
-            "k_nl": 1e8, "levels": (0.002, 0.005, 0.01), "f_range": (4.0, 40.0), "at": "handle",
-            "range_name": "all", "max_mass_ratio": 0.1, "pop": 60, "generations": 100, "seed": 1,
-            "handle_accel": EU_ACTION_VALUE_M_S2, "min_damping_ratio": MIN_DAMPING_RATIO}
+DEFAULTS = {
+    "mass_ratio": 0.05,
+    "tuning_hz": 10.0,
+    "damping_ratio": 0.05,
+    "inertance_ratio": 0.05,
+    "k_nl": 1e8,
+    "levels": (0.002, 0.005, 0.01),
+    "f_range": (4.0, 40.0),
+    "at": "handle",
+    "range_name": "all",
+    "max_mass_ratio": 0.1,
+    "pop": 60,
+    "generations": 100,
+    "seed": 1,
+    "handle_accel": EU_ACTION_VALUE_M_S2,
+    "min_damping_ratio": MIN_DAMPING_RATIO,
+}
 MAX_K_NL = 1e12
 """The largest cubic stiffness accepted (N/m^3)."""
 MIN_LEVEL_M = 1e-6
@@ -41,8 +54,19 @@ MAX_BALANCE_HZ = 1250.0
 MAX_HANDLE_ACCEL = 1000.0
 """The largest W_h-weighted handle acceleration accepted for the stroke (m/s^2)."""
 
-_EVALUATE_ONLY = ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio", "k_nl", "levels", "f_range", "at",
-                  "harmonics", "handle_accel", "handle_spectrum")
+_EVALUATE_ONLY = (
+    "mass_ratio",
+    "tuning_hz",
+    "damping_ratio",
+    "inertance_ratio",
+    "k_nl",
+    "levels",
+    "f_range",
+    "at",
+    "harmonics",
+    "handle_accel",
+    "handle_spectrum",
+)
 _NONLINEAR_ONLY = ("k_nl", "levels", "f_range", "harmonics")
 
 _OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "seed")
@@ -62,61 +86,135 @@ def _harmonics(text: str) -> int:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     d = DEFAULTS
-    mass, tuning, zeta, inertance = (ABSORBER_LIMITS[k] for k in ("mass_ratio", "f_a_hz", "zeta_a", "inertance_ratio"))
-    parser.add_argument("--variant", type=choice(*VARIANTS), default="tva", metavar="VARIANT",
-                        help="tva (mass-spring-damper), tva-inerter, nltva or nltva-inerter (with a cubic "
-                             "spring); with --optimize tva or tva-inerter (default: tva)")
-    parser.add_argument("--at", type=choice("handle", "base"), metavar="PLACE",
-                        help=f"attach to the handle or the base (default: {d['at']})")
-    parser.add_argument("--mass-ratio", type=real(*mass), metavar="MU",
-                        help=f"absorber mass / handle mass m_a/m_H, {mass[0]:g} to {mass[1]:g} "
-                             f"(default: {d['mass_ratio']:g})")
-    parser.add_argument("--tuning-hz", type=real(*tuning, unit="Hz"), metavar="HZ",
-                        help=f"absorber tuning frequency in Hz, {tuning[0]:.3g} to {tuning[1]:.4g} "
-                             f"(default: {d['tuning_hz']:g})")
-    parser.add_argument("--damping-ratio", type=real(*zeta), metavar="ZETA",
-                        help=f"absorber damping ratio, {zeta[0]:g} to {zeta[1]:g} (default: {d['damping_ratio']:g})")
-    parser.add_argument("--inertance-ratio", type=real(*inertance), metavar="R",
-                        help=f"inertance / handle mass b_a/m_H of the inerter variants, {inertance[0]:g} to "
-                             f"{inertance[1]:g} (default: {d['inertance_ratio']:g})")
-    parser.add_argument("--k-nl", type=real(0, MAX_K_NL, unit="N/m^3"), metavar="K",
-                        help=f"cubic stiffness in N/m^3 of the nonlinear variants, 0 to {MAX_K_NL:g} "
-                             f"(default: {d['k_nl']:g})")
-    parser.add_argument("--levels", type=real(MIN_LEVEL_M, MAX_LEVEL_M, unit="m"), nargs="+", metavar="Z0",
-                        help=f"base displacement amplitudes in m for the harmonic balance of the nonlinear "
-                             f"variants, {MIN_LEVEL_M:g} to {MAX_LEVEL_M:g} (default: 0.002 0.005 0.01)")
-    parser.add_argument("--f-range", type=real(0, MAX_BALANCE_HZ, unit="Hz", low_open=True), nargs=2,
-                        metavar=("LO", "HI"),
-                        help=f"frequency range in Hz of the harmonic balance of the nonlinear variants, "
-                             f"LO < HI <= {MAX_BALANCE_HZ:g} (default: 4 40)")
-    parser.add_argument("--harmonics", type=_harmonics, metavar="H",
-                        help=f"highest harmonic of the balance of the nonlinear variants, odd, 1 to {MAX_HARMONIC} "
-                             "(default: chosen per level, H = 1, 3, .. until every peak amplitude changes by less "
-                             "than 1e-3 of its largest from H - 2 to H)")
-    parser.add_argument("--handle-accel", type=real(0, MAX_HANDLE_ACCEL, unit="m/s^2", low_open=True), metavar="A",
-                        help=f"W_h-weighted r.m.s. handle acceleration in m/s^2 at which each band alone gives the "
-                             f"absorber's stroke, above 0 and up to {MAX_HANDLE_ACCEL:g} (default: "
-                             f"{EU_ACTION_VALUE_M_S2:g}, the EU exposure action value)")
-    parser.add_argument("--handle-spectrum", metavar="CSV",
-                        help="a measured one-third-octave spectrum of the handle for the stroke instead, columns "
-                             "frequency_hz, acceleration_rms_m_s2 (band r.m.s.), a row for every band 6-31")
-    parser.add_argument("--min-damping-ratio", type=real(*zeta, high_open=True), metavar="ZETA",
-                        help=f"the least damping ratio the absorber's damper can reach (an elastomer or a fluid "
-                             f"damper): the optimizer's lower bound, and the check of --damping-ratio, "
-                             f"{zeta[0]:g} to below {zeta[1]:g} (default: {MIN_DAMPING_RATIO:g})")
-    parser.add_argument("--optimize", action="store_true",
-                        help="optimize the absorber alone and with the glove, NSGA-II (default: evaluate one)")
-    parser.add_argument("--range", dest="range_name", type=choice("low", "medium", "high", "all"), metavar="RANGE",
-                        help="with --optimize: low, medium, high or all (default: all)")
-    parser.add_argument("--max-mass-ratio", type=real(mass[0], mass[1], low_open=True), metavar="MU",
-                        help=f"with --optimize: bound on m_a/m_H, above {mass[0]:g} and up to {mass[1]:g} "
-                             f"(default: {d['max_mass_ratio']:g})")
-    parser.add_argument("--pop", type=integer(*LIMITS["pop_size"]),
-                        help=f"with --optimize: population size (default: {d['pop']})")
-    parser.add_argument("--generations", type=integer(*LIMITS["n_generations"]),
-                        help=f"with --optimize: generations (default: {d['generations']})")
-    parser.add_argument("--seed", type=integer(*LIMITS["seed"]),
-                        help=f"with --optimize: random seed (default: {d['seed']})")
+    mass, tuning, zeta, inertance = (
+        ABSORBER_LIMITS[k] for k in ("mass_ratio", "f_a_hz", "zeta_a", "inertance_ratio")
+    )
+    parser.add_argument(
+        "--variant",
+        type=choice(*VARIANTS),
+        default="tva",
+        metavar="VARIANT",
+        help="tva (mass-spring-damper), tva-inerter, nltva or nltva-inerter (with a cubic "
+        "spring); with --optimize tva or tva-inerter (default: tva)",
+    )
+    parser.add_argument(
+        "--at",
+        type=choice("handle", "base"),
+        metavar="PLACE",
+        help=f"attach to the handle or the base (default: {d['at']})",
+    )
+    parser.add_argument(
+        "--mass-ratio",
+        type=real(*mass),
+        metavar="MU",
+        help=f"absorber mass / handle mass m_a/m_H, {mass[0]:g} to {mass[1]:g} "
+        f"(default: {d['mass_ratio']:g})",
+    )
+    parser.add_argument(
+        "--tuning-hz",
+        type=real(*tuning, unit="Hz"),
+        metavar="HZ",
+        help=f"absorber tuning frequency in Hz, {tuning[0]:.3g} to {tuning[1]:.4g} "
+        f"(default: {d['tuning_hz']:g})",
+    )
+    parser.add_argument(
+        "--damping-ratio",
+        type=real(*zeta),
+        metavar="ZETA",
+        help=f"absorber damping ratio, {zeta[0]:g} to {zeta[1]:g} (default: {d['damping_ratio']:g})",
+    )
+    parser.add_argument(
+        "--inertance-ratio",
+        type=real(*inertance),
+        metavar="R",
+        help=f"inertance / handle mass b_a/m_H of the inerter variants, {inertance[0]:g} to "
+        f"{inertance[1]:g} (default: {d['inertance_ratio']:g})",
+    )
+    parser.add_argument(
+        "--k-nl",
+        type=real(0, MAX_K_NL, unit="N/m^3"),
+        metavar="K",
+        help=f"cubic stiffness in N/m^3 of the nonlinear variants, 0 to {MAX_K_NL:g} "
+        f"(default: {d['k_nl']:g})",
+    )
+    parser.add_argument(
+        "--levels",
+        type=real(MIN_LEVEL_M, MAX_LEVEL_M, unit="m"),
+        nargs="+",
+        metavar="Z0",
+        help=f"base displacement amplitudes in m for the harmonic balance of the nonlinear "
+        f"variants, {MIN_LEVEL_M:g} to {MAX_LEVEL_M:g} (default: 0.002 0.005 0.01)",
+    )
+    parser.add_argument(
+        "--f-range",
+        type=real(0, MAX_BALANCE_HZ, unit="Hz", low_open=True),
+        nargs=2,
+        metavar=("LO", "HI"),
+        help=f"frequency range in Hz of the harmonic balance of the nonlinear variants, "
+        f"LO < HI <= {MAX_BALANCE_HZ:g} (default: 4 40)",
+    )
+    parser.add_argument(
+        "--harmonics",
+        type=_harmonics,
+        metavar="H",
+        help=f"highest harmonic of the balance of the nonlinear variants, odd, 1 to {MAX_HARMONIC} "
+        "(default: chosen per level, H = 1, 3, .. until every peak amplitude changes by less "
+        "than 1e-3 of its largest from H - 2 to H)",
+    )
+    parser.add_argument(
+        "--handle-accel",
+        type=real(0, MAX_HANDLE_ACCEL, unit="m/s^2", low_open=True),
+        metavar="A",
+        help=f"W_h-weighted r.m.s. handle acceleration in m/s^2 at which each band alone gives the "
+        f"absorber's stroke, above 0 and up to {MAX_HANDLE_ACCEL:g} (default: "
+        f"{EU_ACTION_VALUE_M_S2:g}, the EU exposure action value)",
+    )
+    parser.add_argument(
+        "--handle-spectrum",
+        metavar="CSV",
+        help="a measured one-third-octave spectrum of the handle for the stroke instead, columns "
+        "frequency_hz, acceleration_rms_m_s2 (band r.m.s.), a row for every band 6-31",
+    )
+    parser.add_argument(
+        "--min-damping-ratio",
+        type=real(*zeta, high_open=True),
+        metavar="ZETA",
+        help=f"the least damping ratio the absorber's damper can reach (an elastomer or a fluid "
+        f"damper): the optimizer's lower bound, and the check of --damping-ratio, "
+        f"{zeta[0]:g} to below {zeta[1]:g} (default: {MIN_DAMPING_RATIO:g})",
+    )
+    parser.add_argument(
+        "--optimize",
+        action="store_true",
+        help="optimize the absorber alone and with the glove, NSGA-II (default: evaluate one)",
+    )
+    parser.add_argument(
+        "--range",
+        dest="range_name",
+        type=choice("low", "medium", "high", "all"),
+        metavar="RANGE",
+        help="with --optimize: low, medium, high or all (default: all)",
+    )
+    parser.add_argument(
+        "--max-mass-ratio",
+        type=real(mass[0], mass[1], low_open=True),
+        metavar="MU",
+        help=f"with --optimize: bound on m_a/m_H, above {mass[0]:g} and up to {mass[1]:g} "
+        f"(default: {d['max_mass_ratio']:g})",
+    )
+    parser.add_argument(
+        "--pop",
+        type=integer(*LIMITS["pop_size"]),
+        help=f"with --optimize: population size (default: {d['pop']})",
+    )
+    parser.add_argument(
+        "--generations",
+        type=integer(*LIMITS["n_generations"]),
+        help=f"with --optimize: generations (default: {d['generations']})",
+    )
+    parser.add_argument(
+        "--seed", type=integer(*LIMITS["seed"]), help=f"with --optimize: random seed (default: {d['seed']})"
+    )
     add_output_options(parser, required=False, what="the CSV data and figures")
     add_parameter_options(parser)
     add_report_options(parser)
@@ -130,16 +228,21 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if args.optimize:
         refuse_with(args, _EVALUATE_ONLY, "with --optimize (the design is optimized, attached to the handle)")
         if args.variant.startswith("nl"):
-            raise AvgloveError(f"--variant {args.variant} does not apply with --optimize: "
-                               "the optimized absorber is linear (tva or tva-inerter)")
+            raise AvgloveError(
+                f"--variant {args.variant} does not apply with --optimize: "
+                "the optimized absorber is linear (tva or tva-inerter)"
+            )
         out = output_folder(args)
         return _optimize(args, out)
     refuse_with(args, _OPTIMIZE_ONLY, "without --optimize")
     if "inerter" not in args.variant:
         refuse_with(args, ("inertance_ratio",), f"to --variant {args.variant} (it has no inerter)")
     if not args.variant.startswith("nl"):
-        refuse_with(args, _NONLINEAR_ONLY,
-                    f"to --variant {args.variant} (it is linear: no cubic spring, no harmonic balance)")
+        refuse_with(
+            args,
+            _NONLINEAR_ONLY,
+            f"to --variant {args.variant} (it is linear: no cubic spring, no harmonic balance)",
+        )
     if args.handle_spectrum is not None:
         refuse_with(args, ("handle_accel",), "with --handle-spectrum (the spectrum states the acceleration)")
     lo, hi = _value(args, "f_range")
@@ -152,12 +255,23 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 def _damping_check(zeta: float, lower: float) -> dict[str, Any]:
     upper = ABSORBER_LIMITS["zeta_a"][1]
-    return {"value": zeta, "lower_bound": lower, "upper_bound": upper, "within": bool(lower <= zeta <= upper),
-            "lower_bound_is": "the least an elastomer (loss factor 2 zeta) or a fluid damper reaches"}
+    return {
+        "value": zeta,
+        "lower_bound": lower,
+        "upper_bound": upper,
+        "within": bool(lower <= zeta <= upper),
+        "lower_bound_is": "the least an elastomer (loss factor 2 zeta) or a fluid damper reaches",
+    }
 
 
-def _designer(args: argparse.Namespace, data: dict[str, Any], values: dict[str, Any], model: Any,
-              absorber: Any, attach: str) -> str:
+def _designer(
+    args: argparse.Namespace,
+    data: dict[str, Any],
+    values: dict[str, Any],
+    model: Any,
+    absorber: Any,
+    attach: str,
+) -> str:
     """The stroke per range, the static deflection and the damping-ratio check: into ``data``, and as text."""
     from ..metrics.weighting import RANGES
     from ..studies.absorber import absorber_stroke, static_deflection
@@ -170,26 +284,41 @@ def _designer(args: argparse.Namespace, data: dict[str, Any], values: dict[str, 
     strokes = {}
     for name in RANGES:
         try:
-            strokes[name] = absorber_stroke(values, model, name, spectrum=spectrum, attach=attach,
-                                            handle_acceleration_m_s2=_value(args, "handle_accel"))
+            strokes[name] = absorber_stroke(
+                values,
+                model,
+                name,
+                spectrum=spectrum,
+                attach=attach,
+                handle_acceleration_m_s2=_value(args, "handle_accel"),
+            )
         except AvgloveError as error:
             if spectrum is None:
                 raise
             raise AvgloveError(f"--handle-spectrum {args.handle_spectrum!r}: {error}") from None
-    data["stroke"] = {"model": "linear" if not args.variant.startswith("nl")
-                      else "linearised (k_nl = 0); the balanced stroke per level is in level_dependent",
-                      "ranges": {n: s.to_dict() for n, s in strokes.items()}}
+    data["stroke"] = {
+        "model": "linear"
+        if not args.variant.startswith("nl")
+        else "linearised (k_nl = 0); the balanced stroke per level is in level_dependent",
+        "ranges": {n: s.to_dict() for n, s in strokes.items()},
+    }
     data["static_deflection_m"] = static_deflection(absorber.m_a, absorber.k_a, absorber.k_nl)
     data["damping_ratio"] = _damping_check(_value(args, "damping_ratio"), _value(args, "min_damping_ratio"))
     first = next(iter(strokes.values()))
-    lines = [f"stroke ({first.basis}): largest amplitude " + ", ".join(
-        f"{n} {s.to_dict()['max_stroke_amplitude_m'] * 1e3:.3g} mm at {s.to_dict()['max_at_hz']:.4g} Hz"
-        for n, s in strokes.items()),
-        f"static deflection under the absorber's weight: {data['static_deflection_m'] * 1e3:.3g} mm"]
+    lines = [
+        f"stroke ({first.basis}): largest amplitude "
+        + ", ".join(
+            f"{n} {s.to_dict()['max_stroke_amplitude_m'] * 1e3:.3g} mm at {s.to_dict()['max_at_hz']:.4g} Hz"
+            for n, s in strokes.items()
+        ),
+        f"static deflection under the absorber's weight: {data['static_deflection_m'] * 1e3:.3g} mm",
+    ]
     check = data["damping_ratio"]
     if not check["within"]:
-        lines.append(f"damping ratio {check['value']:g} is below {check['lower_bound']:g}, the least an elastomer "
-                     "or a fluid damper reaches (--min-damping-ratio)")
+        lines.append(
+            f"damping ratio {check['value']:g} is below {check['lower_bound']:g}, the least an elastomer "
+            "or a fluid damper reaches (--min-damping-ratio)"
+        )
     return "\n" + "\n".join(lines)
 
 
@@ -201,42 +330,61 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
 
     if args.assignments or args.config:
         option = "--set" if args.assignments else "--config"
-        raise AvgloveError(f"{option} does not apply with --optimize: it designs for the gel glove of Table 4.1")
-    settings = OptimizationSettings(pop_size=_value(args, "pop"), n_generations=_value(args, "generations"),
-                                    seed=_value(args, "seed"))
+        raise AvgloveError(
+            f"{option} does not apply with --optimize: it designs for the gel glove of Table 4.1"
+        )
+    settings = OptimizationSettings(
+        pop_size=_value(args, "pop"), n_generations=_value(args, "generations"), seed=_value(args, "seed")
+    )
     range_name = _value(args, "range_name")
     names = list(RANGES) if range_name == "all" else [range_name]
     data: dict[str, Any] = {}
     rows = []
     for name in names:
-        benefit = absorber_benefit(name, settings, inerter="inerter" in args.variant,
-                                   max_mass_ratio=_value(args, "max_mass_ratio"),
-                                   min_damping_ratio=_value(args, "min_damping_ratio"))
+        benefit = absorber_benefit(
+            name,
+            settings,
+            inerter="inerter" in args.variant,
+            max_mass_ratio=_value(args, "max_mass_ratio"),
+            min_damping_ratio=_value(args, "min_damping_ratio"),
+        )
         keys = ("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw", "hypervolume")
         routes = [dict(zip(keys, r)) for r in benefit.rows()]
-        data[name] = {"routes": routes[:3], "gain_beyond_optimized_glove": benefit.gain,
-                      "rigid_mass_baseline": {**routes[3], "mass_kg": benefit.rigid_mass_kg,
-                                              "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass},
-                      "joint_set2_absorber": _set2_absorber(benefit, _value(args, "min_damping_ratio"))}
+        data[name] = {
+            "routes": routes[:3],
+            "gain_beyond_optimized_glove": benefit.gain,
+            "rigid_mass_baseline": {
+                **routes[3],
+                "mass_kg": benefit.rigid_mass_kg,
+                "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass,
+            },
+            "joint_set2_absorber": _set2_absorber(benefit, _value(args, "min_damping_ratio")),
+        }
         rows += [[name, *r] for r in benefit.rows()]
         if out is not None:
             write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
     header = ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"]
-    gains = "\n".join(f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
-                      f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
-                      f"optimized glove, {d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_pw']:.1%} and "
-                      f"{d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_fw']:.1%} beyond the glove "
-                      f"optimized with its mass ({d['rigid_mass_baseline']['mass_kg']:.4g} kg) rigid on the handle"
-                      for n, d in data.items())
+    gains = "\n".join(
+        f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
+        f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
+        f"optimized glove, {d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_pw']:.1%} and "
+        f"{d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_fw']:.1%} beyond the glove "
+        f"optimized with its mass ({d['rigid_mass_baseline']['mass_kg']:.4g} kg) rigid on the handle"
+        for n, d in data.items()
+    )
     return data, table(header, rows) + "\n" + gains
 
 
 def _set2_absorber(benefit: Any, min_damping_ratio: float) -> dict[str, Any]:
     """The joint front's Set 2 absorber: its parameters, stroke at the action value, static deflection, damping."""
     design = benefit.joint_set2_design()
-    return {**design["values"], "f_a_hz": design["absorber"].f_a_hz, "stroke": design["stroke"].to_dict(),
-            "static_deflection_m": design["static_deflection_m"],
-            "damping_ratio": _damping_check(design["absorber"].zeta, min_damping_ratio)}
+    return {
+        **design["values"],
+        "f_a_hz": design["absorber"].f_a_hz,
+        "stroke": design["stroke"].to_dict(),
+        "static_deflection_m": design["static_deflection_m"],
+        "damping_ratio": _damping_check(design["absorber"].zeta, min_damping_ratio),
+    }
 
 
 def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:
@@ -252,15 +400,26 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
     nonlinear = args.variant.startswith("nl")
     inerter = _value(args, "inertance_ratio") if "inerter" in args.variant else 0.0
     k_nl = _value(args, "k_nl") if nonlinear else 0.0
-    absorber = AbsorberParameters.tuned(params.m_H, _value(args, "mass_ratio"), _value(args, "tuning_hz"),
-                                        _value(args, "damping_ratio"), b_a=inerter * params.m_H, k_nl=k_nl)
+    absorber = AbsorberParameters.tuned(
+        params.m_H,
+        _value(args, "mass_ratio"),
+        _value(args, "tuning_hz"),
+        _value(args, "damping_ratio"),
+        b_a=inerter * params.m_H,
+        k_nl=k_nl,
+    )
     values = {**params.as_dict(), **absorber.as_dict()}
     at = _value(args, "at")
     attach = "z_H" if at == "handle" else BASE
     model = with_absorber(GLOVED, args.variant, attach=attach)
     linear_model = with_absorber(GLOVED, args.variant.removeprefix("nl"), attach=attach)
-    data: dict[str, Any] = {"absorber": absorber.as_dict(), "variant": args.variant, "at": at,
-                            "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear", "ranges": {}}
+    data: dict[str, Any] = {
+        "absorber": absorber.as_dict(),
+        "variant": args.variant,
+        "at": at,
+        "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear",
+        "ranges": {},
+    }
     from ..core.absorber import RIGID_MASS, with_rigid_mass
 
     rigid_values = {**params.as_dict(), RIGID_MASS: absorber.m_a}
@@ -270,16 +429,37 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
     for name in RANGES:
         without = weighted_transmissibility(params, name)
         with_ = weighted_transmissibility(values, name, model=linear_model)
-        data["ranges"][name] = {"without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
-                                "with": {"T_pw": with_.T_pw, "T_fw": with_.T_fw}}
-        rigid = without if rigid_model is None else weighted_transmissibility(rigid_values, name, model=rigid_model)
-        data["rigid_mass_baseline"]["ranges"][name] = {"without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
-                                                       "with": {"T_pw": rigid.T_pw, "T_fw": rigid.T_fw}}
+        data["ranges"][name] = {
+            "without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
+            "with": {"T_pw": with_.T_pw, "T_fw": with_.T_fw},
+        }
+        rigid = (
+            without
+            if rigid_model is None
+            else weighted_transmissibility(rigid_values, name, model=rigid_model)
+        )
+        data["rigid_mass_baseline"]["ranges"][name] = {
+            "without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
+            "with": {"T_pw": rigid.T_pw, "T_fw": rigid.T_fw},
+        }
         rows.append([name, without.T_pw, rigid.T_pw, with_.T_pw, without.T_fw, rigid.T_fw, with_.T_fw])
-    text = table(["range", "T_pw glove", "T_pw + rigid mass", "T_pw + absorber", "T_fw glove", "T_fw + rigid mass",
-                  "T_fw + absorber"], rows)
-    text += (f"\nrigid mass: the absorber's {absorber.m_a:.4g} kg bolted onto the handle" if rigid_model is not None
-             else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)")
+    text = table(
+        [
+            "range",
+            "T_pw glove",
+            "T_pw + rigid mass",
+            "T_pw + absorber",
+            "T_fw glove",
+            "T_fw + rigid mass",
+            "T_fw + absorber",
+        ],
+        rows,
+    )
+    text += (
+        f"\nrigid mass: the absorber's {absorber.m_a:.4g} kg bolted onto the handle"
+        if rigid_model is not None
+        else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)"
+    )
     text += _designer(args, data, values, linear_model, absorber, attach)
     responses = None
     if nonlinear:
@@ -293,20 +473,25 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
         data["nonlinear"] = {}
         for z, r in responses.items():
             first = r.branches[0]
-            data["nonlinear"][str(z)] = {"frequency_hz": first.frequency_hz.tolist(),
-                                         "palm_amplitude_per_Z0": (first.amplitude("palm") / z).tolist(),
-                                         "absorber_amplitude_per_Z0": (first.amplitude("z_a") / z).tolist(),
-                                         **r.to_dict(dofs=("palm", "finger", "z_a"))}
+            data["nonlinear"][str(z)] = {
+                "frequency_hz": first.frequency_hz.tolist(),
+                "palm_amplitude_per_Z0": (first.amplitude("palm") / z).tolist(),
+                "absorber_amplitude_per_Z0": (first.amplitude("z_a") / z).tolist(),
+                **r.to_dict(dofs=("palm", "finger", "z_a")),
+            }
         text += "\nharmonic balance:\n" + "\n".join(
             f"  Z0 = {z:g} m: H = {r.harmonics}, {sum(len(b.omega_rad_s) for b in r.branches)} points "
             f"({sum(int(np.sum(~b.stable)) for b in r.branches)} unstable), folds at "
             f"{', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'} Hz; {r.end_state}"
-            for z, r in responses.items())
-        data["level_dependent"] = {"definition": "each band centre excited at the base displacement amplitude Z0 "
-                                                 "(the level); T_pw, T_fw from the fundamental of the stable solution "
-                                                 "of least response, *_upper of the largest, *_with_harmonics adding "
-                                                 "every harmonic weighted at its own frequency",
-                                   "ranges": {}}
+            for z, r in responses.items()
+        )
+        data["level_dependent"] = {
+            "definition": "each band centre excited at the base displacement amplitude Z0 "
+            "(the level); T_pw, T_fw from the fundamental of the stable solution "
+            "of least response, *_upper of the largest, *_with_harmonics adding "
+            "every harmonic weighted at its own frequency",
+            "ranges": {},
+        }
         level_rows = []
         for name in RANGES:
             linear = data["ranges"][name]["with"]
@@ -315,27 +500,66 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
                 level = level_transmissibility(values, name, z, model, harmonics=args.harmonics)
                 entry["levels"][str(z)] = level.to_dict()
                 v = {k: "-" if x is None else x for k, x in level.values.items()}
-                level_rows.append([name, z, linear["T_pw"], v["T_pw"], v["T_pw_upper"], v["T_pw_with_harmonics"],
-                                   linear["T_fw"], v["T_fw"], v["T_fw_upper"],
-                                   ", ".join(map(str, level.multi_valued_bands)) or "-",
-                                   ", ".join(map(str, level.bands_without_stable_solution)) or "-"])
+                level_rows.append(
+                    [
+                        name,
+                        z,
+                        linear["T_pw"],
+                        v["T_pw"],
+                        v["T_pw_upper"],
+                        v["T_pw_with_harmonics"],
+                        linear["T_fw"],
+                        v["T_fw"],
+                        v["T_fw_upper"],
+                        ", ".join(map(str, level.multi_valued_bands)) or "-",
+                        ", ".join(map(str, level.bands_without_stable_solution)) or "-",
+                    ]
+                )
             data["level_dependent"]["ranges"][name] = entry
-        text += "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; "\
-                "upper: the stable solution of largest response where a band has two):\n" + table(
-            ["range", "Z0 (m)", "T_pw linear", "T_pw", "T_pw upper", "T_pw + harmonics", "T_fw linear", "T_fw",
-             "T_fw upper", "bands with two", "bands with none"], level_rows)
+        text += (
+            "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; "
+            "upper: the stable solution of largest response where a band has two):\n"
+            + table(
+                [
+                    "range",
+                    "Z0 (m)",
+                    "T_pw linear",
+                    "T_pw",
+                    "T_pw upper",
+                    "T_pw + harmonics",
+                    "T_fw linear",
+                    "T_fw",
+                    "T_fw upper",
+                    "bands with two",
+                    "bands with none",
+                ],
+                level_rows,
+            )
+        )
         if any(row[-1] != "-" for row in level_rows):
-            text += ("\nbands with none: every balanced (odd-harmonic) solution there is unstable; the response "
-                     "breaks symmetry (even harmonics) or is not periodic, so T is not given")
+            text += (
+                "\nbands with none: every balanced (odd-harmonic) solution there is unstable; the response "
+                "breaks symmetry (even harmonics) or is not periodic, so T is not given"
+            )
     if out is not None:
         from ..plotting import plot_absorber, save_figure
 
         f = np.geomspace(1.0, 1250.0, 400)
-        curves = {"gel glove": transmissibility(params, f),
-                  "gel glove + absorber": transmissibility(values, f, model=linear_model)}
-        write_csv({"frequency_hz": f, **{f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
-                                         for k, c in curves.items() for site in SITES}},
-                  out / "absorber_transmissibility.csv")
+        curves = {
+            "gel glove": transmissibility(params, f),
+            "gel glove + absorber": transmissibility(values, f, model=linear_model),
+        }
+        write_csv(
+            {
+                "frequency_hz": f,
+                **{
+                    f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
+                    for k, c in curves.items()
+                    for site in SITES
+                },
+            },
+            out / "absorber_transmissibility.csv",
+        )
         save_figure(plot_absorber(curves, responses), out / "absorber.png")
     return data, text
 

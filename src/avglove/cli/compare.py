@@ -19,9 +19,13 @@ FINISHED = ("measured_comparison.csv",)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--measured", required=True, metavar="CSV",
-                        help="measured transmissibility: frequency_hz and any of palm_relative, finger_relative, "
-                             "palm, finger, palm_ungloved, finger_ungloved (required)")
+    parser.add_argument(
+        "--measured",
+        required=True,
+        metavar="CSV",
+        help="measured transmissibility: frequency_hz and any of palm_relative, finger_relative, "
+        "palm, finger, palm_ungloved, finger_ungloved (required)",
+    )
     add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
     add_parameter_options(parser)
     add_report_options(parser)
@@ -41,8 +45,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         write_csv(result.columns(), out / "measured_comparison.csv")
         save_figure(plot_measured_overlay(result), out / "measured_overlay.png")
         save_figure(plot_measured_errors(result), out / "measured_errors.png")
-    rows = [[name, c.rms_log10_error, 20 * c.rms_log10_error, c.max_deviation]
-            for name, c in result.comparisons.items()]
+    rows = [
+        [name, c.rms_log10_error, 20 * c.rms_log10_error, c.max_deviation]
+        for name, c in result.comparisons.items()
+    ]
     return result.to_dict(), table(["column", "rms log10 error", "rms error (dB)", "largest deviation"], rows)
 
 

@@ -12,19 +12,38 @@ from ._common import Command, add_parameter_options, add_report_options, choice,
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     source = parser.add_mutually_exclusive_group(required=True)
-    source.add_argument("--spectrum", metavar="CSV",
-                        help="one-third-octave spectrum, columns frequency_hz,acceleration_rms_m_s2 "
-                             "(this or --signal is required)")
-    source.add_argument("--signal", metavar="CSV",
-                        help="acceleration record, column acceleration_m_s2 (with --fs) or "
-                             "time_s,acceleration_m_s2")
-    parser.add_argument("--fs", type=real(0, 1e7, unit="Hz", low_open=True), metavar="HZ",
-                        help=f"sample rate in Hz of a --signal without a time_s column, at least "
-                             f"{MIN_SIGNAL_RATE_HZ:g} for W_h up to 1250 Hz (default: none)")
-    parser.add_argument("--at", type=choice("handle", "base"), default="handle", metavar="PLACE",
-                        help="measured at the steering wheel (handle) or the column base (default: handle)")
-    parser.add_argument("--hours", type=real(0, 24, unit="h", low_open=True), default=8.0, metavar="H",
-                        help="daily exposure in hours, up to 24 (default: 8)")
+    source.add_argument(
+        "--spectrum",
+        metavar="CSV",
+        help="one-third-octave spectrum, columns frequency_hz,acceleration_rms_m_s2 "
+        "(this or --signal is required)",
+    )
+    source.add_argument(
+        "--signal",
+        metavar="CSV",
+        help="acceleration record, column acceleration_m_s2 (with --fs) or time_s,acceleration_m_s2",
+    )
+    parser.add_argument(
+        "--fs",
+        type=real(0, 1e7, unit="Hz", low_open=True),
+        metavar="HZ",
+        help=f"sample rate in Hz of a --signal without a time_s column, at least "
+        f"{MIN_SIGNAL_RATE_HZ:g} for W_h up to 1250 Hz (default: none)",
+    )
+    parser.add_argument(
+        "--at",
+        type=choice("handle", "base"),
+        default="handle",
+        metavar="PLACE",
+        help="measured at the steering wheel (handle) or the column base (default: handle)",
+    )
+    parser.add_argument(
+        "--hours",
+        type=real(0, 24, unit="h", low_open=True),
+        default=8.0,
+        metavar="H",
+        help="daily exposure in hours, up to 24 (default: 8)",
+    )
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -47,19 +66,33 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         f_hz, a_rms = read_band_spectrum(args.spectrum, "--spectrum")
         result = predict_exposure(params, spectrum=(f_hz, a_rms), at=args.at, hours=args.hours)
     else:
-        data = read_csv_columns(args.signal, ("time_s", "acceleration_m_s2"),
-                                required=("acceleration_m_s2",), option="--signal")
+        data = read_csv_columns(
+            args.signal, ("time_s", "acceleration_m_s2"), required=("acceleration_m_s2",), option="--signal"
+        )
         if "time_s" in data and args.fs is not None:
             raise AvgloveError("--fs does not apply: --signal has a time_s column")
         if "time_s" not in data and args.fs is None:
-            raise AvgloveError(f"--signal {args.signal!r} has no time_s column: give its sample rate with --fs")
+            raise AvgloveError(
+                f"--signal {args.signal!r} has no time_s column: give its sample rate with --fs"
+            )
         if data["acceleration_m_s2"].size < 2:
-            raise AvgloveError(f"--signal {args.signal!r} has {data['acceleration_m_s2'].size} sample: need at least 2")
+            raise AvgloveError(
+                f"--signal {args.signal!r} has {data['acceleration_m_s2'].size} sample: need at least 2"
+            )
         if args.fs is not None and args.fs < MIN_SIGNAL_RATE_HZ:
-            raise AvgloveError(f"--fs {args.fs:g} is not allowed: W_h weights content up to 1250 Hz, "
-                               f"so the record must be sampled at >= {MIN_SIGNAL_RATE_HZ:g} Hz")
-        result = predict_exposure(params, signal=data["acceleration_m_s2"], t_s=data.get("time_s"),
-                                  fs_hz=args.fs, at=args.at, hours=args.hours, option="--signal")
+            raise AvgloveError(
+                f"--fs {args.fs:g} is not allowed: W_h weights content up to 1250 Hz, "
+                f"so the record must be sampled at >= {MIN_SIGNAL_RATE_HZ:g} Hz"
+            )
+        result = predict_exposure(
+            params,
+            signal=data["acceleration_m_s2"],
+            t_s=data.get("time_s"),
+            fs_hz=args.fs,
+            at=args.at,
+            hours=args.hours,
+            option="--signal",
+        )
     rows = [["handle", "(measured)" if args.at == "handle" else "(predicted)", result.handle]]
     for site in SITES:
         for condition, value in getattr(result, site).items():
@@ -68,8 +101,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         ["place", "condition", "a_hw (m/s^2)", f"A(8), {args.hours:g} h", "h to 2.5", "h to 5.0"],
         [[p, c, v.a_hw, v.A8, _hours(v.hours_to_action), _hours(v.hours_to_limit)] for p, c, v in rows],
     )
-    text += (f"\nEU 2002/44/EC: action value {ACTION_VALUE} m/s^2, limit value {LIMIT_VALUE} m/s^2"
-             "\n'> 24': not reached within a day")
+    text += (
+        f"\nEU 2002/44/EC: action value {ACTION_VALUE} m/s^2, limit value {LIMIT_VALUE} m/s^2"
+        "\n'> 24': not reached within a day"
+    )
     return result.to_dict(), text
 
 

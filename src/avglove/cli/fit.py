@@ -29,29 +29,54 @@ MAX_CANDIDATES = 2**20
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from ..studies.fitting import HAND_BOUND_FACTOR
 
-    parser.add_argument("--measured", required=True, metavar="CSV",
-                        help="the measured relative transmissibility: columns frequency_hz, T_p (palm, gloved over "
-                             "bare hand, the ISO 10819 quantity), optionally T_f (fingers) and T_p_std, T_f_std "
-                             "(standard deviations, used as weights); increasing frequencies, narrow band or band "
-                             "centres")
-    parser.add_argument("--params", nargs="+", metavar="NAME",
-                        help="the parameters fitted (default: the nine glove variables of Sec. 5.2, m_g3 k_4 k_5 "
-                             f"k_6 k_7 c_4 c_5 c_6 c_7, within its bounds; another parameter spans its value / "
-                             f"{HAND_BOUND_FACTOR:g} to x {HAND_BOUND_FACTOR:g} unless --bounds gives it)")
-    parser.add_argument("--bounds", nargs="+", action="extend", default=[], metavar="NAME=LO,HI",
-                        help="bounds of a fitted parameter in SI units, e.g. --bounds k_6=1e5,5e5 (default: as "
-                             "--params says)")
-    parser.add_argument("--starts", type=integer(1, MAX_STARTS),
-                        help=f"best screened candidates refined by least squares (default: {DEFAULTS['starts']})")
-    parser.add_argument("--candidates", type=integer(1, MAX_CANDIDATES),
-                        help=f"Sobol candidates screened with the batched kernel, rounded up to a power of 2 "
-                             f"(default: {DEFAULTS['candidates']})")
-    parser.add_argument("--bootstrap", type=integer(0, MAX_BOOTSTRAP), metavar="B",
-                        help="residual-bootstrap refits for the intervals (default: 0, intervals from the "
-                             "Jacobian)")
-    parser.add_argument("--seed", type=integer(0, 2**63 - 1),
-                        help=f"random seed of the sample, the bootstrap and the prediction (default: "
-                             f"{DEFAULTS['seed']})")
+    parser.add_argument(
+        "--measured",
+        required=True,
+        metavar="CSV",
+        help="the measured relative transmissibility: columns frequency_hz, T_p (palm, gloved over "
+        "bare hand, the ISO 10819 quantity), optionally T_f (fingers) and T_p_std, T_f_std "
+        "(standard deviations, used as weights); increasing frequencies, narrow band or band "
+        "centres",
+    )
+    parser.add_argument(
+        "--params",
+        nargs="+",
+        metavar="NAME",
+        help="the parameters fitted (default: the nine glove variables of Sec. 5.2, m_g3 k_4 k_5 "
+        f"k_6 k_7 c_4 c_5 c_6 c_7, within its bounds; another parameter spans its value / "
+        f"{HAND_BOUND_FACTOR:g} to x {HAND_BOUND_FACTOR:g} unless --bounds gives it)",
+    )
+    parser.add_argument(
+        "--bounds",
+        nargs="+",
+        action="extend",
+        default=[],
+        metavar="NAME=LO,HI",
+        help="bounds of a fitted parameter in SI units, e.g. --bounds k_6=1e5,5e5 (default: as "
+        "--params says)",
+    )
+    parser.add_argument(
+        "--starts",
+        type=integer(1, MAX_STARTS),
+        help=f"best screened candidates refined by least squares (default: {DEFAULTS['starts']})",
+    )
+    parser.add_argument(
+        "--candidates",
+        type=integer(1, MAX_CANDIDATES),
+        help=f"Sobol candidates screened with the batched kernel, rounded up to a power of 2 "
+        f"(default: {DEFAULTS['candidates']})",
+    )
+    parser.add_argument(
+        "--bootstrap",
+        type=integer(0, MAX_BOOTSTRAP),
+        metavar="B",
+        help="residual-bootstrap refits for the intervals (default: 0, intervals from the Jacobian)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=integer(0, 2**63 - 1),
+        help=f"random seed of the sample, the bootstrap and the prediction (default: {DEFAULTS['seed']})",
+    )
     add_output_options(parser, required=True, what="fit.json, fit.csv, fit.png and prediction.png")
     add_parameter_options(parser)
     add_report_options(parser)
@@ -71,7 +96,9 @@ def _bounds(items: list[str]) -> dict[str, tuple[float, float]]:
                 raise ValueError
             lo, hi = float(parts[0]), float(parts[1])
         except ValueError:
-            raise AvgloveError(f"--bounds {item!r} is not allowed: give NAME=LO,HI, e.g. k_6=1e5,5e5") from None
+            raise AvgloveError(
+                f"--bounds {item!r} is not allowed: give NAME=LO,HI, e.g. k_6=1e5,5e5"
+            ) from None
         name = name.strip()
         if name in out:
             raise AvgloveError(f"--bounds {item!r} is not allowed: {name} is given twice")
@@ -103,41 +130,70 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     params = parameters(args)
     fixed = [n for n in space.names if params[n] != GEL_GLOVE[n]]
     if fixed:
-        raise AvgloveError(f"--set/--config {fixed[0]} does not apply: {fixed[0]} is fitted (leave it out of "
-                           "--params to fix it)")
+        raise AvgloveError(
+            f"--set/--config {fixed[0]} does not apply: {fixed[0]} is fitted (leave it out of "
+            "--params to fix it)"
+        )
     p = len(space.names)
     if measurement.n_values <= p:
-        raise AvgloveError(f"--measured {args.measured!r}: {measurement.n_values} measured values for {p} fitted "
-                           "parameters: need more values than parameters (fit fewer with --params, or measure more)")
+        raise AvgloveError(
+            f"--measured {args.measured!r}: {measurement.n_values} measured values for {p} fitted "
+            "parameters: need more values than parameters (fit fewer with --params, or measure more)"
+        )
     out = output_folder(args)
     from ..progress import Progress
 
     total = _value(args, "starts") + _value(args, "bootstrap")
     bar = Progress(total, "fit", "refits", enabled=False if args.quiet else None)
     try:
-        fit = fit_glove(measurement, params=space.names, bounds=bounds, base=params, starts=_value(args, "starts"),
-                        candidates=_value(args, "candidates"), bootstrap=_value(args, "bootstrap"),
-                        rng=np.random.default_rng(_value(args, "seed")),
-                        on_progress=lambda done, _total, stage: bar.update(done, stage))
+        fit = fit_glove(
+            measurement,
+            params=space.names,
+            bounds=bounds,
+            base=params,
+            starts=_value(args, "starts"),
+            candidates=_value(args, "candidates"),
+            bootstrap=_value(args, "bootstrap"),
+            rng=np.random.default_rng(_value(args, "seed")),
+            on_progress=lambda done, _total, stage: bar.update(done, stage),
+        )
     finally:
         bar.close()
     data = fit.to_dict()
     data["settings"]["measured"] = args.measured
     data["settings"]["seed"] = _value(args, "seed")
-    rows = [[n, v["value"], v["stderr"], v["ci95"][0], v["ci95"][1], "yes" if v["identifiable"] else "no"]
-            for n, v in data["parameters"].items()]
+    rows = [
+        [n, v["value"], v["stderr"], v["ci95"][0], v["ci95"][1], "yes" if v["identifiable"] else "no"]
+        for n, v in data["parameters"].items()
+    ]
     text = table(["parameter", "value", "stderr", "95% low", "95% high", "identifiable"], rows)
-    text += (f"\nresidual RMS {fit.residual_rms_log10:.4g} in log10 ({fit.residual_rms_percent:.3g}%) over "
-             f"{measurement.n_values} values ({', '.join(measurement.curves)})")
-    text += "\n" + "\n".join(f"{n}: {r}" for n, r, ok in zip(fit.names, fit.reasons, fit.identifiable) if not ok)
-    text += "\n\n" + table(["range", "T_pw", "T_pw 95%", "T_fw", "T_fw 95%"], [
-        [name, v["T_pw"], f"{v['T_pw_ci95'][0]:.4g}-{v['T_pw_ci95'][1]:.4g}", v["T_fw"],
-         f"{v['T_fw_ci95'][0]:.4g}-{v['T_fw_ci95'][1]:.4g}"] for name, v in fit.performance.items()])
+    text += (
+        f"\nresidual RMS {fit.residual_rms_log10:.4g} in log10 ({fit.residual_rms_percent:.3g}%) over "
+        f"{measurement.n_values} values ({', '.join(measurement.curves)})"
+    )
+    text += "\n" + "\n".join(
+        f"{n}: {r}" for n, r, ok in zip(fit.names, fit.reasons, fit.identifiable) if not ok
+    )
+    text += "\n\n" + table(
+        ["range", "T_pw", "T_pw 95%", "T_fw", "T_fw 95%"],
+        [
+            [
+                name,
+                v["T_pw"],
+                f"{v['T_pw_ci95'][0]:.4g}-{v['T_pw_ci95'][1]:.4g}",
+                v["T_fw"],
+                f"{v['T_fw_ci95'][0]:.4g}-{v['T_fw_ci95'][1]:.4g}",
+            ]
+            for name, v in fit.performance.items()
+        ],
+    )
     text += "\n" + "\n".join(
         f"screening, {s['label']}: medium {s['medium']:.4g} ({s['medium_ci95'][0]:.4g}-{s['medium_ci95'][1]:.4g}, "
         f"limit {s['medium_max']:g}), high {s['high']:.4g} ({s['high_ci95'][0]:.4g}-{s['high_ci95'][1]:.4g}, limit "
         f"{s['high_max']:g}): {'pass' if s['passed'] else 'fail'} (passes in {s['pass_probability']:.0%} of the "
-        "parameter sets)" for s in fit.screening.values())
+        "parameter sets)"
+        for s in fit.screening.values()
+    )
     from ..plotting import plot_fit, plot_prediction, save_figure
     from ..results import atomic_write_text
 

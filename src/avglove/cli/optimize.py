@@ -23,28 +23,62 @@ _DEFAULTS = OptimizationSettings()
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--range", dest="range_name", default="all", metavar="RANGE",
-                        help="low, medium, high, a range of --config, or all (default: all)")
-    parser.add_argument("--pop", type=integer(*LIMITS["pop_size"]),
-                        help=f"population size, {LIMITS['pop_size'][0]} to {LIMITS['pop_size'][1]} "
-                             f"(default: {_DEFAULTS.pop_size}, or the --config file's)")
-    parser.add_argument("--generations", type=integer(*LIMITS["n_generations"]),
-                        help=f"generations, 1 to {LIMITS['n_generations'][1]} "
-                             f"(default: {_DEFAULTS.n_generations}, or the --config file's)")
-    parser.add_argument("--seed", type=integer(*LIMITS["seed"]),
-                        help=f"random seed, 0 to {LIMITS['seed'][1]} (default: {_DEFAULTS.seed})")
-    parser.add_argument("--checkpoint-every", type=integer(*LIMITS["checkpoint_every"]), dest="checkpoint_every",
-                        help=f"generations between checkpoints (default: {_DEFAULTS.checkpoint_every})")
-    parser.add_argument("--objectives", type=choice(*PROBLEMS), metavar="OBJECTIVES",
-                        help="weighted: (T_pw, T_fw); vpa: the VPA-based palm and finger transmissibility, "
-                             "gloved over ungloved absorbed power, flat band spectrum (default: weighted)")
-    parser.add_argument("--config", metavar="FILE",
-                        help="TOML: pop, generations, seed, checkpoint_every, [parameters], [variables], "
-                             "[ranges], [reference_points] (default: none)")
-    parser.add_argument("--set", dest="assignments", nargs="+", action="extend", default=[], metavar="NAME=VALUE",
-                        help="change fixed parameters of the gel glove, after the --config file's "
-                             "[parameters], SI units (default: none)")
-    add_output_options(parser, required=True, what="<range>/pareto.csv, summary.json and figures", resume=True)
+    parser.add_argument(
+        "--range",
+        dest="range_name",
+        default="all",
+        metavar="RANGE",
+        help="low, medium, high, a range of --config, or all (default: all)",
+    )
+    parser.add_argument(
+        "--pop",
+        type=integer(*LIMITS["pop_size"]),
+        help=f"population size, {LIMITS['pop_size'][0]} to {LIMITS['pop_size'][1]} "
+        f"(default: {_DEFAULTS.pop_size}, or the --config file's)",
+    )
+    parser.add_argument(
+        "--generations",
+        type=integer(*LIMITS["n_generations"]),
+        help=f"generations, 1 to {LIMITS['n_generations'][1]} "
+        f"(default: {_DEFAULTS.n_generations}, or the --config file's)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=integer(*LIMITS["seed"]),
+        help=f"random seed, 0 to {LIMITS['seed'][1]} (default: {_DEFAULTS.seed})",
+    )
+    parser.add_argument(
+        "--checkpoint-every",
+        type=integer(*LIMITS["checkpoint_every"]),
+        dest="checkpoint_every",
+        help=f"generations between checkpoints (default: {_DEFAULTS.checkpoint_every})",
+    )
+    parser.add_argument(
+        "--objectives",
+        type=choice(*PROBLEMS),
+        metavar="OBJECTIVES",
+        help="weighted: (T_pw, T_fw); vpa: the VPA-based palm and finger transmissibility, "
+        "gloved over ungloved absorbed power, flat band spectrum (default: weighted)",
+    )
+    parser.add_argument(
+        "--config",
+        metavar="FILE",
+        help="TOML: pop, generations, seed, checkpoint_every, [parameters], [variables], "
+        "[ranges], [reference_points] (default: none)",
+    )
+    parser.add_argument(
+        "--set",
+        dest="assignments",
+        nargs="+",
+        action="extend",
+        default=[],
+        metavar="NAME=VALUE",
+        help="change fixed parameters of the gel glove, after the --config file's "
+        "[parameters], SI units (default: none)",
+    )
+    add_output_options(
+        parser, required=True, what="<range>/pareto.csv, summary.json and figures", resume=True
+    )
     add_report_options(parser)
 
 
@@ -70,7 +104,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     base = GEL_GLOVE.replace(**fixed)
     space = DesignSpace.from_bounds(config.variables) if config and config.variables is not None else None
     jobs = plan_ranges(
-        args.range_name, settings, space=space, base=base,
+        args.range_name,
+        settings,
+        space=space,
+        base=base,
         extra_ranges=config.ranges if config else None,
         reference_points=config.reference_points if config else None,
         objectives=args.objectives or "weighted",
@@ -80,25 +117,42 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     rows = []
     data: dict[str, Any] = {"out": str(out), "settings": settings.as_dict(), "ranges": {}}
     for job in jobs:
-        bar = Progress(settings.n_generations, f"{job.name:>8s}", "generations", enabled=False if args.quiet else None)
+        bar = Progress(
+            settings.n_generations, f"{job.name:>8s}", "generations", enabled=False if args.quiet else None
+        )
         try:
-            summary, skipped = run_range(job, out, resume=args.resume,
-                                         on_generation=lambda g, n, bar=bar: bar.update(g))
+            summary, skipped = run_range(
+                job, out, resume=args.resume, on_generation=lambda g, n, bar=bar: bar.update(g)
+            )
         finally:
             bar.close()
         sets = summary["sets"]
         folder = out / job.name
         data["ranges"][job.name] = {
-            "folder": str(folder), "skipped": skipped,
+            "folder": str(folder),
+            "skipped": skipped,
             "files": sorted(p.name for p in folder.iterdir() if not p.name.startswith(".")),
-            "n_front": summary["n_front"], "hypervolume": summary["hypervolume"],
-            "reference_point": summary["reference_point"], "wall_time_s": summary["wall_time_s"],
+            "n_front": summary["n_front"],
+            "hypervolume": summary["hypervolume"],
+            "reference_point": summary["reference_point"],
+            "wall_time_s": summary["wall_time_s"],
             "objectives": list(objectives),
-            "sets": {k: {o: v[o] for o in dict.fromkeys((*objectives, "T_pw", "T_fw"))} for k, v in sets.items()},
+            "sets": {
+                k: {o: v[o] for o in dict.fromkeys((*objectives, "T_pw", "T_fw"))} for k, v in sets.items()
+            },
         }
-        rows.append([job.name, "done before" if skipped else f"{summary['wall_time_s']:.1f} s",
-                     summary["n_front"], f"{summary['hypervolume']:.6g}",
-                     *(f"{sets[k][objectives[0]]:.4f}/{sets[k][objectives[1]]:.4f}" for k in ("set1", "set2", "set3"))])
+        rows.append(
+            [
+                job.name,
+                "done before" if skipped else f"{summary['wall_time_s']:.1f} s",
+                summary["n_front"],
+                f"{summary['hypervolume']:.6g}",
+                *(
+                    f"{sets[k][objectives[0]]:.4f}/{sets[k][objectives[1]]:.4f}"
+                    for k in ("set1", "set2", "set3")
+                ),
+            ]
+        )
     header = ["range", "time", "front", "hypervolume", f"Set 1 {'/'.join(objectives)}", "Set 2", "Set 3"]
     return data, table(header, rows) + f"\nwritten to {folder_name(out)}<range>/"
 

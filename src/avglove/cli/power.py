@@ -26,21 +26,42 @@ FINISHED = ("power.json",)
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     where = parser.add_mutually_exclusive_group(required=True)
-    where.add_argument("--freq", nargs="+", type=real(MIN_FREQUENCY_HZ, MAX_FREQUENCY_HZ, unit="Hz"), metavar="F",
-                       help=f"frequencies in Hz, {MIN_FREQUENCY_HZ:g} to {MAX_FREQUENCY_HZ:g}")
-    where.add_argument("--range", dest="range_name", type=choice("low", "medium", "high"), metavar="RANGE",
-                       help="low, medium or high: the band centres, with band powers, totals and the VPA-based "
-                            "transmissibility for --spectrum")
-    parser.add_argument("--spectrum", type=choice(*SPECTRA), metavar="SPECTRUM",
-                        help="with --range: flat, unweighted (1 m/s^2 rms per band, or the --measured values), or "
-                             "wh, the same W_h-weighted (default: flat)")
-    parser.add_argument("--measured", metavar="CSV",
-                        help="with --range: a measured one-third-octave spectrum, columns "
-                             "frequency_hz,acceleration_rms_m_s2 as for avglove exposure, one row per band of the "
-                             "range (default: 1 m/s^2 rms per band)")
-    parser.add_argument("--at", type=choice("handle", "base"), metavar="PLACE",
-                        help="where --measured was measured: the steering wheel (handle; the base motion follows "
-                             "from the ungloved model) or the column base (default: handle)")
+    where.add_argument(
+        "--freq",
+        nargs="+",
+        type=real(MIN_FREQUENCY_HZ, MAX_FREQUENCY_HZ, unit="Hz"),
+        metavar="F",
+        help=f"frequencies in Hz, {MIN_FREQUENCY_HZ:g} to {MAX_FREQUENCY_HZ:g}",
+    )
+    where.add_argument(
+        "--range",
+        dest="range_name",
+        type=choice("low", "medium", "high"),
+        metavar="RANGE",
+        help="low, medium or high: the band centres, with band powers, totals and the VPA-based "
+        "transmissibility for --spectrum",
+    )
+    parser.add_argument(
+        "--spectrum",
+        type=choice(*SPECTRA),
+        metavar="SPECTRUM",
+        help="with --range: flat, unweighted (1 m/s^2 rms per band, or the --measured values), or "
+        "wh, the same W_h-weighted (default: flat)",
+    )
+    parser.add_argument(
+        "--measured",
+        metavar="CSV",
+        help="with --range: a measured one-third-octave spectrum, columns "
+        "frequency_hz,acceleration_rms_m_s2 as for avglove exposure, one row per band of the "
+        "range (default: 1 m/s^2 rms per band)",
+    )
+    parser.add_argument(
+        "--at",
+        type=choice("handle", "base"),
+        metavar="PLACE",
+        help="where --measured was measured: the steering wheel (handle; the base motion follows "
+        "from the ungloved model) or the column base (default: handle)",
+    )
     add_output_options(parser, required=False, what="power.json and power.csv")
     add_parameter_options(parser)
     add_report_options(parser)
@@ -60,7 +81,9 @@ def settings_of(spectrum: str | None) -> dict[str, Any]:
     if spectrum is not None:
         out["spectrum"] = spectrum
         out["band_power"] = "2 a_rms^2 P(f_band) in W, for the band rms acceleration a_rms (m/s^2)"
-        out["transmissibility"] = "the gloved over the ungloved total power of the group over the range's bands"
+        out["transmissibility"] = (
+            "the gloved over the ungloved total power of the group over the range's bands"
+        )
     return out
 
 
@@ -103,14 +126,21 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             values = base * band_spectrum(spectrum, args.range_name)
         bands = vpa_transmissibility(result, values, args.range_name)
         data["range"] = {"name": args.range_name, **bands}
-        summary_rows = [[n, g.get("ungloved_total_w", "-"), g.get("gloved_total_w", "-"), g.get("transmissibility", "-")]
-                        for n, g in bands["groups"].items()]
-        text += (f"\n\n{args.range_name} range, {spectrum} spectrum: total power (W) and VPA-based transmissibility\n"
-                 + table(["group", "ungloved", "gloved", "gloved/ungloved"], summary_rows))
+        summary_rows = [
+            [n, g.get("ungloved_total_w", "-"), g.get("gloved_total_w", "-"), g.get("transmissibility", "-")]
+            for n, g in bands["groups"].items()
+        ]
+        text += (
+            f"\n\n{args.range_name} range, {spectrum} spectrum: total power (W) and VPA-based transmissibility\n"
+            + table(["group", "ungloved", "gloved", "gloved/ungloved"], summary_rows)
+        )
     data["settings"] = settings_of(spectrum)
     if args.measured is not None:
-        data["settings"]["measured"] = {"file": args.measured, "at": args.at or "handle",
-                                        "base_band_rms_m_s2": base.tolist()}
+        data["settings"]["measured"] = {
+            "file": args.measured,
+            "at": args.at or "handle",
+            "base_band_rms_m_s2": base.tolist(),
+        }
     if out is not None:
         result.to_csv(out / "power.csv")
         atomic_write_text(out / "power.json", json.dumps(data, indent=2, allow_nan=False) + "\n")

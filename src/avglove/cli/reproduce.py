@@ -11,9 +11,14 @@ FINISHED = ("report.html", "comparison.csv")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    add_output_options(parser, required=True, what="report.html, report.md, figures/, data/, comparison.csv and claims.csv")
-    parser.add_argument("--quick", action="store_true",
-                        help="smaller optimization budget and coarser grids (default: the full run)")
+    add_output_options(
+        parser, required=True, what="report.html, report.md, figures/, data/, comparison.csv and claims.csv"
+    )
+    parser.add_argument(
+        "--quick",
+        action="store_true",
+        help="smaller optimization budget and coarser grids (default: the full run)",
+    )
     add_report_options(parser)
 
 
@@ -27,18 +32,29 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         result = reproduce(out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label))
     finally:
         bar.close()
-    worst = max((abs(r["rel_diff"]) for r in result.comparison if "tabulated parameters" in r["quantity"]),
-                default=0.0)
-    data = {"out": str(out), "report": str(out / "report.html"), "markdown": str(out / "report.md"),
-            "comparison": str(out / "comparison.csv"), "comparison_rows": len(result.comparison),
-            "claims": str(out / "claims.csv"), "claims_checked": len(result.claims),
-            "claims_that_do_not_hold": sum(not c.holds for c in result.claims),
-            "figures": [str(f) for f in result.figures], "quick": args.quick,
-            "tables_5_1_to_5_3_largest_abs_rel_diff": worst}
-    text = (f"wrote {len(result.figures)} figures, {len(result.comparison)} comparison rows and "
-            f"{len(result.claims)} checked claims ({data['claims_that_do_not_hold']} do not hold) to {folder_name(out)}\n"
-            f"  open {out / 'report.html'}\n"
-            f"  Tables 5.1-5.3 objectives at the tabulated parameters: largest |rel_diff| {worst:.3%}")
+    worst = max(
+        (abs(r["rel_diff"]) for r in result.comparison if "tabulated parameters" in r["quantity"]),
+        default=0.0,
+    )
+    data = {
+        "out": str(out),
+        "report": str(out / "report.html"),
+        "markdown": str(out / "report.md"),
+        "comparison": str(out / "comparison.csv"),
+        "comparison_rows": len(result.comparison),
+        "claims": str(out / "claims.csv"),
+        "claims_checked": len(result.claims),
+        "claims_that_do_not_hold": sum(not c.holds for c in result.claims),
+        "figures": [str(f) for f in result.figures],
+        "quick": args.quick,
+        "tables_5_1_to_5_3_largest_abs_rel_diff": worst,
+    }
+    text = (
+        f"wrote {len(result.figures)} figures, {len(result.comparison)} comparison rows and "
+        f"{len(result.claims)} checked claims ({data['claims_that_do_not_hold']} do not hold) to {folder_name(out)}\n"
+        f"  open {out / 'report.html'}\n"
+        f"  Tables 5.1-5.3 objectives at the tabulated parameters: largest |rel_diff| {worst:.3%}"
+    )
     return data, text
 
 

@@ -23,37 +23,67 @@ from ._common import (
     table,
 )
 
-DEFAULTS = {"subjects": 1000, "cv": 0.2, "correlation": 0.0, "seed": 1, "workers": 2, "pop": 60,
-            "generations": 100, "range_name": "all"}
+DEFAULTS = {
+    "subjects": 1000,
+    "cv": 0.2,
+    "correlation": 0.0,
+    "seed": 1,
+    "workers": 2,
+    "pop": 60,
+    "generations": 100,
+    "range_name": "all",
+}
 MAX_SUBJECTS = 1_000_000
 MAX_WORKERS = 64
 CONNECT_TIMEOUT_S = 10.0
 """How long a connection to ``--scheduler`` may take, handshake included (s)."""
 
 _LEAST_CORRELATION = -1.0 / (len(HAND_ARM_NAMES) - 1)
-FINISHED = {"evaluate": ("population.json",), "optimize": ("*/summary.json", "*/checkpoint*", "*/nominal_front.npz")}
+FINISHED = {
+    "evaluate": ("population.json",),
+    "optimize": ("*/summary.json", "*/checkpoint*", "*/nominal_front.npz"),
+}
 
 
 def _add_common(parser: argparse.ArgumentParser, mode: str) -> None:
     d = DEFAULTS
-    parser.add_argument("--subjects", type=integer(1, MAX_SUBJECTS),
-                        help=f"number of subjects drawn, 1 to {MAX_SUBJECTS:,} (default: {d['subjects']})")
-    parser.add_argument("--cv", type=real(0, 1),
-                        help=f"coefficient of variation of each drawn hand-arm parameter, 0 to 1 "
-                             f"(default: {d['cv']:g})")
-    parser.add_argument("--correlation", type=real(_LEAST_CORRELATION, 1, low_open=True, high_open=True),
-                        help=f"correlation between the drawn log-parameters, above {_LEAST_CORRELATION:.4g} "
-                             f"and below 1 (default: {d['correlation']:g})")
-    parser.add_argument("--samples", metavar="CSV",
-                        help="subjects from a CSV of hand-arm parameters instead of drawing them (default: draw)")
+    parser.add_argument(
+        "--subjects",
+        type=integer(1, MAX_SUBJECTS),
+        help=f"number of subjects drawn, 1 to {MAX_SUBJECTS:,} (default: {d['subjects']})",
+    )
+    parser.add_argument(
+        "--cv",
+        type=real(0, 1),
+        help=f"coefficient of variation of each drawn hand-arm parameter, 0 to 1 (default: {d['cv']:g})",
+    )
+    parser.add_argument(
+        "--correlation",
+        type=real(_LEAST_CORRELATION, 1, low_open=True, high_open=True),
+        help=f"correlation between the drawn log-parameters, above {_LEAST_CORRELATION:.4g} "
+        f"and below 1 (default: {d['correlation']:g})",
+    )
+    parser.add_argument(
+        "--samples",
+        metavar="CSV",
+        help="subjects from a CSV of hand-arm parameters instead of drawing them (default: draw)",
+    )
     seed_help = "random seed of the subjects drawn" + (" and of NSGA-II" if mode == "optimize" else "")
     parser.add_argument("--seed", type=integer(*LIMITS["seed"]), help=f"{seed_help} (default: {d['seed']})")
     where = parser.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDRESS",
-                       help="an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
-    where.add_argument("--in-process", action="store_true", help="no Dask: evaluate in this process (default: off)")
-    parser.add_argument("--workers", type=integer(1, MAX_WORKERS),
-                        help=f"LocalCluster workers, 1 to {MAX_WORKERS} (default: {d['workers']})")
+    where.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)",
+    )
+    where.add_argument(
+        "--in-process", action="store_true", help="no Dask: evaluate in this process (default: off)"
+    )
+    parser.add_argument(
+        "--workers",
+        type=integer(1, MAX_WORKERS),
+        help=f"LocalCluster workers, 1 to {MAX_WORKERS} (default: {d['workers']})",
+    )
 
 
 def add_evaluate_arguments(parser: argparse.ArgumentParser) -> None:
@@ -66,16 +96,29 @@ def add_evaluate_arguments(parser: argparse.ArgumentParser) -> None:
 def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
     d = DEFAULTS
     _add_common(parser, "optimize")
-    parser.add_argument("--range", dest="range_name", type=choice("low", "medium", "high", "all"), metavar="RANGE",
-                        help="low, medium, high or all (default: all)")
-    parser.add_argument("--statistic", default="mean",
-                        help="statistic over the subjects: mean or a percentile p0 ... p100, e.g. p95 "
-                             "(default: mean)")
-    parser.add_argument("--pop", type=integer(*LIMITS["pop_size"]), help=f"population size (default: {d['pop']})")
-    parser.add_argument("--generations", type=integer(*LIMITS["n_generations"]),
-                        help=f"generations (default: {d['generations']})")
-    add_output_options(parser, required=True, what="<range>/robust_pareto.csv, nominal_pareto.csv, summary.json",
-                       resume=True)
+    parser.add_argument(
+        "--range",
+        dest="range_name",
+        type=choice("low", "medium", "high", "all"),
+        metavar="RANGE",
+        help="low, medium, high or all (default: all)",
+    )
+    parser.add_argument(
+        "--statistic",
+        default="mean",
+        help="statistic over the subjects: mean or a percentile p0 ... p100, e.g. p95 (default: mean)",
+    )
+    parser.add_argument(
+        "--pop", type=integer(*LIMITS["pop_size"]), help=f"population size (default: {d['pop']})"
+    )
+    parser.add_argument(
+        "--generations",
+        type=integer(*LIMITS["n_generations"]),
+        help=f"generations (default: {d['generations']})",
+    )
+    add_output_options(
+        parser, required=True, what="<range>/robust_pareto.csv, nominal_pareto.csv, summary.json", resume=True
+    )
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -93,8 +136,10 @@ def check_scheduler(address: str) -> str:
         text = "tcp://" + text
     match = re.fullmatch(r"tcp://(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9.-]+):([0-9]{1,5})", text)
     if match is None or not 0 < int(match.group(2)) < 65536:
-        raise AvgloveError(f"--scheduler {address!r} is not allowed: a Dask scheduler address tcp://HOST:PORT "
-                           "(port 1 to 65535)")
+        raise AvgloveError(
+            f"--scheduler {address!r} is not allowed: a Dask scheduler address tcp://HOST:PORT "
+            "(port 1 to 65535)"
+        )
     return text
 
 
@@ -125,8 +170,10 @@ def _connect(option_value: str) -> Any:
     try:
         result = answer.get(timeout=CONNECT_TIMEOUT_S + 5)
     except queue.Empty:
-        raise AvgloveError(f"--scheduler {option_value!r} cannot be used: no Dask scheduler answered within "
-                           f"{CONNECT_TIMEOUT_S + 5:g} s") from None
+        raise AvgloveError(
+            f"--scheduler {option_value!r} cannot be used: no Dask scheduler answered within "
+            f"{CONNECT_TIMEOUT_S + 5:g} s"
+        ) from None
     if isinstance(result, BaseException):
         reason = " ".join(str(result).split()) or type(result).__name__
         raise AvgloveError(f"--scheduler {option_value!r} cannot be used: {reason[:200]}") from None
@@ -153,10 +200,12 @@ def _where(runner: Any) -> tuple[dict[str, Any], str]:
         return {"in_process": True}, "ran in process (--in-process)"
     data = runner.summary()
     spread = ", ".join(str(n) for n in data["tasks_per_worker"].values()) or "none"
-    text = (f"Dask: {data['workers']} worker(s) x {'/'.join(map(str, data['threads_per_worker']))} thread(s), "
-            f"numba threads per worker {'/'.join(map(str, data['numba_threads_per_worker']))}; "
-            f"{data['calls_on_cluster']} call(s) on the cluster (tasks per worker: {spread}), "
-            f"{data['calls_in_process']} in process")
+    text = (
+        f"Dask: {data['workers']} worker(s) x {'/'.join(map(str, data['threads_per_worker']))} thread(s), "
+        f"numba threads per worker {'/'.join(map(str, data['numba_threads_per_worker']))}; "
+        f"{data['calls_on_cluster']} call(s) on the cluster (tasks per worker: {spread}), "
+        f"{data['calls_in_process']} in process"
+    )
     if data["last_plan"] is not None:
         text += f"; last call: {data['last_plan']['reason']}"
     return {"in_process": False, **data}, text
@@ -168,14 +217,21 @@ def _subjects(args: argparse.Namespace, params: Any) -> Any:
     from ..studies.robust import check_subjects, lognormal_subjects, subjects_from_csv
 
     if args.samples is not None:
-        refuse_with(args, ("subjects", "cv", "correlation"), "with --samples (the subjects are read, not drawn)")
+        refuse_with(
+            args, ("subjects", "cv", "correlation"), "with --samples (the subjects are read, not drawn)"
+        )
         if args.mode == "evaluate":
             refuse_with(args, ("seed",), "with --samples (nothing is drawn)")
         subjects = subjects_from_csv(args.samples, params)
         where = "--samples row"
     else:
-        subjects = lognormal_subjects(_value(args, "subjects"), rng=np.random.default_rng(_value(args, "seed")),
-                                      cv=_value(args, "cv"), correlation=_value(args, "correlation"), base=params)
+        subjects = lognormal_subjects(
+            _value(args, "subjects"),
+            rng=np.random.default_rng(_value(args, "seed")),
+            cv=_value(args, "cv"),
+            correlation=_value(args, "correlation"),
+            base=params,
+        )
         where = "drawn subject"
     check_subjects(subjects, params, where=where)
     return subjects
@@ -196,15 +252,20 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         try:
             statistic(np.zeros((1, 2)), args.statistic)
         except AvgloveError:
-            raise AvgloveError(f"--statistic {args.statistic!r} is not allowed: mean or p0 ... p100 (e.g. p95)") from None
+            raise AvgloveError(
+                f"--statistic {args.statistic!r} is not allowed: mean or p0 ... p100 (e.g. p95)"
+            ) from None
         from ..core.parameters import GEL_GLOVE
 
         fixed = [n for n in params if n not in HAND_ARM_NAMES and params[n] != GEL_GLOVE[n]]
         if fixed:
-            raise AvgloveError(f"--set/--config {fixed[0]} does not apply to robust optimize: it designs the "
-                               "glove; only hand-arm parameters (the subjects' medians) may be set")
-        settings = OptimizationSettings(pop_size=_value(args, "pop"), n_generations=_value(args, "generations"),
-                                        seed=_value(args, "seed"))
+            raise AvgloveError(
+                f"--set/--config {fixed[0]} does not apply to robust optimize: it designs the "
+                "glove; only hand-arm parameters (the subjects' medians) may be set"
+            )
+        settings = OptimizationSettings(
+            pop_size=_value(args, "pop"), n_generations=_value(args, "generations"), seed=_value(args, "seed")
+        )
     subjects = _subjects(args, params)
     out = output_folder(args)
     client, cluster = _client(args)
@@ -226,7 +287,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             cluster.close()
 
 
-def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
+def _evaluate(
+    args: argparse.Namespace, params: Any, subjects: Any, out: Any, client: Any
+) -> tuple[dict[str, Any], str]:
     import json
 
     import numpy as np
@@ -247,13 +310,19 @@ def _evaluate(args: argparse.Namespace, params: Any, subjects: Any, out: Any, cl
     text += f"\n{where}"
     if out is not None:
         atomic_write_text(out / "population.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
-        write_csv({"subject": np.arange(subjects.n),
-                   **{f"{r}_{o}": result.F[r][0, :, j] for r in RANGES for j, o in enumerate(("T_pw", "T_fw"))}},
-                  out / "population.csv")
+        write_csv(
+            {
+                "subject": np.arange(subjects.n),
+                **{f"{r}_{o}": result.F[r][0, :, j] for r in RANGES for j, o in enumerate(("T_pw", "T_fw"))},
+            },
+            out / "population.csv",
+        )
     return data, text
 
 
-def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any) -> tuple[dict[str, Any], str]:
+def _optimize(
+    args: argparse.Namespace, subjects: Any, settings: Any, out: Any, client: Any
+) -> tuple[dict[str, Any], str]:
     import json
 
     from .. import __version__
@@ -268,11 +337,17 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
     data = {}
     lines = []
     for name in names:
-        bar = Progress(settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None)
+        bar = Progress(
+            settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None
+        )
         folder = out / name
-        fingerprint = {"range": name, "statistic": args.statistic, "settings": settings.as_dict(),
-                       "subjects_sha256": subjects.sha256,
-                       "avglove_version": __version__}
+        fingerprint = {
+            "range": name,
+            "statistic": args.statistic,
+            "settings": settings.as_dict(),
+            "subjects_sha256": subjects.sha256,
+            "avglove_version": __version__,
+        }
         if args.resume:
             remove_partial_writes(folder)
             done = completed_summary(folder, fingerprint, ("robust_pareto.csv", "nominal_pareto.csv"))
@@ -283,25 +358,52 @@ def _optimize(args: argparse.Namespace, subjects: Any, settings: Any, out: Any, 
         if client is not None:
             client.reset_counts()
         try:
-            comparison = robust_comparison(name, subjects, settings, statistic_name=args.statistic,
-                                           client=client, checkpoint_dir=folder, resume=args.resume,
-                                           on_generation=lambda g, n, bar=bar: bar.update(g))
+            comparison = robust_comparison(
+                name,
+                subjects,
+                settings,
+                statistic_name=args.statistic,
+                client=client,
+                checkpoint_dir=folder,
+                resume=args.resume,
+                on_generation=lambda g, n, bar=bar: bar.update(g),
+            )
         finally:
             bar.close()
         robust = comparison["robust"]
         write_csv(robust.columns(), folder / "robust_pareto.csv")
         write_csv(comparison["nominal"].columns(), folder / "nominal_pareto.csv")
         cluster_summary, where = _where(client)
-        summary = {"range": name, "statistic": args.statistic, "subjects": subjects.n,
-                   "cv": None if args.samples else _value(args, "cv"), "samples": args.samples,
-                   "seed": _value(args, "seed"), "settings": settings.as_dict(), "comparison": comparison["rows"], "dominance": comparison["dominance"],
-                   "robust_hypervolume": robust.hypervolume, "reference_point": list(robust.reference_point),
-                   "fingerprint": fingerprint, "cluster": cluster_summary}
+        summary = {
+            "range": name,
+            "statistic": args.statistic,
+            "subjects": subjects.n,
+            "cv": None if args.samples else _value(args, "cv"),
+            "samples": args.samples,
+            "seed": _value(args, "seed"),
+            "settings": settings.as_dict(),
+            "comparison": comparison["rows"],
+            "dominance": comparison["dominance"],
+            "robust_hypervolume": robust.hypervolume,
+            "reference_point": list(robust.reference_point),
+            "fingerprint": fingerprint,
+            "cluster": cluster_summary,
+        }
         atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
         data[name] = summary
-        lines.append(table(["range", "design", f"{args.statistic} T_pw", f"{args.statistic} T_fw",
-                            "nominal T_pw", "nominal T_fw"],
-                           [[name, *r.values()] for r in comparison["rows"]]))
+        lines.append(
+            table(
+                [
+                    "range",
+                    "design",
+                    f"{args.statistic} T_pw",
+                    f"{args.statistic} T_fw",
+                    "nominal T_pw",
+                    "nominal T_fw",
+                ],
+                [[name, *r.values()] for r in comparison["rows"]],
+            )
+        )
         lines.append(f"{name}: {where}")
     return data, "\n".join(lines)
 

@@ -19,8 +19,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     lines = ["ISO 10819 screening estimate (model-based, not a certification)"]
     for criterion, (m, h) in ((result.weighted, ("T_M", "T_H")), (result.band_mean, ("TR_M", "TR_H"))):
         lines.append(f"  {criterion.label}")
-        for name, value, limit in ((m, criterion.medium, criterion.medium_max),
-                                   (h, criterion.high, criterion.high_max)):
+        for name, value, limit in (
+            (m, criterion.medium, criterion.medium_max),
+            (h, criterion.high, criterion.high_max),
+        ):
             mark = "pass" if value <= limit else "fail"
             lines.append(f"    {name} = {value:.4f}  (limit <= {limit:.2f}: {mark})")
         lines.append(f"    -> {'pass' if criterion.passed else 'fail'}")

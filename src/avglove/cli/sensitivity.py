@@ -25,8 +25,14 @@ from ._common import (
 FINISHED = ("sensitivity.json",)
 COLUMNS = ("range", "objective", "variable", "S1", "S1_conf", "ST", "ST_conf")
 """The columns of the table and of sensitivity.csv."""
-DEFAULTS = {"range_name": "all", "samples": DEFAULT_SAMPLES, "seed": 1, "tolerance": DEFAULT_TOLERANCE,
-            "max_samples": MAX_SAMPLES, "cv": 0.2}
+DEFAULTS = {
+    "range_name": "all",
+    "samples": DEFAULT_SAMPLES,
+    "seed": 1,
+    "tolerance": DEFAULT_TOLERANCE,
+    "max_samples": MAX_SAMPLES,
+    "cv": 0.2,
+}
 _LIMIT = 2**20
 
 
@@ -38,26 +44,56 @@ def _power_of_two(text: str) -> int:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--range", dest="range_name", type=choice("low", "medium", "high", "all"), metavar="RANGE",
-                        help="low, medium, high or all (default: all)")
-    parser.add_argument("--variables", nargs="+", metavar="NAME",
-                        help="the glove variables sampled, among m_g3 k_4 k_5 k_6 k_7 c_4 c_5 c_6 c_7 (default: all "
-                             "nine); the others keep their --set/--config value")
-    parser.add_argument("--include-hand", action="store_true",
-                        help="also sample the hand-arm parameters, lognormal (median the nominal value, --cv), and "
-                             "split the variance between the glove and the subject (default: off)")
-    parser.add_argument("--cv", type=real(0, 1, low_open=True),
-                        help=f"coefficient of variation of the hand-arm parameters with --include-hand "
-                             f"(default: {DEFAULTS['cv']:g})")
-    parser.add_argument("--samples", type=_power_of_two, metavar="N",
-                        help=f"first base sample N, a power of 2; the model runs N (k + 2) times a round "
-                             f"(default: {DEFAULT_SAMPLES})")
-    parser.add_argument("--tolerance", type=real(0, 1, low_open=True),
-                        help=f"N is doubled until every ST_conf is below this (default: {DEFAULT_TOLERANCE:g})")
-    parser.add_argument("--max-samples", dest="max_samples", type=_power_of_two, metavar="N",
-                        help=f"the largest base sample N (default: {MAX_SAMPLES})")
-    parser.add_argument("--seed", type=integer(0, 2**63 - 1), help="random seed of the sampling and the bootstrap "
-                                                                    f"(default: {DEFAULTS['seed']})")
+    parser.add_argument(
+        "--range",
+        dest="range_name",
+        type=choice("low", "medium", "high", "all"),
+        metavar="RANGE",
+        help="low, medium, high or all (default: all)",
+    )
+    parser.add_argument(
+        "--variables",
+        nargs="+",
+        metavar="NAME",
+        help="the glove variables sampled, among m_g3 k_4 k_5 k_6 k_7 c_4 c_5 c_6 c_7 (default: all "
+        "nine); the others keep their --set/--config value",
+    )
+    parser.add_argument(
+        "--include-hand",
+        action="store_true",
+        help="also sample the hand-arm parameters, lognormal (median the nominal value, --cv), and "
+        "split the variance between the glove and the subject (default: off)",
+    )
+    parser.add_argument(
+        "--cv",
+        type=real(0, 1, low_open=True),
+        help=f"coefficient of variation of the hand-arm parameters with --include-hand "
+        f"(default: {DEFAULTS['cv']:g})",
+    )
+    parser.add_argument(
+        "--samples",
+        type=_power_of_two,
+        metavar="N",
+        help=f"first base sample N, a power of 2; the model runs N (k + 2) times a round "
+        f"(default: {DEFAULT_SAMPLES})",
+    )
+    parser.add_argument(
+        "--tolerance",
+        type=real(0, 1, low_open=True),
+        help=f"N is doubled until every ST_conf is below this (default: {DEFAULT_TOLERANCE:g})",
+    )
+    parser.add_argument(
+        "--max-samples",
+        dest="max_samples",
+        type=_power_of_two,
+        metavar="N",
+        help=f"the largest base sample N (default: {MAX_SAMPLES})",
+    )
+    parser.add_argument(
+        "--seed",
+        type=integer(0, 2**63 - 1),
+        help=f"random seed of the sampling and the bootstrap (default: {DEFAULTS['seed']})",
+    )
     add_output_options(parser, required=False, what="sensitivity.json, sensitivity.csv and figures")
     add_parameter_options(parser)
     add_report_options(parser)
@@ -90,8 +126,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     fixed = [n for n in sampled if params[n] != GEL_GLOVE[n]]
     if fixed:
-        raise AvgloveError(f"--set/--config {fixed[0]} does not apply: {fixed[0]} is sampled (leave it out of "
-                           "--variables to fix it)")
+        raise AvgloveError(
+            f"--set/--config {fixed[0]} does not apply: {fixed[0]} is sampled (leave it out of "
+            "--variables to fix it)"
+        )
     out = output_folder(args)
     range_name = _value(args, "range_name")
     names = list(RANGES) if range_name == "all" else [range_name]
@@ -102,35 +140,69 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         bar = Progress(rounds, f"{name:>8s}", "rounds", enabled=False if args.quiet else None)
         try:
             results[name] = glove_sensitivity(
-                name, rng=rng, variables=args.variables, include_hand=args.include_hand, cv=_value(args, "cv"),
-                base=params, samples=samples, tolerance=_value(args, "tolerance"), max_samples=most,
-                on_round=lambda n, worst, bar=bar: bar.update(int(np.log2(n // samples)) + 1,
-                                                             f"N {n}, largest ST_conf {worst:.3f}"))
+                name,
+                rng=rng,
+                variables=args.variables,
+                include_hand=args.include_hand,
+                cv=_value(args, "cv"),
+                base=params,
+                samples=samples,
+                tolerance=_value(args, "tolerance"),
+                max_samples=most,
+                on_round=lambda n, worst, bar=bar: bar.update(
+                    int(np.log2(n // samples)) + 1, f"N {n}, largest ST_conf {worst:.3f}"
+                ),
+            )
         finally:
             bar.close()
     data: dict[str, Any] = {name: r.to_dict() for name, r in results.items()}
-    data["settings"] = {"variables": sampled, "include_hand": bool(args.include_hand),
-                        "cv": _value(args, "cv") if args.include_hand else None, "first_samples": samples,
-                        "max_samples": most, "tolerance": _value(args, "tolerance"), "seed": _value(args, "seed"),
-                        "distributions": "m_g3 uniform, stiffness and damping log-uniform within the Sec. 5.2 "
-                                         "bounds; hand-arm parameters lognormal (median nominal, cv)",
-                        "method": "SALib Sobol sequence (Saltelli), sobol.analyze, 95% bootstrap intervals"}
+    data["settings"] = {
+        "variables": sampled,
+        "include_hand": bool(args.include_hand),
+        "cv": _value(args, "cv") if args.include_hand else None,
+        "first_samples": samples,
+        "max_samples": most,
+        "tolerance": _value(args, "tolerance"),
+        "seed": _value(args, "seed"),
+        "distributions": "m_g3 uniform, stiffness and damping log-uniform within the Sec. 5.2 "
+        "bounds; hand-arm parameters lognormal (median nominal, cv)",
+        "method": "SALib Sobol sequence (Saltelli), sobol.analyze, 95% bootstrap intervals",
+    }
     rows = []
     for name, r in results.items():
         for output, values in r.indices.items():
             for j, variable in enumerate(r.names):
-                rows.append([name, output, variable, values["S1"][j], values["S1_conf"][j], values["ST"][j],
-                             values["ST_conf"][j]])
+                rows.append(
+                    [
+                        name,
+                        output,
+                        variable,
+                        values["S1"][j],
+                        values["S1_conf"][j],
+                        values["ST"][j],
+                        values["ST_conf"][j],
+                    ]
+                )
     text = table(COLUMNS, rows)
-    text += "\n" + "\n".join(f"{name}: N = {r.samples}, " + ("converged" if r.converged else
-                             f"not converged (largest ST_conf {r.history[-1][1]:.3f})") for name, r in results.items())
+    text += "\n" + "\n".join(
+        f"{name}: N = {r.samples}, "
+        + ("converged" if r.converged else f"not converged (largest ST_conf {r.history[-1][1]:.3f})")
+        for name, r in results.items()
+    )
     if args.include_hand:
         text += "\n" + "\n".join(
             f"{name} {output}: glove S1 {g['S1']['glove']:.3f} ST {g['ST']['glove']:.3f}; hand S1 {g['S1']['hand']:.3f}"
-            f" ST {g['ST']['hand']:.3f}" for name, r in results.items() for output, g in r.groups.items())
+            f" ST {g['ST']['hand']:.3f}"
+            for name, r in results.items()
+            for output, g in r.groups.items()
+        )
     if out is not None:
-        write_csv({c: np.array([row[i] for row in rows]) for i, c in enumerate(COLUMNS)}, out / "sensitivity.csv")
-        save_figure(plot_sobol(results, "Sobol indices of T_pw and T_fw (95% intervals)"), out / "sensitivity.png")
+        write_csv(
+            {c: np.array([row[i] for row in rows]) for i, c in enumerate(COLUMNS)}, out / "sensitivity.csv"
+        )
+        save_figure(
+            plot_sobol(results, "Sobol indices of T_pw and T_fw (95% intervals)"), out / "sensitivity.png"
+        )
         save_figure(plot_sobol_heatmap(results), out / "sensitivity_heatmap.png")
         atomic_write_text(out / "sensitivity.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
         text += f"\nwritten to {folder_name(out)}"

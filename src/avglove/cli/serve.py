@@ -16,20 +16,40 @@ CHANNEL_TIMEOUT_S = 30
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--host", default="127.0.0.1",
-                        help="address to bind (default: 127.0.0.1, loopback only)")
-    parser.add_argument("--port", type=integer(1, 65535), default=8765, help="port, 1 to 65535 (default: 8765)")
-    parser.add_argument("--data", default=".", metavar="DIR",
-                        help="folder of finished optimize runs shown by the page (default: .)")
-    parser.add_argument("--allow-host", dest="allow_hosts", action="append", default=[], metavar="NAME",
-                        help="a further host name browsers may use in the Host header, beside the bound host, "
-                             "localhost, 127.0.0.1 and [::1]; repeatable (default: none)")
-    parser.add_argument("--threads", type=integer(1, 64), default=THREADS,
-                        help=f"worker threads: requests handled at once, 1 to 64 (default: {THREADS})")
-    parser.add_argument("--channel-timeout", dest="channel_timeout", type=integer(1, 3600),
-                        default=CHANNEL_TIMEOUT_S,
-                        help=f"seconds after which an idle or half-sent connection is closed "
-                             f"(default: {CHANNEL_TIMEOUT_S})")
+    parser.add_argument(
+        "--host", default="127.0.0.1", help="address to bind (default: 127.0.0.1, loopback only)"
+    )
+    parser.add_argument(
+        "--port", type=integer(1, 65535), default=8765, help="port, 1 to 65535 (default: 8765)"
+    )
+    parser.add_argument(
+        "--data",
+        default=".",
+        metavar="DIR",
+        help="folder of finished optimize runs shown by the page (default: .)",
+    )
+    parser.add_argument(
+        "--allow-host",
+        dest="allow_hosts",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="a further host name browsers may use in the Host header, beside the bound host, "
+        "localhost, 127.0.0.1 and [::1]; repeatable (default: none)",
+    )
+    parser.add_argument(
+        "--threads",
+        type=integer(1, 64),
+        default=THREADS,
+        help=f"worker threads: requests handled at once, 1 to 64 (default: {THREADS})",
+    )
+    parser.add_argument(
+        "--channel-timeout",
+        dest="channel_timeout",
+        type=integer(1, 3600),
+        default=CHANNEL_TIMEOUT_S,
+        help=f"seconds after which an idle or half-sent connection is closed (default: {CHANNEL_TIMEOUT_S})",
+    )
     add_report_options(parser)
 
 
@@ -49,7 +69,9 @@ def _bound_socket(host: str, port: int) -> Any:
         sock.listen(64)
     except OSError as error:
         sock.close()
-        raise AvgloveError(f"--port {port} on --host {host}: cannot serve there: {error.strerror or error}") from None
+        raise AvgloveError(
+            f"--port {port} on --host {host}: cannot serve there: {error.strerror or error}"
+        ) from None
     return sock
 
 
@@ -63,12 +85,20 @@ def make_server(args: argparse.Namespace) -> Any:
         raise AvgloveError(f"--host {args.host!r} is not allowed: an address such as 127.0.0.1")
     for name in args.allow_hosts:
         if not name or any(c in name for c in " /\\\0@"):
-            raise AvgloveError(f"--allow-host {name!r} is not allowed: a host name such as designer.lab.example")
+            raise AvgloveError(
+                f"--allow-host {name!r} is not allowed: a host name such as designer.lab.example"
+            )
     app = create_app(args.data, host=args.host, allow_hosts=tuple(args.allow_hosts))
     sock = _bound_socket(args.host, args.port)
     try:
-        return create_server(app, sockets=[sock], threads=args.threads, channel_timeout=args.channel_timeout,
-                             cleanup_interval=min(30, args.channel_timeout), ident="avglove")
+        return create_server(
+            app,
+            sockets=[sock],
+            threads=args.threads,
+            channel_timeout=args.channel_timeout,
+            cleanup_interval=min(30, args.channel_timeout),
+            ident="avglove",
+        )
     except BaseException:
         sock.close()
         raise

@@ -11,8 +11,14 @@ from ._common import Command, add_parameter_options, add_report_options, paramet
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--freq", nargs="+", type=real(0, MAX_FREQUENCY_HZ, unit="Hz"), required=True,
-                        metavar="F", help=f"frequencies in Hz, 0 to {MAX_FREQUENCY_HZ:g} (required)")
+    parser.add_argument(
+        "--freq",
+        nargs="+",
+        type=real(0, MAX_FREQUENCY_HZ, unit="Hz"),
+        required=True,
+        metavar="F",
+        help=f"frequencies in Hz, 0 to {MAX_FREQUENCY_HZ:g} (required)",
+    )
     add_parameter_options(parser)
     add_report_options(parser)
 

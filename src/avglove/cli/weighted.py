@@ -11,9 +11,14 @@ from ._common import Command, add_parameter_options, add_report_options, choice,
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--range", dest="range_name", type=choice(*RANGES, "all"), default="all",
-                        metavar="RANGE",
-                        help="low (bands 6-14), medium (14-23), high (23-31) or all (default: all)")
+    parser.add_argument(
+        "--range",
+        dest="range_name",
+        type=choice(*RANGES, "all"),
+        default="all",
+        metavar="RANGE",
+        help="low (bands 6-14), medium (14-23), high (23-31) or all (default: all)",
+    )
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -22,11 +27,18 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     params = parameters(args)
     names = list(RANGES) if args.range_name == "all" else [args.range_name]
     results = {name: weighted_transmissibility(params, name) for name in names}
-    data = {name: {k: v for k, v in r.to_dict().items() if k in ("bands", "T_pw", "T_fw")}
-            for name, r in results.items()}
+    data = {
+        name: {k: v for k, v in r.to_dict().items() if k in ("bands", "T_pw", "T_fw")}
+        for name, r in results.items()
+    }
     rows = [
-        [name, f"{r.bands[0]}-{r.bands[-1]}", f"{r.frequency_hz[0]:.3g}-{r.frequency_hz[-1]:.4g}",
-         f"{r.T_pw:.4f}", f"{r.T_fw:.4f}"]
+        [
+            name,
+            f"{r.bands[0]}-{r.bands[-1]}",
+            f"{r.frequency_hz[0]:.3g}-{r.frequency_hz[-1]:.4g}",
+            f"{r.T_pw:.4f}",
+            f"{r.T_fw:.4f}",
+        ]
         for name, r in results.items()
     ]
     return data, table(["range", "bands", "f (Hz)", "T_pw", "T_fw"], rows)

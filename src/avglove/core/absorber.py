@@ -55,12 +55,21 @@ class AbsorberParameters:
                 raise ParameterError(f"{f.name} = {value!r} is not a number") from None
             if not np.isfinite(number) or (number <= 0 if f.name == "m_a" else number < 0):
                 allowed = "> 0" if f.name == "m_a" else ">= 0"
-                raise ParameterError(f"{f.name} = {number!r} is outside its physical range: it must be finite and {allowed}")
+                raise ParameterError(
+                    f"{f.name} = {number!r} is outside its physical range: it must be finite and {allowed}"
+                )
             object.__setattr__(self, f.name, number)
 
     @classmethod
-    def tuned(cls, host_mass_kg: float, mass_ratio: float, f_a_hz: float, zeta: float,
-              b_a: float = 0.0, k_nl: float = 0.0) -> AbsorberParameters:
+    def tuned(
+        cls,
+        host_mass_kg: float,
+        mass_ratio: float,
+        f_a_hz: float,
+        zeta: float,
+        b_a: float = 0.0,
+        k_nl: float = 0.0,
+    ) -> AbsorberParameters:
         """From a mass ratio ``m_a / host``, a tuning frequency and a damping ratio.
 
         ``k_a = (m_a + b_a) (2 pi f_a)^2`` and ``c_a = 2 zeta sqrt(k_a (m_a + b_a))``:
@@ -92,7 +101,11 @@ class AbsorberParameters:
     @property
     def zeta(self) -> float:
         """The damping ratio ``c_a / (2 sqrt(k_a (m_a + b_a)))``: :meth:`tuned`'s, recovered (inf without a spring)."""
-        return float("inf") if self.k_a == 0 else float(self.c_a / (2 * np.sqrt(self.k_a * (self.m_a + self.b_a))))
+        return (
+            float("inf")
+            if self.k_a == 0
+            else float(self.c_a / (2 * np.sqrt(self.k_a * (self.m_a + self.b_a))))
+        )
 
     def as_dict(self) -> dict[str, float]:
         return {f.name: getattr(self, f.name) for f in fields(self)}
@@ -143,6 +156,12 @@ def with_rigid_mass(model: Model, attach: str = "z_H") -> Model:
     """
     if attach not in model.dof_names:
         raise ModelError(f"attach = {attach!r} is not a DOF of {model.name!r}")
-    dofs = tuple(Dof(d.name, (*d.mass, RIGID_MASS), d.description + " and a rigid added mass") if d.name == attach
-                 else d for d in model.dofs)
-    return Model(name=f"{model.name} + rigid mass at {attach}", dofs=dofs, links=model.links, outputs=model.outputs)
+    dofs = tuple(
+        Dof(d.name, (*d.mass, RIGID_MASS), d.description + " and a rigid added mass")
+        if d.name == attach
+        else d
+        for d in model.dofs
+    )
+    return Model(
+        name=f"{model.name} + rigid mass at {attach}", dofs=dofs, links=model.links, outputs=model.outputs
+    )

@@ -31,8 +31,10 @@ def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:
         raise FrequencyError(f"{name} must be a non-empty 1-D list of frequencies; got shape {array.shape}")
     bad = ~np.isfinite(array) | (array < 0) | (array > MAX_FREQUENCY_HZ)
     if np.any(bad):
-        raise FrequencyError(f"{name} = {float(array[bad][0])!r} is not allowed: frequencies must be "
-                             f"from 0 to {MAX_FREQUENCY_HZ:g} Hz")
+        raise FrequencyError(
+            f"{name} = {float(array[bad][0])!r} is not allowed: frequencies must be "
+            f"from 0 to {MAX_FREQUENCY_HZ:g} Hz"
+        )
     return array
 
 

@@ -353,7 +353,11 @@ class Model:
 
         for reach, required, what in (
             (reached(n, n + 1), list(range(n)), "ground or the base"),
-            (reached(n) if excited else None, sorted({node[d] for d in self.outputs.values() if d in node}), "the base"),
+            (
+                reached(n) if excited else None,
+                sorted({node[d] for d in self.outputs.values() if d in node}),
+                "the base",
+            ),
         ):
             if reach is None or np.all(reach[..., required]):
                 continue
@@ -361,9 +365,15 @@ class Model:
             element = tuple(int(i) for i in where[:-1])
             tied = reach[element]
             free = [name for name in names if not tied[node[name]]]
-            cut = sorted({" + ".join(symbols) for link in self.links
-                          if tied[node[link.a]] != tied[node[link.b]] and (link.a in free or link.b in free)
-                          for symbols in link.coefficients().values() if symbols})
+            cut = sorted(
+                {
+                    " + ".join(symbols)
+                    for link in self.links
+                    if tied[node[link.a]] != tied[node[link.b]] and (link.a in free or link.b in free)
+                    for symbols in link.coefficients().values()
+                    if symbols
+                }
+            )
             design = f" for design {element}" if element else ""
             raise ModelError(
                 f"model {self.name!r}: {', '.join(free)} {'is' if len(free) == 1 else 'are'} not tied to {what}"
@@ -498,11 +508,7 @@ class LinearSystem:
         ``batch + (F,)``, each design's own.
         """
         w = np.asarray(omega_rad_s, dtype=float)[..., None, None]
-        return (
-            self.K[..., None, :, :]
-            - w**2 * self.M[..., None, :, :]
-            + 1j * w * self.C[..., None, :, :]
-        )
+        return self.K[..., None, :, :] - w**2 * self.M[..., None, :, :] + 1j * w * self.C[..., None, :, :]
 
     def base_force(self, omega_rad_s: np.ndarray) -> np.ndarray:
         """Return the complex force per unit base displacement, shape ``batch + (F, n)``.
@@ -513,7 +519,5 @@ class LinearSystem:
         """
         w = np.asarray(omega_rad_s, dtype=float)[..., None]
         return (
-            self.k_base[..., None, :]
-            + 1j * w * self.c_base[..., None, :]
-            - w**2 * self.m_base[..., None, :]
+            self.k_base[..., None, :] + 1j * w * self.c_base[..., None, :] - w**2 * self.m_base[..., None, :]
         )

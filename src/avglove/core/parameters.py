@@ -264,7 +264,11 @@ def _show(value: Any) -> str:
 def _check_name(name: str) -> None:
     if name not in _KINDS:
         close = difflib.get_close_matches(name, PARAMETER_NAMES, n=3)
-        hint = f"; did you mean {', '.join(close)}?" if close else f"; the names are the thesis's symbols, {PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]}"
+        hint = (
+            f"; did you mean {', '.join(close)}?"
+            if close
+            else f"; the names are the thesis's symbols, {PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]}"
+        )
         raise ParameterError(f"unknown parameter {name!r}{hint}")
 
 
@@ -318,9 +322,7 @@ PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in _FIELDS)
 """Every parameter symbol, in the thesis's order."""
 _KINDS: Mapping[str, str] = {f.name: f.metadata["kind"] for f in _FIELDS}
 
-TIES: Mapping[str, str] = {
-    source: tied for tied, source in thesis_values()["table_4_1_ties"].items()
-}
+TIES: Mapping[str, str] = {source: tied for tied, source in thesis_values()["table_4_1_ties"].items()}
 """The Sec. 4.1 ties as ``{source: tied}``: ``{"m_g1": "m_g2", ...}``."""
 
 GLOVE_NAMES: tuple[str, ...] = tuple(

@@ -104,13 +104,19 @@ class LevelTransmissibility:
         return [int(b) for b, n in zip(self.bands, self.solutions) if n > 1]
 
     def to_dict(self) -> dict[str, Any]:
-        return {"Z0_m": self.Z_0, **self.values, "harmonics": self.harmonics,
-                "multi_valued_bands": self.multi_valued_bands,
-                "bands_without_stable_solution": self.bands_without_stable_solution,
-                "stable_solutions_per_band": self.solutions.tolist(),
-                "unstable_solutions_per_band": self.unstable.tolist(),
-                "spring_stroke_peak_m": {k: [None if n == 0 else float(x) for x, n in zip(v, self.solutions)]
-                                         for k, v in self.spring_stroke_m.items()}}
+        return {
+            "Z0_m": self.Z_0,
+            **self.values,
+            "harmonics": self.harmonics,
+            "multi_valued_bands": self.multi_valued_bands,
+            "bands_without_stable_solution": self.bands_without_stable_solution,
+            "stable_solutions_per_band": self.solutions.tolist(),
+            "unstable_solutions_per_band": self.unstable.tolist(),
+            "spring_stroke_peak_m": {
+                k: [None if n == 0 else float(x) for x, n in zip(v, self.solutions)]
+                for k, v in self.spring_stroke_m.items()
+            },
+        }
 
 
 def _band_solutions(balance: _Balance, branches: Any, omega: float, tol: float) -> list[np.ndarray]:
@@ -122,7 +128,9 @@ def _band_solutions(balance: _Balance, branches: Any, omega: float, tol: float) 
         for k in np.flatnonzero((W[:-1] - omega) * (W[1:] - omega) <= 0):
             y, ok = _solve_between(balance, (Y[k], W[k]), (Y[k + 1], W[k + 1]), omega, tol, 30)
             if not ok:
-                raise AvgloveError(f"harmonic balance did not converge at the band centre {omega / (2 * np.pi):.4g} Hz")
+                raise AvgloveError(
+                    f"harmonic balance did not converge at the band centre {omega / (2 * np.pi):.4g} Hz"
+                )
             scale = max(np.max(np.abs(y)), 1e-300)
             if all(np.max(np.abs(y - other)) > 1e-7 * scale for other in found):
                 found.append(y)
@@ -179,8 +187,16 @@ def level_transmissibility(
         raise AvgloveError(f"model {model.name!r} has no cubic spring: use weighted_transmissibility")
     numbers = band_numbers(bands)
     centres = band_centre_hz(numbers)
-    response = balance_response(model, values, float(centres[0]) / 1.05, float(centres[-1]) * 1.05, Z_0,
-                                harmonics=harmonics, stability=False, approach_from_hz=APPROACH_FROM_HZ)
+    response = balance_response(
+        model,
+        values,
+        float(centres[0]) / 1.05,
+        float(centres[-1]) * 1.05,
+        Z_0,
+        harmonics=harmonics,
+        stability=False,
+        approach_from_hz=APPROACH_FROM_HZ,
+    )
     balance = _Balance(model, values, Z_0, response.harmonics)
     h = balance.h
     sites = {s: model.index(s) for s in SITES}
@@ -218,9 +234,25 @@ def level_transmissibility(
     nothing = np.zeros((h.size, model.n_dof), dtype=complex)
     picks = {k: [nothing if x is None else x for x in v] for k, v in picks.items()}
     theta = 2 * np.pi * np.arange(256) / 256
-    stroke = {which: np.max(np.abs(np.real(np.einsum("bhc,hs->bsc", balance.relative(np.array(X)),
-                                                           np.exp(1j * np.outer(h, theta))))), axis=(1, 2))
-              for which, X in picks.items()}
-    return LevelTransmissibility(Z_0=float(Z_0), bands=numbers, frequency_hz=centres, harmonics=response.harmonics,
-                                 values=out, solutions=np.array(stable_count), unstable=np.array(unstable_count),
-                                 spring_stroke_m=stroke, picked={k: np.array(v) for k, v in picks.items()})
+    stroke = {
+        which: np.max(
+            np.abs(
+                np.real(
+                    np.einsum("bhc,hs->bsc", balance.relative(np.array(X)), np.exp(1j * np.outer(h, theta)))
+                )
+            ),
+            axis=(1, 2),
+        )
+        for which, X in picks.items()
+    }
+    return LevelTransmissibility(
+        Z_0=float(Z_0),
+        bands=numbers,
+        frequency_hz=centres,
+        harmonics=response.harmonics,
+        values=out,
+        solutions=np.array(stable_count),
+        unstable=np.array(unstable_count),
+        spring_stroke_m=stroke,
+        picked={k: np.array(v) for k, v in picks.items()},
+    )

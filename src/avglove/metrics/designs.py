@@ -76,11 +76,14 @@ class DesignEvaluation:
         return np.column_stack([self.T_pw, self.T_fw])
 
 
-def _design_values(X: Any, names: Sequence[str], base: Parameters,
-                   extra: Mapping[str, tuple[float, str]]) -> tuple[dict[str, Any], int]:
+def _design_values(
+    X: Any, names: Sequence[str], base: Parameters, extra: Mapping[str, tuple[float, str]]
+) -> tuple[dict[str, Any], int]:
     X = np.asarray(X, dtype=float)
     if X.ndim != 2 or X.shape[1] != len(names):
-        raise ParameterError(f"X must have shape (N, {len(names)}) for variables {list(names)}; got {X.shape}")
+        raise ParameterError(
+            f"X must have shape (N, {len(names)}) for variables {list(names)}; got {X.shape}"
+        )
     if len(set(names)) != len(names):
         raise ParameterError(f"names repeat a variable: {list(names)}")
     values: dict[str, Any] = base.as_dict()
@@ -92,13 +95,20 @@ def _design_values(X: Any, names: Sequence[str], base: Parameters,
         if np.any(bad):
             i = int(np.argmax(bad))
             allowed = "> 0" if kind == "mass" else ">= 0"
-            raise ParameterError(f"{name} = {float(column[i])!r} in row {i} is not allowed: a {kind} must be finite and {allowed}")
+            raise ParameterError(
+                f"{name} = {float(column[i])!r} in row {i} is not allowed: a {kind} must be finite and {allowed}"
+            )
         values[name] = column
     return values, X.shape[0]
 
 
 def site_responses(
-    values: Mapping[str, Any], n_designs: int, f_hz: Any, model: Model = GLOVED, *, backend: str = "auto",
+    values: Mapping[str, Any],
+    n_designs: int,
+    f_hz: Any,
+    model: Model = GLOVED,
+    *,
+    backend: str = "auto",
     chunk_size: int = 20000,
 ) -> dict[str, np.ndarray]:
     """Complex palm and finger responses (N, F) per unit base displacement, by the kernel."""
@@ -182,8 +192,9 @@ def evaluate_designs(
         x = None
         gloved = solve_outputs(program, values, n, omega, gain=gain, backend=backend, chunk_size=chunk_size)
     if set(names) & UNGLOVED.symbols:
-        reference = solve_outputs(program_for(UNGLOVED), values, n, omega, gain=gain, backend=backend,
-                                  chunk_size=chunk_size)
+        reference = solve_outputs(
+            program_for(UNGLOVED), values, n, omega, gain=gain, backend=backend, chunk_size=chunk_size
+        )
     else:
         h = harmonic_response(UNGLOVED.assemble(base), f)
         reference = np.array([[np.sum(gain * np.abs(h.dof(s)) ** 2) for s in SITES]])
@@ -193,6 +204,11 @@ def evaluate_designs(
         i = int(np.argmax(~np.all(np.isfinite(T), axis=1)))
         raise SingularSystemError(f"design row {i} gives a non-finite response (a singular system)")
     return DesignEvaluation(
-        names=names, bands=numbers, frequency_hz=f, T_pw=T[:, 0], T_fw=T[:, 1],
-        palm=None if x is None else x[..., 0], finger=None if x is None else x[..., 1],
+        names=names,
+        bands=numbers,
+        frequency_hz=f,
+        T_pw=T[:, 0],
+        T_fw=T[:, 1],
+        palm=None if x is None else x[..., 0],
+        finger=None if x is None else x[..., 1],
     )

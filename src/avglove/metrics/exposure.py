@@ -180,11 +180,12 @@ class ExposureResult:
 
 def _transfer(params: Mapping[str, Any], f_hz: np.ndarray, at: str) -> dict[str, np.ndarray]:
     """Complex ratios from the measured motion to handle, palm and finger, by model, chunked."""
-    out: dict[str, list[np.ndarray]] = {k: [] for k in
-                                        ("handle", "palm_ungloved", "palm_gloved", "finger_ungloved", "finger_gloved")}
+    out: dict[str, list[np.ndarray]] = {
+        k: [] for k in ("handle", "palm_ungloved", "palm_gloved", "finger_ungloved", "finger_gloved")
+    }
     positive = f_hz > 0
     for start in range(0, f_hz.size, _CHUNK):
-        f = f_hz[start:start + _CHUNK]
+        f = f_hz[start : start + _CHUNK]
         fp = np.where(f > 0, f, 1.0)  # DC carries no weight (W_h(0) = 0)
         u = harmonic_response(UNGLOVED.assemble(params), fp)
         g = harmonic_response(GLOVED.assemble(params), fp)
@@ -257,8 +258,10 @@ def predict_exposure(
         t = as_uniform_time(t_s, fs_hz, a.size)
         fs = (t.size - 1) / (t[-1] - t[0])
         if not fs >= MIN_SIGNAL_RATE_HZ * (1 - 1e-9):
-            raise AvgloveError(f"{option} is sampled at {fs:.6g} Hz: W_h weights content up to 1250 Hz, "
-                               f"so it needs a sample rate >= {MIN_SIGNAL_RATE_HZ:g} Hz")
+            raise AvgloveError(
+                f"{option} is sampled at {fs:.6g} Hz: W_h weights content up to 1250 Hz, "
+                f"so it needs a sample rate >= {MIN_SIGNAL_RATE_HZ:g} Hz"
+            )
         f = np.fft.rfftfreq(a.size, 1 / fs)
         A = np.fft.rfft(a)
         ratios = _transfer(params, f, at)

@@ -79,8 +79,10 @@ SPECTRA = ("flat", "wh")
 def _dampers(model: Model) -> list[tuple[str, str, str]]:
     """``(symbol, a, b)`` of every damping coefficient of ``model``'s links."""
     if not model.is_linear:
-        raise ModelError(f"model {model.name!r} has cubic springs: the power of a nonlinear model depends on the "
-                         "excitation level and is not computed here; use a linear variant")
+        raise ModelError(
+            f"model {model.name!r} has cubic springs: the power of a nonlinear model depends on the "
+            "excitation level and is not computed here; use a linear variant"
+        )
     return [(symbol, link.a, link.b) for link in model.links for symbol in link.coefficients().get("C", ())]
 
 
@@ -115,11 +117,16 @@ class DamperPower(TabularResult):
         return np.sum(list(self.dampers.values()), axis=0)
 
     def columns(self) -> dict[str, np.ndarray]:
-        return {"frequency_hz": self.frequency_hz, "input": self.input[0],
-                **{symbol: power[0] for symbol, power in self.dampers.items()}}
+        return {
+            "frequency_hz": self.frequency_hz,
+            "input": self.input[0],
+            **{symbol: power[0] for symbol, power in self.dampers.items()},
+        }
 
 
-def damper_power(values: Mapping[str, Any], f_hz: Any, model: Model = GLOVED, *, n_designs: int = 1) -> DamperPower:
+def damper_power(
+    values: Mapping[str, Any], f_hz: Any, model: Model = GLOVED, *, n_designs: int = 1
+) -> DamperPower:
     """The mean power of every damper of ``model`` and the input power, per unit base acceleration amplitude.
 
     The motion is solved twice from the same matrix: absolute, and relative
@@ -223,10 +230,14 @@ def _check_groups(groups: Mapping[str, Sequence[str]], *models: Model) -> dict[s
         if not symbols:
             raise AvgloveError(f"group {name!r} has no damping symbols")
         out[name] = symbols
-    unknown = sorted({s for symbols in out.values() for s in symbols} - known - set(DEFAULT_GROUPS["absorber"]))
+    unknown = sorted(
+        {s for symbols in out.values() for s in symbols} - known - set(DEFAULT_GROUPS["absorber"])
+    )
     if unknown:
-        raise AvgloveError(f"groups name {unknown}, which are not damping coefficients of the models; "
-                           f"allowed: {', '.join(sorted(known))}")
+        raise AvgloveError(
+            f"groups name {unknown}, which are not damping coefficients of the models; "
+            f"allowed: {', '.join(sorted(known))}"
+        )
     return out
 
 
@@ -252,8 +263,11 @@ class VPAResult(TabularResult):
             raise AvgloveError(f"group = {name!r} is not allowed; allowed: {', '.join(self.groups)}")
         ungloved, gloved = self.ungloved.of(self.groups[name]), self.gloved.of(self.groups[name])
         ratio = None if ungloved is None or gloved is None else gloved / ungloved
-        return {"ungloved": None if ungloved is None else ungloved[0], "gloved": None if gloved is None else gloved[0],
-                "ratio": None if ratio is None else ratio[0]}
+        return {
+            "ungloved": None if ungloved is None else ungloved[0],
+            "gloved": None if gloved is None else gloved[0],
+            "ratio": None if ratio is None else ratio[0],
+        }
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON form (lists; a group the ungloved model lacks has no ungloved value and no ratio)."""
@@ -263,13 +277,18 @@ class VPAResult(TabularResult):
             if g["gloved"] is None and g["ungloved"] is None:
                 continue
             groups[name] = {key: value.tolist() for key, value in g.items() if value is not None}
-        return {"frequency_hz": self.frequency_hz.tolist(),
-                "input": {"ungloved": self.ungloved.input[0].tolist(), "gloved": self.gloved.input[0].tolist()},
-                "groups": groups}
+        return {
+            "frequency_hz": self.frequency_hz.tolist(),
+            "input": {"ungloved": self.ungloved.input[0].tolist(), "gloved": self.gloved.input[0].tolist()},
+            "groups": groups,
+        }
 
     def columns(self) -> dict[str, np.ndarray]:
-        out: dict[str, np.ndarray] = {"frequency_hz": self.frequency_hz, "input_ungloved": self.ungloved.input[0],
-                                      "input_gloved": self.gloved.input[0]}
+        out: dict[str, np.ndarray] = {
+            "frequency_hz": self.frequency_hz,
+            "input_ungloved": self.ungloved.input[0],
+            "input_gloved": self.gloved.input[0],
+        }
         for name in self.groups:
             for key, value in self.group(name).items():
                 if value is not None:
@@ -277,9 +296,15 @@ class VPAResult(TabularResult):
         return out
 
 
-def vibration_power(params: Mapping[str, Any] = GEL_GLOVE, f_hz: Any = None, *, model: Model = GLOVED,
-                    reference: Model = UNGLOVED, groups: Mapping[str, Sequence[str]] = DEFAULT_GROUPS,
-                    bands: Any = None) -> VPAResult:
+def vibration_power(
+    params: Mapping[str, Any] = GEL_GLOVE,
+    f_hz: Any = None,
+    *,
+    model: Model = GLOVED,
+    reference: Model = UNGLOVED,
+    groups: Mapping[str, Sequence[str]] = DEFAULT_GROUPS,
+    bands: Any = None,
+) -> VPAResult:
     """The VPA of each substructure, ungloved (``reference``) and gloved (``model``), per unit base acceleration.
 
     Parameters
@@ -306,7 +331,9 @@ def vibration_power(params: Mapping[str, Any] = GEL_GLOVE, f_hz: Any = None, *, 
     f = band_centre_hz(band_numbers(bands)) if bands is not None else np.asarray(f_hz, dtype=float)
     checked = _check_groups(groups, model, reference)
     values = params.as_dict() if hasattr(params, "as_dict") else dict(params)
-    return VPAResult(np.atleast_1d(f), damper_power(values, f, reference), damper_power(values, f, model), checked)
+    return VPAResult(
+        np.atleast_1d(f), damper_power(values, f, reference), damper_power(values, f, model), checked
+    )
 
 
 def band_spectrum(spectrum: Any, bands: Any) -> np.ndarray:
@@ -323,10 +350,14 @@ def band_spectrum(spectrum: Any, bands: Any) -> np.ndarray:
             return np.ones(numbers.size)
         if spectrum == "wh":
             return wh_weighting(band_centre_hz(numbers))
-        raise AvgloveError(f"spectrum = {spectrum!r} is not allowed; allowed: {', '.join(SPECTRA)} or band values")
+        raise AvgloveError(
+            f"spectrum = {spectrum!r} is not allowed; allowed: {', '.join(SPECTRA)} or band values"
+        )
     a = np.asarray(spectrum, dtype=float)
     if a.shape != numbers.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.any(a > 0):
-        raise AvgloveError(f"a band spectrum needs {numbers.size} finite values >= 0, not all 0; got shape {a.shape}")
+        raise AvgloveError(
+            f"a band spectrum needs {numbers.size} finite values >= 0, not all 0; got shape {a.shape}"
+        )
     return a
 
 
@@ -347,22 +378,32 @@ def spectrum_in_bands(f_hz: Any, a_rms: Any, bands: Any) -> np.ndarray:
     """
     f = np.asarray(f_hz, dtype=float)
     a = np.asarray(a_rms, dtype=float)
-    if f.ndim != 1 or a.shape != f.shape or not np.all(np.isfinite(a) & (a >= 0)) or not np.all(np.isfinite(f)):
-        raise AvgloveError("a measured spectrum needs one finite acceleration_rms_m_s2 >= 0 per finite frequency_hz")
+    if (
+        f.ndim != 1
+        or a.shape != f.shape
+        or not np.all(np.isfinite(a) & (a >= 0))
+        or not np.all(np.isfinite(f))
+    ):
+        raise AvgloveError(
+            "a measured spectrum needs one finite acceleration_rms_m_s2 >= 0 per finite frequency_hz"
+        )
     numbers = band_numbers(bands)
     picked = []
     for n, centre in zip(numbers, band_centre_hz(numbers)):
         close = np.flatnonzero(np.abs(f / centre - 1) <= BAND_MATCH)
         if close.size != 1:
             what = "has no row" if close.size == 0 else f"has {close.size} rows"
-            raise AvgloveError(f"the spectrum {what} for band {int(n)} ({centre:.4g} Hz, within "
-                               f"{BAND_MATCH:.0%}): give one row per band of the range")
+            raise AvgloveError(
+                f"the spectrum {what} for band {int(n)} ({centre:.4g} Hz, within "
+                f"{BAND_MATCH:.0%}): give one row per band of the range"
+            )
         picked.append(int(close[0]))
     return a[picked]
 
 
-def measured_band_spectrum(params: Mapping[str, Any], f_hz: Any, a_rms: Any, bands: Any,
-                           at: str = "handle") -> np.ndarray:
+def measured_band_spectrum(
+    params: Mapping[str, Any], f_hz: Any, a_rms: Any, bands: Any, at: str = "handle"
+) -> np.ndarray:
     """The base's band rms accelerations over ``bands`` from a measured one-third-octave spectrum.
 
     Parameters
@@ -425,5 +466,7 @@ def vpa_transmissibility(result: VPAResult, spectrum: Any = "flat", bands: Any =
             entry["transmissibility"] = entry["gloved_total_w"] / entry["ungloved_total_w"]
         if entry:
             out["groups"][name] = entry
-    out["input_total_w"] = {key: float(np.sum(weight * getattr(result, key).input[0])) for key in ("ungloved", "gloved")}
+    out["input_total_w"] = {
+        key: float(np.sum(weight * getattr(result, key).input[0])) for key in ("ungloved", "gloved")
+    }
     return out

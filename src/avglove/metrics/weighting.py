@@ -211,9 +211,7 @@ def band_numbers(bands: Any) -> np.ndarray:
     """
     if isinstance(bands, str):
         if bands not in RANGES:
-            raise FrequencyError(
-                f"range = {bands!r} is not a named range; allowed: {', '.join(RANGES)}"
-            )
+            raise FrequencyError(f"range = {bands!r} is not a named range; allowed: {', '.join(RANGES)}")
         lo, hi = RANGES[bands]
     else:
         try:

@@ -49,8 +49,16 @@ from ..metrics.weighting import RANGES
 from ..results import first_non_finite
 from ..thesis import thesis_values
 
-__all__ = ["create_app", "openapi", "MAX_FREQUENCIES", "MAX_BODY_BYTES", "MAX_PARETO_POINTS", "MAX_JSON_DEPTH",
-           "CONTENT_SECURITY_POLICY", "LOOPBACK_HOSTS"]
+__all__ = [
+    "create_app",
+    "openapi",
+    "MAX_FREQUENCIES",
+    "MAX_BODY_BYTES",
+    "MAX_PARETO_POINTS",
+    "MAX_JSON_DEPTH",
+    "CONTENT_SECURITY_POLICY",
+    "LOOPBACK_HOSTS",
+]
 
 MAX_FREQUENCIES = 2000
 MAX_BODY_BYTES = 16 * 1024
@@ -59,8 +67,10 @@ MAX_JSON_DEPTH = 8
 """The deepest nesting of a request body accepted (objects and arrays)."""
 MAX_NUMBER = 1e300
 """The largest magnitude of a number in a request."""
-CONTENT_SECURITY_POLICY = ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
-                           "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+CONTENT_SECURITY_POLICY = (
+    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
+    "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
+)
 LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "[::1]", "::1")
 """Host names always allowed in the ``Host`` header, beside the bound host and ``allow_hosts``."""
 _STATIC = {"designer.js": "text/javascript", "designer.css": "text/css"}
@@ -82,7 +92,9 @@ def _number(value: Any, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise BadRequest(f"{name} = {_short(value)} is not a number")
     if isinstance(value, int) and abs(value) > MAX_NUMBER:
-        raise BadRequest(f"{name} is an integer of {len(str(abs(value)))} digits: at most {MAX_NUMBER:g} in magnitude")
+        raise BadRequest(
+            f"{name} is an integer of {len(str(abs(value)))} digits: at most {MAX_NUMBER:g} in magnitude"
+        )
     if not math.isfinite(value):
         raise BadRequest(f"{name} = {value!r} is not finite")
     return float(value)
@@ -109,8 +121,10 @@ def design_from(changes: Any) -> Any:
         raise BadRequest("parameters must be an object of NAME: number")
     unknown = [name for name in changes if name not in PARAMETER_NAMES]
     if unknown:
-        raise BadRequest(f"unknown parameter {_short(unknown[0])}; the names are the thesis's symbols "
-                         f"({PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]})")
+        raise BadRequest(
+            f"unknown parameter {_short(unknown[0])}; the names are the thesis's symbols "
+            f"({PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]})"
+        )
     if len(changes) > len(PARAMETER_NAMES):
         raise BadRequest(f"parameters has {len(changes)} entries; at most {len(PARAMETER_NAMES)}")
     values = {name: _number(value, name) for name, value in changes.items()}
@@ -138,7 +152,10 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
     if not 0 < f_min < f_max <= 20000:
         raise BadRequest(f"frequencies ({f_min!r}, {f_max!r}) Hz: need 0 < f_min_hz < f_max_hz <= 20000")
     f = np.geomspace(f_min, f_max, n)
-    changed = ", ".join(f"{k} = {v!r}" for k, v in sorted((body.get("parameters") or {}).items())) or "the gel glove"
+    changed = (
+        ", ".join(f"{k} = {v!r}" for k, v in sorted((body.get("parameters") or {}).items()))
+        or "the gel glove"
+    )
     changed = changed if len(changed) <= 80 else changed[:77] + "..."
     try:  # assembly refuses a loose hand; a singular solve shows as a non-finite reply, refused below
         result = transmissibility(design, f, check_singular=False)
@@ -151,8 +168,10 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
         "frequency_hz": f.tolist(),
         "palm": {"relative": result.palm.relative.tolist(), "gel_glove": reference["palm"]},
         "finger": {"relative": result.finger.relative.tolist(), "gel_glove": reference["finger"]},
-        "weighted": {name: {"T_pw": w.T_pw, "T_fw": w.T_fw, "bands": [int(b) for b in w.bands]}
-                     for name, w in weighted.items()},
+        "weighted": {
+            name: {"T_pw": w.T_pw, "T_fw": w.T_fw, "bands": [int(b) for b in w.bands]}
+            for name, w in weighted.items()
+        },
         "screen": screen.to_dict(),
         "parameters": {name: design[name] for name in PARAMETER_NAMES},
     }
@@ -165,13 +184,22 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
 def _config() -> dict[str, Any]:
     opt = thesis_values()["optimization"]
     variables = [
-        {"name": name, "lower": lo, "upper": hi, "log": parameter_kind(name) != "mass",
-         "unit": parameter_unit(name),
-         "gel_glove": GEL_GLOVE[name]}
+        {
+            "name": name,
+            "lower": lo,
+            "upper": hi,
+            "log": parameter_kind(name) != "mass",
+            "unit": parameter_unit(name),
+            "gel_glove": GEL_GLOVE[name],
+        }
         for name, lo, hi in zip(opt["variables"], opt["lower"], opt["upper"])
     ]
-    return {"parameters": GEL_GLOVE.as_dict(), "variables": variables,
-            "ranges": {k: list(v) for k, v in RANGES.items()}, "max_frequencies": MAX_FREQUENCIES}
+    return {
+        "parameters": GEL_GLOVE.as_dict(),
+        "variables": variables,
+        "ranges": {k: list(v) for k, v in RANGES.items()},
+        "max_frequencies": MAX_FREQUENCIES,
+    }
 
 
 def _inside(root: Path, relative: Any) -> Path:
@@ -217,7 +245,9 @@ def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
     path = folder / range_name / "pareto.csv"
     try:
         if not path.is_file() or root not in path.resolve().parents:
-            raise BadRequest(f"no finished run {_short(run)} with range {range_name!r} under the served folder")
+            raise BadRequest(
+                f"no finished run {_short(run)} with range {range_name!r} under the served folder"
+            )
         with path.open(newline="", encoding="utf-8") as handle:
             rows = [row for row in csv.reader(handle) if row]
     except (OSError, UnicodeDecodeError, csv.Error):
@@ -247,15 +277,23 @@ def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
     unknown = [n for n in names if n not in PARAMETER_NAMES]
     if unknown:
         raise Unprocessable(f"{where}: unknown variable {_short(unknown[0])}")
-    return {"run": run, "range": range_name, "variables": names,
-            "points": [{"parameters": dict(zip(names, row[:-2])), "T_pw": row[-2], "T_fw": row[-1]}
-                       for row in values.tolist()]}
+    return {
+        "run": run,
+        "range": range_name,
+        "variables": names,
+        "points": [
+            {"parameters": dict(zip(names, row[:-2])), "T_pw": row[-2], "T_fw": row[-1]}
+            for row in values.tolist()
+        ],
+    }
 
 
 def openapi() -> dict[str, Any]:
     """The OpenAPI 3.1 description of the JSON API (served at ``/api/openapi.json``)."""
-    error = {"description": "a refused request", "content": {"application/json": {"schema": {
-        "$ref": "#/components/schemas/Error"}}}}
+    error = {
+        "description": "a refused request",
+        "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Error"}}},
+    }
 
     def errors(*codes: int) -> dict[str, Any]:
         return {str(code): error for code in codes}
@@ -263,46 +301,131 @@ def openapi() -> dict[str, Any]:
     number = {"type": "number"}
     return {
         "openapi": "3.1.0",
-        "info": {"title": "avglove glove designer API", "version": __version__,
-                 "description": "Every reply is JSON; every error is {\"error\": \"<one line>\"}."},
-        "paths": {
-            "/api/config": {"get": {"summary": "gel-glove parameters, design variables, ranges and limits",
-                                    "responses": {"200": {"description": "the configuration"}, **errors(400, 405)}}},
-            "/api/evaluate": {"post": {
-                "summary": "transmissibility, T_pw/T_fw per range and the screening estimate of a design",
-                "requestBody": {"required": True, "content": {"application/json": {"schema": {
-                    "type": "object", "additionalProperties": False, "properties": {
-                        "parameters": {"type": "object", "additionalProperties": number,
-                                       "propertyNames": {"enum": list(PARAMETER_NAMES)}},
-                        "n_frequencies": {"type": "integer", "minimum": 2, "maximum": MAX_FREQUENCIES},
-                        "f_min_hz": {"type": "number", "exclusiveMinimum": 0},
-                        "f_max_hz": {"type": "number", "maximum": 20000}}}}}},
-                "responses": {"200": {"description": "the design evaluated", "content": {"application/json": {
-                    "schema": {"type": "object", "required": ["frequency_hz", "palm", "finger", "weighted",
-                                                              "screen", "parameters"]}}}},
-                              **errors(400, 405, 413, 422)}}},
-            "/api/runs": {"get": {"summary": "finished optimize runs under the served folder",
-                                  "responses": {"200": {"description": "the runs", "content": {"application/json": {
-                                      "schema": {"type": "object", "required": ["runs"]}}}}, **errors(400, 405)}}},
-            "/api/pareto": {"get": {
-                "summary": "the points of one front",
-                "parameters": [{"name": "run", "in": "query", "required": True, "schema": {"type": "string"}},
-                               {"name": "range", "in": "query", "required": True,
-                                "schema": {"enum": list(RANGES)}}],
-                "responses": {"200": {"description": "the front", "content": {"application/json": {"schema": {
-                    "type": "object", "required": ["run", "range", "variables", "points"]}}}},
-                    **errors(400, 405, 422)}}},
-            "/api/openapi.json": {"get": {"summary": "this description",
-                                          "responses": {"200": {"description": "OpenAPI 3.1"}, **errors(405)}}},
+        "info": {
+            "title": "avglove glove designer API",
+            "version": __version__,
+            "description": 'Every reply is JSON; every error is {"error": "<one line>"}.',
         },
-        "components": {"schemas": {"Error": {"type": "object", "required": ["error"],
-                                             "properties": {"error": {"type": "string"}}}}},
+        "paths": {
+            "/api/config": {
+                "get": {
+                    "summary": "gel-glove parameters, design variables, ranges and limits",
+                    "responses": {"200": {"description": "the configuration"}, **errors(400, 405)},
+                }
+            },
+            "/api/evaluate": {
+                "post": {
+                    "summary": "transmissibility, T_pw/T_fw per range and the screening estimate of a design",
+                    "requestBody": {
+                        "required": True,
+                        "content": {
+                            "application/json": {
+                                "schema": {
+                                    "type": "object",
+                                    "additionalProperties": False,
+                                    "properties": {
+                                        "parameters": {
+                                            "type": "object",
+                                            "additionalProperties": number,
+                                            "propertyNames": {"enum": list(PARAMETER_NAMES)},
+                                        },
+                                        "n_frequencies": {
+                                            "type": "integer",
+                                            "minimum": 2,
+                                            "maximum": MAX_FREQUENCIES,
+                                        },
+                                        "f_min_hz": {"type": "number", "exclusiveMinimum": 0},
+                                        "f_max_hz": {"type": "number", "maximum": 20000},
+                                    },
+                                }
+                            }
+                        },
+                    },
+                    "responses": {
+                        "200": {
+                            "description": "the design evaluated",
+                            "content": {
+                                "application/json": {
+                                    "schema": {
+                                        "type": "object",
+                                        "required": [
+                                            "frequency_hz",
+                                            "palm",
+                                            "finger",
+                                            "weighted",
+                                            "screen",
+                                            "parameters",
+                                        ],
+                                    }
+                                }
+                            },
+                        },
+                        **errors(400, 405, 413, 422),
+                    },
+                }
+            },
+            "/api/runs": {
+                "get": {
+                    "summary": "finished optimize runs under the served folder",
+                    "responses": {
+                        "200": {
+                            "description": "the runs",
+                            "content": {
+                                "application/json": {"schema": {"type": "object", "required": ["runs"]}}
+                            },
+                        },
+                        **errors(400, 405),
+                    },
+                }
+            },
+            "/api/pareto": {
+                "get": {
+                    "summary": "the points of one front",
+                    "parameters": [
+                        {"name": "run", "in": "query", "required": True, "schema": {"type": "string"}},
+                        {"name": "range", "in": "query", "required": True, "schema": {"enum": list(RANGES)}},
+                    ],
+                    "responses": {
+                        "200": {
+                            "description": "the front",
+                            "content": {
+                                "application/json": {
+                                    "schema": {
+                                        "type": "object",
+                                        "required": ["run", "range", "variables", "points"],
+                                    }
+                                }
+                            },
+                        },
+                        **errors(400, 405, 422),
+                    },
+                }
+            },
+            "/api/openapi.json": {
+                "get": {
+                    "summary": "this description",
+                    "responses": {"200": {"description": "OpenAPI 3.1"}, **errors(405)},
+                }
+            },
+        },
+        "components": {
+            "schemas": {
+                "Error": {
+                    "type": "object",
+                    "required": ["error"],
+                    "properties": {"error": {"type": "string"}},
+                }
+            }
+        },
     }
 
 
 def _json(data: Any, status: int = 200) -> Response:
-    return Response(json.dumps(data, allow_nan=False, separators=(",", ":")) + "\n", status=status,
-                    mimetype="application/json")
+    return Response(
+        json.dumps(data, allow_nan=False, separators=(",", ":")) + "\n",
+        status=status,
+        mimetype="application/json",
+    )
 
 
 def _error(message: str, status: int) -> Response:
@@ -317,8 +440,9 @@ def _host_name(header: str) -> str:
     return text.rsplit(":", 1)[0] if text.count(":") == 1 else text
 
 
-def create_app(data_dir: str | Path = ".", *, host: str = "127.0.0.1",
-               allow_hosts: tuple[str, ...] = ()) -> Flask:
+def create_app(
+    data_dir: str | Path = ".", *, host: str = "127.0.0.1", allow_hosts: tuple[str, ...] = ()
+) -> Flask:
     """Build the app serving runs under ``data_dir`` (nothing outside it is read).
 
     Parameters
@@ -354,8 +478,11 @@ def create_app(data_dir: str | Path = ".", *, host: str = "127.0.0.1",
     def _check_host() -> Response | None:
         name = _host_name(request.headers.get("Host", ""))
         if name not in allowed:
-            return _error(f"Host {_short(name)} is not served here; allowed: {', '.join(sorted(allowed))} "
-                          "(avglove serve --allow-host NAME adds one)", 421)
+            return _error(
+                f"Host {_short(name)} is not served here; allowed: {', '.join(sorted(allowed))} "
+                "(avglove serve --allow-host NAME adds one)",
+                421,
+            )
         return None
 
     @app.after_request
@@ -376,9 +503,11 @@ def create_app(data_dir: str | Path = ".", *, host: str = "127.0.0.1",
     @app.errorhandler(HTTPException)
     def _http(error: HTTPException) -> Response:
         code = error.code or 500
-        messages = {404: f"no such endpoint: {_short(request.path)}",
-                    405: f"{request.method} is not allowed on {_short(request.path)}",
-                    413: f"request body over {MAX_BODY_BYTES} bytes"}
+        messages = {
+            404: f"no such endpoint: {_short(request.path)}",
+            405: f"{request.method} is not allowed on {_short(request.path)}",
+            413: f"request body over {MAX_BODY_BYTES} bytes",
+        }
         return _error(messages.get(code, error.description or error.name), code)
 
     @app.errorhandler(Exception)

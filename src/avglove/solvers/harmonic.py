@@ -202,4 +202,3 @@ def _solve_real(D: np.ndarray, F: np.ndarray) -> np.ndarray:
     AB = np.linalg.solve(lhs, rhs[..., None])[..., 0]
     n = D.shape[-1]
     return AB[..., :n] - 1j * AB[..., n:]
-

@@ -156,8 +156,9 @@ def compile_program(model: Model, outputs: Sequence[str]) -> Program:
         for x in later[p]:
             ops.append((_BACK_SUB, p, slot(p, x), x, 0))
         ops.append((_BACK_DIV, p, 0, 0, p))
-    return Program(model, slots, tuple(order), np.array(ops, dtype=np.int64),
-                   tuple(model.index(o) for o in outputs))
+    return Program(
+        model, slots, tuple(order), np.array(ops, dtype=np.int64), tuple(model.index(o) for o in outputs)
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -200,10 +201,14 @@ def slot_coefficients(program: Program, values: Mapping[str, Any], n_designs: in
         if stamp.col is not None and stamp.row > stamp.col:
             continue  # the symmetric twin
         kind = _KIND[stamp.matrix]
-        target, position = (base, stamp.row) if stamp.col is None else (constant, index[(stamp.row, stamp.col)])
+        target, position = (
+            (base, stamp.row) if stamp.col is None else (constant, index[(stamp.row, stamp.col)])
+        )
         for symbol in stamp.symbols:
             if symbol in column:
-                terms.append((kind + (3 if stamp.col is None else 0), position, column[symbol], int(stamp.sign)))
+                terms.append(
+                    (kind + (3 if stamp.col is None else 0), position, column[symbol], int(stamp.sign))
+                )
             else:
                 target[kind, position] += stamp.sign * float(values[symbol])
     X = np.empty((n_designs, len(varying)))
@@ -255,7 +260,9 @@ if HAVE_NUMBA:  # pragma: no branch
         return tr - (ur * pr - ui * pi), ti - (ur * pi + ui * pr)
 
     @_numba.njit(parallel=True, cache=True, nogil=True, fastmath=False)
-    def _run_numba(ops, constant, base, terms, X, omega, n, outputs, gain, sums, responses, weighted):  # pragma: no cover
+    def _run_numba(
+        ops, constant, base, terms, X, omega, n, outputs, gain, sums, responses, weighted
+    ):  # pragma: no cover
         N = X.shape[0]
         S = constant.shape[1]
         F = omega.size
@@ -306,12 +313,14 @@ if HAVE_NUMBA:  # pragma: no branch
                             Pi[t, j] = -Di[a, j] * inv
                     elif code == 1:  # D[t] -= D[a] D[b] P[q]
                         for j in range(nb):
-                            Dr[t, j], Di[t, j] = _minus_product(Dr[t, j], Di[t, j], Dr[a, j], Di[a, j],
-                                                                Dr[b, j], Di[b, j], Pr[q, j], Pi[q, j])
+                            Dr[t, j], Di[t, j] = _minus_product(
+                                Dr[t, j], Di[t, j], Dr[a, j], Di[a, j], Dr[b, j], Di[b, j], Pr[q, j], Pi[q, j]
+                            )
                     elif code == 2:  # r[t] -= D[a] r[b] P[q]
                         for j in range(nb):
-                            rr[t, j], ri[t, j] = _minus_product(rr[t, j], ri[t, j], Dr[a, j], Di[a, j],
-                                                                rr[b, j], ri[b, j], Pr[q, j], Pi[q, j])
+                            rr[t, j], ri[t, j] = _minus_product(
+                                rr[t, j], ri[t, j], Dr[a, j], Di[a, j], rr[b, j], ri[b, j], Pr[q, j], Pi[q, j]
+                            )
                     elif code == 3:
                         for j in range(nb):
                             xr[t, j] = rr[t, j]
@@ -385,8 +394,20 @@ def solve_outputs(
             g = np.ascontiguousarray(gain if weighted else np.zeros(1), dtype=float)
             sums = result[start:stop] if weighted else np.zeros((0, 0))
             responses = np.zeros((0, 0, 0), dtype=complex) if weighted else result[start:stop]
-            _run_numba(program.ops, co.constant, co.base, co.terms, np.ascontiguousarray(co.X), omega,
-                       program.n_dof, outputs, g, sums, responses, weighted)
+            _run_numba(
+                program.ops,
+                co.constant,
+                co.base,
+                co.terms,
+                np.ascontiguousarray(co.X),
+                omega,
+                program.n_dof,
+                outputs,
+                g,
+                sums,
+                responses,
+                weighted,
+            )
         else:
             result[start:stop] = _run_numpy(program.ops, co, omega, program.n_dof, program.outputs, gain)
     return result

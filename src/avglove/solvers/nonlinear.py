@@ -70,9 +70,15 @@ _PEAK_SAMPLES = 256
 
 
 def _check_harmonics(harmonics: int) -> int:
-    if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) \
-            or not 1 <= harmonics <= MAX_HARMONIC or harmonics % 2 == 0:
-        raise AvgloveError(f"harmonics = {harmonics!r} is not allowed: need an odd integer from 1 to {MAX_HARMONIC}")
+    if (
+        isinstance(harmonics, bool)
+        or not isinstance(harmonics, (int, np.integer))
+        or not 1 <= harmonics <= MAX_HARMONIC
+        or harmonics % 2 == 0
+    ):
+        raise AvgloveError(
+            f"harmonics = {harmonics!r} is not allowed: need an odd integer from 1 to {MAX_HARMONIC}"
+        )
     return int(harmonics)
 
 
@@ -180,10 +186,14 @@ class _Balance:
 
     def converged(self, y: np.ndarray, w: float, step: float, tol: float) -> bool:
         force = np.linalg.norm(self.forcing(w)) + 1e-300
-        return bool(np.linalg.norm(self.residual(y, w)) < 1e-10 * force or step < tol * max(1e-300, np.linalg.norm(y)))
+        return bool(
+            np.linalg.norm(self.residual(y, w)) < 1e-10 * force or step < tol * max(1e-300, np.linalg.norm(y))
+        )
 
 
-def hb_residual(model: Model, values: Mapping[str, Any], X: np.ndarray, omega_rad_s: float, Z_0: float) -> np.ndarray:
+def hb_residual(
+    model: Model, values: Mapping[str, Any], X: np.ndarray, omega_rad_s: float, Z_0: float
+) -> np.ndarray:
     """The complex harmonic-balance residual of a solution (for checks).
 
     Parameters
@@ -292,8 +302,15 @@ class HBBranch(TabularResult):
         return out
 
 
-def _newton(balance: _Balance, y: np.ndarray, w: float, tangent: np.ndarray | None, anchor: np.ndarray | None,
-            tol: float, max_iter: int) -> tuple[np.ndarray, float, int, bool]:
+def _newton(
+    balance: _Balance,
+    y: np.ndarray,
+    w: float,
+    tangent: np.ndarray | None,
+    anchor: np.ndarray | None,
+    tol: float,
+    max_iter: int,
+) -> tuple[np.ndarray, float, int, bool]:
     for it in range(1, max_iter + 1):
         R = balance.residual(y, w)
         J, dw = balance.jacobian(y, w)
@@ -315,8 +332,14 @@ def _newton(balance: _Balance, y: np.ndarray, w: float, tangent: np.ndarray | No
     return y, w, max_iter, False
 
 
-def _solve_between(balance: _Balance, a: tuple[np.ndarray, float], b: tuple[np.ndarray, float], w: float,
-                   tol: float, max_iter: int) -> tuple[np.ndarray, bool]:
+def _solve_between(
+    balance: _Balance,
+    a: tuple[np.ndarray, float],
+    b: tuple[np.ndarray, float],
+    w: float,
+    tol: float,
+    max_iter: int,
+) -> tuple[np.ndarray, bool]:
     """The solution at ``w`` between two branch points ``(y, omega)``: Newton at that fixed frequency from the
     linear interpolation of the two (from the first where they share a frequency)."""
     (ya, wa), (yb, wb) = a, b
@@ -346,17 +369,28 @@ def _start(balance: _Balance, w: float, guess: np.ndarray | None, tol: float) ->
             balance.Z_0 = Z_0 * fraction
             y, _, _, ok = _newton(balance, y * (fraction / previous), w, None, None, tol, 50)
             if not ok:
-                raise AvgloveError(f"harmonic balance did not converge at {w / (2 * np.pi):.6g} Hz: carried from a "
-                                   f"small level up to Z0 = {Z_0:g} m it stopped at {Z_0 * fraction:.3g} m (a fold "
-                                   "in the level, or too strong a nonlinearity): start the range elsewhere or lower "
-                                   "the level")
+                raise AvgloveError(
+                    f"harmonic balance did not converge at {w / (2 * np.pi):.6g} Hz: carried from a "
+                    f"small level up to Z0 = {Z_0:g} m it stopped at {Z_0 * fraction:.3g} m (a fold "
+                    "in the level, or too strong a nonlinearity): start the range elsewhere or lower "
+                    "the level"
+                )
     finally:
         balance.Z_0 = Z_0
     return y
 
 
-def _branch(balance: _Balance, w_from: float, w_to: float, *, start: np.ndarray | None = None, step: float = 0.01,
-            max_step: float = 0.03, max_points: int = 5000, tol: float = 1e-10) -> tuple[np.ndarray, np.ndarray, str]:
+def _branch(
+    balance: _Balance,
+    w_from: float,
+    w_to: float,
+    *,
+    start: np.ndarray | None = None,
+    step: float = 0.01,
+    max_step: float = 0.03,
+    max_points: int = 5000,
+    tol: float = 1e-10,
+) -> tuple[np.ndarray, np.ndarray, str]:
     """Follow the branch from ``w_from`` toward ``w_to`` until it leaves ``[min, max]`` of the two."""
     lo, hi = min(w_from, w_to), max(w_from, w_to)
     sense = 1.0 if w_to > w_from else -1.0
@@ -372,8 +406,9 @@ def _branch(balance: _Balance, w_from: float, w_to: float, *, start: np.ndarray 
         _, _, vt = np.linalg.svd(np.column_stack([J, dw]) * S)
         t = vt[-1] * S
         t = t / np.linalg.norm(t / S)
-        if (tangent_prev is None and sense * t[-1] < 0) or \
-                (tangent_prev is not None and (t / S) @ (tangent_prev / S) < 0):
+        if (tangent_prev is None and sense * t[-1] < 0) or (
+            tangent_prev is not None and (t / S) @ (tangent_prev / S) < 0
+        ):
             t = -t
         while True:
             anchor = np.concatenate([y, [w]]) + h * t
@@ -394,8 +429,10 @@ def _branch(balance: _Balance, w_from: float, w_to: float, *, start: np.ndarray 
         points_y.append(y)
         points_w.append(w)
         if len(points_w) >= max_points:
-            raise AvgloveError(f"continuation used its {max_points} points and stopped at {w / (2 * np.pi):.6g} Hz "
-                               f"before leaving the range: narrow the frequency range")
+            raise AvgloveError(
+                f"continuation used its {max_points} points and stopped at {w / (2 * np.pi):.6g} Hz "
+                f"before leaving the range: narrow the frequency range"
+            )
         tangent_prev = t
         h = min(h * (1.5 if iterations <= 3 else 1.0 if iterations <= 6 else 0.5), max_step)
 
@@ -408,14 +445,30 @@ def _folds(W: np.ndarray) -> np.ndarray:
 def _as_branch(balance: _Balance, Y: np.ndarray, W: np.ndarray, exit: str, stability: bool) -> HBBranch:
     X_h = balance.harmonics_of(Y)
     multiplier = np.max(np.abs(_floquet(balance, X_h, W)), axis=1) if stability else None
-    return HBBranch(model=balance.model, omega_rad_s=W, X=X_h[:, 0], Z_0=balance.Z_0, folds=_folds(W),
-                    harmonics=balance.h.copy(), X_h=X_h, multiplier=multiplier, exit=exit)
+    return HBBranch(
+        model=balance.model,
+        omega_rad_s=W,
+        X=X_h[:, 0],
+        Z_0=balance.Z_0,
+        folds=_folds(W),
+        harmonics=balance.h.copy(),
+        X_h=X_h,
+        multiplier=multiplier,
+        exit=exit,
+    )
 
 
 def _check_range(f_start_hz: float, f_stop_hz: float) -> None:
-    if not (np.isfinite(f_start_hz) and np.isfinite(f_stop_hz) and f_start_hz > 0 and f_stop_hz > 0
-            and f_start_hz != f_stop_hz):
-        raise AvgloveError(f"frequencies ({f_start_hz!r}, {f_stop_hz!r}) Hz: need two different positive values")
+    if not (
+        np.isfinite(f_start_hz)
+        and np.isfinite(f_stop_hz)
+        and f_start_hz > 0
+        and f_stop_hz > 0
+        and f_start_hz != f_stop_hz
+    ):
+        raise AvgloveError(
+            f"frequencies ({f_start_hz!r}, {f_stop_hz!r}) Hz: need two different positive values"
+        )
 
 
 def continue_branch(
@@ -489,13 +542,27 @@ def continue_branch(
     """
     _check_range(f_start_hz, f_stop_hz)
     balance = _Balance(model, values, Z_0, harmonics)
-    Y, W, exit = _branch(balance, 2 * np.pi * f_start_hz, 2 * np.pi * f_stop_hz, step=step, max_step=max_step,
-                         max_points=max_points, tol=tol)
+    Y, W, exit = _branch(
+        balance,
+        2 * np.pi * f_start_hz,
+        2 * np.pi * f_stop_hz,
+        step=step,
+        max_step=max_step,
+        max_points=max_points,
+        tol=tol,
+    )
     return _as_branch(balance, Y, W, exit, stability)
 
 
-def floquet_multipliers(model: Model, values: Mapping[str, Any], X_h: np.ndarray, omega_rad_s: Any, Z_0: float,
-                        *, steps: int = _FLOQUET_STEPS) -> np.ndarray:
+def floquet_multipliers(
+    model: Model,
+    values: Mapping[str, Any],
+    X_h: np.ndarray,
+    omega_rad_s: Any,
+    Z_0: float,
+    *,
+    steps: int = _FLOQUET_STEPS,
+) -> np.ndarray:
     """Floquet multipliers of balanced periodic solutions.
 
     The equations linearised about the solution, ``M p'' + C p' + (K + sum
@@ -622,17 +689,23 @@ class BalancedResponse:
         model = self.branches[0].model
         names = list(dofs) if dofs is not None else list(model.dof_names)
         return {
-            "Z0_m": self.Z_0, "harmonics": self.harmonics, "harmonic_change": self.harmonic_change,
-            "folds_hz": self.folds_hz.tolist(), "end_state": self.end_state,
-            "branches": [{
-                "followed_from": "bottom" if i == 0 else "top",
-                "exit": b.exit,
-                "frequency_hz": b.frequency_hz.tolist(),
-                **{f"{d}_amplitude_per_Z0": (b.amplitude(d) / self.Z_0).tolist() for d in names},
-                **{f"{d}_peak_per_Z0": (b.peak(d) / self.Z_0).tolist() for d in names},
-                "floquet_multiplier": None if b.multiplier is None else b.multiplier.tolist(),
-                "stable": None if b.stable is None else b.stable.tolist(),
-            } for i, b in enumerate(self.branches)],
+            "Z0_m": self.Z_0,
+            "harmonics": self.harmonics,
+            "harmonic_change": self.harmonic_change,
+            "folds_hz": self.folds_hz.tolist(),
+            "end_state": self.end_state,
+            "branches": [
+                {
+                    "followed_from": "bottom" if i == 0 else "top",
+                    "exit": b.exit,
+                    "frequency_hz": b.frequency_hz.tolist(),
+                    **{f"{d}_amplitude_per_Z0": (b.amplitude(d) / self.Z_0).tolist() for d in names},
+                    **{f"{d}_peak_per_Z0": (b.peak(d) / self.Z_0).tolist() for d in names},
+                    "floquet_multiplier": None if b.multiplier is None else b.multiplier.tolist(),
+                    "stable": None if b.stable is None else b.stable.tolist(),
+                }
+                for i, b in enumerate(self.branches)
+            ],
         }
 
 
@@ -646,7 +719,9 @@ def _peak_change(coarse: HBBranch, balance: _Balance, tol: float) -> float:
         q = min(p + 1, len(W) - 1)
         r = max(p - 1, 0)
         y0 = balance.unknowns(coarse.X_h[p])
-        secant = np.concatenate([balance.unknowns(coarse.X_h[q]) - balance.unknowns(coarse.X_h[r]), [W[q] - W[r]]])
+        secant = np.concatenate(
+            [balance.unknowns(coarse.X_h[q]) - balance.unknowns(coarse.X_h[r]), [W[q] - W[r]]]
+        )
         anchor = np.concatenate([y0, [W[p]]])
         y, w, _, ok = _newton(balance, y0, W[p], secant, anchor, tol, 30)
         if not ok:
@@ -656,8 +731,9 @@ def _peak_change(coarse: HBBranch, balance: _Balance, tol: float) -> float:
     return float(max(np.max(np.abs(refined.peak(d) - coarse.peak(d))) / scale[d] for d in dofs))
 
 
-def _approach(balance: _Balance, w: float, approach_from_hz: float | None, continuation: Mapping[str, Any]
-              ) -> np.ndarray | None:
+def _approach(
+    balance: _Balance, w: float, approach_from_hz: float | None, continuation: Mapping[str, Any]
+) -> np.ndarray | None:
     """The start at ``w``: None (from the linear solution) where that converges, else the end of the branch
     followed up from ``approach_from_hz``."""
     tol = continuation.get("tol", 1e-10)
@@ -668,8 +744,10 @@ def _approach(balance: _Balance, w: float, approach_from_hz: float | None, conti
             raise
     Y, W, exit = _branch(balance, 2 * np.pi * approach_from_hz, w, **continuation)
     if exit != "top" or not np.isclose(W[-1], w, rtol=1e-12):
-        raise AvgloveError(f"harmonic balance: the branch followed up from {approach_from_hz:g} Hz did not reach "
-                           f"{w / (2 * np.pi):.6g} Hz")
+        raise AvgloveError(
+            f"harmonic balance: the branch followed up from {approach_from_hz:g} Hz did not reach "
+            f"{w / (2 * np.pi):.6g} Hz"
+        )
     return Y[-1]
 
 
@@ -753,23 +831,38 @@ def balance_response(
         H = 1
         while True:
             balance = _Balance(model, values, Z_0, H)
-            Y, W, exit = _branch(balance, w_lo, w_hi, start=_approach(balance, w_lo, approach_from_hz, continuation),
-                                 **continuation)
+            Y, W, exit = _branch(
+                balance,
+                w_lo,
+                w_hi,
+                start=_approach(balance, w_lo, approach_from_hz, continuation),
+                **continuation,
+            )
             if previous is not None:
                 change = _peak_change(previous, balance, tol)
                 if change < harmonic_tol:
                     break
             if H + 2 > MAX_HARMONIC:
-                what = (f"the peak amplitudes still change by {change:.3g}" if np.isfinite(change)
-                        else "the branch could not be re-solved")
-                raise AvgloveError(f"harmonic balance did not converge in H: {what} from H = {H - 2} to {H} "
-                                   f"(tolerance {harmonic_tol:g}); give harmonics")
+                what = (
+                    f"the peak amplitudes still change by {change:.3g}"
+                    if np.isfinite(change)
+                    else "the branch could not be re-solved"
+                )
+                raise AvgloveError(
+                    f"harmonic balance did not converge in H: {what} from H = {H - 2} to {H} "
+                    f"(tolerance {harmonic_tol:g}); give harmonics"
+                )
             previous = _as_branch(balance, Y, W, exit, False)
             H += 2
     else:
         balance = _Balance(model, values, Z_0, harmonics)
-        Y, W, exit = _branch(balance, w_lo, w_hi, start=_approach(balance, w_lo, approach_from_hz, continuation),
-                             **continuation)
+        Y, W, exit = _branch(
+            balance,
+            w_lo,
+            w_hi,
+            start=_approach(balance, w_lo, approach_from_hz, continuation),
+            **continuation,
+        )
     up = _as_branch(balance, Y, W, exit, stability)
     branches = [up]
     y_top = _start(balance, w_hi, None, tol)
@@ -777,21 +870,34 @@ def balance_response(
     scale = np.max(np.abs(Y))
     same = top_end is not None and np.max(np.abs(y_top - top_end)) <= 1e-6 * scale
     if same:
-        end_state = (f"one solution curve from {f_lo_hz:g} to {f_hi_hz:g} Hz (followed up from {f_lo_hz:g} Hz; "
-                     f"it ends on the solution reached from {f_hi_hz:g} Hz)")
+        end_state = (
+            f"one solution curve from {f_lo_hz:g} to {f_hi_hz:g} Hz (followed up from {f_lo_hz:g} Hz; "
+            f"it ends on the solution reached from {f_hi_hz:g} Hz)"
+        )
     else:
         Yd, Wd, exit_d = _branch(balance, w_hi, w_lo, start=y_top, **continuation)
         down = _as_branch(balance, Yd, Wd, exit_d, stability)
         branches.append(down)
         size = {"up": float(np.linalg.norm(Y[-1])), "down": float(np.linalg.norm(Yd[0]))}
         where = "above" if size["up"] > size["down"] else "below"
-        end_state = (f"two solutions at {f_hi_hz:g} Hz: the branch followed up from {f_lo_hz:g} Hz ends "
-                     f"{where} the one reached from {f_hi_hz:g} Hz (response norms {size['up']:.4g} and "
-                     f"{size['down']:.4g} m); "
-                     + ("the fold joining them lies above the range" if exit == "top"
-                        else f"the first branch turned back and left the range at {W[-1] / (2 * np.pi):.4g} Hz"))
-    return BalancedResponse(branches=tuple(branches), f_range_hz=(float(f_lo_hz), float(f_hi_hz)), Z_0=float(Z_0),
-                            harmonics=balance.H, harmonic_change=change, end_state=end_state)
+        end_state = (
+            f"two solutions at {f_hi_hz:g} Hz: the branch followed up from {f_lo_hz:g} Hz ends "
+            f"{where} the one reached from {f_hi_hz:g} Hz (response norms {size['up']:.4g} and "
+            f"{size['down']:.4g} m); "
+            + (
+                "the fold joining them lies above the range"
+                if exit == "top"
+                else f"the first branch turned back and left the range at {W[-1] / (2 * np.pi):.4g} Hz"
+            )
+        )
+    return BalancedResponse(
+        branches=tuple(branches),
+        f_range_hz=(float(f_lo_hz), float(f_hi_hz)),
+        Z_0=float(Z_0),
+        harmonics=balance.H,
+        harmonic_change=change,
+        end_state=end_state,
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -917,7 +1023,9 @@ def periodic_steady_state(
         x, t = sol.y[:n, part], t_eval[part]
         windows.append(2 * np.mean(x[None] * np.exp(-1j * np.outer(h, w * t))[:, None, :], axis=2))
     size = max(np.max(np.abs(windows[1])), 1e-300)
-    return PeriodicState(harmonics=h, X_h=windows[1], drift=float(np.max(np.abs(windows[1] - windows[0])) / size))
+    return PeriodicState(
+        harmonics=h, X_h=windows[1], drift=float(np.max(np.abs(windows[1] - windows[0])) / size)
+    )
 
 
 def time_steady_state(
@@ -962,5 +1070,15 @@ def time_steady_state(
     >>> bool(abs(x[0] / X[0] - 1) < 1e-6)
     True
     """
-    return periodic_steady_state(model, values, omega_rad_s, Z_0, X0, settle_periods=settle_periods,
-                                 measure_periods=measure_periods, harmonics=1, rtol=rtol, atol=atol).fundamental
+    return periodic_steady_state(
+        model,
+        values,
+        omega_rad_s,
+        Z_0,
+        X0,
+        settle_periods=settle_periods,
+        measure_periods=measure_periods,
+        harmonics=1,
+        rtol=rtol,
+        atol=atol,
+    ).fundamental

@@ -135,9 +135,7 @@ def time_domain_check(
     True
     """
     if system.batch_shape != ():
-        raise AvgloveError(
-            f"time_domain_check needs one design; got a batch of shape {system.batch_shape}"
-        )
+        raise AvgloveError(f"time_domain_check needs one design; got a batch of shape {system.batch_shape}")
     check_ivp_method(method)
     omega = as_positive_float(omega_rad_s, "omega_rad_s")
     n_periods = as_positive_float(n_periods, "n_periods")

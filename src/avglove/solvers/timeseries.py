@@ -313,7 +313,9 @@ def simulate_ivp(
         t0, t1, u0, u1 = t[k], t[k + 1], samples[k], samples[k + 1]
         slope = (u1 - u0) / (t1 - t0)
 
-        def rhs(time: float, s: np.ndarray, t0: float = t0, u0: float = u0, slope: float = slope) -> np.ndarray:
+        def rhs(
+            time: float, s: np.ndarray, t0: float = t0, u0: float = u0, slope: float = slope
+        ) -> np.ndarray:
             return A @ s + B * (u0 + slope * (time - t0))
 
         step = solve_ivp(rhs, (t0, t1), states[k], method=method, rtol=rtol, atol=atol)

@@ -78,6 +78,7 @@ __all__ = [
 
 ABSORBER_KINDS = {"m_a": "mass", "k_a": "stiffness", "c_a": "damping", "b_a": "damping"}
 
+
 def _tuning_limits() -> tuple[float, float]:
     from ..metrics.weighting import RANGES, band_centre_hz
 
@@ -108,8 +109,12 @@ EU_ACTION_VALUE_M_S2 = 2.5
 GRAVITY_M_S2 = 9.80665
 """Standard gravity (m/s^2)."""
 
-_EXTRA_VARIABLES = {"mass_ratio": "positive", "f_a_hz": "positive", "zeta_a": "positive",
-                    "inertance_ratio": "nonnegative"}
+_EXTRA_VARIABLES = {
+    "mass_ratio": "positive",
+    "f_a_hz": "positive",
+    "zeta_a": "positive",
+    "inertance_ratio": "nonnegative",
+}
 
 
 CONVENTIONS = ("absorber", "primary")
@@ -153,8 +158,11 @@ def h_inf_optimum(mu: float, convention: str = "absorber") -> tuple[float, float
     [0.9091, 0.1855]
     """
     root = np.sqrt(4 + 3 * mu)
-    tuning = 2 / (1 + mu) * np.sqrt(2 * (16 + 23 * mu + 9 * mu**2 + 2 * (2 + mu) * root)
-                                    / (3 * (64 + 80 * mu + 27 * mu**2)))
+    tuning = (
+        2
+        / (1 + mu)
+        * np.sqrt(2 * (16 + 23 * mu + 9 * mu**2 + 2 * (2 + mu) * root) / (3 * (64 + 80 * mu + 27 * mu**2)))
+    )
     zeta = 0.25 * np.sqrt((8 + 9 * mu - 4 * root) / (1 + mu))
     return float(tuning), _in_convention(float(zeta), float(tuning), convention)
 
@@ -172,8 +180,9 @@ class PeakProblem(Problem):
 
     def __init__(self, mu: float, n_freq: int = 6001, backend: str = "auto") -> None:
         self.mu = float(mu)
-        primary = Model("primary", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k")],
-                        outputs={"palm": "x", "finger": "x"})
+        primary = Model(
+            "primary", [Dof("x", "m")], [SpringDamper(BASE, "x", k="k")], outputs={"palm": "x", "finger": "x"}
+        )
         self.model = with_absorber(primary, "tva", attach="x")
         self.r = np.linspace(0.2, 1.6, n_freq)
         self.backend = backend
@@ -229,7 +238,9 @@ class PeakProblem(Problem):
         out["F"] = self.peaks(X)[:, None]
 
 
-def optimize_peak(mu: float, *, pop_size: int = 60, n_generations: int = 200, seed: int = 1) -> tuple[float, float, float]:
+def optimize_peak(
+    mu: float, *, pop_size: int = 60, n_generations: int = 200, seed: int = 1
+) -> tuple[float, float, float]:
     """NSGA-II (pymoo) on :class:`PeakProblem`, then a local polish: ``(tuning ratio, damping ratio, peak)``.
 
     The minimum peak sits on a kink (two equal peaks), where an evolutionary
@@ -258,8 +269,13 @@ def optimize_peak(mu: float, *, pop_size: int = 60, n_generations: int = 200, se
         x = problem.xl + u * scale
         return float(problem.peaks(x[None, :], refine=True)[0])
 
-    polished = minimize(peak, (start - problem.xl) / scale, method="Nelder-Mead", bounds=[(0, 1), (0, 1)],
-                        options={"xatol": 1e-7, "fatol": 1e-10, "maxiter": 400})
+    polished = minimize(
+        peak,
+        (start - problem.xl) / scale,
+        method="Nelder-Mead",
+        bounds=[(0, 1), (0, 1)],
+        options={"xatol": 1e-7, "fatol": 1e-10, "maxiter": 400},
+    )
     best = problem.xl + polished.x * scale
     return float(best[0]), float(best[1]), float(polished.fun)
 
@@ -267,13 +283,20 @@ def optimize_peak(mu: float, *, pop_size: int = 60, n_generations: int = 200, se
 def _check_min_damping(min_damping_ratio: float) -> float:
     least, most = ABSORBER_LIMITS["zeta_a"]
     if not (np.isfinite(min_damping_ratio) and least <= min_damping_ratio < most):
-        raise AvgloveError(f"min_damping_ratio = {min_damping_ratio!r} is not allowed: need {least:g} <= ratio < "
-                           f"{most:g}")
+        raise AvgloveError(
+            f"min_damping_ratio = {min_damping_ratio!r} is not allowed: need {least:g} <= ratio < {most:g}"
+        )
     return float(min_damping_ratio)
 
 
-def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_ratio: float = 0.1,
-                   joint: bool = False, min_damping_ratio: float = MIN_DAMPING_RATIO) -> DesignSpace:
+def absorber_space(
+    range_bands: np.ndarray,
+    *,
+    inerter: bool = False,
+    max_mass_ratio: float = 0.1,
+    joint: bool = False,
+    min_damping_ratio: float = MIN_DAMPING_RATIO,
+) -> DesignSpace:
     """Absorber variables (and, with ``joint``, the glove's nine) with their bounds.
 
     The tuning frequency spans the range's band edges widened by a factor 2;
@@ -285,7 +308,9 @@ def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_r
     lo, hi = band_centre_hz(np.asarray(range_bands)[[0, -1]])
     least, most = ABSORBER_LIMITS["mass_ratio"]
     if not least < max_mass_ratio <= most:
-        raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}")
+        raise AvgloveError(
+            f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}"
+        )
     bounds: dict[str, tuple[float, float]] = {
         "mass_ratio": (least, float(max_mass_ratio)),
         "f_a_hz": (float(lo) / 2, float(hi) * 2),
@@ -307,14 +332,28 @@ def absorber_space(range_bands: np.ndarray, *, inerter: bool = False, max_mass_r
 class AbsorberProblem(GloveProblem):
     """``(T_pw, T_fw)`` of the hand-arm model with an absorber on the handle (and, jointly, the glove)."""
 
-    def __init__(self, bands: Any = "medium", *, inerter: bool = False, joint: bool = False,
-                 max_mass_ratio: float = 0.1, min_damping_ratio: float = MIN_DAMPING_RATIO,
-                 base: Parameters = GEL_GLOVE, name: str | None = None, backend: str = "auto") -> None:
+    def __init__(
+        self,
+        bands: Any = "medium",
+        *,
+        inerter: bool = False,
+        joint: bool = False,
+        max_mass_ratio: float = 0.1,
+        min_damping_ratio: float = MIN_DAMPING_RATIO,
+        base: Parameters = GEL_GLOVE,
+        name: str | None = None,
+        backend: str = "auto",
+    ) -> None:
         from ..metrics.weighting import band_numbers
 
         numbers = band_numbers(bands)
-        space = absorber_space(numbers, inerter=inerter, max_mass_ratio=max_mass_ratio, joint=joint,
-                               min_damping_ratio=min_damping_ratio)
+        space = absorber_space(
+            numbers,
+            inerter=inerter,
+            max_mass_ratio=max_mass_ratio,
+            joint=joint,
+            min_damping_ratio=min_damping_ratio,
+        )
         self.variant = "tva-inerter" if inerter else "tva"
         self.absorber_model = with_absorber(GLOVED, self.variant)
         super().__init__(bands, space, base, name=name, backend=backend)
@@ -338,8 +377,15 @@ class AbsorberProblem(GloveProblem):
         Y = np.column_stack([X[:, self.space.names.index(n)] for n in glove] + list(absorber.values()))
         extra = {k: (0.0, ABSORBER_KINDS[k]) for k in absorber}
         extra["m_a"] = (1.0, "mass")
-        return evaluate_designs(Y, names, (int(self.bands[0]), int(self.bands[-1])), base=self.base,
-                                model=self.absorber_model, extra=extra, backend=self.backend).F
+        return evaluate_designs(
+            Y,
+            names,
+            (int(self.bands[0]), int(self.bands[-1])),
+            base=self.base,
+            model=self.absorber_model,
+            extra=extra,
+            backend=self.backend,
+        ).F
 
 
 class RigidMassProblem(GloveProblem):
@@ -358,9 +404,15 @@ class RigidMassProblem(GloveProblem):
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
         from ..core.absorber import RIGID_MASS
 
-        return evaluate_designs(X, self.space.names, (int(self.bands[0]), int(self.bands[-1])), base=self.base,
-                                model=self.rigid_model, extra={RIGID_MASS: (self.mass_kg, "mass")},
-                                backend=self.backend).F
+        return evaluate_designs(
+            X,
+            self.space.names,
+            (int(self.bands[0]), int(self.bands[-1])),
+            base=self.base,
+            model=self.rigid_model,
+            extra={RIGID_MASS: (self.mass_kg, "mass")},
+            backend=self.backend,
+        ).F
 
     def fingerprint(self) -> dict[str, Any]:
         return {**super().fingerprint(), "rigid_mass_kg": self.mass_kg}
@@ -384,7 +436,11 @@ class AbsorberBenefit:
         i = self.joint.sets["set2"]
         X = np.asarray(self.joint.X[i : i + 1], dtype=float)
         absorber = {k: float(v[0]) for k, v in self.joint_problem.absorber_values(X).items()}
-        glove = {n: float(X[0, j]) for j, n in enumerate(self.joint_problem.space.names) if n not in _EXTRA_VARIABLES}
+        glove = {
+            n: float(X[0, j])
+            for j, n in enumerate(self.joint_problem.space.names)
+            if n not in _EXTRA_VARIABLES
+        }
         params = {**self.joint_problem.base.as_dict(), **glove, **absorber}
         return params, absorber
 
@@ -399,54 +455,88 @@ class AbsorberBenefit:
 
         params, values = self.joint_set2()
         absorber = AbsorberParameters(**values)
-        return {"values": values, "absorber": absorber, "mass_ratio": absorber.m_a / params["m_H"],
-                "stroke": absorber_stroke(params, self.joint_problem.absorber_model, self.range_name),
-                "static_deflection_m": static_deflection(absorber.m_a, absorber.k_a)}
+        return {
+            "values": values,
+            "absorber": absorber,
+            "mass_ratio": absorber.m_a / params["m_H"],
+            "stroke": absorber_stroke(params, self.joint_problem.absorber_model, self.range_name),
+            "static_deflection_m": static_deflection(absorber.m_a, absorber.k_a),
+        }
 
     def rows(self) -> list[list[Any]]:
         """Per design route: least T_pw, least T_fw, Set 2 and hypervolume."""
         out = []
-        for label, r in (("optimized glove", self.glove), ("absorber on the wheel, gel glove", self.absorber),
-                         ("optimized glove + absorber", self.joint),
-                         (f"optimized glove + {self.rigid_mass_kg:.4g} kg rigid on the handle", self.rigid)):
+        for label, r in (
+            ("optimized glove", self.glove),
+            ("absorber on the wheel, gel glove", self.absorber),
+            ("optimized glove + absorber", self.joint),
+            (f"optimized glove + {self.rigid_mass_kg:.4g} kg rigid on the handle", self.rigid),
+        ):
             i = r.sets["set2"]
-            out.append([label, float(r.F[:, 0].min()), float(r.F[:, 1].min()), float(r.F[i, 0]), float(r.F[i, 1]),
-                        r.hypervolume])
+            out.append(
+                [
+                    label,
+                    float(r.F[:, 0].min()),
+                    float(r.F[:, 1].min()),
+                    float(r.F[i, 0]),
+                    float(r.F[i, 1]),
+                    r.hypervolume,
+                ]
+            )
         return out
 
     @property
     def gain(self) -> dict[str, float]:
         """Relative lowering of the least ``T_pw`` and ``T_fw`` by adding the absorber to the optimized glove."""
-        return {"T_pw": 1 - float(self.joint.F[:, 0].min() / self.glove.F[:, 0].min()),
-                "T_fw": 1 - float(self.joint.F[:, 1].min() / self.glove.F[:, 1].min())}
+        return {
+            "T_pw": 1 - float(self.joint.F[:, 0].min() / self.glove.F[:, 0].min()),
+            "T_fw": 1 - float(self.joint.F[:, 1].min() / self.glove.F[:, 1].min()),
+        }
 
     @property
     def gain_beyond_rigid_mass(self) -> dict[str, float]:
         """Relative lowering of the least ``T_pw`` and ``T_fw`` by the absorber against its mass bolted rigidly."""
-        return {"T_pw": 1 - float(self.joint.F[:, 0].min() / self.rigid.F[:, 0].min()),
-                "T_fw": 1 - float(self.joint.F[:, 1].min() / self.rigid.F[:, 1].min())}
+        return {
+            "T_pw": 1 - float(self.joint.F[:, 0].min() / self.rigid.F[:, 0].min()),
+            "T_fw": 1 - float(self.joint.F[:, 1].min() / self.rigid.F[:, 1].min()),
+        }
 
 
-def absorber_benefit(range_name: str, settings: OptimizationSettings | None = None, *,
-                     inerter: bool = False, max_mass_ratio: float = 0.1,
-                     min_damping_ratio: float = MIN_DAMPING_RATIO) -> AbsorberBenefit:
+def absorber_benefit(
+    range_name: str,
+    settings: OptimizationSettings | None = None,
+    *,
+    inerter: bool = False,
+    max_mass_ratio: float = 0.1,
+    min_damping_ratio: float = MIN_DAMPING_RATIO,
+) -> AbsorberBenefit:
     """Optimize the glove alone, the absorber alone, both, and the glove with the absorber's mass budget
     (``max_mass_ratio`` x ``m_H``) rigid on the handle, for one named range (default settings); the
     absorber's damping ratio is at least ``min_damping_ratio``."""
     settings = settings if settings is not None else OptimizationSettings()
     least, most = ABSORBER_LIMITS["mass_ratio"]
     if not least < max_mass_ratio <= most:
-        raise AvgloveError(f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}")
+        raise AvgloveError(
+            f"max_mass_ratio = {max_mass_ratio!r} is not allowed: need {least:g} < ratio <= {most:g}"
+        )
     reference = REFERENCE_POINTS.get(range_name, DEFAULT_REFERENCE_POINT)
     glove = run_nsga2(GloveProblem(range_name), settings, range_name=range_name)
     options = {"inerter": inerter, "max_mass_ratio": max_mass_ratio, "min_damping_ratio": min_damping_ratio}
-    alone = run_nsga2(AbsorberProblem(range_name, **options), settings, range_name=f"{range_name}-absorber",
-                      reference_point=reference)
+    alone = run_nsga2(
+        AbsorberProblem(range_name, **options),
+        settings,
+        range_name=f"{range_name}-absorber",
+        reference_point=reference,
+    )
     joint_problem = AbsorberProblem(range_name, joint=True, **options)
     joint = run_nsga2(joint_problem, settings, range_name=f"{range_name}-joint", reference_point=reference)
     mass = max_mass_ratio * GEL_GLOVE.m_H  # the absorber's mass budget, bolted on rigidly
-    rigid = run_nsga2(RigidMassProblem(range_name, mass), settings, range_name=f"{range_name}-rigid",
-                      reference_point=reference)
+    rigid = run_nsga2(
+        RigidMassProblem(range_name, mass),
+        settings,
+        range_name=f"{range_name}-rigid",
+        reference_point=reference,
+    )
     return AbsorberBenefit(range_name, glove, alone, joint, rigid, mass, joint_problem)
 
 
@@ -486,15 +576,27 @@ class AbsorberStroke:
 
     def to_dict(self) -> dict[str, Any]:
         amplitude = self.stroke_amplitude_m
-        return {"basis": self.basis, "bands": self.bands.tolist(), "frequency_hz": self.frequency_hz.tolist(),
-                "handle_acceleration_rms_m_s2": self.handle_acceleration_rms_m_s2.tolist(),
-                "stroke_per_acceleration_m_per_m_s2": self.stroke_per_acceleration.tolist(),
-                "stroke_amplitude_m": amplitude.tolist(), "max_stroke_amplitude_m": float(np.max(amplitude)),
-                "max_at_hz": float(self.frequency_hz[int(np.argmax(amplitude))])}
+        return {
+            "basis": self.basis,
+            "bands": self.bands.tolist(),
+            "frequency_hz": self.frequency_hz.tolist(),
+            "handle_acceleration_rms_m_s2": self.handle_acceleration_rms_m_s2.tolist(),
+            "stroke_per_acceleration_m_per_m_s2": self.stroke_per_acceleration.tolist(),
+            "stroke_amplitude_m": amplitude.tolist(),
+            "max_stroke_amplitude_m": float(np.max(amplitude)),
+            "max_at_hz": float(self.frequency_hz[int(np.argmax(amplitude))]),
+        }
 
 
-def absorber_stroke(values: Any, model: Model, bands: Any, *, handle_acceleration_m_s2: float = EU_ACTION_VALUE_M_S2,
-                    spectrum: Any = None, attach: str = "z_H") -> AbsorberStroke:
+def absorber_stroke(
+    values: Any,
+    model: Model,
+    bands: Any,
+    *,
+    handle_acceleration_m_s2: float = EU_ACTION_VALUE_M_S2,
+    spectrum: Any = None,
+    attach: str = "z_H",
+) -> AbsorberStroke:
     """The stroke (relative displacement amplitude of absorber and handle) per band of a range.
 
     Parameters
@@ -538,16 +640,27 @@ def absorber_stroke(values: Any, model: Model, bands: Any, *, handle_acceleratio
     centres = band_centre_hz(numbers)
     if spectrum is None:
         if not (np.isfinite(handle_acceleration_m_s2) and handle_acceleration_m_s2 > 0):
-            raise AvgloveError(f"handle_acceleration_m_s2 = {handle_acceleration_m_s2!r} is not allowed: need > 0")
+            raise AvgloveError(
+                f"handle_acceleration_m_s2 = {handle_acceleration_m_s2!r} is not allowed: need > 0"
+            )
         a = float(handle_acceleration_m_s2) / wh_weighting(centres)
-        basis = (f"each band alone at a W_h-weighted r.m.s. handle acceleration of {handle_acceleration_m_s2:g} m/s^2"
-                 + (" (the EU exposure action value)" if handle_acceleration_m_s2 == EU_ACTION_VALUE_M_S2 else ""))
+        basis = (
+            f"each band alone at a W_h-weighted r.m.s. handle acceleration of {handle_acceleration_m_s2:g} m/s^2"
+            + (" (the EU exposure action value)" if handle_acceleration_m_s2 == EU_ACTION_VALUE_M_S2 else "")
+        )
     else:
         a = spectrum_in_bands(*spectrum, (int(numbers[0]), int(numbers[-1])))
         basis = "the given handle spectrum (band r.m.s. accelerations, all bands together)"
-    linear = model if model.is_linear else Model(model.name, model.dofs, [k for k in model.links
-                                                                         if k not in model.nonlinear_links],
-                                                 outputs=model.outputs)
+    linear = (
+        model
+        if model.is_linear
+        else Model(
+            model.name,
+            model.dofs,
+            [k for k in model.links if k not in model.nonlinear_links],
+            outputs=model.outputs,
+        )
+    )
     r = harmonic_response(linear.assemble(values), centres)
     X_a = r.dof("z_a")
     X_attach = r.Z_0 if attach == BASE else r.dof(attach)
@@ -568,7 +681,9 @@ def static_deflection(m_a: float, k_a: float, k_nl: float = 0.0, g: float = GRAV
     2.484
     """
     if not (m_a > 0 and k_a > 0 and k_nl >= 0):
-        raise AvgloveError(f"static deflection needs m_a > 0, k_a > 0, k_nl >= 0; got {m_a!r}, {k_a!r}, {k_nl!r}")
+        raise AvgloveError(
+            f"static deflection needs m_a > 0, k_a > 0, k_nl >= 0; got {m_a!r}, {k_a!r}, {k_nl!r}"
+        )
     load = m_a * g
     if k_nl == 0:
         return float(load / k_a)

@@ -68,8 +68,9 @@ class Checkpoint:
     arrays: dict[str, np.ndarray]
 
 
-def save_checkpoint(path: str | Path, algorithm: Any, archive: Any, fingerprint: Mapping[str, Any],
-                    wall_time_s: float) -> Path:
+def save_checkpoint(
+    path: str | Path, algorithm: Any, archive: Any, fingerprint: Mapping[str, Any], wall_time_s: float
+) -> Path:
     """Write the state of a pymoo NSGA-II ``algorithm`` and the ``archive`` to ``path`` atomically."""
     pop = algorithm.pop
     arrays = {
@@ -103,8 +104,16 @@ def _fail(path: Path, problem: str) -> AvgloveError:
     return AvgloveError(f"checkpoint {str(path)!r} {problem}; rerun without --resume (or with --overwrite)")
 
 
-def load_checkpoint(path: str | Path, fingerprint: Mapping[str, Any], *, n_var: int, pop_size: int,
-                    lower: np.ndarray, upper: np.ndarray, n_generations: int) -> Checkpoint | None:
+def load_checkpoint(
+    path: str | Path,
+    fingerprint: Mapping[str, Any],
+    *,
+    n_var: int,
+    pop_size: int,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    n_generations: int,
+) -> Checkpoint | None:
     """Read and validate a checkpoint; ``None`` where there is none.
 
     Raises
@@ -138,9 +147,14 @@ def load_checkpoint(path: str | Path, fingerprint: Mapping[str, Any], *, n_var: 
     except ValueError:
         raise _fail(file, "is not an avglove checkpoint (meta is not JSON)") from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
-        raise _fail(file, f"is not an avglove checkpoint (format {meta.get('format') if isinstance(meta, dict) else None!r})")
+        raise _fail(
+            file,
+            f"is not an avglove checkpoint (format {meta.get('format') if isinstance(meta, dict) else None!r})",
+        )
     if meta.get("format_version") != FORMAT_VERSION:
-        raise _fail(file, f"has format version {meta.get('format_version')!r}; this avglove reads {FORMAT_VERSION}")
+        raise _fail(
+            file, f"has format version {meta.get('format_version')!r}; this avglove reads {FORMAT_VERSION}"
+        )
     for key, current in (("avglove_version", __version__), ("pymoo_version", _pymoo_version())):
         if meta.get(key) != current:
             raise _fail(file, f"was written by {key.split('_')[0]} {meta.get(key)!r}; this is {current!r}")
@@ -159,24 +173,41 @@ def load_checkpoint(path: str | Path, fingerprint: Mapping[str, Any], *, n_var: 
         raise _fail(file, f"has entries missing {missing} or unknown {extra}")
     generation, n_eval = meta.get("generation"), meta.get("n_eval")
     for name, value, top in (("generation", generation, n_generations), ("n_eval", n_eval, None)):
-        if isinstance(value, bool) or not isinstance(value, int) or value < 1 or (top is not None and value > top):
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, int)
+            or value < 1
+            or (top is not None and value > top)
+        ):
             raise _fail(file, f"has {name} = {value!r}")
     wall = meta.get("wall_time_s")
     if isinstance(wall, bool) or not isinstance(wall, (int, float)) or not np.isfinite(wall) or wall < 0:
         raise _fail(file, f"has wall_time_s = {wall!r}")
     rng = meta.get("rng")
-    if not (isinstance(rng, dict) and rng.get("bit_generator") == "PCG64" and isinstance(rng.get("state"), dict)):
+    if not (
+        isinstance(rng, dict) and rng.get("bit_generator") == "PCG64" and isinstance(rng.get("state"), dict)
+    ):
         raise _fail(file, "has no PCG64 generator state")
     n_archive = len(contents["archive_X"])
-    shapes = {"pop_X": (pop_size, n_var), "pop_F": (pop_size, 2), "pop_CV": (pop_size, 1), "pop_rank": (pop_size,),
-              "pop_crowding": (pop_size,), "pop_n_gen": (pop_size,), "archive_X": (n_archive, n_var),
-              "archive_F": (n_archive, 2)}
+    shapes = {
+        "pop_X": (pop_size, n_var),
+        "pop_F": (pop_size, 2),
+        "pop_CV": (pop_size, 1),
+        "pop_rank": (pop_size,),
+        "pop_crowding": (pop_size,),
+        "pop_n_gen": (pop_size,),
+        "archive_X": (n_archive, n_var),
+        "archive_F": (n_archive, 2),
+    }
     for name, shape in shapes.items():
         array = contents[name]
         kind = "i" if name in ("pop_rank", "pop_n_gen") else "f"
         if array.dtype.kind != kind or array.shape != shape:
-            raise _fail(file, f"has {name} of shape {array.shape} and dtype {array.dtype}; expected {shape}, "
-                              f"{'integers' if kind == 'i' else 'floats'}")
+            raise _fail(
+                file,
+                f"has {name} of shape {array.shape} and dtype {array.dtype}; expected {shape}, "
+                f"{'integers' if kind == 'i' else 'floats'}",
+            )
         finite = np.isfinite(array) if name != "pop_crowding" else ~np.isnan(array) & (array >= 0)
         if not np.all(finite):
             raise _fail(file, f"has {name} values that are not finite")
@@ -184,10 +215,19 @@ def load_checkpoint(path: str | Path, fingerprint: Mapping[str, Any], *, n_var: 
         X = contents[name]
         if np.any(X < np.asarray(lower)) or np.any(X > np.asarray(upper)):
             raise _fail(file, f"has {name} outside the variables' bounds")
-    if np.any(contents["pop_rank"] < 0) or np.any(contents["pop_n_gen"] < 1) or np.any(contents["pop_CV"] < 0):
+    if (
+        np.any(contents["pop_rank"] < 0)
+        or np.any(contents["pop_n_gen"] < 1)
+        or np.any(contents["pop_CV"] < 0)
+    ):
         raise _fail(file, "has negative ranks, generations or constraint violations")
-    return Checkpoint(generation=generation, n_eval=n_eval, wall_time_s=float(wall), rng_state=rng,
-                      arrays={k: np.array(v) for k, v in contents.items()})
+    return Checkpoint(
+        generation=generation,
+        n_eval=n_eval,
+        wall_time_s=float(wall),
+        rng_state=rng,
+        arrays={k: np.array(v) for k, v in contents.items()},
+    )
 
 
 def restore_nsga2(algorithm: Any, checkpoint: Checkpoint) -> None:

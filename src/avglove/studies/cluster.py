@@ -102,12 +102,16 @@ class ChunkPlan:
         """Why the plan runs where it does, in words."""
         work = self.rows * self.bands
         if self.on_cluster:
-            return (f"{self.rows:,} rows x {self.bands} bands = {work:,} row-bands in {self.tasks} tasks "
-                    f"on {self.slots} worker thread(s)")
+            return (
+                f"{self.rows:,} rows x {self.bands} bands = {work:,} row-bands in {self.tasks} tasks "
+                f"on {self.slots} worker thread(s)"
+            )
         if self.slots == 0:
             return "no cluster: in process"
-        return (f"{work:,} row-bands is less than {min(self.slots, 2)} task(s) of {MIN_TASK_ROW_BANDS:,} "
-                "(the least that amortises the per-task overhead): in process")
+        return (
+            f"{work:,} row-bands is less than {min(self.slots, 2)} task(s) of {MIN_TASK_ROW_BANDS:,} "
+            "(the least that amortises the per-task overhead): in process"
+        )
 
 
 def _cut(rows: int, tasks: int) -> tuple[tuple[int, int], ...]:
@@ -169,7 +173,9 @@ def _warm_worker() -> dict[str, Any]:  # pragma: no cover - runs on the workers
     return {"numba_threads": threads, "warm_up_s": time.perf_counter() - start}
 
 
-def _run_task(function: Callable[..., Any], shared: Any, args: tuple[Any, ...]) -> tuple[str, Any]:  # pragma: no cover
+def _run_task(
+    function: Callable[..., Any], shared: Any, args: tuple[Any, ...]
+) -> tuple[str, Any]:  # pragma: no cover
     from dask.distributed import get_worker
 
     return get_worker().address, function(shared, *args)
@@ -212,13 +218,15 @@ class DaskRunner:
         """``value`` on every worker (scattered once per object; the object is kept alive with its future)."""
         key = id(value)
         if key not in self._shared:
-            future = self.client.scatter(value, broadcast=True, hash=False,
-                                         workers=self._addresses if self._restricted else None)
+            future = self.client.scatter(
+                value, broadcast=True, hash=False, workers=self._addresses if self._restricted else None
+            )
             self._shared[key] = (value, future)
         return self._shared[key][1]
 
-    def map(self, plan: ChunkPlan, function: Callable[..., Any], shared: Any,
-            args: Sequence[tuple[Any, ...]]) -> list[Any]:
+    def map(
+        self, plan: ChunkPlan, function: Callable[..., Any], shared: Any, args: Sequence[tuple[Any, ...]]
+    ) -> list[Any]:
         """``function(shared, *a)`` for each ``a``: tasks on the cluster, or here where ``plan`` says so.
 
         The tasks go to the workers in turn, as a loose restriction (a task
@@ -232,10 +240,18 @@ class DaskRunner:
             return [function(shared, *a) for a in args]
         self.cluster_calls += 1
         remote = self.share(shared)
-        futures = [self.client.submit(_run_task, function, remote, a, pure=False,
-                                      workers=[self._addresses[i % len(self._addresses)]],
-                                      allow_other_workers=not self._restricted)
-                   for i, a in enumerate(args)]
+        futures = [
+            self.client.submit(
+                _run_task,
+                function,
+                remote,
+                a,
+                pure=False,
+                workers=[self._addresses[i % len(self._addresses)]],
+                allow_other_workers=not self._restricted,
+            )
+            for i, a in enumerate(args)
+        ]
         done = self.client.gather(futures)
         self.tasks_per_worker.update(address for address, _ in done)
         return [part for _, part in done]
@@ -256,17 +272,33 @@ class DaskRunner:
     def summary(self) -> dict[str, Any]:
         """Workers, threads, and where the work ran (JSON-ready)."""
         plan = self.last_plan
-        return {"workers": self.workers, "threads_per_worker": self.threads_per_worker,
-                "numba_threads_per_worker": sorted({int(w["numba_threads"]) for w in self.warm.values()}),
-                "calls_on_cluster": self.cluster_calls, "calls_in_process": self.in_process_calls,
-                "tasks_per_worker": dict(sorted(self.tasks_per_worker.items())),
-                "last_plan": None if plan is None else {"rows": plan.rows, "bands": plan.bands, "tasks": plan.tasks,
-                                                        "on_cluster": plan.on_cluster, "reason": plan.reason},
-                "min_task_row_bands": MIN_TASK_ROW_BANDS}
+        return {
+            "workers": self.workers,
+            "threads_per_worker": self.threads_per_worker,
+            "numba_threads_per_worker": sorted({int(w["numba_threads"]) for w in self.warm.values()}),
+            "calls_on_cluster": self.cluster_calls,
+            "calls_in_process": self.in_process_calls,
+            "tasks_per_worker": dict(sorted(self.tasks_per_worker.items())),
+            "last_plan": None
+            if plan is None
+            else {
+                "rows": plan.rows,
+                "bands": plan.bands,
+                "tasks": plan.tasks,
+                "on_cluster": plan.on_cluster,
+                "reason": plan.reason,
+            },
+            "min_task_row_bands": MIN_TASK_ROW_BANDS,
+        }
 
 
-def run_plan(runner: DaskRunner | None, plan: ChunkPlan, function: Callable[..., Any], shared: Any,
-             args: Sequence[tuple[Any, ...]]) -> list[Any]:
+def run_plan(
+    runner: DaskRunner | None,
+    plan: ChunkPlan,
+    function: Callable[..., Any],
+    shared: Any,
+    args: Sequence[tuple[Any, ...]],
+) -> list[Any]:
     """``function(shared, *a)`` for each ``a``: by ``runner`` (:meth:`DaskRunner.map`), or here without one."""
     if runner is None:
         return [function(shared, *a) for a in args]
@@ -291,8 +323,12 @@ def local_cluster(workers: int) -> Any:
     import dask
     from dask.distributed import LocalCluster
 
-    environ = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
-               "distributed.nanny.pre-spawn-environ.NUMBA_NUM_THREADS": 1,
-               "distributed.nanny.pre-spawn-environ.OMP_NUM_THREADS": 1}
+    environ = {
+        "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+        "distributed.nanny.pre-spawn-environ.NUMBA_NUM_THREADS": 1,
+        "distributed.nanny.pre-spawn-environ.OMP_NUM_THREADS": 1,
+    }
     with dask.config.set(environ):
-        return LocalCluster(n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=None)
+        return LocalCluster(
+            n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=None
+        )

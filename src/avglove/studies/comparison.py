@@ -53,8 +53,18 @@ class Comparison:
 
     rows: list[dict[str, Any]] = field(default_factory=list)
 
-    def add(self, section: str, quantity: str, reference: float, avglove: float, *, tolerance: float,
-            source: str = "thesis", status: str | None = None, note: str = "") -> dict[str, Any]:
+    def add(
+        self,
+        section: str,
+        quantity: str,
+        reference: float,
+        avglove: float,
+        *,
+        tolerance: float,
+        source: str = "thesis",
+        status: str | None = None,
+        note: str = "",
+    ) -> dict[str, Any]:
         """Add a row; ``status`` is derived (agrees / thesis rounding / disagrees) unless given."""
         reference, avglove = float(reference), float(avglove)
         rel = avglove / reference - 1 if reference != 0 else float("nan")
@@ -65,14 +75,25 @@ class Comparison:
             status = "thesis rounding" if within else "disagrees"
         if status not in STATUSES:
             raise ValueError(f"status = {status!r} is not allowed; allowed: {', '.join(STATUSES)}")
-        row = {"section": section, "quantity": quantity, "source": source, "reference": reference,
-               "avglove": avglove, "rel_diff": rel, "tolerance": float(tolerance), "status": status, "note": note}
+        row = {
+            "section": section,
+            "quantity": quantity,
+            "source": source,
+            "reference": reference,
+            "avglove": avglove,
+            "rel_diff": rel,
+            "tolerance": float(tolerance),
+            "status": status,
+            "note": note,
+        }
         self.rows.append(row)
         return row
 
     def columns(self) -> dict[str, np.ndarray]:
-        return {k: np.array([r[k] for r in self.rows], dtype=object if k in COLUMNS[:3] + COLUMNS[7:] else float)
-                for k in COLUMNS}
+        return {
+            k: np.array([r[k] for r in self.rows], dtype=object if k in COLUMNS[:3] + COLUMNS[7:] else float)
+            for k in COLUMNS
+        }
 
     def write(self, path: str | Path) -> Path:
         return write_csv(self.columns(), path)
@@ -89,8 +110,9 @@ class Comparison:
         return {s: sum(r["status"] == s for r in self.rows) for s in STATUSES}
 
 
-def one_at_a_time_changes(X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray,
-                          evaluate: Any, n: int = 25) -> dict[str, np.ndarray]:
+def one_at_a_time_changes(
+    X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray, evaluate: Any, n: int = 25
+) -> dict[str, np.ndarray]:
     """For one design ``X``, each objective's largest relative change as each variable spans its bounds.
 
     ``evaluate(Y)`` returns objectives (rows, k); the result holds, per
@@ -110,13 +132,16 @@ def one_at_a_time_changes(X: np.ndarray, names: Sequence[str], lower: np.ndarray
     return out
 
 
-def insensitive_variables(X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray,
-                          evaluate: Any, n: int = 25) -> dict[str, float]:
+def insensitive_variables(
+    X: np.ndarray, names: Sequence[str], lower: np.ndarray, upper: np.ndarray, evaluate: Any, n: int = 25
+) -> dict[str, float]:
     """For one design ``X``, the largest relative change of the objectives as each variable spans its bounds.
 
     The largest over the objectives of :func:`one_at_a_time_changes`. A
     variable whose change is below a tolerance does not shape the front
     there: its value is free.
     """
-    return {name: float(np.max(change))
-            for name, change in one_at_a_time_changes(X, names, lower, upper, evaluate, n).items()}
+    return {
+        name: float(np.max(change))
+        for name, change in one_at_a_time_changes(X, names, lower, upper, evaluate, n).items()
+    }

@@ -121,11 +121,15 @@ class Measurement:
             raise AvgloveError(f"{where}: no frequencies")
         if not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(f > MAX_FREQUENCY_HZ):
             i = int(np.argmax(~np.isfinite(f) | (f <= 0) | (f > MAX_FREQUENCY_HZ)))
-            raise AvgloveError(f"{where}: frequency_hz {f[i]:g} (row {i + 1}) is not allowed: frequencies must be "
-                               f"> 0 and <= {MAX_FREQUENCY_HZ:g} Hz")
+            raise AvgloveError(
+                f"{where}: frequency_hz {f[i]:g} (row {i + 1}) is not allowed: frequencies must be "
+                f"> 0 and <= {MAX_FREQUENCY_HZ:g} Hz"
+            )
         if np.any(np.diff(f) <= 0):
             i = int(np.argmax(np.diff(f) <= 0)) + 1
-            raise AvgloveError(f"{where}: frequency_hz must increase; row {i + 1} ({f[i]:g}) follows {f[i - 1]:g}")
+            raise AvgloveError(
+                f"{where}: frequency_hz must increase; row {i + 1} ({f[i]:g}) follows {f[i - 1]:g}"
+            )
         object.__setattr__(self, "frequency_hz", f)
         for name in ("T_p", "T_f", "T_p_std", "T_f_std"):
             value = getattr(self, name)
@@ -137,14 +141,17 @@ class Measurement:
             bad = ~np.isfinite(v) | (v <= 0)
             if np.any(bad):
                 i = int(np.argmax(bad))
-                raise AvgloveError(f"{where}: {name} {v[i]:g} (row {i + 1}) is not allowed: it must be finite and > 0")
+                raise AvgloveError(
+                    f"{where}: {name} {v[i]:g} (row {i + 1}) is not allowed: it must be finite and > 0"
+                )
             object.__setattr__(self, name, v)
         if self.T_f is None and self.T_f_std is not None:
             raise AvgloveError(f"{where}: T_f_std is given without T_f")
         weighted = [self.T_p_std is not None] + ([self.T_f_std is not None] if self.T_f is not None else [])
         if any(weighted) and not all(weighted):
-            raise AvgloveError(f"{where}: give a std column for every curve or none (weights for T_p and T_f "
-                               "alike)")
+            raise AvgloveError(
+                f"{where}: give a std column for every curve or none (weights for T_p and T_f alike)"
+            )
 
     @classmethod
     def from_csv(cls, path: str | Path, option: str = "--measured") -> Measurement:
@@ -175,7 +182,9 @@ class Measurement:
         """The standard deviation of each value in log10 (ones where no std column is given)."""
         if not self.weighted:
             return np.ones(self.n_values)
-        return np.concatenate([getattr(self, f"{c}_std") / (getattr(self, c) * np.log(10)) for c in self.curves])
+        return np.concatenate(
+            [getattr(self, f"{c}_std") / (getattr(self, c) * np.log(10)) for c in self.curves]
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -220,8 +229,11 @@ class FitSpace:
         return self.to_u(self.upper)
 
 
-def fit_space(params: Sequence[str] | None = None, bounds: Mapping[str, tuple[float, float]] | None = None,
-              base: Parameters = GEL_GLOVE) -> FitSpace:
+def fit_space(
+    params: Sequence[str] | None = None,
+    bounds: Mapping[str, tuple[float, float]] | None = None,
+    base: Parameters = GEL_GLOVE,
+) -> FitSpace:
     """The parameters to fit and their bounds.
 
     By default the nine glove variables of Sec. 5.2 within its bounds.
@@ -263,7 +275,9 @@ def fit_space(params: Sequence[str] | None = None, bounds: Mapping[str, tuple[fl
         parameter_kind(name)
     stray = [n for n in bounds if n not in names]
     if stray:
-        raise AvgloveError(f"bounds for {stray[0]} do not apply: {stray[0]} is not fitted (fitted: {', '.join(names)})")
+        raise AvgloveError(
+            f"bounds for {stray[0]} do not apply: {stray[0]} is not fitted (fitted: {', '.join(names)})"
+        )
     lower, upper = [], []
     for name in names:
         if name in bounds:
@@ -279,8 +293,9 @@ def fit_space(params: Sequence[str] | None = None, bounds: Mapping[str, tuple[fl
         lower.append(float(lo))
         upper.append(float(hi))
     checked = DesignSpace(names, lower, upper)  # physical, not reversed, not repeated
-    log = np.array([parameter_kind(n) in ("stiffness", "damping") and lo > 0
-                    for n, lo in zip(names, checked.lower)])
+    log = np.array(
+        [parameter_kind(n) in ("stiffness", "damping") and lo > 0 for n, lo in zip(names, checked.lower)]
+    )
     return FitSpace(names, checked.lower, checked.upper, log)
 
 
@@ -313,7 +328,9 @@ class _Model:
         with np.errstate(all="ignore"):
             out = np.concatenate([np.log10(np.abs(gloved[s]) / bare[s]) for s in self.sites], axis=-1)
         if not np.all(np.isfinite(out)):
-            raise AvgloveError("the model gave a non-finite transmissibility inside the bounds (a singular system)")
+            raise AvgloveError(
+                "the model gave a non-finite transmissibility inside the bounds (a singular system)"
+            )
         return out
 
     def jacobian(self, u: np.ndarray, steps: np.ndarray) -> np.ndarray:
@@ -401,7 +418,7 @@ class GloveFit(TabularResult):
         out: dict[str, np.ndarray] = {"frequency_hz": f}
         for k, curve in enumerate(m.curves):
             measured = getattr(m, curve)
-            fitted = self.fitted[k * f.size:(k + 1) * f.size]
+            fitted = self.fitted[k * f.size : (k + 1) * f.size]
             out[f"{curve}_measured"] = measured
             out[f"{curve}_fitted"] = fitted
             out[f"{curve}_residual_log10"] = np.log10(fitted / measured)
@@ -410,13 +427,29 @@ class GloveFit(TabularResult):
     def to_dict(self) -> dict[str, Any]:
         """The ``fit.json`` of ``avglove fit``."""
         return {
-            "parameters": {n: {"value": float(v), "stderr": float(s), "ci95": [float(a), float(b)],
-                               "ci95_jacobian": [float(c), float(d)], "identifiable": bool(i), "reason": r}
-                           for n, v, s, (a, b), (c, d), i, r in zip(self.names, self.values, self.stderr, self.ci95,
-                                                                    self.ci95_jacobian, self.identifiable,
-                                                                    self.reasons)},
-            "correlation": {a: {b: float(self.correlation[i, j]) for j, b in enumerate(self.names)}
-                            for i, a in enumerate(self.names)},
+            "parameters": {
+                n: {
+                    "value": float(v),
+                    "stderr": float(s),
+                    "ci95": [float(a), float(b)],
+                    "ci95_jacobian": [float(c), float(d)],
+                    "identifiable": bool(i),
+                    "reason": r,
+                }
+                for n, v, s, (a, b), (c, d), i, r in zip(
+                    self.names,
+                    self.values,
+                    self.stderr,
+                    self.ci95,
+                    self.ci95_jacobian,
+                    self.identifiable,
+                    self.reasons,
+                )
+            },
+            "correlation": {
+                a: {b: float(self.correlation[i, j]) for j, b in enumerate(self.names)}
+                for i, a in enumerate(self.names)
+            },
             "residual_rms_log10": self.residual_rms_log10,
             "residual_rms_percent": self.residual_rms_percent,
             "n_points": int(self.measurement.n_values),
@@ -430,8 +463,15 @@ class GloveFit(TabularResult):
         }
 
 
-def _refine(model: _Model, y: np.ndarray, sigma: np.ndarray, u0: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-            steps: np.ndarray) -> Any:
+def _refine(
+    model: _Model,
+    y: np.ndarray,
+    sigma: np.ndarray,
+    u0: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    steps: np.ndarray,
+) -> Any:
     def fun(u: np.ndarray) -> np.ndarray:
         return (model.log10_T(u)[0] - y) / sigma
 
@@ -439,8 +479,18 @@ def _refine(model: _Model, y: np.ndarray, sigma: np.ndarray, u0: np.ndarray, lo:
         # keep the differences inside the bounds
         return model.jacobian(np.clip(u, lo + steps, hi - steps), steps) / sigma[:, None]
 
-    return least_squares(fun, np.clip(u0, lo, hi), jac=jac, bounds=(lo, hi), method="trf", x_scale=hi - lo,
-                         ftol=1e-15, xtol=1e-15, gtol=1e-15, max_nfev=100 * u0.size)
+    return least_squares(
+        fun,
+        np.clip(u0, lo, hi),
+        jac=jac,
+        bounds=(lo, hi),
+        method="trf",
+        x_scale=hi - lo,
+        ftol=1e-15,
+        xtol=1e-15,
+        gtol=1e-15,
+        max_nfev=100 * u0.size,
+    )
 
 
 def _sensitivity(model: _Model, u: np.ndarray, n: int = 25) -> np.ndarray:
@@ -449,7 +499,7 @@ def _sensitivity(model: _Model, u: np.ndarray, n: int = 25) -> np.ndarray:
     grid = np.linspace(model.space.u_lower, model.space.u_upper, n)  # (n, p)
     U = np.repeat(u[None], n * p, axis=0)
     for j in range(p):
-        U[j * n:(j + 1) * n, j] = grid[:, j]
+        U[j * n : (j + 1) * n, j] = grid[:, j]
     T = model.log10_T(U).reshape(p, n, -1)
     return np.max(np.max(T, axis=1) - np.min(T, axis=1), axis=1)
 
@@ -517,15 +567,21 @@ def fit_glove(
     [1.0, 1.0, 1.0]
     """
     rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
-    for name, value, least in (("starts", starts, 1), ("candidates", candidates, 1), ("bootstrap", bootstrap, 0)):
+    for name, value, least in (
+        ("starts", starts, 1),
+        ("candidates", candidates, 1),
+        ("bootstrap", bootstrap, 0),
+    ):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
             raise AvgloveError(f"{name} = {value!r} is not allowed: a whole number >= {least}")
     space = fit_space(params, bounds, base)
     p = len(space.names)
     n = measurement.n_values
     if n <= p:
-        raise AvgloveError(f"{measurement.source}: {n} measured values for {p} fitted parameters: need more values "
-                           f"than parameters (fit fewer with params, or measure more)")
+        raise AvgloveError(
+            f"{measurement.source}: {n} measured values for {p} fitted parameters: need more values "
+            f"than parameters (fit fewer with params, or measure more)"
+        )
     model = _Model(measurement, space, base)
     y = measurement.log10_values()
     sigma = measurement.log10_sigma()
@@ -556,8 +612,12 @@ def fit_glove(
     theta = space.from_u(u)
     stderr = np.where(space.log, theta * np.log(10) * se_u, se_u)
     # a parameter cannot leave its bounds: the intervals are cut there
-    ci_jacobian = np.column_stack([space.from_u(np.clip(u - quantile * se_u, lo, hi)),
-                                   space.from_u(np.clip(u + quantile * se_u, lo, hi))])
+    ci_jacobian = np.column_stack(
+        [
+            space.from_u(np.clip(u - quantile * se_u, lo, hi)),
+            space.from_u(np.clip(u + quantile * se_u, lo, hi)),
+        ]
+    )
     with np.errstate(all="ignore"):
         correlation = cov_u / np.outer(se_u, se_u)
     correlation = np.where(np.outer(se_u, se_u) > 0, correlation, 0.0)
@@ -585,33 +645,48 @@ def fit_glove(
         relative = stderr[j] / abs(theta[j]) if theta[j] else np.inf
         if sensitivity[j] < noise:
             identifiable.append(False)
-            reasons.append(f"the data cannot see it: across its bounds it moves the curves by at most "
-                           f"{100 * (10 ** sensitivity[j] - 1):.3g}%, below the noise ({100 * (10 ** noise - 1):.3g}%)")
+            reasons.append(
+                f"the data cannot see it: across its bounds it moves the curves by at most "
+                f"{100 * (10 ** sensitivity[j] - 1):.3g}%, below the noise ({100 * (10**noise - 1):.3g}%)"
+            )
         elif relative > MAX_RELATIVE_STDERR:
             identifiable.append(False)
             reasons.append(f"its relative standard error is {100 * relative:.3g}% (above 100%)")
         elif r_max > MAX_CORRELATION:
             identifiable.append(False)
-            reasons.append(f"it is correlated with {partner} (r = {correlation[j, space.names.index(partner)]:+.3f}): "
-                           "the data fix a combination of the two, not each")
+            reasons.append(
+                f"it is correlated with {partner} (r = {correlation[j, space.names.index(partner)]:+.3f}): "
+                "the data fix a combination of the two, not each"
+            )
         else:
             identifiable.append(True)
-            reasons.append(f"identified: relative standard error {100 * relative:.3g}%, largest correlation "
-                           f"{r_max:.2f}" + (f" (with {partner})" if partner else ""))
+            reasons.append(
+                f"identified: relative standard error {100 * relative:.3g}%, largest correlation "
+                f"{r_max:.2f}" + (f" (with {partner})" if partner else "")
+            )
     settings = {
         "model": "the 6-DOF gloved model against the 4-DOF bare hand (relative transmissibility)",
         "residual": "(log10 T_model - log10 T_measured) / sigma, sigma = std / (T ln 10)"
-                    + (" from the std columns" if measurement.weighted else ", 1 without std columns (the "
-                       "covariance scaled by the residual variance)"),
+        + (
+            " from the std columns"
+            if measurement.weighted
+            else ", 1 without std columns (the covariance scaled by the residual variance)"
+        ),
         "fitted_as": {n: "log10" if lg else "value" for n, lg in zip(space.names, space.log)},
         "bounds": {n: [float(a), float(b)] for n, a, b in zip(space.names, space.lower, space.upper)},
         "fixed": "every other parameter from the base set (Table 4.1 unless --set/--config)",
-        "starts": int(starts), "candidates": m, "bootstrap": int(bootstrap),
-        "intervals": ("bootstrap percentiles (2.5, 97.5)" if bootstrap else
-                      f"Jacobian: u +- {quantile:.4g} se in fitting coordinates") + ", cut at the bounds",
+        "starts": int(starts),
+        "candidates": m,
+        "bootstrap": int(bootstrap),
+        "intervals": (
+            "bootstrap percentiles (2.5, 97.5)"
+            if bootstrap
+            else f"Jacobian: u +- {quantile:.4g} se in fitting coordinates"
+        )
+        + ", cut at the bounds",
         "identifiable_when": f"relative standard error <= {MAX_RELATIVE_STDERR:.0%}, every |correlation| <= "
-                             f"{MAX_CORRELATION:g}, and the curve moves across the bounds by more than the noise "
-                             f"({100 * (10 ** noise - 1):.3g}%)",
+        f"{MAX_CORRELATION:g}, and the curve moves across the bounds by more than the noise "
+        f"({100 * (10**noise - 1):.3g}%)",
     }
     performance: dict[str, Any] = {}
     screening: dict[str, Any] = {}
@@ -620,20 +695,37 @@ def fit_glove(
         if samples_u is None:
             draws = rng.multivariate_normal(u, cov_u, size=1000, method="svd", check_valid="ignore")
             samples_u = np.clip(draws, lo, hi)
-            settings["prediction_intervals"] = "1,000 parameter sets drawn from the fit's covariance (clipped to the bounds)"
+            settings["prediction_intervals"] = (
+                "1,000 parameter sets drawn from the fit's covariance (clipped to the bounds)"
+            )
         else:
             settings["prediction_intervals"] = f"the {bootstrap} bootstrap parameter sets"
         performance, screening, curves = _predict(space, base, u, samples_u)
     fitted = 10.0**fitted_log
-    return GloveFit(names=space.names, values=theta, stderr=stderr, ci95=ci95, ci95_jacobian=ci_jacobian,
-                    identifiable=np.array(identifiable), reasons=tuple(reasons), correlation=correlation,
-                    measurement=measurement, fitted=fitted, residual_rms_log10=rms, n_starts=int(starts),
-                    bootstrap=int(bootstrap),
-                    performance=performance, screening=screening, curves=curves, settings=settings)
+    return GloveFit(
+        names=space.names,
+        values=theta,
+        stderr=stderr,
+        ci95=ci95,
+        ci95_jacobian=ci_jacobian,
+        identifiable=np.array(identifiable),
+        reasons=tuple(reasons),
+        correlation=correlation,
+        measurement=measurement,
+        fitted=fitted,
+        residual_rms_log10=rms,
+        n_starts=int(starts),
+        bootstrap=int(bootstrap),
+        performance=performance,
+        screening=screening,
+        curves=curves,
+        settings=settings,
+    )
 
 
-def _predict(space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.ndarray
-             ) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
+def _predict(
+    space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.ndarray
+) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
     from ..metrics.screening import screening_estimate
     from ..metrics.transmissibility import transmissibility, weighted_transmissibility
     from ..metrics.weighting import RANGES
@@ -647,20 +739,30 @@ def _predict(space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.nda
     performance = {}
     for name in RANGES:
         w, s = weighted_transmissibility(best, name), weighted_transmissibility(spread, name)
-        performance[name] = {"T_pw": float(np.ravel(w.T_pw)[0]), "T_fw": float(np.ravel(w.T_fw)[0]),
-                             "T_pw_ci95": np.percentile(s.T_pw, [2.5, 97.5]).tolist(),
-                             "T_fw_ci95": np.percentile(s.T_fw, [2.5, 97.5]).tolist()}
+        performance[name] = {
+            "T_pw": float(np.ravel(w.T_pw)[0]),
+            "T_fw": float(np.ravel(w.T_fw)[0]),
+            "T_pw_ci95": np.percentile(s.T_pw, [2.5, 97.5]).tolist(),
+            "T_fw_ci95": np.percentile(s.T_fw, [2.5, 97.5]).tolist(),
+        }
     screen, screen_s = screening_estimate(best), screening_estimate(spread)
     screening = {}
     for criterion, sampled in ((screen.weighted, screen_s.weighted), (screen.band_mean, screen_s.band_mean)):
         medium, high = float(np.ravel(criterion.medium)[0]), float(np.ravel(criterion.high)[0])
-        passes = (np.asarray(sampled.medium) <= criterion.medium_max) & (np.asarray(sampled.high) <= criterion.high_max)
+        passes = (np.asarray(sampled.medium) <= criterion.medium_max) & (
+            np.asarray(sampled.high) <= criterion.high_max
+        )
         screening[criterion.convention] = {
-            "label": criterion.label, "medium": medium, "high": high,
+            "label": criterion.label,
+            "medium": medium,
+            "high": high,
             "medium_ci95": np.percentile(sampled.medium, [2.5, 97.5]).tolist(),
             "high_ci95": np.percentile(sampled.high, [2.5, 97.5]).tolist(),
-            "medium_max": criterion.medium_max, "high_max": criterion.high_max,
-            "passed": bool(criterion.passed), "pass_probability": float(np.mean(passes))}
+            "medium_max": criterion.medium_max,
+            "high_max": criterion.high_max,
+            "passed": bool(criterion.passed),
+            "pass_probability": float(np.mean(passes)),
+        }
     f = np.geomspace(*CURVE_HZ, 200)
     curve_best, curve_spread = transmissibility(best, f), transmissibility(spread, f)
     curves = {"frequency_hz": f}
@@ -670,8 +772,15 @@ def _predict(space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.nda
     return performance, screening, curves
 
 
-def synthetic_measurement(true: Mapping[str, Any], f_hz: Any, *, noise: float = 0.03, fingers: bool = True,
-                          rng: np.random.Generator | int | None = None, std: bool = False) -> Measurement:
+def synthetic_measurement(
+    true: Mapping[str, Any],
+    f_hz: Any,
+    *,
+    noise: float = 0.03,
+    fingers: bool = True,
+    rng: np.random.Generator | int | None = None,
+    std: bool = False,
+) -> Measurement:
     """A "measured" glove made by the model plus multiplicative noise: ``T 10^(e log10(1 + noise))``.
 
     ``e`` is standard normal per value (seeded by ``rng``). For tests, the

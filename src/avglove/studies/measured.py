@@ -49,7 +49,9 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
         For missing or unknown columns, non-numbers, frequencies that are not
         > 0 and increasing, or transmissibilities that are not > 0.
     """
-    columns = read_csv_columns(path, ("frequency_hz", *MEASURED_COLUMNS), required=("frequency_hz",), option=option)
+    columns = read_csv_columns(
+        path, ("frequency_hz", *MEASURED_COLUMNS), required=("frequency_hz",), option=option
+    )
     f = columns.pop("frequency_hz")
     where = f"{option} {str(path)!r}"
     if not columns:
@@ -58,7 +60,9 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
         raise AvgloveError(f"{where}: frequency_hz must be > 0 and increasing")
     for name, values in columns.items():
         if np.any(values <= 0):
-            raise AvgloveError(f"{where}: {name} must be > 0 (a transmissibility); row {int(np.argmax(values <= 0)) + 1}")
+            raise AvgloveError(
+                f"{where}: {name} must be > 0 (a transmissibility); row {int(np.argmax(values <= 0)) + 1}"
+            )
     return f, columns
 
 
@@ -104,8 +108,10 @@ class MeasuredComparison(TabularResult):
     comparisons: dict[str, ColumnComparison]
 
     def to_dict(self) -> dict[str, Any]:
-        return {"frequency_hz": self.frequency_hz.tolist(),
-                "columns": {k: v.to_dict() for k, v in self.comparisons.items()}}
+        return {
+            "frequency_hz": self.frequency_hz.tolist(),
+            "columns": {k: v.to_dict() for k, v in self.comparisons.items()},
+        }
 
     def columns(self) -> dict[str, np.ndarray]:
         out = {"frequency_hz": self.frequency_hz}
@@ -134,7 +140,9 @@ def compare_measured(params: Mapping[str, Any], f_hz: Any, measured: Mapping[str
     out = {}
     for name, values in measured.items():
         if name not in MEASURED_COLUMNS:
-            raise AvgloveError(f"measured column {name!r} is not known; allowed: {', '.join(MEASURED_COLUMNS)}")
+            raise AvgloveError(
+                f"measured column {name!r} is not known; allowed: {', '.join(MEASURED_COLUMNS)}"
+            )
         site, kind = MEASURED_COLUMNS[name]
         predicted = getattr(model.site(site), kind)
         values = np.asarray(values, dtype=float)

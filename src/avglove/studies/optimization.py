@@ -152,9 +152,7 @@ class DesignSpace:
             if not (np.isfinite(lo) and np.isfinite(hi)):
                 raise ParameterError(f"variable {name}: bounds [{lo!r}, {hi!r}] must be finite")
             if lo >= hi:
-                raise ParameterError(
-                    f"variable {name}: lower bound {lo!r} is not below upper bound {hi!r}"
-                )
+                raise ParameterError(f"variable {name}: lower bound {lo!r} is not below upper bound {hi!r}")
             if name in self.extra:
                 if lo < 0 or (self.extra[name] == "positive" and lo <= 0):
                     rule = "> 0" if self.extra[name] == "positive" else ">= 0"
@@ -236,8 +234,14 @@ class GloveProblem(Problem):
     objectives: tuple[str, str] = OBJECTIVES
     """The names of the two objectives, in the order of ``F``'s columns."""
 
-    def __init__(self, bands: Any = "medium", space: DesignSpace | None = None,
-                 base: Parameters = GEL_GLOVE, name: str | None = None, backend: str = "auto") -> None:
+    def __init__(
+        self,
+        bands: Any = "medium",
+        space: DesignSpace | None = None,
+        base: Parameters = GEL_GLOVE,
+        name: str | None = None,
+        backend: str = "auto",
+    ) -> None:
         self.space = space if space is not None else DesignSpace.thesis()
         self.base = base
         self.bands = band_numbers(bands)
@@ -261,13 +265,20 @@ class GloveProblem(Problem):
             GLOVED.assemble(self.base.replace(**corner))
         except ModelError as error:
             zero = ", ".join(n for n, v in corner.items() if v == 0) or "none"
-            raise ParameterError(f"variables: the lower bounds (0 for {zero}) allow a glove that does not tie the "
-                                 f"hand to the handle ({error}); raise one of them above 0") from None
+            raise ParameterError(
+                f"variables: the lower bounds (0 for {zero}) allow a glove that does not tie the "
+                f"hand to the handle ({error}); raise one of them above 0"
+            ) from None
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
         """Return ``[T_pw, T_fw]`` for each row of ``X``, shape (N, 2) (:func:`evaluate_designs`)."""
-        return evaluate_designs(X, self.space.names, (int(self.bands[0]), int(self.bands[-1])),
-                                base=self.base, backend=self.backend).F
+        return evaluate_designs(
+            X,
+            self.space.names,
+            (int(self.bands[0]), int(self.bands[-1])),
+            base=self.base,
+            backend=self.backend,
+        ).F
 
     def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
         out["F"] = self.evaluate_designs(X)
@@ -305,8 +316,15 @@ class VPAProblem(GloveProblem):
 
     objectives = VPA_OBJECTIVES
 
-    def __init__(self, bands: Any = "medium", space: DesignSpace | None = None, base: Parameters = GEL_GLOVE,
-                 name: str | None = None, backend: str = "auto", spectrum: str = "flat") -> None:
+    def __init__(
+        self,
+        bands: Any = "medium",
+        space: DesignSpace | None = None,
+        base: Parameters = GEL_GLOVE,
+        name: str | None = None,
+        backend: str = "auto",
+        spectrum: str = "flat",
+    ) -> None:
         from ..core.handarm import UNGLOVED
         from ..metrics.power import DEFAULT_GROUPS, band_spectrum, damper_power
 
@@ -377,9 +395,14 @@ class OptimizationSettings:
     def __post_init__(self) -> None:
         for name, (least, most) in LIMITS.items():
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not least <= value <= most:
-                raise AvgloveError(f"{name} = {value!r} is not allowed: it must be a whole number from "
-                                   f"{least} to {most}")
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, np.integer))
+                or not least <= value <= most
+            ):
+                raise AvgloveError(
+                    f"{name} = {value!r} is not allowed: it must be a whole number from {least} to {most}"
+                )
 
     def as_dict(self) -> dict[str, int]:
         return {f.name: int(getattr(self, f.name)) for f in dataclasses.fields(self)}
@@ -495,8 +518,9 @@ class OptimizationResult(TabularResult):
         }
         if self.objectives != OBJECTIVES:  # what the default objectives say of these sets
             X = np.array([self.X[i] for i in self.sets.values()])
-            weighted = evaluate_designs(X, self.space.names, (int(self.bands[0]), int(self.bands[-1])),
-                                        base=self.base).F
+            weighted = evaluate_designs(
+                X, self.space.names, (int(self.bands[0]), int(self.bands[-1])), base=self.base
+            ).F
             for k, name in enumerate(self.sets):
                 sets[name].update({"T_pw": float(weighted[k, 0]), "T_fw": float(weighted[k, 1])})
         out: dict[str, Any] = {
@@ -505,12 +529,16 @@ class OptimizationResult(TabularResult):
             "sets": sets,
             "objectives": list(self.objectives),
             "set2_rule": f"nearest the ideal point after normalising {' and '.join(self.objectives)} to [0, 1] "
-                         "over the front",
+            "over the front",
             "hypervolume": self.hypervolume,
             "reference_point": list(self.reference_point),
             "n_front": int(len(self.F)),
             "seed": int(self.settings.seed),
-            "settings": {**self.settings.as_dict(), "algorithm": "pymoo NSGA2", "variables": self.space.as_dict()},
+            "settings": {
+                **self.settings.as_dict(),
+                "algorithm": "pymoo NSGA2",
+                "variables": self.space.as_dict(),
+            },
             "n_evaluations": int(self.n_evaluations),
             "wall_time_s": self.wall_time_s,
             "avglove_version": __version__,
@@ -639,10 +667,19 @@ def run_nsga2(
     spent = 0.0
     if resume and path is not None:
         if path.with_suffix(".pkl").exists():
-            raise AvgloveError(f"checkpoint {str(path.with_suffix('.pkl'))!r} is a pickle of an older avglove and is "
-                               "not read (unpickling can run code); rerun without --resume, or with --overwrite")
-        restored = load_checkpoint(path, fingerprint, n_var=problem.n_var, pop_size=settings.pop_size,
-                                   lower=problem.xl, upper=problem.xu, n_generations=settings.n_generations)
+            raise AvgloveError(
+                f"checkpoint {str(path.with_suffix('.pkl'))!r} is a pickle of an older avglove and is "
+                "not read (unpickling can run code); rerun without --resume, or with --overwrite"
+            )
+        restored = load_checkpoint(
+            path,
+            fingerprint,
+            n_var=problem.n_var,
+            pop_size=settings.pop_size,
+            lower=problem.xl,
+            upper=problem.xu,
+            n_generations=settings.n_generations,
+        )
         if restored is not None:
             restore_nsga2(algorithm, restored)
             archive.X, archive.F = restored.arrays["archive_X"], restored.arrays["archive_F"]
@@ -696,12 +733,15 @@ def _one_thread() -> None:  # pragma: no cover - runs in the worker processes
         numba.set_num_threads(1)
 
 
-def _run_job(objectives: str, range_name: str, settings: OptimizationSettings, track: bool) -> OptimizationResult:
+def _run_job(
+    objectives: str, range_name: str, settings: OptimizationSettings, track: bool
+) -> OptimizationResult:
     return run_nsga2(PROBLEMS[objectives](range_name), settings, track_hypervolume=track)
 
 
-def run_many(jobs: list[tuple[str, str, OptimizationSettings, bool]], *,
-             processes: int | None = None) -> list[OptimizationResult]:
+def run_many(
+    jobs: list[tuple[str, str, OptimizationSettings, bool]], *, processes: int | None = None
+) -> list[OptimizationResult]:
     """Independent NSGA-II runs ``(objectives, range_name, settings, track_hypervolume)``, on several cores.
 
     Each run is seeded by its own settings, so the results are those of
@@ -727,8 +767,9 @@ def run_many(jobs: list[tuple[str, str, OptimizationSettings, bool]], *,
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
-    pool = ProcessPoolExecutor(max_workers=count, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=_one_thread)
+    pool = ProcessPoolExecutor(
+        max_workers=count, mp_context=multiprocessing.get_context("spawn"), initializer=_one_thread
+    )
     try:
         futures = [pool.submit(_run_job, *job) for job in jobs]
         results = [future.result() for future in futures]

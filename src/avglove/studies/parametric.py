@@ -95,7 +95,9 @@ class SweepResult(TabularResult):
         out = {"value": np.repeat(self.values, n_f), "frequency_hz": np.tile(self.frequency_hz, n_v)}
         for site in SITES:
             for kind in ("ungloved", "gloved", "relative"):
-                out[f"{site}_{kind}"] = np.broadcast_to(getattr(self.site(site), kind), (n_v, n_f)).reshape(-1)
+                out[f"{site}_{kind}"] = np.broadcast_to(getattr(self.site(site), kind), (n_v, n_f)).reshape(
+                    -1
+                )
         return out
 
 
@@ -174,7 +176,11 @@ class DampingStudy(TabularResult):
         return [float(10 ** (x[i] - d[i] * (x[i + 1] - x[i]) / (d[i + 1] - d[i]))) for i in idx]
 
     def columns(self) -> dict[str, np.ndarray]:
-        return {self.parameter: self.values, f"T_{self.site}_at_f_A": self.T_A, f"T_{self.site}_at_f_I": self.T_I}
+        return {
+            self.parameter: self.values,
+            f"T_{self.site}_at_f_A": self.T_A,
+            f"T_{self.site}_at_f_I": self.T_I,
+        }
 
 
 def damping_study(
@@ -219,8 +225,12 @@ def one_dof_model(site: str) -> Model:
     if site not in ONE_DOF_MASSES:
         raise AvgloveError(f"site = {site!r} is not allowed; allowed: {', '.join(ONE_DOF_MASSES)}")
     masses, k, c = ONE_DOF_MASSES[site]
-    return Model(f"1-DOF {site}", [Dof("x", masses, f"{site} main mass")],
-                 [SpringDamper(BASE, "x", k=k, c=c)], outputs={site: "x"})
+    return Model(
+        f"1-DOF {site}",
+        [Dof("x", masses, f"{site} main mass")],
+        [SpringDamper(BASE, "x", k=k, c=c)],
+        outputs={site: "x"},
+    )
 
 
 def one_dof(site: str, f_hz: Any, params: Mapping[str, Any] = GEL_GLOVE) -> np.ndarray:

@@ -83,18 +83,29 @@ class RandomTransmissibility(TabularResult):
 
     def to_dict(self) -> dict[str, Any]:
         """The CLI's JSON: ``{"frequency_hz", "palm": {"estimated", "analytical", "coherence"}, "finger"}``."""
-        return {"frequency_hz": jsonable(self.frequency_hz), "palm": self.palm.to_dict(),
-                "finger": self.finger.to_dict(), "settings": self.settings}
+        return {
+            "frequency_hz": jsonable(self.frequency_hz),
+            "palm": self.palm.to_dict(),
+            "finger": self.finger.to_dict(),
+            "settings": self.settings,
+        }
 
     def columns(self) -> dict[str, np.ndarray]:
         out = {"frequency_hz": self.frequency_hz}
         for site in SITES:
             r = self.site(site)
-            out.update({f"{site}_estimated": r.estimated, f"{site}_analytical": r.analytical,
-                        f"{site}_coherence": r.coherence})
+            out.update(
+                {
+                    f"{site}_estimated": r.estimated,
+                    f"{site}_analytical": r.analytical,
+                    f"{site}_coherence": r.coherence,
+                }
+            )
         return out
 
-    def worst_error(self, f_min_hz: float = 10.0, f_max_hz: float = 500.0, min_coherence: float = 0.99) -> float:
+    def worst_error(
+        self, f_min_hz: float = 10.0, f_max_hz: float = 500.0, min_coherence: float = 0.99
+    ) -> float:
         """Largest ``|estimated / analytical - 1|`` over both sites where coherence exceeds the threshold.
 
         NaN where no frequency in the range has that coherence.
@@ -176,8 +187,13 @@ def random_transmissibility(
         sites[site] = RandomSite(estimated, analytical.site(site).relative, coherence)
     step(4, "estimate")
     settings = {
-        "duration_s": float(duration_s), "fs_hz": float(excitation.fs_hz), "psd": float(excitation.psd),
-        "band_hz": list(excitation.band_hz), "resolution_hz": float(resolution_hz), "settle_s": float(settle_s),
-        "n_averages": int(runs["gloved"].n_averages), "estimator": "H1, Welch, Hann, 50% overlap",
+        "duration_s": float(duration_s),
+        "fs_hz": float(excitation.fs_hz),
+        "psd": float(excitation.psd),
+        "band_hz": list(excitation.band_hz),
+        "resolution_hz": float(resolution_hz),
+        "settle_s": float(settle_s),
+        "n_averages": int(runs["gloved"].n_averages),
+        "estimator": "H1, Welch, Hann, 50% overlap",
     }
     return RandomTransmissibility(f, sites["palm"], sites["finger"], settings)

@@ -53,6 +53,7 @@ __all__ = [
     "robust_comparison",
 ]
 
+
 @dataclass(frozen=True, eq=False)
 class Subjects:
     """A population: ``values`` (S, k) of the hand-arm parameters ``names``."""
@@ -121,7 +122,9 @@ def lognormal_subjects(
     try:
         L = np.linalg.cholesky(R)
     except np.linalg.LinAlgError:
-        raise AvgloveError("correlation is not positive definite (for one coefficient: need -1/(k-1) < r < 1)") from None
+        raise AvgloveError(
+            "correlation is not positive definite (for one coefficient: need -1/(k-1) < r < 1)"
+        ) from None
     sigma = np.sqrt(np.log1p(float(cv) ** 2))
     nominal = np.array([base[name] for name in names])
     normals = rng.standard_normal((int(n), k)) @ L.T
@@ -159,14 +162,26 @@ def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: s
         ok = np.isfinite(T.T_pw) & np.isfinite(T.T_fw)
         if not np.all(ok):
             i = int(np.argmin(ok))
-            shown = ", ".join(f"{n} = {subjects.values[i, j]:.6g}" for j, n in enumerate(names)
-                              if subjects.values[i, j] != base[n])
-            raise AvgloveError(f"{where} {i + 1} gives a non-finite response ({shown or 'nominal values'}): "
-                               "check its hand-arm parameters")
+            shown = ", ".join(
+                f"{n} = {subjects.values[i, j]:.6g}"
+                for j, n in enumerate(names)
+                if subjects.values[i, j] != base[n]
+            )
+            raise AvgloveError(
+                f"{where} {i + 1} gives a non-finite response ({shown or 'nominal values'}): "
+                "check its hand-arm parameters"
+            )
 
 
-def _rows(subjects: Subjects, X: np.ndarray, names: tuple[str, ...], bands: tuple[int, int],
-          base_values: Mapping[str, float], start: int, stop: int) -> np.ndarray:
+def _rows(
+    subjects: Subjects,
+    X: np.ndarray,
+    names: tuple[str, ...],
+    bands: tuple[int, int],
+    base_values: Mapping[str, float],
+    start: int,
+    stop: int,
+) -> np.ndarray:
     """Rows ``start .. stop`` of designs x subjects: objectives (rows, 2). One task.
 
     The rows go to the kernel :data:`~avglove.studies.cluster.KERNEL_ROWS` at a
@@ -219,15 +234,26 @@ def evaluate_rows(
         raise AvgloveError(f"design variables {sorted(overlap)} are also subject parameters")
     runner = runner_for(client)
     total, n_bands = X.shape[0] * subjects.n, int(bands[1]) - int(bands[0]) + 1
-    plan = plan_chunks(total, n_bands, 0, chunk_rows=chunk_rows) if runner is None else \
-        runner.plan(total, n_bands, chunk_rows)
+    plan = (
+        plan_chunks(total, n_bands, 0, chunk_rows=chunk_rows)
+        if runner is None
+        else runner.plan(total, n_bands, chunk_rows)
+    )
     base_values = {k: float(v) for k, v in base.as_dict().items()}
     args = [(X, tuple(names), (int(bands[0]), int(bands[1])), base_values, a, b) for a, b in plan.bounds]
     return np.concatenate(run_plan(runner, plan, _rows, subjects, args)).reshape(X.shape[0], subjects.n, 2)
 
 
-def _design_statistics(subjects: Subjects, X: np.ndarray, names: tuple[str, ...], bands: tuple[int, int],
-                       base_values: Mapping[str, float], statistic_name: str, start: int, stop: int) -> np.ndarray:
+def _design_statistics(
+    subjects: Subjects,
+    X: np.ndarray,
+    names: tuple[str, ...],
+    bands: tuple[int, int],
+    base_values: Mapping[str, float],
+    statistic_name: str,
+    start: int,
+    stop: int,
+) -> np.ndarray:
     """The statistic over the subjects of designs ``start .. stop``: (designs, 2). One task."""
     F = _rows(subjects, X[start:stop], names, bands, base_values, 0, (stop - start) * subjects.n)
     return statistic(F.reshape(stop - start, subjects.n, 2), statistic_name, axis=1)
@@ -265,8 +291,10 @@ def evaluate_statistic(
     plan = plan_chunks(designs * subjects.n, n_bands, 0 if runner is None else runner.slots)
     per_design = plan.by_items(designs)
     base_values = {k: float(v) for k, v in base.as_dict().items()}
-    args = [(X, tuple(names), (int(bands[0]), int(bands[1])), base_values, statistic_name, a, b)
-            for a, b in per_design.bounds]
+    args = [
+        (X, tuple(names), (int(bands[0]), int(bands[1])), base_values, statistic_name, a, b)
+        for a, b in per_design.bounds
+    ]
     return np.concatenate(run_plan(runner, per_design, _design_statistics, subjects, args))
 
 
@@ -306,11 +334,15 @@ class PopulationResult:
     def summary(self, design: int = 0) -> dict[str, Any]:
         out: dict[str, Any] = {}
         for name, F in self.F.items():
-            out[name] = {objective: {"mean": float(F[design, :, j].mean()),
-                                     "p5": float(np.percentile(F[design, :, j], 5)),
-                                     "p50": float(np.percentile(F[design, :, j], 50)),
-                                     "p95": float(np.percentile(F[design, :, j], 95))}
-                         for j, objective in enumerate(("T_pw", "T_fw"))}
+            out[name] = {
+                objective: {
+                    "mean": float(F[design, :, j].mean()),
+                    "p5": float(np.percentile(F[design, :, j], 5)),
+                    "p50": float(np.percentile(F[design, :, j], 50)),
+                    "p95": float(np.percentile(F[design, :, j], 95)),
+                }
+                for j, objective in enumerate(("T_pw", "T_fw"))
+            }
         if self.passes is not None:
             out["screening_pass_share"] = float(self.passes[design].mean())
         out["subjects"] = self.subjects.n
@@ -351,8 +383,15 @@ class RobustProblem(GloveProblem):
     :meth:`attach`.
     """
 
-    def __init__(self, bands: Any, subjects: Subjects, statistic_name: str = "mean",
-                 space: DesignSpace | None = None, base: Parameters = GEL_GLOVE, name: str | None = None) -> None:
+    def __init__(
+        self,
+        bands: Any,
+        subjects: Subjects,
+        statistic_name: str = "mean",
+        space: DesignSpace | None = None,
+        base: Parameters = GEL_GLOVE,
+        name: str | None = None,
+    ) -> None:
         statistic(np.zeros((1, 2)), statistic_name)  # validates the name
         super().__init__(bands, space, base, name=name)
         self.subjects = subjects
@@ -360,8 +399,12 @@ class RobustProblem(GloveProblem):
         self._client: Any = None
 
     def fingerprint(self) -> dict[str, Any]:
-        return {**super().fingerprint(), "statistic": self.statistic_name, "subjects": self.subjects.n,
-                "subjects_sha256": self.subjects.sha256}
+        return {
+            **super().fingerprint(),
+            "statistic": self.statistic_name,
+            "subjects": self.subjects.n,
+            "subjects_sha256": self.subjects.sha256,
+        }
 
     def attach(self, client: Any) -> RobustProblem:
         """Evaluate on ``client`` (a Dask client or :class:`~avglove.studies.cluster.DaskRunner`; None: in process)."""
@@ -374,8 +417,15 @@ class RobustProblem(GloveProblem):
         return state
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
-        return evaluate_statistic(X, self.space.names, self.subjects, (int(self.bands[0]), int(self.bands[-1])),
-                                  self.statistic_name, base=self.base, client=self._client)
+        return evaluate_statistic(
+            X,
+            self.space.names,
+            self.subjects,
+            (int(self.bands[0]), int(self.bands[-1])),
+            self.statistic_name,
+            base=self.base,
+            client=self._client,
+        )
 
 
 def robust_comparison(
@@ -404,25 +454,42 @@ def robust_comparison(
     nominal_problem = GloveProblem(range_name)
     nominal = _finished_nominal(folder, nominal_problem, settings, range_name) if resume else None
     if nominal is None:
-        nominal = run_nsga2(nominal_problem, settings, range_name=range_name,
-                            checkpoint=None if folder is None else folder / "checkpoint_nominal.npz", resume=resume)
+        nominal = run_nsga2(
+            nominal_problem,
+            settings,
+            range_name=range_name,
+            checkpoint=None if folder is None else folder / "checkpoint_nominal.npz",
+            resume=resume,
+        )
         if folder is not None:
             _keep_nominal(folder, nominal, run_fingerprint(nominal_problem, settings, range_name))
     problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
-    searched = run_nsga2(problem, settings, range_name=f"{range_name}-robust",
-                         checkpoint=None if folder is None else folder / "checkpoint.npz", resume=resume,
-                         on_generation=on_generation)
+    searched = run_nsga2(
+        problem,
+        settings,
+        range_name=f"{range_name}-robust",
+        checkpoint=None if folder is None else folder / "checkpoint.npz",
+        resume=resume,
+        on_generation=on_generation,
+    )
     robust, dominance = _with_nominal_front(searched, nominal, problem)
     rows = []
     for label, result in (("nominal optimum", nominal), ("robust optimum", robust)):
         X = np.array([result.X[result.sets[k]] for k in ("set1", "set2", "set3")])
-        on_population = evaluate_statistic(X, result.space.names, subjects, RANGES[range_name], statistic_name,
-                                           client=client)
+        on_population = evaluate_statistic(
+            X, result.space.names, subjects, RANGES[range_name], statistic_name, client=client
+        )
         on_nominal = evaluate_designs(X, result.space.names, range_name).F
         for k, set_name in enumerate(("set1", "set2", "set3")):
-            rows.append({"design": f"{label} {set_name}", f"{statistic_name}_T_pw": float(on_population[k, 0]),
-                         f"{statistic_name}_T_fw": float(on_population[k, 1]),
-                         "nominal_T_pw": float(on_nominal[k, 0]), "nominal_T_fw": float(on_nominal[k, 1])})
+            rows.append(
+                {
+                    "design": f"{label} {set_name}",
+                    f"{statistic_name}_T_pw": float(on_population[k, 0]),
+                    f"{statistic_name}_T_fw": float(on_population[k, 1]),
+                    "nominal_T_pw": float(on_nominal[k, 0]),
+                    "nominal_T_fw": float(on_nominal[k, 1]),
+                }
+            )
     return {"nominal": nominal, "robust": robust, "rows": rows, "dominance": dominance}
 
 
@@ -437,10 +504,16 @@ def _keep_nominal(folder: Path, result: Any, fingerprint: dict[str, Any]) -> Non
     from ..results import atomic_write_bytes
     from .checkpoint import settings_sha256
 
-    meta = {"fingerprint": fingerprint, "settings_sha256": settings_sha256(fingerprint),
-            "n_evaluations": int(result.n_evaluations), "wall_time_s": float(result.wall_time_s)}
+    meta = {
+        "fingerprint": fingerprint,
+        "settings_sha256": settings_sha256(fingerprint),
+        "n_evaluations": int(result.n_evaluations),
+        "wall_time_s": float(result.wall_time_s),
+    }
     buffer = io.BytesIO()
-    np.savez(buffer, X=np.asarray(result.X, float), F=np.asarray(result.F, float), meta=np.array(json.dumps(meta)))
+    np.savez(
+        buffer, X=np.asarray(result.X, float), F=np.asarray(result.F, float), meta=np.array(json.dumps(meta))
+    )
     atomic_write_bytes(folder / NOMINAL_FRONT, buffer.getvalue())
 
 
@@ -462,15 +535,33 @@ def _finished_nominal(folder: Path | None, problem: GloveProblem, settings: Any,
         return None  # not usable: the nominal run is redone
     if meta.get("fingerprint") != run_fingerprint(problem, settings, range_name):
         return None
-    ok = (X.ndim == 2 and X.shape[1] == problem.n_var and F.shape == (len(X), 2) and len(X) > 0
-          and np.all(np.isfinite(X)) and np.all(np.isfinite(F)) and np.all(X >= problem.xl) and np.all(X <= problem.xu))
+    ok = (
+        X.ndim == 2
+        and X.shape[1] == problem.n_var
+        and F.shape == (len(X), 2)
+        and len(X) > 0
+        and np.all(np.isfinite(X))
+        and np.all(np.isfinite(F))
+        and np.all(X >= problem.xl)
+        and np.all(X <= problem.xu)
+    )
     if not ok:
         return None
     reference = tuple(float(v) for v in REFERENCE_POINTS[range_name])
-    return OptimizationResult(range_name=range_name, bands=problem.bands, space=problem.space, X=X, F=F,
-                              sets=choose_sets(F), hypervolume=float(HV(ref_point=np.asarray(reference))(F)),
-                              reference_point=reference, settings=settings, n_evaluations=int(meta["n_evaluations"]),
-                              wall_time_s=float(meta["wall_time_s"]), base=problem.base)
+    return OptimizationResult(
+        range_name=range_name,
+        bands=problem.bands,
+        space=problem.space,
+        X=X,
+        F=F,
+        sets=choose_sets(F),
+        hypervolume=float(HV(ref_point=np.asarray(reference))(F)),
+        reference_point=reference,
+        settings=settings,
+        n_evaluations=int(meta["n_evaluations"]),
+        wall_time_s=float(meta["wall_time_s"]),
+        base=problem.base,
+    )
 
 
 def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tuple[Any, dict[str, int]]:
@@ -491,10 +582,18 @@ def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tu
     archive = ParetoArchive(problem.n_var)
     archive.add(robust.X, robust.F)
     archive.add(nominal.X, on_population)
-    merged = dataclasses.replace(robust, X=archive.X, F=archive.F, sets=choose_sets(archive.F),
-                                 hypervolume=float(HV(ref_point=np.asarray(robust.reference_point))(archive.F)))
+    merged = dataclasses.replace(
+        robust,
+        X=archive.X,
+        F=archive.F,
+        sets=choose_sets(archive.F),
+        hypervolume=float(HV(ref_point=np.asarray(robust.reference_point))(archive.F)),
+    )
     weakly = np.all(archive.F[None, :, :] <= on_population[:, None, :], axis=2).any(axis=1)
     from_nominal = sum(any(np.array_equal(x, y) for y in nominal.X) for x in archive.X)
-    return merged, {"nominal_front_points": int(len(nominal.X)), "robust_front_points": int(len(archive.X)),
-                    "robust_points_from_the_nominal_front": int(from_nominal),
-                    "nominal_points_weakly_dominated": int(weakly.sum())}
+    return merged, {
+        "nominal_front_points": int(len(nominal.X)),
+        "robust_front_points": int(len(archive.X)),
+        "robust_points_from_the_nominal_front": int(from_nominal),
+        "nominal_points_weakly_dominated": int(weakly.sum()),
+    }

@@ -58,8 +58,10 @@ class RangeJob:
 
     @property
     def fingerprint(self) -> dict[str, Any]:
-        return {**run_fingerprint(self.problem, self.settings, self.name),
-                "reference_point": list(self.reference_point)}
+        return {
+            **run_fingerprint(self.problem, self.settings, self.name),
+            "reference_point": list(self.reference_point),
+        }
 
 
 def plan_ranges(
@@ -172,8 +174,9 @@ def check_output_dir(path: str | os.PathLike[str], option: str = "--out") -> Pat
     return target
 
 
-def completed_summary(folder: Path, fingerprint: dict[str, Any],
-                      outputs: tuple[str, ...] = ("pareto.csv",)) -> dict[str, Any] | None:
+def completed_summary(
+    folder: Path, fingerprint: dict[str, Any], outputs: tuple[str, ...] = ("pareto.csv",)
+) -> dict[str, Any] | None:
     """``folder/summary.json`` where it was written with ``fingerprint`` and ``outputs`` exist; else None.
 
     What ``--resume`` skips: a part of a run that finished with the same settings.
@@ -234,7 +237,8 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
         "optimized glove (Set 2)": transmissibility(result.set_design("set2"), f),
     }
     fig = plot_relative_comparison(
-        curves, band_hz=(lo, hi),
+        curves,
+        band_hz=(lo, hi),
         title=f"Optimized glove, {result.range_name} range (cf. Figs. 5.5-5.7)",
     )
     save_figure(fig, folder / "relative_transmissibility.png")

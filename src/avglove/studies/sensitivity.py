@@ -91,8 +91,9 @@ class Variable:
             return np.exp(np.log(self.low) + u * (np.log(self.high) - np.log(self.low)))
         if self.distribution == "lognormal":
             return self.low * np.exp(np.sqrt(np.log1p(self.high**2)) * ndtri(u))
-        raise AvgloveError(f"distribution = {self.distribution!r} is not allowed; allowed: uniform, loguniform, "
-                           "lognormal")
+        raise AvgloveError(
+            f"distribution = {self.distribution!r} is not allowed; allowed: uniform, loguniform, lognormal"
+        )
 
 
 def design_variables(names: Sequence[str] | None = None, space: DesignSpace | None = None) -> list[Variable]:
@@ -101,8 +102,9 @@ def design_variables(names: Sequence[str] | None = None, space: DesignSpace | No
     chosen = list(space.names) if names is None else list(names)
     unknown = [n for n in chosen if n not in space.names]
     if unknown or not chosen or len(set(chosen)) != len(chosen):
-        raise AvgloveError(f"--variables {' '.join(chosen)!r} is not allowed: distinct names among "
-                           f"{', '.join(space.names)}")
+        raise AvgloveError(
+            f"--variables {' '.join(chosen)!r} is not allowed: distinct names among {', '.join(space.names)}"
+        )
     out = []
     for name in chosen:
         j = space.names.index(name)
@@ -150,15 +152,19 @@ class SobolResult:
         k = len(self.names)
         pairs = [(i, j) for i in range(k) for j in range(i + 1, k)]
         pairs.sort(key=lambda p: -np.nan_to_num(S2[p], nan=-np.inf))
-        return [{"pair": [self.names[i], self.names[j]], "S2": float(S2[i, j]), "S2_conf": float(conf[i, j])}
-                for i, j in pairs[:n]]
+        return [
+            {"pair": [self.names[i], self.names[j]], "S2": float(S2[i, j]), "S2_conf": float(conf[i, j])}
+            for i, j in pairs[:n]
+        ]
 
     def to_dict(self) -> dict[str, Any]:
         """``{output: {"S1": {NAME: v}, "ST": ..., "S1_conf": ..., "ST_conf": ..., "S2": [...]}, ...}``."""
         out: dict[str, Any] = {}
         for output, values in self.indices.items():
-            out[output] = {key: {n: float(v) for n, v in zip(self.names, values[key])}
-                           for key in ("S1", "ST", "S1_conf", "ST_conf")}
+            out[output] = {
+                key: {n: float(v) for n, v in zip(self.names, values[key])}
+                for key in ("S1", "ST", "S1_conf", "ST_conf")
+            }
             out[output]["S2"] = self.top_pairs(output)
             if self.groups is not None:
                 out[output]["groups"] = self.groups[output]
@@ -171,7 +177,9 @@ class SobolResult:
 def _analyse(problem: dict[str, Any], Y: np.ndarray, seed: int, second: bool) -> dict[str, Any]:
     from SALib.analyze import sobol
 
-    return sobol.analyze(problem, Y, calc_second_order=second, num_resamples=RESAMPLES, conf_level=0.95, seed=seed)
+    return sobol.analyze(
+        problem, Y, calc_second_order=second, num_resamples=RESAMPLES, conf_level=0.95, seed=seed
+    )
 
 
 def sobol_indices(
@@ -223,7 +231,9 @@ def sobol_indices(
     scramble_seed = int(rng.integers(2**31))
     history: list[tuple[int, float]] = []
     while True:  # first and total order: N (k + 2) runs a round
-        indices = _round(evaluate, variables, problem, outputs, n, scramble_seed, int(rng.integers(2**31)), False)
+        indices = _round(
+            evaluate, variables, problem, outputs, n, scramble_seed, int(rng.integers(2**31)), False
+        )
         worst = float(max(np.max(i["ST_conf"]) for i in indices.values()))
         history.append((n, worst))
         if on_round is not None:
@@ -232,7 +242,9 @@ def sobol_indices(
             break
         n *= 2
     bootstrap = int(rng.integers(2**31))
-    second = _round(evaluate, variables, problem, outputs, min(n, SECOND_ORDER_SAMPLES), scramble_seed, bootstrap, True)
+    second = _round(
+        evaluate, variables, problem, outputs, min(n, SECOND_ORDER_SAMPLES), scramble_seed, bootstrap, True
+    )
     for output in outputs:
         indices[output].update({key: second[output][key] for key in ("S2", "S2_conf")})
     grouped = None
@@ -241,8 +253,16 @@ def sobol_indices(
     return SobolResult(tuple(names), indices, n, worst < tolerance, history, grouped)
 
 
-def _round(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequence[Variable], problem: dict[str, Any],
-           outputs: Sequence[str], n: int, scramble_seed: int, bootstrap: int, second: bool) -> dict[str, Any]:
+def _round(
+    evaluate: Callable[[np.ndarray], np.ndarray],
+    variables: Sequence[Variable],
+    problem: dict[str, Any],
+    outputs: Sequence[str],
+    n: int,
+    scramble_seed: int,
+    bootstrap: int,
+    second: bool,
+) -> dict[str, Any]:
     """One Saltelli design of base size ``n``, evaluated and analysed for every output."""
     from SALib.sample import sobol as sobol_sample
 
@@ -259,21 +279,33 @@ def _round(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequence[Var
     return out
 
 
-def _group_indices(evaluate: Callable[[np.ndarray], np.ndarray], variables: Sequence[Variable],
-                   groups: Mapping[str, Sequence[str]], outputs: Sequence[str], n: int, scramble_seed: int,
-                   bootstrap: int) -> dict[str, dict[str, dict[str, float]]]:
+def _group_indices(
+    evaluate: Callable[[np.ndarray], np.ndarray],
+    variables: Sequence[Variable],
+    groups: Mapping[str, Sequence[str]],
+    outputs: Sequence[str],
+    n: int,
+    scramble_seed: int,
+    bootstrap: int,
+) -> dict[str, dict[str, dict[str, float]]]:
     """First-order (closed) and total indices of groups of variables, from SALib's grouped design."""
     names = [v.name for v in variables]
     membership = {name: group for group, members in groups.items() for name in members}
     missing = [name for name in names if name not in membership]
     if missing:
         raise AvgloveError(f"groups leave out {missing}")
-    problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names),
-               "groups": [membership[name] for name in names]}
+    problem = {
+        "num_vars": len(names),
+        "names": names,
+        "bounds": [[0.0, 1.0]] * len(names),
+        "groups": [membership[name] for name in names],
+    }
     labels = list(dict.fromkeys(problem["groups"]))
     indices = _round(evaluate, variables, problem, outputs, n, scramble_seed, bootstrap, False)
-    return {output: {key: {g: float(v) for g, v in zip(labels, values[key])} for key in values}
-            for output, values in indices.items()}
+    return {
+        output: {key: {g: float(v) for g, v in zip(labels, values[key])} for key in values}
+        for output, values in indices.items()
+    }
 
 
 def glove_sensitivity(
@@ -314,5 +346,13 @@ def glove_sensitivity(
     def evaluate(X: np.ndarray) -> np.ndarray:
         return evaluate_designs(X, names, range_name, base=base).F
 
-    return sobol_indices(evaluate, inputs, rng=rng, samples=samples, tolerance=tolerance, max_samples=max_samples,
-                         groups=groups, on_round=on_round)
+    return sobol_indices(
+        evaluate,
+        inputs,
+        rng=rng,
+        samples=samples,
+        tolerance=tolerance,
+        max_samples=max_samples,
+        groups=groups,
+        on_round=on_round,
+    )

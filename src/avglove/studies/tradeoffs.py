@@ -54,7 +54,9 @@ def trade_offs(n_frequencies: int = 4000) -> TradeOffs:
     for range_name in RANGES:
         for set_name in ("set1", "set2", "set3"):
             params, _ = table_set(range_name, set_name)
-            gloves.append((f"{range_name} {set_name} (Tables 5.1-5.3)", range_name, GEL_GLOVE.replace(**params)))
+            gloves.append(
+                (f"{range_name} {set_name} (Tables 5.1-5.3)", range_name, GEL_GLOVE.replace(**params))
+            )
     rows = []
     for label, optimized_for, design in gloves:
         t = transmissibility(design, f)
