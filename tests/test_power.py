@@ -11,7 +11,13 @@ from avglove.core.absorber import with_absorber
 from avglove.core.handarm import GLOVED, UNGLOVED
 from avglove.core.model import BASE, Dof, Model, SpringDamper
 from avglove.errors import AvgloveError, ModelError
-from avglove.metrics.power import DEFAULT_GROUPS, damper_power, vibration_power, vpa_transmissibility
+from avglove.metrics.power import (
+    BALANCE_RTOL,
+    DEFAULT_GROUPS,
+    damper_power,
+    vibration_power,
+    vpa_transmissibility,
+)
 from avglove.metrics.weighting import band_centre_hz, band_numbers
 from avglove.studies.optimization import VPAProblem
 
@@ -27,7 +33,7 @@ ABSORBER = {"m_a": 0.26, "k_a": 6.5e5, "c_a": 40.0, "b_a": 0.02}
 def test_the_input_power_equals_the_sum_of_every_dampers_dissipation(model, extra):
     p = damper_power({**GEL_GLOVE.as_dict(), **extra}, F_HZ, model)
     np.testing.assert_allclose(
-        p.dissipated, p.input, rtol=1e-10, atol=0, err_msg=f"{model.name}: power balance"
+        p.dissipated, p.input, rtol=BALANCE_RTOL, atol=0, err_msg=f"{model.name}: power balance"
     )
     assert np.all(p.input > 0)
     if extra:

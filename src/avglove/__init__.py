@@ -13,6 +13,7 @@ Examples
 True
 """
 
+from ._version import __version__
 from .core.handarm import GLOVED, OUTPUTS, UNGLOVED
 from .core.model import BASE, GROUND, Dof, LinearSystem, Model, SpringDamper
 from .core.parameters import (
@@ -49,8 +50,6 @@ from .metrics.weighting import (
 from .solvers.harmonic import HarmonicResponse, harmonic_response
 from .solvers.time import TimeDomainCheck, time_domain_check
 
-__version__ = "0.1.0"
-
 _LAZY = {"fit_glove": "studies.fitting", "Measurement": "studies.fitting"}
 """Names whose modules load on first use (pymoo and scipy.optimize are not needed to import avglove)."""
 
@@ -64,6 +63,7 @@ def __getattr__(name: str):  # noqa: ANN202 - module attribute hook
 
 
 __all__ = [
+    "__version__",
     "AvgloveError",
     "Measurement",
     "fit_glove",

@@ -25,7 +25,11 @@ __all__ = [
     "plot_curves",
     "plot_absorber",
     "save_figure",
+    "CI95_Z",
 ]
+
+CI95_Z = 1.96
+"""Standard deviations of a two-sided 95% interval of a normal error (the measured points' error bars)."""
 
 _YLABEL = {
     "relative": "relative transmissibility T (-)",
@@ -96,7 +100,9 @@ def plot_transmissibility(
     return fig
 
 
-def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any = None) -> Any:
+def plot_pareto_front(
+    result: Any, thesis: dict[str, Any] | None = None, ax: Any = None, labels: tuple[str, str] | None = None
+) -> Any:
     """Plot an optimization front with its Sets 1-3 and, optionally, the thesis's sets (Fig. 5.4).
 
     Parameters
@@ -107,6 +113,8 @@ def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any
         ``summary()["thesis_sets"]``: the thesis's sets as avglove evaluates them
         (filled) and as tabulated (hollow).
     ax : matplotlib Axes, optional
+    labels : (str, str), optional
+        The axis labels; default ``result.objective_labels``.
 
     Returns
     -------
@@ -147,11 +155,9 @@ def plot_pareto_front(result: Any, thesis: dict[str, Any] | None = None, ax: Any
             )
     bands = result.bands
     ax.set_title(f"Pareto front, {result.range_name} range (bands {bands[0]}-{bands[-1]}), cf. Fig. 5.4")
-    from .studies.optimization import OBJECTIVE_LABELS, OBJECTIVES
-
-    objectives = getattr(result, "objectives", OBJECTIVES)
-    ax.set_xlabel(OBJECTIVE_LABELS.get(objectives[0], objectives[0]))
-    ax.set_ylabel(OBJECTIVE_LABELS.get(objectives[1], objectives[1]))
+    xlabel, ylabel = labels if labels is not None else result.objective_labels
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, ncols=2)
     return fig
@@ -601,11 +607,11 @@ def plot_fit(fit: Any, title: str = "") -> Any:
         panel.errorbar(
             f,
             measured,
-            yerr=None if std is None else 1.96 * std,
+            yerr=None if std is None else CI95_Z * std,
             fmt="o",
             ms=3.5,
             capsize=2,
-            label="measured" + ("" if std is None else " (95%: 1.96 std)"),
+            label="measured" + ("" if std is None else f" (95%: {CI95_Z:g} std)"),
         )
         panel.semilogx(f, columns[f"{curve}_fitted"], "-", label="fitted")
         panel.axhline(1.0, color="0.5", lw=0.8, ls=":")

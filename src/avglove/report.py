@@ -19,7 +19,7 @@ import numpy as np
 
 from .results import atomic_write_text, write_csv
 
-__all__ = ["Report"]
+__all__ = ["Report", "spelled", "compact"]
 
 _CSS = """
 body { font-family: system-ui, sans-serif; max-width: 1100px; margin: 2em auto; padding: 0 1em;
@@ -31,6 +31,47 @@ th { background: #f0f0f0; } td:first-child, th:first-child { text-align: left; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption, .caption { font-size: 0.9em; color: #444; } code { background: #f4f4f4; padding: 0 0.2em; }
 """
+
+
+_WORDS = (
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+)
+
+
+def spelled(n: int) -> str:
+    """``n`` in words up to twelve, in digits above (as prose writes small counts).
+
+    Examples
+    --------
+    >>> spelled(9), spelled(18)
+    ('nine', '18')
+    """
+    return _WORDS[n] if 0 <= n < len(_WORDS) else str(n)
+
+
+def compact(x: float) -> str:
+    """``x`` as ``:g`` writes it, without the exponent's sign and padding (``1e8``, ``1e-10``).
+
+    Examples
+    --------
+    >>> compact(1e8), compact(1e-10), compact(0.05), compact(2e-05)
+    ('1e8', '1e-10', '0.05', '2e-5')
+    """
+    text = f"{x:g}"
+    mantissa, e, exponent = text.partition("e")
+    return f"{mantissa}e{int(exponent)}" if e else text
 
 
 def _inline_html(text: str) -> str:

@@ -67,30 +67,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_report_options(parser)
 
 
-def settings_of(spectrum: str | None) -> dict[str, Any]:
-    """The conventions of the numbers, said in the JSON (units, normalisation, groups)."""
-    from ..metrics.power import DEFAULT_GROUPS
-
-    out: dict[str, Any] = {
-        "unit": "W per (m/s^2)^2: mean power per unit base acceleration amplitude (1 m/s^2 peak)",
-        "damper_power": "0.5 c omega^2 |X_a - X_b|^2 per damping symbol; parallel coefficients split in proportion",
-        "input": "0.5 Re{F conj(V)} of the base's links: equals the sum over every damper",
-        "ratio": "gloved / ungloved power of the group",
-        "groups": {name: list(symbols) for name, symbols in DEFAULT_GROUPS.items()},
-    }
-    if spectrum is not None:
-        out["spectrum"] = spectrum
-        out["band_power"] = "2 a_rms^2 P(f_band) in W, for the band rms acceleration a_rms (m/s^2)"
-        out["transmissibility"] = (
-            "the gloved over the ungloved total power of the group over the range's bands"
-        )
-    return out
-
-
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import json
 
-    from ..metrics.power import vibration_power, vpa_transmissibility
+    from ..metrics.power import power_conventions, vibration_power, vpa_transmissibility
     from ..results import atomic_write_text
 
     if args.range_name is None:
@@ -134,7 +114,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             f"\n\n{args.range_name} range, {spectrum} spectrum: total power (W) and VPA-based transmissibility\n"
             + table(["group", "ungloved", "gloved", "gloved/ungloved"], summary_rows)
         )
-    data["settings"] = settings_of(spectrum)
+    data["settings"] = power_conventions(spectrum)
     if args.measured is not None:
         data["settings"]["measured"] = {
             "file": args.measured,

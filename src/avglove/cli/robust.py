@@ -325,7 +325,7 @@ def _optimize(
 ) -> tuple[dict[str, Any], str]:
     import json
 
-    from .. import __version__
+    from .._version import __version__
     from ..metrics.weighting import RANGES
     from ..progress import Progress
     from ..results import atomic_write_text, remove_partial_writes, write_csv

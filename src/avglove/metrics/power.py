@@ -57,6 +57,9 @@ __all__ = [
     "band_spectrum",
     "measured_band_spectrum",
     "vpa_transmissibility",
+    "power_conventions",
+    "FLAT_BAND_RMS_M_S2",
+    "BALANCE_RTOL",
 ]
 
 DEFAULT_GROUPS: dict[str, tuple[str, ...]] = {
@@ -71,6 +74,12 @@ DEFAULT_GROUPS: dict[str, tuple[str, ...]] = {
 
 MIN_FREQUENCY_HZ = 0.01
 """The lowest frequency of a power (Hz): per unit acceleration the base moves 1 / omega^2 (2.5 km at 0.01 Hz)."""
+
+FLAT_BAND_RMS_M_S2 = 1.0
+"""The band rms acceleration of the ``"flat"`` spectrum (m/s^2)."""
+
+BALANCE_RTOL = 1e-10
+"""Relative tolerance to which the tests hold the input power equal to the dampers' sum."""
 
 SPECTRA = ("flat", "wh")
 """Named band spectra: 1 m/s^2 rms per band, and the same W_h-weighted."""
@@ -347,7 +356,7 @@ def band_spectrum(spectrum: Any, bands: Any) -> np.ndarray:
     numbers = band_numbers(bands)
     if isinstance(spectrum, str):
         if spectrum == "flat":
-            return np.ones(numbers.size)
+            return np.full(numbers.size, FLAT_BAND_RMS_M_S2)
         if spectrum == "wh":
             return wh_weighting(band_centre_hz(numbers))
         raise AvgloveError(
@@ -469,4 +478,39 @@ def vpa_transmissibility(result: VPAResult, spectrum: Any = "flat", bands: Any =
     out["input_total_w"] = {
         key: float(np.sum(weight * getattr(result, key).input[0])) for key in ("ungloved", "gloved")
     }
+    return out
+
+
+def power_conventions(spectrum: str | None) -> dict[str, Any]:
+    """The conventions of the power numbers, as ``avglove power``'s JSON says them (units, normalisation, groups).
+
+    Parameters
+    ----------
+    spectrum : str or None
+        The band spectrum of the numbers, if any (adds what a band carries).
+
+    Returns
+    -------
+    dict
+        ``unit``, ``damper_power``, ``input``, ``ratio``, ``groups`` and, with a
+        spectrum, ``spectrum``, ``band_power`` and ``transmissibility``.
+
+    Examples
+    --------
+    >>> power_conventions(None)["groups"]["palm"]
+    ['c_3']
+    """
+    out: dict[str, Any] = {
+        "unit": "W per (m/s^2)^2: mean power per unit base acceleration amplitude (1 m/s^2 peak)",
+        "damper_power": "0.5 c omega^2 |X_a - X_b|^2 per damping symbol; parallel coefficients split in proportion",
+        "input": "0.5 Re{F conj(V)} of the base's links: equals the sum over every damper",
+        "ratio": "gloved / ungloved power of the group",
+        "groups": {name: list(symbols) for name, symbols in DEFAULT_GROUPS.items()},
+    }
+    if spectrum is not None:
+        out["spectrum"] = spectrum
+        out["band_power"] = "2 a_rms^2 P(f_band) in W, for the band rms acceleration a_rms (m/s^2)"
+        out["transmissibility"] = (
+            "the gloved over the ungloved total power of the group over the range's bands"
+        )
     return out

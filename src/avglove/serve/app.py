@@ -40,7 +40,7 @@ import numpy as np
 from flask import Flask, Response, request
 from werkzeug.exceptions import HTTPException
 
-from .. import __version__
+from .._version import __version__
 from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, parameter_kind, parameter_unit
 from ..errors import AvgloveError, ModelError, SingularSystemError
 from ..metrics.screening import screening_estimate

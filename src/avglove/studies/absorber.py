@@ -70,6 +70,7 @@ __all__ = [
     "absorber_benefit",
     "ABSORBER_LIMITS",
     "MIN_DAMPING_RATIO",
+    "MAX_MASS_RATIO",
     "EU_ACTION_VALUE_M_S2",
     "AbsorberStroke",
     "absorber_stroke",
@@ -99,6 +100,8 @@ mass ratio ``m_a / m_H`` up to 1 (:func:`absorber_space` caps it lower by
 centre to twice the highest range's last (Hz), damping ratio, inertance ratio
 ``b_a / m_H``."""
 
+MAX_MASS_RATIO = 0.1
+"""The default bound of the absorber's mass ratio ``m_a / m_H``."""
 MIN_DAMPING_RATIO = 0.05
 """The least absorber damping ratio a design may have by default: an elastomer's loss factor ``eta = 2 zeta``
 is seldom below 0.1, and a fluid damper reaches more (the optimizer's default lower bound)."""
@@ -293,7 +296,7 @@ def absorber_space(
     range_bands: np.ndarray,
     *,
     inerter: bool = False,
-    max_mass_ratio: float = 0.1,
+    max_mass_ratio: float = MAX_MASS_RATIO,
     joint: bool = False,
     min_damping_ratio: float = MIN_DAMPING_RATIO,
 ) -> DesignSpace:
@@ -338,7 +341,7 @@ class AbsorberProblem(GloveProblem):
         *,
         inerter: bool = False,
         joint: bool = False,
-        max_mass_ratio: float = 0.1,
+        max_mass_ratio: float = MAX_MASS_RATIO,
         min_damping_ratio: float = MIN_DAMPING_RATIO,
         base: Parameters = GEL_GLOVE,
         name: str | None = None,
@@ -507,7 +510,7 @@ def absorber_benefit(
     settings: OptimizationSettings | None = None,
     *,
     inerter: bool = False,
-    max_mass_ratio: float = 0.1,
+    max_mass_ratio: float = MAX_MASS_RATIO,
     min_damping_ratio: float = MIN_DAMPING_RATIO,
 ) -> AbsorberBenefit:
     """Optimize the glove alone, the absorber alone, both, and the glove with the absorber's mass budget

@@ -373,6 +373,10 @@ def damping_claims(book: ClaimBook, studies: dict[tuple[str, str], Any]) -> None
     )
 
 
+ONE_DOF_CLAIM_RANGE_HZ = (400.0, 1250.0)
+"""Where Sec. 5.1 says the palm's 1-DOF model fairly follows the 6-DOF model (Hz)."""
+
+
 def one_dof_claims(
     book: ClaimBook,
     f_hz: np.ndarray,
@@ -385,14 +389,15 @@ def one_dof_claims(
     tc: np.ndarray,
 ) -> None:
     """Sec. 5.1, Figs. 5.2-5.3."""
-    band = (f_hz >= 400) & (f_hz <= 1250)
+    lo, hi = ONE_DOF_CLAIM_RANGE_HZ
+    band = (f_hz >= lo) & (f_hz <= hi)
     for site, panel, follows in (("palm", "Fig. 5.2b", True), ("finger", "Fig. 5.2a", False)):
         ratio = one[site][band] / mdof.site(site).relative[band]
         worst = float(np.max(np.abs(ratio - 1)))
         at = float(f_hz[band][int(np.argmax(np.abs(ratio - 1)))])
         claim = (
             f"the {site}'s 1-DOF model {'fairly follows' if follows else 'does not follow'} the 6-DOF model "
-            "over 400-1250 Hz"
+            f"over {lo:g}-{hi:g} Hz"
         )
         book.add(
             panel,

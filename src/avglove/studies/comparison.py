@@ -26,9 +26,18 @@ import numpy as np
 
 from ..results import write_csv
 
-__all__ = ["STATUSES", "Comparison", "printed_rounding", "insensitive_variables", "one_at_a_time_changes"]
+__all__ = [
+    "STATUSES",
+    "INSENSITIVE_CHANGE",
+    "Comparison",
+    "printed_rounding",
+    "insensitive_variables",
+    "one_at_a_time_changes",
+]
 
 STATUSES = ("agrees", "thesis rounding", "insensitive", "documented choice", "disagrees")
+INSENSITIVE_CHANGE = 1e-3
+"""Largest relative change of the objectives across a variable's bounds for status ``insensitive``."""
 COLUMNS = ("section", "quantity", "source", "reference", "avglove", "rel_diff", "tolerance", "status", "note")
 
 

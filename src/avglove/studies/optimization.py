@@ -41,10 +41,11 @@ from pymoo.core.problem import Problem
 from pymoo.indicators.hv import HV
 from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
 
-from .. import __version__
+from .._version import __version__
 from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError, ParameterError
 from ..metrics.designs import evaluate_designs
+from ..metrics.objectives import OBJECTIVE_LABELS, OBJECTIVES, VPA_OBJECTIVES, objective_labels
 from ..metrics.transmissibility import weighted_transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 from ..results import TabularResult, jsonable
@@ -61,6 +62,7 @@ __all__ = [
     "DEFAULT_REFERENCE_POINT",
     "OBJECTIVES",
     "VPA_OBJECTIVES",
+    "OBJECTIVE_LABELS",
     "VPAProblem",
     "PROBLEMS",
     "run_many",
@@ -69,20 +71,6 @@ __all__ = [
     "run_nsga2",
     "compare_with_thesis",
 ]
-
-OBJECTIVES = ("T_pw", "T_fw")
-"""The default objectives: relative W_h-weighted palm and finger transmissibility."""
-
-VPA_OBJECTIVES = ("VPA_palm", "VPA_fingers")
-"""The VPA objectives: gloved over ungloved vibration power absorbed by the palm and the fingers."""
-
-OBJECTIVE_LABELS = {
-    "T_pw": "relative weighted palm transmissibility T_pw (-)",
-    "T_fw": "relative weighted finger transmissibility T_fw (-)",
-    "VPA_palm": "VPA-based palm transmissibility, gloved / ungloved power (-)",
-    "VPA_fingers": "VPA-based finger transmissibility, gloved / ungloved power (-)",
-}
-"""Axis labels of the objectives."""
 
 REFERENCE_POINTS: Mapping[str, tuple[float, float]] = {
     "low": (1.0, 1.0),
@@ -490,6 +478,11 @@ class OptimizationResult(TabularResult):
     base: Parameters
     hypervolume_history: np.ndarray | None = None
     objectives: tuple[str, str] = OBJECTIVES
+
+    @property
+    def objective_labels(self) -> tuple[str, ...]:
+        """The axis label of each objective (:data:`avglove.metrics.objectives.OBJECTIVE_LABELS`)."""
+        return objective_labels(self.objectives)
 
     def columns(self) -> dict[str, np.ndarray]:
         """``m_g3, ..., c_7`` and the two objectives (``T_pw, T_fw``): one row per front point."""

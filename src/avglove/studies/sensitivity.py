@@ -39,6 +39,7 @@ import numpy as np
 from ..core.parameters import GEL_GLOVE, HAND_ARM_NAMES, Parameters
 from ..errors import AvgloveError
 from ..metrics.designs import evaluate_designs
+from ..metrics.objectives import OBJECTIVES
 from ..metrics.weighting import RANGES
 from .optimization import DesignSpace
 
@@ -52,6 +53,7 @@ __all__ = [
     "DEFAULT_SAMPLES",
     "DEFAULT_TOLERANCE",
     "MAX_SAMPLES",
+    "CONFIDENCE",
 ]
 
 DEFAULT_SAMPLES = 1024
@@ -64,7 +66,8 @@ SECOND_ORDER_SAMPLES = 4096
 """The base sample of the second-order analysis, after the doubling (at most the N reached)."""
 RESAMPLES = 100
 """Bootstrap resamples of each confidence interval (95%)."""
-OBJECTIVES = ("T_pw", "T_fw")
+CONFIDENCE = 0.95
+"""Confidence level of the bootstrap intervals (SALib's ``conf_level``)."""
 _EDGE = 1e-12
 
 
@@ -178,7 +181,7 @@ def _analyse(problem: dict[str, Any], Y: np.ndarray, seed: int, second: bool) ->
     from SALib.analyze import sobol
 
     return sobol.analyze(
-        problem, Y, calc_second_order=second, num_resamples=RESAMPLES, conf_level=0.95, seed=seed
+        problem, Y, calc_second_order=second, num_resamples=RESAMPLES, conf_level=CONFIDENCE, seed=seed
     )
 
 

@@ -19,10 +19,14 @@ from ..metrics.weighting import RANGES
 from ..results import TabularResult
 from ..thesis import table_set
 
-__all__ = ["TradeOffs", "trade_offs", "F_MIN_HZ", "F_MAX_HZ"]
+__all__ = ["TradeOffs", "trade_offs", "F_MIN_HZ", "F_MAX_HZ", "N_FREQUENCIES"]
 
 F_MIN_HZ = 4.0
+"""The lowest frequency searched for a resonance (Hz)."""
 F_MAX_HZ = 1250.0
+"""The highest frequency searched (Hz)."""
+N_FREQUENCIES = 4000
+"""Log-spaced frequencies over F_MIN_HZ-F_MAX_HZ (resolution 0.14%: fine enough for every resonance peak)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -35,7 +39,7 @@ class TradeOffs(TabularResult):
         return {key: np.array([r[key] for r in self.rows]) for key in self.rows[0]}
 
 
-def trade_offs(n_frequencies: int = 4000) -> TradeOffs:
+def trade_offs(n_frequencies: int = N_FREQUENCIES) -> TradeOffs:
     """The nine sets of Tables 5.1-5.3 (tabulated parameters) and the gel glove, over 4-1250 Hz and every range.
 
     Parameters

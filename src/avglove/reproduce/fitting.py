@@ -1,0 +1,140 @@
+"""Beyond the thesis: a glove model identified from a measured transmissibility (``avglove fit``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core.parameters import GEL_GLOVE
+from ..metrics.transmissibility import weighted_transmissibility
+from ..metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
+from ..plotting import CI95_Z, plot_fit, plot_prediction
+from ..report import spelled
+from ..studies.fitting import CURVE_HZ, fit_glove, synthetic_measurement
+from .context import Context, Section
+
+FIT_EXAMPLE = {
+    "m_g3": 0.05,
+    "k_4": 1500.0,
+    "k_5": 1500.0,
+    "k_6": 3e5,
+    "k_7": 5e5,
+    "c_4": 0.01,
+    "c_5": 0.01,
+    "c_6": 60.0,
+    "c_7": 40.0,
+}
+"""The worked example's "measured" glove: the nine glove variables of Sec. 5.2, inside its bounds."""
+BANDS = (14, 31)
+"""The one-third-octave bands of the synthetic measurement."""
+NOISE = 0.03
+"""Its multiplicative noise."""
+SEED = 1
+"""Seed of the noise and of the bootstrap."""
+CONFIDENCE = 0.95
+"""The level of the fit's intervals (``ci95``)."""
+
+
+def section(context: Context) -> Section:
+    """A synthetic measured glove, fitted; its parameters and predictions beside the true ones."""
+    s = context.section("fitting")
+    true = GEL_GLOVE.replace(**FIT_EXAMPLE)
+    bands = np.arange(BANDS[0], BANDS[1] + 1)
+    data = synthetic_measurement(true, band_centre_hz(bands), noise=NOISE, rng=SEED, std=True)
+    bootstrap = context.settings.fit_bootstrap
+    fit = fit_glove(data, bootstrap=bootstrap, rng=np.random.default_rng(SEED))
+    s.record(FIT_EXAMPLE)
+    s.record(
+        {
+            "bands": bands.size,
+            "noise": NOISE,
+            "seed": SEED,
+            "candidates": fit.settings["candidates"],
+            "starts": fit.n_starts,
+            "bootstrap": bootstrap,
+            "rms_percent": fit.residual_rms_percent,
+            "identified": int(fit.identifiable.sum()),
+            "parameters": len(fit.names),
+            "f_range_hz": (nominal_band_centre_hz(bands[0]), nominal_band_centre_hz(bands[-1])),
+            "confidence": CONFIDENCE,
+            "z": CI95_Z,
+            "curve_hz": CURVE_HZ,
+        }
+    )
+    s.heading("Beyond the thesis: a glove model from a measured transmissibility (avglove fit)")
+    s.text(
+        "A worked example on a synthetic 'measured' glove: the model's relative T_p and T_f of the gel glove with "
+        + ", ".join(f"{k} = {v:g}" for k, v in FIT_EXAMPLE.items())
+        + f", in the {bands.size} one-third-octave bands {nominal_band_centre_hz(bands[0]):g}-"
+        f"{nominal_band_centre_hz(bands[-1]):g} Hz, times {NOISE:.0%} multiplicative noise (seed {SEED}), with std "
+        f"columns. The {spelled(len(fit.names))} "
+        f"glove variables of Sec. 5.2 are fitted (weighted least squares on log10 T, {fit.settings['candidates']} "
+        f"Sobol candidates screened, the best {fit.n_starts} refined) with a {bootstrap}-refit residual bootstrap. "
+        f"Residual RMS {fit.residual_rms_percent:.2g}%; "
+        f"{int(fit.identifiable.sum())} of {len(fit.names)} parameters identified."
+    )
+    rows = []
+    for j, name in enumerate(fit.names):
+        value = float(true[name])
+        lo, hi = fit.ci95[j]
+        rows.append(
+            [
+                name,
+                value,
+                float(fit.values[j]),
+                f"{lo:.4g}-{hi:.4g}",
+                "yes" if lo <= value <= hi else "no",
+                "yes" if fit.identifiable[j] else "no",
+                fit.reasons[j],
+            ]
+        )
+    level = f"{CONFIDENCE:.0%}"
+    s.table(
+        [
+            "parameter",
+            "true",
+            "fitted",
+            f"{level} interval (bootstrap)",
+            "holds the true",
+            "identifiable",
+            "why",
+        ],
+        rows,
+        caption="The recovered parameters beside the true ones. A parameter the data cannot identify "
+        "has a wide interval or none worth the name; its fitted value is not a measurement of it.",
+    )
+    truth = {name: weighted_transmissibility(true, name) for name in RANGES}
+    s.table(
+        ["range", "T_pw true", "T_pw fitted", level, "T_fw true", "T_fw fitted", level],
+        [
+            [
+                name,
+                truth[name].T_pw,
+                v["T_pw"],
+                f"{v['T_pw_ci95'][0]:.4g}-{v['T_pw_ci95'][1]:.4g}",
+                truth[name].T_fw,
+                v["T_fw"],
+                f"{v['T_fw_ci95'][0]:.4g}-{v['T_fw_ci95'][1]:.4g}",
+            ]
+            for name, v in fit.performance.items()
+        ],
+        caption=f"The prediction on the steering wheel: T_pw and T_fw per range of the fitted glove, with {level} "
+        "intervals from the bootstrap's parameter sets, beside those of the true glove.",
+    )
+    s.figure(
+        "fig_fit",
+        plot_fit(fit),
+        f"The synthetic measurement ({level}: {CI95_Z:g} std) and the fitted curves, and the residuals.",
+        fit.columns(),
+    )
+    curves = {"frequency_hz": fit.curves["frequency_hz"]}
+    for site in ("palm", "finger"):
+        curves[site] = fit.curves[site]
+        curves[f"{site}_low"], curves[f"{site}_high"] = fit.curves[f"{site}_ci95"]
+    s.figure(
+        "fig_fit_prediction",
+        plot_prediction(fit),
+        f"The fitted glove over {CURVE_HZ[0]:g}-{CURVE_HZ[1]:g} Hz with its {level} band, "
+        f"and its T_pw, T_fw per range with their {level} intervals.",
+        curves,
+    )
+    return s

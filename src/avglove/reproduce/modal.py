@@ -1,0 +1,102 @@
+"""Natural frequencies of both models and the boundaries of the amplification and isolation zones (Sec. 4.3)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core.handarm import GLOVED, UNGLOVED
+from ..core.parameters import GEL_GLOVE
+from ..studies.modal import modal_analysis, zone_boundaries
+from .context import Context, Section
+
+BOUNDARY_TOLERANCE = 5e-3
+"""Relative tolerance of the zone boundaries against the thesis's."""
+
+_SITE_WORDS = {"finger": "the fingers", "palm": "the palm"}
+
+
+def section(context: Context) -> Section:
+    """Modes of the ungloved and gloved models, and the zone boundaries beside the thesis's."""
+    s = context.section("modal")
+    s.heading("Natural frequencies and the amplification/isolation zones")
+    for model in (UNGLOVED, GLOVED):
+        modes = modal_analysis(model.assemble(GEL_GLOVE))
+        s.fact(f"{model.name}_n_dof", model.n_dof)
+        s.table(
+            [
+                "mode",
+                "undamped f_n (Hz)",
+                "damped |lambda|/2pi (Hz)",
+                "damped f_d (Hz)",
+                "damping ratio",
+                "largest at",
+            ],
+            [
+                [
+                    i + 1,
+                    modes.undamped_hz[i],
+                    modes.damped_natural_hz[i],
+                    modes.damped_hz[i],
+                    modes.damping_ratio[i],
+                    modes.dofs[int(np.argmax(np.abs(modes.shapes[:, i])))],
+                ]
+                for i in range(len(modes.dofs))
+            ],
+            caption=f"Modes of the {model.name} model ({model.n_dof} DOF), base held fixed.",
+        )
+    boundaries = zone_boundaries(GEL_GLOVE)
+    reproduced = [b for b in boundaries.values() if abs(b.rel_diff) <= BOUNDARY_TOLERANCE]
+    s.record({f"{b.site}_thesis_boundary_hz": b.thesis_boundary_hz for b in boundaries.values()})
+    s.record(
+        {
+            f"{b.site}_{kind}": np.sqrt(2) * getattr(b, kind)
+            for b in boundaries.values()
+            for kind in ("dominant_mode_hz", "relative_peak_hz")
+        }
+    )
+    gives = " ".join(
+        f"It gives the thesis's {b.thesis_boundary_hz:g} Hz for {_SITE_WORDS[b.site]}." for b in reproduced
+    )
+    s.table(
+        [
+            "site",
+            "f_n = bone mass on its tissue spring (Hz)",
+            "boundary sqrt(2) f_n (Hz)",
+            "thesis (Hz)",
+            "rel. diff",
+        ],
+        [
+            [b.site, b.natural_hz, b.boundary_hz, b.thesis_boundary_hz, f"{b.rel_diff:+.2%}"]
+            for b in boundaries.values()
+        ],
+        caption="Isolation where f / f_n > sqrt(2). The thesis does not define f_n; one definition holds for "
+        "both sites: the bone mass on its tissue spring, sqrt(k_2 / m_f) for the fingers and sqrt(k_3 / "
+        f"m_p) for the palm. {gives} Alternatives, not used: "
+        + "; ".join(
+            f"{b.site}: sqrt(2) x the ungloved model's dominant mode {np.sqrt(2) * b.dominant_mode_hz:.4g} "
+            f"Hz, sqrt(2) x the relative-T peak {np.sqrt(2) * b.relative_peak_hz:.4g} Hz"
+            for b in boundaries.values()
+        )
+        + ".",
+    )
+    for b in boundaries.values():
+        s.comparison.add(
+            "Sec. 4.3 zone boundaries",
+            f"zone boundary {b.site} (Hz)",
+            b.thesis_boundary_hz,
+            b.boundary_hz,
+            tolerance=BOUNDARY_TOLERANCE,
+            status="documented choice",
+            note=f"f_n = {b.definition}; sqrt(2) x the relative-T peak would give "
+            f"{np.sqrt(2) * b.relative_peak_hz:.4g} Hz",
+        )
+        study = context.values["damping_study_hz"][b.site]
+        s.claims.add(
+            "Figs. 4.6-4.7",
+            f"{b.site}: f_A = {study['f_A']:g} Hz lies in the amplification zone and "
+            f"f_I = {study['f_I']:g} Hz in the isolation zone",
+            study["f_A"] < b.boundary_hz < study["f_I"],
+            f"zone boundary sqrt(2) f_n = {b.boundary_hz:.4g} Hz",
+        )
+    s.results["boundaries"] = boundaries
+    return s

@@ -1,0 +1,127 @@
+"""Sec. 5.1, Figs. 5.2-5.3: the 1-DOF approximations of the finger and the palm."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..core.handarm import GLOVED
+from ..core.parameters import GEL_GLOVE
+from ..metrics.transmissibility import transmissibility
+from ..plotting import plot_curves
+from ..studies import claims as thesis_claims
+from ..studies.parametric import ONE_DOF_MASSES, one_dof
+from .context import Context, Section
+
+F_RANGE_HZ = (1.0, 1250.0)
+"""The frequency range of Fig. 5.2 (Hz)."""
+HIGH_RANGE_HZ = (200.0, 1250.0)
+"""The frequency range of Fig. 5.3 (Hz)."""
+K_7_N_M = (1e5, 1e6)
+"""The span of k_7 in Fig. 5.3a (N/m), log-spaced."""
+C_7_N_S_M = (10.0, 200.0)
+"""The span of c_7 in Fig. 5.3b (N s/m), linear."""
+CURVES = 5
+"""Curves per panel of Fig. 5.3."""
+
+
+def _panel(x: np.ndarray, lines: dict[str, np.ndarray], ylabel: str, title: str, **extra: object) -> dict:
+    return {
+        "x": x,
+        "lines": lines,
+        "logx": True,
+        "logy": True,
+        **extra,
+        "xlabel": "frequency f (Hz)",
+        "ylabel": ylabel,
+        "title": title,
+    }
+
+
+def section(context: Context) -> Section:
+    """Each 1-DOF model against the 6-DOF model (Fig. 5.2) and the palm's over k_7 and c_7 (Fig. 5.3)."""
+    s = context.section("one_dof")
+    n_f = context.settings.n_frequencies
+    s.heading("1-DOF approximations (Sec. 5.1, Figs. 5.2-5.3)")
+    claim = thesis_claims.ONE_DOF_CLAIM_RANGE_HZ
+    s.record({"n_dof": GLOVED.n_dof, "claim_range_hz": claim})
+    s.text(
+        "Main masses (not stated in the thesis): finger "
+        + " + ".join(ONE_DOF_MASSES["finger"][0])
+        + f" on ({ONE_DOF_MASSES['finger'][1]}, {ONE_DOF_MASSES['finger'][2]}); palm "
+        + " + ".join(ONE_DOF_MASSES["palm"][0])
+        + f" on ({ONE_DOF_MASSES['palm'][1]}, {ONE_DOF_MASSES['palm'][2]}): the tissue "
+        "and glove masses the suspension touches, base-excited by the handle. Whether each follows the "
+        f"{GLOVED.n_dof}-DOF model over {claim[0]:g}-{claim[1]:g} Hz, as Sec. 5.1 says of the palm, is checked "
+        "in claims.csv (Fig. 5.2)."
+    )
+    f_one = np.geomspace(*F_RANGE_HZ, n_f)
+    mdof = transmissibility(GEL_GLOVE, f_one)
+    one = {site: one_dof(site, f_one) for site in ("finger", "palm")}
+    s.figure(
+        "fig_5_2_one_dof",
+        plot_curves(
+            [
+                _panel(
+                    f_one,
+                    {"MDOF relative T_f": mdof.finger.relative, "1-DOF": one["finger"]},
+                    "relative finger transmissibility T_f (-)",
+                    "(a) finger",
+                ),
+                _panel(
+                    f_one,
+                    {"MDOF relative T_p": mdof.palm.relative, "1-DOF": one["palm"]},
+                    "relative palm transmissibility T_p (-)",
+                    "(b) palm",
+                ),
+            ],
+            f"1-DOF approximation against the {GLOVED.n_dof}-DOF model",
+        ),
+        "Fig. 5.2: relative (a) finger and (b) palm transmissibility of the gloved hand-arm model and of its "
+        "1-DOF approximations.",
+        {
+            "frequency_hz": f_one,
+            "finger_mdof": mdof.finger.relative,
+            "finger_one_dof": one["finger"],
+            "palm_mdof": mdof.palm.relative,
+            "palm_one_dof": one["palm"],
+        },
+    )
+    f_high = np.geomspace(*HIGH_RANGE_HZ, n_f)
+    k7 = np.geomspace(*K_7_N_M, CURVES)
+    c7 = np.linspace(*C_7_N_S_M, CURVES)
+    tk = one_dof("palm", f_high, GEL_GLOVE.replace(k_7=k7))
+    tc = one_dof("palm", f_high, GEL_GLOVE.replace(c_7=c7))
+    s.record({"high_range_hz": HIGH_RANGE_HZ})
+    s.figure(
+        "fig_5_3_one_dof_sweep",
+        plot_curves(
+            [
+                _panel(
+                    f_high,
+                    {f"k_7 = {k:.3g} N/m": row for k, row in zip(k7, tk)},
+                    "1-DOF palm transmissibility (-)",
+                    "(a) varying k_7",
+                    colormap="viridis",
+                ),
+                _panel(
+                    f_high,
+                    {f"c_7 = {c:.3g} N s/m": row for c, row in zip(c7, tc)},
+                    "1-DOF palm transmissibility (-)",
+                    "(b) varying c_7",
+                    colormap="viridis",
+                ),
+            ],
+            "1-DOF palm model over the high range",
+        ),
+        f"Fig. 5.3: transmissibility of the palm's 1-DOF model over {HIGH_RANGE_HZ[0]:g}-{HIGH_RANGE_HZ[1]:g} Hz "
+        "for (a) k_7 and (b) c_7 across "
+        "their optimization bounds. Sec. 5.1 says the smallest values transmit least; claims.csv (Fig. 5.3) "
+        "says where that holds.",
+        {
+            "frequency_hz": f_high,
+            **{f"k_7={k:.6g}": row for k, row in zip(k7, tk)},
+            **{f"c_7={c:.6g}": row for c, row in zip(c7, tc)},
+        },
+    )
+    thesis_claims.one_dof_claims(s.claims, f_one, mdof, one, f_high, k7, tk, c7, tc)
+    return s
