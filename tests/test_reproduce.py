@@ -3,16 +3,33 @@ import re
 
 import pytest
 
+import avglove.reproduce as reproduce_package
 from avglove.cli import main
-from avglove.reproduce import FIGURES
+from avglove.reproduce import FIGURES, ORDER, SECTIONS
+from avglove.reproduce import reproduce as run_reproduce
+from avglove.reproduce.context import Context, Section, Settings
 from avglove.thesis import thesis_values
 
 
 @pytest.fixture(scope="module")
-def quick(tmp_path_factory):
+def quick_run(tmp_path_factory):
+    """The command line's ``reproduce --quick``, with the result the package's function returned to it."""
     out = tmp_path_factory.mktemp("reproduce")
-    assert main(["reproduce", "--quick", "--quiet", "--out", str(out)]) == 0
-    return out
+    returned = []
+
+    def keep(*args, **kwargs):
+        returned.append(run_reproduce(*args, **kwargs))
+        return returned[-1]
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(reproduce_package, "reproduce", keep)
+        assert main(["reproduce", "--quick", "--quiet", "--out", str(out)]) == 0
+    return out, returned[0]
+
+
+@pytest.fixture(scope="module")
+def quick(quick_run):
+    return quick_run[0]
 
 
 def test_every_figure_and_its_data_exist(quick):
@@ -209,3 +226,69 @@ def test_optimized_gloves_shown_over_1_1250_hz_with_their_trade_offs(quick):
     # the high-range Set 2 buys its high-range T_fw with a finger resonance below the band (Sec. 5.2 does not say)
     assert float(high2["max_T_f"]) > 2 and 80 < float(high2["max_T_f_at_hz"]) < 95
     assert "What the optimized gloves cost outside their band" in (quick / "report.md").read_text()
+
+
+def test_reproduce_is_a_short_loop_over_one_module_per_section():
+    import ast
+    import inspect
+    from pathlib import Path
+
+    source = inspect.getsource(run_reproduce)
+    node = ast.parse(source).body[0]
+    assert node.end_lineno - node.lineno + 1 < 60
+    folder = Path(reproduce_package.__file__).parent
+    modules = {f.__module__.rsplit(".", 1)[1] for f in SECTIONS}
+    assert modules == set(ORDER) and len(ORDER) == len(SECTIONS) == len(modules)
+    assert {p.stem for p in folder.glob("*.py")} == modules | {"__init__", "context"}
+
+
+def test_every_figure_comes_from_a_section(quick_run):
+    out, result = quick_run
+    assert [s.name for s in result.sections] == list(ORDER)
+    assert sorted(result.figures) == sorted(FIGURES)
+    assert sum(len(s.comparison.rows) for s in result.sections) == len(result.comparison)
+
+
+def test_every_number_in_the_prose_comes_from_its_sections_data(quick_run):
+    """A number a section's text prints must be one its section recorded (its facts, its tables)."""
+    from prose_numbers import unexplained, values
+
+    _, result = quick_run
+    missing = []
+    for section in result.sections:
+        recorded = [*values(section.facts), *values(list(section.cells()))]
+        missing += [f"{section.name}: {m}" for m in unexplained(section.prose(), recorded)]
+    assert not missing, "numbers typed into the prose: " + "; ".join(missing)
+
+
+@pytest.mark.parametrize(
+    ("text", "facts", "found"),
+    [
+        ("over bands 14-23 (25-200 Hz)", {}, ["'14'", "'23'", "'25'", "'200'"]),
+        ("over bands 14-23 (25-200 Hz)", {"bands": (14, 23), "hz": (25.0, 200.0)}, []),
+        ("the preset; 0-500 Hz", {"spread": (0.25, 4.0), "f": (1.0, 500.0)}, ["'0'"]),
+        (
+            "within 0.154% and 80% of 4,000 points, 1e-10",
+            {"a": 0.0015432, "b": 0.8, "c": 4000, "d": 1e-10},
+            [],
+        ),
+        ("within 0.16%", {"a": 0.0015432}, ["'0.16%'"]),
+        ("Fig. 4.4e, Tables 5.1-5.3, Set 2, ISO 10819:2013, k_7, S1, m/s^2", {}, []),
+    ],
+)
+def test_the_prose_check_finds_typed_numbers(tmp_path, text, facts, found):
+    from prose_numbers import unexplained, values
+
+    section = Context(out=tmp_path, settings=Settings.quick_run()).section("demo")
+    section.text(text)
+    section.record(facts)
+    missing = unexplained(section.prose(), list(values(section.facts)))
+    assert [m.split(" in ")[0] for m in missing] == found
+
+
+def test_a_section_reads_only_what_ran_before(tmp_path):
+    context = Context(out=tmp_path, settings=Settings.quick_run())
+    with pytest.raises(KeyError, match="has not run yet"):
+        context.results_of("optimization")
+    context.sections["demo"] = Section(name="demo", title="", out=tmp_path, results={"x": 1})
+    assert context.results_of("demo") == {"x": 1}

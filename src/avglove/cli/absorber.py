@@ -85,6 +85,17 @@ def _harmonics(text: str) -> int:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    _design_arguments(parser)
+    _balance_arguments(parser)
+    _stroke_arguments(parser)
+    _optimize_arguments(parser)
+    add_output_options(parser, required=False, what="the CSV data and figures")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def _design_arguments(parser: argparse.ArgumentParser) -> None:
+    """The absorber evaluated: its variant, place, mass, tuning, damping, inertance and cubic stiffness."""
     d = DEFAULTS
     mass, tuning, zeta, inertance = (
         ABSORBER_LIMITS[k] for k in ("mass_ratio", "f_a_hz", "zeta_a", "inertance_ratio")
@@ -137,6 +148,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"cubic stiffness in N/m^3 of the nonlinear variants, 0 to {MAX_K_NL:g} "
         f"(default: {d['k_nl']:g})",
     )
+
+
+def _balance_arguments(parser: argparse.ArgumentParser) -> None:
+    """The harmonic balance of the nonlinear variants: levels, frequency range, harmonics."""
     parser.add_argument(
         "--levels",
         type=real(MIN_LEVEL_M, MAX_LEVEL_M, unit="m"),
@@ -161,6 +176,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "(default: chosen per level, H = 1, 3, .. until every peak amplitude changes by less "
         "than 1e-3 of its largest from H - 2 to H)",
     )
+
+
+def _stroke_arguments(parser: argparse.ArgumentParser) -> None:
+    """What the stroke is computed for, and the least damping a damper reaches."""
+    zeta = ABSORBER_LIMITS["zeta_a"]
     parser.add_argument(
         "--handle-accel",
         type=real(0, MAX_HANDLE_ACCEL, unit="m/s^2", low_open=True),
@@ -183,6 +203,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         f"damper): the optimizer's lower bound, and the check of --damping-ratio, "
         f"{zeta[0]:g} to below {zeta[1]:g} (default: {MIN_DAMPING_RATIO:g})",
     )
+
+
+def _optimize_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--optimize`` and its range, mass bound and NSGA-II budget."""
+    d = DEFAULTS
+    mass = ABSORBER_LIMITS["mass_ratio"]
     parser.add_argument(
         "--optimize",
         action="store_true",
@@ -215,9 +241,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--seed", type=integer(*LIMITS["seed"]), help=f"with --optimize: random seed (default: {d['seed']})"
     )
-    add_output_options(parser, required=False, what="the CSV data and figures")
-    add_parameter_options(parser)
-    add_report_options(parser)
 
 
 def _value(args: argparse.Namespace, name: str) -> Any:
@@ -388,14 +411,9 @@ def _set2_absorber(benefit: Any, min_damping_ratio: float) -> dict[str, Any]:
 
 
 def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:
-    import numpy as np
-
     from ..core.absorber import AbsorberParameters, with_absorber
     from ..core.handarm import GLOVED
     from ..core.model import BASE
-    from ..metrics.transmissibility import SITES, transmissibility, weighted_transmissibility
-    from ..metrics.weighting import RANGES
-    from ..results import write_csv
 
     nonlinear = args.variant.startswith("nl")
     inerter = _value(args, "inertance_ratio") if "inerter" in args.variant else 0.0
@@ -420,7 +438,25 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
         "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear",
         "ranges": {},
     }
+    text = _linear_ranges(data, params, values, linear_model, absorber, at)
+    text += _designer(args, data, values, linear_model, absorber, attach)
+    responses = None
+    if nonlinear:
+        responses, balanced = _balanced(args, data, model, values)
+        text += balanced
+    if out is not None:
+        _write_curves(out, params, values, linear_model, responses)
+    return data, text
+
+
+def _linear_ranges(
+    data: dict[str, Any], params: Any, values: dict[str, Any], linear_model: Any, absorber: Any, at: str
+) -> str:
+    """T_pw, T_fw per range without, with the absorber's mass rigid, and with the (linear) absorber."""
     from ..core.absorber import RIGID_MASS, with_rigid_mass
+    from ..core.handarm import GLOVED
+    from ..metrics.transmissibility import weighted_transmissibility
+    from ..metrics.weighting import RANGES
 
     rigid_values = {**params.as_dict(), RIGID_MASS: absorber.m_a}
     rigid_model = with_rigid_mass(GLOVED, "z_H") if at == "handle" else None
@@ -455,113 +491,134 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
         ],
         rows,
     )
-    text += (
+    return text + (
         f"\nrigid mass: the absorber's {absorber.m_a:.4g} kg bolted onto the handle"
         if rigid_model is not None
         else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)"
     )
-    text += _designer(args, data, values, linear_model, absorber, attach)
-    responses = None
-    if nonlinear:
-        from ..metrics.balanced import level_transmissibility
-        from ..solvers.nonlinear import balance_response
 
-        text += "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0); the balanced ones follow"
-        lo, hi = _value(args, "f_range")
-        levels = _value(args, "levels")
-        responses = {z: balance_response(model, values, lo, hi, z, harmonics=args.harmonics) for z in levels}
-        data["nonlinear"] = {}
-        for z, r in responses.items():
-            first = r.branches[0]
-            data["nonlinear"][str(z)] = {
-                "frequency_hz": first.frequency_hz.tolist(),
-                "palm_amplitude_per_Z0": (first.amplitude("palm") / z).tolist(),
-                "absorber_amplitude_per_Z0": (first.amplitude("z_a") / z).tolist(),
-                **r.to_dict(dofs=("palm", "finger", "z_a")),
-            }
-        text += "\nharmonic balance:\n" + "\n".join(
-            f"  Z0 = {z:g} m: H = {r.harmonics}, {sum(len(b.omega_rad_s) for b in r.branches)} points "
-            f"({sum(int(np.sum(~b.stable)) for b in r.branches)} unstable), folds at "
-            f"{', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'} Hz; {r.end_state}"
-            for z, r in responses.items()
-        )
-        data["level_dependent"] = {
-            "definition": "each band centre excited at the base displacement amplitude Z0 "
-            "(the level); T_pw, T_fw from the fundamental of the stable solution "
-            "of least response, *_upper of the largest, *_with_harmonics adding "
-            "every harmonic weighted at its own frequency",
-            "ranges": {},
+
+def _balanced(
+    args: argparse.Namespace, data: dict[str, Any], model: Any, values: dict[str, Any]
+) -> tuple[dict[float, Any], str]:
+    """The nonlinear variants: the balanced branches per level and the level-dependent T_pw, T_fw per range."""
+    import numpy as np
+
+    from ..solvers.nonlinear import balance_response
+
+    text = "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0); the balanced ones follow"
+    lo, hi = _value(args, "f_range")
+    levels = _value(args, "levels")
+    responses = {z: balance_response(model, values, lo, hi, z, harmonics=args.harmonics) for z in levels}
+    data["nonlinear"] = {}
+    for z, r in responses.items():
+        first = r.branches[0]
+        data["nonlinear"][str(z)] = {
+            "frequency_hz": first.frequency_hz.tolist(),
+            "palm_amplitude_per_Z0": (first.amplitude("palm") / z).tolist(),
+            "absorber_amplitude_per_Z0": (first.amplitude("z_a") / z).tolist(),
+            **r.to_dict(dofs=("palm", "finger", "z_a")),
         }
-        level_rows = []
-        for name in RANGES:
-            linear = data["ranges"][name]["with"]
-            entry: dict[str, Any] = {"linear": linear, "levels": {}}
-            for z in levels:
-                level = level_transmissibility(values, name, z, model, harmonics=args.harmonics)
-                entry["levels"][str(z)] = level.to_dict()
-                v = {k: "-" if x is None else x for k, x in level.values.items()}
-                level_rows.append(
-                    [
-                        name,
-                        z,
-                        linear["T_pw"],
-                        v["T_pw"],
-                        v["T_pw_upper"],
-                        v["T_pw_with_harmonics"],
-                        linear["T_fw"],
-                        v["T_fw"],
-                        v["T_fw_upper"],
-                        ", ".join(map(str, level.multi_valued_bands)) or "-",
-                        ", ".join(map(str, level.bands_without_stable_solution)) or "-",
-                    ]
-                )
-            data["level_dependent"]["ranges"][name] = entry
-        text += (
-            "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; "
-            "upper: the stable solution of largest response where a band has two):\n"
-            + table(
+    text += "\nharmonic balance:\n" + "\n".join(
+        f"  Z0 = {z:g} m: H = {r.harmonics}, {sum(len(b.omega_rad_s) for b in r.branches)} points "
+        f"({sum(int(np.sum(~b.stable)) for b in r.branches)} unstable), folds at "
+        f"{', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'} Hz; {r.end_state}"
+        for z, r in responses.items()
+    )
+    return responses, text + _level_dependent(args, data, model, values, levels)
+
+
+def _level_dependent(
+    args: argparse.Namespace, data: dict[str, Any], model: Any, values: dict[str, Any], levels: list[float]
+) -> str:
+    """Each band centre at each level: the balanced T_pw, T_fw per range beside the linearised ones."""
+    from ..metrics.balanced import level_transmissibility
+    from ..metrics.weighting import RANGES
+
+    data["level_dependent"] = {
+        "definition": "each band centre excited at the base displacement amplitude Z0 "
+        "(the level); T_pw, T_fw from the fundamental of the stable solution "
+        "of least response, *_upper of the largest, *_with_harmonics adding "
+        "every harmonic weighted at its own frequency",
+        "ranges": {},
+    }
+    level_rows = []
+    for name in RANGES:
+        linear = data["ranges"][name]["with"]
+        entry: dict[str, Any] = {"linear": linear, "levels": {}}
+        for z in levels:
+            level = level_transmissibility(values, name, z, model, harmonics=args.harmonics)
+            entry["levels"][str(z)] = level.to_dict()
+            v = {k: "-" if x is None else x for k, x in level.values.items()}
+            level_rows.append(
                 [
-                    "range",
-                    "Z0 (m)",
-                    "T_pw linear",
-                    "T_pw",
-                    "T_pw upper",
-                    "T_pw + harmonics",
-                    "T_fw linear",
-                    "T_fw",
-                    "T_fw upper",
-                    "bands with two",
-                    "bands with none",
-                ],
-                level_rows,
+                    name,
+                    z,
+                    linear["T_pw"],
+                    v["T_pw"],
+                    v["T_pw_upper"],
+                    v["T_pw_with_harmonics"],
+                    linear["T_fw"],
+                    v["T_fw"],
+                    v["T_fw_upper"],
+                    ", ".join(map(str, level.multi_valued_bands)) or "-",
+                    ", ".join(map(str, level.bands_without_stable_solution)) or "-",
+                ]
             )
+        data["level_dependent"]["ranges"][name] = entry
+    text = (
+        "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; "
+        "upper: the stable solution of largest response where a band has two):\n"
+        + table(
+            [
+                "range",
+                "Z0 (m)",
+                "T_pw linear",
+                "T_pw",
+                "T_pw upper",
+                "T_pw + harmonics",
+                "T_fw linear",
+                "T_fw",
+                "T_fw upper",
+                "bands with two",
+                "bands with none",
+            ],
+            level_rows,
         )
-        if any(row[-1] != "-" for row in level_rows):
-            text += (
-                "\nbands with none: every balanced (odd-harmonic) solution there is unstable; the response "
-                "breaks symmetry (even harmonics) or is not periodic, so T is not given"
-            )
-    if out is not None:
-        from ..plotting import plot_absorber, save_figure
+    )
+    if any(row[-1] != "-" for row in level_rows):
+        text += (
+            "\nbands with none: every balanced (odd-harmonic) solution there is unstable; the response "
+            "breaks symmetry (even harmonics) or is not periodic, so T is not given"
+        )
+    return text
 
-        f = np.geomspace(1.0, 1250.0, 400)
-        curves = {
-            "gel glove": transmissibility(params, f),
-            "gel glove + absorber": transmissibility(values, f, model=linear_model),
-        }
-        write_csv(
-            {
-                "frequency_hz": f,
-                **{
-                    f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
-                    for k, c in curves.items()
-                    for site in SITES
-                },
+
+def _write_curves(out: Any, params: Any, values: dict[str, Any], linear_model: Any, responses: Any) -> None:
+    """``absorber_transmissibility.csv`` and ``absorber.png``: the glove with and without the absorber."""
+    import numpy as np
+
+    from ..metrics.transmissibility import SITES, transmissibility
+    from ..plotting import plot_absorber, save_figure
+    from ..results import write_csv
+
+    f = np.geomspace(1.0, 1250.0, 400)
+    curves = {
+        "gel glove": transmissibility(params, f),
+        "gel glove + absorber": transmissibility(values, f, model=linear_model),
+    }
+    write_csv(
+        {
+            "frequency_hz": f,
+            **{
+                f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
+                for k, c in curves.items()
+                for site in SITES
             },
-            out / "absorber_transmissibility.csv",
-        )
-        save_figure(plot_absorber(curves, responses), out / "absorber.png")
-    return data, text
+        },
+        out / "absorber_transmissibility.csv",
+    )
+    save_figure(plot_absorber(curves, responses), out / "absorber.png")
 
 
 COMMAND = Command(

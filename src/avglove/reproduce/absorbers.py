@@ -147,6 +147,13 @@ def _nonlinear(s: Section, context: Context) -> None:
         "m_H)": transmissibility(values_a, f_a, model=linear_model),
     }
     responses = {z: balance_response(nonlinear_model, values_a, *BRANCH_RANGE_HZ, z) for z in LEVELS_M}
+    s.record({"branch_range_hz": BRANCH_RANGE_HZ})
+    s.record(
+        {
+            f"Z0 = {z:g} m": {"H": r.harmonics, "folds_hz": r.folds_hz, "end_state": r.end_state}
+            for z, r in responses.items()
+        }
+    )
     data_a = {
         "frequency_hz": f_a,
         **{

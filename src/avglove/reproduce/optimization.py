@@ -191,7 +191,14 @@ def section(context: Context) -> Section:
     s.heading("Multi-objective optimization (Sec. 5.2, Tables 5.1-5.3, Figs. 5.4-5.7)")
     runs, vpa_runs = _runs(context)
     space = runs[next(iter(RANGES))][settings.seed].space
-    s.record({"pop_size": settings.pop_size, "n_generations": settings.n_generations, "seed": settings.seed})
+    s.record(
+        {
+            "pop_size": settings.pop_size,
+            "n_generations": settings.n_generations,
+            "seed": settings.seed,
+            "f_range_hz": F_RANGE_HZ,
+        }
+    )
     s.text(
         f"pymoo NSGA-II, population {settings.pop_size}, {settings.n_generations} generations, seed "
         f"{settings.seed}; the {spelled(len(space.names))} variables and bounds of Sec. 5.2, every other parameter "

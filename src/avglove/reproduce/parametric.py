@@ -120,7 +120,7 @@ def section(context: Context) -> Section:
     s.record({"spread": SPREAD, "f_range_hz": F_RANGE_HZ})
     s.text(
         f"Each glove parameter at {', '.join(f'{x:g}' for x in SPREAD)} times its Table 4.1 value, one at a "
-        "time, every other parameter at the preset; 0-500 Hz."
+        f"time, every other parameter at the preset; {F_RANGE_HZ[0]:g}-{F_RANGE_HZ[1]:g} Hz."
     )
     # linear axes, but log-spaced points too, so that the 4 Hz resonance is drawn from enough of them
     f_lin = np.union1d(np.linspace(*F_RANGE_HZ, n_f), np.geomspace(*F_RANGE_HZ, n_f))

@@ -36,7 +36,6 @@ def section(context: Context) -> Section:
         caption="The nine sets of Tables 5.1-5.3 (tabulated parameters) and the gel glove: the largest "
         f"relative palm and finger transmissibility over {F_MIN_HZ:g}-{F_MAX_HZ:g} Hz ({N_FREQUENCIES:,} "
         "log-spaced frequencies) and where, "
-        "and T_pw / T_fw in every range. Steering-wheel vibration lies mostly below 100 Hz. Also in "
-        "tradeoffs.csv.",
+        "and T_pw / T_fw in every range. Also in tradeoffs.csv.",
     )
     return s

@@ -298,7 +298,6 @@ def openapi() -> dict[str, Any]:
     def errors(*codes: int) -> dict[str, Any]:
         return {str(code): error for code in codes}
 
-    number = {"type": "number"}
     return {
         "openapi": "3.1.0",
         "info": {
@@ -313,57 +312,7 @@ def openapi() -> dict[str, Any]:
                     "responses": {"200": {"description": "the configuration"}, **errors(400, 405)},
                 }
             },
-            "/api/evaluate": {
-                "post": {
-                    "summary": "transmissibility, T_pw/T_fw per range and the screening estimate of a design",
-                    "requestBody": {
-                        "required": True,
-                        "content": {
-                            "application/json": {
-                                "schema": {
-                                    "type": "object",
-                                    "additionalProperties": False,
-                                    "properties": {
-                                        "parameters": {
-                                            "type": "object",
-                                            "additionalProperties": number,
-                                            "propertyNames": {"enum": list(PARAMETER_NAMES)},
-                                        },
-                                        "n_frequencies": {
-                                            "type": "integer",
-                                            "minimum": 2,
-                                            "maximum": MAX_FREQUENCIES,
-                                        },
-                                        "f_min_hz": {"type": "number", "exclusiveMinimum": 0},
-                                        "f_max_hz": {"type": "number", "maximum": 20000},
-                                    },
-                                }
-                            }
-                        },
-                    },
-                    "responses": {
-                        "200": {
-                            "description": "the design evaluated",
-                            "content": {
-                                "application/json": {
-                                    "schema": {
-                                        "type": "object",
-                                        "required": [
-                                            "frequency_hz",
-                                            "palm",
-                                            "finger",
-                                            "weighted",
-                                            "screen",
-                                            "parameters",
-                                        ],
-                                    }
-                                }
-                            },
-                        },
-                        **errors(400, 405, 413, 422),
-                    },
-                }
-            },
+            "/api/evaluate": {"post": _evaluate_operation(errors(400, 405, 413, 422))},
             "/api/runs": {
                 "get": {
                     "summary": "finished optimize runs under the served folder",
@@ -416,6 +365,60 @@ def openapi() -> dict[str, Any]:
                     "properties": {"error": {"type": "string"}},
                 }
             }
+        },
+    }
+
+
+def _evaluate_operation(errors: dict[str, Any]) -> dict[str, Any]:
+    """The OpenAPI operation of ``POST /api/evaluate``, with the replies ``errors`` it may refuse with."""
+    number = {"type": "number"}
+    return {
+        "summary": "transmissibility, T_pw/T_fw per range and the screening estimate of a design",
+        "requestBody": {
+            "required": True,
+            "content": {
+                "application/json": {
+                    "schema": {
+                        "type": "object",
+                        "additionalProperties": False,
+                        "properties": {
+                            "parameters": {
+                                "type": "object",
+                                "additionalProperties": number,
+                                "propertyNames": {"enum": list(PARAMETER_NAMES)},
+                            },
+                            "n_frequencies": {
+                                "type": "integer",
+                                "minimum": 2,
+                                "maximum": MAX_FREQUENCIES,
+                            },
+                            "f_min_hz": {"type": "number", "exclusiveMinimum": 0},
+                            "f_max_hz": {"type": "number", "maximum": 20000},
+                        },
+                    }
+                }
+            },
+        },
+        "responses": {
+            "200": {
+                "description": "the design evaluated",
+                "content": {
+                    "application/json": {
+                        "schema": {
+                            "type": "object",
+                            "required": [
+                                "frequency_hz",
+                                "palm",
+                                "finger",
+                                "weighted",
+                                "screen",
+                                "parameters",
+                            ],
+                        }
+                    }
+                },
+            },
+            **errors,
         },
     }
 

@@ -824,72 +824,11 @@ def balance_response(
     if not (np.isfinite(f_lo_hz) and np.isfinite(f_hi_hz) and 0 < f_lo_hz < f_hi_hz):
         raise AvgloveError(f"frequencies ({f_lo_hz!r}, {f_hi_hz!r}) Hz: need 0 < lo < hi")
     w_lo, w_hi = 2 * np.pi * f_lo_hz, 2 * np.pi * f_hi_hz
-    tol = continuation.get("tol", 1e-10)
-    change: float | None = None
-    if harmonics is None:
-        previous = None
-        H = 1
-        while True:
-            balance = _Balance(model, values, Z_0, H)
-            Y, W, exit = _branch(
-                balance,
-                w_lo,
-                w_hi,
-                start=_approach(balance, w_lo, approach_from_hz, continuation),
-                **continuation,
-            )
-            if previous is not None:
-                change = _peak_change(previous, balance, tol)
-                if change < harmonic_tol:
-                    break
-            if H + 2 > MAX_HARMONIC:
-                what = (
-                    f"the peak amplitudes still change by {change:.3g}"
-                    if np.isfinite(change)
-                    else "the branch could not be re-solved"
-                )
-                raise AvgloveError(
-                    f"harmonic balance did not converge in H: {what} from H = {H - 2} to {H} "
-                    f"(tolerance {harmonic_tol:g}); give harmonics"
-                )
-            previous = _as_branch(balance, Y, W, exit, False)
-            H += 2
-    else:
-        balance = _Balance(model, values, Z_0, harmonics)
-        Y, W, exit = _branch(
-            balance,
-            w_lo,
-            w_hi,
-            start=_approach(balance, w_lo, approach_from_hz, continuation),
-            **continuation,
-        )
+    balance, Y, W, exit, change = _converged_branch(
+        model, values, Z_0, harmonics, harmonic_tol, w_lo, w_hi, approach_from_hz, continuation
+    )
     up = _as_branch(balance, Y, W, exit, stability)
-    branches = [up]
-    y_top = _start(balance, w_hi, None, tol)
-    top_end = Y[-1] if (exit == "top" and np.isclose(W[-1], w_hi, rtol=1e-12)) else None
-    scale = np.max(np.abs(Y))
-    same = top_end is not None and np.max(np.abs(y_top - top_end)) <= 1e-6 * scale
-    if same:
-        end_state = (
-            f"one solution curve from {f_lo_hz:g} to {f_hi_hz:g} Hz (followed up from {f_lo_hz:g} Hz; "
-            f"it ends on the solution reached from {f_hi_hz:g} Hz)"
-        )
-    else:
-        Yd, Wd, exit_d = _branch(balance, w_hi, w_lo, start=y_top, **continuation)
-        down = _as_branch(balance, Yd, Wd, exit_d, stability)
-        branches.append(down)
-        size = {"up": float(np.linalg.norm(Y[-1])), "down": float(np.linalg.norm(Yd[0]))}
-        where = "above" if size["up"] > size["down"] else "below"
-        end_state = (
-            f"two solutions at {f_hi_hz:g} Hz: the branch followed up from {f_lo_hz:g} Hz ends "
-            f"{where} the one reached from {f_hi_hz:g} Hz (response norms {size['up']:.4g} and "
-            f"{size['down']:.4g} m); "
-            + (
-                "the fold joining them lies above the range"
-                if exit == "top"
-                else f"the first branch turned back and left the range at {W[-1] / (2 * np.pi):.4g} Hz"
-            )
-        )
+    branches, end_state = _from_the_top(balance, up, Y, W, exit, (f_lo_hz, f_hi_hz), stability, continuation)
     return BalancedResponse(
         branches=tuple(branches),
         f_range_hz=(float(f_lo_hz), float(f_hi_hz)),
@@ -897,6 +836,88 @@ def balance_response(
         harmonics=balance.H,
         harmonic_change=change,
         end_state=end_state,
+    )
+
+
+def _converged_branch(
+    model: Model,
+    values: Mapping[str, Any],
+    Z_0: float,
+    harmonics: int | None,
+    harmonic_tol: float,
+    w_lo: float,
+    w_hi: float,
+    approach_from_hz: float | None,
+    continuation: dict[str, Any],
+) -> tuple[_Balance, np.ndarray, np.ndarray, str, float | None]:
+    """The branch up from ``w_lo`` with ``harmonics`` or, by default, the ``H`` whose peaks have converged."""
+
+    def follow(balance: _Balance) -> tuple[np.ndarray, np.ndarray, str]:
+        start = _approach(balance, w_lo, approach_from_hz, continuation)
+        return _branch(balance, w_lo, w_hi, start=start, **continuation)
+
+    if harmonics is not None:
+        balance = _Balance(model, values, Z_0, harmonics)
+        return (balance, *follow(balance), None)
+    tol = continuation.get("tol", 1e-10)
+    change: float | None = None
+    previous = None
+    H = 1
+    while True:
+        balance = _Balance(model, values, Z_0, H)
+        Y, W, exit = follow(balance)
+        if previous is not None:
+            change = _peak_change(previous, balance, tol)
+            if change < harmonic_tol:
+                return balance, Y, W, exit, change
+        if H + 2 > MAX_HARMONIC:
+            what = (
+                f"the peak amplitudes still change by {change:.3g}"
+                if np.isfinite(change)
+                else "the branch could not be re-solved"
+            )
+            raise AvgloveError(
+                f"harmonic balance did not converge in H: {what} from H = {H - 2} to {H} "
+                f"(tolerance {harmonic_tol:g}); give harmonics"
+            )
+        previous = _as_branch(balance, Y, W, exit, False)
+        H += 2
+
+
+def _from_the_top(
+    balance: _Balance,
+    up: Any,
+    Y: np.ndarray,
+    W: np.ndarray,
+    exit: str,
+    f_range_hz: tuple[float, float],
+    stability: bool,
+    continuation: dict[str, Any],
+) -> tuple[list[Any], str]:
+    """The branch reached from the range's top where it is not the end of ``up``; the branches, the end state."""
+    f_lo_hz, f_hi_hz = f_range_hz
+    w_lo, w_hi = 2 * np.pi * f_lo_hz, 2 * np.pi * f_hi_hz
+    y_top = _start(balance, w_hi, None, continuation.get("tol", 1e-10))
+    top_end = Y[-1] if (exit == "top" and np.isclose(W[-1], w_hi, rtol=1e-12)) else None
+    scale = np.max(np.abs(Y))
+    if top_end is not None and np.max(np.abs(y_top - top_end)) <= 1e-6 * scale:
+        return [up], (
+            f"one solution curve from {f_lo_hz:g} to {f_hi_hz:g} Hz (followed up from {f_lo_hz:g} Hz; "
+            f"it ends on the solution reached from {f_hi_hz:g} Hz)"
+        )
+    Yd, Wd, exit_d = _branch(balance, w_hi, w_lo, start=y_top, **continuation)
+    down = _as_branch(balance, Yd, Wd, exit_d, stability)
+    size = {"up": float(np.linalg.norm(Y[-1])), "down": float(np.linalg.norm(Yd[0]))}
+    where = "above" if size["up"] > size["down"] else "below"
+    return [up, down], (
+        f"two solutions at {f_hi_hz:g} Hz: the branch followed up from {f_lo_hz:g} Hz ends "
+        f"{where} the one reached from {f_hi_hz:g} Hz (response norms {size['up']:.4g} and "
+        f"{size['down']:.4g} m); "
+        + (
+            "the fold joining them lies above the range"
+            if exit == "top"
+            else f"the first branch turned back and left the range at {W[-1] / (2 * np.pi):.4g} Hz"
+        )
     )
 
 

@@ -188,6 +188,26 @@ def load_checkpoint(
         isinstance(rng, dict) and rng.get("bit_generator") == "PCG64" and isinstance(rng.get("state"), dict)
     ):
         raise _fail(file, "has no PCG64 generator state")
+    _check_arrays(file, contents, n_var=n_var, pop_size=pop_size, lower=lower, upper=upper)
+    return Checkpoint(
+        generation=generation,
+        n_eval=n_eval,
+        wall_time_s=float(wall),
+        rng_state=rng,
+        arrays={k: np.array(v) for k, v in contents.items()},
+    )
+
+
+def _check_arrays(
+    file: Path,
+    contents: dict[str, np.ndarray],
+    *,
+    n_var: int,
+    pop_size: int,
+    lower: np.ndarray,
+    upper: np.ndarray,
+) -> None:
+    """Raise where an array of the checkpoint has the wrong shape or dtype, or values it cannot have."""
     n_archive = len(contents["archive_X"])
     shapes = {
         "pop_X": (pop_size, n_var),
@@ -221,13 +241,6 @@ def load_checkpoint(
         or np.any(contents["pop_CV"] < 0)
     ):
         raise _fail(file, "has negative ranks, generations or constraint violations")
-    return Checkpoint(
-        generation=generation,
-        n_eval=n_eval,
-        wall_time_s=float(wall),
-        rng_state=rng,
-        arrays={k: np.array(v) for k, v in contents.items()},
-    )
 
 
 def restore_nsga2(algorithm: Any, checkpoint: Checkpoint) -> None:

@@ -585,26 +585,111 @@ def fit_glove(
     model = _Model(measurement, space, base)
     y = measurement.log10_values()
     sigma = measurement.log10_sigma()
+    progress = _Stages(on_progress, starts + bootstrap)
+    best, m = _screen(model, y, sigma, space, starts, candidates, rng, progress)
+    u = best.x
+    fitted_log = model.log10_T(u)[0]
+    spread = _uncertainty(measurement, space, best)
+    samples_u = _bootstrap(model, y, sigma, space, best, fitted_log, bootstrap, rng, progress)
+    ci95 = _percentiles(space.from_u(samples_u)) if samples_u is not None else spread.ci_jacobian
+    rms = float(np.sqrt(np.mean((fitted_log - y) ** 2)))
+    noise = max(float(np.median(sigma)) if measurement.weighted else rms, RESOLUTION_LOG10)
+    identifiable, reasons = _identifiability(space, spread, _sensitivity(model, u), noise)
+    settings = _settings(measurement, space, starts, m, bootstrap, spread.quantile, noise)
+    performance: dict[str, Any] = {}
+    screening: dict[str, Any] = {}
+    curves: dict[str, Any] = {}
+    if predict:
+        if samples_u is None:
+            draws = rng.multivariate_normal(u, spread.cov_u, size=1000, method="svd", check_valid="ignore")
+            samples_u = np.clip(draws, space.u_lower, space.u_upper)
+            settings["prediction_intervals"] = (
+                "1,000 parameter sets drawn from the fit's covariance (clipped to the bounds)"
+            )
+        else:
+            settings["prediction_intervals"] = f"the {bootstrap} bootstrap parameter sets"
+        performance, screening, curves = _predict(space, base, u, samples_u)
+    return GloveFit(
+        names=space.names,
+        values=spread.theta,
+        stderr=spread.stderr,
+        ci95=ci95,
+        ci95_jacobian=spread.ci_jacobian,
+        identifiable=np.array(identifiable),
+        reasons=tuple(reasons),
+        correlation=spread.correlation,
+        measurement=measurement,
+        fitted=10.0**fitted_log,
+        residual_rms_log10=rms,
+        n_starts=int(starts),
+        bootstrap=int(bootstrap),
+        performance=performance,
+        screening=screening,
+        curves=curves,
+        settings=settings,
+    )
+
+
+@dataclass(frozen=True)
+class _Stages:
+    """Progress over the starts and the bootstrap refits: ``on_progress(done, total, stage)``."""
+
+    on_progress: Any
+    total: int
+
+    def __call__(self, done: int, stage: str) -> None:
+        if self.on_progress is not None:
+            self.on_progress(done, self.total, stage)
+
+
+def _steps(space: Any) -> np.ndarray:
+    """The finite-difference steps of the refinement, in fitting coordinates."""
+    return 1e-6 * (space.u_upper - space.u_lower)
+
+
+def _screen(
+    model: _Model,
+    y: np.ndarray,
+    sigma: np.ndarray,
+    space: Any,
+    starts: int,
+    candidates: int,
+    rng: np.random.Generator,
+    progress: _Stages,
+) -> tuple[Any, int]:
+    """Screen a Sobol sample with the batched kernel, refine the best ``starts``; the best fit and the sample size."""
     lo, hi = space.u_lower, space.u_upper
-    steps = 1e-6 * (hi - lo)
-    # screen a Sobol sample with the batched kernel, refine the best
+    p = len(space.names)
     m = int(2 ** np.ceil(np.log2(max(candidates, starts))))
     sample = lo + qmc.Sobol(p, scramble=True, seed=rng).random(m) * (hi - lo)
     cost = np.sum(((model.log10_T(sample) - y) / sigma) ** 2, axis=1)
     best = None
-    total = starts + bootstrap
     for k, i in enumerate(np.argsort(cost)[:starts]):
-        result = _refine(model, y, sigma, sample[i], lo, hi, steps)
+        result = _refine(model, y, sigma, sample[i], lo, hi, _steps(space))
         if best is None or result.cost < best.cost:
             best = result
-        if on_progress is not None:
-            on_progress(k + 1, total, "starts")
-    u = best.x
-    residual = best.fun
-    fitted_log = model.log10_T(u)[0]
-    misfit = fitted_log - y
-    J = best.jac  # the weighted Jacobian at the fit, as _refine computed it
-    dof = n - p
+        progress(k + 1, "starts")
+    return best, m
+
+
+@dataclass(frozen=True)
+class _Spread:
+    """The fit's linearised uncertainty: covariance, standard errors, Jacobian intervals, correlation."""
+
+    theta: np.ndarray
+    cov_u: np.ndarray
+    se_u: np.ndarray
+    stderr: np.ndarray
+    quantile: float
+    ci_jacobian: np.ndarray
+    correlation: np.ndarray
+
+
+def _uncertainty(measurement: Measurement, space: Any, best: Any) -> _Spread:
+    """The covariance from least squares' own Jacobian at the fit (scaled by the residual variance without std)."""
+    u, residual, J = best.x, best.fun, best.jac
+    lo, hi = space.u_lower, space.u_upper
+    dof = measurement.n_values - len(space.names)
     scale = 1.0 if measurement.weighted else float(np.sum(residual**2) / dof)
     cov_u = np.linalg.pinv(J.T @ J) * scale
     se_u = np.sqrt(np.clip(np.diag(cov_u), 0.0, None))
@@ -622,27 +707,44 @@ def fit_glove(
         correlation = cov_u / np.outer(se_u, se_u)
     correlation = np.where(np.outer(se_u, se_u) > 0, correlation, 0.0)
     np.fill_diagonal(correlation, 1.0)
-    # the bootstrap: the fitted curve plus resampled residuals, refitted from the fit
-    samples_u = None
-    if bootstrap:
-        centred = residual - residual.mean()
-        samples_u = np.empty((bootstrap, p))
-        for b in range(bootstrap):
-            y_b = fitted_log + sigma * rng.choice(centred, size=n, replace=True)
-            samples_u[b] = _refine(model, y_b, sigma, u, lo, hi, steps).x
-            if on_progress is not None:
-                on_progress(starts + b + 1, total, "bootstrap")
-    ci95 = _percentiles(space.from_u(samples_u)) if samples_u is not None else ci_jacobian
-    # identifiability
-    rms = float(np.sqrt(np.mean(misfit**2)))
-    noise = float(np.median(sigma)) if measurement.weighted else rms
-    noise = max(noise, RESOLUTION_LOG10)
-    sensitivity = _sensitivity(model, u)
+    return _Spread(theta, cov_u, se_u, stderr, quantile, ci_jacobian, correlation)
+
+
+def _bootstrap(
+    model: _Model,
+    y: np.ndarray,
+    sigma: np.ndarray,
+    space: Any,
+    best: Any,
+    fitted_log: np.ndarray,
+    bootstrap: int,
+    rng: np.random.Generator,
+    progress: _Stages,
+) -> np.ndarray | None:
+    """The residual bootstrap: the fitted curve plus resampled residuals, refitted from the fit (None for 0)."""
+    if not bootstrap:
+        return None
+    centred = best.fun - best.fun.mean()
+    samples_u = np.empty((bootstrap, len(space.names)))
+    starts = progress.total - bootstrap
+    for b in range(bootstrap):
+        y_b = fitted_log + sigma * rng.choice(centred, size=y.size, replace=True)
+        samples_u[b] = _refine(model, y_b, sigma, best.x, space.u_lower, space.u_upper, _steps(space)).x
+        progress(starts + b + 1, "bootstrap")
+    return samples_u
+
+
+def _identifiability(
+    space: Any, spread: _Spread, sensitivity: np.ndarray, noise: float
+) -> tuple[list[bool], list[str]]:
+    """Per parameter: identified or not, and why (visibility, relative standard error, correlation)."""
+    p = len(space.names)
+    correlation, theta = spread.correlation, spread.theta
     identifiable, reasons = [], []
     for j in range(p):
         others = [(abs(correlation[j, k]), space.names[k]) for k in range(p) if k != j]
         r_max, partner = max(others) if others else (0.0, "")
-        relative = stderr[j] / abs(theta[j]) if theta[j] else np.inf
+        relative = spread.stderr[j] / abs(theta[j]) if theta[j] else np.inf
         if sensitivity[j] < noise:
             identifiable.append(False)
             reasons.append(
@@ -651,7 +753,9 @@ def fit_glove(
             )
         elif relative > MAX_RELATIVE_STDERR:
             identifiable.append(False)
-            reasons.append(f"its relative standard error is {100 * relative:.3g}% (above 100%)")
+            reasons.append(
+                f"its relative standard error is {100 * relative:.3g}% (above {MAX_RELATIVE_STDERR:.0%})"
+            )
         elif r_max > MAX_CORRELATION:
             identifiable.append(False)
             reasons.append(
@@ -664,7 +768,14 @@ def fit_glove(
                 f"identified: relative standard error {100 * relative:.3g}%, largest correlation "
                 f"{r_max:.2f}" + (f" (with {partner})" if partner else "")
             )
-    settings = {
+    return identifiable, reasons
+
+
+def _settings(
+    measurement: Measurement, space: Any, starts: int, m: int, bootstrap: int, quantile: float, noise: float
+) -> dict[str, Any]:
+    """What the fit did, in words, for ``fit.json``."""
+    return {
         "model": "the 6-DOF gloved model against the 4-DOF bare hand (relative transmissibility)",
         "residual": "(log10 T_model - log10 T_measured) / sigma, sigma = std / (T ln 10)"
         + (
@@ -688,39 +799,6 @@ def fit_glove(
         f"{MAX_CORRELATION:g}, and the curve moves across the bounds by more than the noise "
         f"({100 * (10**noise - 1):.3g}%)",
     }
-    performance: dict[str, Any] = {}
-    screening: dict[str, Any] = {}
-    curves: dict[str, Any] = {}
-    if predict:
-        if samples_u is None:
-            draws = rng.multivariate_normal(u, cov_u, size=1000, method="svd", check_valid="ignore")
-            samples_u = np.clip(draws, lo, hi)
-            settings["prediction_intervals"] = (
-                "1,000 parameter sets drawn from the fit's covariance (clipped to the bounds)"
-            )
-        else:
-            settings["prediction_intervals"] = f"the {bootstrap} bootstrap parameter sets"
-        performance, screening, curves = _predict(space, base, u, samples_u)
-    fitted = 10.0**fitted_log
-    return GloveFit(
-        names=space.names,
-        values=theta,
-        stderr=stderr,
-        ci95=ci95,
-        ci95_jacobian=ci_jacobian,
-        identifiable=np.array(identifiable),
-        reasons=tuple(reasons),
-        correlation=correlation,
-        measurement=measurement,
-        fitted=fitted,
-        residual_rms_log10=rms,
-        n_starts=int(starts),
-        bootstrap=int(bootstrap),
-        performance=performance,
-        screening=screening,
-        curves=curves,
-        settings=settings,
-    )
 
 
 def _predict(
