@@ -1,5 +1,5 @@
-"""numpydoc's validation of the public API, as python-control checks its own: every function and class of
-``avglove.__all__`` and of the modules in :data:`MODULES`.
+"""numpydoc's validation of the public API, as python-control checks its own: every public function and class
+of every module of the package (:data:`MODULES`).
 
 Each public function and class has a summary, every parameter documented (a dataclass's fields as its
 Attributes), no documented parameter it does not take, a Returns section (functions) and an Examples section.
@@ -23,28 +23,63 @@ CHECKS = {
     "EX01": "no Examples section",
 }
 
-MODULES = ("avglove.studies.fitting", "avglove.solvers.nonlinear", "avglove.metrics.balanced")
-"""Modules validated beyond the package's own names (those of the newest work; the others are not yet)."""
+
+def _modules() -> list[str]:
+    """Every module of the package but the private ones (a name part starting with ``_``) and ``__main__``."""
+    import pkgutil
+
+    import avglove
+
+    found = [m.name for m in pkgutil.walk_packages(avglove.__path__, "avglove.")]
+    return ["avglove", *(m for m in found if not any(part.startswith("_") for part in m.split(".")[1:]))]
+
+
+MODULES = tuple(_modules())
+"""The modules whose public names are validated."""
+
+EXAMPLE_EXEMPT = {
+    f"avglove.reproduce.{name}.section": "a report section that runs NSGA-II, a Sobol study or a fit "
+    "(tens of seconds): tests/test_reproduce.py runs it on a --quick run"
+    for name in ("optimization", "convergence", "absorbers", "power", "sensitivity", "fitting")
+} | {
+    "avglove.reproduce.summary.section": "the summary of the other sections, Tables 5.1-5.3's among them: "
+    "tests/test_reproduce.py checks it on a --quick run",
+    "avglove.reproduce.reproduce": "every section of the report (35 s --quick): tests/test_reproduce.py",
+    "avglove.studies.cluster.local_cluster": "starts worker processes: tests/test_robust.py starts one",
+}
+"""Names validated without an Examples section, and why."""
 
 
 def _public(module: str) -> list[str]:
+    """The functions and classes a module makes public: its ``__all__``, else those it defines without ``_``."""
     mod = importlib.import_module(module)
+    names = getattr(mod, "__all__", None)
+    if names is None:
+        names = [
+            n
+            for n, obj in vars(mod).items()
+            if not n.startswith("_") and getattr(obj, "__module__", None) == module
+        ]
     return [
         f"{module}.{name}"
-        for name in mod.__all__
-        if inspect.isfunction(getattr(mod, name)) or inspect.isclass(getattr(mod, name))
+        for name in names
+        if (inspect.isfunction(getattr(mod, name)) or inspect.isclass(getattr(mod, name)))
+        and (module == "avglove" or getattr(getattr(mod, name), "__module__", module) == module)
     ]
 
 
-PUBLIC = sorted(set(_public("avglove")) | {n for m in MODULES for n in _public(m)})
+PUBLIC = sorted({n for m in MODULES for n in _public(m)})
 
 
 def test_the_public_api_is_checked():
-    assert (
-        len(PUBLIC) >= 40
-        and "avglove.fit_glove" in PUBLIC
-        and "avglove.solvers.nonlinear.balance_response" in PUBLIC
-    )
+    assert len(PUBLIC) >= 250 and {
+        "avglove.fit_glove",
+        "avglove.solvers.nonlinear.balance_response",
+        "avglove.reproduce.modal.section",
+        "avglove.cli.main",
+        "avglove.studies.robust.Subjects",
+    } <= set(PUBLIC)
+    assert set(EXAMPLE_EXEMPT) <= set(PUBLIC)
 
 
 @pytest.mark.parametrize("qualified", PUBLIC)
@@ -52,13 +87,19 @@ def test_numpydoc_validation(qualified):
     module, name = qualified.rsplit(".", 1)
     obj = getattr(importlib.import_module(module), name)
     report = validate(qualified)
-    errors = [(code, message) for code, message in report["errors"] if code in CHECKS]
+    errors = [
+        (code, message)
+        for code, message in report["errors"]
+        if code in CHECKS and not (code == "EX01" and qualified in EXAMPLE_EXEMPT)
+    ]
     if inspect.isclass(obj):
         attributes = {a.name for a in ClassDoc(obj)["Attributes"]} | {
             n.strip() for a in ClassDoc(obj)["Attributes"] for n in a.name.split(",")
         }
         kept = []
         for code, message in errors:
+            if code == "PR01" and getattr(obj, "_is_protocol", False):  # typing's (*args, **kwargs)
+                continue
             if code == "PR01":  # a dataclass documents its fields as Attributes
                 missing = {n.strip(" {}'") for n in message.split("{", 1)[1].split("}")[0].split(",")}
                 if missing <= attributes:

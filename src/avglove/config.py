@@ -24,6 +24,18 @@ __all__ = [
 def parse_assignments(items: Iterable[str], option: str = "--set") -> dict[str, float]:
     """Parse ``["m_g3=0.1302", "k_4=1000"]`` into ``{"m_g3": 0.1302, "k_4": 1000.0}``.
 
+    Parameters
+    ----------
+    items : iterable of str
+        ``NAME=VALUE`` strings.
+    option : str, default "--set"
+        The option that gave them, as messages give it.
+
+    Returns
+    -------
+    dict of str to float
+        The values by name.
+
     Raises
     ------
     ConfigError
@@ -51,7 +63,28 @@ def parse_assignments(items: Iterable[str], option: str = "--set") -> dict[str, 
 
 
 def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
-    """Parse a TOML file; every failure is a one-line :class:`ConfigError` naming ``option``."""
+    """Parse a TOML file; every failure is a one-line :class:`ConfigError` naming ``option``.
+
+    Parameters
+    ----------
+    path : path
+        The file.
+    option : str, default "--config"
+        The option that named it, as messages give it.
+
+    Returns
+    -------
+    dict
+        The parsed table.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "a.toml").write_text("k_4 = 1000\\n")
+    >>> load_toml(folder / "a.toml")
+    {'k_4': 1000}
+    """
     file = Path(path)
     if not str(path):
         raise ConfigError(f"{option} '' is not allowed: give a TOML file")
@@ -89,10 +122,28 @@ def read_parameter_file(path: str | Path) -> dict[str, float]:
         m_g3 = 0.1302
         k_4 = 1000
 
+    Parameters
+    ----------
+    path : path
+        The TOML file.
+
+    Returns
+    -------
+    dict of str to float
+        The values by name.
+
     Raises
     ------
     ConfigError
         If the file cannot be read or parsed, or holds anything else.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "glove.toml").write_text("[parameters]\\nm_g3 = 0.1302\\n")
+    >>> read_parameter_file(folder / "glove.toml")
+    {'m_g3': 0.1302}
     """
     data = load_toml(path)
     where = f"--config {str(path)!r}"
@@ -113,6 +164,28 @@ class OptimizeConfig:
     ``[variables]`` (``NAME = [lower, upper]``, replacing the nine of Sec. 5.2);
     ``[ranges]`` (``NAME = [first_band, last_band]``, extra named ranges);
     ``[reference_points]`` (``NAME = [T_pw, T_fw]``, hypervolume reference per range).
+
+    Attributes
+    ----------
+    settings : dict of str to int
+        ``pop``, ``generations``, ``seed``, ``checkpoint_every`` as given.
+    parameters : dict of str to float
+        The fixed parameters changed from the gel glove.
+    variables : dict of str to (float, float) or None
+        The design variables and their bounds; ``None``: the nine of Sec. 5.2.
+    ranges : dict of str to (int, int)
+        Extra named band ranges.
+    reference_points : dict of str to (float, float)
+        Hypervolume reference points per range.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "run.toml").write_text("pop = 50\\n[parameters]\\nk_s = 1000\\n")
+    >>> config = read_optimize_config(folder / "run.toml")
+    >>> config.settings, config.parameters, config.variables
+    ({'pop': 50}, {'k_s': 1000.0}, None)
     """
 
     settings: dict[str, int] = field(default_factory=dict)
@@ -129,10 +202,28 @@ _OPTIMIZE_TABLES = ("parameters", "variables", "ranges", "reference_points")
 def read_optimize_config(path: str | Path) -> OptimizeConfig:
     """Read an ``avglove optimize`` configuration file (see :class:`OptimizeConfig`).
 
+    Parameters
+    ----------
+    path : path
+        The TOML file.
+
+    Returns
+    -------
+    OptimizeConfig
+        What it sets.
+
     Raises
     ------
     ConfigError
         If the file cannot be read or parsed, or holds an unknown key or a bad value.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "run.toml").write_text("[ranges]\\nbelow_low = [3, 6]\\n")
+    >>> read_optimize_config(folder / "run.toml").ranges
+    {'below_low': (3, 6)}
     """
     data = load_toml(path)
     where = f"--config {str(path)!r}"
@@ -184,6 +275,25 @@ def parameters_from(
 
     Only the named parameters change (no ties). Unknown names and values out
     of range raise :class:`~avglove.errors.ParameterError`.
+
+    Parameters
+    ----------
+    assignments : iterable of str
+        ``NAME=VALUE`` items (``--set``), applied last.
+    config : path, optional
+        A TOML parameter file (``--config``, :func:`read_parameter_file`).
+    base : Parameters, default GEL_GLOVE
+        The set changed.
+
+    Returns
+    -------
+    Parameters
+        The changed set.
+
+    Examples
+    --------
+    >>> parameters_from(["k_4=1000"]).k_4
+    1000.0
     """
     params = base
     if config is not None:

@@ -30,6 +30,13 @@ class RandomExcitation:
     psd : float
         One-sided PSD in the band ((m/s^2)^2/Hz).
     band_hz : (float, float)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> e = band_limited_noise(1.0, 4096.0, rng=np.random.default_rng(1))
+    >>> e.t_s.size, e.band_hz
+    (4096, (4.0, 1250.0))
     """
 
     t_s: np.ndarray
@@ -69,6 +76,11 @@ def band_limited_noise(
         Lower and upper band edges (Hz).
     rng : numpy.random.Generator
         The source of randomness (seeded by the caller).
+
+    Returns
+    -------
+    RandomExcitation
+        The samples, their times and the settings.
 
     Examples
     --------

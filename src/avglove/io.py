@@ -44,6 +44,14 @@ def read_csv_columns(
         One line naming the file and the problem: missing file, no header,
         unknown, repeated or missing columns, a cell that is not a number,
         a ragged row, no data rows, NaN or infinite values.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "m.csv"
+    >>> _ = path.write_text("frequency_hz,T_p\\n25,0.98\\n50,0.95\\n")
+    >>> read_csv_columns(path, ["frequency_hz", "T_p", "T_f"], required=["frequency_hz"])["T_p"]
+    array([0.98, 0.95])
     """
     file = Path(path)
     where = f"{option} {str(file)!r}"
@@ -93,10 +101,30 @@ SPECTRUM_COLUMNS = ("frequency_hz", "acceleration_rms_m_s2")
 def read_band_spectrum(path: str | Path, option: str) -> tuple[np.ndarray, np.ndarray]:
     """The band centres and band rms accelerations of a spectrum CSV (:data:`SPECTRUM_COLUMNS`).
 
+    Parameters
+    ----------
+    path : path
+        The CSV file (:data:`SPECTRUM_COLUMNS`).
+    option : str
+        The option that named it, as messages give it.
+
+    Returns
+    -------
+    frequency_hz, acceleration_rms_m_s2 : ndarray
+        The band centres (Hz) and band r.m.s. accelerations (m/s^2).
+
     Raises
     ------
     AvgloveError
         Naming ``option`` and the file, for a file that cannot be read as such, or a negative value.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "s.csv"
+    >>> _ = path.write_text("frequency_hz,acceleration_rms_m_s2\\n31.5,1.2\\n40,0.8\\n")
+    >>> read_band_spectrum(path, "--spectrum")
+    (array([31.5, 40. ]), array([1.2, 0.8]))
     """
     data = read_csv_columns(path, SPECTRUM_COLUMNS, required=SPECTRUM_COLUMNS, option=option)
     for column in reversed(SPECTRUM_COLUMNS):  # the acceleration is checked first, as before

@@ -119,6 +119,16 @@ def plot_pareto_front(
     Returns
     -------
     matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove.studies.optimization import GloveProblem, OptimizationSettings, run_nsga2
+    >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=20, n_generations=5))
+    >>> fig = plot_pareto_front(result)
+    >>> fig.axes[0].get_xlabel()
+    'relative weighted palm transmissibility T_pw (-)'
     """
     import matplotlib.pyplot as plt
 
@@ -180,6 +190,16 @@ def plot_relative_comparison(
     Returns
     -------
     matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> f = np.geomspace(1.0, 1250.0, 100)
+    >>> curves = {"gel": transmissibility(GEL_GLOVE, f), "stiffer": transmissibility(GEL_GLOVE.replace(k_6=1e6), f)}
+    >>> [ax.get_title() for ax in plot_relative_comparison(curves, band_hz=(200.0, 1250.0)).axes]
+    ['(a) finger', '(b) palm']
     """
     import matplotlib.pyplot as plt
 
@@ -203,7 +223,32 @@ def plot_relative_comparison(
 
 
 def save_figure(fig: Any, path: Any, dpi: int = 120) -> Any:
-    """Save a figure atomically as PNG and close it; return the path."""
+    """Save a figure atomically as PNG and close it; return the path.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure (closed afterwards).
+    path : path
+        The PNG written.
+    dpi : int, default 120
+        Resolution.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> import tempfile, pathlib
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> fig = transmissibility(GEL_GLOVE, np.geomspace(1.0, 100.0, 20)).plot()
+    >>> save_figure(fig, pathlib.Path(tempfile.mkdtemp()) / "t.png").read_bytes()[:4]
+    b'\\x89PNG'
+    """
     import io
 
     import matplotlib.pyplot as plt
@@ -226,6 +271,16 @@ def plot_random_transmissibility(result: Any) -> Any:
     Returns
     -------
     matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE
+    >>> from avglove.studies.random_excitation import random_transmissibility
+    >>> result = random_transmissibility(GEL_GLOVE, rng=np.random.default_rng(1), duration_s=4.0)
+    >>> len(plot_random_transmissibility(result).axes)
+    2
     """
     import matplotlib.pyplot as plt
 
@@ -254,7 +309,30 @@ def plot_random_transmissibility(result: Any) -> Any:
 
 
 def plot_measured_overlay(comparison: Any) -> Any:
-    """Measured against model transmissibility, one panel per measured column (Fig. 3.2 style)."""
+    """Measured against model transmissibility, one panel per measured column (Fig. 3.2 style).
+
+    Parameters
+    ----------
+    comparison : MeasuredComparison
+        Measured columns against the model (:func:`~avglove.studies.measured.compare_measured`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> from avglove.studies.measured import compare_measured
+    >>> f = np.geomspace(25.0, 500.0, 30)
+    >>> measured = {"palm_relative": 1.05 * transmissibility(GEL_GLOVE, f).palm.relative}
+    >>> fig = plot_measured_overlay(compare_measured(GEL_GLOVE, f, measured))
+    >>> len(fig.axes)
+    1
+    """
     import matplotlib.pyplot as plt
 
     names = list(comparison.comparisons)
@@ -277,7 +355,30 @@ def plot_measured_overlay(comparison: Any) -> Any:
 
 
 def plot_measured_errors(comparison: Any) -> Any:
-    """Largest relative deviation of model from measurement in each one-third-octave band."""
+    """Largest relative deviation of model from measurement in each one-third-octave band.
+
+    Parameters
+    ----------
+    comparison : MeasuredComparison
+        Measured columns against the model (:func:`~avglove.studies.measured.compare_measured`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> from avglove.studies.measured import compare_measured
+    >>> f = np.geomspace(25.0, 500.0, 30)
+    >>> measured = {"palm_relative": 1.05 * transmissibility(GEL_GLOVE, f).palm.relative}
+    >>> fig = plot_measured_errors(compare_measured(GEL_GLOVE, f, measured))
+    >>> len(fig.axes)
+    1
+    """
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
@@ -340,7 +441,29 @@ def _panels(n: int, ncols: int = 3, size: tuple[float, float] = (4.2, 3.4)) -> t
 
 
 def plot_time_histories(checks: dict[str, Any], title: str = "") -> Any:
-    """Numerical against analytical time histories, one panel per ``(label: (check, dof))`` entry."""
+    """Numerical against analytical time histories, one panel per ``(label: (check, dof))`` entry.
+
+    Parameters
+    ----------
+    checks : dict of str to (TimeDomainCheck, str)
+        Per panel label, a check (:func:`~avglove.solvers.time.time_domain_check`) and the DOF drawn.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, GLOVED, time_domain_check
+    >>> check = time_domain_check(GLOVED.assemble(GEL_GLOVE), 40.0, n_periods=1)
+    >>> len(plot_time_histories({"(a) palm": (check, "z_p")}).axes) >= 1
+    True
+    """
     fig, axes = _panels(len(checks), ncols=2, size=(5.0, 3.2))
     for panel, (label, (check, dof)) in zip(axes, checks.items()):
         numerical, analytical = check.dof(dof)
@@ -372,6 +495,35 @@ def plot_sweeps(
 
     ``site`` is one site for every panel, or one per panel. The swept values are ordered, so their curves
     take sequential colours (viridis, dark for the smallest value).
+
+    Parameters
+    ----------
+    sweeps : list of SweepResult
+        One sweep per panel (:func:`~avglove.studies.parametric.sweep`).
+    site : str or sequence of str
+        ``"palm"`` or ``"finger"``, or one per panel.
+    kind : {"ungloved", "gloved", "relative"}
+        Which transmissibility.
+    logx, logy : bool
+        Logarithmic axes.
+    reference : bool
+        Also draw the ungloved curve.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove.studies.parametric import sweep
+    >>> fig = plot_sweeps([sweep("k_7", [1e5, 1e6], np.geomspace(1.0, 500.0, 50))], "palm", "relative")
+    >>> len(fig.axes) >= 1
+    True
     """
     import matplotlib
 
@@ -408,7 +560,29 @@ def plot_sweeps(
 
 
 def plot_damping(studies: list[Any], title: str = "") -> Any:
-    """Figs. 4.6-4.7: relative transmissibility at ``f_A`` and ``f_I`` against damping, one panel each."""
+    """Figs. 4.6-4.7: relative transmissibility at ``f_A`` and ``f_I`` against damping, one panel each.
+
+    Parameters
+    ----------
+    studies : list of DampingStudy
+        One study per damping coefficient (:func:`~avglove.studies.parametric.damping_study`).
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove.studies.parametric import damping_study
+    >>> fig = plot_damping([damping_study("c_6", "finger", np.geomspace(1.0, 1e3, 20))])
+    >>> len(fig.axes) >= 1
+    True
+    """
     fig, axes = _panels(len(studies))
     for letter, panel, d in zip("abcdef", axes, studies):
         panel.semilogx(d.values, d.T_A, color="C3", label=f"f_A = {d.f_A_hz:g} Hz (amplification)")
@@ -434,6 +608,27 @@ def plot_curves(panels: list[dict[str, Any]], title: str = "") -> Any:
     """Generic line panels: each ``{"x", "lines": {label: y}, "xlabel", "ylabel", "title", "logx", "logy"}``.
 
     ``"colormap"`` (a matplotlib name) colours ordered lines sequentially; ``"styles"`` sets per-line styles.
+
+    Parameters
+    ----------
+    panels : list of dict
+        One dict per panel, as above; ``"points": {label: (x, y)}`` adds markers.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> x = np.linspace(1.0, 10.0, 5)
+    >>> fig = plot_curves([{"x": x, "lines": {"x^2": x**2}, "xlabel": "x", "ylabel": "y", "title": "(a)"}])
+    >>> fig.axes[0].get_title()
+    '(a)'
     """
     import matplotlib
 
@@ -468,6 +663,33 @@ def plot_absorber(curves: dict[str, Any], responses: dict[float, Any] | None = N
     :class:`~avglove.solvers.nonlinear.BalancedResponse` (or an
     :class:`~avglove.solvers.nonlinear.HBBranch`): stable points solid,
     unstable ones dashed, folds marked.
+
+    Parameters
+    ----------
+    curves : dict of str to TransmissibilityResult
+        Unbatched results on the same frequencies, by label.
+    responses : dict of float to BalancedResponse, optional
+        The nonlinear absorber's balanced response per base amplitude ``Z_0`` (m): a third panel.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, GLOVED, transmissibility
+    >>> from avglove.core.absorber import AbsorberParameters, with_absorber
+    >>> f = np.geomspace(1.0, 100.0, 50)
+    >>> values = {**GEL_GLOVE.as_dict(), **AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.1).as_dict()}
+    >>> fig = plot_absorber({"glove": transmissibility(GEL_GLOVE, f),
+    ...                      "glove + absorber": transmissibility(values, f, model=with_absorber(GLOVED))})
+    >>> len(fig.axes)
+    2
     """
     import matplotlib.pyplot as plt
 

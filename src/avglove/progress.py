@@ -32,6 +32,8 @@ class Progress:
         Default ``sys.stderr``.
     interval_s : float, default 5
         Least time between plain lines.
+    width : int, default 30
+        Characters of the bar on a terminal.
 
     Examples
     --------

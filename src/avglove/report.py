@@ -53,6 +53,16 @@ _WORDS = (
 def spelled(n: int) -> str:
     """``n`` in words up to twelve, in digits above (as prose writes small counts).
 
+    Parameters
+    ----------
+    n : int
+        A count.
+
+    Returns
+    -------
+    str
+        Its word, or its digits.
+
     Examples
     --------
     >>> spelled(9), spelled(18)
@@ -63,6 +73,16 @@ def spelled(n: int) -> str:
 
 def compact(x: float) -> str:
     """``x`` as ``:g`` writes it, without the exponent's sign and padding (``1e8``, ``1e-10``).
+
+    Parameters
+    ----------
+    x : float
+        The number.
+
+    Returns
+    -------
+    str
+        Its shortest printed form.
 
     Examples
     --------
@@ -96,6 +116,15 @@ def _cell(value: Any) -> str:
 @dataclass
 class Report:
     """Collects blocks, then :meth:`write` renders them into ``out``.
+
+    Attributes
+    ----------
+    title : str
+        The report's title (its first heading).
+    out : Path
+        The folder of ``report.md``, ``report.html``, ``figures/`` and ``data/``.
+    blocks : list of (str, object)
+        Headings, paragraphs, tables and figures in the order added.
 
     Examples
     --------

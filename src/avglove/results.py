@@ -33,6 +33,27 @@ def flat_table(
 
     A batched result gets one ``design`` column (the flat index over the batch
     axes) before ``frequency_hz``; an unbatched one has ``frequency_hz`` first.
+
+    Parameters
+    ----------
+    frequency_hz : ndarray, shape (F,)
+        The frequencies (Hz).
+    batch_shape : tuple of int
+        The leading batch axes of ``fields``.
+    fields : mapping of str to ndarray
+        Arrays of shape ``batch_shape + (F,)``.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Columns of length ``prod(batch_shape) * F``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> table = flat_table(np.array([10.0, 20.0]), (2,), {"T": np.arange(4.0).reshape(2, 2)})
+    >>> {k: v.tolist() for k, v in table.items()}
+    {'design': [0, 0, 1, 1], 'frequency_hz': [10.0, 20.0, 10.0, 20.0], 'T': [0.0, 1.0, 2.0, 3.0]}
     """
     n_f = frequency_hz.size
     n_designs = int(np.prod(batch_shape, dtype=int))
@@ -49,6 +70,25 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically: a temporary file beside it, flushed, then renamed.
 
     A reader (or a run killed mid-write) sees the old file or the new one, never a part.
+
+    Parameters
+    ----------
+    path : path
+        The file written.
+    data : bytes
+        Its content.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> atomic_write_bytes(folder / "a.bin", b"\\x00\\x01").read_bytes()
+    b'\\x00\\x01'
     """
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
@@ -78,6 +118,16 @@ def remove_partial_writes(folder: str | os.PathLike[str]) -> list[Path]:
     A run killed between creating a temporary file and renaming it leaves
     such a file; resuming calls this first. Returns the paths removed.
 
+    Parameters
+    ----------
+    folder : path
+        The folder cleaned (not its sub-folders).
+
+    Returns
+    -------
+    list of Path
+        The files removed.
+
     Examples
     --------
     >>> import tempfile
@@ -98,12 +148,53 @@ def remove_partial_writes(folder: str | os.PathLike[str]) -> list[Path]:
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
-    """Write UTF-8 ``text`` to ``path`` atomically (see :func:`atomic_write_bytes`)."""
+    """Write UTF-8 ``text`` to ``path`` atomically (see :func:`atomic_write_bytes`).
+
+    Parameters
+    ----------
+    path : path
+        The file written.
+    text : str
+        Its content.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> atomic_write_text(folder / "a.txt", "done").read_text()
+    'done'
+    """
     return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def write_csv(columns: Mapping[str, np.ndarray], path: str | os.PathLike[str]) -> Path:
-    """Write equal-length columns to a CSV file atomically, numbers at full precision."""
+    """Write equal-length columns to a CSV file atomically, numbers at full precision.
+
+    Parameters
+    ----------
+    columns : mapping of str to ndarray
+        Equal-length columns, in order.
+    path : path
+        The file written.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> import numpy as np
+    >>> write_csv({"f": np.array([1.0, 2.5])}, folder / "a.csv").read_text()
+    'f\\n1.0\\n2.5\\n'
+    """
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     names = list(columns)
@@ -121,7 +212,24 @@ def _cell(value: object) -> str:
 
 
 def to_pandas(columns: Mapping[str, np.ndarray]):  # noqa: ANN201 - pandas is optional
-    """Return a :class:`pandas.DataFrame` of the columns (needs pandas installed)."""
+    """Return a :class:`pandas.DataFrame` of the columns (needs pandas installed).
+
+    Parameters
+    ----------
+    columns : mapping of str to ndarray
+        Equal-length columns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One column per entry.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> to_pandas({"f": np.array([1.0])}).shape
+    (1, 1)
+    """
     try:
         import pandas as pd
     except ImportError:  # pragma: no cover - depends on the environment
@@ -131,6 +239,18 @@ def to_pandas(columns: Mapping[str, np.ndarray]):  # noqa: ANN201 - pandas is op
 
 def first_non_finite(data: object, path: str = "") -> str | None:
     """Where JSON-like ``data`` (dicts, lists, floats) first holds NaN or an infinity, as ``a.b[3]``; else None.
+
+    Parameters
+    ----------
+    data : object
+        Nested dicts, lists and numbers.
+    path : str
+        The prefix of the location (used in the recursion).
+
+    Returns
+    -------
+    str or None
+        The first location of a non-finite number.
 
     Examples
     --------
@@ -155,13 +275,47 @@ def first_non_finite(data: object, path: str = "") -> str | None:
 
 
 def jsonable(value: object) -> object:
-    """Return a 0-d value as a Python scalar and an array as nested lists (for JSON)."""
+    """Return a 0-d value as a Python scalar and an array as nested lists (for JSON).
+
+    Parameters
+    ----------
+    value : object
+        A number or an array.
+
+    Returns
+    -------
+    object
+        A float, an int, a bool or nested lists.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> jsonable(np.float64(0.5)), jsonable(np.array([[1, 2]]))
+    (0.5, [[1, 2]])
+    """
     array = np.asarray(value)
     return array.item() if array.ndim == 0 else array.tolist()
 
 
 def scalar_or_array(value: object) -> object:
-    """Return a 0-d numeric value as a Python float; leave arrays as they are."""
+    """Return a 0-d numeric value as a Python float; leave arrays as they are.
+
+    Parameters
+    ----------
+    value : object
+        A number or an array.
+
+    Returns
+    -------
+    float or ndarray
+        The value.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> scalar_or_array(np.array(0.25)), scalar_or_array(np.array([0.25])).shape
+    (0.25, (1,))
+    """
     return float(value) if np.ndim(value) == 0 else value
 
 
@@ -169,6 +323,13 @@ class TabularResult:
     """Mixin for result objects that flatten to named columns.
 
     Subclasses define :meth:`columns`; CSV and pandas export come from here.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> columns = transmissibility(GEL_GLOVE, [10.0, 100.0]).columns()
+    >>> list(columns)[:3]
+    ['frequency_hz', 'palm_ungloved', 'palm_gloved']
     """
 
     def columns(self) -> dict[str, np.ndarray]:  # pragma: no cover - abstract

@@ -84,7 +84,19 @@ def _add(commands: Any, command: Command, prog: str) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """Return the ``avglove`` argument parser, built from every command's own declarations."""
+    """Return the ``avglove`` argument parser, built from every command's own declarations.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser of every command and its options.
+
+    Examples
+    --------
+    >>> parser = build_parser()
+    >>> parser.parse_args(["weighted", "--range", "low"]).range_name
+    'low'
+    """
     parser = Parser(
         prog="avglove",
         description="Analyse anti-vibration gloves on a base-excited steering wheel "
@@ -151,6 +163,16 @@ class _NewFiles:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``avglove`` command line; return the exit code (0, 2 for a usage error, 130 interrupted).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after ``avglove`` (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit code.
 
     Examples
     --------

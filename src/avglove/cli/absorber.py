@@ -24,6 +24,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
 FINISHED = ("absorber_transmissibility.csv", "absorber_joint_front_*.csv")
 DEFAULTS = {

@@ -15,6 +15,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("measured_comparison.csv",)
 
 

@@ -9,6 +9,8 @@ from ..errors import AvgloveError
 from ..metrics.exposure import MIN_SIGNAL_RATE_HZ
 from ._common import Command, add_parameter_options, add_report_options, choice, parameters, real, table
 
+__all__ = ["COMMAND"]
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     source = parser.add_mutually_exclusive_group(required=True)

@@ -19,6 +19,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("fit.json",)
 DEFAULTS = {"starts": 8, "bootstrap": 0, "seed": 1, "candidates": 4096}
 MAX_STARTS = 1000

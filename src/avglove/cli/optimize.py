@@ -17,6 +17,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("*/summary.json", "*/checkpoint.*")
 
 _DEFAULTS = OptimizationSettings()

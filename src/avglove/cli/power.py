@@ -21,6 +21,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("power.json",)
 
 

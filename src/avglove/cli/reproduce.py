@@ -7,6 +7,8 @@ from typing import Any
 
 from ._common import Command, add_output_options, add_report_options, folder_name, output_folder
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("report.html", "comparison.csv")
 
 

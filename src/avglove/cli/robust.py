@@ -23,6 +23,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["EVALUATE", "OPTIMIZE"]
+
 DEFAULTS = {
     "subjects": 1000,
     "cv": 0.2,

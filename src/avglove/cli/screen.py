@@ -8,6 +8,8 @@ from typing import Any
 from ..metrics.screening import screening_estimate
 from ._common import Command, add_parameter_options, add_report_options, parameters
 
+__all__ = ["COMMAND"]
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_parameter_options(parser)

@@ -22,6 +22,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("sensitivity.json",)
 COLUMNS = ("range", "objective", "variable", "S1", "S1_conf", "ST", "ST_conf")
 """The columns of the table and of sensitivity.csv."""

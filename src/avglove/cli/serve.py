@@ -9,6 +9,8 @@ from typing import Any
 from ..errors import AvgloveError
 from ._common import Command, add_report_options, integer
 
+__all__ = ["COMMAND", "make_server"]
+
 THREADS = 8
 """Worker threads of the server: at most this many requests are handled at once."""
 CHANNEL_TIMEOUT_S = 30
@@ -76,7 +78,29 @@ def _bound_socket(host: str, port: int) -> Any:
 
 
 def make_server(args: argparse.Namespace) -> Any:
-    """Bind a waitress server (nothing is served yet): a busy port or a bad host is a one-line error here."""
+    """Bind a waitress server (nothing is served yet): a busy port or a bad host is a one-line error here.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``avglove serve`` options (``data``, ``host``, ``port``, ``allow_hosts``, ``threads``,
+        ``channel_timeout``).
+
+    Returns
+    -------
+    waitress.server.BaseWSGIServer
+        The bound server; ``run()`` serves, ``close()`` releases the port.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> args = argparse.Namespace(host="127.0.0.1", port=0, data=".", allow_hosts=[], threads=2,
+    ...                           channel_timeout=30)
+    >>> server = make_server(args)
+    >>> server.effective_port > 0
+    True
+    >>> server.close()
+    """
     from waitress.server import create_server
 
     from ..serve.app import create_app

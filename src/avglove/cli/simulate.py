@@ -19,6 +19,8 @@ from ._common import (
     table,
 )
 
+__all__ = ["COMMAND"]
+
 FINISHED = ("random_transmissibility.csv",)
 
 MAX_SAMPLES = 5_000_000

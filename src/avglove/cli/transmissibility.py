@@ -9,6 +9,8 @@ from ..core.checks import MAX_FREQUENCY_HZ
 from ..metrics.transmissibility import SITES, transmissibility
 from ._common import Command, add_parameter_options, add_report_options, parameters, real, table
 
+__all__ = ["COMMAND"]
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(

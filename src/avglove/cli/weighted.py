@@ -9,6 +9,8 @@ from ..metrics.transmissibility import weighted_transmissibility
 from ..metrics.weighting import RANGES
 from ._common import Command, add_parameter_options, add_report_options, choice, parameters, table
 
+__all__ = ["COMMAND"]
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(

@@ -38,7 +38,27 @@ ABSORBER_DOF = "z_a"
 @dataclass(frozen=True)
 class AbsorberParameters:
     """Absorber mass ``m_a`` (kg), stiffness ``k_a`` (N/m), damping ``c_a`` (N s/m),
-    inertance ``b_a`` (kg) and cubic stiffness ``k_nl`` (N/m^3)."""
+    inertance ``b_a`` (kg) and cubic stiffness ``k_nl`` (N/m^3).
+
+    Attributes
+    ----------
+    m_a : float
+        Absorber mass (kg), > 0.
+    k_a : float
+        Its spring's stiffness (N/m).
+    c_a : float
+        Its damper (N s/m).
+    b_a : float, default 0
+        The inertance of an inerter beside the spring (kg).
+    k_nl : float, default 0
+        The cubic stiffness of the nonlinear variants (N/m^3).
+
+    Examples
+    --------
+    >>> p = AbsorberParameters(m_a=0.3, k_a=1184.4, c_a=3.77)
+    >>> round(p.f_a_hz, 2), round(p.zeta, 3)
+    (10.0, 0.1)
+    """
 
     m_a: float
     k_a: float
@@ -114,6 +134,20 @@ class AbsorberParameters:
 def with_absorber(model: Model, variant: str = "tva", attach: str = "z_H") -> Model:
     """Return ``model`` with an absorber DOF ``z_a`` attached to DOF ``attach`` (or ``BASE``).
 
+    Parameters
+    ----------
+    model : Model
+        The host model (the gloved or the ungloved hand on the wheel).
+    variant : {"tva", "tva-inerter", "nltva", "nltva-inerter"}
+        The absorber: spring and damper, with an inerter, with a cubic spring, or both.
+    attach : str, default "z_H"
+        The DOF it hangs on, or ``BASE``.
+
+    Returns
+    -------
+    Model
+        The model with the DOF ``z_a`` and its links.
+
     Examples
     --------
     >>> from avglove import GLOVED
@@ -147,6 +181,18 @@ def with_rigid_mass(model: Model, attach: str = "z_H") -> Model:
 
     The same mass as an absorber, without its spring and damper: what the
     absorber's tuning adds beyond its mass is the difference.
+
+    Parameters
+    ----------
+    model : Model
+        The host model.
+    attach : str, default "z_H"
+        The DOF the mass is bolted onto.
+
+    Returns
+    -------
+    Model
+        The model with ``m_r`` added to that DOF's mass.
 
     Examples
     --------

@@ -17,10 +17,31 @@ MAX_FREQUENCY_HZ = 1e5
 def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:
     """Return ``f_hz`` as a 1-D float array of finite frequencies from 0 to :data:`MAX_FREQUENCY_HZ`.
 
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies (Hz).
+    name : str, default "f_hz"
+        The argument's name, as messages give it.
+
+    Returns
+    -------
+    ndarray
+        The frequencies, 1-D, as floats.
+
     Raises
     ------
     FrequencyError
         If the values are not numbers, not finite, negative, empty or not 1-D.
+
+    Examples
+    --------
+    >>> as_frequencies_hz([10, 100.0])
+    array([ 10., 100.])
+    >>> as_frequencies_hz([-1.0], "--freq")
+    Traceback (most recent call last):
+    ...
+    avglove.errors.FrequencyError: --freq = -1.0 is not allowed: frequencies must be from 0 to 100000 Hz
     """
     try:
         array = np.asarray(f_hz, dtype=float)
@@ -39,7 +60,29 @@ def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:
 
 
 def as_positive_float(value: Any, name: str) -> float:
-    """Return ``value`` as a finite float > 0, or raise naming ``name``."""
+    """Return ``value`` as a finite float > 0, or raise naming ``name``.
+
+    Parameters
+    ----------
+    value : object
+        The value.
+    name : str
+        Its name, as messages give it.
+
+    Returns
+    -------
+    float
+        The value as a float.
+
+    Examples
+    --------
+    >>> as_positive_float("2.5", "Z_0")
+    2.5
+    >>> as_positive_float(0, "Z_0")
+    Traceback (most recent call last):
+    ...
+    avglove.errors.AvgloveError: Z_0 = 0.0 is not allowed: it must be finite and > 0
+    """
     try:
         number = float(value)
     except (TypeError, ValueError):

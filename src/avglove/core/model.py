@@ -63,6 +63,25 @@ class Stamp:
     """One entry of the assembly program: ``sign * sum(symbols)`` added to ``matrix[row, col]``.
 
     ``col = None`` targets entry ``row`` of the matrix's base-forcing vector.
+
+    Attributes
+    ----------
+    matrix : {"M", "C", "K"}
+        The matrix the entry goes into.
+    row : int
+        Its row (a DOF index).
+    col : int or None
+        Its column; ``None`` for the base-forcing vector.
+    sign : float
+        +1 or -1.
+    symbols : tuple of str
+        The parameter symbols whose values are summed.
+
+    Examples
+    --------
+    >>> from avglove import GLOVED
+    >>> GLOVED.stamps[0]
+    Stamp(matrix='M', row=0, col=0, sign=1.0, symbols=('m_0',))
     """
 
     matrix: str
@@ -103,7 +122,18 @@ class Dof:
 
 
 class Link(Protocol):
-    """What assembly needs of a link: its two ends and its matrix coefficients."""
+    """What assembly needs of a link: its two ends and its matrix coefficients.
+
+    Attributes
+    ----------
+    a, b : str
+        The ends: DOF names or :data:`BASE` / :data:`GROUND`.
+
+    Examples
+    --------
+    >>> SpringDamper("z_p", BASE, k="k_3").coefficients()
+    {'K': ('k_3',), 'C': ()}
+    """
 
     a: str
     b: str
@@ -151,6 +181,13 @@ class Inerter:
     It stamps the mass matrix like a spring stamps the stiffness matrix; to the
     moving base it adds ``b z''`` to the forcing.
 
+    Attributes
+    ----------
+    a, b : str
+        The ends: DOF names or :data:`BASE` / :data:`GROUND`.
+    inertance : tuple of str
+        The inertance symbols (kg), summed.
+
     Examples
     --------
     >>> Inerter("z_a", "z_H", inertance="b_a").coefficients()
@@ -174,6 +211,20 @@ class CubicSpring:
 
     Nonlinear: linear assembly ignores it; harmonic balance and time
     integration (:mod:`avglove.solvers.nonlinear`) include it.
+
+    Attributes
+    ----------
+    a, b : str
+        The ends: DOF names or :data:`BASE` / :data:`GROUND`.
+    k_nl : tuple of str
+        The cubic stiffness symbols (N/m^3), summed.
+
+    Examples
+    --------
+    >>> CubicSpring("z_a", "z_H", k_nl="k_nl").coefficients()
+    {}
+    >>> CubicSpring("z_a", "z_H", k_nl="k_nl").k_nl
+    ('k_nl',)
     """
 
     a: str

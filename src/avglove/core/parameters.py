@@ -302,6 +302,16 @@ def parameter_kind(name: str) -> str:
 def parameter_unit(name: str) -> str:
     """Return the SI unit of a parameter symbol: ``"kg"``, ``"N/m"`` or ``"N s/m"``.
 
+    Parameters
+    ----------
+    name : str
+        A parameter symbol (``m_*``, ``k_*``, ``c_*``).
+
+    Returns
+    -------
+    str
+        Its unit.
+
     Examples
     --------
     >>> parameter_unit("k_s")

@@ -37,7 +37,24 @@ _PROGRAMS: dict[int, tuple[Model, Program]] = {}
 
 
 def program_for(model: Model) -> Program:
-    """The compiled elimination sequence of ``model`` for the palm and finger outputs (memoised)."""
+    """The compiled elimination sequence of ``model`` for the palm and finger outputs (memoised).
+
+    Parameters
+    ----------
+    model : Model
+        A linear model with the DOFs of the palm and finger outputs.
+
+    Returns
+    -------
+    Program
+        The elimination sequence (:func:`~avglove.solvers.kernel.compile_program`), compiled once per model.
+
+    Examples
+    --------
+    >>> from avglove import GLOVED
+    >>> program_for(GLOVED) is program_for(GLOVED)
+    True
+    """
     entry = _PROGRAMS.get(id(model))
     if entry is None or entry[0] is not model:
         entry = (model, compile_program(model, SITES))
@@ -60,6 +77,13 @@ class DesignEvaluation:
         Relative W_h-weighted palm and finger transmissibility.
     palm, finger : ndarray, complex, shape (N, F), or None
         The gloved complex responses per unit base displacement, when asked for.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> e = evaluate_designs(np.array([[3e5], [5e5]]), ["k_6"], "high")
+    >>> e.T_pw.shape, e.bands[[0, -1]].tolist()
+    ((2,), [23, 31])
     """
 
     names: tuple[str, ...]
@@ -111,7 +135,36 @@ def site_responses(
     backend: str = "auto",
     chunk_size: int = 20000,
 ) -> dict[str, np.ndarray]:
-    """Complex palm and finger responses (N, F) per unit base displacement, by the kernel."""
+    """Complex palm and finger responses (N, F) per unit base displacement, by the kernel.
+
+    Parameters
+    ----------
+    values : mapping of str to float or ndarray
+        Parameter values; an array holds one value per design (length ``n_designs``).
+    n_designs : int
+        The number of designs N.
+    f_hz : array_like
+        Frequencies (Hz), F of them.
+    model : Model, default GLOVED
+        The model solved.
+    backend : {"auto", "numpy", "numba"}
+        ``"auto"`` uses numba when it is installed.
+    chunk_size : int, default 20000
+        Designs per chunk: memory stays bounded for any N.
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``{"palm", "finger"}``: complex, shape (N, F), per unit base displacement.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE
+    >>> out = site_responses(GEL_GLOVE.as_dict(), 1, [10.0, 100.0])
+    >>> out["palm"].shape, bool(np.all(np.isfinite(out["finger"])))
+    ((1, 2), True)
+    """
     omega = 2 * np.pi * np.asarray(f_hz, dtype=float)
     x = solve_outputs(program_for(model), values, n_designs, omega, backend=backend, chunk_size=chunk_size)
     return {site: x[..., k] for k, site in enumerate(SITES)}

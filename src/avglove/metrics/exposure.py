@@ -60,6 +60,18 @@ _CHUNK = 20000
 def weighted_rms_spectrum(f_hz: Any, a_rms: Any) -> float:
     """``a_hw = sqrt(sum((W_h(f_i) a_i)^2))`` of a one-third-octave band spectrum (m/s^2).
 
+    Parameters
+    ----------
+    f_hz : array_like
+        Band centre frequencies (Hz).
+    a_rms : array_like
+        Band r.m.s. accelerations (m/s^2).
+
+    Returns
+    -------
+    float
+        ``a_hw`` (m/s^2).
+
     Examples
     --------
     >>> round(weighted_rms_spectrum([10.0], [2.0]), 4)   # W_h(10 Hz) = 0.9514
@@ -83,6 +95,18 @@ def _weighted_power(spectrum: np.ndarray, f: np.ndarray, n: int) -> float:
 def weighted_rms_signal(a_m_s2: Any, fs_hz: float) -> float:
     """W_h-weighted r.m.s. acceleration of a sampled record (m/s^2), by Parseval.
 
+    Parameters
+    ----------
+    a_m_s2 : array_like
+        The acceleration samples (m/s^2).
+    fs_hz : float
+        Their sample rate (Hz).
+
+    Returns
+    -------
+    float
+        ``a_hw`` (m/s^2).
+
     Examples
     --------
     A 10 Hz sine of amplitude 2 m/s^2 (r.m.s. sqrt(2)) sampled at 1 kHz for 10 s:
@@ -101,6 +125,18 @@ def weighted_rms_signal(a_m_s2: Any, fs_hz: float) -> float:
 def daily_exposure(a_hv: float, hours: float) -> float:
     """``A(8) = a_hv sqrt(T / 8 h)`` (m/s^2) for ``hours`` of exposure a day.
 
+    Parameters
+    ----------
+    a_hv : float
+        The vibration total value (m/s^2).
+    hours : float
+        Daily exposure time (h).
+
+    Returns
+    -------
+    float
+        ``A(8)`` (m/s^2).
+
     Examples
     --------
     >>> daily_exposure(4.0, 2.0)
@@ -112,6 +148,18 @@ def daily_exposure(a_hv: float, hours: float) -> float:
 def hours_to_reach(a_hv: float, value: float) -> float:
     """Daily hours after which ``A(8)`` reaches ``value``: ``8 (value / a_hv)^2`` (inf for no vibration).
 
+    Parameters
+    ----------
+    a_hv : float
+        The vibration total value (m/s^2).
+    value : float
+        The ``A(8)`` reached (m/s^2): an EU action or limit value.
+
+    Returns
+    -------
+    float
+        Hours a day.
+
     Examples
     --------
     >>> hours_to_reach(5.0, 2.5)
@@ -122,7 +170,23 @@ def hours_to_reach(a_hv: float, value: float) -> float:
 
 @dataclass(frozen=True)
 class Exposure:
-    """Exposure at one place: ``a_hw`` (m/s^2), ``A(8)`` (m/s^2) and hours to the EU values."""
+    """Exposure at one place: ``a_hw`` (m/s^2), ``A(8)`` (m/s^2) and hours to the EU values.
+
+    Attributes
+    ----------
+    a_hw : float
+        The W_h-weighted r.m.s. acceleration (m/s^2).
+    A8 : float
+        The daily exposure ``A(8)`` for :attr:`hours` a day (m/s^2).
+    hours : float
+        Daily exposure time (h).
+
+    Examples
+    --------
+    >>> e = Exposure.of(5.0, 2.0)
+    >>> e.A8, e.hours_to_action
+    (2.5, 2.0)
+    """
 
     a_hw: float
     A8: float
@@ -156,7 +220,26 @@ class Exposure:
 
 @dataclass(frozen=True)
 class ExposureResult:
-    """Exposure at the handle and, ungloved and gloved, at the palm and fingers."""
+    """Exposure at the handle and, ungloved and gloved, at the palm and fingers.
+
+    Attributes
+    ----------
+    handle : Exposure
+        At the handle.
+    palm, finger : dict of str to Exposure
+        ``{"ungloved", "gloved"}`` at the palm and the fingers.
+    measured_at : str
+        ``"handle"`` or ``"base"``: where the input was measured.
+    hours : float
+        Daily exposure time (h).
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> r = predict_exposure(GEL_GLOVE, spectrum=([31.5, 63.0], [2.0, 1.0]), hours=4.0)
+    >>> sorted(r.palm), r.measured_at
+    (['gloved', 'ungloved'], 'handle')
+    """
 
     handle: Exposure
     palm: dict[str, Exposure]
@@ -225,15 +308,28 @@ def predict_exposure(
         Daily exposure duration (h).
     option : str, default "signal"
         How messages name the record.
+    fs_hz : float, optional
+        Sample rate of ``signal`` (Hz).
+    t_s : array_like, optional
+        Sample times of ``signal`` (s), instead of ``fs_hz``.
+    option : str, default "signal"
+        The option that gave the input, as messages name it.
+
+    Returns
+    -------
+    ExposureResult
 
     Raises
     ------
     AvgloveError
         For a record sampled below :data:`MIN_SIGNAL_RATE_HZ`, bad values or times.
 
-    Returns
-    -------
-    ExposureResult
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> r = predict_exposure(GEL_GLOVE, spectrum=([31.5], [2.0]), hours=8.0)
+    >>> round(r.handle.a_hw, 4) == round(r.handle.A8, 4)
+    True
     """
     if at not in _PLACES:
         raise AvgloveError(f"at = {at!r} is not allowed; allowed: handle, base")

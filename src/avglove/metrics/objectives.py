@@ -29,6 +29,16 @@ OBJECTIVE_LABELS: Mapping[str, str] = {
 def objective_labels(objectives: Sequence[str]) -> tuple[str, ...]:
     """The axis label of each objective (its name where it has none).
 
+    Parameters
+    ----------
+    objectives : sequence of str
+        Objective names (:data:`OBJECTIVES`, :data:`VPA_OBJECTIVES` or others).
+
+    Returns
+    -------
+    tuple of str
+        One label per objective.
+
     Examples
     --------
     >>> objective_labels(("T_pw", "other"))

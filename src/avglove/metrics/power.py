@@ -108,6 +108,13 @@ class DamperPower(TabularResult):
         Power of each damping symbol, W per (m/s^2)^2.
     input : ndarray, shape (N, F)
         Power delivered by the base, W per (m/s^2)^2.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> p = damper_power(GEL_GLOVE.as_dict(), [16.0, 250.0], GLOVED)
+    >>> p.input.shape, bool(np.allclose(sum(p.dampers.values()), p.input, rtol=1e-10))
+    ((1, 2), True)
     """
 
     model: str
@@ -156,6 +163,11 @@ def damper_power(
         A linear model (absorber variants included; cubic springs are refused).
     n_designs : int
         N.
+
+    Returns
+    -------
+    DamperPower
+        The power of each damping symbol and the input power, shape (N, F).
 
     Examples
     --------
@@ -259,6 +271,12 @@ class VPAResult(TabularResult):
     frequency_hz : ndarray, shape (F,)
     ungloved, gloved : DamperPower
     groups : dict of str to tuple of str
+
+    Examples
+    --------
+    >>> r = vibration_power(bands="low")
+    >>> r.frequency_hz.size, sorted(r.groups)[:2]
+    (9, ['absorber', 'arm'])
     """
 
     frequency_hz: np.ndarray
@@ -327,6 +345,15 @@ def vibration_power(
         A range: the band centres of ``"low"``, ``"medium"``, ``"high"`` or band numbers.
     groups : mapping of str to sequence of str
         Substructures (default :data:`DEFAULT_GROUPS`).
+    model : Model, default GLOVED
+        The gloved model.
+    reference : Model, default UNGLOVED
+        The bare hand.
+
+    Returns
+    -------
+    VPAResult
+        Both models' damper powers and the groups.
 
     Examples
     --------
@@ -347,6 +374,18 @@ def vibration_power(
 
 def band_spectrum(spectrum: Any, bands: Any) -> np.ndarray:
     """Band rms accelerations (m/s^2) of ``"flat"``, ``"wh"`` or given values, over ``bands``.
+
+    Parameters
+    ----------
+    spectrum : {"flat", "wh"} or array_like
+        A named spectrum (:data:`SPECTRA`) or one r.m.s. value per band (m/s^2).
+    bands : str or (int, int)
+        The range.
+
+    Returns
+    -------
+    ndarray
+        The band r.m.s. accelerations (m/s^2).
 
     Examples
     --------
@@ -378,6 +417,20 @@ def spectrum_in_bands(f_hz: Any, a_rms: Any, bands: Any) -> np.ndarray:
     """The rows of a measured one-third-octave spectrum that are the bands of a range, in band order.
 
     Each band must have exactly one row within :data:`BAND_MATCH` of its exact centre.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        The measured band centres (Hz, nominal or exact).
+    a_rms : array_like
+        Their r.m.s. accelerations (m/s^2).
+    bands : str or (int, int)
+        The range.
+
+    Returns
+    -------
+    ndarray
+        One value per band of the range.
 
     Examples
     --------
@@ -429,6 +482,11 @@ def measured_band_spectrum(
         system (as ISO 5349-2 measures with a bare hand; the base motion follows from the
         ungloved model, as in :func:`~avglove.metrics.exposure.predict_exposure`), or at the column base.
 
+    Returns
+    -------
+    ndarray
+        The base's band r.m.s. accelerations (m/s^2), in band order.
+
     Examples
     --------
     >>> from avglove.metrics.weighting import nominal_band_centre_hz
@@ -455,6 +513,27 @@ def vpa_transmissibility(result: VPAResult, spectrum: Any = "flat", bands: Any =
     ``result`` must be evaluated at the band centres of ``bands`` (as
     :func:`vibration_power` with ``bands=`` does). Band power: ``2 a_b^2
     P(f_b)``, in W for the band rms accelerations ``a_b`` of ``spectrum``.
+
+    Parameters
+    ----------
+    result : VPAResult
+        Powers at the band centres of ``bands``.
+    spectrum : {"flat", "wh"} or array_like
+        The band spectrum (:func:`band_spectrum`).
+    bands : str or (int, int), optional
+        The range (default: the bands of ``result``'s frequencies).
+
+    Returns
+    -------
+    dict
+        ``band_hz``, ``a_rms_m_s2``, ``input_total_w`` and ``groups``: per group its band and total
+        powers ungloved and gloved (W) and ``transmissibility``, gloved over ungloved total.
+
+    Examples
+    --------
+    >>> t = vpa_transmissibility(vibration_power(bands="high"), "flat", "high")
+    >>> round(t["groups"]["palm"]["transmissibility"], 3)  # the gel glove: more power into the palm
+    1.119
     """
     if bands is None:
         raise AvgloveError("bands must be given: the range whose band centres the result holds")

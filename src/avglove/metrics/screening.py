@@ -51,6 +51,13 @@ class ScreeningCriterion:
         ``T_M`` and ``T_H`` (weighted) or ``TR_M`` and ``TR_H`` (band mean).
     medium_max, high_max : float
         The limits 0.90 and 0.60.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> c = screening_estimate(GEL_GLOVE).weighted
+    >>> c.convention, c.medium_max, c.high_max
+    ('weighted', 0.9, 0.6)
     """
 
     convention: str

@@ -21,6 +21,25 @@ class H1Estimate:
     """``H1 = G_xy / G_xx`` and the coherence ``|G_xy|^2 / (G_xx G_yy)`` per frequency.
 
     ``H`` has shape (F,) for one output or (F, p) for several.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (F,)
+        The estimate's frequencies (Hz).
+    H : ndarray, complex
+        ``G_xy / G_xx``.
+    coherence : ndarray
+        ``|G_xy|^2 / (G_xx G_yy)``, from 0 to 1.
+    n_averages : int
+        The Welch segments averaged.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.random.default_rng(1).standard_normal(8192)
+    >>> e = h1_estimate(x, 2 * x, 1024.0, resolution_hz=8.0)
+    >>> float(np.round(np.abs(e.H[10]), 12)), e.n_averages
+    (2.0, 127)
     """
 
     frequency_hz: np.ndarray
@@ -30,7 +49,25 @@ class H1Estimate:
 
 
 def segment_length(fs_hz: float, resolution_hz: float) -> int:
-    """The Welch segment: the power of two whose resolution ``fs / n`` is at most ``resolution_hz``."""
+    """The Welch segment: the power of two whose resolution ``fs / n`` is at most ``resolution_hz``.
+
+    Parameters
+    ----------
+    fs_hz : float
+        Sample rate (Hz).
+    resolution_hz : float
+        Largest acceptable frequency spacing (Hz).
+
+    Returns
+    -------
+    int
+        Samples per segment.
+
+    Examples
+    --------
+    >>> segment_length(4096.0, 1.25)
+    4096
+    """
     return int(2 ** np.ceil(np.log2(fs_hz / resolution_hz)))
 
 
@@ -47,6 +84,11 @@ def h1_estimate(x: Any, y: Any, fs_hz: float, resolution_hz: float = 1.25) -> H1
         Sample rate (Hz).
     resolution_hz : float, default 1.25
         Largest acceptable frequency spacing; the segment is the next power of two.
+
+    Returns
+    -------
+    H1Estimate
+        The estimate, its coherence and the averages.
 
     Raises
     ------

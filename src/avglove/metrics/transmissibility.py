@@ -53,6 +53,13 @@ class SiteTransmissibility:
         Unweighted transmissibility ``t = |z| / Z_0`` without and with the glove.
     relative : ndarray
         ``gloved / ungloved`` (``T_p`` or ``T_f``).
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> palm = transmissibility(GEL_GLOVE, [100.0]).palm
+    >>> bool(abs(palm.relative[0] - palm.gloved[0] / palm.ungloved[0]) < 1e-15)
+    True
     """
 
     ungloved: np.ndarray

@@ -151,6 +151,12 @@ class ReproduceResult:
         The rows of ``claims.csv``.
     sections : tuple of Section
         Every section, in the report's order, with its facts and results.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> ReproduceResult(Path("report"), ("fig_5_8_wh",), []).sections
+    ()
     """
 
     out: Path

@@ -222,7 +222,17 @@ def _nonlinear(s: Section, context: Context) -> None:
 
 
 def section(context: Context) -> Section:
-    """Absorbers designed per range (alone, with the glove, jointly, against their mass rigid) and a nonlinear one."""
+    """Absorbers designed per range (alone, with the glove, jointly, against their mass rigid) and a nonlinear one.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("absorbers")
     s.heading("Beyond the thesis: vibration absorbers on the steering wheel (Chapter 6)")
     _benefits(s, context)

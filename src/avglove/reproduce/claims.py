@@ -7,7 +7,28 @@ from .context import Context, Section
 
 
 def section(context: Context) -> Section:
-    """The claims of every section so far, with the rules that decide them; writes ``claims.csv``."""
+    """The claims of every section so far, with the rules that decide them; writes ``claims.csv``.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce import time_domain
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> context.sections['time_domain'] = time_domain.section(context)
+    >>> s = section(context)
+    >>> sorted(s.files), len(s.blocks[1][1][1])
+    (['claims.csv'], 1)
+    """
     s = context.section("claims")
     book = context.claims()
     s.heading("Every statement of the thesis's text about its figures, checked")

@@ -9,7 +9,28 @@ from .context import Context, Section
 
 
 def section(context: Context) -> Section:
-    """The comparison rows of every section, grouped, with the status counts; writes ``comparison.csv``."""
+    """The comparison rows of every section, grouped, with the status counts; writes ``comparison.csv``.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce import modal
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> context.sections['modal'] = modal.section(context)
+    >>> s = section(context)
+    >>> s.facts['agrees'], s.facts['documented choice']
+    (1, 1)
+    """
     s = context.section("comparison")
     comparison = context.comparison()
     s.heading("Every number the thesis states, against avglove")

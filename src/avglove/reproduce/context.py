@@ -47,6 +47,12 @@ class Settings:
         Largest Sobol base sample (``None``: the study's own limit).
     fit_bootstrap : int
         Refits of the worked fit example's bootstrap.
+
+    Examples
+    --------
+    >>> quick = Settings.quick_run()
+    >>> quick.quick, quick.n_frequencies, quick.optimization.pop_size
+    (True, 200, 40)
     """
 
     quick: bool
@@ -109,6 +115,12 @@ class Section(Report):
 
     Attributes
     ----------
+    title : str
+        Unused by a section (``""``): the report's title is the report's.
+    out : Path
+        The report's folder, where figures and their data are saved.
+    blocks : list of (str, object)
+        Headings, paragraphs, tables and figures, as :class:`~avglove.report.Report` keeps them.
     name : str
         The section's module name (``"parametric"``), as the progress reports it.
     comparison : Comparison
@@ -184,6 +196,13 @@ class Context:
         The thesis's tables (:func:`avglove.thesis.thesis_values`).
     sections : dict of str to Section
         The sections run so far, by name.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> context.quick, context.values["figure_4_1_excitation"]["omega_rad_s"], context.comparison().rows
+    (True, 40.0, [])
     """
 
     out: Path

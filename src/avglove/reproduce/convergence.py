@@ -40,7 +40,17 @@ def _spread_rows(name: str, runs: dict[int, object]) -> list[list[str]]:
 
 
 def section(context: Context) -> Section:
-    """The optimization section's runs of every seed: hypervolume histories and the spread of the sets."""
+    """The optimization section's runs of every seed: hypervolume histories and the spread of the sets.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("convergence")
     optimization = context.results_of("optimization")
     runs, settings = optimization["runs"], optimization["settings"]

@@ -16,7 +16,26 @@ PARAMETERS = ("c_4", "c_6", "c_7")
 
 
 def section(context: Context) -> Section:
-    """Each damping coefficient swept at the finger's and the palm's f_A and f_I, with its minima and crossings."""
+    """Each damping coefficient swept at the finger's and the palm's f_A and f_I, with its minima and crossings.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> s.facts['finger_f_A_hz'], s.facts['finger_f_I_hz']
+    (286.6, 350.0)
+    """
     s = context.section("damping")
     s.heading("Damping study (Figs. 4.6-4.7)")
     grid = np.geomspace(*DAMPING_RANGE_N_S_M, context.settings.damping_points)

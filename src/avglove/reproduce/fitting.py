@@ -35,7 +35,17 @@ CONFIDENCE = 0.95
 
 
 def section(context: Context) -> Section:
-    """A synthetic measured glove, fitted; its parameters and predictions beside the true ones."""
+    """A synthetic measured glove, fitted; its parameters and predictions beside the true ones.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("fitting")
     true = GEL_GLOVE.replace(**FIT_EXAMPLE)
     bands = np.arange(BANDS[0], BANDS[1] + 1)

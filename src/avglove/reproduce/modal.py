@@ -16,7 +16,26 @@ _SITE_WORDS = {"finger": "the fingers", "palm": "the palm"}
 
 
 def section(context: Context) -> Section:
-    """Modes of the ungloved and gloved models, and the zone boundaries beside the thesis's."""
+    """Modes of the ungloved and gloved models, and the zone boundaries beside the thesis's.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> [row['status'] for row in s.comparison.rows]
+    ['agrees', 'documented choice']
+    """
     s = context.section("modal")
     s.heading("Natural frequencies and the amplification/isolation zones")
     for model in (UNGLOVED, GLOVED):

@@ -38,7 +38,26 @@ def _panel(x: np.ndarray, lines: dict[str, np.ndarray], ylabel: str, title: str,
 
 
 def section(context: Context) -> Section:
-    """Each 1-DOF model against the 6-DOF model (Fig. 5.2) and the palm's over k_7 and c_7 (Fig. 5.3)."""
+    """Each 1-DOF model against the 6-DOF model (Fig. 5.2) and the palm's over k_7 and c_7 (Fig. 5.3).
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> s.facts['claim_range_hz']
+    (400.0, 1250.0)
+    """
     s = context.section("one_dof")
     n_f = context.settings.n_frequencies
     s.heading("1-DOF approximations (Sec. 5.1, Figs. 5.2-5.3)")

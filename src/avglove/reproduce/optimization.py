@@ -184,7 +184,17 @@ def _table(s: Section, name: str, result: Any, thesis_sets: dict[str, Any]) -> N
 
 
 def section(context: Context) -> Section:
-    """Every range's front, its sets beside the thesis's, the optimized gloves over the whole range, the claims."""
+    """Every range's front, its sets beside the thesis's, the optimized gloves over the whole range, the claims.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("optimization")
     settings = context.settings.optimization
     n_f = context.settings.n_frequencies

@@ -8,7 +8,25 @@ from .context import Context, Section
 
 
 def section(context: Context) -> Section:
-    """The parameters of the gel glove with their units and where each comes from."""
+    """The parameters of the gel glove with their units and where each comes from.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> section(context).blocks[0]
+    ('heading', (2, 'Parameters (Table 4.1)'))
+    """
     s = context.section("parameters")
     s.heading("Parameters (Table 4.1)")
     table = context.values["table_4_1_gel_glove"]

@@ -45,6 +45,20 @@ def trend_boundary(name: str, site: str, near_hz: float) -> float:
     The zero of the sensitivity ``T(1.01 p) - T(p / 1.01)`` (the preset's trend boundary), bracketed on a grid
     over 0.7-1.3 ``near_hz`` and refined to 1e-6 Hz by Brent's method; NaN where there is none.
 
+    Parameters
+    ----------
+    name : str
+        A glove parameter of Table 4.1.
+    site : {"palm", "finger"}
+        Whose relative transmissibility.
+    near_hz : float
+        The thesis's boundary (Hz), the centre of the search.
+
+    Returns
+    -------
+    float
+        The boundary (Hz), or NaN.
+
     Examples
     --------
     >>> round(trend_boundary("m_g4", "palm", 70.0), 1)
@@ -113,7 +127,26 @@ def _figures(s: Section, palm: list[Any], finger: list[Any], logs: list[Any]) ->
 
 
 def section(context: Context) -> Section:
-    """The sweeps of every glove parameter at the palm and the fingers, their claims and trend boundaries."""
+    """The sweeps of every glove parameter at the palm and the fingers, their claims and trend boundaries.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> [round(row['avglove'], 1) for row in s.comparison.rows]
+    [63.9, 70.8, 29.5]
+    """
     s = context.section("parametric")
     n_f = context.settings.n_frequencies
     s.heading("Parametric study (Figs. 4.2-4.5)")

@@ -140,7 +140,17 @@ def _vpa_fronts(s: Section, runs: dict[str, dict[int, Any]], vpa_runs: dict[str,
 
 
 def section(context: Context) -> Section:
-    """Where the power goes (bare hand, gel glove, each Set 2) and the VPA-optimized gloves."""
+    """Where the power goes (bare hand, gel glove, each Set 2) and the VPA-optimized gloves.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("power")
     optimization = context.results_of("optimization")
     runs, vpa_runs, settings = optimization["runs"], optimization["vpa_runs"], optimization["settings"]

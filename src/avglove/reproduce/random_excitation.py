@@ -17,7 +17,26 @@ MIN_COHERENCE = 0.99
 
 
 def section(context: Context) -> Section:
-    """A band-limited Gaussian record through both models, H1 against the analytical curve."""
+    """A band-limited Gaussian record through both models, H1 against the analytical curve.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> s.facts['duration_s'], s.facts['worst_error'] < 0.05
+    (10.0, True)
+    """
     s = context.section("random_excitation")
     s.heading("Model validation with random excitation (Fig. 3.2, model side)")
     rng = np.random.default_rng(SEED)

@@ -14,7 +14,25 @@ def _span(name: str) -> str:
 
 
 def section(context: Context) -> Section:
-    """Both forms of the screening with their values, limits and verdicts."""
+    """Both forms of the screening with their values, limits and verdicts.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> section(context).facts['medium_limit'], section(context).facts['high_limit']
+    (0.9, 0.6)
+    """
     s = context.section("screening")
     s.heading("ISO 10819 screening estimate")
     screen = screening_estimate(GEL_GLOVE)

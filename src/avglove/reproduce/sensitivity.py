@@ -74,7 +74,17 @@ def _important(s: Section, results: dict[str, Any]) -> None:
 
 
 def section(context: Context) -> Section:
-    """Sobol indices of T_pw and T_fw per range, doubled until converged, beside the one-at-a-time study."""
+    """Sobol indices of T_pw and T_fw per range, doubled until converged, beside the one-at-a-time study.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("sensitivity")
     most = context.settings.sensitivity_max_samples or MAX_SAMPLES
     rng = np.random.default_rng(SEED)

@@ -8,7 +8,17 @@ from .optimization import SEEDS
 
 
 def section(context: Context) -> Section:
-    """Generated from every other section's comparison rows and claims."""
+    """Generated from every other section's comparison rows and claims.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+    """
     s = context.section("summary")
     comparison = context.comparison()
     book = context.claims()

@@ -14,7 +14,26 @@ N_PERIODS = 10
 
 
 def section(context: Context) -> Section:
-    """Both models integrated by ``solve_ivp`` from the harmonic steady state at Fig. 4.1's excitation."""
+    """Both models integrated by ``solve_ivp`` from the harmonic steady state at Fig. 4.1's excitation.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> s.facts['rtol'], [c.holds for c in s.claims.claims]
+    (1e-10, [True])
+    """
     s = context.section("time_domain")
     s.heading("Verification of the analytical solution (Fig. 4.1)")
     excitation = context.values["figure_4_1_excitation"]

@@ -8,7 +8,26 @@ from .context import Context, Section
 
 
 def section(context: Context) -> Section:
-    """The nine sets and the gel glove over the whole range: their largest T and T_pw, T_fw in every range."""
+    """The nine sets and the gel glove over the whole range: their largest T and T_pw, T_fw in every range.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> len(s.results['trade_offs'].rows), sorted(s.files)
+    (10, ['tradeoffs.csv'])
+    """
     s = context.section("tradeoffs")
     s.heading("What the optimized gloves cost outside their band")
     costs = trade_offs(N_FREQUENCIES)

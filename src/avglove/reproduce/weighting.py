@@ -16,7 +16,26 @@ TOLERANCE = 5e-3
 
 
 def section(context: Context) -> Section:
-    """W_h from the ISO 8041 filter, drawn with Table A.2 and compared band by band."""
+    """W_h from the ISO 8041 filter, drawn with Table A.2 and compared band by band.
+
+    Parameters
+    ----------
+    context : Context
+        The run's folder and settings, and the sections run before this one.
+
+    Returns
+    -------
+    Section
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from avglove.reproduce.context import Context, Settings
+    >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
+    >>> s = section(context)
+    >>> len(s.comparison.rows), s.comparison.rows[0]['source']
+    (24, 'ISO 5349-1 Table A.2')
+    """
     s = context.section("weighting")
     s.heading("Frequency weighting W_h (Fig. 5.8)")
     table_a2 = {int(k): v for k, v in context.values["iso_5349_1_table_A2_Wh"].items()}

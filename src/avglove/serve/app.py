@@ -289,7 +289,18 @@ def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
 
 
 def openapi() -> dict[str, Any]:
-    """The OpenAPI 3.1 description of the JSON API (served at ``/api/openapi.json``)."""
+    """The OpenAPI 3.1 description of the JSON API (served at ``/api/openapi.json``).
+
+    Returns
+    -------
+    dict
+        The description, as served.
+
+    Examples
+    --------
+    >>> sorted(openapi()["paths"])[:2]
+    ['/api/config', '/api/evaluate']
+    """
     error = {
         "description": "a refused request",
         "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Error"}}},
@@ -457,6 +468,11 @@ def create_app(
         :data:`LOOPBACK_HOSTS` and ``allow_hosts``.
     allow_hosts : tuple of str
         More host names a browser may use to reach the server.
+
+    Returns
+    -------
+    flask.Flask
+        The app (the designer page and its JSON API).
 
     Examples
     --------

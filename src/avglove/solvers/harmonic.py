@@ -118,6 +118,24 @@ def check_nonsingular(D: np.ndarray, frequency_hz: np.ndarray, model_name: str) 
 
     A matrix counts as singular when its reciprocal 2-norm condition number
     ``s_min / s_max`` is below ``n * eps``: the solve would lose every digit.
+
+    Parameters
+    ----------
+    D : ndarray, complex, shape batch + (F, n, n)
+        Dynamic stiffness matrices.
+    frequency_hz : ndarray, shape (F,)
+        Their frequencies (Hz), named in the message.
+    model_name : str
+        The model, named in the message.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> check_nonsingular(np.eye(2)[None], np.array([10.0]), "demo")
+    >>> check_nonsingular(np.zeros((1, 2, 2)), np.array([10.0]), "demo")
+    Traceback (most recent call last):
+    ...
+    avglove.errors.SingularSystemError: the demo model is singular at f = 10.0 Hz (rcond = 0): add damping or avoid that frequency
     """
     s = np.linalg.svd(D, compute_uv=False)
     rcond = s[..., -1] / np.where(s[..., 0] > 0, s[..., 0], 1.0)

@@ -79,6 +79,15 @@ class Program:
         ``(code, t, a, b, q)`` rows (see the module's opcodes).
     outputs : tuple of int
         DOF indices returned by the solve.
+    model : Model
+        The model compiled.
+
+    Examples
+    --------
+    >>> from avglove import GLOVED
+    >>> program = compile_program(GLOVED, ["palm", "finger"])
+    >>> program.outputs == tuple(GLOVED.dof_names.index(d) for d in ("z_p", "z_f"))
+    True
     """
 
     model: Model
@@ -102,6 +111,18 @@ class Program:
 
 def compile_program(model: Model, outputs: Sequence[str]) -> Program:
     """Compile the elimination sequence of ``model`` returning the DOFs or outputs ``outputs``.
+
+    Parameters
+    ----------
+    model : Model
+        A linear model.
+    outputs : sequence of str
+        DOF names or output names (``"palm"``, ``"finger"``) returned by the solve.
+
+    Returns
+    -------
+    Program
+        The sequence, reused for every design and frequency.
 
     Examples
     --------
@@ -171,6 +192,27 @@ class Coefficients:
     ``terms`` adds ``sign * X[:, column]`` to entry ``index`` of coefficient
     ``kind`` (0-2: entries, 3-5: base force). ``X`` (N, V) holds the values
     of the symbols that vary from design to design.
+
+    Attributes
+    ----------
+    constant : ndarray, shape (3, S)
+        The design-independent K, C and M parts of each stored entry.
+    base : ndarray, shape (3, n)
+        The design-independent K, C and M parts of each DOF's base force.
+    terms : ndarray of int, shape (T, 4)
+        ``(kind, index, column, sign)`` per varying term.
+    X : ndarray, shape (N, V)
+        The values of the varying symbols per design.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> program = compile_program(GLOVED, ["palm", "finger"])
+    >>> values = {**GEL_GLOVE.as_dict(), "k_6": np.array([3e5, 5e5])}
+    >>> c = slot_coefficients(program, values, 2)
+    >>> c.constant.shape == (3, program.n_slots), c.X.shape
+    (True, (2, 1))
     """
 
     constant: np.ndarray
@@ -190,6 +232,27 @@ def slot_coefficients(program: Program, values: Mapping[str, Any], n_designs: in
     """Split the model's stamps into constants and per-design terms (see :class:`Coefficients`).
 
     ``values`` holds, per symbol, a scalar or an array of shape (N,).
+
+    Parameters
+    ----------
+    program : Program
+        The compiled model.
+    values : mapping of str to float or ndarray
+        Parameter values.
+    n_designs : int
+        N.
+
+    Returns
+    -------
+    Coefficients
+        The constants and the per-design terms.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> c = slot_coefficients(compile_program(GLOVED, ["palm"]), GEL_GLOVE.as_dict(), 1)
+    >>> c.X.shape, c.terms.shape[0]
+    ((1, 0), 0)
     """
     index = {s: k for k, s in enumerate(program.slots)}
     varying = sorted(k for k in program.model.symbols if np.ndim(values[k]))
@@ -375,6 +438,16 @@ def solve_outputs(
     ndarray
         Complex responses (N, F, n_out) per unit base displacement, or the
         weighted sums (N, n_out).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, GLOVED, harmonic_response
+    >>> program = compile_program(GLOVED, ["palm"])
+    >>> x = solve_outputs(program, GEL_GLOVE.as_dict(), 1, np.array([2 * np.pi * 100.0]))
+    >>> dense = harmonic_response(GLOVED.assemble(GEL_GLOVE), [100.0]).dof("z_p")[0]
+    >>> bool(np.allclose(x[0, 0, 0], dense, rtol=1e-12))
+    True
     """
     if backend not in BACKENDS:
         raise AvgloveError(f"backend = {backend!r} is not allowed; allowed: {', '.join(BACKENDS)}")

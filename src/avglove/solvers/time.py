@@ -87,7 +87,21 @@ class TimeDomainCheck(TabularResult):
 
 
 def check_ivp_method(method: str) -> None:
-    """Raise naming ``method`` unless it is one of :data:`IVP_METHODS`."""
+    """Raise naming ``method`` unless it is one of :data:`IVP_METHODS`.
+
+    Parameters
+    ----------
+    method : str
+        A :func:`scipy.integrate.solve_ivp` method name.
+
+    Examples
+    --------
+    >>> check_ivp_method("DOP853")
+    >>> check_ivp_method("Euler")
+    Traceback (most recent call last):
+    ...
+    avglove.errors.AvgloveError: method = 'Euler' is not allowed; allowed: RK45, DOP853, Radau, BDF, LSODA, RK23
+    """
     if method not in IVP_METHODS:
         raise AvgloveError(f"method = {method!r} is not allowed; allowed: {', '.join(IVP_METHODS)}")
 

@@ -61,6 +61,20 @@ class StateSpace:
     """Base-input state space ``s' = A s + B u``, DOF motion ``x = C s + D u``.
 
     ``A`` is (2n, 2n); ``B`` (2n,); ``C`` (n, 2n); ``D`` (n,).
+
+    Attributes
+    ----------
+    model : Model
+        The model.
+    A, B, C, D : ndarray
+        The matrices.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, UNGLOVED
+    >>> ss = state_space(UNGLOVED.assemble(GEL_GLOVE))
+    >>> ss.A.shape, ss.D.shape
+    ((8, 8), (4,))
     """
 
     model: Model
@@ -72,6 +86,16 @@ class StateSpace:
 
 def state_space(system: LinearSystem) -> StateSpace:
     """Return the base-input state space of an unbatched system (see the module docstring).
+
+    Parameters
+    ----------
+    system : LinearSystem
+        An unbatched assembled system.
+
+    Returns
+    -------
+    StateSpace
+        Its matrices.
 
     Examples
     --------
@@ -109,6 +133,14 @@ class TimeResponse(TabularResult):
         ``"displacement"`` (m), ``"velocity"`` (m/s) or ``"acceleration"`` (m/s^2).
     method : str
         ``"foh"``, ``"zoh"`` or the ``solve_ivp`` method.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> r = simulate(GLOVED.assemble(GEL_GLOVE), np.zeros(64), fs_hz=1024.0)
+    >>> r.x.shape, r.kind
+    ((64, 6), 'acceleration')
     """
 
     model: Model
@@ -136,11 +168,30 @@ class TimeResponse(TabularResult):
 def as_uniform_time(t_s: Any = None, fs_hz: Any = None, n: int | None = None) -> np.ndarray:
     """Return uniformly spaced sample times from ``t_s`` or from ``fs_hz`` and ``n``.
 
+    Parameters
+    ----------
+    t_s : array_like, optional
+        Sample times (s).
+    fs_hz : float, optional
+        Sample rate (Hz), with ``n``.
+    n : int, optional
+        Number of samples.
+
+    Returns
+    -------
+    ndarray
+        The times (s), from 0 when built from ``fs_hz``.
+
     Raises
     ------
     AvgloveError
         If the times are not finite, not increasing or not uniformly spaced
         (to 1e-6 of a step), or neither form is given.
+
+    Examples
+    --------
+    >>> as_uniform_time(fs_hz=4.0, n=3)
+    array([0.  , 0.25, 0.5 ])
     """
     if t_s is None:
         if fs_hz is None or n is None:
@@ -301,6 +352,38 @@ def simulate_ivp(
     The input is linear between samples (as ``hold="foh"``); each sample
     interval is integrated on its own so the integrator never steps across a
     kink of the input. Slow: use it on short records.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        An unbatched assembled system.
+    u : array_like, shape (T,)
+        The base motion samples.
+    t_s : array_like, optional
+        Their times (s); or ``fs_hz``.
+    fs_hz : float, optional
+        Their sample rate (Hz).
+    kind : {"acceleration", "velocity", "displacement"}
+        What ``u`` is; the response is the same kind.
+    method : str, default "RK45"
+        The :func:`scipy.integrate.solve_ivp` method.
+    rtol, atol : float
+        Its tolerances.
+
+    Returns
+    -------
+    TimeResponse
+        Every DOF's motion at the sample times.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, UNGLOVED
+    >>> system = UNGLOVED.assemble(GEL_GLOVE)
+    >>> u = np.sin(2 * np.pi * 20.0 * np.arange(32) / 1024.0)
+    >>> exact, ivp = simulate(system, u, fs_hz=1024.0), simulate_ivp(system, u, fs_hz=1024.0)
+    >>> bool(np.max(np.abs(exact.x - ivp.x)) < 1e-8 * np.max(np.abs(exact.x)))
+    True
     """
     _check_kind(kind)
     check_ivp_method(method)

@@ -140,6 +140,18 @@ def den_hartog(mu: float, convention: str = "absorber") -> tuple[float, float]:
     ``sqrt(3 mu / (8 (1 + mu)))`` relative to the absorber's (``"absorber"``,
     avglove's ``c_a = 2 zeta sqrt(k_a m_a)``, the default).
 
+    Parameters
+    ----------
+    mu : float
+        The mass ratio, > 0.
+    convention : {"absorber", "primary"}
+        The frequency the damping ratio is relative to.
+
+    Returns
+    -------
+    tuning, zeta : float
+        The tuning ratio and the damping ratio.
+
     Examples
     --------
     >>> [round(v, 4) for v in den_hartog(0.1)], round(den_hartog(0.1, "primary")[1], 4)
@@ -154,6 +166,18 @@ def h_inf_optimum(mu: float, convention: str = "absorber") -> tuple[float, float
 
     Their damping ratio is relative to the absorber's frequency (the default
     ``convention``); ``"primary"`` multiplies it by the tuning ratio.
+
+    Parameters
+    ----------
+    mu : float
+        The mass ratio, > 0.
+    convention : {"absorber", "primary"}
+        The frequency the damping ratio is relative to.
+
+    Returns
+    -------
+    tuning, zeta : float
+        The tuning ratio and the damping ratio.
 
     Examples
     --------
@@ -179,6 +203,23 @@ class PeakProblem(Problem):
     ``f_p = 1`` Hz) is a model of masses and links; the peak is the largest
     value on a grid of ``n_freq`` points over ``0.2 f_p .. 1.6 f_p``, refined
     by a parabola through the three points around it.
+
+    Parameters
+    ----------
+    mu : float
+        The mass ratio ``m_a / m``.
+    n_freq : int, default 6001
+        Grid points of the peak search.
+    backend : {"auto", "numpy", "numba"}
+        The kernel's executor.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> problem = PeakProblem(0.1)
+    >>> tuning, zeta = h_inf_optimum(0.1)
+    >>> round(float(problem.peaks(np.array([[tuning, zeta]]), refine=True)[0]), 3)
+    4.589
     """
 
     def __init__(self, mu: float, n_freq: int = 6001, backend: str = "auto") -> None:
@@ -252,6 +293,20 @@ def optimize_peak(
     (SciPy) on the exact peak (:meth:`PeakProblem.peaks` with ``refine``),
     within the same bounds.
 
+    Parameters
+    ----------
+    mu : float
+        The mass ratio.
+    pop_size, n_generations : int
+        NSGA-II's budget.
+    seed : int
+        Its seed.
+
+    Returns
+    -------
+    tuning, zeta, peak : float
+        The tuning ratio, the damping ratio (absorber convention) and the least peak.
+
     Examples
     --------
     >>> tuning, zeta, peak = optimize_peak(0.1, n_generations=40)
@@ -305,6 +360,31 @@ def absorber_space(
     The tuning frequency spans the range's band edges widened by a factor 2;
     the damping ratio runs from ``min_damping_ratio`` (what the damper can
     reach) to the upper limit of :data:`ABSORBER_LIMITS`.
+
+    Parameters
+    ----------
+    range_bands : ndarray of int
+        The range's band numbers.
+    inerter : bool
+        Add the inertance ratio.
+    max_mass_ratio : float
+        Upper bound of ``m_a / m_H``.
+    joint : bool
+        Add the glove's nine variables.
+    min_damping_ratio : float
+        Lower bound of the damping ratio.
+
+    Returns
+    -------
+    DesignSpace
+        The variables and their bounds.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> space = absorber_space(np.arange(6, 15))
+    >>> space.names, round(float(space.lower[1]), 3), round(float(space.upper[1]), 1)
+    (('mass_ratio', 'f_a_hz', 'zeta_a'), 1.991, 50.2)
     """
     from ..metrics.weighting import band_centre_hz
 
@@ -333,7 +413,34 @@ def absorber_space(
 
 
 class AbsorberProblem(GloveProblem):
-    """``(T_pw, T_fw)`` of the hand-arm model with an absorber on the handle (and, jointly, the glove)."""
+    """``(T_pw, T_fw)`` of the hand-arm model with an absorber on the handle (and, jointly, the glove).
+
+    Parameters
+    ----------
+    bands : str or (int, int), default "medium"
+        The range.
+    inerter : bool
+        Add an inerter to the absorber (its inertance ratio a variable).
+    joint : bool
+        Optimize the glove's nine variables with the absorber's.
+    max_mass_ratio : float
+        Upper bound of ``m_a / m_H``.
+    min_damping_ratio : float
+        Lower bound of the absorber's damping ratio.
+    base : Parameters
+        Every parameter that is not a variable.
+    name : str, optional
+        The range's name in results (default from ``bands``).
+    backend : {"auto", "numpy", "numba"}
+        The kernel's executor.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> problem = AbsorberProblem("high")
+    >>> problem.space.names, problem.evaluate(np.vstack([problem.xl, problem.xu])).shape
+    (('mass_ratio', 'f_a_hz', 'zeta_a'), (2, 2))
+    """
 
     def __init__(
         self,
@@ -424,7 +531,26 @@ class RigidMassProblem(GloveProblem):
 @dataclass(frozen=True, eq=False)
 class AbsorberBenefit:
     """Fronts of one range: glove alone, absorber alone (gel glove), both, and the glove with the absorber's
-    mass bolted rigidly on the handle (``rigid``: what mass alone does); and the absorber's benefit."""
+    mass bolted rigidly on the handle (``rigid``: what mass alone does); and the absorber's benefit.
+
+    Attributes
+    ----------
+    range_name : str
+        The range.
+    glove, absorber, joint, rigid : OptimizationResult
+        The fronts: the glove alone, the absorber on the gel glove, both, the glove with the mass rigid.
+    rigid_mass_kg : float
+        The absorber's mass budget, bolted rigidly on the handle for ``rigid`` (kg).
+    joint_problem : AbsorberProblem
+        The joint problem (to map the joint front's variables to an absorber).
+
+    Examples
+    --------
+    >>> small = OptimizationSettings(pop_size=10, n_generations=3)
+    >>> benefit = absorber_benefit("high", small)
+    >>> sorted(benefit.gain), benefit.rigid_mass_kg
+    (['T_fw', 'T_pw'], 0.30000000000000004)
+    """
 
     range_name: str
     glove: OptimizationResult
@@ -515,7 +641,32 @@ def absorber_benefit(
 ) -> AbsorberBenefit:
     """Optimize the glove alone, the absorber alone, both, and the glove with the absorber's mass budget
     (``max_mass_ratio`` x ``m_H``) rigid on the handle, for one named range (default settings); the
-    absorber's damping ratio is at least ``min_damping_ratio``."""
+    absorber's damping ratio is at least ``min_damping_ratio``.
+
+    Parameters
+    ----------
+    range_name : str
+        A range of :data:`~avglove.metrics.weighting.RANGES`.
+    settings : OptimizationSettings, optional
+        NSGA-II's budget, for each of the four fronts.
+    inerter : bool
+        An absorber with an inerter.
+    max_mass_ratio : float
+        Upper bound of ``m_a / m_H``.
+    min_damping_ratio : float
+        Lower bound of the absorber's damping ratio.
+
+    Returns
+    -------
+    AbsorberBenefit
+        The four fronts and what the absorber adds.
+
+    Examples
+    --------
+    >>> benefit = absorber_benefit("low", OptimizationSettings(pop_size=10, n_generations=2))
+    >>> [route[0] for route in benefit.rows()][:2]
+    ['optimized glove', 'absorber on the wheel, gel glove']
+    """
     settings = settings if settings is not None else OptimizationSettings()
     least, most = ABSORBER_LIMITS["mass_ratio"]
     if not least < max_mass_ratio <= most:
@@ -559,6 +710,15 @@ class AbsorberStroke:
         acceleration amplitude (m per m/s^2), from the linear model.
     basis : str
         How the handle acceleration was stated, in words.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> from avglove.core.absorber import AbsorberParameters, with_absorber
+    >>> absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 30.0, 0.1)
+    >>> s = absorber_stroke({**GEL_GLOVE.as_dict(), **absorber.as_dict()}, with_absorber(GLOVED), "medium")
+    >>> s.bands[[0, -1]].tolist(), bool(s.to_dict()["max_stroke_amplitude_m"] > 0)
+    ([14, 23], True)
     """
 
     bands: np.ndarray
@@ -675,6 +835,22 @@ def static_deflection(m_a: float, k_a: float, k_nl: float = 0.0, g: float = GRAV
     """The absorber spring's deflection under the absorber's weight along gravity (m).
 
     The root of ``k_a d + k_nl d^3 = m_a g`` (an inerter carries no static load).
+
+    Parameters
+    ----------
+    m_a : float
+        The absorber mass (kg).
+    k_a : float
+        Its spring's stiffness (N/m).
+    k_nl : float
+        Its cubic stiffness (N/m^3).
+    g : float
+        The gravitational acceleration (m/s^2).
+
+    Returns
+    -------
+    float
+        The deflection (m).
 
     Examples
     --------

@@ -59,7 +59,38 @@ def settings_sha256(fingerprint: Mapping[str, Any]) -> str:
 
 @dataclass(frozen=True, eq=False)
 class Checkpoint:
-    """The state of an NSGA-II run between two generations, as arrays and plain data."""
+    """The state of an NSGA-II run between two generations, as arrays and plain data.
+
+    Attributes
+    ----------
+    generation : int
+        The generations done.
+    n_eval : int
+        Evaluations so far.
+    wall_time_s : float
+        Seconds spent so far, over every run that wrote the checkpoint.
+    rng_state : dict
+        The PCG64 generator's state.
+    arrays : dict of str to ndarray
+        The population (``pop_*``) and the archive (``archive_X``, ``archive_F``).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from pymoo.algorithms.moo.nsga2 import NSGA2
+    >>> from avglove.studies.optimization import GloveProblem, ParetoArchive
+    >>> problem = GloveProblem("high")
+    >>> algorithm = NSGA2(pop_size=10, seed=1)
+    >>> _ = algorithm.setup(problem, termination=("n_gen", 4), verbose=False)
+    >>> algorithm.next(); algorithm.next()
+    >>> archive = ParetoArchive(problem.n_var)
+    >>> archive.add(algorithm.pop.get("X"), algorithm.pop.get("F"))
+    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5)
+    >>> c = load_checkpoint(path, {"run": 1}, n_var=9, pop_size=10, lower=problem.xl, upper=problem.xu,
+    ...                     n_generations=4)
+    >>> c.generation, c.wall_time_s, c.arrays["pop_X"].shape
+    (3, 0.5, (10, 9))
+    """
 
     generation: int
     n_eval: int
@@ -71,7 +102,43 @@ class Checkpoint:
 def save_checkpoint(
     path: str | Path, algorithm: Any, archive: Any, fingerprint: Mapping[str, Any], wall_time_s: float
 ) -> Path:
-    """Write the state of a pymoo NSGA-II ``algorithm`` and the ``archive`` to ``path`` atomically."""
+    """Write the state of a pymoo NSGA-II ``algorithm`` and the ``archive`` to ``path`` atomically.
+
+    Parameters
+    ----------
+    path : path
+        The file written (``.npz``).
+    algorithm : pymoo.algorithms.moo.nsga2.NSGA2
+        The running algorithm, between two generations.
+    archive : ParetoArchive
+        The archive of non-dominated designs (``X``, ``F``).
+    fingerprint : mapping
+        The run's settings, stored with their hash.
+    wall_time_s : float
+        Seconds spent so far.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from pymoo.algorithms.moo.nsga2 import NSGA2
+    >>> from avglove.studies.optimization import GloveProblem, ParetoArchive
+    >>> problem = GloveProblem("high")
+    >>> algorithm = NSGA2(pop_size=10, seed=1)
+    >>> _ = algorithm.setup(problem, termination=("n_gen", 4), verbose=False)
+    >>> algorithm.next(); algorithm.next()
+    >>> archive = ParetoArchive(problem.n_var)
+    >>> archive.add(algorithm.pop.get("X"), algorithm.pop.get("F"))
+    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5)
+    >>> c = load_checkpoint(path, {"run": 1}, n_var=9, pop_size=10, lower=problem.xl, upper=problem.xu,
+    ...                     n_generations=4)
+    >>> path.suffix, c.n_eval
+    ('.npz', 20)
+    """
     pop = algorithm.pop
     arrays = {
         "pop_X": np.asarray(pop.get("X"), dtype=float),
@@ -116,6 +183,25 @@ def load_checkpoint(
 ) -> Checkpoint | None:
     """Read and validate a checkpoint; ``None`` where there is none.
 
+    Parameters
+    ----------
+    path : path
+        The checkpoint file.
+    fingerprint : mapping
+        The settings of the run resumed (:func:`~avglove.studies.optimization.run_fingerprint`): they
+        must equal the checkpoint's.
+    n_var, pop_size : int
+        The problem's variables and the population size.
+    lower, upper : ndarray
+        The variables' bounds: every stored design must lie within them.
+    n_generations : int
+        The run's generations: the checkpoint's must not exceed them.
+
+    Returns
+    -------
+    Checkpoint or None
+        The state, validated.
+
     Raises
     ------
     AvgloveError
@@ -123,6 +209,11 @@ def load_checkpoint(
         a truncated or foreign file), another format or software version,
         other settings (the first that differs), wrong shapes or dtypes,
         values that are not finite or outside the bounds.
+
+    Examples
+    --------
+    >>> load_checkpoint("no-such-file.npz", {}, n_var=9, pop_size=10, lower=None, upper=None, n_generations=4) is None
+    True
     """
     file = Path(path)
     if not file.exists():
@@ -244,7 +335,35 @@ def _check_arrays(
 
 
 def restore_nsga2(algorithm: Any, checkpoint: Checkpoint) -> None:
-    """Put a freshly set-up pymoo NSGA-II ``algorithm`` in the state the checkpoint holds."""
+    """Put a freshly set-up pymoo NSGA-II ``algorithm`` in the state the checkpoint holds.
+
+    Parameters
+    ----------
+    algorithm : pymoo.algorithms.moo.nsga2.NSGA2
+        Set up on the same problem and settings, not yet run.
+    checkpoint : Checkpoint
+        The state (:func:`load_checkpoint`).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from pymoo.algorithms.moo.nsga2 import NSGA2
+    >>> from avglove.studies.optimization import GloveProblem, ParetoArchive
+    >>> problem = GloveProblem("high")
+    >>> algorithm = NSGA2(pop_size=10, seed=1)
+    >>> _ = algorithm.setup(problem, termination=("n_gen", 4), verbose=False)
+    >>> algorithm.next(); algorithm.next()
+    >>> archive = ParetoArchive(problem.n_var)
+    >>> archive.add(algorithm.pop.get("X"), algorithm.pop.get("F"))
+    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5)
+    >>> c = load_checkpoint(path, {"run": 1}, n_var=9, pop_size=10, lower=problem.xl, upper=problem.xu,
+    ...                     n_generations=4)
+    >>> fresh = NSGA2(pop_size=10, seed=1)
+    >>> _ = fresh.setup(problem, termination=("n_gen", 4), verbose=False)
+    >>> restore_nsga2(fresh, c)
+    >>> fresh.n_iter, len(fresh.pop)
+    (3, 10)
+    """
     from pymoo.core.population import Population
 
     a = checkpoint.arrays

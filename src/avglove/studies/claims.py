@@ -46,7 +46,24 @@ FAIR = 0.25
 
 @dataclass(frozen=True)
 class Claim:
-    """One statement of the thesis checked against the model."""
+    """One statement of the thesis checked against the model.
+
+    Attributes
+    ----------
+    figure : str
+        The figure or table the statement is about (``"Fig. 4.4e"``).
+    claim : str
+        The statement, in short.
+    holds : bool
+        Whether it holds for the model.
+    evidence : str
+        The number that decides it.
+
+    Examples
+    --------
+    >>> Claim("Fig. 4.1", "excellent agreement", True, "largest error 1e-9").holds
+    True
+    """
 
     figure: str
     claim: str
@@ -56,7 +73,21 @@ class Claim:
 
 @dataclass
 class ClaimBook:
-    """The claims checked so far, in the thesis's order, with helpers for the usual kinds."""
+    """The claims checked so far, in the thesis's order, with helpers for the usual kinds.
+
+    Attributes
+    ----------
+    claims : list of Claim
+        The claims added so far.
+
+    Examples
+    --------
+    >>> book = ClaimBook()
+    >>> _ = book.add("Fig. 4.1", "excellent agreement", True, "largest error 1e-9")
+    >>> _ = book.add("Fig. 4.2", "a peak moves up", False, "it moves down")
+    >>> [c.figure for c in book.disagreements]
+    ['Fig. 4.2']
+    """
 
     claims: list[Claim] = field(default_factory=list)
 

@@ -80,7 +80,27 @@ TASKS_PER_SLOT = 2
 
 @dataclass(frozen=True)
 class ChunkPlan:
-    """How ``rows`` rows over ``bands`` bands are cut: ``bounds`` (start, stop), on the cluster or in process."""
+    """How ``rows`` rows over ``bands`` bands are cut: ``bounds`` (start, stop), on the cluster or in process.
+
+    Attributes
+    ----------
+    rows : int
+        Rows to compute (designs x subjects).
+    bands : int
+        Bands per row.
+    slots : int
+        Worker threads of the cluster (0: none).
+    bounds : tuple of (int, int)
+        The chunks' row ranges.
+    on_cluster : bool
+        Whether the chunks go to the cluster.
+
+    Examples
+    --------
+    >>> plan = plan_chunks(60 * 1000, 9, 2)
+    >>> plan.tasks, plan.reason
+    (2, '60,000 rows x 9 bands = 540,000 row-bands in 2 tasks on 2 worker thread(s)')
+    """
 
     rows: int
     bands: int
@@ -134,6 +154,11 @@ def plan_chunks(rows: int, bands: int, slots: int, *, chunk_rows: int | None = N
     chunk_rows : int, optional
         A fixed number of rows per chunk instead of the plan (kept on the
         cluster where there is one).
+
+    Returns
+    -------
+    ChunkPlan
+        The chunks and where they run.
 
     Examples
     --------
@@ -189,6 +214,14 @@ class DaskRunner:
     client : dask.distributed.Client
     workers : sequence of str, optional
         Only these workers' addresses (default: all of the client's).
+
+    Examples
+    --------
+    >>> from dask.distributed import Client
+    >>> with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None) as client:
+    ...     runner = DaskRunner(client)
+    ...     run_plan(runner, plan_chunks(4, 1, 1, chunk_rows=2), lambda shared, a: shared + a, 10, [(1,), (2,)])
+    [11, 12]
     """
 
     def __init__(self, client: Any, workers: Sequence[str] | None = None) -> None:
@@ -299,14 +332,54 @@ def run_plan(
     shared: Any,
     args: Sequence[tuple[Any, ...]],
 ) -> list[Any]:
-    """``function(shared, *a)`` for each ``a``: by ``runner`` (:meth:`DaskRunner.map`), or here without one."""
+    """``function(shared, *a)`` for each ``a``: by ``runner`` (:meth:`DaskRunner.map`), or here without one.
+
+    Parameters
+    ----------
+    runner : DaskRunner or None
+        Where the tasks run; ``None``: here, one after the other.
+    plan : ChunkPlan
+        The chunks (their count and placement).
+    function : callable
+        ``function(shared, *a)``, a top-level function (sent to the workers).
+    shared : object
+        What every call shares (sent once per worker).
+    args : sequence of tuple
+        One tuple per call.
+
+    Returns
+    -------
+    list
+        The results, in the order of ``args``.
+
+    Examples
+    --------
+    >>> run_plan(None, plan_chunks(4, 1, 0), max, 3, [(1,), (5,)])
+    [3, 5]
+    """
     if runner is None:
         return [function(shared, *a) for a in args]
     return runner.map(plan, function, shared, args)
 
 
 def runner_for(client: Any) -> DaskRunner | None:
-    """``client`` as a :class:`DaskRunner` (it may be one already, or None for in process)."""
+    """``client`` as a :class:`DaskRunner` (it may be one already, or None for in process).
+
+    Parameters
+    ----------
+    client : dask.distributed.Client or DaskRunner or None
+        The client.
+
+    Returns
+    -------
+    DaskRunner or None
+        The runner.
+
+    Examples
+    --------
+    >>> runner_for(None) is None
+    True
+    """
     if client is None or isinstance(client, DaskRunner):
         return client
     return DaskRunner(client)
@@ -319,6 +392,16 @@ def local_cluster(workers: int) -> Any:
     (``NUMBA_NUM_THREADS=1``, ``OMP_NUM_THREADS=1``, set before the worker
     starts), and keeps glibc's adaptive memory trimming (Dask's
     ``MALLOC_TRIM_THRESHOLD_`` unset; see the module's docstring).
+
+    Parameters
+    ----------
+    workers : int
+        Worker processes.
+
+    Returns
+    -------
+    dask.distributed.LocalCluster
+        The cluster (close it, or use it as a context manager).
     """
     import dask
     from dask.distributed import LocalCluster

@@ -44,6 +44,16 @@ COLUMNS = ("section", "quantity", "source", "reference", "avglove", "rel_diff", 
 def printed_rounding(value: float) -> float:
     """Half a unit of the last digit of ``value`` as printed (shortest repr), relative to it.
 
+    Parameters
+    ----------
+    value : float
+        A number as the thesis prints it.
+
+    Returns
+    -------
+    float
+        Half a unit of its last digit over its value (0 for 0 or an exponent form).
+
     Examples
     --------
     >>> round(printed_rounding(0.3135), 8)
@@ -58,7 +68,20 @@ def printed_rounding(value: float) -> float:
 
 @dataclass
 class Comparison:
-    """The rows of ``comparison.csv``, added section by section."""
+    """The rows of ``comparison.csv``, added section by section.
+
+    Attributes
+    ----------
+    rows : list of dict
+        The rows added so far (:data:`COLUMNS`).
+
+    Examples
+    --------
+    >>> c = Comparison()
+    >>> row = c.add("Table 5.1", "set1 T_pw", 0.8421, 0.8422, tolerance=1e-3)
+    >>> row["status"], c.counts()["agrees"]
+    ('agrees', 1)
+    """
 
     rows: list[dict[str, Any]] = field(default_factory=list)
 
@@ -128,6 +151,32 @@ def one_at_a_time_changes(
     variable, an array of k changes. Stiffness and damping are spanned
     log-uniformly (from 1e-6 of the upper bound where the lower is 0), masses
     linearly, ``n`` points each.
+
+    Parameters
+    ----------
+    X : ndarray, shape (k,)
+        The design.
+    names : sequence of str
+        Its variables.
+    lower, upper : ndarray, shape (k,)
+        Their bounds.
+    evaluate : callable
+        ``evaluate(Y)`` of designs (rows, k) returning objectives (rows, m).
+    n : int, default 25
+        Points across each variable's bounds.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Per variable, the largest relative change of each objective (m,).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> changes = one_at_a_time_changes(np.array([1.0, 1.0]), ["m_a", "m_b"], np.array([1.0, 1.0]),
+    ...                                 np.array([2.0, 2.0]), lambda Y: Y[:, :1] * 1.0)
+    >>> {k: v.tolist() for k, v in changes.items()}
+    {'m_a': [1.0], 'm_b': [0.0]}
     """
     X = np.asarray(X, dtype=float)
     base = evaluate(X[None, :])[0]
@@ -149,6 +198,31 @@ def insensitive_variables(
     The largest over the objectives of :func:`one_at_a_time_changes`. A
     variable whose change is below a tolerance does not shape the front
     there: its value is free.
+
+    Parameters
+    ----------
+    X : ndarray, shape (k,)
+        The design.
+    names : sequence of str
+        Its variables.
+    lower, upper : ndarray, shape (k,)
+        Their bounds.
+    evaluate : callable
+        ``evaluate(Y)`` of designs (rows, k) returning objectives (rows, m).
+    n : int, default 25
+        Points across each variable's bounds.
+
+    Returns
+    -------
+    dict of str to float
+        Per variable, the largest relative change over the objectives.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> insensitive_variables(np.array([1.0, 1.0]), ["m_a", "m_b"], np.array([1.0, 1.0]), np.array([2.0, 2.0]),
+    ...                       lambda Y: Y[:, :1] * 1.0)
+    {'m_a': 1.0, 'm_b': 0.0}
     """
     return {
         name: float(np.max(change))

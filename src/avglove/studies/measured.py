@@ -43,11 +43,33 @@ MEASURED_COLUMNS: Mapping[str, tuple[str, str]] = {
 def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Read a measured-transmissibility CSV: ``(frequency_hz, {column: values})``.
 
+    Parameters
+    ----------
+    path : path
+        The CSV file.
+    option : str, default "--measured"
+        The option that named it, as messages give it.
+
+    Returns
+    -------
+    frequency_hz : ndarray
+        The frequencies (Hz).
+    columns : dict of str to ndarray
+        The measured columns by name.
+
     Raises
     ------
     ConfigError or AvgloveError
         For missing or unknown columns, non-numbers, frequencies that are not
         > 0 and increasing, or transmissibilities that are not > 0.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "m.csv"
+    >>> _ = path.write_text("frequency_hz,palm_relative\\n25,0.98\\n50,0.95\\n")
+    >>> read_measured(path)
+    (array([25., 50.]), {'palm_relative': array([0.98, 0.95])})
     """
     columns = read_csv_columns(
         path, ("frequency_hz", *MEASURED_COLUMNS), required=("frequency_hz",), option=option
@@ -68,7 +90,29 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
 
 @dataclass(frozen=True, eq=False)
 class ColumnComparison:
-    """One measured column against the model."""
+    """One measured column against the model.
+
+    Attributes
+    ----------
+    name : str
+        The measured column (:data:`MEASURED_COLUMNS`).
+    measured, model : ndarray
+        The measured and the model's values at the measured frequencies.
+    bands : ndarray of int
+        The one-third-octave bands that hold measured frequencies.
+    band_max_deviation : ndarray
+        The largest ``|measured / model - 1|`` in each of them.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> f = np.geomspace(25.0, 500.0, 30)
+    >>> c = compare_measured(GEL_GLOVE, f, {"palm_relative": 1.1 * transmissibility(GEL_GLOVE, f).palm.relative})
+    >>> column = c.comparisons["palm_relative"]
+    >>> bool(np.allclose(column.ratio, 1.1)), bool(np.allclose(column.band_max_deviation, 0.1))
+    (True, True)
+    """
 
     name: str
     measured: np.ndarray
@@ -102,7 +146,24 @@ class ColumnComparison:
 
 @dataclass(frozen=True, eq=False)
 class MeasuredComparison(TabularResult):
-    """Every measured column against the model, at the measured frequencies."""
+    """Every measured column against the model, at the measured frequencies.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray
+        The measured frequencies (Hz).
+    comparisons : dict of str to ColumnComparison
+        One per measured column.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> f = np.geomspace(25.0, 500.0, 30)
+    >>> c = compare_measured(GEL_GLOVE, f, {"finger_relative": transmissibility(GEL_GLOVE, f).finger.relative})
+    >>> list(c.comparisons), list(c.columns())[:2]
+    (['finger_relative'], ['frequency_hz', 'finger_relative_measured'])
+    """
 
     frequency_hz: np.ndarray
     comparisons: dict[str, ColumnComparison]
@@ -122,6 +183,20 @@ class MeasuredComparison(TabularResult):
 
 def compare_measured(params: Mapping[str, Any], f_hz: Any, measured: Mapping[str, Any]) -> MeasuredComparison:
     """Compare measured columns (see :data:`MEASURED_COLUMNS`) with the model.
+
+    Parameters
+    ----------
+    params : Parameters or mapping
+        The glove and hand-arm parameters.
+    f_hz : array_like
+        The measured frequencies (Hz).
+    measured : mapping of str to array_like
+        Measured columns by name (:data:`MEASURED_COLUMNS`).
+
+    Returns
+    -------
+    MeasuredComparison
+        Each column against the model.
 
     Examples
     --------

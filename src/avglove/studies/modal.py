@@ -59,6 +59,13 @@ class Modes:
         (an overdamped pair gives two real eigenvalues, ``damped_hz = 0``).
     damped_shapes : ndarray, complex, shape (n, n)
         Displacement part of the state eigenvectors, largest entry 1.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, UNGLOVED
+    >>> modes = modal_analysis(UNGLOVED.assemble(GEL_GLOVE))
+    >>> len(modes.dofs), bool(modes.undamped_hz[0] < modes.undamped_hz[-1])
+    (4, True)
     """
 
     dofs: tuple[str, ...]
@@ -83,6 +90,16 @@ class Modes:
 
 def modal_analysis(system: LinearSystem) -> Modes:
     """Undamped and damped natural frequencies and mode shapes (base held fixed).
+
+    Parameters
+    ----------
+    system : LinearSystem
+        An unbatched assembled system (the base held fixed).
+
+    Returns
+    -------
+    Modes
+        Undamped and damped natural frequencies, damping ratios and mode shapes.
 
     Examples
     --------
@@ -112,7 +129,32 @@ def modal_analysis(system: LinearSystem) -> Modes:
 
 @dataclass(frozen=True)
 class ZoneBoundary:
-    """The amplification/isolation boundary ``sqrt(2) f_n`` of one site, by three definitions."""
+    """The amplification/isolation boundary ``sqrt(2) f_n`` of one site, by three definitions.
+
+    Attributes
+    ----------
+    site : str
+        ``"finger"`` or ``"palm"``.
+    natural_hz : float
+        ``f_n``: the bone mass on its tissue spring (Hz).
+    boundary_hz : float
+        ``sqrt(2) f_n`` (Hz).
+    thesis_boundary_hz : float
+        The thesis's boundary (Hz).
+    definition : str
+        ``f_n``'s definition, in words.
+    dominant_mode_hz : float
+        The ungloved model's mode dominated by the site (Hz), an alternative ``f_n``.
+    relative_peak_hz : float
+        Where the relative transmissibility peaks (Hz), another.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> finger = zone_boundaries(GEL_GLOVE)["finger"]
+    >>> finger.thesis_boundary_hz, abs(finger.rel_diff) < 5e-3
+    (322.0, True)
+    """
 
     site: str
     natural_hz: float
@@ -133,6 +175,16 @@ class ZoneBoundary:
 
 def zone_boundaries(params: Mapping[str, Any]) -> dict[str, ZoneBoundary]:
     """Zone boundaries of the fingers and the palm (see the module docstring).
+
+    Parameters
+    ----------
+    params : Parameters or mapping
+        The parameters.
+
+    Returns
+    -------
+    dict of str to ZoneBoundary
+        ``{"finger", "palm"}``.
 
     Examples
     --------

@@ -293,6 +293,21 @@ class VPAProblem(GloveProblem):
     summed over the range's bands for a band spectrum (``"flat"``: 1 m/s^2
     rms per band; ``"wh"``: W_h-weighted). The ungloved power is computed once.
 
+    Parameters
+    ----------
+    bands : str or (int, int), default "medium"
+        The range.
+    space : DesignSpace, optional
+        The variables (default the nine of Sec. 5.2).
+    base : Parameters
+        Every parameter that is not a variable.
+    spectrum : {"flat", "wh"}
+        The band spectrum the powers are summed over.
+    name : str, optional
+        The range's name in results.
+    backend : {"auto", "numpy", "numba"}
+        The kernel's executor.
+
     Examples
     --------
     >>> import numpy as np
@@ -373,6 +388,15 @@ class OptimizationSettings:
         (:func:`range_generator`).
     checkpoint_every : int, default 10
         Generations between checkpoints (>= 1).
+
+    Examples
+    --------
+    >>> OptimizationSettings(pop_size=40, n_generations=60)
+    OptimizationSettings(pop_size=40, n_generations=60, seed=1, checkpoint_every=10)
+    >>> OptimizationSettings(pop_size=1)
+    Traceback (most recent call last):
+    ...
+    avglove.errors.AvgloveError: pop_size = 1 is not allowed: it must be a whole number from 2 to 10000
     """
 
     pop_size: int = 200
@@ -399,6 +423,18 @@ class OptimizationSettings:
 def range_generator(seed: int, range_key: str) -> np.random.Generator:
     """The generator of one range: a ``SeedSequence`` of the seed, keyed by the range.
 
+    Parameters
+    ----------
+    seed : int
+        The run's seed.
+    range_key : str
+        The range's name.
+
+    Returns
+    -------
+    numpy.random.Generator
+        Its own stream.
+
     Examples
     --------
     >>> a = range_generator(1, "low").random()
@@ -415,6 +451,16 @@ def choose_sets(F: np.ndarray) -> dict[str, int]:
     Set 1 has the least ``T_pw``, Set 3 the least ``T_fw`` (ties broken by the
     other objective), Set 2 is nearest the ideal point after normalising both
     objectives to ``[0, 1]`` over the front.
+
+    Parameters
+    ----------
+    F : ndarray, shape (n, 2)
+        A non-dominated front.
+
+    Returns
+    -------
+    dict of str to int
+        ``{"set1", "set2", "set3"}``: row indices.
 
     Examples
     --------
@@ -462,6 +508,12 @@ class OptimizationResult(TabularResult):
         generation (NaN for generations before a resume).
     objectives : (str, str)
         The names of ``F``'s columns (default ``("T_pw", "T_fw")``).
+
+    Examples
+    --------
+    >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=20, n_generations=5))
+    >>> result.range_name, result.F.shape[1], sorted(result.sets)
+    ('high', 2, ['set1', 'set2', 'set3'])
     """
 
     range_name: str
@@ -549,6 +601,24 @@ def compare_with_thesis(result: OptimizationResult) -> dict[str, Any]:
     parameters). ``excess`` is, over the front, the least of the larger
     relative excess ``max((F - F_set) / F_set)``: a front point no worse than
     the set by more than 0.1% in both objectives has ``excess <= 0.001``.
+
+    Parameters
+    ----------
+    result : OptimizationResult
+        A front of one of the thesis's ranges.
+
+    Returns
+    -------
+    dict
+        Per set: its ``parameters``, the ``tabulated`` and the ``avglove`` objectives, ``excess``, the
+        ``best_front_point`` that gives it, and ``within_0.1%``.
+
+    Examples
+    --------
+    >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=20, n_generations=5))
+    >>> entry = compare_with_thesis(result)["set1"]
+    >>> sorted(entry)
+    ['avglove', 'best_front_point', 'excess', 'parameters', 'tabulated', 'within_0.1%']
     """
     out: dict[str, Any] = {}
     for name in ("set1", "set2", "set3"):
@@ -742,6 +812,18 @@ def run_many(
     ``jobs``. ``processes`` (default: the cores, at most one per job) worker
     processes are started fresh (``spawn``), each with one numba thread;
     ``processes=1`` runs here.
+
+    Parameters
+    ----------
+    jobs : list of (str, str, OptimizationSettings, bool)
+        Per run: a key of :data:`PROBLEMS`, a range name, the settings, whether to track the hypervolume.
+    processes : int, optional
+        Worker processes.
+
+    Returns
+    -------
+    list of OptimizationResult
+        In the order of ``jobs``.
 
     Examples
     --------

@@ -74,6 +74,12 @@ class SweepResult(TabularResult):
     frequency_hz : ndarray, shape (F,)
     palm, finger : SiteTransmissibility
         ``ungloved``, ``gloved`` and ``relative``, shape (V, F).
+
+    Examples
+    --------
+    >>> r = sweep("m_g4", [0.03, 0.06], [10.0, 100.0, 300.0])
+    >>> r.label, r.palm.relative.shape
+    ('m_g4', (2, 3))
     """
 
     names: tuple[str, ...]
@@ -148,7 +154,28 @@ def sweep(
 
 @dataclass(frozen=True, eq=False)
 class DampingStudy(TabularResult):
-    """Relative transmissibility of one site at ``f_A`` and ``f_I`` against one damping coefficient."""
+    """Relative transmissibility of one site at ``f_A`` and ``f_I`` against one damping coefficient.
+
+    Attributes
+    ----------
+    parameter : str
+        The damping coefficient varied.
+    site : str
+        ``"finger"`` or ``"palm"``.
+    values : ndarray
+        Its values (N s/m).
+    f_A_hz, f_I_hz : float
+        The amplification and isolation frequencies (Hz).
+    T_A, T_I : ndarray
+        The relative transmissibility there, per value.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> d = damping_study("c_7", "palm", np.geomspace(1.0, 1e4, 50))
+    >>> d.f_A_hz, d.f_I_hz, d.T_A.shape
+    (31.8, 47.8, (50,))
+    """
 
     parameter: str
     site: str
@@ -202,6 +229,13 @@ def damping_study(
         Default 400 values log-spaced over 0.01-1e5 N s/m (the palm minimum c_7* lies near 1e3).
     f_A_hz, f_I_hz : float, optional
         Default the thesis's: fingers 286.6 / 350 Hz, palm 31.8 / 47.8 Hz.
+    base : Parameters
+        Every other parameter (default the gel glove).
+
+    Returns
+    -------
+    DampingStudy
+        T at both frequencies per value.
 
     Examples
     --------
@@ -221,7 +255,24 @@ def damping_study(
 
 
 def one_dof_model(site: str) -> Model:
-    """The 1-DOF approximation of ``site`` as a model of masses and links (Sec. 5.1, Fig. 5.1)."""
+    """The 1-DOF approximation of ``site`` as a model of masses and links (Sec. 5.1, Fig. 5.1).
+
+    Parameters
+    ----------
+    site : {"finger", "palm"}
+        Which approximation (:data:`ONE_DOF_MASSES`).
+
+    Returns
+    -------
+    Model
+        One DOF on the suspension's spring and damper, base-excited.
+
+    Examples
+    --------
+    >>> m = one_dof_model("palm")
+    >>> m.n_dof, m.dofs[0].mass
+    (1, ('m_tp', 'm_g4'))
+    """
     if site not in ONE_DOF_MASSES:
         raise AvgloveError(f"site = {site!r} is not allowed; allowed: {', '.join(ONE_DOF_MASSES)}")
     masses, k, c = ONE_DOF_MASSES[site]
@@ -237,6 +288,20 @@ def one_dof(site: str, f_hz: Any, params: Mapping[str, Any] = GEL_GLOVE) -> np.n
     """Transmissibility of the 1-DOF approximation, ``|k + i w c| / |k - w^2 m + i w c|``.
 
     Parameter arrays give leading batch axes (Fig. 5.3 sweeps ``k_7`` and ``c_7``).
+
+    Parameters
+    ----------
+    site : {"finger", "palm"}
+        Which approximation.
+    f_hz : array_like
+        Frequencies (Hz).
+    params : Parameters or mapping
+        The parameters; arrays give leading batch axes.
+
+    Returns
+    -------
+    ndarray
+        The transmissibility, batch + (F,).
 
     Examples
     --------

@@ -50,7 +50,25 @@ DEFAULTS: Mapping[str, Any] = {
 
 @dataclass(frozen=True, eq=False)
 class RandomSite:
-    """Relative transmissibility at one site: estimated (H1), analytical and coherence."""
+    """Relative transmissibility at one site: estimated (H1), analytical and coherence.
+
+    Attributes
+    ----------
+    estimated : ndarray
+        The H1 estimate of the relative transmissibility.
+    analytical : ndarray
+        The harmonic solution's.
+    coherence : ndarray
+        The lower of the two models' coherences.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE
+    >>> r = random_transmissibility(GEL_GLOVE, rng=np.random.default_rng(1), duration_s=4.0)
+    >>> r.palm.estimated.shape == r.palm.analytical.shape == r.frequency_hz.shape
+    True
+    """
 
     estimated: np.ndarray
     analytical: np.ndarray
@@ -71,6 +89,14 @@ class RandomTransmissibility(TabularResult):
     palm, finger : RandomSite
     settings : dict
         Duration, sample rate, PSD, band, resolution, settling time and averages.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from avglove import GEL_GLOVE
+    >>> r = random_transmissibility(GEL_GLOVE, rng=np.random.default_rng(1), duration_s=4.0)
+    >>> r.settings["duration_s"], bool(r.worst_error() < 0.1)
+    (4.0, True)
     """
 
     frequency_hz: np.ndarray

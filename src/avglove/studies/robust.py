@@ -56,7 +56,22 @@ __all__ = [
 
 @dataclass(frozen=True, eq=False)
 class Subjects:
-    """A population: ``values`` (S, k) of the hand-arm parameters ``names``."""
+    """A population: ``values`` (S, k) of the hand-arm parameters ``names``.
+
+    Attributes
+    ----------
+    names : tuple of str
+        Hand-arm parameter symbols.
+    values : ndarray, shape (S, k)
+        One row per subject.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
+    >>> subjects.n, subjects.values.shape[1] == len(subjects.names)
+    (20, True)
+    """
 
     names: tuple[str, ...]
     values: np.ndarray
@@ -98,6 +113,13 @@ def lognormal_subjects(
         correlation matrix.
     base : Parameters
         The nominal values.
+    names : sequence of str
+        The parameters that vary (default every hand-arm parameter).
+
+    Returns
+    -------
+    Subjects
+        The population.
 
     Examples
     --------
@@ -132,7 +154,29 @@ def lognormal_subjects(
 
 
 def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subjects:
-    """Read subjects from a CSV whose columns are hand-arm parameter symbols (others rejected)."""
+    """Read subjects from a CSV whose columns are hand-arm parameter symbols (others rejected).
+
+    Parameters
+    ----------
+    path : path
+        The CSV file: one column per hand-arm parameter, one row per subject.
+    base : Parameters
+        The glove and every parameter the file does not give.
+
+    Returns
+    -------
+    Subjects
+        The population over every hand-arm parameter: the file's columns, ``base`` for the others.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "s.csv"
+    >>> _ = path.write_text("k_3,m_p\\n55000,1.4\\n60000,1.5\\n")
+    >>> s = subjects_from_csv(path)
+    >>> s.n, s.values[:, s.names.index("k_3")].tolist()
+    (2, [55000.0, 60000.0])
+    """
     columns = read_csv_columns(path, HAND_ARM_NAMES, option="--samples")
     for name, values in columns.items():
         if np.any(values <= 0):
@@ -145,6 +189,15 @@ def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subject
 def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: str = "subject") -> None:
     """Check that the gel glove's response is finite for every subject, before any long run.
 
+    Parameters
+    ----------
+    subjects : Subjects
+        The population.
+    base : Parameters
+        The glove and every other parameter.
+    where : str, default "subject"
+        What a row is called in the message (``"row"`` of a CSV, say).
+
     Raises
     ------
     ModelError
@@ -152,6 +205,12 @@ def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: s
     AvgloveError
         Naming the first subject (1-based, as ``where`` counts them) whose
         hand-arm parameters give a non-finite or singular response.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
+    >>> check_subjects(subjects)
     """
     from ..core.handarm import GLOVED
 
@@ -209,6 +268,8 @@ def evaluate_rows(
 ) -> np.ndarray:
     """Objectives of every design for every subject, shape (D, S, 2), in process or on Dask.
 
+    The cut into tasks never changes a number: every row is computed alone.
+
     Parameters
     ----------
     X : ndarray, shape (D, k)
@@ -225,8 +286,22 @@ def evaluate_rows(
         for the tasks). None: in process.
     chunk_rows : int, optional
         A fixed chunk size instead of the plan.
+    names : sequence of str
+        The design variables.
+    subjects : Subjects
+        The population.
 
-    The cut never changes a number: every row is computed alone.
+    Returns
+    -------
+    ndarray, shape (D, S, 2)
+        ``(T_pw, T_fw)`` per design and subject.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
+    >>> evaluate_rows(np.array([[1e5], [2e5]]), ["k_6"], subjects, (23, 31)).shape
+    (2, 20, 2)
     """
     X = np.atleast_2d(np.asarray(X, dtype=float))
     overlap = set(names) & set(subjects.names)
@@ -275,6 +350,28 @@ def evaluate_statistic(
     each task reduces its designs' rows itself, so only (D, 2) values travel
     back from the workers (the objective of :class:`RobustProblem`).
 
+    Parameters
+    ----------
+    X : ndarray, shape (D, k)
+        Designs over the variables ``names``.
+    names : sequence of str
+        The design variables.
+    subjects : Subjects
+        The population.
+    bands : (int, int)
+        First and last band numbers.
+    statistic_name : str, default "mean"
+        ``"mean"`` or a percentile ``"p<q>"``.
+    base : Parameters
+        Every other parameter.
+    client : dask.distributed.Client or DaskRunner, optional
+        Where the tasks run (None: in process).
+
+    Returns
+    -------
+    ndarray, shape (D, 2)
+        The statistic of ``T_pw`` and ``T_fw`` per design.
+
     Examples
     --------
     >>> import numpy as np
@@ -301,6 +398,20 @@ def evaluate_statistic(
 def statistic(values: np.ndarray, name: str, axis: int = 1) -> np.ndarray:
     """``"mean"`` or a percentile ``"p<q>"`` (``"p95"``) of ``values`` over ``axis``.
 
+    Parameters
+    ----------
+    values : ndarray
+        The values, e.g. (D, S, 2) objectives.
+    name : str
+        ``"mean"`` or ``"p<q>"`` with ``0 <= q <= 100``.
+    axis : int, default 1
+        The axis reduced (the subjects).
+
+    Returns
+    -------
+    ndarray
+        ``values`` without ``axis``.
+
     Examples
     --------
     >>> import numpy as np
@@ -325,6 +436,23 @@ class PopulationResult:
 
     ``F[range]`` has shape (D, S, 2); ``passes`` (D, S) is the screening
     estimate of each subject (medium and high ranges).
+
+    Attributes
+    ----------
+    subjects : Subjects
+        The population.
+    F : dict of str to ndarray
+        Per range, the objectives (D, S, 2).
+    passes : ndarray of bool, shape (D, S), or None
+        The screening estimate per design and subject (with the medium and high ranges).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
+    >>> r = evaluate_population(np.array([[1e5]]), ["k_6"], subjects)
+    >>> sorted(r.F), r.passes.shape
+    (['high', 'low', 'medium'], (1, 20))
     """
 
     subjects: Subjects
@@ -360,6 +488,26 @@ def evaluate_population(
 ) -> PopulationResult:
     """Every design over every subject and range, with the screening share when both are available.
 
+    Parameters
+    ----------
+    X : ndarray, shape (D, k)
+        Designs over the variables ``names``.
+    names : sequence of str
+        The design variables.
+    subjects : Subjects
+        The population.
+    ranges : sequence of str
+        The ranges evaluated.
+    base : Parameters
+        Every other parameter.
+    client : dask.distributed.Client or DaskRunner, optional
+        Where the tasks run (None: in process).
+
+    Returns
+    -------
+    PopulationResult
+        Per range the objectives of every design and subject, and the screening.
+
     Examples
     --------
     >>> import numpy as np
@@ -381,6 +529,29 @@ class RobustProblem(GloveProblem):
 
     The Dask client (if any) is not part of a checkpoint; attach one with
     :meth:`attach`.
+
+    Parameters
+    ----------
+    bands : str or (int, int)
+        The range.
+    subjects : Subjects
+        The population.
+    statistic_name : str, default "mean"
+        ``"mean"`` or a percentile ``"p<q>"`` (:func:`statistic`).
+    space : DesignSpace, optional
+        The variables (default the nine of Sec. 5.2).
+    base : Parameters
+        Every parameter that is neither a variable nor a subject's.
+    name : str, optional
+        The range's name in results.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
+    >>> problem = RobustProblem("high", subjects, "p95")
+    >>> problem.evaluate(np.vstack([problem.xl, problem.xu])).shape
+    (2, 2)
     """
 
     def __init__(
@@ -446,6 +617,39 @@ def robust_comparison(
     over the population and the nominal-subject values, and ``"dominance"``:
     the robust front holds the nominal front's designs evaluated on the
     population, so it weakly dominates every one of them (the counts say so).
+
+    Parameters
+    ----------
+    range_name : str
+        The range.
+    subjects : Subjects
+        The population.
+    settings : OptimizationSettings
+        NSGA-II's budget for both runs.
+    statistic_name : str, default "mean"
+        The robust objective's statistic.
+    client : dask.distributed.Client or DaskRunner, optional
+        Where the population is evaluated.
+    checkpoint_dir : Path, optional
+        Where each run keeps its checkpoint.
+    resume : bool
+        Continue from the checkpoints.
+    on_generation : callable, optional
+        ``on_generation(done, total)`` after each generation (progress).
+
+    Returns
+    -------
+    dict
+        ``nominal``, ``robust``, ``rows`` and ``dominance``, as above.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
+    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> r = robust_comparison("high", subjects, OptimizationSettings(pop_size=10, n_generations=3))
+    >>> sorted(r)
+    ['dominance', 'nominal', 'robust', 'rows']
     """
     from .optimization import run_fingerprint, run_nsga2
 

@@ -49,7 +49,26 @@ CHECKPOINT = "checkpoint.npz"
 
 @dataclass(frozen=True)
 class RangeJob:
-    """One range to optimize: its name, problem, settings and hypervolume reference."""
+    """One range to optimize: its name, problem, settings and hypervolume reference.
+
+    Attributes
+    ----------
+    name : str
+        The range's name (its sub-folder).
+    problem : GloveProblem
+        The problem optimized.
+    settings : OptimizationSettings
+        NSGA-II's settings.
+    reference_point : (float, float)
+        The hypervolume reference.
+
+    Examples
+    --------
+    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> job = plan_ranges("high", OptimizationSettings(pop_size=10, n_generations=3))[0]
+    >>> job.name, job.reference_point
+    ('high', (0.5, 0.5))
+    """
 
     name: str
     problem: GloveProblem
@@ -93,10 +112,21 @@ def plan_ranges(
         A key of :data:`~avglove.studies.optimization.PROBLEMS`: ``"weighted"``
         (``T_pw, T_fw``) or ``"vpa"`` (the VPA-based palm and finger transmissibility).
 
+    Returns
+    -------
+    list of RangeJob
+        One per range, in order.
+
     Raises
     ------
     AvgloveError
         For an unknown range, a redefined thesis range, bad bands or bounds.
+
+    Examples
+    --------
+    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> [job.name for job in plan_ranges("all", OptimizationSettings(pop_size=10, n_generations=3))]
+    ['low', 'medium', 'high']
     """
     ranges: dict[str, Any] = dict(RANGES)
     for name, bands in (extra_ranges or {}).items():
@@ -135,10 +165,29 @@ def check_output_dir(path: str | os.PathLike[str], option: str = "--out") -> Pat
     operating system refuses (no such device, a read-only or virtual file
     system, a name too long) is found here, before any work.
 
+    Parameters
+    ----------
+    path : path
+        The folder.
+    option : str, default "--out"
+        The option that named it, as messages give it.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
     Raises
     ------
     AvgloveError
         Naming the path and why it cannot be written.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp()) / "new" / "run"
+    >>> check_output_dir(folder) == folder, folder.exists()
+    (True, False)
     """
     import tempfile
 
@@ -180,6 +229,26 @@ def completed_summary(
     """``folder/summary.json`` where it was written with ``fingerprint`` and ``outputs`` exist; else None.
 
     What ``--resume`` skips: a part of a run that finished with the same settings.
+
+    Parameters
+    ----------
+    folder : Path
+        A range's folder.
+    fingerprint : dict
+        The settings the run must have had.
+    outputs : tuple of str
+        Files that must exist beside ``summary.json``.
+
+    Returns
+    -------
+    dict or None
+        The summary.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> completed_summary(pathlib.Path(tempfile.mkdtemp()), {"seed": 1}) is None
+    True
     """
     if not all((folder / name).is_file() for name in outputs):
         return None
@@ -201,6 +270,36 @@ def run_range(
 
     With ``resume``, a range already completed with the same settings is
     skipped (its summary is returned) and a checkpoint is continued.
+
+    Parameters
+    ----------
+    job : RangeJob
+        The range.
+    out : Path
+        The run's folder.
+    resume : bool
+        Skip a finished range and continue a checkpoint.
+    on_generation : callable, optional
+        ``on_generation(done, total)`` after each generation.
+
+    Returns
+    -------
+    summary : dict
+        The content of ``summary.json``.
+    skipped : bool
+        Whether the range was already done.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> job = plan_ranges("high", OptimizationSettings(pop_size=10, n_generations=3))[0]
+    >>> out = pathlib.Path(tempfile.mkdtemp())
+    >>> summary, skipped = run_range(job, out)
+    >>> skipped, sorted(p.name for p in (out / "high").iterdir())[:2]
+    (False, ['front.png', 'pareto.csv'])
+    >>> run_range(job, out, resume=True)[1]
+    True
     """
     folder = out / job.name
     fingerprint = job.fingerprint

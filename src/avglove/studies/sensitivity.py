@@ -76,6 +76,20 @@ class Variable:
     """One input: its name and distribution (``"uniform"``, ``"loguniform"`` within bounds, or ``"lognormal"``).
 
     For ``"lognormal"``, ``low`` is the median and ``high`` the coefficient of variation.
+
+    Attributes
+    ----------
+    name : str
+        The parameter.
+    distribution : {"uniform", "loguniform", "lognormal"}
+        Its distribution.
+    low, high : float
+        Its bounds (or, lognormal, its median and coefficient of variation).
+
+    Examples
+    --------
+    >>> Variable("k_6", "loguniform", 1e5, 1e6).name
+    'k_6'
     """
 
     name: str
@@ -100,7 +114,25 @@ class Variable:
 
 
 def design_variables(names: Sequence[str] | None = None, space: DesignSpace | None = None) -> list[Variable]:
-    """The glove variables of Sec. 5.2 (or those of ``names``): masses uniform, the rest log-uniform."""
+    """The glove variables of Sec. 5.2 (or those of ``names``): masses uniform, the rest log-uniform.
+
+    Parameters
+    ----------
+    names : sequence of str, optional
+        A subset of the design variables.
+    space : DesignSpace, optional
+        The variables and bounds (default Sec. 5.2's).
+
+    Returns
+    -------
+    list of Variable
+        One per variable.
+
+    Examples
+    --------
+    >>> [(v.name, v.distribution) for v in design_variables(["m_g3", "k_6"])]
+    [('m_g3', 'uniform'), ('k_6', 'loguniform')]
+    """
     space = space if space is not None else DesignSpace.thesis()
     chosen = list(space.names) if names is None else list(names)
     unknown = [n for n in chosen if n not in space.names]
@@ -117,7 +149,26 @@ def design_variables(names: Sequence[str] | None = None, space: DesignSpace | No
 
 
 def hand_variables(base: Parameters = GEL_GLOVE, cv: float = 0.2) -> list[Variable]:
-    """The hand-arm parameters, lognormal with median ``base`` and coefficient of variation ``cv``."""
+    """The hand-arm parameters, lognormal with median ``base`` and coefficient of variation ``cv``.
+
+    Parameters
+    ----------
+    base : Parameters
+        The medians.
+    cv : float, default 0.2
+        The coefficient of variation.
+
+    Returns
+    -------
+    list of Variable
+        One lognormal variable per hand-arm parameter.
+
+    Examples
+    --------
+    >>> v = hand_variables()[0]
+    >>> v.distribution, v.high
+    ('lognormal', 0.2)
+    """
     return [Variable(name, "lognormal", float(base[name]), float(cv)) for name in HAND_ARM_NAMES]
 
 
@@ -140,6 +191,14 @@ class SobolResult:
         ``(N, largest ST_conf)`` after each doubling.
     groups : dict or None
         Per output, ``{"S1": {group: v}, "ST": {...}, "S1_conf": ..., "ST_conf": ...}``.
+
+    Examples
+    --------
+    >>> v = [Variable("x1", "uniform", 0, 1), Variable("x2", "uniform", 0, 1)]
+    >>> r = sobol_indices(lambda X: (X[:, 0] + 2 * X[:, 1])[:, None], v, rng=np.random.default_rng(1),
+    ...                   outputs=["y"], samples=256, tolerance=0.5)
+    >>> r.names, r.samples, r.converged
+    (('x1', 'x2'), 256, True)
     """
 
     names: tuple[str, ...]
@@ -212,6 +271,17 @@ def sobol_indices(
         Also the indices of these groups of variables (``{name: [variable, ...]}``).
     on_round : callable, optional
         ``on_round(N, largest ST_conf)`` after each round (progress).
+    outputs : sequence of str
+        The names of ``evaluate``'s outputs.
+    tolerance : float
+        Doubling N stops once every ``ST_conf`` is below it.
+    max_samples : int
+        The largest N.
+
+    Returns
+    -------
+    SobolResult
+        S1, ST (and S2) with their intervals, per output.
 
     Examples
     --------
@@ -335,6 +405,29 @@ def glove_sensitivity(
     include_hand : bool
         Add the hand-arm parameters, lognormal (median ``base``, coefficient
         of variation ``cv``), and the indices of the glove and hand groups.
+    cv : float, default 0.2
+        The hand-arm parameters' coefficient of variation (with ``include_hand``).
+    base : Parameters
+        Every parameter that is not an input.
+    samples : int
+        The first base sample N (a power of 2).
+    tolerance : float
+        Doubling N stops once every ``ST_conf`` is below it.
+    max_samples : int
+        The largest N.
+    on_round : callable, optional
+        ``on_round(N, largest ST_conf)`` after each round.
+
+    Returns
+    -------
+    SobolResult
+        The indices of ``T_pw`` and ``T_fw``, with their intervals and the rounds.
+
+    Examples
+    --------
+    >>> r = glove_sensitivity("high", rng=np.random.default_rng(1), samples=256, max_samples=256)
+    >>> r.names[:3], r.samples
+    (('m_g3', 'k_4', 'k_5'), 256)
     """
     if range_name not in RANGES:
         raise AvgloveError(f"--range {range_name!r} is not allowed: one of {', '.join(RANGES)}")

@@ -31,7 +31,19 @@ N_FREQUENCIES = 4000
 
 @dataclass(frozen=True, eq=False)
 class TradeOffs(TabularResult):
-    """One row per glove: the gel glove, then Sets 1-3 of each range."""
+    """One row per glove: the gel glove, then Sets 1-3 of each range.
+
+    Attributes
+    ----------
+    rows : list of dict
+        Per glove: its largest T_p and T_f over the frequencies and where, and T_pw, T_fw in every range.
+
+    Examples
+    --------
+    >>> t = trade_offs(400)
+    >>> sorted(t.rows[0])[:3]
+    ['glove', 'high_T_fw', 'high_T_pw']
+    """
 
     rows: list[dict[str, Any]]
 
@@ -46,6 +58,11 @@ def trade_offs(n_frequencies: int = N_FREQUENCIES) -> TradeOffs:
     ----------
     n_frequencies : int, default 4000
         Log-spaced frequencies over 4-1250 Hz (resolution 0.14%: fine enough for every resonance peak).
+
+    Returns
+    -------
+    TradeOffs
+        One row per glove.
 
     Examples
     --------
