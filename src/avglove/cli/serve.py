@@ -97,7 +97,7 @@ def make_server(args: argparse.Namespace) -> Any:
     >>> args = argparse.Namespace(host="127.0.0.1", port=0, data=".", allow_hosts=[], threads=2,
     ...                           channel_timeout=30)
     >>> server = make_server(args)
-    >>> server.effective_port > 0
+    >>> int(server.effective_port) > 0
     True
     >>> server.close()
     """
