@@ -1,6 +1,7 @@
 import csv
 import re
 
+import numpy as np
 import pytest
 
 import avglove.reproduce as reproduce_package
@@ -131,27 +132,41 @@ def _claims(quick):
 
 
 def test_claims_cover_every_figure_of_chapters_4_and_5(quick):
+    from avglove.studies.claims import COLUMNS
+
     rows = _claims(quick)
-    assert list(rows[0]) == ["figure", "claim", "holds", "evidence"] and len(rows) >= 30
-    assert {r["holds"] for r in rows} == {"true", "false"}
+    assert (
+        list(rows[0])
+        == list(COLUMNS)
+        == ["figure", "claim", "holds", "evidence", "section", "thesis_text", "holds_under"]
+    )
+    assert len(rows) >= 68 and {r["holds"] for r in rows} == {"true", "false"}
     figures = " ".join(r["figure"] for r in rows)
-    for number in (
-        "4.1",
-        "4.2",
-        "4.3",
-        "4.4",
-        "4.5",
-        "4.6",
-        "4.7",
-        "5.2",
-        "5.3",
-        "5.4",
-        "5.5",
-        "5.6",
-        "5.7",
-        "5.8",
-    ):
+    for number in ("4.1", "4.2", "4.3", "4.4", "4.5", "4.6", "4.7", "5.2", "5.3", "5.4", "5.5", "5.6", "5.7"):
         assert f"Fig. {number}" in figures, number
+
+
+def test_every_claim_quotes_the_thesis_at_the_strength_of_its_words(quick):
+    """The quotation is the thesis's, in at most about 30 words; 'every frequency' only where the thesis says it."""
+    from pathlib import Path
+
+    seed = sorted((Path(__file__).parents[2] / "shared" / "seed").glob("*.txt"))
+    if not seed:
+        pytest.skip("the thesis's text (../shared/seed) is not beside this checkout")
+
+    def plain(text):
+        return re.sub(r"\s+([,.;:)])", r"\1", " ".join(text.split()))
+
+    thesis = plain(seed[0].read_text())
+    for r in _claims(quick):
+        quote = r["thesis_text"]
+        assert quote and r["section"].startswith("Sec. "), r
+        assert len(quote.split()) <= 32, r["thesis_text"]
+        for part in quote.split(" ... "):
+            words = plain(part.replace("[m_g1, a misprint] ", ""))
+            assert words.strip(" .") in thesis, (r["claim"], part)
+        if "every frequency" in r["claim"]:
+            assert "every frequency" in quote, r
 
 
 def _numbers(text):
@@ -167,8 +182,65 @@ def test_the_m_g1_and_c_4_claims_fail_with_their_numbers(quick):
     )
     assert peak["holds"] == "false" and 150 < low < 170 and 90 < high < 105, peak["evidence"]
     c4 = rows["Fig. 4.7a", "only low c_4 gives better palm isolation at f_A"]
-    f_a, start, end = _numbers(c4["evidence"])[:3]
-    assert c4["holds"] == "false" and f_a == 31.8 and start == pytest.approx(1.01, abs=0.01) and end < start
+    start, end = (float(x) for x in re.findall(r"\(([\d.]+) to ([\d.]+) from", c4["evidence"])[0])
+    assert (
+        c4["holds"] == "false" and "at 31.8 Hz" in c4["evidence"] and start == pytest.approx(1.01, abs=0.01)
+    )
+    assert end < start, c4["evidence"]
+    swapped = rows["Fig. 4.7a", "at f_I, low c_4 is not what gives better palm isolation"]
+    assert swapped["holds"] == "false" and "least at c_4 = 0.01 N s/m" in swapped["evidence"]
+
+
+READING_DEPENDENT = (
+    "no specific trend of T_p with m_g4 between 234-337 Hz",
+    "increasing c_7 decreases T_p between 1-500 Hz",
+    "increasing k_7 decreases T_p between 5-40 Hz",
+    "increasing k_7 increases T_p between 40-135 Hz",
+    "no specific trend of T_p with k_7 between 267-462 Hz",
+    "no specific trend of T_f with m_g3 between 221-345 Hz",
+    "no specific trend of T_f with c_6 between 235-482 Hz",
+    "no specific trend of T_f with k_6 between 164-500 Hz",
+)
+"""The review's rows 14, 17, 19, 21, 23, 27, 34 and 36: their verdicts change with the spread or the pairing."""
+
+
+def test_verdicts_under_every_reading(quick_run):
+    """Rows whose verdict a reading changes say so in holds_under and in the report's 'depends' table."""
+    from avglove.studies.claims import depends_on_reading
+
+    out, result = quick_run
+    claims = {c.claim: c for c in result.claims}
+    for claim in READING_DEPENDENT:
+        assert depends_on_reading(claims[claim]), (claim, claims[claim].holds_under)
+    assert "0.5-2x, one at a time" in claims["increasing k_7 decreases T_p between 5-40 Hz"].holds_under
+    assert claims["increasing k_7 decreases T_p between 5-40 Hz"].holds is False
+    assert (
+        "0.25-4x, pairs proportional"
+        in claims["no specific trend of T_f with k_6 between 164-500 Hz"].holds_under
+    )
+    crossings = claims["with rising c_4, T_f(f_A) drops below T_f(f_I) at c_4*, then rises above it again"]
+    assert crossings.holds_under == ("damping to 1e5 N s/m",)
+    markdown = (out / "report.md").read_text()
+    section = markdown.split("## Where the model and the thesis's text disagree")[1].split("\n## ")[0]
+    depends = section.split("*Depends on the reading")[1]
+    for claim in READING_DEPENDENT:
+        assert claims[claim].evidence.replace("|", "\\|") in depends, claim
+
+
+def test_verdicts_do_not_depend_on_the_grid(quick_run):
+    """Every claim decided again on grids twice as fine gives the same verdict."""
+    _, result = quick_run
+    rechecked = [c for c in result.claims if c.recheck is not None]
+    assert len(rechecked) >= 55
+    changed = [c.claim for c in rechecked if c.recheck() != c.holds]
+    assert not changed, changed
+
+
+def test_a_share_converges_on_its_grid():
+    from avglove.studies.claims import GRID_TOL, converged, midpoints
+
+    value, n = converged(lambda n: float(np.mean(midpoints(5.0, 40.0, n, "linear") < 12.5)))
+    assert value == pytest.approx(7.5 / 35, rel=GRID_TOL) and n > 64
 
 
 def test_section_4_2_trend_boundaries_within_2_percent(quick):

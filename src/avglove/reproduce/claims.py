@@ -26,27 +26,52 @@ def section(context: Context) -> Section:
     >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
     >>> context.sections['time_domain'] = time_domain.section(context)
     >>> s = section(context)
-    >>> sorted(s.files), len(s.blocks[1][1][1])
+    >>> sorted(s.files), len(s.blocks[2][1][1])
     (['claims.csv'], 1)
     """
     s = context.section("claims")
     book = context.claims()
+    c = thesis_claims
     s.heading("Every statement of the thesis's text about its figures, checked")
     s.files["claims.csv"] = book.write
     s.record(
         {
-            "trend_share": thesis_claims.TREND_SHARE,
-            "no_trend_share": thesis_claims.NO_TREND_SHARE,
-            "negligible": thesis_claims.NEGLIGIBLE,
-            "fair": thesis_claims.FAIR,
+            "trend_share": c.TREND_SHARE,
+            "no_trend_share": c.NO_TREND_SHARE,
+            "negligible": c.NEGLIGIBLE,
+            "fair": c.FAIR,
+            "as_drawn": c.AS_DRAWN,
+            "near_bound": c.NEAR_BOUND,
+            "grid_tol": c.GRID_TOL,
+            "readings": [r.name for r in c.READINGS],
         }
     )
+    reports = [r.name for r in c.READINGS if r is next(q for q in c.READINGS if q.kind == r.kind)]
+    s.text(
+        "Each row quotes the thesis and tests what its words say (avglove.studies.claims): a trend holds over "
+        f"{c.TREND_SHARE:.0%} or more of its interval, 'no specific trend' below {c.NO_TREND_SHARE:.0%} monotone, "
+        "'performs better' on the band's weighted value, 'at most frequencies' over more than half the band, a "
+        f"description of a drawn curve on the curve as drawn (a difference or a peak shows from {c.AS_DRAWN:.0%} of "
+        f"the axis), 'no significant effect' within {c.NEGLIGIBLE:.0%}, 'fairly' within {c.FAIR:.0%}, 'close to a "
+        f"bound' within {c.NEAR_BOUND:.0%} of the variable's span. Shares of an interval are integrals on the "
+        "frequency axis of the thesis's figure (linear for Figs. 4.2, 4.4 and 4.5, log otherwise), on grids refined "
+        f"until the share changes by less than {c.GRID_TOL:.0%}; the evidence names the grid. The verdict is that of "
+        f"the report's reading ({'; '.join(reports)}); 'holds under' lists every reading under which it holds, of "
+        f"{'; '.join(r.name for r in c.READINGS)}."
+    )
     s.table(
-        ["figure", "claim", "holds", "evidence"],
-        [[c.figure, c.claim, "yes" if c.holds else "no", c.evidence] for c in book.claims],
-        caption=f"Also in claims.csv. Rules (avglove.studies.claims): a trend holds at "
-        f"{thesis_claims.TREND_SHARE:.0%} or more of an interval's frequency points, 'no trend' below "
-        f"{thesis_claims.NO_TREND_SHARE:.0%} monotone, 'no significant effect' within "
-        f"{thesis_claims.NEGLIGIBLE:.0%}, 'fairly follows' within {thesis_claims.FAIR:.0%}.",
+        ["figure", "section", "claim", "holds", "holds under", "evidence"],
+        [
+            [
+                x.figure,
+                x.section,
+                x.claim,
+                "yes" if x.holds else "no",
+                "; ".join(x.holds_under) or "none",
+                x.evidence,
+            ]
+            for x in book.claims
+        ],
+        caption="Also in claims.csv, with the thesis's words (thesis_text).",
     )
     return s

@@ -40,11 +40,9 @@ def section(context: Context) -> Section:
     s.heading("Damping study (Figs. 4.6-4.7)")
     grid = np.geomspace(*DAMPING_RANGE_N_S_M, context.settings.damping_points)
     named = []
-    all_studies = {}
     letters = "abc"
     for site, number in (("finger", "4.6"), ("palm", "4.7")):
         studies = [damping_study(p, site, grid) for p in PARAMETERS]
-        all_studies.update({(site, d.parameter): d for d in studies})
         data = {"damping_N_s_m": grid}
         for d in studies:
             data[f"{d.parameter}_T_{site}_at_f_A"], data[f"{d.parameter}_T_{site}_at_f_I"] = d.T_A, d.T_I
@@ -73,5 +71,5 @@ def section(context: Context) -> Section:
         caption="The numbers the text names: c_6* (finger minimum), c_7* (palm minimum), c_4* "
         "(where the finger's f_A curve crosses below the f_I curve, and back). '-' is no interior minimum.",
     )
-    thesis_claims.damping_claims(s.claims, all_studies)
+    thesis_claims.damping_claims(s.claims)
     return s

@@ -6,6 +6,7 @@ import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.parameters import GEL_GLOVE
+from ..studies import claims as thesis_claims
 from ..studies.modal import modal_analysis, zone_boundaries
 from .context import Context, Section
 
@@ -109,13 +110,6 @@ def section(context: Context) -> Section:
             note=f"f_n = {b.definition}; sqrt(2) x the relative-T peak would give "
             f"{np.sqrt(2) * b.relative_peak_hz:.4g} Hz",
         )
-        study = context.values["damping_study_hz"][b.site]
-        s.claims.add(
-            "Figs. 4.6-4.7",
-            f"{b.site}: f_A = {study['f_A']:g} Hz lies in the amplification zone and "
-            f"f_I = {study['f_I']:g} Hz in the isolation zone",
-            study["f_A"] < b.boundary_hz < study["f_I"],
-            f"zone boundary sqrt(2) f_n = {b.boundary_hz:.4g} Hz",
-        )
+    thesis_claims.zone_claims(s.claims, boundaries, context.values["damping_study_hz"])
     s.results["boundaries"] = boundaries
     return s

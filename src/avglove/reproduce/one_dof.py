@@ -142,5 +142,5 @@ def section(context: Context) -> Section:
             **{f"c_7={c:.6g}": row for c, row in zip(c7, tc)},
         },
     )
-    thesis_claims.one_dof_claims(s.claims, f_one, mdof, one, f_high, k7, tk, c7, tc)
+    thesis_claims.one_dof_claims(s.claims, k7, c7)
     return s

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ..core.parameters import GEL_GLOVE
-from ..metrics.transmissibility import transmissibility, weighted_transmissibility
+from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz
 from ..plotting import plot_pareto_front, plot_relative_comparison
 from ..report import spelled
@@ -79,23 +79,6 @@ def _figures(s: Section, name: str, result: Any, thesis_sets: dict[str, Any], n_
                 for label, r in curves.items()
                 for site in ("palm", "finger")
             },
-        },
-    )
-
-
-def _claims(s: Section, name: str, result: Any, n_f: int) -> None:
-    in_band = np.geomspace(*band_centre_hz(result.bands[[0, -1]]), n_f)
-    thesis_claims.optimization_claims(
-        s.claims,
-        name,
-        f"Fig. {FIGURE_NUMBERS[name]}",
-        result,
-        weighted_transmissibility(GEL_GLOVE, name),
-        weighted_transmissibility(result.set_design("set2"), name),
-        {
-            "frequency_hz": in_band,
-            "gel": transmissibility(GEL_GLOVE, in_band),
-            "set2": transmissibility(result.set_design("set2"), in_band),
         },
     )
 
@@ -221,7 +204,11 @@ def section(context: Context) -> Section:
         result = runs[name][settings.seed]
         thesis_sets = compare_with_thesis(result)
         _figures(s, name, result, thesis_sets, n_f)
-        _claims(s, name, result, n_f)
         _table(s, name, result, thesis_sets)
+    thesis_claims.optimization_claims(
+        s.claims,
+        {name: runs[name][settings.seed] for name in RANGES},
+        {name: f"Fig. {number}" for name, number in FIGURE_NUMBERS.items()},
+    )
     s.results.update(runs=runs, vpa_runs=vpa_runs, settings=settings)
     return s

@@ -162,9 +162,7 @@ def section(context: Context) -> Section:
     finger = [sweep(name, _spread(name), f_lin) for name in FINGER_SIDE]
     logs = [sweep(name, _spread(name), f_log) for name in LOG_MASSES]
     _figures(s, palm, finger, logs)
-    thesis_claims.parametric_claims(
-        s.claims, {r.label: r for r in palm}, {r.label: r for r in finger}, {r.label: r for r in logs}
-    )
+    thesis_claims.parametric_claims(s.claims)
     for name, stated in thesis_claims.STATED_CROSSOVERS_HZ.items():
         site = "palm" if name in PALM_SIDE else "finger"
         s.comparison.add(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from ..report import spelled
+from ..studies.claims import READINGS, ClaimBook, depends_on_reading
 from .context import Context, Section
 from .optimization import SEEDS
 
@@ -59,11 +60,50 @@ def section(context: Context) -> Section:
         "across the whole design space (Sobol indices); a glove model identified from a measured "
         "transmissibility and predicted on the wheel."
     )
-    s.heading("Where the model and the thesis's text disagree")
-    s.table(
-        ["figure", "the thesis's text (in short)", "the model gives"],
-        [[c.figure, c.claim, c.evidence] for c in disagree],
-        caption="Generated from claims.csv: every statement that does not hold for the model, with the "
-        "number that decides it. The figures below show the same data.",
-    )
+    _disagreements(s, book)
     return s
+
+
+def _disagreements(s: Section, book: ClaimBook) -> None:
+    """The claims that fail under every reading, and those whose verdict depends on the reading."""
+    everywhere = [c for c in book.claims if not c.holds_under]
+    depends = [c for c in book.claims if depends_on_reading(c)]
+    reports = "; ".join(r.name for r in READINGS if r is next(q for q in READINGS if q.kind == r.kind))
+    s.record(
+        {"fail_everywhere": len(everywhere), "depend": len(depends), "readings": [r.name for r in READINGS]}
+    )
+    s.heading("Where the model and the thesis's text disagree")
+    s.text(
+        f"{len(everywhere)} statements fail under every reading of what the thesis leaves open; the verdicts of "
+        f"{len(depends)} depend on the reading. The report's reading is {reports} (claims.csv, holds_under)."
+    )
+    s.table(
+        ["figure", "the thesis's text", "the model gives"],
+        [[c.figure, f"{c.section}: {c.thesis_text}", c.evidence] for c in everywhere],
+        caption="Fails under every reading. Generated from claims.csv, with the number that decides each.",
+    )
+    s.table(
+        [
+            "figure",
+            "the thesis's text",
+            "holds here",
+            "holds under",
+            "the model gives (the report's reading)",
+        ],
+        [
+            [
+                c.figure,
+                f"{c.section}: {c.thesis_text}",
+                "yes" if c.holds else "no",
+                "; ".join(c.holds_under),
+                c.evidence,
+            ]
+            for c in depends
+        ],
+        caption="Depends on the reading, one of: "
+        + "; ".join(r.name for r in READINGS)
+        + ". A spread is the "
+        "factors on the Table 4.1 value a parametric sweep spans; 'pairs proportional' moves the glove parameters the "
+        "thesis pairs together (Chapter 4 says it keeps them proportional); the damping study runs to the value "
+        "named. The figures below show the report's reading.",
+    )

@@ -6,7 +6,6 @@ import numpy as np
 
 from ..metrics.weighting import band_centre_hz, wh_weighting
 from ..plotting import plot_curves
-from ..studies import claims as thesis_claims
 from .context import Context, Section
 
 F_RANGE_HZ = (1.0, 5000.0)
@@ -70,9 +69,4 @@ def section(context: Context) -> Section:
             source="ISO 5349-1 Table A.2",
             note="ISO 8041 filter at the exact centre 10^(n/10) Hz; the table prints three digits",
         )
-    thesis_claims.wh_claim(
-        s.claims,
-        {int(b): table_a2[b] for b in bands},
-        {int(b): float(wh_weighting(band_centre_hz(b))) for b in bands},
-    )
     return s
