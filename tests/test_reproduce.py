@@ -51,6 +51,7 @@ def test_comparison_has_every_table_objective(quick):
         "avglove",
         "rel_diff",
         "tolerance",
+        "model_tolerance",
         "status",
         "note",
     ]
@@ -65,25 +66,41 @@ def test_comparison_has_every_table_objective(quick):
                 assert f"Table {number} {set_name} {objective} (avglove front, its {set_name})" in quantities
     assert abs(float(quantities["zone boundary finger (Hz)"]["rel_diff"])) < 1e-3
     assert quantities["zone boundary finger (Hz)"]["status"] == "agrees"
-    assert sum(r["source"] == "ISO 5349-1 Table A.2" for r in rows) == 24
+    assert sum(r["source"] == "ISO 5349-1" for r in rows) == 24
+    assert {r["source"] for r in rows} == {"thesis", "ISO 5349-1"}
 
 
 def test_comparison_statuses_are_honest(quick):
-    from avglove.studies.comparison import STATUSES
+    """Every row's status follows the rule: within the printed precision plus the model tolerance agrees; else
+    insensitive where the objectives do not care, a documented choice where another convention's number (in the
+    note) is within it, disagrees otherwise."""
+    from avglove.studies.comparison import STATUSES, printed_precision
 
     with open(quick / "comparison.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
     assert {r["status"] for r in rows} <= set(STATUSES) and "agrees" in {r["status"] for r in rows}
     for r in rows:
-        rel, tol = float(r["rel_diff"]), float(r["tolerance"])
-        if r["status"] == "agrees":
-            assert abs(rel) <= tol, r
-        else:
-            assert not abs(rel) <= tol, r
+        ref, ours, model = float(r["reference"]), float(r["avglove"]), float(r["model_tolerance"])
+        precision = float(r["tolerance"]) * abs(ref) if ref else printed_precision(ref)
+        printed = printed_precision(ref, 4 if r["quantity"].split()[3] in ("T_pw", "T_fw") else None)
+        assert precision == pytest.approx(printed, rel=1e-9) or (
+            precision == 0 and "read as exact" in r["note"]
+        ), r
+
+        def within(x, precision=precision, ref=ref, model=model):
+            return abs(x - ref) <= precision + model * abs(x) + 1e-15
+
+        assert (r["status"] == "agrees") == within(ours), r
         if r["status"] == "insensitive":
             assert float(r["note"].split("change by ")[1].split("%")[0]) < 0.1, r
+        if r["status"] == "documented choice":
+            alternative = float(re.findall(r"reproduced by [^:]+: ([-\d.e+]+)$", r["note"])[0])
+            assert within(alternative), r
     palm = next(r for r in rows if r["quantity"] == "zone boundary palm (Hz)")
     assert palm["status"] == "documented choice" and "sqrt(k_3 / m_p)" in palm["note"]
+    assert "reproduced by sqrt(2) x the relative-T peak: 43.1" in palm["note"]
+    c5 = [r for r in rows if " c_5 (avglove front" in r["quantity"] and float(r["reference"]) == 0]
+    assert c5 and all(r["status"] != "disagrees" for r in c5 if float(r["avglove"]) < 0.5)
 
 
 def test_report_is_self_contained_and_shows_every_row(quick):
@@ -293,11 +310,17 @@ def test_optimized_gloves_shown_over_1_1250_hz_with_their_trade_offs(quick):
         assert f[0] == pytest.approx(1.0) and f[-1] == pytest.approx(1250.0), name
     with open(quick / "tradeoffs.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
-    assert len(rows) == 10 and sum(r["optimized_for"] != "" for r in rows) == 9
+    assert len(rows) == 13 and sum(r["optimized_for"] != "" for r in rows) == 12
     high2 = next(r for r in rows if r["glove"].startswith("high set2"))
     # the high-range Set 2 buys its high-range T_fw with a finger resonance below the band (Sec. 5.2 does not say)
     assert float(high2["max_T_f"]) > 2 and 80 < float(high2["max_T_f_at_hz"]) < 95
-    assert "What the optimized gloves cost outside their band" in (quick / "report.md").read_text()
+    markdown = (quick / "report.md").read_text()
+    assert "What the optimized gloves cost outside their band" in markdown
+    ours = next(r for r in rows if r["glove"] == "avglove high Set 2")
+    value, at = float(ours["max_T_f_outside"]), float(ours["max_T_f_outside_at_hz"])
+    assert value > 2 and at < 200, ours
+    summary = markdown.split("## Summary")[1].split("\n## ")[0]
+    assert f"avglove's Set 2 reaches T_f = {value:.3g} at {at:.4g} Hz" in summary.split("high range")[1]
 
 
 def test_reproduce_is_a_short_loop_over_one_module_per_section():

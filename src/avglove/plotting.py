@@ -140,8 +140,15 @@ def plot_pareto_front(
     ax.plot(F[:, 0], F[:, 1], ".", ms=3, color="0.45", label=f"avglove front ({len(F)} points)")
     markers = {"set1": "s", "set2": "D", "set3": "^"}
     for name, i in result.sets.items():
-        ax.plot(
-            F[i, 0], F[i, 1], markers[name], color="C0", ms=8, label=f"avglove {name.replace('set', 'Set ')}"
+        ax.plot(  # above the thesis's markers, which may sit on the same point
+            F[i, 0],
+            F[i, 1],
+            markers[name],
+            color="C0",
+            mec="white",
+            ms=7,
+            zorder=4,
+            label=f"avglove {name.replace('set', 'Set ')}",
         )
     if thesis:
         for name, entry in thesis.items():

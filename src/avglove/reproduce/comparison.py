@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..studies.comparison import INSENSITIVE_CHANGE
+from ..studies.comparison import INSENSITIVE_CHANGE, SOURCES
 from .context import Context, Section
 
 
@@ -28,25 +28,43 @@ def section(context: Context) -> Section:
     >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
     >>> context.sections['modal'] = modal.section(context)
     >>> s = section(context)
-    >>> s.facts['agrees'], s.facts['documented choice']
-    (1, 1)
+    >>> s.facts['thesis: agrees'], s.facts['thesis: documented choice'], s.facts['thesis rows']
+    (1, 1, 2)
     """
     s = context.section("comparison")
     comparison = context.comparison()
     s.heading("Every number the thesis states, against avglove")
     s.files["comparison.csv"] = comparison.write
-    counts = comparison.counts()
-    s.record(counts)
+    counts = {source: comparison.counts(source) for source in SOURCES}
+    s.record({f"{source}: {k}": v for source, c in counts.items() for k, v in c.items()})
     s.record({"insensitive_change": INSENSITIVE_CHANGE})
+    s.record({f"{source} rows": sum(c.values()) for source, c in counts.items()})
     s.text(
-        "Status counts: " + ", ".join(f"{k} {v}" for k, v in counts.items()) + ". Within each section the "
-        "rows that disagree come first. Statuses (avglove.studies.comparison): agrees within the tolerance; "
-        f"thesis rounding; insensitive (the objectives change by less than {INSENSITIVE_CHANGE:.1%} across the "
-        "parameter's bounds, measured); documented choice; disagrees."
+        "Status counts: "
+        + "; ".join(
+            f"{sum(c.values())} {source} numbers: " + ", ".join(f"{k} {v}" for k, v in c.items())
+            for source, c in counts.items()
+        )
+        + ". Within each section the rows that disagree come first. Statuses (avglove.studies.comparison): agrees "
+        "within the thesis's printed precision (half a unit of its last printed digit, the tolerance column) plus "
+        "how precisely avglove knows its own number (the model tolerance: the solver's accuracy, the spread over the "
+        "seeds, the rounding of the printed inputs); insensitive (the objectives change by less than "
+        f"{INSENSITIVE_CHANGE:.1%} across the parameter's bounds, measured); documented choice (another documented "
+        "convention reproduces the number; the note gives what it gives); disagrees."
     )
     for section, rows in comparison.grouped():
         s.table(
-            ["quantity", "source", "reference", "avglove", "rel. diff", "tolerance", "status", "note"],
+            [
+                "quantity",
+                "source",
+                "reference",
+                "avglove",
+                "rel. diff",
+                "tolerance",
+                "model tolerance",
+                "status",
+                "note",
+            ],
             [
                 [
                     r["quantity"],
@@ -54,7 +72,8 @@ def section(context: Context) -> Section:
                     r["reference"],
                     r["avglove"],
                     f"{r['rel_diff']:+.3%}" if np.isfinite(r["rel_diff"]) else "- (reference 0)",
-                    f"{r['tolerance']:.1%}",
+                    _percent(r["tolerance"]),
+                    _percent(r["model_tolerance"]),
                     r["status"],
                     r["note"],
                 ]
@@ -63,3 +82,8 @@ def section(context: Context) -> Section:
             caption=section,
         )
     return s
+
+
+def _percent(x: float) -> str:
+    """A relative tolerance for a reader: two significant digits, as a percentage."""
+    return "-" if not np.isfinite(x) else f"{100 * x:.2g}%"

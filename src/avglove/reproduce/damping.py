@@ -50,8 +50,8 @@ def section(context: Context) -> Section:
                 [
                     site,
                     d.parameter,
-                    d.minima["f_A"],
-                    d.minima["f_I"],
+                    "-" if d.minima["f_A"] is None else d.minima["f_A"],
+                    "-" if d.minima["f_I"] is None else d.minima["f_I"],
                     ", ".join(f"{c:.4g}" for c in d.crossings) or "none",
                 ]
             )

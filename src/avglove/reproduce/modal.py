@@ -10,8 +10,8 @@ from ..studies import claims as thesis_claims
 from ..studies.modal import modal_analysis, zone_boundaries
 from .context import Context, Section
 
-BOUNDARY_TOLERANCE = 5e-3
-"""Relative tolerance of the zone boundaries against the thesis's."""
+EXACT = 1e-12
+"""The model tolerance of a boundary: sqrt(2 k / m) in closed form, to rounding."""
 
 _SITE_WORDS = {"finger": "the fingers", "palm": "the palm"}
 
@@ -65,7 +65,21 @@ def section(context: Context) -> Section:
             caption=f"Modes of the {model.name} model ({model.n_dof} DOF), base held fixed.",
         )
     boundaries = zone_boundaries(GEL_GLOVE)
-    reproduced = [b for b in boundaries.values() if abs(b.rel_diff) <= BOUNDARY_TOLERANCE]
+    rows = {}
+    for b in boundaries.values():
+        rows[b.site] = s.comparison.add(
+            "Sec. 4.3 zone boundaries",
+            f"zone boundary {b.site} (Hz)",
+            b.thesis_boundary_hz,
+            b.boundary_hz,
+            model_tolerance=EXACT,
+            alternatives={
+                "sqrt(2) x the ungloved model's dominant mode": np.sqrt(2) * b.dominant_mode_hz,
+                "sqrt(2) x the relative-T peak": np.sqrt(2) * b.relative_peak_hz,
+            },
+            note=f"f_n = {b.definition}",
+        )
+    reproduced = [b for b in boundaries.values() if rows[b.site]["status"] == "agrees"]
     s.record({f"{b.site}_thesis_boundary_hz": b.thesis_boundary_hz for b in boundaries.values()})
     s.record(
         {
@@ -99,17 +113,6 @@ def section(context: Context) -> Section:
         )
         + ".",
     )
-    for b in boundaries.values():
-        s.comparison.add(
-            "Sec. 4.3 zone boundaries",
-            f"zone boundary {b.site} (Hz)",
-            b.thesis_boundary_hz,
-            b.boundary_hz,
-            tolerance=BOUNDARY_TOLERANCE,
-            status="documented choice",
-            note=f"f_n = {b.definition}; sqrt(2) x the relative-T peak would give "
-            f"{np.sqrt(2) * b.relative_peak_hz:.4g} Hz",
-        )
     thesis_claims.zone_claims(s.claims, boundaries, context.values["damping_study_hz"])
     s.results["boundaries"] = boundaries
     return s

@@ -13,7 +13,14 @@ from ..metrics.weighting import RANGES, band_centre_hz
 from ..plotting import plot_pareto_front, plot_relative_comparison
 from ..report import spelled
 from ..studies import claims as thesis_claims
-from ..studies.comparison import INSENSITIVE_CHANGE, insensitive_variables
+from ..studies.comparison import (
+    CONVENTIONS,
+    INSENSITIVE_CHANGE,
+    insensitive_variables,
+    printed_precision,
+    rounding_bound,
+    weighted_conventions,
+)
 from ..studies.optimization import GloveProblem, compare_with_thesis, run_many
 from ..thesis import table_set
 from .context import Context, Section
@@ -28,12 +35,6 @@ SETS = ("set1", "set2", "set3")
 """The sets of each table."""
 F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of Figs. 5.5-5.7 (Hz)."""
-OBJECTIVE_TOLERANCE = 5e-3
-"""Relative tolerance of an objective at the tabulated parameters."""
-FRONT_TOLERANCE = 1e-3
-"""Relative tolerance of an objective of avglove's own set."""
-PARAMETER_TOLERANCE = 0.01
-"""Relative tolerance of a set's parameter value."""
 SHADE_DECADES = 0.05
 """The shaded band of Figs. 5.5-5.7 reaches this far (in decades) beyond the band centres: the band edges."""
 
@@ -83,20 +84,49 @@ def _figures(s: Section, name: str, result: Any, thesis_sets: dict[str, Any], n_
     )
 
 
-def _compare_set(s: Section, name: str, set_name: str, result: Any, entry: dict[str, Any]) -> None:
+OBJECTIVE_DECIMALS = 4
+"""The decimals Tables 5.1-5.3 print their objectives to."""
+
+
+def _seed_spread(runs: dict[int, Any], set_name: str, column: Any) -> float:
+    """How much a set's value moves over the seeds: ``(max - min) / |median|`` (the model tolerance of a front row)."""
+    values = np.array([float(column(r, r.sets[set_name])) for r in runs.values()])
+    return float(np.ptp(values) / abs(np.median(values))) if np.median(values) else float(np.ptp(values))
+
+
+def _compare_set(s: Section, name: str, set_name: str, runs: dict[int, Any], seed: int) -> None:
     """The comparison rows of one set: its objectives at the tabulated parameters and on the front, its values."""
+    result = runs[seed]
     params, tabulated = table_set(name, set_name)
     ours = result.set_parameters(set_name)
     i = result.sets[set_name]
     section = f"Table {TABLE_NUMBERS[name]} ({name} range)"
+    bounds = {
+        n: (float(lo), float(hi))
+        for n, lo, hi in zip(result.space.names, result.space.lower, result.space.upper)
+    }
+    design = GEL_GLOVE.replace(**params)
+    conventions = weighted_conventions(design, name)
+    rounding = rounding_bound(design, params, name, bounds)
+    ours_T = dict(zip(("T_pw", "T_fw"), conventions[next(iter(CONVENTIONS))]))
+    reproduced = s.results.setdefault("conventions", dict.fromkeys(CONVENTIONS, 0))
+    for convention, values in conventions.items():
+        reproduced[convention] += sum(
+            abs(float(v) - tabulated[k]) <= printed_precision(tabulated[k], OBJECTIVE_DECIMALS)
+            for k, v in zip(("T_pw", "T_fw"), values)
+        )
     for j, objective in enumerate(("T_pw", "T_fw")):
+        value = float(ours_T[objective])
         s.comparison.add(
             section,
             f"Table {TABLE_NUMBERS[name]} {set_name} {objective} (avglove at tabulated parameters)",
             tabulated[objective],
-            entry["avglove"][objective],
-            tolerance=OBJECTIVE_TOLERANCE,
-            note="the same design: what remains is the rounding of the printed parameters",
+            value,
+            model_tolerance=rounding[j] / value,
+            decimals=OBJECTIVE_DECIMALS,
+            alternatives={k: float(v[j]) for k, v in list(conventions.items())[1:]},
+            note=f"{next(iter(CONVENTIONS))} (avglove's); the printed parameters' rounding moves it by at most "
+            f"{rounding[j]:.2g} (the model tolerance)",
         )
         ours_F = float(result.F[i, j])
         s.comparison.add(
@@ -104,8 +134,9 @@ def _compare_set(s: Section, name: str, set_name: str, result: Any, entry: dict[
             f"Table {TABLE_NUMBERS[name]} {set_name} {objective} (avglove front, its {set_name})",
             tabulated[objective],
             ours_F,
-            tolerance=FRONT_TOLERANCE,
-            note="avglove's own set on its front"
+            model_tolerance=_seed_spread(runs, set_name, lambda r, k, j=j: r.F[k, j]),
+            decimals=OBJECTIVE_DECIMALS,
+            note="avglove's own set on its front; the model tolerance is its spread over the seeds"
             + (
                 f": lower (better) than the thesis's by {1 - ours_F / tabulated[objective]:.2%}, "
                 "its front reaches further"
@@ -118,18 +149,23 @@ def _compare_set(s: Section, name: str, set_name: str, result: Any, entry: dict[
         X[0], result.space.names, result.space.lower, result.space.upper, GloveProblem(name).evaluate_designs
     )
     for variable, value in params.items():
+        j = result.space.names.index(variable)
         s.comparison.add(
             section,
             f"Table {TABLE_NUMBERS[name]} {set_name} {variable} (avglove front, its {set_name})",
             value,
             ours[variable],
-            tolerance=PARAMETER_TOLERANCE,
-            status="insensitive" if change[variable] < INSENSITIVE_CHANGE else None,
-            note=f"objectives change by {change[variable]:.2%} across {variable}'s bounds",
+            model_tolerance=_seed_spread(runs, set_name, lambda r, k, j=j: r.X[k, j]),
+            exact=value in bounds[variable],
+            insensitive=change[variable] < INSENSITIVE_CHANGE,
+            note=f"objectives change by {change[variable]:.2%} across {variable}'s bounds; "
+            + ("printed as its bound, read as exact; " if value in bounds[variable] else "")
+            + "the model tolerance is its spread over the seeds",
         )
 
 
-def _table(s: Section, name: str, result: Any, thesis_sets: dict[str, Any]) -> None:
+def _table(s: Section, name: str, runs: dict[int, Any], seed: int, thesis_sets: dict[str, Any]) -> None:
+    result = runs[seed]
     rows = []
     for set_name in SETS:
         params, tabulated = table_set(name, set_name)
@@ -148,7 +184,7 @@ def _table(s: Section, name: str, result: Any, thesis_sets: dict[str, Any]) -> N
             ]
         )
         rows.append([f"avglove {set_name}", *ours.values(), result.F[i, 0], result.F[i, 1], "", ""])
-        _compare_set(s, name, set_name, result, entry)
+        _compare_set(s, name, set_name, runs, seed)
     s.record(
         {
             f"{name}_bands": (int(result.bands[0]), int(result.bands[-1])),
@@ -204,7 +240,7 @@ def section(context: Context) -> Section:
         result = runs[name][settings.seed]
         thesis_sets = compare_with_thesis(result)
         _figures(s, name, result, thesis_sets, n_f)
-        _table(s, name, result, thesis_sets)
+        _table(s, name, runs[name], settings.seed, thesis_sets)
     thesis_claims.optimization_claims(
         s.claims,
         {name: runs[name][settings.seed] for name in RANGES},

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..core.parameters import GEL_GLOVE
 from ..plotting import plot_sweeps
+from ..report import compact
 from ..studies import claims as thesis_claims
 from ..studies.parametric import SPREAD, sweep
 from .context import Context, Section
@@ -20,8 +21,8 @@ LOG_MASSES = ("m_g4", "m_g3")
 """The glove masses of Fig. 4.3 (palm, fingers)."""
 F_RANGE_HZ = (1.0, 500.0)
 """The frequency range of Figs. 4.2-4.5 (Hz)."""
-BOUNDARY_TOLERANCE = 0.02
-"""Relative tolerance of the trend boundaries against the thesis's."""
+BOUNDARY_XTOL_HZ = 1e-6
+"""The absolute tolerance (Hz) to which Brent's method finds a trend boundary."""
 STEP = 1.01
 """The factor up and down on the preset value whose difference is the sensitivity dT/dp."""
 
@@ -78,7 +79,7 @@ def trend_boundary(name: str, site: str, near_hz: float) -> float:
     if idx.size == 0:
         return float("nan")
     i = int(idx[np.argmin(np.abs(grid[idx] - near_hz))])
-    return float(brentq(lambda f: float(sensitivity(f)[0]), grid[i], grid[i + 1], xtol=1e-6))
+    return float(brentq(lambda f: float(sensitivity(f)[0]), grid[i], grid[i + 1], xtol=BOUNDARY_XTOL_HZ))
 
 
 def _figures(s: Section, palm: list[Any], finger: list[Any], logs: list[Any]) -> None:
@@ -171,7 +172,7 @@ def section(context: Context) -> Section:
             f"rising with {name} at the preset) (Hz)",
             stated,
             trend_boundary(name, site, stated),
-            tolerance=BOUNDARY_TOLERANCE,
-            note="the zero of dT/dp at the preset (Table 4.1)",
+            model_tolerance=BOUNDARY_XTOL_HZ / stated,
+            note=f"the zero of dT/dp at the preset (Table 4.1), found to {compact(BOUNDARY_XTOL_HZ)} Hz",
         )
     return s

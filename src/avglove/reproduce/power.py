@@ -128,6 +128,10 @@ def _vpa_fronts(s: Section, runs: dict[str, dict[int, Any]], vpa_runs: dict[str,
             "neutral_ratio": 1,
         }
     )
+    s.results["vpa"] = [
+        {"range": r[0], "glove": r[1], "T_pw": r[2], "T_fw": r[3], "palm": r[4], "fingers": r[5]}
+        for r in compare_rows
+    ]
     s.table(
         ["range", "glove", "T_pw", "T_fw", "VPA palm", "VPA fingers"],
         compare_rows,

@@ -36,6 +36,7 @@ def section(context: Context) -> Section:
     s = context.section("screening")
     s.heading("ISO 10819 screening estimate")
     screen = screening_estimate(GEL_GLOVE)
+    s.results["screen"] = screen
     s.record({f"{name}_limit": LIMITS[name] for name in LIMITS})
     s.record({f"{name}_bands": RANGES[name] for name in LIMITS})
     s.record({f"{name}_hz": tuple(nominal_band_centre_hz(b) for b in RANGES[name]) for name in LIMITS})

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from typing import Any
+
+from ..metrics.weighting import RANGES, nominal_band_centre_hz
 from ..report import spelled
 from ..studies.claims import READINGS, ClaimBook, depends_on_reading
+from ..studies.comparison import SOURCES
 from .context import Context, Section
 from .optimization import SEEDS
 
@@ -25,32 +29,25 @@ def section(context: Context) -> Section:
     book = context.claims()
     disagree = book.disagreements
     s.heading("Summary")
-    tabulated = [r for r in comparison.rows if "tabulated parameters" in r["quantity"]]
-    worst_table = max(abs(r["rel_diff"]) for r in tabulated)
-    counts = comparison.counts()
-    s.record(counts)
+    _reproduces(s, context, comparison)
+    everywhere = sum(not c.holds_under for c in book.claims)
+    depends = sum(depends_on_reading(c) for c in book.claims)
     s.record(
         {
-            "tabulated": len(tabulated),
-            "worst_table": worst_table,
-            "rows": len(comparison.rows),
             "claims": len(book.claims),
             "hold": len(book.claims) - len(disagree),
             "disagree": len(disagree),
+            "everywhere": everywhere,
+            "depends": depends,
         }
     )
     s.text(
-        f"**What reproduces.** The {len(tabulated)} objectives of Tables 5.1-5.3, evaluated at the "
-        f"tabulated parameters, agree within {worst_table:.3%} (largest |rel_diff|). Of the "
-        f"{len(comparison.rows)} numbers the thesis states that avglove computes (comparison.csv): "
-        + ", ".join(f"{v} {k}" for k, v in counts.items() if v)
-        + "."
-    )
-    s.text(
         f"**What disagrees.** Of the thesis's {len(book.claims)} statements about its figures that avglove "
-        f"checks, **{len(book.claims) - len(disagree)} hold** and **{len(disagree)} do not** for the model "
-        "(claims.csv, and the next section)."
+        f"checks, **{len(book.claims) - len(disagree)} hold** and **{len(disagree)} do not** for the model under the "
+        f"report's reading; {everywhere} fail under every reading of what the thesis leaves open, and the verdicts "
+        f"of {depends} depend on it (claims.csv, and the next section)."
     )
+    _glove_maker(s, context)
     s.text(
         f"**Beyond the thesis.** The checks of its text (claims.csv); NSGA-II's convergence over "
         f"{spelled(len(SEEDS))} seeds; "
@@ -62,6 +59,77 @@ def section(context: Context) -> Section:
     )
     _disagreements(s, book)
     return s
+
+
+def _reproduces(s: Section, context: Context, comparison: Any) -> None:
+    """What reproduces: the tabulated objectives under each convention, and the status counts per source."""
+    tabulated = [r for r in comparison.rows if "tabulated parameters" in r["quantity"]]
+    worst = max(abs(r["rel_diff"]) for r in tabulated)
+    conventions = context.results_of("optimization")["conventions"]
+    ours = next(iter(conventions))
+    best = max(conventions, key=conventions.get)
+    counts = {source: comparison.counts(source) for source in SOURCES}
+    s.record({"tabulated": len(tabulated), "worst_table": worst, **conventions})
+    s.record({f"{source}: {k}": v for source, c in counts.items() for k, v in c.items()})
+    s.record({f"{source} rows": sum(c.values()) for source, c in counts.items()})
+    thesis, iso = counts["thesis"], counts["ISO 5349-1"]
+    agree = sum(r["status"] == "agrees" for r in tabulated)
+    s.record({"agree": agree})
+    s.text(
+        f"**What reproduces.** The {len(tabulated)} objectives of Tables 5.1-5.3, evaluated at the tabulated "
+        f"parameters ({ours}, avglove's convention), agree within {worst:.3%} (largest |rel_diff|); {agree} of them "
+        "to the digit the thesis prints once the rounding of its printed parameters is allowed for. Evaluated with "
+        f"{best}, {conventions[best]} reproduce to the printed digit"
+        + (": the thesis's numbers follow that convention more closely" if best != ours else "")
+        + f". Of the {sum(thesis.values())} numbers the thesis states that avglove computes (comparison.csv): "
+        + ", ".join(f"{v} {k}" for k, v in thesis.items() if v)
+        + f"; of the {sum(iso.values())} values of ISO 5349-1 Table A.2 beside them: "
+        + ", ".join(f"{v} {k}" for k, v in iso.items() if v)
+        + "."
+    )
+
+
+def _glove_maker(s: Section, context: Context) -> None:
+    """What a glove maker needs: the resonances outside the band, the screening, the power into the fingers."""
+    rows = context.results_of("tradeoffs")["trade_offs"].rows
+    parts = []
+    for name in RANGES:
+        lo, hi = (nominal_band_centre_hz(b) for b in RANGES[name])
+        ours = next(r for r in rows if r["glove"] == f"avglove {name} Set 2")
+        thesis = [r for r in rows if r["optimized_for"] == name and not r["glove"].startswith("avglove")]
+        t_f = [r["max_T_f_outside"] for r in thesis]
+        s.record(
+            {
+                f"{name}_band": (lo, hi),
+                f"{name}_ours": {k: v for k, v in ours.items() if k != "glove"},
+                f"{name}_thesis_T_f": t_f,
+            }
+        )
+        parts.append(
+            f"{name} range ({lo:g}-{hi:g} Hz): avglove's Set 2 reaches T_f = {ours['max_T_f_outside']:.3g} at "
+            f"{ours['max_T_f_outside_at_hz']:.4g} Hz and T_p = {ours['max_T_p_outside']:.3g} at "
+            f"{ours['max_T_p_outside_at_hz']:.4g} Hz outside its band; the thesis's Sets 1-3 reach T_f = "
+            f"{min(t_f):.3g}-{max(t_f):.3g}"
+        )
+    screen = context.results_of("screening")["screen"]
+    forms = {"weighted": screen.weighted, "band-mean": screen.band_mean}
+    s.record({f"{k} {m}": getattr(c, m) for k, c in forms.items() for m in ("medium", "high")})
+    verdicts = "; ".join(
+        f"{'the thesis' if k == 'weighted' else 'the 2013 edition'}'s {k} form: "
+        f"{'passes' if c.passed else 'fails'} (medium {c.medium:.3g}, high {c.high:.3g})"
+        for k, c in forms.items()
+    )
+    rises = [r for r in context.results_of("power")["vpa"] if r["fingers"] > 1]
+    s.record({f"{r['range']} {r['glove']}": (r["glove"], r["fingers"]) for r in rises})
+    power = "; ".join(f"{r['range']} range, {r['glove']}: {r['fingers']:.3g}x" for r in rises) or "none"
+    s.text(
+        "**For a glove maker.** What each optimized glove transmits outside the band it was optimized for "
+        "(tradeoffs.csv): "
+        + "; ".join(parts)
+        + f". The gel glove and the ISO 10819 screening estimate: {verdicts}. "
+        f"Where a glove raises the vibration power into the fingers above the bare hand's (VPA fingers above 1): "
+        f"{power}."
+    )
 
 
 def _disagreements(s: Section, book: ClaimBook) -> None:

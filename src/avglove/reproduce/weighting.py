@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..metrics.weighting import band_centre_hz, wh_weighting
+from ..metrics.weighting import band_centre_hz, nominal_band_centre_hz, wh_weighting
 from ..plotting import plot_curves
 from .context import Context, Section
 
 F_RANGE_HZ = (1.0, 5000.0)
 """The frequency range of Fig. 5.8 (Hz)."""
-TOLERANCE = 5e-3
-"""Relative tolerance of the formula against the table."""
+EXACT = 1e-12
+"""The model tolerance of W_h: the filter in closed form, to rounding."""
 
 
 def section(context: Context) -> Section:
@@ -33,7 +33,7 @@ def section(context: Context) -> Section:
     >>> context = Context(tempfile.mkdtemp(), Settings.quick_run())
     >>> s = section(context)
     >>> len(s.comparison.rows), s.comparison.rows[0]['source']
-    (24, 'ISO 5349-1 Table A.2')
+    (24, 'ISO 5349-1')
     """
     s = context.section("weighting")
     s.heading("Frequency weighting W_h (Fig. 5.8)")
@@ -65,8 +65,9 @@ def section(context: Context) -> Section:
             f"W_h band {b} ({band_centre_hz(b):.4g} Hz)",
             table_a2[b],
             float(wh_weighting(band_centre_hz(b))),
-            tolerance=TOLERANCE,
-            source="ISO 5349-1 Table A.2",
-            note="ISO 8041 filter at the exact centre 10^(n/10) Hz; the table prints three digits",
+            model_tolerance=EXACT,
+            alternatives={"the filter at the nominal centre": float(wh_weighting(nominal_band_centre_hz(b)))},
+            source="ISO 5349-1",
+            note="Table A.2; the ISO 8041 filter at the exact centre 10^(n/10) Hz",
         )
     return s

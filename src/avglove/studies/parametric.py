@@ -10,12 +10,14 @@
   glove's suspension, base-excited by the handle. The thesis does not say
   which masses are "main"; avglove takes the masses the glove suspension
   touches directly, tissue and glove layer: the finger ``m_tf + m_g3`` on
-  ``(k_6, c_6)`` and the palm ``m_tp + m_g4`` on ``(k_7, c_7)``. This is the
-  choice that reproduces the thesis's two observations (Fig. 5.2): over
-  400-1250 Hz the palm's 1-DOF model follows the 6-DOF relative
-  transmissibility fairly (r.m.s. log10 error 0.13), the finger's does not
-  (0.34). Taking the bone masses as well (``m_p + m_g2 + m_tp + m_g4``) puts
-  the palm resonance at 84 Hz and misses the high range by a factor of ten.
+  ``(k_6, c_6)`` and the palm ``m_tp + m_g4`` on ``(k_7, c_7)``. Over
+  400-1250 Hz the palm's 1-DOF model is then the closer to the 6-DOF
+  relative transmissibility (r.m.s. log10 error 0.13 against the finger's
+  0.34), as Sec. 5.1 says; its largest deviation is still beyond what
+  :data:`avglove.studies.claims.FAIR` calls fair, so ``claims.csv`` records
+  Sec. 5.1's "fairly" as not holding. Taking the bone masses as well
+  (``m_p + m_g2 + m_tp + m_g4``) puts the palm resonance at 84 Hz and misses
+  the high range by a factor of ten.
 
 Spreads (the thesis does not give its values): every glove parameter of
 Figs. 4.2-4.5 at 0.25, 0.5, 1, 2 and 4 times its Table 4.1 value, one at a

@@ -8,6 +8,7 @@ frequency where it occurs (a resonance the optimization band may hide), and
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -15,7 +16,7 @@ import numpy as np
 
 from ..core.parameters import GEL_GLOVE
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
-from ..metrics.weighting import RANGES
+from ..metrics.weighting import RANGES, band_centre_hz
 from ..results import TabularResult
 from ..thesis import table_set
 
@@ -51,13 +52,21 @@ class TradeOffs(TabularResult):
         return {key: np.array([r[key] for r in self.rows]) for key in self.rows[0]}
 
 
-def trade_offs(n_frequencies: int = N_FREQUENCIES) -> TradeOffs:
+def trade_offs(
+    n_frequencies: int = N_FREQUENCIES, extra: Mapping[str, tuple[str, Mapping[str, Any]]] | None = None
+) -> TradeOffs:
     """The nine sets of Tables 5.1-5.3 (tabulated parameters) and the gel glove, over 4-1250 Hz and every range.
+
+    For a glove optimized for a range, also its largest relative T outside that range's bands
+    (``max_T_p_outside``, ``max_T_p_outside_at_hz``, likewise for T_f): what the band it was optimized for
+    hides. NaN for the gel glove, which is optimized for none.
 
     Parameters
     ----------
     n_frequencies : int, default 4000
         Log-spaced frequencies over 4-1250 Hz (resolution 0.14%: fine enough for every resonance peak).
+    extra : mapping of str to (str, mapping), optional
+        More gloves: label to (the range it was optimized for, its parameters), after the thesis's.
 
     Returns
     -------
@@ -69,6 +78,9 @@ def trade_offs(n_frequencies: int = N_FREQUENCIES) -> TradeOffs:
     >>> t = trade_offs(400)
     >>> t.rows[0]["glove"], len(t.rows)
     ('gel glove (Table 4.1)', 10)
+    >>> high = t.rows[-2]
+    >>> high["glove"], high["max_T_f_outside_at_hz"] < 200
+    ('high set2 (Tables 5.1-5.3)', True)
     """
     f = np.geomspace(F_MIN_HZ, F_MAX_HZ, int(n_frequencies))
     gloves = [("gel glove (Table 4.1)", "", GEL_GLOVE)]
@@ -78,15 +90,22 @@ def trade_offs(n_frequencies: int = N_FREQUENCIES) -> TradeOffs:
             gloves.append(
                 (f"{range_name} {set_name} (Tables 5.1-5.3)", range_name, GEL_GLOVE.replace(**params))
             )
+    gloves += [(label, range_name, design) for label, (range_name, design) in (extra or {}).items()]
     rows = []
     for label, optimized_for, design in gloves:
         t = transmissibility(design, f)
         row: dict[str, Any] = {"glove": label, "optimized_for": optimized_for}
+        if optimized_for:
+            lo, hi = band_centre_hz(np.array(RANGES[optimized_for]))
+            outside = (f < lo) | (f > hi)
         for site in ("palm", "finger"):
             T = t.site(site).relative
             i = int(np.argmax(T))
             row[f"max_T_{site[0]}"] = float(T[i])
             row[f"max_T_{site[0]}_at_hz"] = float(f[i])
+            j = int(np.flatnonzero(outside)[np.argmax(T[outside])]) if optimized_for else None
+            row[f"max_T_{site[0]}_outside"] = float(T[j]) if j is not None else float("nan")
+            row[f"max_T_{site[0]}_outside_at_hz"] = float(f[j]) if j is not None else float("nan")
         for range_name in RANGES:
             w = weighted_transmissibility(design, range_name)
             row[f"{range_name}_T_pw"] = w.T_pw
