@@ -383,3 +383,120 @@ def test_a_reader_that_leaves_early_gets_no_traceback():
     with process.stderr:
         err = process.stderr.read().decode()
     assert process.wait() == 0 and "Traceback" not in err and "Broken pipe" not in err, err
+
+
+def test_a_failed_run_removes_only_what_it_wrote(tmp_path, monkeypatch, capsys):
+    """Another process writes into --out while a run fails: its file, and what was there before, survive."""
+    import subprocess
+    import sys
+
+    from avglove import reproduce as reproduce_module
+    from avglove.errors import AvgloveError
+    from avglove.results import atomic_write_text
+
+    out = tmp_path / "shared"
+    out.mkdir()
+    (out / "before.txt").write_text("there before the run")
+    theirs = out / "theirs" / "saved-meanwhile.txt"
+
+    def failing_reproduce(folder, *, quick=False, on_step=None):
+        atomic_write_text(Path(folder) / "figures" / "ours.png", "written by the run")
+        code = f"import pathlib; p = pathlib.Path({str(theirs)!r}); p.parent.mkdir(); p.write_text('x')"
+        subprocess.run([sys.executable, "-c", code], check=True)
+        raise AvgloveError("the run fails after writing")
+
+    monkeypatch.setattr(reproduce_module, "reproduce", failing_reproduce)
+    assert main(["reproduce", "--quick", "--quiet", "--out", str(out)]) == 2
+    assert "the run fails after writing" in capsys.readouterr().err
+    assert (out / "before.txt").read_text() == "there before the run"
+    assert theirs.read_text() == "x"
+    assert not (out / "figures").exists()  # the run's own folder and file are gone
+
+
+def test_a_failed_run_into_a_new_folder_leaves_nothing(tmp_path, monkeypatch):
+    from avglove import reproduce as reproduce_module
+    from avglove.errors import AvgloveError
+    from avglove.results import atomic_write_text
+
+    out = tmp_path / "new" / "report"
+
+    def failing_reproduce(folder, *, quick=False, on_step=None):
+        atomic_write_text(Path(folder) / "data" / "a.csv", "x\n")
+        raise AvgloveError("fails")
+
+    monkeypatch.setattr(reproduce_module, "reproduce", failing_reproduce)
+    assert main(["reproduce", "--quick", "--quiet", "--out", str(out)]) == 2
+    assert not (tmp_path / "new").exists()
+
+
+@pytest.mark.parametrize(
+    ("redirect", "reason"),
+    [(">/dev/full", "No space left on device"), (">&-", "it is closed")],
+)
+def test_output_that_cannot_be_written_is_one_line_and_exit_2(redirect, reason):
+    import shlex
+    import subprocess
+    import sys
+
+    if redirect == ">/dev/full" and not os.path.exists("/dev/full"):
+        pytest.skip("no /dev/full on this system")
+    command = f"exec {shlex.quote(sys.executable)} -m avglove weighted --range high --json {redirect}"
+    done = subprocess.run(["sh", "-c", command], capture_output=False, stderr=subprocess.PIPE, text=True)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr == f"avglove weighted: error: standard output: {reason}\n"
+
+
+def test_inputs_that_are_not_regular_files_are_refused_without_reading(tmp_path, capsys):
+    fifo = tmp_path / "pipe.toml"
+    os.mkfifo(fifo)
+    for argv, option in (
+        (["weighted", "--config", str(fifo)], "--config"),
+        (["exposure", "--spectrum", str(fifo)], "--spectrum"),
+        (["compare", "--measured", "/dev/zero"], "--measured"),
+        (["compare", "--measured", str(tmp_path)], "--measured"),
+    ):
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert (
+            err.count("\n") == 1 and option in err and ("not a regular file" in err or "directory" in err)
+        ), err
+
+
+def test_an_input_over_the_size_limit_is_refused(tmp_path, monkeypatch, capsys):
+    from avglove import io as avglove_io
+
+    monkeypatch.setattr(avglove_io, "MAX_INPUT_BYTES", 64)
+    big = tmp_path / "big.csv"
+    big.write_text("frequency_hz,palm_relative\n" + "25,0.98\n" * 20)
+    assert main(["compare", "--measured", str(big)]) == 2
+    err = capsys.readouterr().err
+    assert "reads CSV files up to 64" in err and err.count("\n") == 1
+
+
+def test_a_csv_with_a_byte_order_mark_is_read(tmp_path, capsys):
+    path = tmp_path / "excel.csv"
+    path.write_bytes("\ufefffrequency_hz,palm_relative\n25,0.98\n50,0.95\n".encode())
+    assert main(["compare", "--measured", str(path), "--json"]) == 0
+    assert "palm_relative" in json.loads(capsys.readouterr().out)["columns"]
+
+
+def test_optimize_refuses_to_fix_a_variable_it_optimizes(tmp_path, capsys):
+    assert main(["optimize", "--set", "m_g3=0.2", "--range", "high", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert (
+        err.startswith("avglove optimize: error: --set m_g3 does not apply: m_g3 is optimized")
+        and err.count("\n") == 1
+    )
+    assert not (tmp_path / "o").exists()
+
+
+def test_the_limits_the_help_prints_are_accepted(capsys):
+    """``absorber --help`` prints the tuning range rounded into it: both printed ends are accepted."""
+    import re
+
+    assert main(["absorber", "--help"]) == 0
+    text = " ".join(capsys.readouterr().out.split())
+    low, high = re.findall(r"tuning frequency in Hz, ([\d.]+) to ([\d.]+)", text)[0]
+    for value in (low, high):
+        assert main(["absorber", "--tuning-hz", value, "--json"]) == 0, value
+        capsys.readouterr()

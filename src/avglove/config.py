@@ -10,6 +10,7 @@ from typing import Any
 
 from .core.parameters import GEL_GLOVE, Parameters
 from .errors import ConfigError, ParameterError
+from .io import read_input
 
 __all__ = [
     "parse_assignments",
@@ -88,15 +89,9 @@ def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
     file = Path(path)
     if not str(path):
         raise ConfigError(f"{option} '' is not allowed: give a TOML file")
+    data = read_input(file, option, "TOML")
     try:
-        with file.open("rb") as handle:
-            return tomllib.load(handle)
-    except FileNotFoundError:
-        raise ConfigError(f"{option} {str(file)!r}: no such file") from None
-    except IsADirectoryError:
-        raise ConfigError(f"{option} {str(file)!r} is a directory, not a TOML file") from None
-    except OSError as error:
-        raise ConfigError(f"{option} {str(file)!r} cannot be read: {error.strerror}") from None
+        return tomllib.loads(data.decode("utf-8-sig"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
         raise ConfigError(f"{option} {str(file)!r} is not valid TOML: {error}") from None
 

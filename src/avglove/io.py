@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import csv
+import io
+import stat
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -10,7 +12,69 @@ import numpy as np
 
 from .errors import AvgloveError, ConfigError
 
-__all__ = ["read_csv_columns", "read_band_spectrum", "SPECTRUM_COLUMNS"]
+__all__ = ["read_csv_columns", "read_band_spectrum", "read_input", "SPECTRUM_COLUMNS", "MAX_INPUT_BYTES"]
+
+
+MAX_INPUT_BYTES = 64 * 2**20
+"""The largest input file avglove reads (64 MiB): a measurement or a configuration is far smaller."""
+
+
+def read_input(path: str | Path, option: str, kind: str) -> bytes:
+    """The bytes of an input file that must be a regular file of at most :data:`MAX_INPUT_BYTES`.
+
+    A FIFO, a device, a socket or a folder is refused before anything is read, so that reading can neither
+    hang nor run forever.
+
+    Parameters
+    ----------
+    path : path
+        The file.
+    option : str
+        The option that named it, as messages give it.
+    kind : str
+        What the file should be (``"CSV"``, ``"TOML"``), as messages say it.
+
+    Returns
+    -------
+    bytes
+        Its content.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the option, the path and why it is not read.
+
+    Examples
+    --------
+    >>> read_input("/dev/null", "--measured", "CSV")
+    Traceback (most recent call last):
+    ...
+    avglove.errors.ConfigError: --measured '/dev/null' is not a regular file (a device, a FIFO or a socket): give a CSV file
+    """
+    file = Path(path)
+    where = f"{option} {str(file)!r}"
+    try:
+        info = file.stat()
+    except FileNotFoundError:
+        raise ConfigError(f"{where}: no such file") from None
+    except (OSError, ValueError) as error:
+        raise ConfigError(f"{where} cannot be read: {getattr(error, 'strerror', None) or error}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise ConfigError(f"{where} is a directory, not a {kind} file")
+    if not stat.S_ISREG(info.st_mode):
+        raise ConfigError(f"{where} is not a regular file (a device, a FIFO or a socket): give a {kind} file")
+    if info.st_size > MAX_INPUT_BYTES:
+        raise ConfigError(
+            f"{where} is {info.st_size:,} bytes; avglove reads {kind} files up to {MAX_INPUT_BYTES:,}"
+        )
+    try:
+        with file.open("rb") as handle:
+            data = handle.read(MAX_INPUT_BYTES + 1)
+    except OSError as error:
+        raise ConfigError(f"{where} cannot be read: {error.strerror or error}") from None
+    if len(data) > MAX_INPUT_BYTES:
+        raise ConfigError(f"{where} grew past {MAX_INPUT_BYTES:,} bytes while it was read")
+    return data
 
 
 def read_csv_columns(
@@ -55,14 +119,13 @@ def read_csv_columns(
     """
     file = Path(path)
     where = f"{option} {str(file)!r}"
+    data = read_input(file, option, "CSV")
     try:
-        with file.open(newline="", encoding="utf-8") as handle:
-            rows = [row for row in csv.reader(handle) if row and any(cell.strip() for cell in row)]
-    except FileNotFoundError:
-        raise ConfigError(f"{where}: no such file") from None
-    except IsADirectoryError:
-        raise ConfigError(f"{where} is a directory, not a CSV file") from None
-    except (OSError, UnicodeDecodeError, csv.Error) as error:
+        text = data.decode("utf-8-sig")  # a BOM (Excel's "CSV UTF-8") is read past
+        rows = [
+            row for row in csv.reader(io.StringIO(text, newline="")) if row and any(c.strip() for c in row)
+        ]
+    except (UnicodeDecodeError, csv.Error) as error:
         raise ConfigError(f"{where} cannot be read: {error}") from None
     if not rows:
         raise ConfigError(f"{where} is empty: it needs a header row of column names")

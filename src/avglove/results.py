@@ -7,7 +7,9 @@ import io
 import math
 import os
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -23,6 +25,9 @@ __all__ = [
     "to_pandas",
     "jsonable",
     "scalar_or_array",
+    "WrittenPaths",
+    "recording_writes",
+    "make_folder",
 ]
 
 
@@ -91,7 +96,8 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     b'\\x00\\x01'
     """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
+    make_folder(target.parent)
+    existed = os.path.lexists(target)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
         with os.fdopen(fd, "wb") as handle:
@@ -103,7 +109,119 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    if not existed:
+        for record in _RECORDS:
+            record.files.append(target)
     return target
+
+
+@dataclass
+class WrittenPaths:
+    """The files and folders this process created while a :func:`recording_writes` block ran.
+
+    Attributes
+    ----------
+    files : list of Path
+        Files written by :func:`atomic_write_bytes` that did not exist before.
+    folders : list of Path
+        Folders made by :func:`make_folder`.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> root = Path(tempfile.mkdtemp())
+    >>> (root / "theirs.txt").write_text("kept") and None
+    >>> with recording_writes() as written:
+    ...     _ = atomic_write_text(root / "run" / "ours.txt", "removed")
+    >>> written.remove()
+    >>> sorted(p.name for p in root.iterdir())
+    ['theirs.txt']
+    """
+
+    files: list[Path] = field(default_factory=list)
+    folders: list[Path] = field(default_factory=list)
+
+    def remove(self) -> None:
+        """Remove the files, then the folders that are empty (deepest first); nothing else is touched."""
+        for file in reversed(self.files):
+            try:
+                file.unlink()
+            except OSError:
+                pass
+        for folder in sorted(self.folders, key=lambda p: len(p.parts), reverse=True):
+            try:
+                folder.rmdir()  # only an empty folder: another program's files keep it
+            except OSError:
+                pass
+
+
+_RECORDS: list[WrittenPaths] = []
+
+
+@contextmanager
+def recording_writes() -> Iterator[WrittenPaths]:
+    """Record the files and folders created inside the block (a failed run removes exactly those).
+
+    Yields
+    ------
+    WrittenPaths
+        What was created, with :meth:`WrittenPaths.remove`.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> root = Path(tempfile.mkdtemp())
+    >>> with recording_writes() as written:
+    ...     _ = atomic_write_text(root / "a.txt", "x")
+    >>> [p.name for p in written.files]
+    ['a.txt']
+    """
+    record = WrittenPaths()
+    _RECORDS.append(record)
+    try:
+        yield record
+    finally:
+        _RECORDS.remove(record)
+
+
+def make_folder(path: str | os.PathLike[str]) -> Path:
+    """Make ``path`` and its missing parents, recording the ones made (see :func:`recording_writes`).
+
+    Parameters
+    ----------
+    path : path
+        The folder.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> root = Path(tempfile.mkdtemp())
+    >>> with recording_writes() as written:
+    ...     _ = make_folder(root / "a" / "b")
+    >>> [p.name for p in written.folders]
+    ['a', 'b']
+    """
+    folder = Path(path)
+    missing = []
+    ancestor = folder
+    while not os.path.lexists(ancestor) and ancestor != ancestor.parent:
+        missing.append(ancestor)
+        ancestor = ancestor.parent
+    for made in reversed(missing):
+        try:
+            made.mkdir()
+        except FileExistsError:
+            continue
+        for record in _RECORDS:
+            record.folders.append(made)
+    if not folder.is_dir():
+        folder.mkdir(parents=True, exist_ok=True)  # raises what the system says
+    return folder
 
 
 def _umask() -> int:

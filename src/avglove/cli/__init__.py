@@ -20,12 +20,11 @@ import os
 import sys
 import warnings
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 from .._version import __version__
 from ..errors import AvgloveError
-from ..results import first_non_finite
+from ..results import first_non_finite, recording_writes
 from . import (
     absorber,
     compare,
@@ -122,45 +121,6 @@ def _one_line(error: BaseException) -> str:
     return " ".join(str(error).split()) or type(error).__name__
 
 
-class _NewFiles:
-    """What a run adds under ``--out``: removed again when the run fails, so nothing new is left."""
-
-    def __init__(self, out: str | None) -> None:
-        self.root = Path(out) if out else None
-        self.before: set[Path] | None = None
-        try:
-            if self.root is not None and self.root.is_dir():
-                self.before = set(self._walk())
-        except (OSError, ValueError):  # a name the system refuses: check_output_dir says so
-            self.root = None
-
-    def _walk(self) -> list[Path]:
-        found: list[Path] = []
-        for folder, dirs, files in os.walk(self.root or "."):
-            base = Path(folder)
-            found += [base / d for d in dirs] + [base / f for f in files]
-        return found
-
-    def remove(self) -> None:
-        try:
-            if self.root is None or not self.root.is_dir():
-                return
-        except (OSError, ValueError):
-            return
-        before = self.before or set()
-        added = [p for p in self._walk() if p not in before]
-        for path in sorted(added, key=lambda p: len(p.parts), reverse=True):
-            try:
-                path.rmdir() if path.is_dir() and not path.is_symlink() else path.unlink()
-            except OSError:
-                pass
-        if self.before is None:
-            try:
-                self.root.rmdir()
-            except OSError:
-                pass
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``avglove`` command line; return the exit code (0, 2 for a usage error, 130 interrupted).
 
@@ -186,9 +146,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
     command: Command = args._command
     label: str = args._label
-    files = _NewFiles(getattr(args, "out", None))
     try:
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), recording_writes() as written:
             warnings.simplefilter("error")
             data, text = command.run(args)
         where = first_non_finite(data)
@@ -198,7 +157,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             )
         payload = json.dumps(data, indent=2, allow_nan=False) if args.json else None
     except AvgloveError as error:
-        files.remove()
+        written.remove()
         print(f"{label}: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
@@ -206,12 +165,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"\n{label}: interrupted{hint}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except OSError as error:
-        files.remove()
+        written.remove()
         name = f" {str(error.filename)!r}" if error.filename else ""
         print(f"{label}: error:{name} {error.strerror or _one_line(error)}", file=sys.stderr)
         return EXIT_USAGE
     except Exception as error:  # noqa: BLE001 - the contract: never a traceback
-        files.remove()
+        written.remove()
         if os.environ.get("AVGLOVE_DEBUG"):
             raise
         print(
@@ -221,12 +180,27 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
         return EXIT_INTERNAL
     try:
+        if sys.stdout is None:  # started with standard output closed (>&-)
+            raise OSError(9, "it is closed")
         if payload is not None:
             print(payload)
         elif text and not args.quiet:
             print(text)
         sys.stdout.flush()
     except BrokenPipeError:  # the reader (| head) left: the results are written; say nothing more
+        _silence_stdout()
+    except OSError as error:  # a full disk (>/dev/full), a closed descriptor
+        _silence_stdout()
+        written.remove()
+        print(f"{label}: error: standard output: {error.strerror or _one_line(error)}", file=sys.stderr)
+        return EXIT_USAGE
+    return 0
+
+
+def _silence_stdout() -> None:
+    """Point standard output at the null device, so that nothing more is written (or fails) at exit."""
+    try:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
-    return 0
+    except (OSError, AttributeError, ValueError):  # no descriptor to redirect: nothing more can be written
+        pass

@@ -78,6 +78,25 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
+def inward(low: float, high: float, digits: int = 4) -> str:
+    """``"LOW to HIGH"`` with ``digits`` significant digits, rounded into the range, so that both are accepted.
+
+    Examples
+    --------
+    >>> inward(1.990535, 2517.85)
+    '1.991 to 2517'
+    """
+    import math
+
+    def rounded(x: float, up: bool) -> float:
+        if x == 0 or not math.isfinite(x):
+            return x
+        scale = 10 ** (digits - 1 - math.floor(math.log10(abs(x))))
+        return (math.ceil(x * scale) if up else math.floor(x * scale)) / scale
+
+    return f"{rounded(low, True):.{digits}g} to {rounded(high, False):.{digits}g}"
+
+
 def real(
     low: float | None = None,
     high: float | None = None,

@@ -16,6 +16,7 @@ from ._common import (
     add_report_options,
     choice,
     integer,
+    inward,
     or_default,
     output_folder,
     parameters,
@@ -127,7 +128,7 @@ def _design_arguments(parser: argparse.ArgumentParser) -> None:
         "--tuning-hz",
         type=real(*tuning, unit="Hz"),
         metavar="HZ",
-        help=f"absorber tuning frequency in Hz, {tuning[0]:.3g} to {tuning[1]:.4g} "
+        help=f"absorber tuning frequency in Hz, {inward(*tuning)} "
         f"(default: {d['tuning_hz']:g})",
     )
     parser.add_argument(

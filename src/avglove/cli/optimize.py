@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from ..errors import AvgloveError
 from ..studies.optimization import LIMITS, PROBLEMS, OptimizationSettings
 from ._common import (
     Command,
@@ -114,6 +115,15 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         reference_points=config.reference_points if config else None,
         objectives=args.objectives or "weighted",
     )
+    optimized = {n for job in jobs for n in job.problem.space.names}
+    assigned = parse_assignments(args.assignments)
+    for name in fixed:
+        if name in optimized:
+            where = f"--set {name}" if name in assigned else f"--config {args.config!r}: {name}"
+            raise AvgloveError(
+                f"{where} does not apply: {name} is optimized (fix it by leaving it out of the config's "
+                "[variables])"
+            )
     objectives = jobs[0].problem.objectives
     out = output_folder(args)
     rows = []

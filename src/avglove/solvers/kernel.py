@@ -27,6 +27,7 @@ about 1e-13 (tested).
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -313,6 +314,51 @@ def _run_numpy(ops: np.ndarray, co: Coefficients, omega: np.ndarray, n: int, out
     return np.stack([(x[o].real ** 2 + x[o].imag ** 2) @ gain for o in outputs], axis=-1)
 
 
+def compile_cached(function: Any, njit: Any = None) -> Any:
+    """``function`` compiled by numba (parallel, no fastmath), kept in numba's on-disk cache where it can be.
+
+    Where numba finds no folder it may write its cache to (no writable home, a read-only install), the
+    function is compiled without the cache, and a warning says so once: it runs the same, but compiles
+    anew in each process.
+
+    Parameters
+    ----------
+    function : callable
+        The Python function.
+    njit : callable, optional
+        ``numba.njit`` (a stand-in for tests).
+
+    Returns
+    -------
+    callable
+        The compiled function.
+
+    Examples
+    --------
+    >>> def refuse_cache(**options):
+    ...     if options.get("cache"):
+    ...         raise RuntimeError("cannot cache function 'f': no locator available")
+    ...     return lambda f: f
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     compiled = compile_cached(abs, njit=refuse_cache)
+    >>> compiled(-2), len(caught)
+    (2, 1)
+    """
+    njit = njit if njit is not None else _numba.njit
+    options = {"parallel": True, "nogil": True, "fastmath": False}
+    try:
+        return njit(cache=True, **options)(function)
+    except RuntimeError as error:  # numba: "cannot cache function ...: no locator available"
+        warnings.warn(
+            f"numba cannot keep its compiled code on disk ({error}); it compiles in each run instead",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+        return njit(**options)(function)
+
+
 if HAVE_NUMBA:  # pragma: no branch
 
     @_numba.njit(inline="always")
@@ -322,7 +368,6 @@ if HAVE_NUMBA:  # pragma: no branch
         ui = ar * bi + ai * br
         return tr - (ur * pr - ui * pi), ti - (ur * pi + ui * pr)
 
-    @_numba.njit(parallel=True, cache=True, nogil=True, fastmath=False)
     def _run_numba(
         ops, constant, base, terms, X, omega, n, outputs, gain, sums, responses, weighted
     ):  # pragma: no cover
@@ -404,6 +449,8 @@ if HAVE_NUMBA:  # pragma: no branch
                             sums[d0 + j, o] += gain[f] * (xr[p, j] * xr[p, j] + xi[p, j] * xi[p, j])
                         else:
                             responses[d0 + j, f, o] = complex(xr[p, j], xi[p, j])
+
+    _run_numba = compile_cached(_run_numba)
 
 
 def solve_outputs(

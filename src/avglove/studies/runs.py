@@ -31,7 +31,7 @@ from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
 from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
-from ..results import atomic_write_text, remove_partial_writes, write_csv
+from ..results import atomic_write_text, make_folder, remove_partial_writes, write_csv
 from .optimization import (
     PROBLEMS,
     DesignSpace,
@@ -326,7 +326,7 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
     """Write ``pareto.csv``, the figures, then ``summary.json`` (last: it marks completion)."""
     from ..plotting import plot_pareto_front, plot_relative_comparison, save_figure
 
-    folder.mkdir(parents=True, exist_ok=True)
+    make_folder(folder)
     write_csv(result.columns(), folder / "pareto.csv")
     save_figure(plot_pareto_front(result, summary.get("thesis_sets")), folder / "front.png")
     lo, hi = band_centre_hz(result.bands[[0, -1]]) * 10 ** np.array([-0.05, 0.05])
