@@ -128,8 +128,7 @@ def _design_arguments(parser: argparse.ArgumentParser) -> None:
         "--tuning-hz",
         type=real(*tuning, unit="Hz"),
         metavar="HZ",
-        help=f"absorber tuning frequency in Hz, {inward(*tuning)} "
-        f"(default: {d['tuning_hz']:g})",
+        help=f"absorber tuning frequency in Hz, {inward(*tuning)} (default: {d['tuning_hz']:g})",
     )
     parser.add_argument(
         "--damping-ratio",
