@@ -500,3 +500,20 @@ def test_the_limits_the_help_prints_are_accepted(capsys):
     for value in (low, high):
         assert main(["absorber", "--tuning-hz", value, "--json"]) == 0, value
         capsys.readouterr()
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["transmissibility", "--freq", "10", "--freq", "20"],
+        ["absorber", "--variant", "nltva", "--levels", "0.002", "--levels", "0.005"],
+    ],
+)
+def test_an_option_of_several_values_given_twice_is_refused(argv, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    option = argv[-2]
+    assert (
+        err.endswith(f"{option} is given twice: give all its values after one {option}\n")
+        and err.count("\n") == 1
+    )

@@ -57,16 +57,44 @@ class Command:
     finished: tuple[str, ...] = ()
 
 
+class _Once(argparse._StoreAction):
+    """A list-valued option that may be given once: a second time would silently replace the first list."""
+
+    def __call__(self, parser: Any, namespace: Any, values: Any, option_string: str | None = None) -> None:
+        seen = namespace.__dict__.setdefault("_given_once", set())
+        if self.dest in seen:
+            raise argparse.ArgumentError(
+                self, f"is given twice: give all its values after one {option_string}"
+            )
+        seen.add(self.dest)
+        super().__call__(parser, namespace, values, option_string)
+
+
 class Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line on stderr and exit code 2.
 
     Abbreviated options are refused (``--tun`` is not ``--tuning-hz``), so the
-    option named in a message is the one the user typed.
+    option named in a message is the one the user typed; an option that takes
+    several values may be given once.
+
+    Examples
+    --------
+    >>> p = Parser(prog="demo")
+    >>> _ = p.add_argument("--freq", nargs="+", type=float)
+    >>> p.parse_args(["--freq", "10", "20"]).freq
+    [10.0, 20.0]
     """
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         kwargs.setdefault("allow_abbrev", False)
         super().__init__(*args, **kwargs)
+
+    def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:
+        """Declare an option; one that takes several values and is not an ``append`` may be given once."""
+        nargs = kwargs.get("nargs")
+        if "action" not in kwargs and nargs is not None and (nargs in ("+", "*") or isinstance(nargs, int)):
+            kwargs["action"] = _Once
+        return super().add_argument(*args, **kwargs)
 
     def error(self, message: str) -> None:  # type: ignore[override]
         message = re.sub(r"^argument ([^:]+): ", r"\1 ", message)
