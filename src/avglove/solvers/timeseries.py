@@ -206,12 +206,14 @@ def as_uniform_time(t_s: Any = None, fs_hz: Any = None, n: int | None = None) ->
     steps = np.diff(t)
     if np.any(steps <= 0):
         i = int(np.argmax(steps <= 0))
-        raise AvgloveError(f"time is not increasing: t[{i + 1}] = {t[i + 1]!r} after t[{i}] = {t[i]!r}")
+        raise AvgloveError(
+            f"time is not increasing: t[{i + 1}] = {float(t[i + 1]):.10g} after t[{i}] = {float(t[i]):.10g}"
+        )
     dt = (t[-1] - t[0]) / (t.size - 1)
     if np.max(np.abs(steps - dt)) > 1e-6 * dt:
         i = int(np.argmax(np.abs(steps - dt)))
         raise AvgloveError(
-            f"time is not uniformly spaced: step {i} is {steps[i]!r} s, the mean step is {dt!r} s"
+            f"time is not uniformly spaced: step {i} is {float(steps[i]):.10g} s, the mean step is {float(dt):.10g} s"
         )
     return t
 
@@ -235,7 +237,7 @@ def _check_samples(u: Any, name: str) -> np.ndarray:
         raise AvgloveError(f"{name} must be a 1-D record of at least 2 samples; got shape {values.shape}")
     if not np.all(np.isfinite(values)):
         i = int(np.argmax(~np.isfinite(values)))
-        raise AvgloveError(f"{name} has a NaN or infinite sample at index {i}: {values[i]!r}")
+        raise AvgloveError(f"{name} has a NaN or infinite sample at index {i}: {float(values[i])}")
     return values
 
 
