@@ -517,3 +517,38 @@ def test_an_option_of_several_values_given_twice_is_refused(argv, capsys):
         err.endswith(f"{option} is given twice: give all its values after one {option}\n")
         and err.count("\n") == 1
     )
+
+
+def _lock(folder, pid, command="avglove optimize"):
+    import socket
+
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / ".avglove.lock").write_text(
+        json.dumps({"pid": pid, "host": socket.gethostname(), "command": command, "started": time.time()})
+    )
+
+
+def test_a_second_run_on_the_same_out_is_refused(tmp_path, capsys):
+    out = tmp_path / "run"
+    _lock(out, os.getpid())  # a live process holds it
+    assert main(["absorber", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert (
+        "is being written by another avglove run (avglove optimize, process" in err and err.count("\n") == 1
+    )
+    assert sorted(p.name for p in out.iterdir()) == [".avglove.lock"]  # the holder's lock is left alone
+
+
+def test_a_killed_run_s_lock_is_taken_over_and_released(tmp_path, capsys):
+    import subprocess
+    import sys
+
+    gone = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True
+    )
+    out = tmp_path / "run"
+    _lock(out, int(gone.stdout))
+    assert main(["absorber", "--out", str(out)]) == 0
+    capsys.readouterr()
+    names = {p.name for p in out.iterdir()}
+    assert ".avglove.lock" not in names and "absorber.png" in names

@@ -159,8 +159,13 @@ _RECORDS: list[WrittenPaths] = []
 
 
 @contextmanager
-def recording_writes() -> Iterator[WrittenPaths]:
+def recording_writes(record: WrittenPaths | None = None) -> Iterator[WrittenPaths]:
     """Record the files and folders created inside the block (a failed run removes exactly those).
+
+    Parameters
+    ----------
+    record : WrittenPaths, optional
+        Where to record (a new one by default).
 
     Yields
     ------
@@ -176,7 +181,7 @@ def recording_writes() -> Iterator[WrittenPaths]:
     >>> [p.name for p in written.files]
     ['a.txt']
     """
-    record = WrittenPaths()
+    record = record if record is not None else WrittenPaths()
     _RECORDS.append(record)
     try:
         yield record

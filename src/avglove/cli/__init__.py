@@ -24,7 +24,7 @@ from typing import Any
 
 from .._version import __version__
 from ..errors import AvgloveError
-from ..results import first_non_finite, recording_writes
+from ..results import WrittenPaths, first_non_finite, recording_writes
 from . import (
     absorber,
     compare,
@@ -41,7 +41,7 @@ from . import (
     transmissibility,
     weighted,
 )
-from ._common import EXIT_USAGE, Command, Parser
+from ._common import EXIT_USAGE, Command, Parser, output_lock
 
 __all__ = ["main", "build_parser", "COMMANDS", "EXIT_USAGE", "EXIT_INTERNAL", "EXIT_INTERRUPTED"]
 
@@ -146,8 +146,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
     command: Command = args._command
     label: str = args._label
+    written = WrittenPaths()
     try:
-        with warnings.catch_warnings(), recording_writes() as written:
+        with (
+            warnings.catch_warnings(),
+            recording_writes(written),
+            output_lock(getattr(args, "out", None), label),
+        ):
             warnings.simplefilter("error")
             data, text = command.run(args)
         where = first_non_finite(data)
