@@ -552,3 +552,41 @@ def test_a_killed_run_s_lock_is_taken_over_and_released(tmp_path, capsys):
     capsys.readouterr()
     names = {p.name for p in out.iterdir()}
     assert ".avglove.lock" not in names and "absorber.png" in names
+
+
+def test_the_guide_states_the_input_limit_and_the_resumable_commands():
+    import re
+
+    from avglove.io import MAX_INPUT_BYTES
+
+    root = Path(__file__).parents[1]
+    guide = (root / "docs" / "guide" / "cli.md").read_text()
+    assert f"at most {MAX_INPUT_BYTES // 2**20} MiB" in guide
+    resumable = sorted(
+        " ".join(command.split()[1:])
+        for command in _leaf_labels()
+        if "--resume" in build_parser_for(command).format_help()
+    )
+    assert resumable == ["optimize", "robust optimize"]
+    readme = " ".join((root / "README.md").read_text().split())
+    assert "`optimize` and `robust optimize` continue an interrupted run with `--resume`" in readme
+    assert re.search(r"`--resume` \(`optimize`, `robust optimize`\)", " ".join(guide.split()))
+
+
+def _leaf_labels():
+    for name, entry in COMMANDS.items():
+        if isinstance(entry, Command):
+            yield f"avglove {name}"
+        else:
+            for member in entry[2]:
+                yield f"avglove {name} {member}"
+
+
+def build_parser_for(label):
+    import argparse
+
+    parser = build_parser()
+    for word in label.split()[1:]:
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        parser = sub.choices[word]
+    return parser
