@@ -33,7 +33,7 @@ def section(context: Context) -> Section:
     book = context.claims()
     c = thesis_claims
     s.heading("Every statement of the thesis's text about its figures, checked")
-    s.files["claims.csv"] = book.write
+    s.files["claims.csv"] = book.to_csv
     s.record(
         {
             "trend_share": c.TREND_SHARE,

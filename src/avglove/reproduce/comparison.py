@@ -34,7 +34,7 @@ def section(context: Context) -> Section:
     s = context.section("comparison")
     comparison = context.comparison()
     s.heading("Every number the thesis states, against avglove")
-    s.files["comparison.csv"] = comparison.write
+    s.files["comparison.csv"] = comparison.to_csv
     counts = {source: comparison.counts(source) for source in SOURCES}
     s.record({f"{source}: {k}": v for source, c in counts.items() for k, v in c.items()})
     s.record({"insensitive_change": INSENSITIVE_CHANGE})

@@ -39,13 +39,12 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..core.parameters import GEL_GLOVE
-from ..results import write_csv
+from ..results import TabularResult
 
 __all__ = [
     "Claim",
@@ -208,7 +207,7 @@ def depends_on_reading(claim: Claim) -> bool:
 
 
 @dataclass
-class ClaimBook:
+class ClaimBook(TabularResult):
     """The claims checked so far, in the thesis's order.
 
     Attributes
@@ -295,21 +294,6 @@ class ClaimBook:
             "thesis_text": np.array([c.thesis_text for c in self.claims]),
             "holds_under": np.array(["; ".join(c.holds_under) for c in self.claims]),
         }
-
-    def write(self, path: str | Path) -> Path:
-        """Write ``claims.csv`` (:data:`COLUMNS`).
-
-        Parameters
-        ----------
-        path : path
-            The file.
-
-        Returns
-        -------
-        Path
-            ``path``.
-        """
-        return write_csv(self.columns(), path)
 
 
 # -- measuring on grids -------------------------------------------------------------------

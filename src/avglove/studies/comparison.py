@@ -24,12 +24,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..results import write_csv
+from ..results import TabularResult
 
 __all__ = [
     "STATUSES",
@@ -125,7 +124,7 @@ def printed_rounding(value: float) -> float:
 
 
 @dataclass
-class Comparison:
+class Comparison(TabularResult):
     """The rows of ``comparison.csv``, added section by section.
 
     Attributes
@@ -230,21 +229,6 @@ class Comparison:
         """The columns of ``comparison.csv`` (:data:`COLUMNS`)."""
         text = COLUMNS[:3] + COLUMNS[8:]
         return {k: np.array([r[k] for r in self.rows], dtype=object if k in text else float) for k in COLUMNS}
-
-    def write(self, path: str | Path) -> Path:
-        """Write ``comparison.csv``.
-
-        Parameters
-        ----------
-        path : path
-            The file.
-
-        Returns
-        -------
-        Path
-            ``path``.
-        """
-        return write_csv(self.columns(), path)
 
     def grouped(self) -> list[tuple[str, list[dict[str, Any]]]]:
         """Rows by section in the order added; within a section, disagreements first, then by status."""
