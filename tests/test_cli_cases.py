@@ -590,3 +590,13 @@ def build_parser_for(label):
         sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
         parser = sub.choices[word]
     return parser
+
+
+@pytest.mark.parametrize("value", ["1", "99999999999999999999999"])
+def test_a_config_value_out_of_range_is_named_as_the_file_writes_it(tmp_path, capsys, value):
+    config = tmp_path / "run.toml"
+    config.write_text(f"pop = {value}\n")
+    assert main(["optimize", "--config", str(config), "--range", "high", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert f": pop = {value} is not allowed: a whole number from 2 to 10000\n" in err
+    assert "pop_size" not in err and err.count("\n") == 1

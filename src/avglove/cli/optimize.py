@@ -85,6 +85,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_report_options(parser)
 
 
+_FIELDS = {
+    "pop": "pop_size",
+    "generations": "n_generations",
+    "seed": "seed",
+    "checkpoint_every": "checkpoint_every",
+}
+"""The configuration file's keys and the :class:`OptimizationSettings` fields they set."""
+
+
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..config import parse_assignments, read_optimize_config
     from ..core.parameters import GEL_GLOVE
@@ -94,6 +103,12 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     config = read_optimize_config(args.config) if args.config else None
     chosen = dict(config.settings) if config else {}
+    for key, value in chosen.items():  # the file's own key in the message, not the setting's field
+        least, most = LIMITS[_FIELDS[key]]
+        if not least <= value <= most:
+            raise AvgloveError(
+                f"--config {args.config!r}: {key} = {value} is not allowed: a whole number from {least} to {most}"
+            )
     for key in ("pop", "generations", "seed", "checkpoint_every"):
         if getattr(args, key) is not None:
             chosen[key] = getattr(args, key)
