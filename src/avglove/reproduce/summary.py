@@ -146,14 +146,15 @@ def _disagreements(s: Section, book: ClaimBook) -> None:
         f"{len(depends)} depend on the reading. The report's reading is {reports} (claims.csv, holds_under)."
     )
     s.table(
-        ["figure", "the thesis's text", "the model gives"],
-        [[c.figure, f"{c.section}: {c.thesis_text}", c.evidence] for c in everywhere],
+        ["figure", "the thesis's text", "tested", "the model gives"],
+        [[c.figure, f"{c.section}: {c.thesis_text}", c.claim, c.evidence] for c in everywhere],
         caption="Fails under every reading. Generated from claims.csv, with the number that decides each.",
     )
     s.table(
         [
             "figure",
             "the thesis's text",
+            "tested",
             "holds here",
             "holds under",
             "the model gives (the report's reading)",
@@ -162,6 +163,7 @@ def _disagreements(s: Section, book: ClaimBook) -> None:
             [
                 c.figure,
                 f"{c.section}: {c.thesis_text}",
+                c.claim,
                 "yes" if c.holds else "no",
                 "; ".join(c.holds_under),
                 c.evidence,
