@@ -555,7 +555,6 @@ def test_a_killed_run_s_lock_is_taken_over_and_released(tmp_path, capsys):
 
 
 def test_the_guide_states_the_input_limit_and_the_resumable_commands():
-    import re
 
     from avglove.io import MAX_INPUT_BYTES
 
@@ -567,10 +566,13 @@ def test_the_guide_states_the_input_limit_and_the_resumable_commands():
         for command in _leaf_labels()
         if "--resume" in build_parser_for(command).format_help()
     )
-    assert resumable == ["optimize", "robust optimize"]
+    assert resumable == ["optimize", "robust optimize", "sensitivity"]
     readme = " ".join((root / "README.md").read_text().split())
-    assert "`optimize` and `robust optimize` continue an interrupted run with `--resume`" in readme
-    assert re.search(r"`--resume` \(`optimize`, `robust optimize`\)", " ".join(guide.split()))
+    assert (
+        "`optimize`, `robust optimize` and `sensitivity` continue an interrupted run with `--resume`"
+        in readme
+    )
+    assert "`--resume` (`optimize`, `robust optimize`, `sensitivity`)" in " ".join(guide.split())
 
 
 def _leaf_labels():

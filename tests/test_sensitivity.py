@@ -150,3 +150,56 @@ def test_cli_sensitivity_errors(capsys, argv, message):
     code = main(["sensitivity", *argv])
     out, err = capsys.readouterr()
     assert code == 2 and out == "" and message in err and err.count("\n") == 1, err
+
+
+def test_an_interrupted_sensitivity_run_resumes_to_the_same_indices(tmp_path, monkeypatch, capsys):
+    """Ctrl-C in the middle of the second range; --resume gives sensitivity.json of an uninterrupted run."""
+    import json
+
+    from avglove.cli import main
+    from avglove.studies import sensitivity as study
+
+    argv = ["sensitivity", "--samples", "256", "--max-samples", "1024", "--tolerance", "1e-9", "--quiet"]
+    assert main([*argv, "--out", str(tmp_path / "whole")]) == 0
+    whole = json.loads((tmp_path / "whole" / "sensitivity.json").read_text())
+
+    real_round, calls = study._round, []
+
+    def interrupted(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 6:  # the second range's second round
+            raise KeyboardInterrupt
+        return real_round(*args, **kwargs)
+
+    out = tmp_path / "parts"
+    monkeypatch.setattr(study, "_round", interrupted)
+    assert main([*argv, "--out", str(out)]) == 130
+    assert "rerun with --resume" in capsys.readouterr().err
+    saved = json.loads((out / "sensitivity.checkpoint.json").read_text())
+    assert list(saved["done"]) == ["low"] and saved["current"]["range"] == "medium"
+    monkeypatch.setattr(study, "_round", real_round)
+    assert main([*argv, "--out", str(out), "--resume"]) == 0
+    assert json.loads((out / "sensitivity.json").read_text()) == whole
+    assert not (out / "sensitivity.checkpoint.json").exists()
+
+
+def test_resume_refuses_a_checkpoint_of_other_settings(tmp_path, capsys):
+    import json
+
+    from avglove.cli import main
+
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "sensitivity.checkpoint.json").write_text(
+        json.dumps(
+            {
+                "format": "avglove-sensitivity-checkpoint",
+                "fingerprint": {"seed": 2},
+                "done": {},
+                "current": None,
+            }
+        )
+    )
+    assert main(["sensitivity", "--range", "high", "--out", str(out), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert "was written with other settings" in err and err.count("\n") == 1

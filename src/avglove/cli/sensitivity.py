@@ -45,6 +45,76 @@ def _power_of_two(text: str) -> int:
     return value
 
 
+CHECKPOINT = "sensitivity.checkpoint.json"
+"""The file in ``--out`` that an interrupted run continues from with ``--resume`` (removed when it finishes)."""
+
+
+class _Checkpoint:
+    """The rounds done so far, as data: each finished range's indices and the generator after it, and the state
+    of the range under way after its last round. Without ``--out`` nothing is kept."""
+
+    def __init__(self, out: Any, fingerprint: dict[str, Any], *, resume: bool) -> None:
+        import json
+
+        from ..errors import AvgloveError
+        from ..io import read_input
+
+        self.path = None if out is None else out / CHECKPOINT
+        self.fingerprint = json.loads(json.dumps(fingerprint))
+        self.done: dict[str, Any] = {}
+        self.current: dict[str, Any] | None = None
+        if resume and self.path is not None and self.path.exists():
+            try:
+                saved = json.loads(read_input(self.path, "--resume", "checkpoint").decode("utf-8"))
+                ok = isinstance(saved, dict) and saved.get("format") == "avglove-sensitivity-checkpoint"
+            except ValueError:
+                ok = False
+            if not ok:
+                raise AvgloveError(f"--resume: {str(self.path)!r} is not a sensitivity checkpoint")
+            if saved["fingerprint"] != self.fingerprint:
+                differ = sorted(
+                    k for k in self.fingerprint if saved["fingerprint"].get(k) != self.fingerprint[k]
+                )
+                raise AvgloveError(
+                    f"--resume: {str(self.path)!r} was written with other settings ({', '.join(differ)}); "
+                    "rerun with the same settings or without --resume"
+                )
+            self.done, self.current = saved["done"], saved["current"]
+
+    def state_of(self, name: str) -> dict[str, Any] | None:
+        """Where the range ``name`` stopped, if it was under way."""
+        return self.current["state"] if self.current and self.current["range"] == name else None
+
+    def save_round(self, name: str, state: dict[str, Any]) -> None:
+        self.current = {"range": name, "state": state}
+        self._write()
+
+    def save_range(self, name: str, result: dict[str, Any], rng_state: dict[str, Any]) -> None:
+        self.done[name] = {"result": result, "rng": rng_state}
+        self.current = None
+        self._write()
+
+    def finish(self) -> None:
+        """The run's results are written: the checkpoint is no longer needed."""
+        if self.path is not None:
+            self.path.unlink(missing_ok=True)
+
+    def _write(self) -> None:
+        import json
+
+        from ..results import atomic_write_text
+
+        if self.path is None:
+            return
+        data = {
+            "format": "avglove-sensitivity-checkpoint",
+            "fingerprint": self.fingerprint,
+            "done": self.done,
+            "current": self.current,
+        }
+        atomic_write_text(self.path, json.dumps(data))
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--range",
@@ -96,7 +166,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=integer(0, 2**63 - 1),
         help=f"random seed of the sampling and the bootstrap (default: {DEFAULTS['seed']})",
     )
-    add_output_options(parser, required=False, what="sensitivity.json, sensitivity.csv and figures")
+    add_output_options(
+        parser, required=False, what="sensitivity.json, sensitivity.csv and figures", resume=True
+    )
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -115,7 +187,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..plotting import plot_sobol, plot_sobol_heatmap, save_figure
     from ..progress import Progress
     from ..results import atomic_write_text, write_csv
-    from ..studies.sensitivity import design_variables, glove_sensitivity
+    from ..studies.sensitivity import SobolResult, design_variables, glove_sensitivity
 
     if not args.include_hand:
         refuse_with(args, ("cv",), "without --include-hand (no hand-arm parameter is sampled)")
@@ -132,13 +204,33 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             f"--set/--config {fixed[0]} does not apply: {fixed[0]} is sampled (leave it out of "
             "--variables to fix it)"
         )
+    if args.resume and args.out is None:
+        raise AvgloveError("--resume needs --out: the folder of the interrupted run")
     out = output_folder(args)
     range_name = _value(args, "range_name")
     names = list(RANGES) if range_name == "all" else [range_name]
     rng = np.random.default_rng(_value(args, "seed"))
+    fingerprint = {
+        "ranges": names,
+        "variables": sampled,
+        "include_hand": bool(args.include_hand),
+        "cv": _value(args, "cv"),
+        "samples": samples,
+        "max_samples": most,
+        "tolerance": _value(args, "tolerance"),
+        "seed": _value(args, "seed"),
+        "parameters": params.as_dict(),
+    }
+    saved = _Checkpoint(out, fingerprint, resume=args.resume)
     results = {}
     rounds = int(np.log2(most // samples)) + 1
     for name in names:
+        if (
+            name in saved.done
+        ):  # finished before the interruption: the same numbers, and the generator after it
+            results[name] = SobolResult.from_state(saved.done[name]["result"])
+            rng.bit_generator.state = saved.done[name]["rng"]
+            continue
         bar = Progress(rounds, f"{name:>8s}", "rounds", enabled=False if args.quiet else None)
         try:
             results[name] = glove_sensitivity(
@@ -154,9 +246,12 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 on_round=lambda n, worst, bar=bar: bar.update(
                     int(np.log2(n // samples)) + 1, f"N {n}, largest ST_conf {worst:.3f}"
                 ),
+                state=saved.state_of(name),
+                on_state=lambda state, name=name: saved.save_round(name, state),
             )
         finally:
             bar.close()
+        saved.save_range(name, results[name].to_state(), rng.bit_generator.state)
     data: dict[str, Any] = {name: r.to_dict() for name, r in results.items()}
     data["settings"] = {
         "variables": sampled,
@@ -207,6 +302,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         )
         save_figure(plot_sobol_heatmap(results), out / "sensitivity_heatmap.png")
         atomic_write_text(out / "sensitivity.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
+        saved.finish()
         text += f"\nwritten to {folder_name(out)}"
     return data, text
 

@@ -219,6 +219,42 @@ class SobolResult:
             for i, j in pairs[:n]
         ]
 
+    def to_state(self) -> dict[str, Any]:
+        """Every number of the result as JSON-able data (NaN kept), for :meth:`from_state`."""
+        return {
+            "names": list(self.names),
+            "indices": {
+                o: {k: np.asarray(v).tolist() for k, v in d.items()} for o, d in self.indices.items()
+            },
+            "samples": self.samples,
+            "converged": self.converged,
+            "history": [list(h) for h in self.history],
+            "groups": self.groups,
+        }
+
+    @classmethod
+    def from_state(cls, state: Mapping[str, Any]) -> SobolResult:
+        """The result :meth:`to_state` gave, with the same numbers.
+
+        Examples
+        --------
+        >>> v = [Variable("x1", "uniform", 0, 1), Variable("x2", "uniform", 0, 1)]
+        >>> r = sobol_indices(lambda X: (X[:, 0] + X[:, 1])[:, None], v, rng=np.random.default_rng(1),
+        ...                   outputs=["y"], samples=256, tolerance=0.5)
+        >>> SobolResult.from_state(r.to_state()).to_dict() == r.to_dict()
+        True
+        """
+        return cls(
+            names=tuple(state["names"]),
+            indices={
+                o: {k: np.array(v, dtype=float) for k, v in d.items()} for o, d in state["indices"].items()
+            },
+            samples=int(state["samples"]),
+            converged=bool(state["converged"]),
+            history=[(int(a), float(b)) for a, b in state["history"]],
+            groups=state["groups"],
+        )
+
     def to_dict(self) -> dict[str, Any]:
         """``{output: {"S1": {NAME: v}, "ST": ..., "S1_conf": ..., "ST_conf": ..., "S2": [...]}, ...}``."""
         out: dict[str, Any] = {}
@@ -255,6 +291,8 @@ def sobol_indices(
     max_samples: int = MAX_SAMPLES,
     groups: Mapping[str, Sequence[str]] | None = None,
     on_round: Callable[[int, float], None] | None = None,
+    state: Mapping[str, Any] | None = None,
+    on_state: Callable[[dict[str, Any]], None] | None = None,
 ) -> SobolResult:
     """Sobol indices of ``evaluate``'s outputs, N doubled until every ``ST_conf`` < ``tolerance``.
 
@@ -271,6 +309,11 @@ def sobol_indices(
         Also the indices of these groups of variables (``{name: [variable, ...]}``).
     on_round : callable, optional
         ``on_round(N, largest ST_conf)`` after each round (progress).
+    state : mapping, optional
+        Where an interrupted call stopped, as ``on_state`` gave it: the doubling continues from there, with
+        the same numbers as a call that was never interrupted.
+    on_state : callable, optional
+        ``on_state(state)`` after each round that the doubling goes on from (a checkpoint, JSON-able).
     outputs : sequence of str
         The names of ``evaluate``'s outputs.
     tolerance : float
@@ -303,6 +346,10 @@ def sobol_indices(
     problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
     scramble_seed = int(rng.integers(2**31))
     history: list[tuple[int, float]] = []
+    if state is not None:
+        rng.bit_generator.state = state["rng"]
+        n, scramble_seed = int(state["n"]), int(state["scramble_seed"])
+        history = [(int(a), float(b)) for a, b in state["history"]]
     while True:  # first and total order: N (k + 2) runs a round
         indices = _round(
             evaluate, variables, problem, outputs, n, scramble_seed, int(rng.integers(2**31)), False
@@ -314,6 +361,10 @@ def sobol_indices(
         if worst < tolerance or 2 * n > max_samples:
             break
         n *= 2
+        if on_state is not None:
+            on_state(
+                {"n": n, "scramble_seed": scramble_seed, "history": history, "rng": rng.bit_generator.state}
+            )
     bootstrap = int(rng.integers(2**31))
     second = _round(
         evaluate, variables, problem, outputs, min(n, SECOND_ORDER_SAMPLES), scramble_seed, bootstrap, True
@@ -393,6 +444,8 @@ def glove_sensitivity(
     tolerance: float = DEFAULT_TOLERANCE,
     max_samples: int = MAX_SAMPLES,
     on_round: Callable[[int, float], None] | None = None,
+    state: Mapping[str, Any] | None = None,
+    on_state: Callable[[dict[str, Any]], None] | None = None,
 ) -> SobolResult:
     """Sobol indices of ``T_pw`` and ``T_fw`` over the design space of Sec. 5.2 for one range.
 
@@ -417,6 +470,8 @@ def glove_sensitivity(
         The largest N.
     on_round : callable, optional
         ``on_round(N, largest ST_conf)`` after each round.
+    state, on_state : optional
+        Resume from, and report, the doubling's state (:func:`sobol_indices`).
 
     Returns
     -------
@@ -451,4 +506,6 @@ def glove_sensitivity(
         max_samples=max_samples,
         groups=groups,
         on_round=on_round,
+        state=state,
+        on_state=on_state,
     )
