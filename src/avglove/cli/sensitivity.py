@@ -265,21 +265,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "bounds; hand-arm parameters lognormal (median nominal, cv)",
         "method": "SALib Sobol sequence (Saltelli), sobol.analyze, 95% bootstrap intervals",
     }
-    rows = []
-    for name, r in results.items():
-        for output, values in r.indices.items():
-            for j, variable in enumerate(r.names):
-                rows.append(
-                    [
-                        name,
-                        output,
-                        variable,
-                        values["S1"][j],
-                        values["S1_conf"][j],
-                        values["ST"][j],
-                        values["ST_conf"][j],
-                    ]
-                )
+    rows = _rows(results)
     text = table(COLUMNS, rows)
     text += "\n" + "\n".join(
         f"{name}: N = {r.samples}, "
@@ -305,6 +291,16 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         saved.finish()
         text += f"\nwritten to {folder_name(out)}"
     return data, text
+
+
+def _rows(results: dict[str, Any]) -> list[list[Any]]:
+    """One row of :data:`COLUMNS` per range, objective and variable."""
+    return [
+        [name, output, variable, values["S1"][j], values["S1_conf"][j], values["ST"][j], values["ST_conf"][j]]
+        for name, r in results.items()
+        for output, values in r.indices.items()
+        for j, variable in enumerate(r.names)
+    ]
 
 
 COMMAND = Command(
