@@ -6,11 +6,9 @@ import numpy as np
 
 from ..plotting import plot_damping
 from ..studies import claims as thesis_claims
-from ..studies.parametric import damping_study
+from ..studies.parametric import DAMPING_RANGE_N_S_M, damping_study
 from .context import Context, Section
 
-DAMPING_RANGE_N_S_M = (1e-2, 1e5)
-"""The damping values swept (N s/m), log-spaced."""
 PARAMETERS = ("c_4", "c_6", "c_7")
 """The damping coefficients of panels (a)-(c)."""
 

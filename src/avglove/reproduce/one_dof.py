@@ -9,13 +9,11 @@ from ..core.parameters import GEL_GLOVE
 from ..metrics.transmissibility import transmissibility
 from ..plotting import plot_curves
 from ..studies import claims as thesis_claims
-from ..studies.parametric import ONE_DOF_MASSES, one_dof
+from ..studies.parametric import ONE_DOF_MASSES, ONE_DOF_SWEEP_HZ, one_dof
 from .context import Context, Section
 
 F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of Fig. 5.2 (Hz)."""
-HIGH_RANGE_HZ = (200.0, 1250.0)
-"""The frequency range of Fig. 5.3 (Hz)."""
 K_7_N_M = (1e5, 1e6)
 """The span of k_7 in Fig. 5.3a (N/m), log-spaced."""
 C_7_N_S_M = (10.0, 200.0)
@@ -105,12 +103,12 @@ def section(context: Context) -> Section:
             "palm_one_dof": one["palm"],
         },
     )
-    f_high = np.geomspace(*HIGH_RANGE_HZ, n_f)
+    f_high = np.geomspace(*ONE_DOF_SWEEP_HZ, n_f)
     k7 = np.geomspace(*K_7_N_M, CURVES)
     c7 = np.linspace(*C_7_N_S_M, CURVES)
     tk = one_dof("palm", f_high, GEL_GLOVE.replace(k_7=k7))
     tc = one_dof("palm", f_high, GEL_GLOVE.replace(c_7=c7))
-    s.record({"high_range_hz": HIGH_RANGE_HZ})
+    s.record({"high_range_hz": ONE_DOF_SWEEP_HZ})
     s.figure(
         "fig_5_3_one_dof_sweep",
         plot_curves(
@@ -132,7 +130,7 @@ def section(context: Context) -> Section:
             ],
             "1-DOF palm model over the high range",
         ),
-        f"Fig. 5.3: transmissibility of the palm's 1-DOF model over {HIGH_RANGE_HZ[0]:g}-{HIGH_RANGE_HZ[1]:g} Hz "
+        f"Fig. 5.3: transmissibility of the palm's 1-DOF model over {ONE_DOF_SWEEP_HZ[0]:g}-{ONE_DOF_SWEEP_HZ[1]:g} Hz "
         "for (a) k_7 and (b) c_7 across "
         "their optimization bounds. Sec. 5.1 says the smallest values transmit least; claims.csv (Fig. 5.3) "
         "says where that holds.",

@@ -10,17 +10,11 @@ from ..core.parameters import GEL_GLOVE
 from ..plotting import plot_sweeps
 from ..report import compact
 from ..studies import claims as thesis_claims
-from ..studies.parametric import SPREAD, sweep
+from ..studies.parametric import FINGER_SIDE, PALM_SIDE, SPREAD, SWEEP_HZ, sweep
 from .context import Context, Section
 
-PALM_SIDE = ("m_g6", "m_g4", "m_g2", "c_7", "k_7")
-"""The palm-side glove parameters, in the panel order of Figs. 4.2 and 4.4."""
-FINGER_SIDE = ("m_g5", "m_g3", "m_g1", "c_6", "k_6")
-"""The finger-side glove parameters, in the panel order of Fig. 4.5."""
 LOG_MASSES = ("m_g4", "m_g3")
 """The glove masses of Fig. 4.3 (palm, fingers)."""
-F_RANGE_HZ = (1.0, 500.0)
-"""The frequency range of Figs. 4.2-4.5 (Hz)."""
 BOUNDARY_XTOL_HZ = 1e-6
 """The absolute tolerance (Hz) to which Brent's method finds a trend boundary."""
 STEP = 1.01
@@ -151,14 +145,14 @@ def section(context: Context) -> Section:
     s = context.section("parametric")
     n_f = context.settings.n_frequencies
     s.heading("Parametric study (Figs. 4.2-4.5)")
-    s.record({"spread": SPREAD, "f_range_hz": F_RANGE_HZ})
+    s.record({"spread": SPREAD, "f_range_hz": SWEEP_HZ})
     s.text(
         f"Each glove parameter at {', '.join(f'{x:g}' for x in SPREAD)} times its Table 4.1 value, one at a "
-        f"time, every other parameter at the preset; {F_RANGE_HZ[0]:g}-{F_RANGE_HZ[1]:g} Hz."
+        f"time, every other parameter at the preset; {SWEEP_HZ[0]:g}-{SWEEP_HZ[1]:g} Hz."
     )
     # linear axes, but log-spaced points too, so that the 4 Hz resonance is drawn from enough of them
-    f_lin = np.union1d(np.linspace(*F_RANGE_HZ, n_f), np.geomspace(*F_RANGE_HZ, n_f))
-    f_log = np.geomspace(*F_RANGE_HZ, n_f)
+    f_lin = np.union1d(np.linspace(*SWEEP_HZ, n_f), np.geomspace(*SWEEP_HZ, n_f))
+    f_log = np.geomspace(*SWEEP_HZ, n_f)
     palm = [sweep(name, _spread(name), f_lin) for name in PALM_SIDE]
     finger = [sweep(name, _spread(name), f_lin) for name in FINGER_SIDE]
     logs = [sweep(name, _spread(name), f_log) for name in LOG_MASSES]

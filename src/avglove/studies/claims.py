@@ -43,8 +43,19 @@ from typing import Any
 
 import numpy as np
 
-from ..core.parameters import GEL_GLOVE
+from ..core.parameters import GEL_GLOVE, TIES
 from ..results import TabularResult
+from .parametric import (
+    DAMPING_RANGE_N_S_M,
+    FINGER_SIDE,
+    ONE_DOF_SWEEP_HZ,
+    PALM_SIDE,
+    SPREAD,
+    SWEEP_HZ,
+    damping_study,
+    one_dof,
+    sweep,
+)
 
 __all__ = [
     "Claim",
@@ -90,12 +101,12 @@ COLUMNS = ("figure", "claim", "holds", "evidence", "section", "thesis_text", "ho
 """The columns of ``claims.csv``."""
 NOMINAL = 2
 """Index of the preset's value (1x) in every spread of :data:`READINGS`."""
-PAIRS = {"m_g1": "m_g2", "m_g3": "m_g4", "m_g5": "m_g6", "k_6": "k_7", "c_6": "c_7"}
-PAIRS.update({b: a for a, b in list(PAIRS.items())})
-"""The glove parameters the thesis keeps proportional in the parametric study (Ch. 4, introduction)."""
-PARAMETRIC_HZ = (1.0, 500.0)
+PAIRS = {**TIES, **{b: a for a, b in TIES.items()}}
+"""The glove parameters the thesis keeps proportional in the parametric study (Ch. 4, introduction): the
+ties of Table 4.1, either way."""
+PARAMETRIC_HZ = SWEEP_HZ
 """The frequency range of Figs. 4.2-4.5 (Hz)."""
-DAMPING_MIN = 1e-2
+DAMPING_MIN = DAMPING_RANGE_N_S_M[0]
 """The least damping value of the damping study (N s/m)."""
 
 
@@ -124,9 +135,9 @@ class Reading:
 
     name: str
     kind: str
-    spread: tuple[float, ...] = (0.25, 0.5, 1.0, 2.0, 4.0)
+    spread: tuple[float, ...] = SPREAD
     proportional: bool = False
-    damping_max: float = 1e5
+    damping_max: float = DAMPING_RANGE_N_S_M[1]
 
 
 _NARROW = (0.5, 2**-0.5, 1.0, 2**0.5, 2.0)
@@ -356,8 +367,6 @@ def _axis_words(lo: float, hi: float, axis: str, n: int, unit: str = "Hz") -> st
 
 @lru_cache(maxsize=1024)
 def _sweep(name: str, reading: Reading, lo: float, hi: float, n: int, axis: str) -> Any:
-    from .parametric import sweep
-
     names = (name, PAIRS[name]) if reading.proportional and name in PAIRS else (name,)
     return sweep(names, np.array(reading.spread) * GEL_GLOVE[name], midpoints(lo, hi, n, axis))
 
@@ -471,11 +480,6 @@ def zone_claims(
             "frequencies below 322Hz and 43Hz, respectively.",
         )
 
-
-PALM_SIDE = ("m_g6", "m_g4", "m_g2", "c_7", "k_7")
-"""The palm-side glove parameters of Figs. 4.2 and 4.4."""
-FINGER_SIDE = ("m_g5", "m_g3", "m_g1", "c_6", "k_6")
-"""The finger-side glove parameters of Fig. 4.5."""
 
 _TRENDS = (  # Sec. 4.2 on Figs. 4.4-4.5: (parameter, site, panel, [(direction, lo, hi, the thesis's words), ...])
     (
@@ -1020,8 +1024,6 @@ def _sweep_claims(add: Callable[..., None]) -> None:
 # -- the damping study (Figs. 4.6-4.7) ------------------------------------------------------------
 @lru_cache(maxsize=256)
 def _damping(parameter: str, site: str, top: float, n: int) -> Any:
-    from .parametric import damping_study
-
     return damping_study(parameter, site, midpoints(DAMPING_MIN, top, n, "log"))
 
 
@@ -1253,8 +1255,6 @@ def damping_claims(book: ClaimBook) -> None:
 # -- Chapter 5 ------------------------------------------------------------------------------------
 ONE_DOF_CLAIM_RANGE_HZ = (400.0, 1250.0)
 """Where Sec. 5.1 says the palm's 1-DOF model fairly follows the 6-DOF model (Hz)."""
-ONE_DOF_SWEEP_HZ = (200.0, 1250.0)
-"""The frequency range of Fig. 5.3 (Hz)."""
 
 
 def one_dof_claims(book: ClaimBook, k_7: np.ndarray, c_7: np.ndarray) -> None:
@@ -1268,7 +1268,6 @@ def one_dof_claims(book: ClaimBook, k_7: np.ndarray, c_7: np.ndarray) -> None:
         The values of Fig. 5.3's sweeps (N/m, N s/m).
     """
     from ..metrics.transmissibility import transmissibility
-    from .parametric import one_dof
 
     lo, hi = ONE_DOF_CLAIM_RANGE_HZ
 

@@ -45,6 +45,11 @@ from ..thesis import thesis_values
 
 __all__ = [
     "SPREAD",
+    "PALM_SIDE",
+    "FINGER_SIDE",
+    "SWEEP_HZ",
+    "DAMPING_RANGE_N_S_M",
+    "ONE_DOF_SWEEP_HZ",
     "SweepResult",
     "sweep",
     "DampingStudy",
@@ -56,6 +61,16 @@ __all__ = [
 
 SPREAD = (0.25, 0.5, 1.0, 2.0, 4.0)
 """Factors on the Table 4.1 value used for the parametric figures."""
+PALM_SIDE = ("m_g6", "m_g4", "m_g2", "c_7", "k_7")
+"""The palm-side glove parameters, in the panel order of Figs. 4.2 and 4.4."""
+FINGER_SIDE = ("m_g5", "m_g3", "m_g1", "c_6", "k_6")
+"""The finger-side glove parameters, in the panel order of Fig. 4.5."""
+SWEEP_HZ = (1.0, 500.0)
+"""The frequency range of Figs. 4.2-4.5 (Hz)."""
+DAMPING_RANGE_N_S_M = (1e-2, 1e5)
+"""The damping values of the damping study, Figs. 4.6-4.7 (N s/m, log-spaced)."""
+ONE_DOF_SWEEP_HZ = (200.0, 1250.0)
+"""The frequency range of Fig. 5.3, the palm's 1-DOF model over k_7 and c_7 (Hz)."""
 
 ONE_DOF_MASSES: Mapping[str, tuple[tuple[str, ...], str, str]] = {
     "finger": (("m_tf", "m_g3"), "k_6", "c_6"),
@@ -250,7 +265,7 @@ def damping_study(
     study = thesis_values()["damping_study_hz"][site]
     f_A = float(study["f_A"] if f_A_hz is None else f_A_hz)
     f_I = float(study["f_I"] if f_I_hz is None else f_I_hz)
-    v = np.geomspace(1e-2, 1e5, 400) if values is None else np.asarray(values, dtype=float)
+    v = np.geomspace(*DAMPING_RANGE_N_S_M, 400) if values is None else np.asarray(values, dtype=float)
     r = sweep(parameter, v, [f_A, f_I], base)
     T = r.site(site).relative
     return DampingStudy(parameter, site, v, f_A, f_I, T[:, 0], T[:, 1])
