@@ -37,7 +37,6 @@ __all__ = [
     "INSENSITIVE_CHANGE",
     "Comparison",
     "printed_precision",
-    "printed_rounding",
     "insensitive_variables",
     "one_at_a_time_changes",
 ]
@@ -100,27 +99,6 @@ def printed_precision(value: float, decimals: int | None = None) -> float:
     text = repr(v)
     places = len(text.split(".")[1].rstrip("0")) if "." in text and "e" not in text else 0
     return 0.5 * 10.0 ** (-places)
-
-
-def printed_rounding(value: float) -> float:
-    """:func:`printed_precision` relative to ``value`` (0 for 0).
-
-    Parameters
-    ----------
-    value : float
-        A number as the thesis prints it.
-
-    Returns
-    -------
-    float
-        Half a unit of its last digit over its value.
-
-    Examples
-    --------
-    >>> round(printed_rounding(0.3135), 8)
-    0.00015949
-    """
-    return 0.0 if value == 0 else printed_precision(value) / abs(float(value))
 
 
 @dataclass
