@@ -215,10 +215,20 @@ def test_cli_absorber_evaluate_and_optimize(capsys, tmp_path):
     from avglove.cli import main
 
     assert (
-        main(["absorber", "--variant", "nltva", "--levels", "0.005", "--json", "--out", str(tmp_path)]) == 0
+        main(
+            ["absorber", "--variant", "nltva", "--levels", "0.005", "--starts", "2", "--seed", "5", "--json"]
+            + ["--out", str(tmp_path)]
+        )
+        == 0
     )
     data = json.loads(capsys.readouterr().out)
     assert data["variant"] == "nltva" and set(data["ranges"]) == {"low", "medium", "high"}
+    level = data["level_dependent"]["ranges"]["medium"]["levels"]["0.005"]
+    assert level["basin"]["starts"] == 2 and level["basin"]["seed"] == 5
+    assert level["T_pw_best"] <= level["T_pw"] <= level["T_pw_worst"] == level["T_pw_upper"]
+    assert level["multi_valued_bands"] == [14, 15], "the resonant branch from below the range (issue 29)"
+    first = level["attractors"]["14"][0]
+    assert {"kind", "periodic", "subharmonic", "share", "from_rest", "T_p", "T_f"} <= set(first)
     assert set(data["ranges"]["low"]) == {"without", "with"} and "0.005" in data["nonlinear"]
     assert (tmp_path / "absorber.png").exists() and (tmp_path / "absorber_transmissibility.csv").exists()
     assert (
@@ -412,6 +422,13 @@ def test_cli_absorber_gives_the_designer_stroke_deflection_and_damping(capsys, t
             "--harmonics 'x' is not allowed: an odd whole number from 1 to 25",
         ),
         (["--harmonics", "3"], "--harmonics does not apply to --variant tva"),
+        (["--starts", "3"], "--starts does not apply to --variant tva"),
+        (["--seed", "3"], "--seed does not apply to --variant tva"),
+        (["--optimize", "--starts", "3"], "--starts does not apply with --optimize"),
+        (
+            ["--variant", "nltva", "--starts", "-1"],
+            "--starts '-1' is not allowed: a whole number from 0 to 1000",
+        ),
         (["--handle-accel", "0"], "--handle-accel '0' is not allowed: a number > 0 and <= 1000 m/s^2"),
         (
             ["--handle-accel", "2", "--handle-spectrum", "x.csv"],

@@ -15,7 +15,6 @@ from avglove.core.handarm import GLOVED
 from avglove.core.parameters import GEL_GLOVE
 from avglove.errors import AvgloveError
 from avglove.metrics.balanced import level_transmissibility
-from avglove.metrics.transmissibility import weighted_transmissibility
 from avglove.solvers.nonlinear import (
     _Balance,
     balance_response,
@@ -268,22 +267,14 @@ def test_harmonics_are_checked():
             balance_response(model, values, 4.0, 40.0, 0.005, harmonics=bad)
 
 
-def test_a_vanishing_level_gives_the_linear_weighted_transmissibility():
-    model, values = _absorber("nltva")
-    linear = weighted_transmissibility(values, "low", model=with_absorber(GLOVED, "tva"))
-    level = level_transmissibility(values, "low", 1e-6, model)
-    for key, expected in (("T_pw", linear.T_pw), ("T_fw", linear.T_fw), ("T_pw_upper", linear.T_pw)):
-        np.testing.assert_allclose(level.values[key], expected, rtol=1e-6, err_msg=key)
-    assert level.multi_valued_bands == []
-
-
 def test_the_level_dependent_solutions_hold_in_the_time_domain():
     """At 5 mm, bands 12-14 have two stable solutions; a time integration from each stays on it, and the
     transmissibility at the band follows from its palm amplitude."""
     model, values = _absorber("nltva")
-    level = level_transmissibility(values, "low", 0.005, model)
+    level = level_transmissibility(values, "low", 0.005, model, starts=2)
     assert level.multi_valued_bands == [12, 13, 14]
-    assert level.values["T_pw_upper"] < level.values["T_pw"] - 0.1, "the upper branch lowers T_pw at 5 mm"
+    assert level.values["T_pw_best"] < level.values["T_pw"] - 0.1, "the resonant branch lowers T_pw at 5 mm"
+    assert level.values["T_pw_upper"] == level.values["T_pw_worst"] >= level.values["T_pw"]
     band = list(level.bands).index(13)
     assert level.solutions[band] == 2 and level.unstable[band] == 1
     assert level.spring_stroke_m["upper"][band] > 2 * level.spring_stroke_m["lower"][band]

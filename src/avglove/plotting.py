@@ -24,6 +24,7 @@ __all__ = [
     "plot_damping",
     "plot_curves",
     "plot_absorber",
+    "plot_attractors",
     "save_figure",
     "CI95_Z",
 ]
@@ -737,6 +738,95 @@ def plot_absorber(curves: dict[str, Any], responses: dict[float, Any] | None = N
             "(c) nonlinear absorber (dashed: unstable; x: folds)",
         )
     fig.suptitle(title or "Vibration absorber on the steering wheel")
+    return fig
+
+
+_ATTRACTOR_STYLE = {
+    "balanced, reached": {"marker": "o", "color": "C0"},
+    "balanced, reached by none": {"marker": "o", "color": "C0", "mfc": "none"},
+    "1/k subharmonic": {"marker": "^", "color": "C3"},
+    "period-1, broken symmetry": {"marker": "s", "color": "C2"},
+    "period-1, on no followed branch": {"marker": "D", "color": "C1"},
+    "not periodic": {"marker": "x", "color": "C2"},
+}
+
+
+def _attractor_kind(a: Any) -> str:
+    """The legend entry of an attractor."""
+    from .metrics.balanced import MATCH_TOL
+
+    if a.kind == "balanced":
+        return "balanced, reached" if a.starts else "balanced, reached by none"
+    if a.period > 1:
+        return "1/k subharmonic"
+    if a.period == 0:
+        return "not periodic"
+    return "period-1, broken symmetry" if a.asymmetry > MATCH_TOL else "period-1, on no followed branch"
+
+
+def plot_attractors(levels: dict[str, Any], title: str = "") -> Any:
+    """Every band's stable responses at one level: each attractor's palm and finger value per band.
+
+    Per band centre, each attractor of a
+    :class:`~avglove.metrics.balanced.LevelTransmissibility` is a marker at its
+    transmissibility relative to the bare hand at that band: circles for
+    stable balanced solutions (filled where a start of the basin check
+    reached them, open where none did), triangles for subharmonics, crosses
+    for responses that did not repeat; a vertical bar joins a band's
+    smallest and largest, the spread that history decides.
+
+    Parameters
+    ----------
+    levels : dict of str to LevelTransmissibility
+        One panel pair per entry (e.g. a range at a level), by label.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure: a row of (palm, finger) panels per entry.
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from avglove import GEL_GLOVE, GLOVED
+    >>> from avglove.core.absorber import AbsorberParameters, with_absorber
+    >>> from avglove.metrics.balanced import level_transmissibility
+    >>> a = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, k_nl=1e8)
+    >>> level = level_transmissibility({**GEL_GLOVE.as_dict(), **a.as_dict()}, (12, 13), 0.005,
+    ...                                with_absorber(GLOVED, "nltva"), starts=2)
+    >>> len(plot_attractors({"bands 12-13, 5 mm": level}).axes)
+    2
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(
+        len(levels), 2, figsize=(10, 3.6 * len(levels)), constrained_layout=True, squeeze=False
+    )
+    for row, (label, level) in zip(axes, levels.items()):
+        for panel, site in zip(row, ("palm", "finger")):
+            for i, f in enumerate(level.frequency_hz):
+                bare = float(level.bare[site][i])
+                values = [a.value[site] / bare for a in level.attractors[i]]
+                panel.plot([f, f], [min(values), max(values)], color="0.6", lw=1.0)
+                for a, v in zip(level.attractors[i], values):
+                    panel.plot([f], [v], ls="none", ms=6, **_ATTRACTOR_STYLE[_attractor_kind(a)])
+            panel.set_xscale("log")
+            panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
+            kinds = {_attractor_kind(a) for band in level.attractors for a in band}
+            handles = [
+                plt.Line2D([], [], ls="none", label=k, **style)
+                for k, style in _ATTRACTOR_STYLE.items()
+                if k in kinds
+            ]
+            panel.legend(handles=handles, fontsize=7)
+            panel.set_xlabel("band centre f (Hz)")
+            panel.set_ylabel(f"band {site} value relative to the bare hand (-)")
+            panel.set_title(f"{label}: {site}")
+            panel.grid(True, which="both", alpha=0.3)
+            tidy_log_axes(panel)
+    fig.suptitle(title or "Every stable response of each band")
     return fig
 
 

@@ -6,6 +6,7 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
+from ..metrics.balanced import RANDOM_STARTS
 from ..solvers.nonlinear import MAX_HARMONIC
 from ..studies.absorber import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO
 from ..studies.optimization import LIMITS
@@ -45,6 +46,7 @@ DEFAULTS = {
     "seed": 1,
     "handle_accel": EU_ACTION_VALUE_M_S2,
     "min_damping_ratio": MIN_DAMPING_RATIO,
+    "starts": RANDOM_STARTS,
 }
 MAX_K_NL = 1e12
 """The largest cubic stiffness accepted (N/m^3)."""
@@ -54,6 +56,8 @@ MAX_LEVEL_M = 0.05
 """The largest base displacement amplitude of harmonic balance (m)."""
 MAX_BALANCE_HZ = 1250.0
 """The top of the harmonic-balance frequency range (Hz)."""
+MAX_STARTS = 1000
+"""The most random starts per band of the basin check."""
 MAX_HANDLE_ACCEL = 1000.0
 """The largest W_h-weighted handle acceleration accepted for the stroke (m/s^2)."""
 
@@ -67,12 +71,14 @@ _EVALUATE_ONLY = (
     "f_range",
     "at",
     "harmonics",
+    "starts",
     "handle_accel",
     "handle_spectrum",
 )
-_NONLINEAR_ONLY = ("k_nl", "levels", "f_range", "harmonics")
+_NONLINEAR_ONLY = ("k_nl", "levels", "f_range", "harmonics", "starts", "seed")
 
-_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "seed")
+_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations")
+"""(``--seed`` seeds NSGA-II with ``--optimize`` and the basin check's random starts of a nonlinear variant.)"""
 """(``--min-damping-ratio`` applies in both modes: the optimizer's bound, or the check of ``--damping-ratio``.)"""
 
 
@@ -178,6 +184,14 @@ def _balance_arguments(parser: argparse.ArgumentParser) -> None:
         "(default: chosen per level, H = 1, 3, .. until every peak amplitude changes by less "
         "than 1e-3 of its largest from H - 2 to H)",
     )
+    parser.add_argument(
+        "--starts",
+        type=integer(0, MAX_STARTS),
+        metavar="N",
+        help="seeded random starts per band of the nonlinear variants' basin check (a time integration "
+        "from rest and from N random states, each settled response matched to a balanced solution or "
+        f"kept as a subharmonic or non-periodic attractor), 0 to {MAX_STARTS} (default: {RANDOM_STARTS})",
+    )
 
 
 def _stroke_arguments(parser: argparse.ArgumentParser) -> None:
@@ -241,7 +255,10 @@ def _optimize_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"with --optimize: generations (default: {d['generations']})",
     )
     parser.add_argument(
-        "--seed", type=integer(*LIMITS["seed"]), help=f"with --optimize: random seed (default: {d['seed']})"
+        "--seed",
+        type=integer(*LIMITS["seed"]),
+        help="random seed: of NSGA-II with --optimize, of the basin check's random starts with a nonlinear "
+        f"variant (default: {d['seed']})",
     )
 
 
@@ -533,67 +550,70 @@ def _balanced(
 def _level_dependent(
     args: argparse.Namespace, data: dict[str, Any], model: Any, values: dict[str, Any], levels: list[float]
 ) -> str:
-    """Each band centre at each level: the balanced T_pw, T_fw per range beside the linearised ones."""
-    from ..metrics.balanced import level_transmissibility
+    """Each band centre at each level: every band's attractors, and the best and worst T_pw, T_fw per range
+    beside the linearised ones."""
+    from ..metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
     from ..metrics.weighting import RANGES
 
     data["level_dependent"] = {
-        "definition": "each band centre excited at the base displacement amplitude Z0 "
-        "(the level); T_pw, T_fw from the fundamental of the stable solution "
-        "of least response, *_upper of the largest, *_with_harmonics adding "
-        "every harmonic weighted at its own frequency",
+        "definition": "each band centre excited at the base displacement amplitude Z0 (the level); the "
+        f"branches followed from a factor {BRANCH_MARGIN:g} below the lowest band to {BRANCH_MARGIN:g} "
+        "above the highest, and a basin check by time integration from rest and from seeded random "
+        "starts at every band. T_*_best and T_*_worst: every band on its attractor of smallest and "
+        "largest value (a balanced solution's fundamental, every frequency of a subharmonic or "
+        "non-periodic attractor); T_pw, T_fw: the stable balanced solution of least response (the "
+        "absorber moving least: not the best case); *_upper: the largest, equal to *_worst; "
+        "*_with_harmonics adding every harmonic weighted at its own frequency",
         "ranges": {},
     }
+    starts, seed = _value(args, "starts"), _value(args, "seed")
+    levels_by_range: dict[str, dict[float, Any]] = {name: {} for name in RANGES}
+    for z in levels:
+        response = covering_response(model, values, list(RANGES.values()), z, harmonics=args.harmonics)
+        for name in RANGES:
+            levels_by_range[name][z] = level_transmissibility(
+                values, name, z, model, response=response, starts=starts, seed=seed
+            )
     level_rows = []
     for name in RANGES:
         linear = data["ranges"][name]["with"]
         entry: dict[str, Any] = {"linear": linear, "levels": {}}
-        for z in levels:
-            level = level_transmissibility(values, name, z, model, harmonics=args.harmonics)
+        for z, level in levels_by_range[name].items():
             entry["levels"][str(z)] = level.to_dict()
-            v = {k: "-" if x is None else x for k, x in level.values.items()}
-            level_rows.append(
-                [
-                    name,
-                    z,
-                    linear["T_pw"],
-                    v["T_pw"],
-                    v["T_pw_upper"],
-                    v["T_pw_with_harmonics"],
-                    linear["T_fw"],
-                    v["T_fw"],
-                    v["T_fw_upper"],
-                    ", ".join(map(str, level.multi_valued_bands)) or "-",
-                    ", ".join(map(str, level.bands_without_stable_solution)) or "-",
-                ]
-            )
+            level_rows.append(_level_row(name, z, linear["T_pw"], linear["T_fw"], level))
         data["level_dependent"]["ranges"][name] = entry
-    text = (
-        "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; "
-        "upper: the stable solution of largest response where a band has two):\n"
-        + table(
-            [
-                "range",
-                "Z0 (m)",
-                "T_pw linear",
-                "T_pw",
-                "T_pw upper",
-                "T_pw + harmonics",
-                "T_fw linear",
-                "T_fw",
-                "T_fw upper",
-                "bands with two",
-                "bands with none",
-            ],
-            level_rows,
-        )
+    return (
+        "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; best and "
+        "worst: every band on its stable response of least and largest value):\n"
+        + table(list(level_rows[0]), [list(row.values()) for row in level_rows])
+        + "\n"
+        + _level_notes(level_rows)
     )
-    if any(row[-1] != "-" for row in level_rows):
-        text += (
-            "\nbands with none: every balanced (odd-harmonic) solution there is unstable; the response "
-            "breaks symmetry (even harmonics) or is not periodic, so T is not given"
+
+
+def _level_row(name: str, z: float, T_pw: float, T_fw: float, level: Any) -> dict[str, Any]:
+    """One row of the level table: a range at a level, beside the linearised absorber."""
+    return {"range": name, "Z0 (m)": z, "T_pw linear": T_pw, "T_fw linear": T_fw, **level.summary()}
+
+
+def _level_notes(rows: list[dict[str, Any]]) -> str:
+    """What the last columns of the rows mean, for those that have entries."""
+    notes = [
+        "bands with several: more than one stable response (balanced or found by the time integration); "
+        "which one a hand meets depends on the history"
+    ]
+    if any(row["bands not period-1"] != "-" for row in rows):
+        notes.append(
+            "bands not period-1: a response found by the time integration that repeats only every k forcing "
+            "periods (1/k subharmonic) or not at all; its value is every frequency of the time series at its "
+            "own W_h weight"
         )
-    return text
+    if any(row["bands without a stable balanced solution"] != "-" for row in rows):
+        notes.append(
+            "bands without a stable balanced solution: every odd-harmonic solution there is unstable (the "
+            "response breaks symmetry: even harmonics); the band is described by the time series"
+        )
+    return "\n".join(notes)
 
 
 def _write_curves(out: Any, params: Any, values: dict[str, Any], linear_model: Any, responses: Any) -> None:

@@ -126,6 +126,7 @@ FIGURES = (
     "fig_5_7_optimized_high",
     "fig_5_8_wh",
     "fig_6_absorber",
+    "fig_6_attractors",
     "fig_vpa_shares",
     "fig_sobol",
     "fig_sobol_heatmap",

@@ -9,10 +9,10 @@ import numpy as np
 from ..core.absorber import AbsorberParameters, with_absorber
 from ..core.handarm import GLOVED
 from ..core.parameters import GEL_GLOVE
-from ..metrics.balanced import level_transmissibility
+from ..metrics.balanced import BRANCH_MARGIN, RANDOM_STARTS, covering_response, level_transmissibility
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
 from ..metrics.weighting import RANGES
-from ..plotting import plot_absorber
+from ..plotting import plot_absorber, plot_attractors
 from ..report import compact, spelled
 from ..solvers.nonlinear import balance_response
 from ..studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
@@ -25,6 +25,8 @@ LEVELS_M = (0.002, 0.005, 0.01)
 """Base displacement amplitudes of the nonlinear absorber (m)."""
 BRANCH_RANGE_HZ = (4.0, 40.0)
 """Where the figure follows the nonlinear absorber's branches (Hz)."""
+BASIN_SEED = 1
+"""The seed of the basin check's random starts."""
 F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of the linear curves (Hz)."""
 
@@ -177,47 +179,76 @@ def _nonlinear(s: Section, context: Context) -> None:
         ),
         data_a,
     )
-    level_rows = []
+    _levels(s, values_a, linear_model, nonlinear_model)
+
+
+def _levels(s: Section, values: dict[str, Any], linear_model: Any, nonlinear_model: Any) -> None:
+    """The nonlinear absorber-inerter level by level: every band's attractors, best and worst per range."""
+    s.record({"basin": {"random_starts": RANDOM_STARTS, "seed": BASIN_SEED, "branch_margin": BRANCH_MARGIN}})
+    levels: dict[str, dict[float, Any]] = {name: {} for name in RANGES}
+    for z in LEVELS_M:
+        response = covering_response(nonlinear_model, values, list(RANGES.values()), z)
+        for name in RANGES:
+            levels[name][z] = level_transmissibility(
+                values, name, z, nonlinear_model, response=response, seed=BASIN_SEED
+            )
+    rows = []
     for name in RANGES:
-        linear = weighted_transmissibility(values_a, name, model=linear_model)
-        for z in LEVELS_M:
-            level = level_transmissibility(values_a, name, z, nonlinear_model)
-            v = {k: "-" if x is None else x for k, x in level.values.items()}
-            level_rows.append(
-                [
-                    name,
-                    z,
-                    linear.T_pw,
-                    v["T_pw"],
-                    v["T_pw_upper"],
-                    v["T_pw_with_harmonics"],
-                    linear.T_fw,
-                    v["T_fw"],
-                    v["T_fw_upper"],
-                    ", ".join(map(str, level.multi_valued_bands)) or "-",
-                    float(np.max(level.spring_stroke_m["upper"])) * 1e3,
-                ]
+        linear = weighted_transmissibility(values, name, model=linear_model)
+        for z, level in levels[name].items():
+            stroke = max(a.spring_stroke_m for band in level.attractors for a in band)
+            rows.append(
+                {
+                    "range": name,
+                    "Z0 (m)": z,
+                    "T_pw linear": linear.T_pw,
+                    "T_fw linear": linear.T_fw,
+                    **level.summary(),
+                    "largest stroke (mm)": stroke * 1e3,
+                }
             )
     s.table(
-        [
-            "range",
-            "Z0 (m)",
-            "T_pw linear",
-            "T_pw",
-            "T_pw upper",
-            "T_pw + harmonics",
-            "T_fw linear",
-            "T_fw",
-            "T_fw upper",
-            "bands with two",
-            "largest stroke (mm)",
-        ],
-        level_rows,
+        list(rows[0]),
+        [list(row.values()) for row in rows],
         caption="The nonlinear absorber-inerter of the figure, level by level: each band centre excited at "
-        "base amplitude Z0, the balanced response's fundamental of the stable solution of least response "
-        "(T) and of largest (upper) where a band has two, every harmonic added at its own W_h weight "
-        "(+ harmonics), beside the linearised absorber (k_nl = 0). The stroke is the cubic spring's largest "
-        "relative displacement over the period, of the upper solution, at any band of the range.",
+        f"base amplitude Z0; the branches followed from a factor {BRANCH_MARGIN:g} below the range's first "
+        f"band to {BRANCH_MARGIN:g} above its last through every fold, and a basin check at every band "
+        f"(a time integration from rest and from {spelled(RANDOM_STARTS)} seeded random starts). Best and "
+        "worst put every band on its stable response of smallest and largest value (a balanced solution's "
+        "fundamental; every frequency of a subharmonic at its own W_h weight), beside the linearised "
+        "absorber (k_nl = 0); which one a hand meets depends on the history. The stroke is the cubic "
+        "spring's largest relative displacement over any stable response of any band of the range.",
+    )
+    worst = max(LEVELS_M)
+    shown = {f"{name} range, Z0 = {worst:g} m": levels[name][worst] for name in RANGES}
+    s.figure(
+        "fig_6_attractors",
+        plot_attractors(shown),
+        f"Every stable response of each band of the nonlinear absorber-inerter at Z0 = {worst:g} m: per band "
+        "centre, each attractor's palm and finger value relative to the bare hand (circles: balanced "
+        "solutions, open where no start of the basin check reached them; triangles: subharmonics); the bar "
+        "spans what history decides.",
+        {
+            "range": [name for name, level in shown.items() for band in level.attractors for _ in band],
+            "frequency_hz": [
+                float(f)
+                for level in shown.values()
+                for f, band in zip(level.frequency_hz, level.attractors)
+                for _ in band
+            ],
+            "kind": [a.kind for level in shown.values() for band in level.attractors for a in band],
+            "period": [a.period for level in shown.values() for band in level.attractors for a in band],
+            "starts": [a.starts for level in shown.values() for band in level.attractors for a in band],
+            **{
+                f"T_{site[0]}": [
+                    a.value[site] / float(level.bare[site][i])
+                    for level in shown.values()
+                    for i, band in enumerate(level.attractors)
+                    for a in band
+                ]
+                for site in ("palm", "finger")
+            },
+        },
     )
 
 
