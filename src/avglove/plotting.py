@@ -751,19 +751,6 @@ _ATTRACTOR_STYLE = {
 }
 
 
-def _attractor_kind(a: Any) -> str:
-    """The legend entry of an attractor."""
-    from .metrics.balanced import MATCH_TOL
-
-    if a.kind == "balanced":
-        return "balanced, reached" if a.starts else "balanced, reached by none"
-    if a.period > 1:
-        return "1/k subharmonic"
-    if a.period == 0:
-        return "not periodic"
-    return "period-1, broken symmetry" if a.asymmetry > MATCH_TOL else "period-1, on no followed branch"
-
-
 def plot_attractors(levels: dict[str, Any], title: str = "") -> Any:
     """Every band's stable responses at one level: each attractor's palm and finger value per band.
 
@@ -811,10 +798,10 @@ def plot_attractors(levels: dict[str, Any], title: str = "") -> Any:
                 values = [a.value[site] / bare for a in level.attractors[i]]
                 panel.plot([f, f], [min(values), max(values)], color="0.6", lw=1.0)
                 for a, v in zip(level.attractors[i], values):
-                    panel.plot([f], [v], ls="none", ms=6, **_ATTRACTOR_STYLE[_attractor_kind(a)])
+                    panel.plot([f], [v], ls="none", ms=6, **_ATTRACTOR_STYLE[a.description])
             panel.set_xscale("log")
             panel.axhline(1.0, color="0.5", lw=0.8, ls=":")
-            kinds = {_attractor_kind(a) for band in level.attractors for a in band}
+            kinds = {a.description for band in level.attractors for a in band}
             handles = [
                 plt.Line2D([], [], ls="none", label=k, **style)
                 for k, style in _ATTRACTOR_STYLE.items()
@@ -942,8 +929,16 @@ def plot_fit(fit: Any, title: str = "") -> Any:
             f"{site}: measured and fitted",
         )
     panel = axes[len(curves)]
+    outliers = (
+        {(o["site"], o["frequency_hz"]) for o in fit.outlier_bands()} if fit.goodness is not None else set()
+    )
     for curve in curves:
-        panel.semilogx(f, 100 * (10 ** columns[f"{curve}_residual_log10"] - 1), "o-", ms=3, label=curve)
+        residual = 100 * (10 ** columns[f"{curve}_residual_log10"] - 1)
+        panel.semilogx(f, residual, "o-", ms=3, label=curve)
+        site = "palm" if curve == "T_p" else "finger"
+        marked = [k for k, fk in enumerate(f) if (site, float(fk)) in outliers]
+        if marked:
+            panel.plot(f[marked], residual[marked], "o", ms=9, mfc="none", mec="C3", label=f"{curve} outlier")
     panel.axhline(0.0, color="0.3", lw=0.8)
     _finish(
         panel,
@@ -951,7 +946,15 @@ def plot_fit(fit: Any, title: str = "") -> Any:
         "fitted / measured - 1 (%)",
         f"residuals (RMS {fit.residual_rms_percent:.2g}%)",
     )
-    fig.suptitle(title or "Glove model fitted to the measured transmissibility")
+    verdict = ""
+    if fit.goodness is not None:
+        g = fit.goodness
+        verdict = (
+            f"\nmodel adequate (p = {g.p_value:.3g})"
+            if g.model_adequate
+            else f"\nthe model does NOT explain the data (p = {g.p_value:.3g} < {g.alpha:g}): intervals are conditional"
+        )
+    fig.suptitle((title or "Glove model fitted to the measured transmissibility") + verdict)
     return fig
 
 

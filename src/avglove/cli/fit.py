@@ -11,25 +11,36 @@ from ._common import (
     add_output_options,
     add_parameter_options,
     add_report_options,
+    choice,
     folder_name,
     integer,
     or_default,
     output_folder,
     parameters,
+    real,
     table,
 )
 
 __all__ = ["COMMAND"]
 
 FINISHED = ("fit.json",)
-DEFAULTS = {"starts": 8, "bootstrap": 0, "seed": 1, "candidates": 4096}
+DEFAULTS = {
+    "starts": 8,
+    "bootstrap": 0,
+    "seed": 1,
+    "candidates": 4096,
+    "alpha": 0.01,
+    "loss": "linear",
+    "outlier_threshold": 3.5,
+    "bootstrap_method": "studentized",
+}
 MAX_STARTS = 1000
 MAX_BOOTSTRAP = 10000
 MAX_CANDIDATES = 2**20
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from ..studies.fitting import HAND_BOUND_FACTOR
+    from ..studies.fitting import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
 
     parser.add_argument(
         "--measured",
@@ -72,7 +83,36 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--bootstrap",
         type=integer(0, MAX_BOOTSTRAP),
         metavar="B",
-        help="residual-bootstrap refits for the intervals (default: 0, intervals from the Jacobian)",
+        help="residual-bootstrap refits for the intervals, 400 or more for studentized intervals that hold the "
+        "truth as often as they say (default: 0, intervals from the Jacobian)",
+    )
+    parser.add_argument(
+        "--bootstrap-method",
+        type=choice(*BOOTSTRAP_METHODS),
+        metavar="METHOD",
+        help="how the bootstrap's intervals are formed from its refits of leverage-corrected residuals: "
+        f"{' or '.join(BOOTSTRAP_METHODS)} (default: {DEFAULTS['bootstrap_method']})",
+    )
+    parser.add_argument(
+        "--alpha",
+        type=real(0, 1, low_open=True, high_open=True),
+        metavar="A",
+        help="level of the test whether the model explains the data (chi-square with std columns, else the "
+        f"residuals' runs and largest value), above 0 and below 1 (default: {DEFAULTS['alpha']:g})",
+    )
+    parser.add_argument(
+        "--loss",
+        type=choice(*LOSSES),
+        metavar="LOSS",
+        help=f"least squares' loss, {', '.join(LOSSES)}: a robust one gives outlying values less weight "
+        f"(default: {DEFAULTS['loss']})",
+    )
+    parser.add_argument(
+        "--outlier-threshold",
+        type=real(1, 1e6),
+        metavar="Z",
+        help="a value whose standardized residual exceeds this is named an outlier and the fit repeated "
+        f"without it, 1 to 1e6 (default: {DEFAULTS['outlier_threshold']:g})",
     )
     parser.add_argument(
         "--seed",
@@ -144,8 +184,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         )
     out = output_folder(args)
     from ..progress import Progress
+    from ..studies.fitting import PROFILE_FRACTIONS
 
-    total = _value(args, "starts") + _value(args, "bootstrap")
+    total = _value(args, "starts") + p * len(PROFILE_FRACTIONS) + _value(args, "bootstrap")
     bar = Progress(total, "fit", "refits", enabled=False if args.quiet else None)
     try:
         fit = fit_glove(
@@ -156,6 +197,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             starts=_value(args, "starts"),
             candidates=_value(args, "candidates"),
             bootstrap=_value(args, "bootstrap"),
+            bootstrap_method=_value(args, "bootstrap_method"),
+            alpha=_value(args, "alpha"),
+            loss=_value(args, "loss"),
+            outlier_threshold=_value(args, "outlier_threshold"),
             rng=np.random.default_rng(_value(args, "seed")),
             on_progress=lambda done, _total, stage: bar.update(done, stage),
         )
@@ -164,6 +209,31 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     data = fit.to_dict()
     data["settings"]["measured"] = args.measured
     data["settings"]["seed"] = _value(args, "seed")
+    goodness = data["goodness_of_fit"]
+    if not goodness["model_adequate"]:
+        import sys
+
+        print(
+            f"avglove fit: warning: the model does not explain the data ({goodness['reason']}); the intervals "
+            "and identifiability are conditional on it",
+            file=sys.stderr,
+        )
+    text = _text(fit, data)
+    from ..plotting import plot_fit, plot_prediction, save_figure
+    from ..results import atomic_write_text
+
+    fit.to_csv(out / "fit.csv")
+    save_figure(plot_fit(fit), out / "fit.png")
+    save_figure(plot_prediction(fit), out / "prediction.png")
+    atomic_write_text(out / "fit.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
+    text += f"\nwritten to {folder_name(out)}"
+    return data, text
+
+
+def _text(fit: Any, data: dict[str, Any]) -> str:
+    """The table a person reads: parameters, residual, adequacy, outliers, prediction and screening."""
+    measurement = fit.measurement
+    goodness = data["goodness_of_fit"]
     rows = [
         [n, v["value"], v["stderr"], v["ci95"][0], v["ci95"][1], "yes" if v["identifiable"] else "no"]
         for n, v in data["parameters"].items()
@@ -176,6 +246,17 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     text += "\n" + "\n".join(
         f"{n}: {r}" for n, r, ok in zip(fit.names, fit.reasons, fit.identifiable) if not ok
     )
+    text += f"\nmodel adequate: {'yes' if goodness['model_adequate'] else 'no'}: {goodness['reason']}"
+    if data["outlier_bands"]:
+        text += "\noutliers: " + ", ".join(
+            f"{o['site']} at {o['frequency_hz']:.4g} Hz (standardized residual {o['standardized_residual']:+.3g})"
+            for o in data["outlier_bands"]
+        )
+        without = data["without_outlier_bands"]
+        if "goodness_of_fit" in without:
+            text += f"; without them: {without['goodness_of_fit']['reason']}"
+    if data["identifiability_note"]:
+        text += "\n" + data["identifiability_note"]
     text += "\n\n" + table(
         ["range", "T_pw", "T_pw 95%", "T_fw", "T_fw 95%"],
         [
@@ -189,6 +270,13 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             for name, v in fit.performance.items()
         ],
     )
+    outside = [name for name, v in fit.performance.items() if v["extrapolated"]]
+    if outside:
+        low, high = next(iter(fit.performance.values()))["measured_hz"]
+        text += (
+            f"\nextrapolated: the {', '.join(outside)} range{'s have' if len(outside) > 1 else ' has'} bands outside "
+            f"the measured {low:.4g}-{high:.4g} Hz"
+        )
     text += "\n" + "\n".join(
         f"screening, {s['label']}: medium {s['medium']:.4g} ({s['medium_ci95'][0]:.4g}-{s['medium_ci95'][1]:.4g}, "
         f"limit {s['medium_max']:g}), high {s['high']:.4g} ({s['high_ci95'][0]:.4g}-{s['high_ci95'][1]:.4g}, limit "
@@ -196,15 +284,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "parameter sets)"
         for s in fit.screening.values()
     )
-    from ..plotting import plot_fit, plot_prediction, save_figure
-    from ..results import atomic_write_text
-
-    fit.to_csv(out / "fit.csv")
-    save_figure(plot_fit(fit), out / "fit.png")
-    save_figure(plot_prediction(fit), out / "prediction.png")
-    atomic_write_text(out / "fit.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
-    text += f"\nwritten to {folder_name(out)}"
-    return data, text
+    return text
 
 
 COMMAND = Command(

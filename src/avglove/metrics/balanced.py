@@ -139,6 +139,20 @@ class Attractor:
     spring_stroke_m: float
     state: np.ndarray
 
+    @property
+    def description(self) -> str:
+        """What it is, in words: a balanced solution reached by a start or by none, a 1/k subharmonic, a
+        period-1 response with broken symmetry or on no followed branch, or one that is not periodic."""
+        if self.kind == "balanced":
+            return "balanced, reached" if self.starts else "balanced, reached by none"
+        if self.period > 1:
+            return "1/k subharmonic"
+        if self.period == 0:
+            return "not periodic"
+        return (
+            "period-1, broken symmetry" if self.asymmetry > MATCH_TOL else "period-1, on no followed branch"
+        )
+
     def to_dict(self, total_starts: int, bare: Mapping[str, float]) -> dict[str, Any]:
         """JSON-ready, with each site's value relative to the bare hand's at the band (``T_p``, ``T_f``)."""
         return {

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..core.parameters import GEL_GLOVE
@@ -53,6 +55,7 @@ def section(context: Context) -> Section:
     bootstrap = context.settings.fit_bootstrap
     fit = fit_glove(data, bootstrap=bootstrap, rng=np.random.default_rng(SEED))
     s.record(FIT_EXAMPLE)
+    s.record({"goodness_of_fit": fit.goodness.to_dict()})
     s.record(
         {
             "bands": bands.size,
@@ -80,7 +83,12 @@ def section(context: Context) -> Section:
         f"glove variables of Sec. 5.2 are fitted (weighted least squares on log10 T, {fit.settings['candidates']} "
         f"Sobol candidates screened, the best {fit.n_starts} refined) with a {bootstrap}-refit residual bootstrap. "
         f"Residual RMS {fit.residual_rms_percent:.2g}%; "
-        f"{int(fit.identifiable.sum())} of {len(fit.names)} parameters identified."
+        f"{int(fit.identifiable.sum())} of {len(fit.names)} parameters identified (fixed anywhere else "
+        "within its bounds with the others refitted, an identified parameter raises the chi-square above "
+        f"its {CONFIDENCE:.0%} threshold on both sides). Does the model explain the data? "
+        + ("Yes" if fit.model_adequate else "No")
+        + f": {fit.goodness.reason}."
+        + ("" if fit.model_adequate else " The intervals below are conditional on a model that does not fit.")
     )
     rows = []
     for j, name in enumerate(fit.names):
@@ -112,28 +120,12 @@ def section(context: Context) -> Section:
         caption="The recovered parameters beside the true ones. A parameter the data cannot identify "
         "has a wide interval or none worth the name; its fitted value is not a measurement of it.",
     )
-    truth = {name: weighted_transmissibility(true, name) for name in RANGES}
-    s.table(
-        ["range", "T_pw true", "T_pw fitted", level, "T_fw true", "T_fw fitted", level],
-        [
-            [
-                name,
-                truth[name].T_pw,
-                v["T_pw"],
-                f"{v['T_pw_ci95'][0]:.4g}-{v['T_pw_ci95'][1]:.4g}",
-                truth[name].T_fw,
-                v["T_fw"],
-                f"{v['T_fw_ci95'][0]:.4g}-{v['T_fw_ci95'][1]:.4g}",
-            ]
-            for name, v in fit.performance.items()
-        ],
-        caption=f"The prediction on the steering wheel: T_pw and T_fw per range of the fitted glove, with {level} "
-        "intervals from the bootstrap's parameter sets, beside those of the true glove.",
-    )
+    _prediction_table(s, fit, true, level)
     s.figure(
         "fig_fit",
         plot_fit(fit),
-        f"The synthetic measurement ({level}: {CI95_Z:g} std) and the fitted curves, and the residuals.",
+        f"The synthetic measurement ({level}: {CI95_Z:g} std) and the fitted curves, and the residuals; the "
+        "title says whether the model explains the data.",
         fit.columns(),
     )
     curves = {"frequency_hz": fit.curves["frequency_hz"]}
@@ -148,3 +140,32 @@ def section(context: Context) -> Section:
         curves,
     )
     return s
+
+
+def _prediction_table(s: Section, fit: Any, true: Any, level: str) -> None:
+    """The fitted glove's T_pw, T_fw per range with their intervals, beside the true glove's; extrapolated or not."""
+    truth = {name: weighted_transmissibility(true, name) for name in RANGES}
+    s.table(
+        ["range", "T_pw true", "T_pw fitted", level, "T_fw true", "T_fw fitted", level, "extrapolated"],
+        [
+            [
+                name,
+                truth[name].T_pw,
+                v["T_pw"],
+                f"{v['T_pw_ci95'][0]:.4g}-{v['T_pw_ci95'][1]:.4g}",
+                truth[name].T_fw,
+                v["T_fw"],
+                f"{v['T_fw_ci95'][0]:.4g}-{v['T_fw_ci95'][1]:.4g}",
+                (
+                    f"yes: {len(v['bands_outside_hz'])} band{'s' if len(v['bands_outside_hz']) > 1 else ''} "
+                    f"outside the measured {v['measured_hz'][0]:.4g}-{v['measured_hz'][1]:.4g} Hz"
+                )
+                if v["extrapolated"]
+                else "no",
+            ]
+            for name, v in fit.performance.items()
+        ],
+        caption=f"The prediction on the steering wheel: T_pw and T_fw per range of the fitted glove, with {level} "
+        "intervals from the bootstrap's parameter sets, beside those of the true glove. A range with bands "
+        "outside the measured frequencies is extrapolated: the model, not the data, speaks there.",
+    )

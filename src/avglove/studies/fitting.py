@@ -34,7 +34,7 @@ reproduce it:
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -47,6 +47,7 @@ from ..core.handarm import GLOVED, UNGLOVED
 from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError
 from ..results import TabularResult
+from .fit_diagnostics import Goodness, goodness_of_fit, leverage, profile_rises
 from .optimization import DesignSpace
 
 __all__ = [
@@ -59,6 +60,13 @@ __all__ = [
     "synthetic_measurement",
     "HAND_BOUND_FACTOR",
     "MAX_FREQUENCY_HZ",
+    "ALPHA",
+    "OUTLIER_THRESHOLD",
+    "AT_BOUND",
+    "PROFILE_FRACTIONS",
+    "CONFIDENCE",
+    "LOSSES",
+    "BOOTSTRAP_METHODS",
 ]
 
 FIT_COLUMNS = ("frequency_hz", "T_p", "T_f", "T_p_std", "T_f_std")
@@ -71,11 +79,37 @@ HAND_BOUND_FACTOR = 3.0
 """A fitted parameter outside the nine glove variables, named without ``bounds``, spans its value / 3 to x 3."""
 
 MAX_RELATIVE_STDERR = 1.0
+"""A relative standard error above this is reported beside the profile's verdict."""
 MAX_CORRELATION = 0.95
+"""A correlation above this is reported; alone it does not make a parameter unidentified."""
+ALPHA = 0.01
+"""The level of the adequacy test: the model explains the data when its p-value is at least this."""
+OUTLIER_THRESHOLD = 3.5
+"""A value whose standardized residual exceeds this in magnitude is named an outlier."""
+AT_BOUND = 1e-3
+"""A parameter within this fraction of its range (fitting coordinates) of a bound is at the bound."""
+PROFILE_FRACTIONS = (0.0, 0.5, 1.0)
+"""Where across its bounds (fitting coordinates) each parameter is fixed for its profile: at each bound and
+half-way (on each side of the fit, from the bound inward, until the chi-square rises above the threshold)."""
+PROFILE_TOL = 1e-10
+"""The relative tolerance of a profile's refits (the rises are needed to a few digits, not the parameters)."""
+PROFILE_EVALUATIONS = 30
+"""A profile's refit stops after this many evaluations per parameter (its rise is then an upper bound)."""
+CONFIDENCE = 0.95
+"""The level of the intervals and of the profile's threshold."""
+LOSSES = ("linear", "soft_l1", "huber")
+"""The losses of :func:`scipy.optimize.least_squares` a fit may use."""
+BOOTSTRAP_METHODS = ("studentized", "percentile")
+"""How the bootstrap's intervals are formed from its refits of leverage-corrected residuals."""
 RESOLUTION_LOG10 = float(np.log10(1.001))
 """The finest change of a curve a measurement resolves (0.1%), the floor of the noise in the sensitivity test."""
 
 CURVE_HZ = (1.0, 1250.0)
+COVARIANCE_DRAWS = 1000
+"""Parameter sets drawn from the fit's covariance for the prediction's intervals without a bootstrap."""
+SMALL_BATCH = 4096
+"""Designs x frequencies below which a fit's evaluations use the numpy executor: for one design the compiled
+one's thread start costs more than the solve (1.6 against 0.34 ms measured, 18 frequencies)."""
 _SITES = {"T_p": "palm", "T_f": "finger"}
 
 
@@ -320,9 +354,13 @@ class _Model:
 
         U = np.atleast_2d(U)
         values, n = _design_values(self.space.from_u(U), self.space.names, self.base, {})
-        gloved = site_responses(values, n, self.f, GLOVED)
+        # a refit's single designs and difference batches: the numpy executor, which starts no threads
+        backend = "numpy" if n * self.f.size < SMALL_BATCH else "auto"
+        gloved = site_responses(values, n, self.f, GLOVED, backend=backend)
         if self.hand:
-            bare = {s: np.abs(x) for s, x in site_responses(values, n, self.f, UNGLOVED).items()}
+            bare = {
+                s: np.abs(x) for s, x in site_responses(values, n, self.f, UNGLOVED, backend=backend).items()
+            }
         else:
             bare = self.bare
         with np.errstate(all="ignore"):
@@ -353,7 +391,7 @@ class GloveFit(TabularResult):
     stderr : ndarray
         Standard errors from the Jacobian (SI units; delta method for the log-fitted ones).
     ci95 : ndarray, shape (p, 2)
-        95% intervals: the bootstrap's percentiles with ``bootstrap > 0``, else the Jacobian's.
+        95% intervals: the bootstrap's with ``bootstrap > 0``, else the Jacobian's (one-sided at a bound).
     ci95_jacobian : ndarray, shape (p, 2)
     identifiable : ndarray of bool
     reasons : tuple of str
@@ -374,6 +412,17 @@ class GloveFit(TabularResult):
         ``frequency_hz`` over 1-1250 Hz and per site the fitted relative curve and its 95% band.
     settings : dict
         How the fit was made, in words and numbers (``fit.json``'s ``settings``).
+    goodness : Goodness
+        Whether the model explains the data (:func:`~avglove.studies.fit_diagnostics.goodness_of_fit`):
+        the test, its p-value, the verdict and its reason, the standardized residuals and the outliers.
+    at_bound : ndarray of bool
+        Which parameters sit at a bound (their intervals are one-sided).
+    profiles : dict
+        ``below``, ``above`` (each parameter's largest chi-square rise on each side of the fit), the
+        ``threshold`` and the ``points`` of each profile (value, rise).
+    without_outliers : dict or None
+        Where values are named outliers, the fit without them: ``excluded``, ``parameters``,
+        ``goodness_of_fit`` and, with the prediction, ``performance`` and ``screening``.
 
     Examples
     --------
@@ -402,6 +451,43 @@ class GloveFit(TabularResult):
     screening: dict[str, Any]
     curves: dict[str, Any]
     settings: dict[str, Any] = field(default_factory=dict)
+    goodness: Goodness | None = None
+    at_bound: np.ndarray | None = None
+    profiles: dict[str, Any] = field(default_factory=dict)
+    without_outliers: dict[str, Any] | None = None
+
+    @property
+    def model_adequate(self) -> bool:
+        """Whether the adequacy test does not reject the model (the intervals hold only where it does)."""
+        return self.goodness is None or self.goodness.model_adequate
+
+    def residual_map(self) -> dict[str, dict[str, float]]:
+        """The standardized residuals, ``{site: {frequency (Hz, as text): value}}``."""
+        out: dict[str, dict[str, float]] = {}
+        for (site, f), z in zip(_value_labels(self.measurement), self.goodness.standardized):
+            out.setdefault(site, {})[f"{f:.6g}"] = float(z)
+        return out
+
+    def outlier_bands(self) -> list[dict[str, Any]]:
+        """The values whose standardized residual exceeds the threshold: site, frequency, residual."""
+        labels = _value_labels(self.measurement)
+        z = self.goodness.standardized
+        return [
+            {"site": labels[i][0], "frequency_hz": labels[i][1], "standardized_residual": float(z[i])}
+            for i in self.goodness.outliers
+        ]
+
+    @property
+    def identifiability_note(self) -> str | None:
+        """Said where the degrees of freedom are fewer than the parameters identified, else None."""
+        dof = self.goodness.dof
+        count = int(self.identifiable.sum())
+        if dof >= count:
+            return None
+        return (
+            f"only {dof} degree{'s' if dof != 1 else ''} of freedom for {count} parameters identified: the data "
+            "pin them only if the model is exactly right; measure more values to test that"
+        )
 
     @property
     def residual_rms_percent(self) -> float:
@@ -435,8 +521,11 @@ class GloveFit(TabularResult):
                     "ci95_jacobian": [float(c), float(d)],
                     "identifiable": bool(i),
                     "reason": r,
+                    "at_bound": bool(at),
+                    "profile_rise_below": None if np.isnan(below) else float(below),
+                    "profile_rise_above": None if np.isnan(above) else float(above),
                 }
-                for n, v, s, (a, b), (c, d), i, r in zip(
+                for n, v, s, (a, b), (c, d), i, r, at, below, above in zip(
                     self.names,
                     self.values,
                     self.stderr,
@@ -444,8 +533,17 @@ class GloveFit(TabularResult):
                     self.ci95_jacobian,
                     self.identifiable,
                     self.reasons,
+                    self.at_bound,
+                    self.profiles["below"],
+                    self.profiles["above"],
                 )
             },
+            "goodness_of_fit": self.goodness.to_dict(),
+            "intervals_conditional": not self.model_adequate,
+            "residuals": self.residual_map(),
+            "outlier_bands": self.outlier_bands(),
+            "without_outlier_bands": self.without_outliers,
+            "identifiability_note": self.identifiability_note,
             "correlation": {
                 a: {b: float(self.correlation[i, j]) for j, b in enumerate(self.names)}
                 for i, a in enumerate(self.names)
@@ -471,26 +569,51 @@ def _refine(
     lo: np.ndarray,
     hi: np.ndarray,
     steps: np.ndarray,
+    *,
+    keep: np.ndarray | None = None,
+    fixed: int | None = None,
+    loss: str = "linear",
+    f_scale: float = 1.0,
+    tol: float = 1e-15,
+    max_nfev: int | None = None,
 ) -> Any:
-    def fun(u: np.ndarray) -> np.ndarray:
-        return (model.log10_T(u)[0] - y) / sigma
+    """Least squares from ``u0`` on the values ``keep`` (default all), with parameter ``fixed`` held at
+    ``u0``'s value (for a profile), to the relative tolerance ``tol`` within ``max_nfev`` evaluations (default
+    100 per parameter); the result's ``x`` is the full parameter vector."""
+    rows = np.ones(y.size, dtype=bool) if keep is None else keep
+    free = np.ones(u0.size, dtype=bool)
+    if fixed is not None:
+        free[fixed] = False
 
-    def jac(u: np.ndarray) -> np.ndarray:
+    def full(v: np.ndarray) -> np.ndarray:
+        u = u0.copy()
+        u[free] = v
+        return u
+
+    def fun(v: np.ndarray) -> np.ndarray:
+        return ((model.log10_T(full(v))[0] - y) / sigma)[rows]
+
+    def jac(v: np.ndarray) -> np.ndarray:
         # keep the differences inside the bounds
-        return model.jacobian(np.clip(u, lo + steps, hi - steps), steps) / sigma[:, None]
+        J = model.jacobian(np.clip(full(v), lo + steps, hi - steps), steps) / sigma[:, None]
+        return J[rows][:, free]
 
-    return least_squares(
+    result = least_squares(
         fun,
-        np.clip(u0, lo, hi),
+        np.clip(u0, lo, hi)[free],
         jac=jac,
-        bounds=(lo, hi),
+        bounds=(lo[free], hi[free]),
         method="trf",
-        x_scale=hi - lo,
-        ftol=1e-15,
-        xtol=1e-15,
-        gtol=1e-15,
-        max_nfev=100 * u0.size,
+        x_scale=(hi - lo)[free],
+        loss=loss,
+        f_scale=f_scale,
+        ftol=tol,
+        xtol=tol,
+        gtol=tol,
+        max_nfev=max_nfev if max_nfev is not None else 100 * u0.size,
     )
+    result.x = full(result.x)
+    return result
 
 
 def _sensitivity(model: _Model, u: np.ndarray, n: int = 25) -> np.ndarray:
@@ -508,6 +631,37 @@ def _percentiles(samples: np.ndarray) -> np.ndarray:
     return np.percentile(samples, [2.5, 97.5], axis=0).T
 
 
+def _checked_space(
+    measurement: Measurement, params: Any, bounds: Any, base: Parameters, **settings: Any
+) -> FitSpace:
+    """The fitted space, with more values than parameters, and the settings checked."""
+    _check_settings(**settings)
+    space = fit_space(params, bounds, base)
+    p = len(space.names)
+    if measurement.n_values <= p:
+        raise AvgloveError(
+            f"{measurement.source}: {measurement.n_values} measured values for {p} fitted parameters: need "
+            "more values than parameters (fit fewer with params, or measure more)"
+        )
+    return space
+
+
+def _check_settings(**settings: Any) -> None:
+    """Whole-number budgets, the level, the threshold, the loss and the bootstrap's method."""
+    for name, least in (("starts", 1), ("candidates", 1), ("bootstrap", 0)):
+        value = settings[name]
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+            raise AvgloveError(f"{name} = {value!r} is not allowed: a whole number >= {least}")
+    alpha, threshold = settings["alpha"], settings["outlier_threshold"]
+    if isinstance(alpha, bool) or not (isinstance(alpha, (int, float)) and 0 < alpha < 1):
+        raise AvgloveError(f"alpha = {alpha!r} is not allowed: a number > 0 and < 1")
+    if isinstance(threshold, bool) or not (isinstance(threshold, (int, float)) and 1 <= threshold < np.inf):
+        raise AvgloveError(f"outlier_threshold = {threshold!r} is not allowed: a number >= 1")
+    for name, allowed in (("loss", LOSSES), ("bootstrap_method", BOOTSTRAP_METHODS)):
+        if settings[name] not in allowed:
+            raise AvgloveError(f"{name} = {settings[name]!r} is not allowed: one of {', '.join(allowed)}")
+
+
 def fit_glove(
     measurement: Measurement,
     *,
@@ -517,11 +671,15 @@ def fit_glove(
     starts: int = 8,
     candidates: int = 4096,
     bootstrap: int = 0,
+    bootstrap_method: str = "studentized",
     rng: np.random.Generator | int | None = 1,
     predict: bool = True,
+    alpha: float = ALPHA,
+    loss: str = "linear",
+    outlier_threshold: float = OUTLIER_THRESHOLD,
     on_progress: Any = None,
 ) -> GloveFit:
-    """Fit glove parameters to a measured relative transmissibility; predict the glove on the wheel.
+    """Fit glove parameters to a measured relative transmissibility, test the fit, predict the glove on the wheel.
 
     Parameters
     ----------
@@ -538,12 +696,20 @@ def fit_glove(
         Sobol candidates screened (rounded up to a power of two).
     bootstrap : int
         Residual-bootstrap refits (0: intervals from the Jacobian).
+    bootstrap_method : {"studentized", "percentile"}
+        How the bootstrap's intervals are formed (see the module's notes).
     rng : numpy.random.Generator or int
         Seeds the Sobol sample, the bootstrap and the covariance draws.
     predict : bool, default True
         Also the performance, screening and curves with their intervals.
+    alpha : float
+        The level of the adequacy test (:func:`~avglove.studies.fit_diagnostics.goodness_of_fit`).
+    loss : {"linear", "soft_l1", "huber"}
+        :func:`scipy.optimize.least_squares`' loss: a robust one gives less weight to outlying values.
+    outlier_threshold : float
+        Values whose standardized residual exceeds this are named outliers (and refitted without).
     on_progress : callable, optional
-        ``on_progress(done, total, stage)`` after each start and bootstrap refit.
+        ``on_progress(done, total, stage)`` after each start, profile and bootstrap refit.
 
     Returns
     -------
@@ -567,72 +733,59 @@ def fit_glove(
     [1.0, 1.0, 1.0]
     """
     rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
-    for name, value, least in (
-        ("starts", starts, 1),
-        ("candidates", candidates, 1),
-        ("bootstrap", bootstrap, 0),
-    ):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-            raise AvgloveError(f"{name} = {value!r} is not allowed: a whole number >= {least}")
-    space = fit_space(params, bounds, base)
-    p = len(space.names)
-    n = measurement.n_values
-    if n <= p:
-        raise AvgloveError(
-            f"{measurement.source}: {n} measured values for {p} fitted parameters: need more values "
-            f"than parameters (fit fewer with params, or measure more)"
-        )
+    space = _checked_space(
+        measurement,
+        params,
+        bounds,
+        base,
+        starts=starts,
+        candidates=candidates,
+        bootstrap=bootstrap,
+        alpha=alpha,
+        outlier_threshold=outlier_threshold,
+        loss=loss,
+        bootstrap_method=bootstrap_method,
+    )
     model = _Model(measurement, space, base)
-    y = measurement.log10_values()
-    sigma = measurement.log10_sigma()
-    progress = _Stages(on_progress, starts + bootstrap)
-    best, m = _screen(model, y, sigma, space, starts, candidates, rng, progress)
-    u = best.x
-    fitted_log = model.log10_T(u)[0]
-    spread = _uncertainty(measurement, space, best)
-    samples_u = _bootstrap(model, y, sigma, space, best, fitted_log, bootstrap, rng, progress)
-    ci95 = _percentiles(space.from_u(samples_u)) if samples_u is not None else spread.ci_jacobian
-    rms = float(np.sqrt(np.mean((fitted_log - y) ** 2)))
-    noise = max(float(np.median(sigma)) if measurement.weighted else rms, RESOLUTION_LOG10)
-    identifiable, reasons = _identifiability(space, spread, _sensitivity(model, u), noise)
-    settings = _settings(measurement, space, starts, m, bootstrap, spread.quantile, noise)
-    performance: dict[str, Any] = {}
-    screening: dict[str, Any] = {}
-    curves: dict[str, Any] = {}
-    if predict:
-        if samples_u is None:
-            draws = rng.multivariate_normal(u, spread.cov_u, size=1000, method="svd", check_valid="ignore")
-            samples_u = np.clip(draws, space.u_lower, space.u_upper)
-            settings["prediction_intervals"] = (
-                "1,000 parameter sets drawn from the fit's covariance (clipped to the bounds)"
-            )
-        else:
-            settings["prediction_intervals"] = f"the {bootstrap} bootstrap parameter sets"
-        performance, screening, curves = _predict(space, base, u, samples_u)
+    problem = _Problem(model, measurement.log10_values(), measurement.log10_sigma(), space, loss)
+    progress = _Stages(on_progress, starts + len(space.names) * len(PROFILE_FRACTIONS) + bootstrap)
+    best, m = _screen(problem, starts, candidates, rng, progress)
+    problem, best = _robust(problem, best, measurement.weighted)
+    state = _assess(problem, measurement, best, alpha, outlier_threshold, progress, starts)
+    samples_u, ci_bootstrap = _bootstrap(problem, state, bootstrap, bootstrap_method, rng, progress)
+    settings = _settings(measurement, space, starts, m, bootstrap, bootstrap_method, state, loss)
+    performance, screening, curves = _prediction(
+        predict, rng, best.x, state, base, measurement, samples_u, settings
+    )
+    without = _without_outliers(problem, measurement, state, alpha, outlier_threshold, base, predict, rng)
     return GloveFit(
         names=space.names,
-        values=spread.theta,
-        stderr=spread.stderr,
-        ci95=ci95,
-        ci95_jacobian=spread.ci_jacobian,
-        identifiable=np.array(identifiable),
-        reasons=tuple(reasons),
-        correlation=spread.correlation,
+        values=state.spread.theta,
+        stderr=state.spread.stderr,
+        ci95=ci_bootstrap if ci_bootstrap is not None else state.ci_jacobian,
+        ci95_jacobian=state.ci_jacobian,
+        identifiable=state.identifiable,
+        reasons=state.reasons,
+        correlation=state.spread.correlation,
         measurement=measurement,
-        fitted=10.0**fitted_log,
-        residual_rms_log10=rms,
+        fitted=10.0**state.fitted_log,
+        residual_rms_log10=state.rms,
         n_starts=int(starts),
         bootstrap=int(bootstrap),
         performance=performance,
         screening=screening,
         curves=curves,
         settings=settings,
+        goodness=state.goodness,
+        at_bound=state.at_bound,
+        profiles=state.profiles,
+        without_outliers=without,
     )
 
 
 @dataclass(frozen=True)
 class _Stages:
-    """Progress over the starts and the bootstrap refits: ``on_progress(done, total, stage)``."""
+    """Progress over the starts, the profiles and the bootstrap refits: ``on_progress(done, total, stage)``."""
 
     on_progress: Any
     total: int
@@ -647,29 +800,62 @@ def _steps(space: Any) -> np.ndarray:
     return 1e-6 * (space.u_upper - space.u_lower)
 
 
+@dataclass(frozen=True, eq=False)
+class _Problem:
+    """What every refit shares: the model, the data, their weights, the space and the loss."""
+
+    model: _Model
+    y: np.ndarray
+    sigma: np.ndarray
+    space: FitSpace
+    loss: str
+    f_scale: float = 1.0
+
+    def refine(self, u0: np.ndarray, **options: Any) -> Any:
+        """:func:`_refine` from ``u0`` with this problem's data, bounds, loss and ``options``."""
+        options.setdefault("loss", self.loss)
+        options.setdefault("f_scale", self.f_scale)
+        s = self.space
+        return _refine(self.model, self.y, self.sigma, u0, s.u_lower, s.u_upper, _steps(s), **options)
+
+    def jacobian(self, u: np.ndarray) -> np.ndarray:
+        """The weighted residuals' Jacobian at ``u`` (every value)."""
+        s = self.space
+        steps = _steps(s)
+        return (
+            self.model.jacobian(np.clip(u, s.u_lower + steps, s.u_upper - steps), steps) / self.sigma[:, None]
+        )
+
+
 def _screen(
-    model: _Model,
-    y: np.ndarray,
-    sigma: np.ndarray,
-    space: Any,
-    starts: int,
-    candidates: int,
-    rng: np.random.Generator,
-    progress: _Stages,
+    problem: _Problem, starts: int, candidates: int, rng: np.random.Generator, progress: _Stages
 ) -> tuple[Any, int]:
-    """Screen a Sobol sample with the batched kernel, refine the best ``starts``; the best fit and the sample size."""
+    """Screen a Sobol sample with the batched kernel, refine the best ``starts``; the best fit and the sample size.
+
+    The screening and the starts use the plain loss (:func:`_robust` refines with a robust one)."""
+    space = problem.space
     lo, hi = space.u_lower, space.u_upper
     p = len(space.names)
     m = int(2 ** np.ceil(np.log2(max(candidates, starts))))
     sample = lo + qmc.Sobol(p, scramble=True, seed=rng).random(m) * (hi - lo)
-    cost = np.sum(((model.log10_T(sample) - y) / sigma) ** 2, axis=1)
+    cost = np.sum(((problem.model.log10_T(sample) - problem.y) / problem.sigma) ** 2, axis=1)
     best = None
     for k, i in enumerate(np.argsort(cost)[:starts]):
-        result = _refine(model, y, sigma, sample[i], lo, hi, _steps(space))
+        result = problem.refine(sample[i], loss="linear")
         if best is None or result.cost < best.cost:
             best = result
         progress(k + 1, "starts")
     return best, m
+
+
+def _robust(problem: _Problem, best: Any, weighted: bool) -> tuple[_Problem, Any]:
+    """With a robust loss, the problem with its ``f_scale`` (1 for stated noise, else the plain fit's robust
+    spread, 1.4826 MAD) and the best refined with that loss; unchanged with the plain loss."""
+    if problem.loss == "linear":
+        return problem, best
+    spread = 1.4826 * float(np.median(np.abs(best.fun - np.median(best.fun))))
+    problem = replace(problem, f_scale=1.0 if weighted else max(spread, RESOLUTION_LOG10))
+    return problem, problem.refine(best.x)
 
 
 @dataclass(frozen=True)
@@ -681,108 +867,312 @@ class _Spread:
     se_u: np.ndarray
     stderr: np.ndarray
     quantile: float
-    ci_jacobian: np.ndarray
     correlation: np.ndarray
 
 
-def _uncertainty(measurement: Measurement, space: Any, best: Any) -> _Spread:
-    """The covariance from least squares' own Jacobian at the fit (scaled by the residual variance without std)."""
-    u, residual, J = best.x, best.fun, best.jac
-    lo, hi = space.u_lower, space.u_upper
-    dof = measurement.n_values - len(space.names)
-    scale = 1.0 if measurement.weighted else float(np.sum(residual**2) / dof)
+def _uncertainty(weighted: bool, space: Any, u: np.ndarray, residual: np.ndarray, J: np.ndarray) -> _Spread:
+    """The covariance from the Jacobian at the fit (scaled by the residual variance without std columns)."""
+    dof = residual.size - len(space.names)
+    scale = 1.0 if weighted else float(np.sum(residual**2) / dof)
     cov_u = np.linalg.pinv(J.T @ J) * scale
     se_u = np.sqrt(np.clip(np.diag(cov_u), 0.0, None))
-    quantile = float(stats.norm.ppf(0.975) if measurement.weighted else stats.t.ppf(0.975, dof))
+    quantile = float(_quantile(weighted, dof, (1 + CONFIDENCE) / 2))
     theta = space.from_u(u)
     stderr = np.where(space.log, theta * np.log(10) * se_u, se_u)
-    # a parameter cannot leave its bounds: the intervals are cut there
-    ci_jacobian = np.column_stack(
-        [
-            space.from_u(np.clip(u - quantile * se_u, lo, hi)),
-            space.from_u(np.clip(u + quantile * se_u, lo, hi)),
-        ]
-    )
     with np.errstate(all="ignore"):
         correlation = cov_u / np.outer(se_u, se_u)
     correlation = np.where(np.outer(se_u, se_u) > 0, correlation, 0.0)
     np.fill_diagonal(correlation, 1.0)
-    return _Spread(theta, cov_u, se_u, stderr, quantile, ci_jacobian, correlation)
+    return _Spread(theta, cov_u, se_u, stderr, quantile, correlation)
+
+
+def _quantile(weighted: bool, dof: int, level: float) -> float:
+    """The normal quantile for stated noise, Student's ``t`` of ``dof`` where the noise is estimated."""
+    return float(stats.norm.ppf(level) if weighted else stats.t.ppf(level, dof))
+
+
+@dataclass(frozen=True, eq=False)
+class _State:
+    """The fit assessed: its uncertainty, goodness, bounds, profiles and identifiability."""
+
+    best: Any
+    keep: np.ndarray
+    fitted_log: np.ndarray
+    rms: float
+    J: np.ndarray
+    h: np.ndarray
+    spread: _Spread
+    goodness: Goodness
+    at_bound: np.ndarray
+    ci_jacobian: np.ndarray
+    profiles: dict[str, Any]
+    identifiable: np.ndarray
+    reasons: tuple[str, ...]
+    space: FitSpace
+
+
+def _assess(
+    problem: _Problem,
+    measurement: Measurement,
+    best: Any,
+    alpha: float,
+    threshold: float,
+    progress: _Stages | None,
+    done: int,
+    keep: np.ndarray | None = None,
+) -> _State:
+    """Everything the fit says of itself, on the values ``keep`` (default all)."""
+    space = problem.space
+    keep = np.ones(problem.y.size, dtype=bool) if keep is None else keep
+    u = best.x
+    fitted_log = problem.model.log10_T(u)[0]
+    residual = ((fitted_log - problem.y) / problem.sigma)[keep]
+    J = problem.jacobian(u)[keep]
+    h = leverage(J)
+    weighted = measurement.weighted
+    spread = _uncertainty(weighted, space, u, residual, J)
+    groups = np.repeat(np.arange(len(measurement.curves)), measurement.frequency_hz.size)[keep]
+    goodness = goodness_of_fit(
+        residual, h, groups, len(space.names), weighted=weighted, alpha=alpha, threshold=threshold
+    )
+    lo, hi = space.u_lower, space.u_upper
+    at_bound = np.minimum(u - lo, hi - u) <= AT_BOUND * (hi - lo)
+    ci_jacobian = _jacobian_intervals(space, u, spread, at_bound, weighted, goodness.dof)
+    sensitivity = _sensitivity(problem.model, u)
+    rms = float(np.sqrt(np.mean(((fitted_log - problem.y)[keep]) ** 2)))
+    noise = max(float(np.median(problem.sigma)) if weighted else rms, RESOLUTION_LOG10)
+    # a parameter the data cannot see, or one at a bound, is settled without its profile
+    profiles = _profiles(
+        problem, best, keep, goodness, weighted, progress, done, (sensitivity < noise) | at_bound
+    )
+    if progress is not None:  # the profiles end early where they can: count their whole budget as done
+        progress(done + len(space.names) * len(PROFILE_FRACTIONS), "profiles")
+    identifiable, reasons = _identifiability(
+        space, u, spread, sensitivity, noise, at_bound, profiles, goodness
+    )
+    return _State(
+        best,
+        keep,
+        fitted_log,
+        rms,
+        J,
+        h,
+        spread,
+        goodness,
+        at_bound,
+        ci_jacobian,
+        profiles,
+        np.array(identifiable),
+        tuple(reasons),
+        space,
+    )
+
+
+def _jacobian_intervals(
+    space: FitSpace, u: np.ndarray, spread: _Spread, at_bound: np.ndarray, weighted: bool, dof: int
+) -> np.ndarray:
+    """``u +- q se`` in fitting coordinates, cut at the bounds; one-sided (95% beyond the fit) at a bound."""
+    lo, hi = space.u_lower, space.u_upper
+    q, q_one = spread.quantile, _quantile(weighted, dof, CONFIDENCE)
+    low = np.clip(u - q * spread.se_u, lo, hi)
+    high = np.clip(u + q * spread.se_u, lo, hi)
+    at_low = at_bound & (u - lo <= hi - u)
+    at_high = at_bound & ~at_low
+    low = np.where(at_low, lo, np.where(at_high, np.clip(u - q_one * spread.se_u, lo, hi), low))
+    high = np.where(at_high, hi, np.where(at_low, np.clip(u + q_one * spread.se_u, lo, hi), high))
+    return np.column_stack([space.from_u(low), space.from_u(high)])
+
+
+def _profiles(
+    problem: _Problem,
+    best: Any,
+    keep: np.ndarray,
+    goodness: Goodness,
+    weighted: bool,
+    progress: _Stages | None,
+    done: int,
+    skip: np.ndarray,
+) -> dict[str, Any]:
+    """Each parameter not in ``skip`` fixed at :data:`PROFILE_FRACTIONS` of its bounds, the others refitted
+    from the fit (:func:`~avglove.studies.fit_diagnostics.profile_rises`)."""
+    space = problem.space
+    count = [done]
+
+    def least(j: int, value: float) -> float:
+        u0 = best.x.copy()
+        u0[j] = value
+        return float(
+            problem.refine(
+                u0, keep=keep, fixed=j, tol=PROFILE_TOL, max_nfev=PROFILE_EVALUATIONS * u0.size
+            ).cost
+        )
+
+    def refit(j: int, value: float) -> float:
+        count[0] += 1
+        if progress is not None:
+            progress(count[0], "profiles")
+        return least(j, value)
+
+    scale = 1.0 if weighted else goodness.reduced_variance
+    threshold = float(stats.chi2.ppf(CONFIDENCE, 1) if weighted else stats.f.ppf(CONFIDENCE, 1, goodness.dof))
+    below, above, points = profile_rises(
+        best.x,
+        space.u_lower,
+        space.u_upper,
+        float(best.cost),
+        refit,
+        scale,
+        PROFILE_FRACTIONS,
+        threshold,
+        skip,
+    )
+    return {
+        "below": below,
+        "above": above,
+        "threshold": threshold,
+        "points": {
+            n: [(float(space.from_u(np.full(len(space.names), v))[j]), r) for v, r in pts]
+            for j, (n, pts) in enumerate(zip(space.names, points))
+        },
+    }
 
 
 def _bootstrap(
-    model: _Model,
-    y: np.ndarray,
-    sigma: np.ndarray,
-    space: Any,
-    best: Any,
-    fitted_log: np.ndarray,
-    bootstrap: int,
-    rng: np.random.Generator,
-    progress: _Stages,
-) -> np.ndarray | None:
-    """The residual bootstrap: the fitted curve plus resampled residuals, refitted from the fit (None for 0)."""
+    problem: _Problem, state: _State, bootstrap: int, method: str, rng: np.random.Generator, progress: _Stages
+) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """The residual bootstrap on leverage-corrected residuals: the fitted curve plus resampled residuals
+    ``r / sqrt(1 - h)`` (centred), refitted from the fit; its parameter sets and intervals (None for 0)."""
     if not bootstrap:
-        return None
-    centred = best.fun - best.fun.mean()
+        return None, None
+    space = problem.space
+    u = state.best.x
+    keep = state.keep
+    residual = ((state.fitted_log - problem.y) / problem.sigma)[keep]
+    corrected = residual / np.sqrt(np.clip(1.0 - state.h, 1e-12, None))
+    corrected -= corrected.mean()
     samples_u = np.empty((bootstrap, len(space.names)))
-    starts = progress.total - bootstrap
+    t = np.empty_like(samples_u)
+    done = progress.total - bootstrap
     for b in range(bootstrap):
-        y_b = fitted_log + sigma * rng.choice(centred, size=y.size, replace=True)
-        samples_u[b] = _refine(model, y_b, sigma, best.x, space.u_lower, space.u_upper, _steps(space)).x
-        progress(starts + b + 1, "bootstrap")
-    return samples_u
+        y_b = problem.y.copy()
+        y_b[keep] = state.fitted_log[keep] + problem.sigma[keep] * rng.choice(
+            corrected, size=keep.sum(), replace=True
+        )
+        fit_b = _Problem(problem.model, y_b, problem.sigma, space, problem.loss, problem.f_scale).refine(
+            u, keep=keep
+        )
+        samples_u[b] = fit_b.x
+        r_b = fit_b.fun
+        J_b = _Problem(problem.model, y_b, problem.sigma, space, problem.loss).jacobian(fit_b.x)[keep]
+        se_b = _uncertainty(state.goodness.weighted, space, fit_b.x, r_b, J_b).se_u
+        with np.errstate(all="ignore"):
+            t[b] = np.where(se_b > 0, (fit_b.x - u) / se_b, 0.0)
+        progress(done + b + 1, "bootstrap")
+    lo, hi = space.u_lower, space.u_upper
+    if method == "percentile":
+        low, high = np.percentile(samples_u, [2.5, 97.5], axis=0)
+    else:
+        t_low, t_high = np.percentile(t, [2.5, 97.5], axis=0)
+        se = state.spread.se_u
+        low, high = u - t_high * se, u - t_low * se
+    low, high = np.clip(low, lo, hi), np.clip(high, lo, hi)
+    at = state.at_bound
+    jac_low, jac_high = space.to_u(state.ci_jacobian[:, 0]), space.to_u(state.ci_jacobian[:, 1])
+    low, high = np.where(at, jac_low, low), np.where(at, jac_high, high)
+    return samples_u, np.column_stack([space.from_u(low), space.from_u(high)])
 
 
 def _identifiability(
-    space: Any, spread: _Spread, sensitivity: np.ndarray, noise: float
+    space: Any,
+    u: np.ndarray,
+    spread: _Spread,
+    sensitivity: np.ndarray,
+    noise: float,
+    at_bound: np.ndarray,
+    profiles: Mapping[str, Any],
+    goodness: Goodness,
 ) -> tuple[list[bool], list[str]]:
-    """Per parameter: identified or not, and why (visibility, relative standard error, correlation)."""
+    """Per parameter: identified or not, and why: whether the data see it, whether it sits at a bound, and
+    whether its profile rises above the threshold on both sides; correlations and errors are said beside."""
     p = len(space.names)
     correlation, theta = spread.correlation, spread.theta
+    threshold = profiles["threshold"]
     identifiable, reasons = [], []
     for j in range(p):
         others = [(abs(correlation[j, k]), space.names[k]) for k in range(p) if k != j]
         r_max, partner = max(others) if others else (0.0, "")
         relative = spread.stderr[j] / abs(theta[j]) if theta[j] else np.inf
+        below, above = profiles["below"][j], profiles["above"][j]
+        beside = f"relative standard error {100 * relative:.3g}%, largest correlation {r_max:.2f}" + (
+            f" (with {partner})" if partner else ""
+        )
         if sensitivity[j] < noise:
-            identifiable.append(False)
-            reasons.append(
-                f"the data cannot see it: across its bounds it moves the curves by at most "
-                f"{100 * (10 ** sensitivity[j] - 1):.3g}%, below the noise ({100 * (10**noise - 1):.3g}%)"
+            ok, why = (
+                False,
+                (
+                    f"the data cannot see it: across its bounds it moves the curves by at most "
+                    f"{100 * (10 ** sensitivity[j] - 1):.3g}%, below the noise ({100 * (10**noise - 1):.3g}%)"
+                ),
             )
-        elif relative > MAX_RELATIVE_STDERR:
-            identifiable.append(False)
-            reasons.append(
-                f"its relative standard error is {100 * relative:.3g}% (above {MAX_RELATIVE_STDERR:.0%})"
+        elif at_bound[j]:
+            side = "lower" if u[j] - space.u_lower[j] <= space.u_upper[j] - u[j] else "upper"
+            ok, why = (
+                False,
+                f"at its {side} bound: the data want a value beyond the bound (the interval is one-sided)",
             )
-        elif r_max > MAX_CORRELATION:
-            identifiable.append(False)
-            reasons.append(
-                f"it is correlated with {partner} (r = {correlation[j, space.names.index(partner)]:+.3f}): "
-                "the data fix a combination of the two, not each"
+        elif min(below, above) < threshold:
+            side = "below" if below < threshold else "above"
+            ok, why = (
+                False,
+                (
+                    f"not identified: fixed anywhere {side} the fit within its bounds, the others make up for it "
+                    f"(the chi-square rises by at most {min(below, above):.3g}, under the {threshold:.3g} of "
+                    f"{CONFIDENCE:.0%})"
+                ),
             )
         else:
-            identifiable.append(True)
-            reasons.append(
-                f"identified: relative standard error {100 * relative:.3g}%, largest correlation "
-                f"{r_max:.2f}" + (f" (with {partner})" if partner else "")
+            ok, why = (
+                True,
+                (
+                    f"identified: fixed below or above the fit, the chi-square rises by {below:.3g} and {above:.3g} "
+                    f"(threshold {threshold:.3g})"
+                    + (
+                        f"; correlated with {partner}, which the profile shows the data still pin"
+                        if r_max > MAX_CORRELATION
+                        else ""
+                    )
+                ),
             )
+        if not goodness.model_adequate:
+            why += " (conditional on a model that does not fit the data)"
+        identifiable.append(ok)
+        reasons.append(f"{why}; {beside}")
     return identifiable, reasons
 
 
 def _settings(
-    measurement: Measurement, space: Any, starts: int, m: int, bootstrap: int, quantile: float, noise: float
+    measurement: Measurement,
+    space: Any,
+    starts: int,
+    m: int,
+    bootstrap: int,
+    method: str,
+    state: _State,
+    loss: str,
 ) -> dict[str, Any]:
     """What the fit did, in words, for ``fit.json``."""
+    noise = max(
+        float(np.median(measurement.log10_sigma())) if measurement.weighted else state.rms, RESOLUTION_LOG10
+    )
     return {
         "model": "the 6-DOF gloved model against the 4-DOF bare hand (relative transmissibility)",
         "residual": "(log10 T_model - log10 T_measured) / sigma, sigma = std / (T ln 10)"
         + (
-            " from the std columns"
+            " from the std columns (the covariance is not rescaled: the adequacy test says whether they hold)"
             if measurement.weighted
             else ", 1 without std columns (the covariance scaled by the residual variance)"
         ),
+        "loss": loss,
         "fitted_as": {n: "log10" if lg else "value" for n, lg in zip(space.names, space.log)},
         "bounds": {n: [float(a), float(b)] for n, a, b in zip(space.names, space.lower, space.upper)},
         "fixed": "every other parameter from the base set (Table 4.1 unless --set/--config)",
@@ -790,23 +1180,25 @@ def _settings(
         "candidates": m,
         "bootstrap": int(bootstrap),
         "intervals": (
-            "bootstrap percentiles (2.5, 97.5)"
+            f"{method} residual bootstrap of leverage-corrected residuals ({CONFIDENCE:.0%})"
             if bootstrap
-            else f"Jacobian: u +- {quantile:.4g} se in fitting coordinates"
+            else f"Jacobian: u +- {state.spread.quantile:.4g} se in fitting coordinates"
         )
-        + ", cut at the bounds",
-        "identifiable_when": f"relative standard error <= {MAX_RELATIVE_STDERR:.0%}, every |correlation| <= "
-        f"{MAX_CORRELATION:g}, and the curve moves across the bounds by more than the noise "
-        f"({100 * (10**noise - 1):.3g}%)",
+        + f", cut at the bounds; one-sided ({CONFIDENCE:.0%} beyond the fit) for a parameter at a bound",
+        "identifiable_when": f"the data see it (the curve moves across the bounds by more than the noise, "
+        f"{100 * (10**noise - 1):.3g}%), it is not at a bound, and its profile (fixed at "
+        f"{', '.join(f'{100 * f:g}%' for f in PROFILE_FRACTIONS)} of its bounds, the others refitted) raises the "
+        f"chi-square above {state.profiles['threshold']:.3g} on both sides of the fit",
+        "at_bound_when": f"within {AT_BOUND:g} of its range (fitting coordinates) of a bound",
     }
 
 
 def _predict(
-    space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.ndarray
+    space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.ndarray, measured_hz: np.ndarray
 ) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
     from ..metrics.screening import screening_estimate
     from ..metrics.transmissibility import transmissibility, weighted_transmissibility
-    from ..metrics.weighting import RANGES
+    from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 
     def values(U: np.ndarray) -> dict[str, Any]:
         out = base.as_dict()
@@ -822,6 +1214,7 @@ def _predict(
             "T_fw": float(np.ravel(w.T_fw)[0]),
             "T_pw_ci95": np.percentile(s.T_pw, [2.5, 97.5]).tolist(),
             "T_fw_ci95": np.percentile(s.T_fw, [2.5, 97.5]).tolist(),
+            **_extrapolation(band_centre_hz(band_numbers(name)), measured_hz),
         }
     screen, screen_s = screening_estimate(best), screening_estimate(spread)
     screening = {}
@@ -831,6 +1224,9 @@ def _predict(
             np.asarray(sampled.high) <= criterion.high_max
         )
         screening[criterion.convention] = {
+            **_extrapolation(
+                band_centre_hz(np.concatenate([band_numbers(r) for r in ("medium", "high")])), measured_hz
+            ),
             "label": criterion.label,
             "medium": medium,
             "high": high,
@@ -848,6 +1244,102 @@ def _predict(
         curves[site] = np.ravel(curve_best.site(site).relative)
         curves[f"{site}_ci95"] = np.percentile(curve_spread.site(site).relative, [2.5, 97.5], axis=0)
     return performance, screening, curves
+
+
+def _prediction(
+    predict: bool,
+    rng: np.random.Generator,
+    u: np.ndarray,
+    state: Any,
+    base: Parameters,
+    measurement: Measurement,
+    samples_u: np.ndarray | None,
+    settings: dict[str, Any],
+) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
+    """The prediction with intervals from the bootstrap's parameter sets or, without them, the covariance's;
+    ``settings`` says which (nothing without ``predict``)."""
+    if not predict:
+        return {}, {}, {}
+    space = state.space
+    if samples_u is None:
+        samples_u = _covariance_draws(rng, u, state.spread.cov_u, space)
+        settings["prediction_intervals"] = (
+            f"{COVARIANCE_DRAWS:,} parameter sets drawn from the fit's covariance (clipped to the bounds)"
+        )
+    else:
+        settings["prediction_intervals"] = f"the {len(samples_u)} bootstrap parameter sets"
+    return _predict(space, base, u, samples_u, measurement.frequency_hz)
+
+
+def _covariance_draws(
+    rng: np.random.Generator, u: np.ndarray, cov: np.ndarray, space: FitSpace
+) -> np.ndarray:
+    """:data:`COVARIANCE_DRAWS` parameter sets from the fit's normal approximation, clipped to the bounds."""
+    draws = rng.multivariate_normal(u, cov, size=COVARIANCE_DRAWS, method="svd", check_valid="ignore")
+    return np.clip(draws, space.u_lower, space.u_upper)
+
+
+def _extrapolation(centres_hz: np.ndarray, measured_hz: np.ndarray) -> dict[str, Any]:
+    """Whether band centres lie outside the measured frequencies, and which."""
+    low, high = float(measured_hz.min()), float(measured_hz.max())
+    outside = [float(f) for f in centres_hz if not low * (1 - 1e-9) <= f <= high * (1 + 1e-9)]
+    return {
+        "extrapolated": bool(outside),
+        "bands_outside_hz": outside,
+        "measured_hz": [low, high],
+    }
+
+
+def _value_labels(measurement: Measurement) -> list[tuple[str, float]]:
+    """``(site, frequency)`` of each measured value, curves after one another."""
+    return [(_SITES[c], float(f)) for c in measurement.curves for f in measurement.frequency_hz]
+
+
+def _without_outliers(
+    problem: _Problem,
+    measurement: Measurement,
+    state: _State,
+    alpha: float,
+    threshold: float,
+    base: Parameters,
+    predict: bool,
+    rng: np.random.Generator,
+) -> dict[str, Any] | None:
+    """The fit refitted without the values named outliers (None where none is): its parameters, adequacy
+    and prediction."""
+    outliers = state.goodness.outliers
+    if not outliers.size:
+        return None
+    labels = _value_labels(measurement)
+    keep = np.ones(problem.y.size, dtype=bool)
+    keep[outliers] = False
+    excluded = [{"site": labels[i][0], "frequency_hz": labels[i][1]} for i in outliers]
+    space = problem.space
+    if keep.sum() <= len(space.names):
+        return {"excluded": excluded, "note": "too few values are left to refit"}
+    best = problem.refine(state.best.x, keep=keep)
+    again = _assess(problem, measurement, best, alpha, threshold, None, 0, keep=keep)
+    out: dict[str, Any] = {
+        "excluded": excluded,
+        "parameters": {
+            n: {
+                "value": float(v),
+                "ci95_jacobian": [float(a), float(b)],
+                "identifiable": bool(i),
+                "at_bound": bool(at),
+            }
+            for n, v, (a, b), i, at in zip(
+                space.names, again.spread.theta, again.ci_jacobian, again.identifiable, again.at_bound
+            )
+        },
+        "goodness_of_fit": again.goodness.to_dict(),
+        "residual_rms_log10": again.rms,
+    }
+    if predict:
+        draws = _covariance_draws(rng, best.x, again.spread.cov_u, space)
+        performance, screening, _ = _predict(space, base, best.x, draws, measurement.frequency_hz)
+        out["performance"], out["screening"] = performance, screening
+    return out
 
 
 def synthetic_measurement(
