@@ -6,9 +6,14 @@ Starts ``avglove serve``'s real server (waitress, 8 threads) on a loopback port
 and measures (1) the HTTP round trip of ``POST /api/evaluate`` for 50 designs
 (k_6 swept), one client; (2) ``--clients`` concurrent clients sending
 ``--requests`` evaluations each: throughput, p50/p95/p99 latency and the
-count of errors (any reply but 200); (3) with Playwright and Chromium
-installed, the in-page time from a slider ``input`` event to the redrawn
-curves, over 30 moves. The one-update target is 50 ms.
+count of errors (any reply but 200); (3) whether the local user still gets
+in: the latency of a health request (``GET /api/config`` on a new connection,
+20 of them) while 500 idle keep-alive connections are held open, while 150
+connections send their headers at one byte a second, and while 64 clients
+post heavy evaluations (2,000 frequencies) back to back: p95 of each, the
+target 2 s; (4) with Playwright and Chromium installed, the in-page time from
+a slider ``input`` event to the redrawn curves, over 30 moves. The
+one-update target is 50 ms. The last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -72,6 +77,90 @@ def _load(port: int, clients: int, requests: int) -> dict[str, float]:
     }
 
 
+def _health(port: int, samples: int = 20, timeout: float = 5.0) -> dict[str, float]:
+    """Latency of ``samples`` health requests, each on a new connection (a failure counts as ``timeout``)."""
+    times = []
+    for _ in range(samples):
+        start = time.perf_counter()
+        try:
+            connection = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
+            connection.request("GET", "/api/config")
+            ok = connection.getresponse().status == 200
+            connection.close()
+        except OSError:
+            ok = False
+        times.append(time.perf_counter() - start if ok else timeout)
+        time.sleep(0.1)
+    t = np.array(times) * 1e3
+    return {
+        "p50_ms": float(np.median(t)),
+        "p95_ms": float(np.percentile(t, 95)),
+        "failed": int(np.sum(t >= timeout * 1e3)),
+    }
+
+
+def _reachability(port: int) -> dict[str, dict[str, float]]:
+    """The health request's latency under 500 idle connections, 150 slow ones and 64 heavy clients."""
+    import socket
+
+    out = {}
+    idle = []
+    for _ in range(500):
+        connection = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+        connection.request("GET", "/api/config")
+        connection.getresponse().read()
+        idle.append(connection)  # kept alive, idle
+    out["idle_500"] = _health(port)
+    for connection in idle:
+        connection.close()
+
+    slow = [socket.create_connection(("127.0.0.1", port)) for _ in range(150)]
+    stop = threading.Event()
+    request = b"GET /api/config HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Pad: " + b"a" * 10000
+
+    def drip() -> None:
+        i = 0
+        while not stop.is_set() and i < len(request):
+            for sock in slow:
+                try:
+                    sock.send(request[i : i + 1])
+                except OSError:
+                    pass
+            i += 1
+            stop.wait(1.0)
+
+    dripper = threading.Thread(target=drip, daemon=True)
+    dripper.start()
+    time.sleep(1.0)
+    out["slow_150"] = _health(port)
+    stop.set()
+    dripper.join()
+    for sock in slow:
+        sock.close()
+
+    stop = threading.Event()
+
+    def heavy() -> None:
+        connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+        body = json.dumps({"parameters": {"k_6": 3e5}, "n_frequencies": 2000})
+        while not stop.is_set():
+            connection.request(
+                "POST", "/api/evaluate", body=body, headers={"Content-Type": "application/json"}
+            )
+            connection.getresponse().read()
+        connection.close()
+
+    workers = [threading.Thread(target=heavy, daemon=True) for _ in range(64)]
+    for w in workers:
+        w.start()
+    time.sleep(1.0)
+    out["heavy_64"] = _health(port)
+    stop.set()
+    for w in workers:
+        w.join()
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--screenshot", help="also save a screenshot of the page here")
@@ -127,6 +216,13 @@ def main() -> None:
         f"p95 {load['p95_ms']:.1f} ms, p99 {load['p99_ms']:.1f} ms, {load['errors']} errors"
     )
     result["load"] = load
+    reach = _reachability(server.effective_port)
+    for name, r in reach.items():
+        print(
+            f"health request under {name.replace('_', ' ')}: p50 {r['p50_ms']:.1f} ms, p95 {r['p95_ms']:.1f} ms "
+            f"(target 2000 ms), {r['failed']} failed"
+        )
+    result["reachability"] = reach
 
     executable = shutil.which("chromium")
     try:

@@ -602,3 +602,28 @@ def test_a_config_value_out_of_range_is_named_as_the_file_writes_it(tmp_path, ca
     err = capsys.readouterr().err
     assert f": pop = {value} is not allowed: a whole number from 2 to 10000\n" in err
     assert "pop_size" not in err and err.count("\n") == 1
+
+
+def test_every_option_that_reads_a_file_states_the_size_limit():
+    """An input path must be a regular file of at most 64 MiB (avglove.io.read_input): the help says so."""
+    import argparse
+
+    from avglove.cli import build_parser
+    from avglove.cli._common import INPUT_FILE
+
+    def parsers(parser):
+        yield parser
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for sub in action.choices.values():
+                    yield from parsers(sub)
+
+    reading = [
+        (parser.prog, action.option_strings[0], action.help)
+        for parser in parsers(build_parser())
+        for action in parser._actions
+        if action.metavar in ("CSV", "FILE")
+    ]
+    assert len(reading) >= 10
+    for prog, option, text in reading:
+        assert INPUT_FILE in " ".join(text.split()), f"{prog} {option}: {text}"

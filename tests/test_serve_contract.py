@@ -162,6 +162,11 @@ def test_runs_outside_the_folder_are_not_listed(site):
         ("localhost", 200),
         ("127.0.0.1:1", 200),
         ("[::1]:80", 200),
+        ("localhost:evil.com", 421),
+        ("[::1]evil.com", 421),
+        ("localhost:-1", 421),
+        ("localhost:99999", 421),
+        ("localhost:0", 421),
     ],
 )
 def test_host_allow_list(site, host, status):
@@ -226,7 +231,13 @@ def test_openapi_describes_every_route_and_method(site):
             assert code == 405 and "error" in data
     # what the description promises of /api/evaluate holds
     evaluate = served["paths"]["/api/evaluate"]["post"]
-    code, _, data = api(url, "POST", "/api/evaluate", json.dumps({"parameters": {"k_6": 3e5}}).encode())
+    code, _, data = api(
+        url,
+        "POST",
+        "/api/evaluate",
+        json.dumps({"parameters": {"k_6": 3e5}}).encode(),
+        {"Content-Type": "application/json"},
+    )
     assert code == 200 and set(
         evaluate["responses"]["200"]["content"]["application/json"]["schema"]["required"]
     ) <= set(data)
@@ -381,3 +392,130 @@ def test_a_reply_that_would_hold_nan_is_a_422_naming_the_design(monkeypatch):
         in reply.get_json()["error"]
     )
     assert b"NaN" not in reply.data
+
+
+def _raw(url, data: bytes, wait_s: float = 5.0) -> bytes:
+    """Send raw bytes on a new connection; what the server answers within ``wait_s``."""
+    host, port = url.removeprefix("http://").split(":")
+    with socket.create_connection((host, int(port)), timeout=wait_s) as connection:
+        connection.sendall(data)
+        reply = b""
+        try:
+            while chunk := connection.recv(65536):
+                reply += chunk
+        except TimeoutError:
+            pass
+    return reply
+
+
+def test_two_host_headers_and_an_absolute_uri_for_another_host_are_refused(site):
+    _, url = site
+    port = url.rsplit(":", 1)[1]
+    two = _raw(
+        url, f"GET /api/config HTTP/1.0\r\nHost: 127.0.0.1:{port}\r\nHost: evil.example\r\n\r\n".encode()
+    )
+    assert two.split(b"\r\n")[0].endswith(b"400 BAD REQUEST") and b"exactly one Host header" in two, two[:200]
+    absolute = _raw(
+        url, f"GET http://evil.example/api/config HTTP/1.0\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode()
+    )
+    assert b" 400 " in absolute.split(b"\r\n")[0] and b"absolute URI" in absolute, absolute[:200]
+    same = _raw(
+        url, f"GET http://127.0.0.1:{port}/api/config HTTP/1.0\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode()
+    )
+    assert b" 200 " in same.split(b"\r\n")[0], same[:80]
+
+
+@pytest.mark.parametrize(
+    "headers, status, fragment",
+    [
+        ({"Content-Type": "text/plain"}, 415, "must be application/json"),
+        ({}, 415, "must be application/json"),
+        ({"Content-Type": "application/json", "Origin": "http://evil.example"}, 403, "cross-site"),
+        ({"Content-Type": "application/json", "Sec-Fetch-Site": "cross-site"}, 403, "cross-site"),
+        ({"Content-Type": "application/json", "Origin": "null"}, 403, "cross-site"),
+        ({"Content-Type": "application/json", "Sec-Fetch-Site": "same-origin"}, 200, ""),
+    ],
+)
+def test_a_post_must_be_json_and_not_cross_site(site, headers, status, fragment):
+    _, url = site
+    body = json.dumps({"parameters": {"k_6": 3e5}, "n_frequencies": 10}).encode()
+    got, head, data = api(url, "POST", "/api/evaluate", body, headers)
+    assert got == status and fragment in data.get("error", ""), (got, data)
+    assert head["X-Content-Type-Options"] == "nosniff"
+    origin = "http://" + url.removeprefix("http://")
+    same, _, _ = api(
+        url, "POST", "/api/evaluate", body, {"Content-Type": "application/json", "Origin": origin}
+    )
+    assert same == 200
+
+
+def test_a_body_over_the_cap_is_refused_from_its_headers_before_it_is_read(site):
+    _, url = site
+    port = url.rsplit(":", 1)[1]
+    start = time.monotonic()
+    reply = _raw(
+        url,
+        f"POST /api/evaluate HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n"
+        f"Content-Length: {256 * 1024 * 1024}\r\nConnection: close\r\n\r\n{{".encode(),
+        wait_s=3.0,
+    )
+    assert reply.startswith(b"HTTP/1.1 413") and time.monotonic() - start < 3.0, reply[:120]
+
+
+def test_merged_slashes_are_no_endpoint_and_no_redirect(site):
+    _, url = site
+    code, head, data = api(url, "GET", "//api//config")
+    assert code == 404 and "no such endpoint" in data["error"] and head["Content-Type"] == "application/json"
+
+
+def test_listing_tolerates_folders_that_appear_and_vanish(site):
+    """Threads create and remove run folders (as an optimize run writing there does) while the API lists."""
+    import shutil
+    import threading
+
+    root, url = site
+    stop = threading.Event()
+
+    def churn(k: int) -> None:
+        n = 0
+        while not stop.is_set():
+            folder = root / f"churn{k}" / f"sub{n % 3}" / "low"
+            folder.mkdir(parents=True, exist_ok=True)
+            (folder / "pareto.csv").write_text("m_g3,T_pw,T_fw\n0.1,0.5,0.5\n")
+            shutil.rmtree(root / f"churn{k}", ignore_errors=True)
+            n += 1
+
+    threads = [threading.Thread(target=churn, args=(k,)) for k in range(3)]
+    for t in threads:
+        t.start()
+    try:
+        codes = [api(url, "GET", "/api/runs")[0] for _ in range(500)]
+    finally:
+        stop.set()
+        for t in threads:
+            t.join()
+    assert codes.count(200) == 500, {c: codes.count(c) for c in set(codes)}
+
+
+def test_a_pareto_file_over_the_size_limit_is_a_422(site, monkeypatch):
+    import avglove.serve.app as served
+
+    root, url = site
+    size = (root / "run1" / "low" / "pareto.csv").stat().st_size
+    monkeypatch.setattr(served, "MAX_PARETO_BYTES", size - 1)
+    code, _, data = api(url, "GET", "/api/pareto?run=run1&range=low")
+    assert code == 422 and "over the" in data["error"], data
+
+
+def test_a_remote_host_needs_allow_remote(capsys):
+    import argparse
+
+    from avglove.cli.serve import make_server
+
+    code = main(["serve", "--host", "0.0.0.0", "--port", "8"])
+    err = capsys.readouterr().err
+    assert code == 2 and "--allow-remote" in err and err.count("\n") == 1, err
+    args = argparse.Namespace(
+        host="0.0.0.0", port=0, data=".", allow_hosts=[], threads=2, channel_timeout=30, allow_remote=True
+    )
+    make_server(args).close()

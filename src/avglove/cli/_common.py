@@ -19,8 +19,10 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import AvgloveError
+from ..io import MAX_INPUT_BYTES
 
 __all__ = [
+    "INPUT_FILE",
     "EXIT_USAGE",
     "Command",
     "Parser",
@@ -37,6 +39,9 @@ __all__ = [
     "or_default",
     "refuse_with",
 ]
+
+INPUT_FILE = f"a regular file of up to {MAX_INPUT_BYTES // 2**20} MiB"
+"""What an input path must be, as each reading option's help says."""
 
 EXIT_USAGE = 2
 
@@ -228,7 +233,9 @@ def add_parameter_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--config",
         metavar="FILE",
-        help="TOML file of NAME = value parameter pairs, applied before --set (default: none)",
+        help="TOML file of NAME = value parameter pairs, applied before --set; "
+        + INPUT_FILE
+        + " (default: none)",
     )
 
 

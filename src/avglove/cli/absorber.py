@@ -11,6 +11,7 @@ from ..solvers.nonlinear import MAX_HARMONIC
 from ..studies.absorber import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO
 from ..studies.optimization import LIMITS
 from ._common import (
+    INPUT_FILE,
     Command,
     add_output_options,
     add_parameter_options,
@@ -209,7 +210,7 @@ def _stroke_arguments(parser: argparse.ArgumentParser) -> None:
         "--handle-spectrum",
         metavar="CSV",
         help="a measured one-third-octave spectrum of the handle for the stroke instead, columns "
-        "frequency_hz, acceleration_rms_m_s2 (band r.m.s.), a row for every band 6-31",
+        "frequency_hz, acceleration_rms_m_s2 (band r.m.s.), a row for every band 6-31; " + INPUT_FILE,
     )
     parser.add_argument(
         "--min-damping-ratio",

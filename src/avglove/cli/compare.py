@@ -6,6 +6,7 @@ import argparse
 from typing import Any
 
 from ._common import (
+    INPUT_FILE,
     Command,
     add_output_options,
     add_parameter_options,
@@ -26,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         required=True,
         metavar="CSV",
         help="measured transmissibility: frequency_hz and any of palm_relative, finger_relative, "
-        "palm, finger, palm_ungloved, finger_ungloved (required)",
+        "palm, finger, palm_ungloved, finger_ungloved; " + INPUT_FILE + " (required)",
     )
     add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
     add_parameter_options(parser)

@@ -7,7 +7,16 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..metrics.exposure import MIN_SIGNAL_RATE_HZ
-from ._common import Command, add_parameter_options, add_report_options, choice, parameters, real, table
+from ._common import (
+    INPUT_FILE,
+    Command,
+    add_parameter_options,
+    add_report_options,
+    choice,
+    parameters,
+    real,
+    table,
+)
 
 __all__ = ["COMMAND"]
 
@@ -18,12 +27,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--spectrum",
         metavar="CSV",
         help="one-third-octave spectrum, columns frequency_hz,acceleration_rms_m_s2 "
-        "(this or --signal is required)",
+        "(" + INPUT_FILE + "; this or --signal is required)",
     )
     source.add_argument(
         "--signal",
         metavar="CSV",
-        help="acceleration record, column acceleration_m_s2 (with --fs) or time_s,acceleration_m_s2",
+        help="acceleration record, column acceleration_m_s2 (with --fs) or time_s,acceleration_m_s2; "
+        + INPUT_FILE,
     )
     parser.add_argument(
         "--fs",

@@ -7,6 +7,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ._common import (
+    INPUT_FILE,
     Command,
     add_output_options,
     add_parameter_options,
@@ -49,7 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="the measured relative transmissibility: columns frequency_hz, T_p (palm, gloved over "
         "bare hand, the ISO 10819 quantity), optionally T_f (fingers) and T_p_std, T_f_std "
         "(standard deviations, used as weights); increasing frequencies, narrow band or band "
-        "centres",
+        "centres; " + INPUT_FILE,
     )
     parser.add_argument(
         "--params",

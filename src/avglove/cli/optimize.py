@@ -8,6 +8,7 @@ from typing import Any
 from ..errors import AvgloveError
 from ..studies.optimization import LIMITS, PROBLEMS, OptimizationSettings
 from ._common import (
+    INPUT_FILE,
     Command,
     add_output_options,
     add_report_options,
@@ -67,7 +68,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--config",
         metavar="FILE",
         help="TOML: pop, generations, seed, checkpoint_every, [parameters], [variables], "
-        "[ranges], [reference_points] (default: none)",
+        "[ranges], [reference_points]; " + INPUT_FILE + " (default: none)",
     )
     parser.add_argument(
         "--set",

@@ -9,6 +9,7 @@ from ..core.checks import MAX_FREQUENCY_HZ
 from ..errors import AvgloveError
 from ..metrics.power import MIN_FREQUENCY_HZ, SPECTRA
 from ._common import (
+    INPUT_FILE,
     Command,
     add_output_options,
     add_parameter_options,
@@ -55,7 +56,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="CSV",
         help="with --range: a measured one-third-octave spectrum, columns "
         "frequency_hz,acceleration_rms_m_s2 as for avglove exposure, one row per band of the "
-        "range (default: 1 m/s^2 rms per band)",
+        "range; " + INPUT_FILE + " (default: 1 m/s^2 rms per band)",
     )
     parser.add_argument(
         "--at",

@@ -9,6 +9,7 @@ from ..core.parameters import HAND_ARM_NAMES
 from ..errors import AvgloveError
 from ..studies.optimization import LIMITS
 from ._common import (
+    INPUT_FILE,
     Command,
     add_output_options,
     add_parameter_options,
@@ -68,7 +69,9 @@ def _add_common(parser: argparse.ArgumentParser, mode: str) -> None:
     parser.add_argument(
         "--samples",
         metavar="CSV",
-        help="subjects from a CSV of hand-arm parameters instead of drawing them (default: draw)",
+        help="subjects from a CSV of hand-arm parameters instead of drawing them, "
+        + INPUT_FILE
+        + " (default: draw)",
     )
     seed_help = "random seed of the subjects drawn" + (" and of NSGA-II" if mode == "optimize" else "")
     parser.add_argument("--seed", type=integer(*LIMITS["seed"]), help=f"{seed_help} (default: {d['seed']})")

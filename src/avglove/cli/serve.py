@@ -15,11 +15,24 @@ THREADS = 8
 """Worker threads of the server: at most this many requests are handled at once."""
 CHANNEL_TIMEOUT_S = 30
 """An idle or half-sent connection is closed after this many seconds."""
+SERVER_BODY_LIMIT = 1024 * 1024
+"""The server refuses a body larger than this from its ``Content-Length``, before reading it (a plain 413);
+a smaller one over the app's cap (16 KiB) gets the app's JSON 413 without the app reading it."""
+CONNECTION_LIMIT = 1000
+"""Connections held open at once: far more than idle or slow clients can tie up before the timeout."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--host", default="127.0.0.1", help="address to bind (default: 127.0.0.1, loopback only)"
+        "--host",
+        default="127.0.0.1",
+        help="address to bind; one that is not loopback needs --allow-remote (default: 127.0.0.1, loopback only)",
+    )
+    parser.add_argument(
+        "--allow-remote",
+        action="store_true",
+        help="allow a --host other machines can reach: the API has no authentication, so anyone who can "
+        "reach the port can use it (default: off)",
     )
     parser.add_argument(
         "--port", type=integer(1, 65535), default=8765, help="port, 1 to 65535 (default: 8765)"
@@ -84,7 +97,7 @@ def make_server(args: argparse.Namespace) -> Any:
     ----------
     args : argparse.Namespace
         The parsed ``avglove serve`` options (``data``, ``host``, ``port``, ``allow_hosts``, ``threads``,
-        ``channel_timeout``).
+        ``channel_timeout``, ``allow_remote``).
 
     Returns
     -------
@@ -95,7 +108,7 @@ def make_server(args: argparse.Namespace) -> Any:
     --------
     >>> import argparse
     >>> args = argparse.Namespace(host="127.0.0.1", port=0, data=".", allow_hosts=[], threads=2,
-    ...                           channel_timeout=30)
+    ...                           channel_timeout=30, allow_remote=False)
     >>> server = make_server(args)
     >>> int(server.effective_port) > 0
     True
@@ -107,6 +120,11 @@ def make_server(args: argparse.Namespace) -> Any:
 
     if not args.host or "\0" in args.host or args.host != args.host.strip():
         raise AvgloveError(f"--host {args.host!r} is not allowed: an address such as 127.0.0.1")
+    if not _loopback(args.host) and not getattr(args, "allow_remote", False):
+        raise AvgloveError(
+            f"--host {args.host} is not allowed without --allow-remote: it is reachable from other machines "
+            "and the API has no authentication"
+        )
     for name in args.allow_hosts:
         if not name or any(c in name for c in " /\\\0@"):
             raise AvgloveError(
@@ -120,6 +138,9 @@ def make_server(args: argparse.Namespace) -> Any:
             sockets=[sock],
             threads=args.threads,
             channel_timeout=args.channel_timeout,
+            connection_limit=CONNECTION_LIMIT,
+            backlog=1024,
+            max_request_body_size=SERVER_BODY_LIMIT,
             cleanup_interval=min(30, args.channel_timeout),
             ident="avglove",
         )
@@ -128,9 +149,28 @@ def make_server(args: argparse.Namespace) -> Any:
         raise
 
 
+def _loopback(host: str) -> bool:
+    """Whether ``host`` is a loopback address or ``localhost`` (reachable from this machine only)."""
+    import ipaddress
+
+    if host.lower() == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     server = make_server(args)
-    url = f"http://{args.host}:{server.effective_port}/"
+    host = f"[{args.host.strip('[]')}]" if ":" in args.host else args.host
+    url = f"http://{host}:{server.effective_port}/"
+    if not _loopback(args.host):
+        print(
+            f"avglove serve: warning: {url} is reachable from other machines and the API has no authentication",
+            file=sys.stderr,
+            flush=True,
+        )
     if not args.quiet:
         print(f"avglove designer on {url} (Ctrl-C to stop)", file=sys.stderr, flush=True)
     try:

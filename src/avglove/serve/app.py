@@ -17,9 +17,15 @@ Endpoints (JSON; every error is ``4xx {"error": "<one line>"}``, described by
 - ``GET /api/pareto?run=<folder>&range=<name>``: the points of one front.
 
 Protection: no request reads a path outside the folder given at start;
-request bodies are capped at :data:`MAX_BODY_BYTES`, frequency counts at
-:data:`MAX_FREQUENCIES`, JSON nesting at :data:`MAX_JSON_DEPTH`; a ``Host``
-header not in the allow-list is refused (DNS rebinding); every reply carries
+request bodies are capped at :data:`MAX_BODY_BYTES` (refused from their
+``Content-Length`` before they are read), frequency counts at
+:data:`MAX_FREQUENCIES`, JSON nesting at :data:`MAX_JSON_DEPTH`, ``pareto.csv``
+at :data:`MAX_PARETO_BYTES`; a request needs exactly one ``Host`` header, of
+a well-formed name and port, in the allow-list (DNS rebinding), and an
+absolute-form target must name the same host; a ``POST`` must be
+``application/json`` (415) and not cross-site by its ``Origin`` or
+``Sec-Fetch-Site`` (403); a folder that vanishes while runs are listed is
+skipped; every reply carries
 ``X-Content-Type-Options: nosniff``, ``X-Frame-Options: DENY``,
 ``Referrer-Policy: no-referrer`` and the Content-Security-Policy
 :data:`CONTENT_SECURITY_POLICY`; API replies ``Cache-Control: no-store``.
@@ -55,6 +61,7 @@ __all__ = [
     "MAX_FREQUENCIES",
     "MAX_BODY_BYTES",
     "MAX_PARETO_POINTS",
+    "MAX_PARETO_BYTES",
     "MAX_JSON_DEPTH",
     "CONTENT_SECURITY_POLICY",
     "LOOPBACK_HOSTS",
@@ -63,6 +70,8 @@ __all__ = [
 MAX_FREQUENCIES = 2000
 MAX_BODY_BYTES = 16 * 1024
 MAX_PARETO_POINTS = 2000
+MAX_PARETO_BYTES = 8 * 1024 * 1024
+"""The largest ``pareto.csv`` the designer reads (bytes): a front of thousands of points is well under it."""
 MAX_JSON_DEPTH = 8
 """The deepest nesting of a request body accepted (objects and arrays)."""
 MAX_NUMBER = 1e300
@@ -214,13 +223,39 @@ def _inside(root: Path, relative: Any) -> Path:
     return candidate
 
 
+def _pareto_files(root: Path, depth: int = 4) -> list[Path]:
+    """Every ``pareto.csv`` up to ``depth`` folders below ``root``, sorted: a folder that vanishes, cannot be
+    read or loops while it is listed (an ``optimize`` run writing there) is skipped, never an error."""
+    import os
+
+    found: list[Path] = []
+    level = [root]
+    for _ in range(depth):
+        below: list[Path] = []
+        for folder in level:
+            try:
+                with os.scandir(folder) as entries:
+                    for entry in entries:
+                        try:
+                            if entry.is_dir():
+                                below.append(Path(entry.path))
+                        except OSError:
+                            continue
+            except OSError:
+                continue
+        level = below
+        found += [folder / "pareto.csv" for folder in level if folder.name in RANGES]
+    return sorted(found)
+
+
 def _runs(root: Path) -> list[dict[str, Any]]:
     """Finished runs under ``root``: folders with ``<range>/pareto.csv`` whose real path stays inside."""
     out: list[dict[str, Any]] = []
-    found = sorted(p for depth in range(1, 5) for p in root.glob("/".join(["*"] * depth) + "/pareto.csv"))
-    for pareto in found:
+    for pareto in _pareto_files(root):
         folder = pareto.parent
         try:
+            if not pareto.is_file():
+                continue
             real = pareto.resolve()
         except (OSError, RuntimeError):
             continue
@@ -247,6 +282,11 @@ def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
         if not path.is_file() or root not in path.resolve().parents:
             raise BadRequest(
                 f"no finished run {_short(run)} with range {range_name!r} under the served folder"
+            )
+        size = path.stat().st_size
+        if size > MAX_PARETO_BYTES:
+            raise Unprocessable(
+                f"pareto.csv of run {_short(run)} is {size:,} bytes, over the {MAX_PARETO_BYTES:,} the designer reads"
             )
         with path.open(newline="", encoding="utf-8") as handle:
             rows = [row for row in csv.reader(handle) if row]
@@ -323,7 +363,7 @@ def openapi() -> dict[str, Any]:
                     "responses": {"200": {"description": "the configuration"}, **errors(400, 405)},
                 }
             },
-            "/api/evaluate": {"post": _evaluate_operation(errors(400, 405, 413, 422))},
+            "/api/evaluate": {"post": _evaluate_operation(errors(400, 403, 405, 413, 415, 422))},
             "/api/runs": {
                 "get": {
                     "summary": "finished optimize runs under the served folder",
@@ -447,11 +487,76 @@ def _error(message: str, status: int) -> Response:
 
 
 def _host_name(header: str) -> str:
-    """The host of a ``Host`` header, without its port, lower case (``[::1]`` keeps its brackets)."""
+    """The host of a ``Host`` header, without its port, lower case (``[::1]`` keeps its brackets).
+
+    The header must be ``name``, ``name:port`` or ``[v6]`` / ``[v6]:port`` with a port of digits from 1 to
+    65535; anything else (``localhost:evil.com``, ``[::1]evil.com``, ``localhost:-1``) is ``""``, which no
+    allow-list holds.
+    """
     text = header.strip().lower()
     if text.startswith("["):
-        return text[: text.find("]") + 1] if "]" in text else text
-    return text.rsplit(":", 1)[0] if text.count(":") == 1 else text
+        end = text.find("]")
+        name, rest = (text[: end + 1], text[end + 1 :]) if end > 0 else ("", "")
+    elif text.count(":") == 1:
+        name, rest = text.split(":")
+        rest = ":" + rest
+    else:
+        name, rest = text, ""
+    if rest and not (
+        rest.startswith(":") and rest[1:].isdigit() and rest[1:].isascii() and 0 < int(rest[1:]) < 65536
+    ):
+        return ""
+    return name
+
+
+def _same_origin(origin: str, allowed: set[str]) -> bool:
+    """Whether an ``Origin`` header names this server: ``http://`` and an allowed host."""
+    if not origin.startswith("http://"):
+        return False
+    return _host_name(origin.removeprefix("http://").split("/", 1)[0]) in allowed
+
+
+def _host_refusal(allowed: set[str]) -> Response | None:
+    """The refusal of a request whose Host is not one header of an allowed, well-formed name (None: served)."""
+    hosts = request.headers.getlist("Host")
+    if len(hosts) != 1 or "," in hosts[0]:  # the server joins repeated headers with commas
+        count = max(len(hosts), hosts[0].count(",") + 1 if hosts else 0)
+        return _error(f"a request needs exactly one Host header; this one has {count}", 400)
+    raw = hosts[0]
+    name = _host_name(raw)
+    if name not in allowed:
+        return _error(
+            f"Host {_short(raw)} is not served here; allowed: {', '.join(sorted(allowed))} "
+            "(avglove serve --allow-host NAME adds one)",
+            421,
+        )
+    target = request.environ.get("REQUEST_URI") or request.environ.get("RAW_URI") or ""
+    if target.lower().startswith(("http://", "https://")):
+        absolute = target.split("://", 1)[1].split("/", 1)[0]
+        if _host_name(absolute) != name:
+            return _error(
+                f"the request's absolute URI names host {_short(absolute)}, its Host header {_short(raw)}",
+                400,
+            )
+    return None
+
+
+def _post_refusal(allowed: set[str]) -> Response | None:
+    """The refusal of a POST that is not JSON or comes from another site (None: served)."""
+    if request.method != "POST":
+        return None
+    site = request.headers.get("Sec-Fetch-Site", "")
+    origin = request.headers.get("Origin")
+    if site not in ("", "same-origin", "none") or (origin is not None and not _same_origin(origin, allowed)):
+        return _error(
+            f"a cross-site request is refused (Origin {_short(origin)}, Sec-Fetch-Site {_short(site)})",
+            403,
+        )
+    if request.mimetype != "application/json":
+        return _error(
+            f"the body must be application/json; this one is {_short(request.mimetype or 'untyped')}", 415
+        )
+    return None
 
 
 def create_app(
@@ -489,20 +594,13 @@ def create_app(
     allowed |= {f"[{h}]" for h in allowed if ":" in h and not h.startswith("[")}
     app = Flask("avglove.serve")
     app.config["MAX_CONTENT_LENGTH"] = MAX_BODY_BYTES
+    app.url_map.merge_slashes = False  # "//api//config" is no endpoint, not a redirect to one
     files = resources.files("avglove.serve")
     page = files.joinpath("index.html").read_text("utf-8")
     static = {name: files.joinpath(name).read_text("utf-8") for name in _STATIC}
 
-    @app.before_request
-    def _check_host() -> Response | None:
-        name = _host_name(request.headers.get("Host", ""))
-        if name not in allowed:
-            return _error(
-                f"Host {_short(name)} is not served here; allowed: {', '.join(sorted(allowed))} "
-                "(avglove serve --allow-host NAME adds one)",
-                421,
-            )
-        return None
+    app.before_request(lambda: _host_refusal(allowed))
+    app.before_request(lambda: _post_refusal(allowed))
 
     @app.after_request
     def _headers(response: Response) -> Response:
