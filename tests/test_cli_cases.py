@@ -627,3 +627,35 @@ def test_every_option_that_reads_a_file_states_the_size_limit():
     assert len(reading) >= 10
     for prog, option, text in reading:
         assert INPUT_FILE in " ".join(text.split()), f"{prog} {option}: {text}"
+
+
+def test_ctrl_c_while_the_command_line_starts_is_one_line_and_exit_130():
+    """SIGINT while the command modules load (numpy, scipy, numba: about a second): no traceback."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    with subprocess.Popen(
+        [sys.executable, "-m", "avglove", "weighted", "--range", "low", "--json"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    ) as process:
+        time.sleep(0.4)
+        process.send_signal(signal.SIGINT)
+        out, err = process.communicate(timeout=60)
+    assert process.returncode == 130 and "Traceback" not in err and "interrupted" in err, (
+        process.returncode,
+        err,
+    )
+    assert err.strip().count("\n") == 0 and out == ""
+
+
+def test_the_version_is_answered_before_the_commands_load():
+    import subprocess
+    import sys
+
+    code = "import sys; from avglove.cli import main; main(['--version']); print(sorted(m for m in sys.modules if m.startswith('scipy') or m == 'numba'))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.splitlines()[0].startswith("avglove ") and out.splitlines()[1] == "[]", out

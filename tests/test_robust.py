@@ -400,3 +400,25 @@ def test_at_the_defaults_robust_sets_never_lose_to_nominal(tmp_path, capsys):
         d = summary["dominance"]
         assert d["nominal_points_weakly_dominated"] == d["nominal_front_points"] > 0, range_name
         assert summary["cluster"] == {"in_process": True}
+
+
+def test_ctrl_c_at_the_terminal_stops_a_local_cluster_run_in_one_line(tmp_path):
+    """SIGINT to the whole process group, as a terminal sends it, while --workers 1 runs: the workers
+    ignore it, the command closes them, says one line with the resume hint and exits 130."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    argv = [sys.executable, "-m", "avglove", "robust", "optimize", "--range", "low", "--subjects", "50"]
+    argv += ["--pop", "40", "--generations", "400", "--workers", "1", "--out", str(tmp_path / "run")]
+    with subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, start_new_session=True) as process:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and "generations" not in process.stderr.readline():
+            pass
+        os.killpg(process.pid, signal.SIGINT)
+        rest = process.stderr.read()
+        code = process.wait(60)
+    assert code == 130, (code, rest)
+    assert "Traceback" not in rest and "interrupted" in rest and "--resume" in rest, rest

@@ -14,15 +14,6 @@ True
 """
 
 from ._version import __version__
-from .core.handarm import GLOVED, OUTPUTS, UNGLOVED
-from .core.model import BASE, GROUND, Dof, LinearSystem, Model, SpringDamper
-from .core.parameters import (
-    GEL_GLOVE,
-    PARAMETER_NAMES,
-    TIES,
-    Parameters,
-    parameter_kind,
-)
 from .errors import (
     AvgloveError,
     ConfigError,
@@ -31,35 +22,48 @@ from .errors import (
     ParameterError,
     SingularSystemError,
 )
-from .metrics.screening import ScreeningResult, screening_estimate
-from .metrics.transmissibility import (
-    TransmissibilityResult,
-    WeightedTransmissibility,
-    transmissibility,
-    weighted_ratio,
-    weighted_transmissibility,
-)
-from .metrics.weighting import (
-    RANGES,
-    band_centre_hz,
-    band_numbers,
-    nominal_band_centre_hz,
-    wh_filter,
-    wh_weighting,
-)
-from .solvers.harmonic import HarmonicResponse, harmonic_response
-from .solvers.time import TimeDomainCheck, time_domain_check
 
-_LAZY = {"fit_glove": "studies.fitting", "Measurement": "studies.fitting"}
-"""Names whose modules load on first use (pymoo and scipy.optimize are not needed to import avglove)."""
+_LAZY = {
+    **dict.fromkeys(("GLOVED", "OUTPUTS", "UNGLOVED"), "core.handarm"),
+    **dict.fromkeys(("BASE", "GROUND", "Dof", "LinearSystem", "Model", "SpringDamper"), "core.model"),
+    **dict.fromkeys(
+        ("GEL_GLOVE", "PARAMETER_NAMES", "TIES", "Parameters", "parameter_kind"), "core.parameters"
+    ),
+    **dict.fromkeys(("ScreeningResult", "screening_estimate"), "metrics.screening"),
+    **dict.fromkeys(
+        (
+            "TransmissibilityResult",
+            "WeightedTransmissibility",
+            "transmissibility",
+            "weighted_ratio",
+            "weighted_transmissibility",
+        ),
+        "metrics.transmissibility",
+    ),
+    **dict.fromkeys(
+        ("RANGES", "band_centre_hz", "band_numbers", "nominal_band_centre_hz", "wh_filter", "wh_weighting"),
+        "metrics.weighting",
+    ),
+    **dict.fromkeys(("HarmonicResponse", "harmonic_response"), "solvers.harmonic"),
+    **dict.fromkeys(("TimeDomainCheck", "time_domain_check"), "solvers.time"),
+    **dict.fromkeys(("fit_glove", "Measurement"), "studies.fitting"),
+}
+"""Where each public name lives: its module loads on first use, so ``import avglove`` (and the command line's
+start, ``avglove --version``) does not wait for numpy, scipy, numba or pymoo."""
 
 
 def __getattr__(name: str):  # noqa: ANN202 - module attribute hook
     if name in _LAZY:
         import importlib
 
-        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
 
 
 __all__ = [

@@ -15,6 +15,7 @@ shares (parameters, output folder, JSON, quiet) are declared once in
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import sys
@@ -25,22 +26,6 @@ from typing import Any
 from .._version import __version__
 from ..errors import AvgloveError
 from ..results import WrittenPaths, first_non_finite, recording_writes
-from . import (
-    absorber,
-    compare,
-    exposure,
-    fit,
-    optimize,
-    power,
-    reproduce,
-    robust,
-    screen,
-    sensitivity,
-    serve,
-    simulate,
-    transmissibility,
-    weighted,
-)
 from ._common import EXIT_USAGE, Command, Parser, output_lock
 
 __all__ = ["main", "build_parser", "COMMANDS", "EXIT_USAGE", "EXIT_INTERNAL", "EXIT_INTERRUPTED"]
@@ -48,31 +33,64 @@ __all__ = ["main", "build_parser", "COMMANDS", "EXIT_USAGE", "EXIT_INTERNAL", "E
 EXIT_INTERNAL = 1
 EXIT_INTERRUPTED = 130
 
-COMMANDS: dict[str, Command | tuple[str, str, dict[str, Command]]] = {
-    "transmissibility": transmissibility.COMMAND,
-    "weighted": weighted.COMMAND,
-    "screen": screen.COMMAND,
-    "optimize": optimize.COMMAND,
-    "simulate": (
-        "simulation",
-        "time simulation of the models under base excitation",
-        {"random": simulate.COMMAND},
-    ),
-    "exposure": exposure.COMMAND,
-    "compare": compare.COMMAND,
-    "absorber": absorber.COMMAND,
-    "power": power.COMMAND,
-    "sensitivity": sensitivity.COMMAND,
-    "fit": fit.COMMAND,
-    "robust": (
-        "mode",
-        "glove design across hand-arm variability (populations of subjects), optionally on Dask",
-        {"evaluate": robust.EVALUATE, "optimize": robust.OPTIMIZE},
-    ),
-    "serve": serve.COMMAND,
-    "reproduce": reproduce.COMMAND,
-}
-"""Every command by name; a group (``simulate``, ``robust``) is ``(dest, help, {name: Command})``."""
+
+@functools.cache
+def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
+    """Every command by name; a group (``simulate``, ``robust``) is ``(dest, help, {name: Command})``.
+
+    The command modules load here, on the first call, not when :mod:`avglove.cli` is imported: a Ctrl-C
+    while they load (numpy, scipy, numba) is answered like any other."""
+    from . import (
+        absorber,
+        compare,
+        exposure,
+        fit,
+        optimize,
+        params,
+        power,
+        reproduce,
+        robust,
+        sample,
+        screen,
+        sensitivity,
+        serve,
+        simulate,
+        transmissibility,
+        weighted,
+    )
+
+    return {
+        "transmissibility": transmissibility.COMMAND,
+        "weighted": weighted.COMMAND,
+        "screen": screen.COMMAND,
+        "optimize": optimize.COMMAND,
+        "simulate": (
+            "simulation",
+            "time simulation of the models under base excitation",
+            {"random": simulate.COMMAND},
+        ),
+        "exposure": exposure.COMMAND,
+        "compare": compare.COMMAND,
+        "absorber": absorber.COMMAND,
+        "power": power.COMMAND,
+        "sensitivity": sensitivity.COMMAND,
+        "fit": fit.COMMAND,
+        "robust": (
+            "mode",
+            "glove design across hand-arm variability (populations of subjects), optionally on Dask",
+            {"evaluate": robust.EVALUATE, "optimize": robust.OPTIMIZE},
+        ),
+        "serve": serve.COMMAND,
+        "reproduce": reproduce.COMMAND,
+        "params": params.COMMAND,
+        "sample": sample.COMMAND,
+    }
+
+
+def __getattr__(name: str) -> Any:
+    if name == "COMMANDS":
+        return _commands()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _add(commands: Any, command: Command, prog: str) -> None:
@@ -105,7 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--version", action="version", version=f"avglove {__version__}", help="print the version and exit"
     )
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for name, entry in COMMANDS.items():
+    for name, entry in _commands().items():
         if isinstance(entry, Command):
             _add(commands, entry, "avglove")
             continue
@@ -139,11 +157,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     >>> main(["weighted", "--range", "nope"])
     2
     """
-    parser = build_parser()
+    arguments = list(sys.argv[1:] if argv is None else argv)
+    if arguments == ["--version"]:  # answered before the command modules load
+        print(f"avglove {__version__}")
+        return 0
     try:
-        args = parser.parse_args(argv)
+        parser = build_parser()
+        args = parser.parse_args(arguments)
     except SystemExit as stop:
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
+    except KeyboardInterrupt:  # while the command modules load: nothing was started
+        print("\navglove: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     command: Command = args._command
     label: str = args._label
     written = WrittenPaths()

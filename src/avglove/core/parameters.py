@@ -267,7 +267,8 @@ def _check_name(name: str) -> None:
         hint = (
             f"; did you mean {', '.join(close)}?"
             if close
-            else f"; the names are the thesis's symbols, {PARAMETER_NAMES[0]} ... {PARAMETER_NAMES[-1]}"
+            else f"; the names are the thesis's symbols: {', '.join(PARAMETER_NAMES)} (avglove params lists "
+            "them with units and bounds)"
         )
         raise ParameterError(f"unknown parameter {name!r}{hint}")
 

@@ -11,21 +11,11 @@ from ..metrics.transmissibility import weighted_transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
 from ..plotting import CI95_Z, plot_fit, plot_prediction
 from ..report import spelled
-from ..studies.fitting import CURVE_HZ, fit_glove, synthetic_measurement
+from ..studies.fitting import CURVE_HZ, EXAMPLE_GLOVE, fit_glove, synthetic_measurement
 from .context import Context, Section
 
-FIT_EXAMPLE = {
-    "m_g3": 0.05,
-    "k_4": 1500.0,
-    "k_5": 1500.0,
-    "k_6": 3e5,
-    "k_7": 5e5,
-    "c_4": 0.01,
-    "c_5": 0.01,
-    "c_6": 60.0,
-    "c_7": 40.0,
-}
-"""The worked example's "measured" glove: the nine glove variables of Sec. 5.2, inside its bounds."""
+FIT_EXAMPLE = EXAMPLE_GLOVE
+"""The worked example's "measured" glove (:data:`avglove.studies.fitting.EXAMPLE_GLOVE`)."""
 BANDS = (14, 31)
 """The one-third-octave bands of the synthetic measurement."""
 NOISE = 0.03

@@ -391,7 +391,9 @@ def local_cluster(workers: int) -> Any:
     Each worker runs one thread, numba and BLAS on one thread
     (``NUMBA_NUM_THREADS=1``, ``OMP_NUM_THREADS=1``, set before the worker
     starts), and keeps glibc's adaptive memory trimming (Dask's
-    ``MALLOC_TRIM_THRESHOLD_`` unset; see the module's docstring).
+    ``MALLOC_TRIM_THRESHOLD_`` unset; see the module's docstring). The workers
+    ignore Ctrl-C: the process that started them answers it and closes them
+    (while they start, a second or two, Ctrl-C waits).
 
     Parameters
     ----------
@@ -411,7 +413,18 @@ def local_cluster(workers: int) -> Any:
         "distributed.nanny.pre-spawn-environ.NUMBA_NUM_THREADS": 1,
         "distributed.nanny.pre-spawn-environ.OMP_NUM_THREADS": 1,
     }
-    with dask.config.set(environ):
-        return LocalCluster(
-            n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=None
-        )
+    import signal
+    import threading
+
+    # the workers start with Ctrl-C ignored (a disposition they inherit and Python keeps): a Ctrl-C at the
+    # terminal reaches the whole process group, and only this process should answer it, by closing them
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        with dask.config.set(environ):
+            return LocalCluster(
+                n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=None
+            )
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)

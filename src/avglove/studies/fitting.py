@@ -67,6 +67,7 @@ __all__ = [
     "CONFIDENCE",
     "LOSSES",
     "BOOTSTRAP_METHODS",
+    "EXAMPLE_GLOVE",
 ]
 
 FIT_COLUMNS = ("frequency_hz", "T_p", "T_f", "T_p_std", "T_f_std")
@@ -105,6 +106,19 @@ RESOLUTION_LOG10 = float(np.log10(1.001))
 """The finest change of a curve a measurement resolves (0.1%), the floor of the noise in the sensitivity test."""
 
 CURVE_HZ = (1.0, 1250.0)
+EXAMPLE_GLOVE = {
+    "m_g3": 0.05,
+    "k_4": 1500.0,
+    "k_5": 1500.0,
+    "k_6": 3e5,
+    "k_7": 5e5,
+    "c_4": 0.01,
+    "c_5": 0.01,
+    "c_6": 60.0,
+    "c_7": 40.0,
+}
+"""A glove of the nine variables of Sec. 5.2, inside its bounds: the report's worked example and the ``fit``
+sample's "measured" glove."""
 COVARIANCE_DRAWS = 1000
 """Parameter sets drawn from the fit's covariance for the prediction's intervals without a bootstrap."""
 SMALL_BATCH = 4096

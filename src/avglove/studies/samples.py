@@ -1,0 +1,141 @@
+"""Sample input files for the commands that read measurements: made by the model, seeded, shipped.
+
+A new user needs a file of the right shape before they have one of their own:
+
+- ``fit``: a "measured" relative palm and finger transmissibility (``avglove fit --measured``) of the
+  worked example glove of the report (:data:`~avglove.studies.fitting.EXAMPLE_GLOVE`) in the 18
+  one-third-octave bands 25-1250 Hz, times 3% multiplicative noise, with std columns;
+- ``compare``: the same kind of curve as ``compare --measured`` names it (``palm_relative``,
+  ``finger_relative``), the gel glove of Table 4.1 in the bands 4-1250 Hz, times 3% noise;
+- ``exposure``: a one-third-octave acceleration spectrum of a handle (``exposure --spectrum``):
+  the thesis's flat random excitation (``random_excitation_psd_m2_s4_per_hz``) as band r.m.s.
+  values in the bands 4-1250 Hz.
+
+The files ship in ``avglove/data/samples``; :func:`sample_path` finds them and ``avglove sample NAME``
+prints the path. :func:`sample_columns` makes each from the model, and a test checks the shipped files
+are exactly what it makes.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import AvgloveError
+
+__all__ = ["SAMPLES", "sample_columns", "sample_path", "write_samples"]
+
+SAMPLES = {
+    "fit": "a measured relative palm and finger transmissibility with std columns (avglove fit --measured)",
+    "compare": "a measured relative palm and finger transmissibility (avglove compare --measured)",
+    "exposure": "a one-third-octave acceleration spectrum of a handle (avglove exposure --spectrum)",
+}
+"""The samples by name, with what each is for."""
+
+SEED = 1
+"""The seed of the samples' noise."""
+
+
+def sample_columns(name: str) -> dict[str, np.ndarray]:
+    """The columns of sample ``name``, made by the model (seeded).
+
+    Parameters
+    ----------
+    name : {"fit", "compare", "exposure"}
+        The sample.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Its columns, in order.
+
+    Examples
+    --------
+    >>> list(sample_columns("exposure"))
+    ['frequency_hz', 'acceleration_rms_m_s2']
+    """
+    from ..core.parameters import GEL_GLOVE
+    from ..metrics.transmissibility import transmissibility
+    from ..metrics.weighting import band_centre_hz
+    from .fitting import EXAMPLE_GLOVE, synthetic_measurement
+
+    if name not in SAMPLES:
+        raise AvgloveError(f"sample {name!r} is not one of {', '.join(SAMPLES)}")
+    if name == "fit":
+        m = synthetic_measurement(
+            GEL_GLOVE.replace(**EXAMPLE_GLOVE),
+            band_centre_hz(np.arange(14, 32)),
+            noise=0.03,
+            rng=SEED,
+            std=True,
+        )
+        return {
+            "frequency_hz": m.frequency_hz,
+            "T_p": m.T_p,
+            "T_f": m.T_f,
+            "T_p_std": m.T_p_std,
+            "T_f_std": m.T_f_std,
+        }
+    f = band_centre_hz(np.arange(6, 32))
+    if name == "compare":
+        r = transmissibility(GEL_GLOVE, f)
+        noise = np.random.default_rng(SEED).standard_normal((2, f.size)) * np.log10(1.03)
+        return {
+            "frequency_hz": f,
+            "palm_relative": np.ravel(r.palm.relative) * 10 ** noise[0],
+            "finger_relative": np.ravel(r.finger.relative) * 10 ** noise[1],
+        }
+    from ..excitation import DEFAULT_PSD
+
+    width = f * (10 ** (1 / 20) - 10 ** (-1 / 20))  # the one-third-octave bands' widths (base 10)
+    return {"frequency_hz": f, "acceleration_rms_m_s2": np.sqrt(DEFAULT_PSD * width)}
+
+
+def sample_path(name: str) -> Path:
+    """The shipped file of sample ``name``.
+
+    Parameters
+    ----------
+    name : {"fit", "compare", "exposure"}
+        The sample.
+
+    Returns
+    -------
+    Path
+        The CSV file.
+
+    Examples
+    --------
+    >>> sample_path("fit").name
+    'fit.csv'
+    """
+    if name not in SAMPLES:
+        raise AvgloveError(f"sample {name!r} is not one of {', '.join(SAMPLES)}")
+    return Path(str(resources.files("avglove").joinpath("data", "samples", f"{name}.csv")))
+
+
+def write_samples(folder: Any) -> list[Path]:
+    """Write every sample into ``folder`` (how the shipped files are made).
+
+    Parameters
+    ----------
+    folder : path
+        The folder written.
+
+    Returns
+    -------
+    list of Path
+        The files.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> [p.name for p in write_samples(tempfile.mkdtemp())]
+    ['fit.csv', 'compare.csv', 'exposure.csv']
+    """
+    from ..results import write_csv
+
+    return [write_csv(sample_columns(name), Path(folder) / f"{name}.csv") for name in SAMPLES]

@@ -1,0 +1,63 @@
+"""The sample inputs shipped with the package, the commands that read them, and the parameter listing."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from avglove.cli import main
+from avglove.core.parameters import PARAMETER_NAMES
+from avglove.studies.samples import SAMPLES, sample_path, write_samples
+
+
+def test_the_shipped_samples_are_what_the_model_makes(tmp_path):
+    for made in write_samples(tmp_path):
+        assert made.read_text() == sample_path(made.stem).read_text(), (
+            f"{made.name} differs from its generator"
+        )
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["fit", "--measured", "{fit}", "--starts", "2", "--candidates", "256", "--out", "{out}"],
+        ["compare", "--measured", "{compare}"],
+        ["exposure", "--spectrum", "{exposure}"],
+    ],
+    ids=lambda a: a[0],
+)
+def test_each_command_runs_on_its_sample(capsys, tmp_path, argv):
+    paths = {name: str(sample_path(name)) for name in SAMPLES} | {"out": str(tmp_path / "out")}
+    assert main([a.format(**paths) for a in argv] + ["--json"]) == 0
+    assert json.loads(capsys.readouterr().out)
+
+
+def test_sample_prints_the_path_and_refuses_other_names(capsys):
+    assert main(["sample", "fit"]) == 0
+    assert capsys.readouterr().out.strip() == str(sample_path("fit"))
+    assert main(["sample", "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "'nope' is not allowed" in err and err.count("\n") == 1, err
+
+
+def test_params_lists_every_parameter_with_unit_and_bounds(capsys):
+    assert main(["params", "--set", "k_6=2e5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)["parameters"]
+    assert list(data) == list(PARAMETER_NAMES)
+    assert (
+        data["k_6"]["value"] == 2e5
+        and data["k_6"]["unit"] == "N/m"
+        and data["k_6"]["design_bounds"] == [1e5, 1e6]
+    )
+    assert (
+        data["m_0"]["design_bounds"] is None
+        and sum(v["design_bounds"] is not None for v in data.values()) == 9
+    )
+
+
+def test_an_unknown_parameter_names_the_valid_ones(capsys):
+    assert main(["weighted", "--set", "x=1"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "avglove params" in err
+    assert all(name in err for name in PARAMETER_NAMES)
