@@ -411,14 +411,17 @@ def test_ctrl_c_at_the_terminal_stops_a_local_cluster_run_in_one_line(tmp_path):
     import sys
     import time
 
-    argv = [sys.executable, "-m", "avglove", "robust", "optimize", "--range", "low", "--subjects", "50"]
-    argv += ["--pop", "40", "--generations", "400", "--workers", "1", "--out", str(tmp_path / "run")]
+    # long enough (minutes) that the interruption lands mid-run, however fast the machine
+    argv = [sys.executable, "-m", "avglove", "robust", "optimize", "--range", "low", "--subjects", "400"]
+    argv += ["--pop", "40", "--generations", "5000", "--workers", "1", "--out", str(tmp_path / "run")]
     with subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, start_new_session=True) as process:
         deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and "generations" not in process.stderr.readline():
-            pass
+        seen = [""]
+        while time.monotonic() < deadline and "generations" not in seen[-1]:
+            seen.append(process.stderr.readline())
+        assert process.poll() is None, ("the run ended before it was interrupted", seen)
         os.killpg(process.pid, signal.SIGINT)
         rest = process.stderr.read()
         code = process.wait(60)
-    assert code == 130, (code, rest)
+    assert code == 130, (code, seen, rest)
     assert "Traceback" not in rest and "interrupted" in rest and "--resume" in rest, rest

@@ -422,8 +422,10 @@ def local_cluster(workers: int) -> Any:
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
     try:
         with dask.config.set(environ):
+            # the scheduler's HTTP server on a free port: with Dask's default (8787) a second cluster on the
+            # machine (another run, a notebook) makes it warn, and this command treats warnings as errors
             return LocalCluster(
-                n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=None
+                n_workers=int(workers), threads_per_worker=1, processes=True, dashboard_address=":0"
             )
     finally:
         if main:
