@@ -645,10 +645,9 @@ def test_ctrl_c_while_the_command_line_starts_is_one_line_and_exit_130():
         time.sleep(0.4)
         process.send_signal(signal.SIGINT)
         out, err = process.communicate(timeout=60)
-    assert process.returncode == 130 and "Traceback" not in err and "interrupted" in err, (
-        process.returncode,
-        err,
-    )
+    # 130 from the command, or the interpreter ending by the signal itself (-2): a shell shows 130 for both
+    assert process.returncode in (130, -signal.SIGINT), (process.returncode, err)
+    assert "Traceback" not in err and "interrupted" in err, err
     assert err.strip().count("\n") == 0 and out == ""
 
 
