@@ -487,9 +487,8 @@ def _band_attractors(
         else:
             others.append((orbit, [1, k == 0]))
     attractors = []
-    theta = 2 * np.pi * np.arange(256) / 256
     for i, (n_starts, rest) in counts.items():
-        stroke = np.max(np.abs(np.real(balance.relative(X_h[i]).T @ np.exp(1j * np.outer(h, theta)))))
+        stroke = _peak_stroke(balance, X_h[i][None])[0]
         attractors.append(
             Attractor(
                 kind="balanced",

@@ -1077,7 +1077,7 @@ def _bootstrap(
         )
         samples_u[b] = fit_b.x
         r_b = fit_b.fun
-        J_b = _Problem(problem.model, y_b, problem.sigma, space, problem.loss).jacobian(fit_b.x)[keep]
+        J_b = problem.jacobian(fit_b.x)[keep]  # the Jacobian does not depend on the data
         se_b = _uncertainty(state.goodness.weighted, space, fit_b.x, r_b, J_b).se_u
         with np.errstate(all="ignore"):
             t[b] = np.where(se_b > 0, (fit_b.x - u) / se_b, 0.0)
