@@ -658,3 +658,51 @@ def test_the_version_is_answered_before_the_commands_load():
     code = "import sys; from avglove.cli import main; main(['--version']); print(sorted(m for m in sys.modules if m.startswith('scipy') or m == 'numba'))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.splitlines()[0].startswith("avglove ") and out.splitlines()[1] == "[]", out
+
+
+_NO_LOCATOR = (
+    "import sys, numba.core.caching as caching; caching.CacheImpl._locator_classes = []; "
+    "from avglove.cli import main; sys.exit(main(sys.argv[1:]))"
+)
+
+
+def _nobody_without_home():
+    """``setpriv`` arguments that run as ``nobody`` (root only), or None where that cannot be done."""
+    import pwd
+    import shutil
+
+    if not hasattr(os, "geteuid") or os.geteuid() != 0 or shutil.which("setpriv") is None:
+        return None
+    try:
+        nobody = pwd.getpwnam("nobody")
+    except KeyError:
+        return None
+    return ["setpriv", f"--reuid={nobody.pw_uid}", f"--regid={nobody.pw_gid}", "--clear-groups"]
+
+
+@pytest.mark.parametrize("how", ["no cache locator", "unprivileged, no HOME, read-only cache dir"])
+def test_without_a_writable_cache_the_commands_run_and_say_so_once(how, tmp_path):
+    """numba's on-disk cache unavailable: every compiled kernel is built without it, and one note says so."""
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k not in ("HOME", "NUMBA_CACHE_DIR")}
+    argv = ["weighted", "--range", "high", "--json"]
+    if how == "no cache locator":
+        command = [sys.executable, "-c", _NO_LOCATOR, *argv]
+    else:
+        prefix = _nobody_without_home()
+        if prefix is None:
+            pytest.skip("needs root, setpriv and a 'nobody' user to run unprivileged")
+        read_only = tmp_path / "cache"
+        read_only.mkdir()
+        read_only.chmod(0o555)
+        tmp_path.chmod(0o755)
+        env["NUMBA_CACHE_DIR"] = str(read_only)
+        command = [*prefix, sys.executable, "-m", "avglove", *argv]
+    done = subprocess.run(command, capture_output=True, text=True, env=env, cwd="/", timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["high"]["T_fw"] > 0
+    assert done.stderr.count("\n") == 1 and done.stderr.startswith("avglove: note: numba finds no"), (
+        done.stderr
+    )

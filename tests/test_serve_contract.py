@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from test_serve import start_server
 
 from avglove.cli import main
-from avglove.serve.app import CONTENT_SECURITY_POLICY, openapi
+from avglove.serve.app import CONTENT_SECURITY_POLICY, SECURITY_HEADERS, openapi
 
 
 @pytest.fixture(scope="module")
@@ -460,6 +460,30 @@ def test_a_body_over_the_cap_is_refused_from_its_headers_before_it_is_read(site)
         wait_s=3.0,
     )
     assert reply.startswith(b"HTTP/1.1 413") and time.monotonic() - start < 3.0, reply[:120]
+
+
+@pytest.mark.parametrize(
+    "request_bytes, status",
+    [
+        (b"POST /api/evaluate HTTP/1.1\r\nHost: {host}\r\nContent-Length: 999999999\r\n\r\n", 413),
+        (b"GET /api/config HTTP/1.1\r\nHost: {host}\r\nContent-Length: -1\r\n\r\n", 400),
+        (b"GET /api/config HTTP/1.1\r\nHost: {host}\r\nTransfer-Encoding: gzip\r\n\r\n", 501),
+    ],
+    ids=["body-over-cap", "bad-content-length", "unknown-transfer-encoding"],
+)
+def test_the_http_server_s_own_refusals_are_json_with_the_security_headers(site, request_bytes, status):
+    """Refusals waitress makes before the app sees the request are shaped as the app's own."""
+    _, url = site
+    reply = _raw(url, request_bytes.replace(b"{host}", url.removeprefix("http://").encode()))
+    head, _, body = reply.partition(b"\r\n\r\n")
+    lines = head.decode("latin-1").split("\r\n")
+    assert lines[0].startswith(f"HTTP/1.1 {status} "), lines[0]
+    fields = {k.lower(): v.strip() for k, _, v in (line.partition(":") for line in lines[1:])}
+    assert fields["content-type"] == "application/json", fields
+    for name, value in SECURITY_HEADERS.items():
+        assert fields[name.lower()] == value, (name, fields)
+    message = json.loads(body)["error"]
+    assert "\n" not in message and message, message
 
 
 def test_merged_slashes_are_no_endpoint_and_no_redirect(site):

@@ -16,6 +16,7 @@ True
 from ._version import __version__
 from .errors import (
     AvgloveError,
+    CompileCacheWarning,
     ConfigError,
     FrequencyError,
     ModelError,
@@ -72,6 +73,7 @@ __all__ = [
     "Measurement",
     "fit_glove",
     "BASE",
+    "CompileCacheWarning",
     "ConfigError",
     "Dof",
     "FrequencyError",

@@ -14,6 +14,7 @@ __all__ = [
     "FrequencyError",
     "SingularSystemError",
     "ConfigError",
+    "CompileCacheWarning",
 ]
 
 
@@ -104,4 +105,20 @@ class ConfigError(AvgloveError):
     ... except avglove.ConfigError as error:
     ...     print(error)
     CSV 'no-such-file.csv': no such file
+    """
+
+
+class CompileCacheWarning(RuntimeWarning):
+    """numba found no folder to keep its compiled code in; avglove runs the same, compiling anew.
+
+    Raised as a warning, once per process, where the home folder is missing or not writable and
+    ``NUMBA_CACHE_DIR`` names no writable folder (a read-only install, a service account). The
+    command line shows it as one line and goes on; setting ``NUMBA_CACHE_DIR`` to a writable folder
+    silences it and keeps the compiled code between runs.
+
+    Examples
+    --------
+    >>> import avglove
+    >>> issubclass(avglove.CompileCacheWarning, RuntimeWarning)
+    True
     """

@@ -24,7 +24,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from .._version import __version__
-from ..errors import AvgloveError
+from ..errors import AvgloveError, CompileCacheWarning
 from ..results import WrittenPaths, first_non_finite, recording_writes
 from ._common import EXIT_USAGE, Command, Parser, output_lock
 
@@ -161,6 +161,24 @@ def main(argv: Sequence[str] | None = None) -> int:
     if arguments == ["--version"]:  # answered before the command modules load
         print(f"avglove {__version__}")
         return 0
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_note
+        _notes_shown()
+        return _run(arguments)
+
+
+def _notes_shown() -> None:
+    """Show :class:`~avglove.CompileCacheWarning` as a note once; it never stops a run."""
+    warnings.filterwarnings("once", category=CompileCacheWarning)
+
+
+def _show_note(message: Warning | str, category: type[Warning], *_: Any, **__: Any) -> None:
+    """One line on standard error for a warning the command line lets through (a note, not an error)."""
+    print(f"avglove: note: {_one_line(Exception(str(message)))}", file=sys.stderr)
+
+
+def _run(arguments: list[str]) -> int:
+    """:func:`main` after ``--version``: parse, run the command, print its results."""
     try:
         parser = build_parser()
         args = parser.parse_args(arguments)
@@ -179,6 +197,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             output_lock(getattr(args, "out", None), label),
         ):
             warnings.simplefilter("error")
+            _notes_shown()
             data, text = command.run(args)
         where = first_non_finite(data)
         if where is not None:

@@ -133,7 +133,7 @@ def make_server(args: argparse.Namespace) -> Any:
     app = create_app(args.data, host=args.host, allow_hosts=tuple(args.allow_hosts))
     sock = _bound_socket(args.host, args.port)
     try:
-        return create_server(
+        server = create_server(
             app,
             sockets=[sock],
             threads=args.threads,
@@ -147,6 +147,38 @@ def make_server(args: argparse.Namespace) -> Any:
     except BaseException:
         sock.close()
         raise
+    server.channel_class = _json_error_channel()
+    return server
+
+
+def _json_error_channel() -> type:
+    """waitress's connection class with its own error replies (400, 413, 431, 501) as the app's: JSON, one
+    line, with the security headers (waitress answers these before the app sees the request)."""
+    import json
+
+    from waitress.channel import HTTPChannel
+    from waitress.task import ErrorTask
+
+    from ..serve.app import SECURITY_HEADERS
+
+    class JsonErrorTask(ErrorTask):
+        def execute(self) -> None:
+            error = self.request.error
+            message = " ".join(f"{error.reason}: {error.body}".split())[:500]
+            body = json.dumps({"error": message}).encode("utf-8")
+            self.status = f"{error.code} {error.reason}"
+            self.response_headers.extend(
+                [
+                    ("Content-Type", "application/json"),
+                    ("Cache-Control", "no-store"),
+                    *SECURITY_HEADERS.items(),
+                ]
+            )
+            self.set_close_on_finish()
+            self.content_length = len(body)
+            self.write(body)
+
+    return type("JsonErrorChannel", (HTTPChannel,), {"error_task_class": JsonErrorTask})
 
 
 def _loopback(host: str) -> bool:

@@ -64,6 +64,7 @@ __all__ = [
     "MAX_PARETO_BYTES",
     "MAX_JSON_DEPTH",
     "CONTENT_SECURITY_POLICY",
+    "SECURITY_HEADERS",
     "LOOPBACK_HOSTS",
 ]
 
@@ -80,6 +81,15 @@ CONTENT_SECURITY_POLICY = (
     "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
     "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
 )
+"""The page's Content-Security-Policy: its own script and style only, no frames, forms or other hosts."""
+SECURITY_HEADERS = {
+    "Content-Security-Policy": CONTENT_SECURITY_POLICY,
+    "X-Content-Type-Options": "nosniff",
+    "X-Frame-Options": "DENY",
+    "Referrer-Policy": "no-referrer",
+    "Cross-Origin-Resource-Policy": "same-origin",
+}
+"""The headers on every reply: the page, the API and the HTTP server's own error replies (400, 413, 431)."""
 LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "[::1]", "::1")
 """Host names always allowed in the ``Host`` header, beside the bound host and ``allow_hosts``."""
 _STATIC = {"designer.js": "text/javascript", "designer.css": "text/css"}
@@ -604,11 +614,7 @@ def create_app(
 
     @app.after_request
     def _headers(response: Response) -> Response:
-        response.headers["Content-Security-Policy"] = CONTENT_SECURITY_POLICY
-        response.headers["X-Content-Type-Options"] = "nosniff"
-        response.headers["X-Frame-Options"] = "DENY"
-        response.headers["Referrer-Policy"] = "no-referrer"
-        response.headers["Cross-Origin-Resource-Policy"] = "same-origin"
+        response.headers.update(SECURITY_HEADERS)
         if request.path.startswith("/api/"):
             response.headers["Cache-Control"] = "no-store"
         return response

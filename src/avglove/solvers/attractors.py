@@ -276,9 +276,9 @@ if HAVE_NUMBA:  # pragma: no branch
     import numba as _numba
 
     _prange = _numba.prange
-    _accelerate = _numba.njit(inline="always", cache=True)(_accelerate)
-    _stage = _numba.njit(inline="always", cache=True)(_stage)
-    _period = _numba.njit(cache=True)(_period)
+    _accelerate = compile_cached(_accelerate, inline="always")
+    _stage = compile_cached(_stage, inline="always")
+    _period = compile_cached(_period, nogil=True)
     _settle = compile_cached(_settle)
     _record = compile_cached(_record)
 else:  # pragma: no cover - numba is a dependency; the same code runs uncompiled (slowly) without it

@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 
 from ..core.model import Model
-from ..errors import AvgloveError
+from ..errors import AvgloveError, CompileCacheWarning
 
 __all__ = [
     "Program",
@@ -314,12 +314,13 @@ def _run_numpy(ops: np.ndarray, co: Coefficients, omega: np.ndarray, n: int, out
     return np.stack([(x[o].real ** 2 + x[o].imag ** 2) @ gain for o in outputs], axis=-1)
 
 
-def compile_cached(function: Any, njit: Any = None) -> Any:
-    """``function`` compiled by numba (parallel, no fastmath), kept in numba's on-disk cache where it can be.
+def compile_cached(function: Any, njit: Any = None, **options: Any) -> Any:
+    """``function`` compiled by numba, kept in numba's on-disk cache where it can be.
 
     Where numba finds no folder it may write its cache to (no writable home, a read-only install), the
-    function is compiled without the cache, and a warning says so once: it runs the same, but compiles
-    anew in each process.
+    function is compiled without the cache and a :class:`~avglove.CompileCacheWarning` says so: it runs
+    the same, but compiles anew in each process. The warning's text is the same for every function, so
+    Python's default filter shows it once per process.
 
     Parameters
     ----------
@@ -327,6 +328,9 @@ def compile_cached(function: Any, njit: Any = None) -> Any:
         The Python function.
     njit : callable, optional
         ``numba.njit`` (a stand-in for tests).
+    **options
+        Options for ``numba.njit``; without any, a parallel kernel (``parallel=True, nogil=True,
+        fastmath=False``).
 
     Returns
     -------
@@ -343,20 +347,24 @@ def compile_cached(function: Any, njit: Any = None) -> Any:
     >>> with warnings.catch_warnings(record=True) as caught:
     ...     warnings.simplefilter("always")
     ...     compiled = compile_cached(abs, njit=refuse_cache)
-    >>> compiled(-2), len(caught)
-    (2, 1)
+    >>> compiled(-2), caught[0].category.__name__
+    (2, 'CompileCacheWarning')
     """
     njit = njit if njit is not None else _numba.njit
-    options = {"parallel": True, "nogil": True, "fastmath": False}
+    options = options or {"parallel": True, "nogil": True, "fastmath": False}
     try:
         return njit(cache=True, **options)(function)
     except RuntimeError as error:  # numba: "cannot cache function ...: no locator available"
-        warnings.warn(
-            f"numba cannot keep its compiled code on disk ({error}); it compiles in each run instead",
-            RuntimeWarning,
-            stacklevel=2,
-        )
+        if "locator" not in str(error):
+            raise
+        warnings.warn(_NO_CACHE, CompileCacheWarning, stacklevel=1)
         return njit(**options)(function)
+
+
+_NO_CACHE = (
+    "numba finds no writable folder for its cache (no writable home; set NUMBA_CACHE_DIR to keep it): "
+    "it compiles in each run instead"
+)
 
 
 if HAVE_NUMBA:  # pragma: no branch
