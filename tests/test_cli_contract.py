@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import io
 import json
+import math
 import os
 import shutil
 import tempfile
@@ -100,6 +101,9 @@ WORK = {
     "--bounds": ["k_6=1e5,5e5", "k_6=5e5,1e5", "k_6=-1,2", "c_6=1", "k_7=1e5,2e5"],
     "--handle-accel": ["2.5", "10"],
     "--min-damping-ratio": ["0.05", "0.01"],
+    "--blow-hz": ["40", "0.5", "1000", "20"],
+    "--pulse-ms": ["3", "25", "0.01", "2000"],
+    "--mount-stiffness": ["3e4", "100", "1e8"],
 }
 """(``--spectrum`` and ``--samples`` here are the non-path options of that name: power's band spectrum and
 sensitivity's base sample; the path options of those names draw from :func:`_path_values`.)"""
@@ -126,6 +130,15 @@ SETS = [
     "m_H=1e-300",
     "k_5=abc",
 ]
+
+CHOICES = {
+    "--excitation": ["pulse", "unbalance", "spectrum", "Pulse"],
+    "--pulse-shape": ["half-sine", "rectangle", "sine"],
+    "--glove": ["gel", "none", "GEL"],
+    "--absorber": ["none", "tva", "tva-inerter", "nltva"],
+    "--absorber-on": ["tool", "handle", "base"],
+}
+"""Ordinary values of options that take one of a few words."""
 
 ALWAYS = {"--pop", "--generations", "--subjects", "--duration"}
 """Work sizes always drawn, so that their defaults (minutes of work) never run here."""
@@ -165,6 +178,11 @@ FILES = {
     ),
     "fit_std.csv": "frequency_hz,T_p,T_p_std\n25,1.0,0.03\n50,0.9,0.03\n100,0.8,0.0\n",
     "fit_descending.csv": "frequency_hz,T_p\n100,1.0\n50,0.9\n",
+    "force_record.csv": "force_n\n"
+    + "".join(f"{800 * max(0.0, math.sin(math.pi * j / 12)) if j < 12 else 0}\n" for j in range(100)),
+    "force_short.csv": "force_n\n1\n2\n",
+    "force_spectrum.csv": "frequency_hz,amplitude_n\n40,100\n80,50\n120,20\n",
+    "force_spectrum_repeated.csv": "frequency_hz,amplitude_n\n40,100\n40,50\n",
 }
 
 
@@ -254,11 +272,28 @@ def _path_values(option: str, fixtures: Path, work: Path) -> list[str]:
             "fit_descending.csv",
         ],
         "--samples": ["samples.csv", "samples_huge.csv", "measured.csv"],
+        "--pulse-record": ["force_record.csv", "force_short.csv", "force_spectrum.csv"],
+        "--force-spectrum": [
+            "force_spectrum.csv",
+            "force_spectrum_repeated.csv",
+            "force_record.csv",
+            "spectrum.csv",
+        ],
     }[option]
     return [str(fixtures / n) for n in named] + common
 
 
-PATH_OPTIONS = {"--out", "--data", "--config", "--spectrum", "--signal", "--measured", "--samples"}
+PATH_OPTIONS = {
+    "--out",
+    "--data",
+    "--config",
+    "--spectrum",
+    "--signal",
+    "--measured",
+    "--samples",
+    "--pulse-record",
+    "--force-spectrum",
+}
 
 
 def _values(action: argparse.Action, fixtures: Path, work: Path) -> st.SearchStrategy:
@@ -277,6 +312,8 @@ def _values(action: argparse.Action, fixtures: Path, work: Path) -> st.SearchStr
         ordinary = st.sampled_from(["low", "medium", "high", "all", "x", "mid"])
     elif option in ("--variant", "--at"):
         ordinary = st.sampled_from(["tva", "tva-inerter", "nltva", "nltva-inerter", "handle", "base", "TVA"])
+    elif option in CHOICES:
+        ordinary = st.sampled_from(CHOICES[option])
     elif option == "--port":
         ordinary = st.integers(20000, 60000).map(str)
     else:

@@ -55,6 +55,7 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
         sensitivity,
         serve,
         simulate,
+        tool,
         transmissibility,
         weighted,
     )
@@ -84,6 +85,7 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
         "reproduce": reproduce.COMMAND,
         "params": params.COMMAND,
         "sample": sample.COMMAND,
+        "tool": tool.COMMAND,
     }
 
 

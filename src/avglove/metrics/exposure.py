@@ -43,6 +43,9 @@ __all__ = [
     "weighted_rms_signal",
     "daily_exposure",
     "hours_to_reach",
+    "exposure_points",
+    "DailyExposure",
+    "daily_exposure_of_tasks",
     "predict_exposure",
 ]
 
@@ -166,6 +169,114 @@ def hours_to_reach(a_hv: float, value: float) -> float:
     2.0
     """
     return float("inf") if a_hv <= 0 else 8.0 * (float(value) / float(a_hv)) ** 2
+
+
+def exposure_points(a_hv: float, hours: float) -> float:
+    """Exposure points of one task: ``(a_hv / 2.5 m/s^2)^2 T / 8 h x 100`` (100 points is the action value).
+
+    Parameters
+    ----------
+    a_hv : float
+        The task's vibration total value (m/s^2).
+    hours : float
+        Its daily duration (h).
+
+    Returns
+    -------
+    float
+        The points; they add over tasks, and ``A(8) = 2.5 sqrt(points / 100)`` m/s^2.
+
+    Examples
+    --------
+    >>> exposure_points(5.0, 2.0)
+    100.0
+    """
+    return (float(a_hv) / ACTION_VALUE) ** 2 * as_positive_float(hours, "hours") / 8.0 * 100.0
+
+
+@dataclass(frozen=True)
+class DailyExposure:
+    """A day of several tasks: ``A(8) = sqrt(sum a_i^2 T_i / 8 h)`` and each task's share.
+
+    Attributes
+    ----------
+    A8 : float
+        The daily exposure ``A(8)`` (m/s^2).
+    tasks : tuple of dict
+        Per task: ``name``, ``a_hv`` (m/s^2), ``hours``, ``A8`` (the task alone, m/s^2), ``points``
+        (:func:`exposure_points`) and ``share`` (its fraction of ``A(8)^2``).
+    points : float
+        The day's exposure points (the tasks' sum).
+
+    Examples
+    --------
+    >>> day = daily_exposure_of_tasks([("drill", 4.0, 2.0), ("grind", 3.0, 1.0)])
+    >>> round(day.A8, 4), [round(t["share"], 3) for t in day.tasks]
+    (2.2638, [0.78, 0.22])
+    """
+
+    A8: float
+    tasks: tuple[dict[str, Any], ...]
+    points: float
+
+    @property
+    def exceeds_action(self) -> bool:
+        """Whether ``A(8)`` is above the EU action value (2.5 m/s^2)."""
+        return self.A8 > ACTION_VALUE
+
+    @property
+    def exceeds_limit(self) -> bool:
+        """Whether ``A(8)`` is above the EU limit value (5 m/s^2)."""
+        return self.A8 > LIMIT_VALUE
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``A8``, ``points``, ``exceeds_action``, ``exceeds_limit`` and ``tasks``."""
+        return {
+            "A8": self.A8,
+            "points": self.points,
+            "exceeds_action": self.exceeds_action,
+            "exceeds_limit": self.exceeds_limit,
+            "action_value": ACTION_VALUE,
+            "limit_value": LIMIT_VALUE,
+            "tasks": [dict(task) for task in self.tasks],
+        }
+
+
+def daily_exposure_of_tasks(tasks: Any) -> DailyExposure:
+    """The daily exposure of several tasks, ``A(8) = sqrt(sum a_i^2 T_i / 8 h)`` (ISO 5349-1, Eq. 3).
+
+    Parameters
+    ----------
+    tasks : iterable of (str, float, float)
+        ``(name, a_hv in m/s^2, hours a day)`` per task; at least one, hours > 0 and 24 at most in all.
+
+    Returns
+    -------
+    DailyExposure
+
+    Examples
+    --------
+    >>> daily_exposure_of_tasks([("breaker", 10.0, 0.5)]).A8
+    2.5
+    """
+    rows = [tuple(task) for task in tasks]
+    if not rows:
+        raise AvgloveError("tasks: give at least one (name, a_hv, hours)")
+    out = []
+    for name, a_hv, hours in rows:
+        a = float(a_hv)
+        if not (np.isfinite(a) and a >= 0):
+            raise AvgloveError(f"task {name!r}: a_hv = {a_hv!r} must be finite and >= 0 m/s^2")
+        out.append({"name": str(name), "a_hv": a, "hours": as_positive_float(hours, f"task {name!r} hours")})
+    if sum(task["hours"] for task in out) > 24:
+        raise AvgloveError(f"tasks: {sum(t['hours'] for t in out):g} hours in all is more than a day (24 h)")
+    squares = np.array([task["a_hv"] ** 2 * task["hours"] / 8.0 for task in out])
+    total = float(np.sum(squares))
+    for task, square in zip(out, squares, strict=True):
+        task["A8"] = float(np.sqrt(square))
+        task["points"] = exposure_points(task["a_hv"], task["hours"])
+        task["share"] = float(square / total) if total > 0 else 0.0
+    return DailyExposure(A8=float(np.sqrt(total)), tasks=tuple(out), points=sum(t["points"] for t in out))
 
 
 @dataclass(frozen=True)

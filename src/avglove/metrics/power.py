@@ -141,9 +141,18 @@ class DamperPower(TabularResult):
 
 
 def damper_power(
-    values: Mapping[str, Any], f_hz: Any, model: Model = GLOVED, *, n_designs: int = 1
+    values: Mapping[str, Any],
+    f_hz: Any,
+    model: Model = GLOVED,
+    *,
+    n_designs: int = 1,
+    force_on: str | None = None,
 ) -> DamperPower:
     """The mean power of every damper of ``model`` and the input power, per unit base acceleration amplitude.
+
+    With ``force_on`` the model is driven by a harmonic force of unit amplitude (1 N) on that DOF
+    instead (a tool body), and every power is per unit force amplitude, W per N^2; the input is
+    ``0.5 Re{F conj(i omega X)}`` at that DOF.
 
     The motion is solved twice from the same matrix: absolute, and relative
     to the base, ``y = x - z`` (``M y'' + C y' + K y = -(masses) z'' -
@@ -163,6 +172,8 @@ def damper_power(
         A linear model (absorber variants included; cubic springs are refused).
     n_designs : int
         N.
+    force_on : str, optional
+        The DOF or output a unit harmonic force drives (the base stays still).
 
     Returns
     -------
@@ -195,6 +206,9 @@ def damper_power(
     def value(symbol: str) -> np.ndarray:
         """A symbol's value as (N, 1), to broadcast over frequencies."""
         return np.broadcast_to(np.asarray(values[symbol], dtype=float), batch)[:, None]
+
+    if force_on is not None:
+        return _forced_power(system, dampers, value, f, force_on, batch)
 
     def impedance(link: Any) -> np.ndarray:
         coefficients = link.coefficients()
@@ -240,6 +254,30 @@ def damper_power(
         if BASE in (link.a, link.b):
             force = force - impedance(link) * motion(link.b if link.a == BASE else link.a)[0]
     supplied = 0.5 * np.real(force * np.conj(1j * omega * Z))
+    return DamperPower(model.name, f, {s: np.array(p) for s, p in power.items()}, supplied)
+
+
+def _forced_power(
+    system: Any, dampers: list[tuple[str, str, str]], value: Any, f: np.ndarray, dof: str, batch: tuple
+) -> DamperPower:
+    """:func:`damper_power` for a unit harmonic force on ``dof`` (W per N^2)."""
+    model = system.model
+    omega = 2 * np.pi * f
+    unit = np.zeros(model.n_dof, dtype=complex)
+    unit[model.index(dof)] = 1.0
+    shape = batch + omega.shape + (model.n_dof,)
+    A = np.broadcast_to(system.dynamic_stiffness(omega), shape + (model.n_dof,))
+    X = np.linalg.solve(A, np.broadcast_to(unit, shape)[..., None])[..., 0]
+    names = model.dof_names
+
+    def motion(end: str) -> Any:
+        return X[..., names.index(end)] if end in names else 0.0  # the ground does not move
+
+    power: dict[str, np.ndarray] = {}
+    for symbol, a, b in dampers:
+        dissipated = 0.5 * value(symbol) * omega**2 * np.abs(motion(a) - motion(b)) ** 2
+        power[symbol] = power.get(symbol, 0.0) + dissipated
+    supplied = 0.5 * np.real(np.conj(1j * omega * X[..., model.index(dof)]))
     return DamperPower(model.name, f, {s: np.array(p) for s, p in power.items()}, supplied)
 
 

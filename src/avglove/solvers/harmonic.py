@@ -1,4 +1,4 @@
-"""Harmonic steady state of a base-excited linear system (Sec. 3.3).
+"""Harmonic steady state of a base-excited (or force-driven) linear system (Sec. 3.3).
 
 For base motion ``z(t) = Z_0 cos(omega t)`` the steady state is
 ``x(t) = A cos(omega t) + B sin(omega t)`` (Eqs. 3.15-3.16). Equating the
@@ -18,6 +18,7 @@ frequencies in one LAPACK call; ``method="complex"`` (default) is the faster.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -153,12 +154,18 @@ def check_nonsingular(D: np.ndarray, frequency_hz: np.ndarray, model_name: str) 
 def harmonic_response(
     system: LinearSystem,
     f_hz: Any,
-    Z_0: float = 1.0,
+    Z_0: float | None = None,
     *,
+    force: Mapping[str, Any] | None = None,
     method: str = "complex",
     check_singular: bool = True,
 ) -> HarmonicResponse:
     """Solve the harmonic steady state for every design and frequency at once.
+
+    The excitation is the base motion ``z = Re(Z_0 e^{i omega t})``, forces
+    ``Re(F_j e^{i omega t})`` on named DOFs (a tool body driven by its own
+    mechanism), or both: the right-hand side is ``Z_0 (k_b + i omega c_b -
+    omega^2 m_b) + sum_j F_j e_j``.
 
     Parameters
     ----------
@@ -166,8 +173,12 @@ def harmonic_response(
         Assembled equations of motion (see :meth:`Model.assemble`).
     f_hz : array_like, shape (F,)
         Excitation frequencies (Hz), finite and >= 0.
-    Z_0 : float, default 1.0
-        Base displacement amplitude (m).
+    Z_0 : float, optional
+        Base displacement amplitude (m); 1.0 without ``force``, 0 with it.
+    force : mapping of str to array_like, optional
+        Complex force amplitudes (N) by DOF or output name; each value is a
+        scalar or broadcasts to ``batch + (F,)`` (one amplitude per frequency:
+        the harmonics of a periodic force).
     method : {"complex", "real"}, default "complex"
         ``"complex"`` solves the ``n`` complex equations; ``"real"`` solves the
         ``2n`` real equations for ``A`` and ``B`` of Eq. 3.17 directly. They
@@ -188,15 +199,35 @@ def harmonic_response(
     (2, 6)
     >>> bool(abs(r.dof("palm")[0]) > 0)
     True
+
+    A force of 1 N on a 1 kg mass on a 100 N/m spring, at 1 Hz:
+
+    >>> from avglove import GROUND, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(GROUND, "x", k="k")])
+    >>> x = harmonic_response(one.assemble({"m": 1.0, "k": 100.0}), [1.0], force={"x": 1.0}).X
+    >>> bool(np.isclose(x[0, 0], 1 / (100 - (2 * np.pi) ** 2)))
+    True
     """
     if method not in _METHODS:
         raise AvgloveError(f"method = {method!r} is not allowed; allowed: 'complex', 'real'")
     f = as_frequencies_hz(f_hz)
+    Z_0 = (0.0 if force else 1.0) if Z_0 is None else Z_0
     if not np.isfinite(Z_0):
         raise AvgloveError(f"Z_0 = {Z_0!r} is not finite")
     w = 2 * np.pi * f
     D = system.dynamic_stiffness(w)
-    F = Z_0 * system.base_force(w)
+    F = (
+        Z_0 * system.base_force(w)
+        if Z_0
+        else np.zeros(system.batch_shape + f.shape + (system.n_dof,), complex)
+    )
+    for name, amplitude in (force or {}).items():
+        value = np.asarray(amplitude, dtype=complex)
+        if not np.all(np.isfinite(value)):
+            raise AvgloveError(f"force on {name!r} is not finite")
+        unit = np.zeros(system.n_dof)
+        unit[system.model.index(name)] = 1.0
+        F = F + value[..., None] * unit
     if check_singular:
         check_nonsingular(D, f, system.model.name)
     try:

@@ -9,6 +9,7 @@ the analytical solution ``A cos(omega t) + B sin(omega t)``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,7 +21,7 @@ from ..errors import AvgloveError
 from ..results import TabularResult
 from .harmonic import harmonic_response
 
-__all__ = ["TimeDomainCheck", "time_domain_check", "check_ivp_method", "IVP_METHODS"]
+__all__ = ["TimeDomainCheck", "time_domain_check", "check_ivp_method", "IVP_METHODS", "integrate_forced"]
 
 IVP_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
 """The :func:`scipy.integrate.solve_ivp` methods accepted."""
@@ -203,3 +204,104 @@ def time_domain_check(
         atol=atol,
         n_steps=int(solution.nfev),
     )
+
+
+def integrate_forced(
+    system: LinearSystem,
+    dof: str,
+    force: Callable[[np.ndarray], np.ndarray],
+    t_s: np.ndarray,
+    x0: np.ndarray,
+    v0: np.ndarray,
+    *,
+    breakpoints: np.ndarray | None = None,
+    method: str = "DOP853",
+    rtol: float = 1e-11,
+    atol: float = 1e-14,
+    velocities: bool = False,
+) -> np.ndarray:
+    """Integrate ``M x'' + C x' + K x = e_dof F(t)`` from ``(x0, v0)`` at ``t_s[0]``; the displacements at ``t_s``.
+
+    The integration restarts at each breakpoint (where the force jumps or kinks, such as the start
+    and end of a blow), so that no step straddles one; within a piece the force is read strictly
+    inside it (at most ``1e-9`` of the piece's length from its ends), so that a jump at a breakpoint
+    is seen from the correct side.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        One design (no batch axes).
+    dof : str
+        The DOF or output the force acts on.
+    force : callable
+        ``F(t)`` (N) for an array of times (s).
+    t_s : ndarray, shape (T,)
+        Increasing output times (s).
+    x0, v0 : ndarray, shape (n,)
+        The displacements (m) and velocities (m/s) at ``t_s[0]``.
+    breakpoints : ndarray, optional
+        Times (s) where the force is not smooth.
+    method : str, default "DOP853"
+        A :func:`scipy.integrate.solve_ivp` method.
+    rtol, atol : float
+        Its tolerances.
+    velocities : bool, default False
+        Return the velocities too.
+
+    Returns
+    -------
+    ndarray, shape (T, n), or (T, 2 n) with ``velocities``
+        The displacements (m), then the velocities (m/s).
+
+    Examples
+    --------
+    A 1 N step on a 1 kg mass on a 100 N/m spring, from rest: ``x = (1 - cos 10 t) / 100``.
+
+    >>> import numpy as np
+    >>> from avglove import GROUND, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(GROUND, "x", k="k")]).assemble({"m": 1.0, "k": 100.0})
+    >>> t = np.linspace(0.0, 1.0, 5)
+    >>> x = integrate_forced(one, "x", np.ones_like, t, np.zeros(1), np.zeros(1))
+    >>> bool(np.allclose(x[:, 0], (1 - np.cos(10 * t)) / 100, atol=1e-12))
+    True
+    """
+    if system.batch_shape != ():
+        raise AvgloveError(f"integrate_forced needs one design; got a batch of shape {system.batch_shape}")
+    check_ivp_method(method)
+    t = np.asarray(t_s, dtype=float)
+    n = system.n_dof
+    Minv = np.linalg.inv(system.M)
+    MK, MC = Minv @ system.K, Minv @ system.C
+    push = Minv[:, system.model.index(dof)]
+
+    def rhs(time: float, y: np.ndarray, inside: tuple[float, float]) -> np.ndarray:
+        at = min(max(time, inside[0]), inside[1])  # the force's one-sided limits at a piece's ends
+        return np.concatenate([y[n:], push * float(force(np.array([at]))[0]) - MK @ y[:n] - MC @ y[n:]])
+
+    edges = np.unique(
+        np.concatenate([[t[0], t[-1]], np.asarray(breakpoints if breakpoints is not None else [])])
+    )
+    edges = edges[(edges >= t[0]) & (edges <= t[-1])]
+    width = 2 * n if velocities else n
+    out = np.empty((t.size, width))
+    state = np.concatenate([np.asarray(x0, dtype=float), np.asarray(v0, dtype=float)])
+    for start, stop in zip(edges[:-1], edges[1:], strict=True):
+        inside = (t >= start) & (t < stop)
+        wanted = np.append(t[inside], stop)  # and the end of the piece, where the next one starts
+        margin = 1e-9 * (stop - start)
+        solution = solve_ivp(
+            rhs,
+            (start, stop),
+            state,
+            method=method,
+            t_eval=wanted,
+            rtol=rtol,
+            atol=atol,
+            args=((start + margin, stop - margin),),
+        )
+        if not solution.success:  # pragma: no cover - solve_ivp reports its own reason
+            raise AvgloveError(f"solve_ivp failed: {solution.message}")
+        out[inside] = solution.y[:width, :-1].T
+        state = solution.y[:, -1]
+    out[t == edges[-1]] = state[:width]
+    return out

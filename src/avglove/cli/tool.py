@@ -1,0 +1,381 @@
+"""``avglove tool``: a hand-held power tool driven by its own force, held bare, gloved, mounted, with an absorber."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+import numpy as np
+
+from ..core.checks import MAX_FREQUENCY_HZ
+from ..errors import AvgloveError
+from ._common import (
+    INPUT_FILE,
+    Command,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    choice,
+    integer,
+    or_default,
+    output_folder,
+    parameters,
+    real,
+    refuse_with,
+    table,
+)
+
+__all__ = ["COMMAND", "DEFAULTS"]
+
+FINISHED = ("tool.json",)
+EXCITATIONS = ("pulse", "unbalance", "spectrum")
+DEFAULTS = {
+    "tool_mass": 5.0,
+    "handle_mass": 0.3,
+    "mount_damping_ratio": 0.1,
+    "excitation": "pulse",
+    "blow_hz": 40.0,
+    "peak_force_n": 800.0,
+    "pulse_ms": 3.0,
+    "pulse_shape": "half-sine",
+    "unbalance_kg_m": 2e-4,
+    "rotation_hz": 140.0,
+    "harmonics": 200,
+    "glove": "gel",
+    "absorber": "none",
+    "absorber_on": "tool",
+    "mass_ratio": 0.1,
+    "damping_ratio": 0.1,
+    "inertance_ratio": 0.05,
+    "hours": 2.0,
+}
+"""The documented default of every option whose parser default is ``None``."""
+MAX_HARMONICS = 2000
+"""The most harmonics of a pulse train (and at most what stays below 100 kHz)."""
+
+
+def _option(parser: argparse.ArgumentParser, name: str, kind: Any, metavar: str, text: str) -> None:
+    key = name.removeprefix("--").replace("-", "_")
+    parser.add_argument(name, type=kind, metavar=metavar, help=f"{text} (default: {DEFAULTS[key]:g})")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    _option(parser, "--tool-mass", real(0.1, 100, unit="kg"), "KG", "tool body mass m_T in kg, 0.1 to 100")
+    _option(parser, "--handle-mass", real(0.01, 20, unit="kg"), "KG", "handle mass m_hd in kg, 0.01 to 20")
+    parser.add_argument(
+        "--mount-stiffness",
+        type=real(100, 1e8, unit="N/m"),
+        metavar="K",
+        help="stiffness k_h of a resilient handle mount in N/m, 100 to 1e+08: adds the configurations "
+        "'mount' (and 'combined') (default: no mount, the handle bolted to the body)",
+    )
+    _option(
+        parser,
+        "--mount-damping-ratio",
+        real(0, 2),
+        "ZETA",
+        "damping of the mount as a ratio of critical for the handle mass, c_h = 2 zeta sqrt(k_h m_hd), 0 to 2",
+    )
+    parser.add_argument(
+        "--excitation",
+        type=choice(*EXCITATIONS),
+        metavar="KIND",
+        help="the operating force on the tool body: pulse (a percussive mechanism's blows), unbalance "
+        "(a rotating unbalance) or spectrum (measured tones, --force-spectrum) (default: pulse)",
+    )
+    _option(parser, "--blow-hz", real(0.5, 1000, unit="Hz"), "HZ", "pulse: blow frequency in Hz, 0.5 to 1000")
+    _option(
+        parser,
+        "--peak-force-n",
+        real(0, 1e6, unit="N", low_open=True),
+        "N",
+        "pulse: peak force of a blow in N, > 0 to 1e+06",
+    )
+    _option(
+        parser,
+        "--pulse-ms",
+        real(0, 2000, unit="ms", low_open=True),
+        "MS",
+        "pulse: length of a blow in ms, > 0 and at most a blow period",
+    )
+    parser.add_argument(
+        "--pulse-shape",
+        type=choice("half-sine", "rectangle"),
+        metavar="SHAPE",
+        help="pulse: half-sine or rectangle (default: half-sine)",
+    )
+    parser.add_argument(
+        "--pulse-record",
+        metavar="CSV",
+        help="pulse: one measured period of the force instead of a shape, one column force_n, evenly "
+        "sampled, repeated at --blow-hz; " + INPUT_FILE + " (default: none)",
+    )
+    _option(
+        parser,
+        "--unbalance-kg-m",
+        real(0, 1, unit="kg m", low_open=True),
+        "ME",
+        "unbalance: m e in kg m, > 0 to 1",
+    )
+    _option(
+        parser,
+        "--rotation-hz",
+        real(0.5, 2000, unit="Hz"),
+        "HZ",
+        "unbalance: rotation frequency in Hz, 0.5 to 2000",
+    )
+    parser.add_argument(
+        "--force-spectrum",
+        metavar="CSV",
+        help="spectrum: measured force tones, columns frequency_hz,amplitude_n (peak N); " + INPUT_FILE,
+    )
+    _option(
+        parser,
+        "--harmonics",
+        integer(1, MAX_HARMONICS),
+        "H",
+        f"pulse: harmonics of the blow frequency kept, 1 to {MAX_HARMONICS} (and below {MAX_FREQUENCY_HZ:g} Hz); "
+        "the force and a_hw the rest would add are reported",
+    )
+    parser.add_argument(
+        "--glove",
+        type=choice("gel", "none"),
+        metavar="GLOVE",
+        help="gel: add the configuration 'glove', the gel glove of Table 4.1 with --set/--config applied; "
+        "none: bare hands only (default: gel)",
+    )
+    parser.add_argument(
+        "--absorber",
+        type=choice("none", "tva", "tva-inerter"),
+        metavar="VARIANT",
+        help="a linear vibration absorber: adds the configurations 'absorber' (and 'combined') (default: none)",
+    )
+    parser.add_argument(
+        "--absorber-on",
+        type=choice("tool", "handle"),
+        metavar="PLACE",
+        help="where the absorber hangs: the tool body or the handle (default: tool)",
+    )
+    _option(parser, "--mass-ratio", real(0.001, 1), "MU", "absorber mass / tool mass m_a/m_T, 0.001 to 1")
+    parser.add_argument(
+        "--tuning-hz",
+        type=real(0.5, 5000, unit="Hz"),
+        metavar="HZ",
+        help="absorber tuning frequency in Hz, 0.5 to 5000 (default: the force's first harmonic)",
+    )
+    _option(parser, "--damping-ratio", real(0.001, 1), "ZETA", "absorber damping ratio, 0.001 to 1")
+    _option(
+        parser, "--inertance-ratio", real(0, 1), "R", "tva-inerter: inertance / tool mass b_a/m_T, 0 to 1"
+    )
+    _option(
+        parser,
+        "--hours",
+        real(0, 24, unit="h", low_open=True),
+        "H",
+        "trigger time a day in hours for A(8), > 0 to 24",
+    )
+    add_output_options(parser, required=False, what="tool.json and tool.csv")
+    add_parameter_options(parser)
+    add_report_options(parser)
+
+
+def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
+    """The force's harmonics and the spacing of those left out (a blow frequency), from the options."""
+    from ..excitation import PulseRecord, PulseTrain, RotatingUnbalance, force_spectrum
+    from ..io import read_csv_columns
+
+    kind = or_default(args, "excitation", DEFAULTS)
+    pulse = ("blow_hz", "peak_force_n", "pulse_ms", "pulse_shape", "pulse_record", "harmonics")
+    if kind != "pulse":
+        refuse_with(args, pulse, f"to --excitation {kind} (it is for pulse)")
+    if kind != "unbalance":
+        refuse_with(args, ("unbalance_kg_m", "rotation_hz"), f"to --excitation {kind} (it is for unbalance)")
+    if kind != "spectrum":
+        refuse_with(args, ("force_spectrum",), f"to --excitation {kind} (it is for spectrum)")
+    if kind == "unbalance":
+        rotor = RotatingUnbalance(
+            or_default(args, "unbalance_kg_m", DEFAULTS), or_default(args, "rotation_hz", DEFAULTS)
+        )
+        return rotor.harmonics(), None
+    if kind == "spectrum":
+        if args.force_spectrum is None:
+            raise AvgloveError(
+                "--excitation spectrum needs --force-spectrum CSV (columns frequency_hz,amplitude_n)"
+            )
+        columns = read_csv_columns(
+            args.force_spectrum,
+            ["frequency_hz", "amplitude_n"],
+            required=["frequency_hz", "amplitude_n"],
+            option="--force-spectrum",
+        )
+        f_hz = columns["frequency_hz"]
+        if np.any((f_hz <= 0) | (f_hz > MAX_FREQUENCY_HZ)):
+            raise AvgloveError(
+                f"--force-spectrum {args.force_spectrum!r}: every frequency_hz must be > 0 and <= {MAX_FREQUENCY_HZ:g} Hz"
+            )
+        try:
+            return force_spectrum(f_hz, columns["amplitude_n"]), None
+        except AvgloveError as error:
+            raise AvgloveError(f"--force-spectrum {args.force_spectrum!r}: {error}") from None
+    blow = or_default(args, "blow_hz", DEFAULTS)
+    n = or_default(args, "harmonics", DEFAULTS)
+    if (n + 1) * blow >= MAX_FREQUENCY_HZ:
+        raise AvgloveError(
+            f"--harmonics {n} at --blow-hz {blow:g}: the harmonics and the first left out must stay below "
+            f"{MAX_FREQUENCY_HZ:g} Hz; at most {int(MAX_FREQUENCY_HZ / blow) - 2}"
+        )
+    if args.pulse_record is not None:
+        refuse_with(
+            args, ("peak_force_n", "pulse_ms", "pulse_shape"), "with --pulse-record (the record is the pulse)"
+        )
+        samples = read_csv_columns(
+            args.pulse_record, ["force_n"], required=["force_n"], option="--pulse-record"
+        )["force_n"]
+        try:
+            return PulseRecord(blow, samples).harmonics(n), blow
+        except AvgloveError as error:
+            raise AvgloveError(f"--pulse-record {args.pulse_record!r}: {error}") from None
+    pulse_ms = or_default(args, "pulse_ms", DEFAULTS)
+    if pulse_ms / 1e3 > 1 / blow:
+        raise AvgloveError(
+            f"--pulse-ms {pulse_ms:g} is longer than a blow period at --blow-hz {blow:g} ({1e3 / blow:g} ms)"
+        )
+    train = PulseTrain(
+        blow,
+        or_default(args, "peak_force_n", DEFAULTS),
+        pulse_ms / 1e3,
+        or_default(args, "pulse_shape", DEFAULTS),
+    )
+    return train.harmonics(n), blow
+
+
+def _configurations(args: argparse.Namespace, mounted: bool) -> list[Any]:
+    """bare; glove; mount; absorber (each alone, the others on the bare hand); combined where two or more apply."""
+    from ..studies.tool import ToolConfiguration
+
+    glove = or_default(args, "glove", DEFAULTS) == "gel"
+    variant = or_default(args, "absorber", DEFAULTS)
+    absorber = None if variant == "none" else variant
+    on = or_default(args, "absorber_on", DEFAULTS)
+    out = [ToolConfiguration("bare")]
+    if glove:
+        out.append(ToolConfiguration("glove", glove=True))
+    if mounted:
+        out.append(ToolConfiguration("mount", mounted=True))
+    if absorber:
+        out.append(ToolConfiguration("absorber", absorber=absorber, absorber_on=on))
+    if glove + mounted + bool(absorber) >= 2:
+        out.append(
+            ToolConfiguration("combined", glove=glove, mounted=mounted, absorber=absorber, absorber_on=on)
+        )
+    return out
+
+
+def _absorber(args: argparse.Namespace, force: Any) -> Any:
+    """The absorber's parameters, tuned on the tool mass; None without ``--absorber``."""
+    from ..core.absorber import AbsorberParameters
+
+    variant = or_default(args, "absorber", DEFAULTS)
+    if variant == "none":
+        refuse_with(
+            args,
+            ("absorber_on", "mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio"),
+            "without --absorber",
+        )
+        return None
+    if variant != "tva-inerter":
+        refuse_with(args, ("inertance_ratio",), f"to --absorber {variant} (it has no inerter)")
+    m_T = or_default(args, "tool_mass", DEFAULTS)
+    inertance = or_default(args, "inertance_ratio", DEFAULTS) * m_T if variant == "tva-inerter" else 0.0
+    tuning = args.tuning_hz if args.tuning_hz is not None else float(force.f_hz[0])
+    return AbsorberParameters.tuned(
+        m_T,
+        or_default(args, "mass_ratio", DEFAULTS),
+        tuning,
+        or_default(args, "damping_ratio", DEFAULTS),
+        b_a=inertance,
+    )
+
+
+def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    import json
+
+    from ..core.tool import ToolParameters
+    from ..results import atomic_write_text, write_csv
+    from ..studies.tool import SITES, compare_configurations
+
+    params = parameters(args)
+    out = output_folder(args)
+    m_T, m_hd = or_default(args, "tool_mass", DEFAULTS), or_default(args, "handle_mass", DEFAULTS)
+    if args.mount_stiffness is None:
+        refuse_with(args, ("mount_damping_ratio",), "without --mount-stiffness")
+        tool = ToolParameters(m_T=m_T, m_hd=m_hd)
+    else:
+        zeta = or_default(args, "mount_damping_ratio", DEFAULTS)
+        c_h = 2 * zeta * float(np.sqrt(args.mount_stiffness * m_hd))
+        tool = ToolParameters(m_T=m_T, m_hd=m_hd, k_h=args.mount_stiffness, c_h=c_h)
+    force, blow_hz = _force(args)
+    absorber = _absorber(args, force)
+    hours = or_default(args, "hours", DEFAULTS)
+    results = compare_configurations(
+        _configurations(args, tool.mounted), params.as_dict(), tool, force, absorber=absorber, blow_hz=blow_hz
+    )
+    data = {
+        "configurations": {name: r.to_dict(hours) for name, r in results.items()},
+        "settings": {
+            "tool": tool.values(),
+            "force": {
+                "description": force.description,
+                "excitation": or_default(args, "excitation", DEFAULTS),
+                "harmonics": force.n_harmonics,
+                "mean_n": force.mean_n,
+                "rms_n": force.rms_n,
+                "truncated_rms_n": force.truncated_rms_n,
+            },
+            "hours": hours,
+            "glove": or_default(args, "glove", DEFAULTS),
+            "absorber": None
+            if absorber is None
+            else {
+                "variant": args.absorber,
+                "on": or_default(args, "absorber_on", DEFAULTS),
+                **absorber.as_dict(),
+            },
+            "A8_from": "handle",
+            "action_value_m_s2": 2.5,
+            "limit_value_m_s2": 5.0,
+        },
+    }
+    rows = [
+        [
+            name,
+            *(d[f"a_hw_{site}"] for site in SITES),
+            d["A8"],
+            "limit" if d["exceeds_limit"] else "action" if d["exceeds_action"] else "below",
+        ]
+        for name, d in data["configurations"].items()
+    ]
+    text = f"{force.description}; A(8) from the handle for {hours:g} h a day\n" + table(
+        ["configuration", *(f"a_hw {site} (m/s^2)" for site in SITES), "A(8) (m/s^2)", "EU value"], rows
+    )
+    if out is not None:
+        columns = {"frequency_hz": force.f_hz, "force_amplitude_n": np.abs(force.amplitude_n)}
+        for name, r in results.items():
+            columns |= {f"{name}_a_{site}_amplitude_m_s2": np.abs(r.acceleration(site)) for site in SITES}
+        write_csv(columns, out / "tool.csv")
+        atomic_write_text(out / "tool.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
+    return data, text
+
+
+COMMAND = Command(
+    "tool",
+    "a hand-held power tool driven by its own force: bare hand, glove, resilient handle, absorber",
+    "The W_h-weighted acceleration a_hw (ISO 5349-1) at the handle, the palm and the fingers, the daily "
+    "exposure A(8) from the handle's value against the EU action and limit values, and the share of the "
+    "input power each substructure dissipates, for a tool body driven by a percussive pulse train, a "
+    "rotating unbalance or measured force tones, held bare, gloved, on a resilient handle mount or with a "
+    "linear absorber, side by side.",
+    add_arguments,
+    run,
+    FINISHED,
+)

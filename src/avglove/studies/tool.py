@@ -1,0 +1,467 @@
+"""A hand-held tool, its operating force, and what reaches the hand: bare, gloved, mounted, with an absorber.
+
+The tool model (:func:`avglove.core.tool.tool_model`) is linear, so the response
+to a periodic force is the sum of its harmonics' responses: at harmonic ``k``
+the acceleration of a site is ``a_k = -omega_k^2 X_k`` with ``X_k`` solved for
+the force ``F_k`` on the tool body. What a tool engineer reads (ISO 5349-1):
+
+- ``a_hw = sqrt(sum_k |W_h(f_k) a_k|^2 / 2)``, the W_h-weighted r.m.s.
+  acceleration at the handle, the palm and the fingers (m/s^2);
+- ``A(8) = a_hw sqrt(T / 8 h)`` from the handle's value for ``T`` hours a day
+  of trigger time, against the EU action (2.5 m/s^2) and limit (5 m/s^2)
+  values;
+- the share of the input power each substructure dissipates (fingers, palm,
+  arm, glove, mount, absorber; :func:`avglove.metrics.power.damper_power`
+  with a force on the tool body).
+
+The harmonics left out of a pulse train carry a force of known r.m.s.
+``F_rest`` (:class:`avglove.excitation.ForceHarmonics`); the ``a_hw`` they
+would add is at most ``F_rest sup_{f > f_H} |W_h(f) omega^2 X(f) / F|``,
+the sup taken on a fine logarithmic grid above the last harmonic kept (the
+reported bound).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..core.absorber import VARIANTS, AbsorberParameters, with_absorber
+from ..core.checks import MAX_FREQUENCY_HZ
+from ..core.handarm import GLOVED, UNGLOVED
+from ..core.model import Model
+from ..core.tool import HANDLE_DOF, ToolParameters, tool_model
+from ..errors import AvgloveError
+from ..excitation import ForceHarmonics, PulseTrain, RotatingUnbalance
+from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
+from ..metrics.power import DEFAULT_GROUPS, damper_power
+from ..metrics.weighting import wh_weighting
+from ..results import TabularResult
+from ..solvers.harmonic import harmonic_response
+
+__all__ = [
+    "SITES",
+    "TOOL_GROUPS",
+    "ToolConfiguration",
+    "ToolResponse",
+    "tool_response",
+    "tool_values",
+    "compare_configurations",
+    "BOUND_GRID_POINTS",
+    "ExampleTool",
+    "PERCUSSIVE_TOOL",
+    "ROTARY_TOOL",
+]
+
+SITES = {"handle": HANDLE_DOF, "palm": "palm", "fingers": "finger"}
+"""The sites read, and the DOF or output of the tool model each is."""
+
+TOOL_GROUPS: dict[str, tuple[str, ...]] = {
+    **{name: symbols for name, symbols in DEFAULT_GROUPS.items() if name != "pad"},
+    "mount": ("c_h",),
+}
+"""The substructures whose share of the input power is reported, and their damping symbols: those of
+:data:`~avglove.metrics.power.DEFAULT_GROUPS` with the handle mount in place of the steering column's pad."""
+
+BOUND_GRID_POINTS = 4000
+"""Points of the logarithmic grid (from the first harmonic left out to 100 kHz) on which the truncation bound's sup is taken."""
+
+_ABSORBER_SITES = ("tool", "handle")
+
+
+@dataclass(frozen=True)
+class ToolConfiguration:
+    """One way of holding the tool: bare hand or glove, a resilient handle mount or not, an absorber or not.
+
+    Attributes
+    ----------
+    name : str
+        Its name in tables and JSON.
+    glove : bool
+        The gloved (6-DOF) hand-arm model, else the bare hand (4 DOF).
+    mounted : bool
+        The handle on its resilient mount ``(k_h, c_h)``, else bolted to the tool body.
+    absorber : str or None
+        A linear absorber variant (``"tva"``, ``"tva-inerter"``) or None.
+    absorber_on : {"tool", "handle"}
+        Where the absorber hangs.
+
+    Examples
+    --------
+    >>> ToolConfiguration("glove", glove=True).model().n_dof
+    6
+    >>> ToolConfiguration("glove on a mounted handle", glove=True, mounted=True).model().n_dof
+    7
+    """
+
+    name: str
+    glove: bool = False
+    mounted: bool = False
+    absorber: str | None = None
+    absorber_on: str = "tool"
+
+    def __post_init__(self) -> None:
+        if self.absorber is not None:
+            if self.absorber not in VARIANTS:
+                raise AvgloveError(
+                    f"absorber = {self.absorber!r} is not allowed; allowed: {', '.join(VARIANTS)}"
+                )
+            if self.absorber.startswith("nl"):
+                raise AvgloveError(
+                    f"absorber = {self.absorber!r}: a nonlinear absorber's response to a periodic force is "
+                    "not computed for tools (the balance here is linear); allowed: tva, tva-inerter"
+                )
+        if self.absorber_on not in _ABSORBER_SITES:
+            raise AvgloveError(f"absorber_on = {self.absorber_on!r} is not allowed; allowed: tool, handle")
+
+    def model(self) -> Model:
+        """The tool model of this configuration."""
+        model = tool_model(GLOVED if self.glove else UNGLOVED, mounted=self.mounted)
+        if self.absorber is None:
+            return model
+        attach = model.outputs["tool"] if self.absorber_on == "tool" else HANDLE_DOF
+        return with_absorber(model, self.absorber, attach=attach)
+
+
+@dataclass(frozen=True, eq=False)
+class ToolResponse(TabularResult):
+    """What reaches the hand of one configuration from one force.
+
+    Attributes
+    ----------
+    configuration : ToolConfiguration
+    model : Model
+    force : ForceHarmonics
+        The force's harmonics.
+    X : ndarray, complex, shape (K, n)
+        Displacement amplitude of every DOF at every harmonic (m).
+    a_hw : dict of str to float
+        W_h-weighted r.m.s. acceleration per site (m/s^2).
+    a_rms : dict of str to float
+        Unweighted r.m.s. acceleration per site (m/s^2).
+    truncation_bound : dict of str to float
+        Upper bound of the ``a_hw`` the harmonics left out would add, per site (m/s^2).
+    input_power_w : float
+        The mean power the force delivers (W).
+    power_share : dict of str to float
+        Each substructure's share of it (the model's substructures only).
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> from avglove.core.tool import ToolParameters
+    >>> from avglove.excitation import RotatingUnbalance
+    >>> values = {**GEL_GLOVE.as_dict(), **ToolParameters(m_T=2.0, m_hd=0.2).values()}
+    >>> r = tool_response(ToolConfiguration("bare"), values, RotatingUnbalance(1e-4, 100.0).harmonics())
+    >>> r.a_hw["palm"] < r.a_hw["handle"], round(sum(r.power_share.values()), 12)
+    (True, 1.0)
+    """
+
+    configuration: ToolConfiguration
+    model: Model
+    force: ForceHarmonics
+    X: np.ndarray
+    a_hw: dict[str, float]
+    a_rms: dict[str, float]
+    truncation_bound: dict[str, float]
+    input_power_w: float
+    power_share: dict[str, float]
+
+    def acceleration(self, site: str) -> np.ndarray:
+        """Complex acceleration amplitudes of a site at every harmonic (m/s^2), shape (K,)."""
+        if site not in SITES:
+            raise AvgloveError(f"site = {site!r} is not allowed; allowed: {', '.join(SITES)}")
+        omega = 2 * np.pi * self.force.f_hz
+        return -(omega**2) * self.X[:, self.model.index(SITES[site])]
+
+    def A8(self, hours: float) -> float:
+        """``A(8)`` (m/s^2) from the handle's ``a_hw`` for ``hours`` of trigger time a day."""
+        return daily_exposure(self.a_hw["handle"], hours)
+
+    def to_dict(self, hours: float) -> dict[str, Any]:
+        """JSON-ready: ``a_hw_<site>``, ``a_rms_<site>``, ``A8``, the EU verdicts, ``harmonics``, power shares."""
+        a8 = self.A8(hours)
+        return {
+            **{f"a_hw_{site}": value for site, value in self.a_hw.items()},
+            **{f"a_rms_{site}": value for site, value in self.a_rms.items()},
+            "A8": a8,
+            "exposure_points": exposure_points(self.a_hw["handle"], hours),
+            "exceeds_action": a8 > ACTION_VALUE,
+            "exceeds_limit": a8 > LIMIT_VALUE,
+            "hours_to_action": hours_to_reach(self.a_hw["handle"], ACTION_VALUE),
+            "hours_to_limit": hours_to_reach(self.a_hw["handle"], LIMIT_VALUE),
+            "harmonics": self.force.n_harmonics,
+            "truncated_force_rms_n": self.force.truncated_rms_n,
+            "a_hw_truncation_bound": dict(self.truncation_bound),
+            "input_power_w": self.input_power_w,
+            "power_share": dict(self.power_share),
+            "model": self.model.name,
+        }
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """Per harmonic: ``frequency_hz``, the force amplitude (N) and each site's acceleration amplitude (m/s^2)."""
+        return {
+            "frequency_hz": self.force.f_hz,
+            "force_amplitude_n": np.abs(self.force.amplitude_n),
+            **{f"a_{site}_amplitude_m_s2": np.abs(self.acceleration(site)) for site in SITES},
+        }
+
+
+def _weighted_rms(f_hz: np.ndarray, amplitude: np.ndarray) -> float:
+    return float(np.sqrt(np.sum(np.abs(wh_weighting(f_hz) * amplitude) ** 2) / 2))
+
+
+def _truncation_bounds(system: Any, force: ForceHarmonics, blow_hz: float) -> dict[str, float]:
+    """``F_rest sup_{f >= f_H + f_b} |W_h omega^2 X / F|`` per site (0 where nothing is left out)."""
+    if force.truncated_rms_n == 0:
+        return dict.fromkeys(SITES, 0.0)
+    start = force.f_hz[-1] + blow_hz
+    if start >= MAX_FREQUENCY_HZ:
+        raise AvgloveError(
+            f"the harmonics left out start at {start:g} Hz, above the {MAX_FREQUENCY_HZ:g} Hz the solver takes: "
+            "keep fewer harmonics"
+        )
+    f_hz = np.geomspace(start, MAX_FREQUENCY_HZ, BOUND_GRID_POINTS)
+    unit = harmonic_response(system, f_hz, force={"tool": 1.0}, check_singular=False)
+    omega = 2 * np.pi * f_hz
+    return {
+        site: float(force.truncated_rms_n * np.max(np.abs(wh_weighting(f_hz) * omega**2 * unit.dof(dof))))
+        for site, dof in SITES.items()
+    }
+
+
+def tool_response(
+    configuration: ToolConfiguration,
+    values: Mapping[str, Any],
+    force: ForceHarmonics,
+    *,
+    blow_hz: float | None = None,
+) -> ToolResponse:
+    """The response of one configuration to a force on the tool body, harmonic by harmonic.
+
+    Parameters
+    ----------
+    configuration : ToolConfiguration
+        How the tool is held.
+    values : mapping
+        Scalar values of every symbol the model reads: the hand-arm (and glove) parameters, the
+        tool's (:meth:`~avglove.core.tool.ToolParameters.values`) and an absorber's.
+    force : ForceHarmonics
+        The operating force.
+    blow_hz : float, optional
+        The spacing of the harmonics left out (a pulse train's blow frequency); default: the first
+        harmonic's frequency.
+
+    Returns
+    -------
+    ToolResponse
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> from avglove.excitation import PulseTrain
+    >>> values = tool_values(GEL_GLOVE.as_dict(), ToolParameters(m_T=5.0, m_hd=0.4, k_h=3e4, c_h=60.0))
+    >>> blows = PulseTrain(blow_hz=40.0, peak_force_n=800.0, pulse_s=3e-3)
+    >>> r = tool_response(ToolConfiguration("mount", mounted=True), values, blows.harmonics(200), blow_hz=40.0)
+    >>> bool(r.truncation_bound["handle"] < 1e-4 * r.a_hw["handle"])
+    True
+    """
+    model = configuration.model()
+    system = model.assemble(values)
+    if system.batch_shape != ():
+        raise AvgloveError("tool_response needs one design (scalar parameter values)")
+    response = harmonic_response(system, force.f_hz, force={"tool": force.amplitude_n})
+    omega = 2 * np.pi * force.f_hz
+    a_hw, a_rms = {}, {}
+    for site, dof in SITES.items():
+        a = -(omega**2) * response.dof(dof)
+        a_hw[site] = _weighted_rms(force.f_hz, a)
+        a_rms[site] = float(np.sqrt(np.sum(np.abs(a) ** 2) / 2))
+    power = damper_power(values, force.f_hz, model, force_on="tool")
+    weights = np.abs(force.amplitude_n) ** 2
+    supplied = float(np.sum(power.input[0] * weights))
+    shares = {
+        group: float(np.sum(part[0] * weights) / supplied)
+        for group, symbols in TOOL_GROUPS.items()
+        if (part := power.of(symbols)) is not None
+    }
+    spacing = float(blow_hz) if blow_hz is not None else float(force.f_hz[0])
+    return ToolResponse(
+        configuration=configuration,
+        model=model,
+        force=force,
+        X=response.X,
+        a_hw=a_hw,
+        a_rms=a_rms,
+        truncation_bound=_truncation_bounds(system, force, spacing),
+        input_power_w=supplied,
+        power_share=shares,
+    )
+
+
+def tool_values(
+    hand: Mapping[str, Any], tool: ToolParameters, absorber: AbsorberParameters | None = None
+) -> dict[str, Any]:
+    """The values a tool model reads: the hand-arm and glove parameters, the tool's, an absorber's.
+
+    Parameters
+    ----------
+    hand : mapping
+        Hand-arm and glove parameters (e.g. :data:`~avglove.GEL_GLOVE` as a dict).
+    tool : ToolParameters
+    absorber : AbsorberParameters, optional
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> sorted(tool_values(GEL_GLOVE.as_dict(), ToolParameters(2.0, 0.2)))[-3:]
+    ['m_p', 'm_tf', 'm_tp']
+    """
+    return {**dict(hand), **tool.values(), **(absorber.as_dict() if absorber is not None else {})}
+
+
+def compare_configurations(
+    configurations: Sequence[ToolConfiguration],
+    hand: Mapping[str, Any],
+    tool: ToolParameters,
+    force: ForceHarmonics,
+    *,
+    absorber: AbsorberParameters | None = None,
+    blow_hz: float | None = None,
+) -> dict[str, ToolResponse]:
+    """:func:`tool_response` of each configuration, by name (a configuration with a mount needs ``tool.mounted``).
+
+    Parameters
+    ----------
+    configurations : sequence of ToolConfiguration
+        Distinct names.
+    hand : mapping
+        Hand-arm and glove parameters.
+    tool : ToolParameters
+        The tool (a finite ``k_h`` for configurations with a mount).
+    force : ForceHarmonics
+        The operating force.
+    absorber : AbsorberParameters, optional
+        For the configurations with an absorber.
+    blow_hz : float, optional
+        As for :func:`tool_response`.
+
+    Returns
+    -------
+    dict of str to ToolResponse
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> from avglove.excitation import RotatingUnbalance
+    >>> out = compare_configurations(
+    ...     [ToolConfiguration("bare"), ToolConfiguration("glove", glove=True)],
+    ...     GEL_GLOVE.as_dict(), ToolParameters(2.0, 0.2), RotatingUnbalance(1e-4, 100.0).harmonics())
+    >>> sorted(out)
+    ['bare', 'glove']
+    """
+    names = [c.name for c in configurations]
+    if len(set(names)) != len(names):
+        raise AvgloveError(f"configuration names repeat: {names}")
+    out = {}
+    for configuration in configurations:
+        if configuration.mounted and not tool.mounted:
+            raise AvgloveError(
+                f"configuration {configuration.name!r} has a handle mount: give its stiffness k_h"
+            )
+        if configuration.absorber is not None and absorber is None:
+            raise AvgloveError(f"configuration {configuration.name!r} has an absorber: give its parameters")
+        values = tool_values(hand, tool, absorber if configuration.absorber else None)
+        out[configuration.name] = tool_response(configuration, values, force, blow_hz=blow_hz)
+    return out
+
+
+@dataclass(frozen=True)
+class ExampleTool:
+    """An illustrative tool (not a measured one): its values, its force and a day's trigger time.
+
+    Attributes
+    ----------
+    name : str
+        What it is.
+    tool : ToolParameters
+        Its body, handle and mount.
+    force : PulseTrain or RotatingUnbalance
+        Its operating force.
+    hours : float
+        Trigger time a day (h).
+    harmonics : int
+        Harmonics kept of a pulse train.
+    absorber_ratio : float
+        The mass ratio ``m_a / m_T`` of an absorber tuned to its first harmonic.
+
+    Examples
+    --------
+    >>> PERCUSSIVE_TOOL.forcing().n_harmonics, ROTARY_TOOL.forcing().n_harmonics
+    (200, 1)
+    """
+
+    name: str
+    tool: ToolParameters
+    force: Any
+    hours: float
+    harmonics: int = 200
+    absorber_ratio: float = 0.1
+
+    @property
+    def description(self) -> str:
+        """The tool in words, from its values."""
+        t = self.tool
+        return (
+            f"{self.name}: a {t.m_T:g} kg body and a {t.m_hd:g} kg handle; {self.forcing().description}; "
+            f"the resilient handle mount {t.k_h:g} N/m, {t.c_h:.3g} N s/m ({t.mount_hz:.3g} Hz on it)"
+        )
+
+    @property
+    def blow_hz(self) -> float | None:
+        """The spacing of a pulse train's harmonics; None for one tone."""
+        return self.force.blow_hz if isinstance(self.force, PulseTrain) else None
+
+    def forcing(self) -> ForceHarmonics:
+        """The force's harmonics."""
+        return self.force.harmonics(self.harmonics)
+
+    def absorber(self, zeta: float = 0.1) -> AbsorberParameters:
+        """A linear absorber on the tool body, tuned to the force's first harmonic."""
+        return AbsorberParameters.tuned(
+            self.tool.m_T, self.absorber_ratio, float(self.forcing().f_hz[0]), zeta
+        )
+
+    def configurations(self) -> list[ToolConfiguration]:
+        """Bare hand, glove, mount and absorber alone, and all three together."""
+        return [
+            ToolConfiguration("bare"),
+            ToolConfiguration("glove", glove=True),
+            ToolConfiguration("mount", mounted=True),
+            ToolConfiguration("absorber", absorber="tva"),
+            ToolConfiguration("combined", glove=True, mounted=True, absorber="tva"),
+        ]
+
+
+PERCUSSIVE_TOOL = ExampleTool(
+    name="percussive tool",
+    tool=ToolParameters(5.0, 0.4, 1e4, 2 * 0.1 * float(np.sqrt(1e4 * 0.4))),
+    force=PulseTrain(blow_hz=40.0, peak_force_n=800.0, pulse_s=3e-3),
+    hours=1.0,
+)
+"""A hammer-drill-like tool: a half-sine blow train on a 5 kg body, 1 h trigger time a day."""
+
+ROTARY_TOOL = ExampleTool(
+    name="rotary tool",
+    tool=ToolParameters(2.5, 0.3, 5e4, 2 * 0.1 * float(np.sqrt(5e4 * 0.3))),
+    force=RotatingUnbalance(unbalance_kg_m=2e-4, rotation_hz=140.0),
+    hours=3.0,
+)
+"""A grinder-like tool: a rotating unbalance on a 2.5 kg body, 3 h trigger time a day."""
