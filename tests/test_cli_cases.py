@@ -566,13 +566,15 @@ def test_the_guide_states_the_input_limit_and_the_resumable_commands():
         for command in _leaf_labels()
         if "--resume" in build_parser_for(command).format_help()
     )
-    assert resumable == ["optimize", "robust optimize", "sensitivity"]
+    assert resumable == ["optimize", "robust optimize", "sensitivity", "tool"]
     readme = " ".join((root / "README.md").read_text().split())
     assert (
-        "`optimize`, `robust optimize` and `sensitivity` continue an interrupted run with `--resume`"
-        in readme
+        "`optimize`, `robust optimize`, `sensitivity` and `tool --optimize` continue an interrupted run with "
+        "`--resume`" in readme
     )
-    assert "`--resume` (`optimize`, `robust optimize`, `sensitivity`)" in " ".join(guide.split())
+    assert "`--resume` (`optimize`, `robust optimize`, `sensitivity`, `tool --optimize`)" in " ".join(
+        guide.split()
+    )
 
 
 def _leaf_labels():

@@ -137,6 +137,7 @@ CHOICES = {
     "--glove": ["gel", "none", "GEL"],
     "--absorber": ["none", "tva", "tva-inerter", "nltva"],
     "--absorber-on": ["tool", "handle", "base"],
+    "--optimize": ["mount", "absorber", "glove"],
 }
 """Ordinary values of options that take one of a few words."""
 

@@ -281,3 +281,62 @@ def test_the_tool_command_s_json(tmp_path):
 def test_the_tool_command_refuses_in_one_line(argv, fragment):
     code, out, err = _cli("tool", *argv)
     assert code == 2 and out == "" and err.count("\n") == 1 and fragment in err, err
+
+
+def _problem(design="mount", glove=False):
+    from avglove.studies.tool import ROTARY_TOOL, ToolProblem
+
+    return ToolProblem(ROTARY_TOOL.tool, ROTARY_TOOL.forcing(), design=design, glove=glove)
+
+
+@pytest.mark.parametrize(("design", "glove"), [("mount", False), ("absorber", False), ("mount", True)])
+def test_the_tool_problem_s_batch_is_tool_response_design_by_design(design, glove):
+    problem = _problem(design, glove)
+    rng = np.random.default_rng(3)
+    X = problem.xl + rng.random((5, problem.n_var)) * (problem.xu - problem.xl)
+    F = problem.evaluate(X)
+    for x, f in zip(X, F, strict=True):
+        values = problem.design_values(dict(zip(problem.space.names, x, strict=True)))
+        one = tool_response(problem.configuration, values, problem.force)
+        np.testing.assert_allclose(f, [one.a_hw["handle"], one.a_hw["fingers"]], rtol=1e-12)
+
+
+def test_a_mount_is_no_softer_than_the_feed_force_allows():
+    from avglove.studies.tool import ROTARY_TOOL, ToolProblem
+
+    problem = ToolProblem(ROTARY_TOOL.tool, ROTARY_TOOL.forcing(), feed_force_n=150.0, max_deflection_m=3e-3)
+    assert problem.xl[problem.space.names.index("k_h")] == pytest.approx(150.0 / 3e-3)
+    with pytest.raises(AvgloveError, match="needs a mount stiffer than"):
+        ToolProblem(ROTARY_TOOL.tool, ROTARY_TOOL.forcing(), feed_force_n=1000.0, max_deflection_m=1e-4)
+
+
+def test_tool_optimization_is_seeded_and_resumes_to_the_same_front(tmp_path, interrupt_at):
+    from avglove.studies.optimization import OptimizationSettings, run_nsga2
+
+    settings = OptimizationSettings(pop_size=12, n_generations=12, seed=5, checkpoint_every=2)
+    whole = run_nsga2(_problem("absorber"), settings)
+    again = run_nsga2(_problem("absorber"), settings)
+    np.testing.assert_array_equal(again.F, whole.F)
+    checkpoint = tmp_path / "checkpoint.npz"
+    interrupt_at(_problem("absorber"), settings, checkpoint, 7)
+    resumed = run_nsga2(_problem("absorber"), settings, checkpoint=checkpoint, resume=True)
+    np.testing.assert_array_equal(resumed.X, whole.X)
+    np.testing.assert_array_equal(resumed.F, whole.F)
+    untreated = _problem("absorber").untreated
+    assert np.all(whole.F[:, 0] < untreated[0]) and np.all(whole.F[:, 1] < untreated[1])
+
+
+def test_the_tool_command_optimizes_and_resumes(tmp_path):
+    argv = ["tool", "--excitation", "unbalance", "--optimize", "mount", "--pop", "8", "--generations", "3",
+            "--json", "--quiet", "--out", tmp_path / "run"]  # fmt: skip
+    code, out, err = _cli(*argv)
+    assert code == 0, err
+    data = json.loads(out)
+    set2 = data["optimization"]["sets"]["set2"]
+    assert data["configurations"]["optimized"]["a_hw_handle"] == pytest.approx(set2["a_hw_handle"], rel=1e-12)
+    assert set2["parameters"]["k_h"] >= 100.0 / 5e-3
+    assert (tmp_path / "run" / "optimization" / "pareto.csv").exists()
+    code, again, err = _cli(*argv, "--resume")
+    assert code == 0 and json.loads(again)["optimization"] == data["optimization"], err
+    code, _, err = _cli("tool", "--pop", "8")
+    assert code == 2 and "--pop does not apply without --optimize" in err

@@ -27,7 +27,7 @@ from ._common import (
 
 __all__ = ["COMMAND", "DEFAULTS"]
 
-FINISHED = ("tool.json",)
+FINISHED = ("tool.json", "optimization/summary.json")
 EXCITATIONS = ("pulse", "unbalance", "spectrum")
 DEFAULTS = {
     "tool_mass": 5.0,
@@ -48,6 +48,11 @@ DEFAULTS = {
     "damping_ratio": 0.1,
     "inertance_ratio": 0.05,
     "hours": 2.0,
+    "pop": 40,
+    "generations": 40,
+    "seed": 1,
+    "feed_force_n": 100.0,
+    "max_deflection_mm": 5.0,
 }
 """The documented default of every option whose parser default is ``None``."""
 MAX_HARMONICS = 2000
@@ -59,23 +64,7 @@ def _option(parser: argparse.ArgumentParser, name: str, kind: Any, metavar: str,
     parser.add_argument(name, type=kind, metavar=metavar, help=f"{text} (default: {DEFAULTS[key]:g})")
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    _option(parser, "--tool-mass", real(0.1, 100, unit="kg"), "KG", "tool body mass m_T in kg, 0.1 to 100")
-    _option(parser, "--handle-mass", real(0.01, 20, unit="kg"), "KG", "handle mass m_hd in kg, 0.01 to 20")
-    parser.add_argument(
-        "--mount-stiffness",
-        type=real(100, 1e8, unit="N/m"),
-        metavar="K",
-        help="stiffness k_h of a resilient handle mount in N/m, 100 to 1e+08: adds the configurations "
-        "'mount' (and 'combined') (default: no mount, the handle bolted to the body)",
-    )
-    _option(
-        parser,
-        "--mount-damping-ratio",
-        real(0, 2),
-        "ZETA",
-        "damping of the mount as a ratio of critical for the handle mass, c_h = 2 zeta sqrt(k_h m_hd), 0 to 2",
-    )
+def _add_force_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--excitation",
         type=choice(*EXCITATIONS),
@@ -137,6 +126,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         f"pulse: harmonics of the blow frequency kept, 1 to {MAX_HARMONICS} (and below {MAX_FREQUENCY_HZ:g} Hz); "
         "the force and a_hw the rest would add are reported",
     )
+
+
+def _add_treatment_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--glove",
         type=choice("gel", "none"),
@@ -174,7 +166,72 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "H",
         "trigger time a day in hours for A(8), > 0 to 24",
     )
-    add_output_options(parser, required=False, what="tool.json and tool.csv")
+
+
+def _add_optimize_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--optimize",
+        type=choice("mount", "absorber"),
+        metavar="WHAT",
+        help="NSGA-II (pymoo) over the handle's and the fingers' a_hw: the resilient mount (k_h, its damping "
+        "ratio) or a tuned absorber (mass ratio, tuning, damping) on --absorber-on; its Set 2 is added as the "
+        "configuration 'optimized' (default: no optimization)",
+    )
+    parser.add_argument(
+        "--optimize-glove",
+        action="store_true",
+        help="with --optimize: hold the tool in the glove and optimize its nine variables (Sec. 5.2) too "
+        "(default: the bare hand)",
+    )
+    from ..studies.optimization import LIMITS
+
+    for name, field in (("--pop", "pop_size"), ("--generations", "n_generations"), ("--seed", "seed")):
+        low, high = LIMITS[field]
+        words = field.replace("_", " ").replace("n generations", "generations")
+        _option(parser, name, integer(low, high), "N", f"with --optimize: NSGA-II's {words}, {low} to {high}")
+    _option(
+        parser,
+        "--feed-force-n",
+        real(0, 1000, unit="N", low_open=True),
+        "N",
+        "with --optimize mount: the operator's feed force the mount carries, > 0 to 1000 N",
+    )
+    _option(
+        parser,
+        "--max-deflection-mm",
+        real(0, 100, unit="mm", low_open=True),
+        "MM",
+        "with --optimize mount: the most the handle may sink under the feed force, > 0 to 100 mm; "
+        "with the feed force it bounds the mount's stiffness from below",
+    )
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    _option(parser, "--tool-mass", real(0.1, 100, unit="kg"), "KG", "tool body mass m_T in kg, 0.1 to 100")
+    _option(parser, "--handle-mass", real(0.01, 20, unit="kg"), "KG", "handle mass m_hd in kg, 0.01 to 20")
+    parser.add_argument(
+        "--mount-stiffness",
+        type=real(100, 1e8, unit="N/m"),
+        metavar="K",
+        help="stiffness k_h of a resilient handle mount in N/m, 100 to 1e+08: adds the configurations "
+        "'mount' (and 'combined') (default: no mount, the handle bolted to the body)",
+    )
+    _option(
+        parser,
+        "--mount-damping-ratio",
+        real(0, 2),
+        "ZETA",
+        "damping of the mount as a ratio of critical for the handle mass, c_h = 2 zeta sqrt(k_h m_hd), 0 to 2",
+    )
+    _add_force_options(parser)
+    _add_treatment_options(parser)
+    _add_optimize_options(parser)
+    add_output_options(
+        parser,
+        required=False,
+        what="tool.json, tool.csv and optimization/ (pareto.csv, summary.json)",
+        resume=True,
+    )
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -278,10 +335,10 @@ def _absorber(args: argparse.Namespace, force: Any) -> Any:
     variant = or_default(args, "absorber", DEFAULTS)
     if variant == "none":
         refuse_with(
-            args,
-            ("absorber_on", "mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio"),
-            "without --absorber",
+            args, ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio"), "without --absorber"
         )
+        if args.optimize != "absorber":
+            refuse_with(args, ("absorber_on",), "without --absorber or --optimize absorber")
         return None
     if variant != "tva-inerter":
         refuse_with(args, ("inertance_ratio",), f"to --absorber {variant} (it has no inerter)")
@@ -320,6 +377,13 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     results = compare_configurations(
         _configurations(args, tool.mounted), params.as_dict(), tool, force, absorber=absorber, blow_hz=blow_hz
     )
+    optimization = _optimize(args, tool, force, params, out)
+    if optimization is not None:
+        from ..studies.tool import tool_response
+
+        problem, summary = optimization
+        values = problem.design_values(summary["sets"]["set2"]["parameters"])
+        results["optimized"] = tool_response(problem.configuration, values, force, blow_hz=blow_hz)
     data = {
         "configurations": {name: r.to_dict(hours) for name, r in results.items()},
         "settings": {
@@ -346,6 +410,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "limit_value_m_s2": 5.0,
         },
     }
+    if optimization is not None:
+        data["optimization"] = _optimization_data(*optimization)
     rows = [
         [
             name,
@@ -365,6 +431,79 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         write_csv(columns, out / "tool.csv")
         atomic_write_text(out / "tool.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
     return data, text
+
+
+def _optimize(
+    args: argparse.Namespace, tool: Any, force: Any, params: Any, out: Any
+) -> tuple[Any, dict] | None:
+    """Run ``--optimize`` (resumable in ``out/optimization``); None without it."""
+    from ..progress import Progress
+    from ..studies.optimization import OptimizationSettings
+    from ..studies.tool import ToolProblem, optimize_tool
+
+    if args.optimize is None:
+        refuse_with(
+            args,
+            ("optimize_glove", "pop", "generations", "seed", "feed_force_n", "max_deflection_mm", "resume"),
+            "without --optimize",
+        )
+        return None
+    if args.optimize != "mount":
+        refuse_with(
+            args, ("feed_force_n", "max_deflection_mm"), f"to --optimize {args.optimize} (it is for mount)"
+        )
+    if args.optimize_glove and or_default(args, "glove", DEFAULTS) == "none":
+        raise AvgloveError("--optimize-glove does not apply with --glove none")
+    if args.resume and out is None:
+        raise AvgloveError("--resume needs --out: the folder of the run to continue")
+    problem = ToolProblem(
+        tool,
+        force,
+        design=args.optimize,
+        glove=args.optimize_glove,
+        absorber_on=or_default(args, "absorber_on", DEFAULTS),
+        base=params,
+        name="optimized",
+        feed_force_n=or_default(args, "feed_force_n", DEFAULTS),
+        max_deflection_m=or_default(args, "max_deflection_mm", DEFAULTS) / 1e3,
+    )
+    settings = OptimizationSettings(
+        pop_size=or_default(args, "pop", DEFAULTS),
+        n_generations=or_default(args, "generations", DEFAULTS),
+        seed=or_default(args, "seed", DEFAULTS),
+    )
+    bar = Progress(settings.n_generations, "optimize", "generations", enabled=False if args.quiet else None)
+    try:
+        summary, _ = optimize_tool(
+            problem,
+            settings,
+            None if out is None else out / "optimization",
+            resume=args.resume,
+            on_generation=lambda g, n: bar.update(g),
+        )
+    finally:
+        bar.close()
+    return problem, summary
+
+
+def _optimization_data(problem: Any, summary: dict[str, Any]) -> dict[str, Any]:
+    keys = (
+        "objectives",
+        "sets",
+        "hypervolume",
+        "reference_point",
+        "n_front",
+        "untreated",
+        "n_evaluations",
+        "seed",
+    )
+    return {
+        "design": problem.design,
+        "glove": problem.glove,
+        "variables": problem.space.as_dict(),
+        **{key: summary[key] for key in keys},
+        "settings": summary["settings"],
+    }
 
 
 COMMAND = Command(

@@ -561,7 +561,9 @@ class OptimizationResult(TabularResult):
             }
             for name, i in self.sets.items()
         }
-        if self.objectives != OBJECTIVES:  # what the default objectives say of these sets
+        if (
+            self.objectives != OBJECTIVES and not self.space.extra
+        ):  # what the default objectives say of these sets
             X = np.array([self.X[i] for i in self.sets.values()])
             weighted = evaluate_designs(
                 X, self.space.names, (int(self.bands[0]), int(self.bands[-1])), base=self.base
