@@ -274,7 +274,8 @@ def test_the_tool_command_s_json(tmp_path):
             ["--absorber", "tva", "--inertance-ratio", "0.1"],
             "--inertance-ratio does not apply to --absorber tva",
         ),
-        (["--absorber", "nltva"], "'nltva' is not allowed"),
+        (["--absorber", "nltva", "--harmonics", "150"], "a nonlinear absorber is balanced with at most 120"),
+        (["--absorber", "tva", "--k-nl", "1e9"], "--k-nl does not apply to --absorber tva"),
         (["--tool-mass", "0"], "--tool-mass '0' is not allowed"),
     ],
 )
@@ -340,3 +341,72 @@ def test_the_tool_command_optimizes_and_resumes(tmp_path):
     assert code == 0 and json.loads(again)["optimization"] == data["optimization"], err
     code, _, err = _cli("tool", "--pop", "8")
     assert code == 2 and "--pop does not apply without --optimize" in err
+
+
+NONLINEAR = AbsorberParameters.tuned(5.0, 0.1, 40.0, 0.1, k_nl=3e9)
+
+
+def test_a_nonlinear_absorber_under_blows_is_the_settled_time_integration():
+    """Every harmonic of the blows balanced together against DOP853 of the full equations, 100 periods on."""
+    from scipy.integrate import solve_ivp
+
+    from avglove.solvers.nonlinear import forced_balance
+
+    train = PulseTrain(blow_hz=40.0, peak_force_n=800.0, pulse_s=3e-3)
+    force = train.harmonics(100)
+    model = ToolConfiguration("c", glove=True, mounted=True, absorber="nltva").model()
+    values = _values(NONLINEAR)
+    balanced = forced_balance(model, values, 40.0, np.concatenate([[force.mean_n], force.amplitude_n]))
+    system, n = model.assemble(values), model.n_dof
+    tool, absorber, handle = (model.index(d) for d in ("tool", "z_a", HANDLE_DOF))
+    M_inv = np.linalg.inv(system.M)
+
+    def rhs(t, s, inside):
+        x, v = s[:n], s[n:]
+        f = -system.K @ x - system.C @ v
+        f[tool] += train.value(np.array([min(max(t, inside[0]), inside[1])]))[0]
+        spring = NONLINEAR.k_nl * (x[absorber] - x[tool]) ** 3
+        f[absorber] -= spring
+        f[tool] += spring
+        return np.concatenate([v, M_inv @ f])
+
+    h = np.arange(balanced.X_h.shape[0])
+    w = 2 * np.pi * 40.0
+    state = np.concatenate(
+        [np.real(balanced.X_h.sum(0)), np.real((1j * w * h[:, None] * balanced.X_h).sum(0))]
+    )
+    T = train.period_s
+    periods = 100
+    for p in range(periods):
+        for a, b in ((p * T, p * T + train.pulse_s), (p * T + train.pulse_s, (p + 1) * T)):
+            margin = 1e-9 * (b - a)
+            last = solve_ivp(rhs, (a, b), state, method="DOP853", rtol=1e-11, atol=1e-14, args=((a + margin, b - margin),),
+                             dense_output=p == periods - 1)  # fmt: skip
+            state = last.y[:, -1]
+            if p == periods - 1:
+                t = np.linspace(a, b, 40)
+                series = np.real(np.exp(1j * np.outer(t, w * h)) @ balanced.dof(HANDLE_DOF))
+                swing = np.ptp(
+                    np.real(np.exp(1j * np.outer(np.linspace(0, T, 200), w * h)) @ balanced.dof(HANDLE_DOF))
+                )
+                error = np.max(np.abs(last.sol(t)[handle] - series)) / swing
+                assert error < 1e-6, f"{error:.2e} of the handle's swing"
+    linear = harmonic_response(system, force.f_hz, force={"tool": force.amplitude_n}).dof(HANDLE_DOF)
+    change = np.max(np.abs(balanced.dof(HANDLE_DOF)[1:] - linear)) / np.max(np.abs(linear))
+    assert change > 0.05, (
+        f"the cubic spring changes the handle by only {change:.1%}: the check would not see it"
+    )
+
+
+def test_a_nonlinear_absorber_s_power_balances_and_its_bound_is_not_claimed():
+    from avglove.metrics.power import harmonic_power
+
+    force = PulseTrain(40.0, 800.0, 3e-3).harmonics(60)
+    config = ToolConfiguration("c", glove=True, mounted=True, absorber="nltva-inerter")
+    values = _values(AbsorberParameters.tuned(5.0, 0.1, 40.0, 0.1, b_a=0.2, k_nl=3e9))
+    r = tool_response(config, values, force, blow_hz=40.0)
+    p = harmonic_power(r.model, values, force.f_hz, r.X, "tool", force.amplitude_n)
+    assert np.sum(p.dissipated) == pytest.approx(np.sum(p.input), rel=1e-10)
+    assert r.truncation_bound == dict.fromkeys(SITES) and sum(r.power_share.values()) == pytest.approx(1.0)
+    with pytest.raises(AvgloveError, match="needs a periodic force"):
+        tool_response(config, values, force_spectrum([40.0, 97.0], [10.0, 5.0]))

@@ -7,8 +7,10 @@ from typing import Any
 
 import numpy as np
 
+from ..core.absorber import VARIANTS
 from ..core.checks import MAX_FREQUENCY_HZ
 from ..errors import AvgloveError
+from ..solvers.nonlinear import MAX_FORCED_HARMONIC
 from ._common import (
     INPUT_FILE,
     Command,
@@ -41,6 +43,7 @@ DEFAULTS = {
     "unbalance_kg_m": 2e-4,
     "rotation_hz": 140.0,
     "harmonics": 200,
+    "k_nl": 1e9,
     "glove": "gel",
     "absorber": "none",
     "absorber_on": "tool",
@@ -55,6 +58,8 @@ DEFAULTS = {
     "max_deflection_mm": 5.0,
 }
 """The documented default of every option whose parser default is ``None``."""
+NONLINEAR_HARMONICS = 100
+"""The harmonics of a pulse train kept by default with a nonlinear absorber."""
 MAX_HARMONICS = 2000
 """The most harmonics of a pulse train (and at most what stays below 100 kHz)."""
 
@@ -123,7 +128,8 @@ def _add_force_options(parser: argparse.ArgumentParser) -> None:
         "--harmonics",
         integer(1, MAX_HARMONICS),
         "H",
-        f"pulse: harmonics of the blow frequency kept, 1 to {MAX_HARMONICS} (and below {MAX_FREQUENCY_HZ:g} Hz); "
+        f"pulse: harmonics of the blow frequency kept, 1 to {MAX_HARMONICS} (and below {MAX_FREQUENCY_HZ:g} Hz), "
+        f"at most {MAX_FORCED_HARMONIC} with a nonlinear absorber ({NONLINEAR_HARMONICS} by default there); "
         "the force and a_hw the rest would add are reported",
     )
 
@@ -138,9 +144,10 @@ def _add_treatment_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--absorber",
-        type=choice("none", "tva", "tva-inerter"),
+        type=choice("none", *VARIANTS),
         metavar="VARIANT",
-        help="a linear vibration absorber: adds the configurations 'absorber' (and 'combined') (default: none)",
+        help="a vibration absorber: tva, tva-inerter, or with a cubic spring (nltva, nltva-inerter; every "
+        "harmonic balanced together): adds the configurations 'absorber' (and 'combined') (default: none)",
     )
     parser.add_argument(
         "--absorber-on",
@@ -156,6 +163,13 @@ def _add_treatment_options(parser: argparse.ArgumentParser) -> None:
         help="absorber tuning frequency in Hz, 0.5 to 5000 (default: the force's first harmonic)",
     )
     _option(parser, "--damping-ratio", real(0.001, 1), "ZETA", "absorber damping ratio, 0.001 to 1")
+    _option(
+        parser,
+        "--k-nl",
+        real(0, 1e13, unit="N/m^3"),
+        "K",
+        "nltva, nltva-inerter: cubic stiffness of the absorber's spring in N/m^3, 0 to 1e+13",
+    )
     _option(
         parser, "--inertance-ratio", real(0, 1), "R", "tva-inerter: inertance / tool mass b_a/m_T, 0 to 1"
     )
@@ -275,7 +289,19 @@ def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
         except AvgloveError as error:
             raise AvgloveError(f"--force-spectrum {args.force_spectrum!r}: {error}") from None
     blow = or_default(args, "blow_hz", DEFAULTS)
-    n = or_default(args, "harmonics", DEFAULTS)
+    nonlinear = (args.absorber or "").startswith("nl")
+    n = (
+        args.harmonics
+        if args.harmonics is not None
+        else NONLINEAR_HARMONICS
+        if nonlinear
+        else DEFAULTS["harmonics"]
+    )
+    if nonlinear and n > MAX_FORCED_HARMONIC:
+        raise AvgloveError(
+            f"--harmonics {n} with --absorber {args.absorber}: a nonlinear absorber is balanced with at most "
+            f"{MAX_FORCED_HARMONIC} harmonics"
+        )
     if (n + 1) * blow >= MAX_FREQUENCY_HZ:
         raise AvgloveError(
             f"--harmonics {n} at --blow-hz {blow:g}: the harmonics and the first left out must stay below "
@@ -335,15 +361,19 @@ def _absorber(args: argparse.Namespace, force: Any) -> Any:
     variant = or_default(args, "absorber", DEFAULTS)
     if variant == "none":
         refuse_with(
-            args, ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio"), "without --absorber"
+            args,
+            ("mass_ratio", "tuning_hz", "damping_ratio", "inertance_ratio", "k_nl"),
+            "without --absorber",
         )
         if args.optimize != "absorber":
             refuse_with(args, ("absorber_on",), "without --absorber or --optimize absorber")
         return None
-    if variant != "tva-inerter":
+    if not variant.endswith("inerter"):
         refuse_with(args, ("inertance_ratio",), f"to --absorber {variant} (it has no inerter)")
+    if not variant.startswith("nl"):
+        refuse_with(args, ("k_nl",), f"to --absorber {variant} (it has no cubic spring)")
     m_T = or_default(args, "tool_mass", DEFAULTS)
-    inertance = or_default(args, "inertance_ratio", DEFAULTS) * m_T if variant == "tva-inerter" else 0.0
+    inertance = or_default(args, "inertance_ratio", DEFAULTS) * m_T if variant.endswith("inerter") else 0.0
     tuning = args.tuning_hz if args.tuning_hz is not None else float(force.f_hz[0])
     return AbsorberParameters.tuned(
         m_T,
@@ -351,6 +381,7 @@ def _absorber(args: argparse.Namespace, force: Any) -> Any:
         tuning,
         or_default(args, "damping_ratio", DEFAULTS),
         b_a=inertance,
+        k_nl=or_default(args, "k_nl", DEFAULTS) if variant.startswith("nl") else 0.0,
     )
 
 
@@ -513,7 +544,7 @@ COMMAND = Command(
     "exposure A(8) from the handle's value against the EU action and limit values, and the share of the "
     "input power each substructure dissipates, for a tool body driven by a percussive pulse train, a "
     "rotating unbalance or measured force tones, held bare, gloved, on a resilient handle mount or with a "
-    "linear absorber, side by side.",
+    "tuned absorber (linear, or nonlinear by harmonic balance), side by side.",
     add_arguments,
     run,
     FINISHED,

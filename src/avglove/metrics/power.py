@@ -52,6 +52,7 @@ __all__ = [
     "MIN_FREQUENCY_HZ",
     "DamperPower",
     "damper_power",
+    "harmonic_power",
     "VPAResult",
     "vibration_power",
     "band_spectrum",
@@ -85,9 +86,9 @@ SPECTRA = ("flat", "wh")
 """Named band spectra: 1 m/s^2 rms per band, and the same W_h-weighted."""
 
 
-def _dampers(model: Model) -> list[tuple[str, str, str]]:
-    """``(symbol, a, b)`` of every damping coefficient of ``model``'s links."""
-    if not model.is_linear:
+def _dampers(model: Model, *, cubic: bool = False) -> list[tuple[str, str, str]]:
+    """``(symbol, a, b)`` of every damping coefficient of ``model``'s links (cubic springs refused unless ``cubic``)."""
+    if not (model.is_linear or cubic):
         raise ModelError(
             f"model {model.name!r} has cubic springs: the power of a nonlinear model depends on the "
             "excitation level and is not computed here; use a linear variant"
@@ -268,6 +269,20 @@ def _forced_power(
     shape = batch + omega.shape + (model.n_dof,)
     A = np.broadcast_to(system.dynamic_stiffness(omega), shape + (model.n_dof,))
     X = np.linalg.solve(A, np.broadcast_to(unit, shape)[..., None])[..., 0]
+    return _motion_power(model, dampers, value, f, X, dof, np.ones(f.shape))
+
+
+def _motion_power(
+    model: Model,
+    dampers: list[tuple[str, str, str]],
+    value: Any,
+    f: np.ndarray,
+    X: np.ndarray,
+    dof: str,
+    force: np.ndarray,
+) -> DamperPower:
+    """Each damper's mean power ``0.5 c omega^2 |X_a - X_b|^2`` and the input ``0.5 Re{F conj(i omega X)}``."""
+    omega = 2 * np.pi * f
     names = model.dof_names
 
     def motion(end: str) -> Any:
@@ -277,8 +292,61 @@ def _forced_power(
     for symbol, a, b in dampers:
         dissipated = 0.5 * value(symbol) * omega**2 * np.abs(motion(a) - motion(b)) ** 2
         power[symbol] = power.get(symbol, 0.0) + dissipated
-    supplied = 0.5 * np.real(np.conj(1j * omega * X[..., model.index(dof)]))
+    supplied = 0.5 * np.real(force * np.conj(1j * omega * X[..., model.index(dof)]))
     return DamperPower(model.name, f, {s: np.array(p) for s, p in power.items()}, supplied)
+
+
+def harmonic_power(
+    model: Model, values: Mapping[str, Any], f_hz: Any, X: np.ndarray, force_on: str, force: Any
+) -> DamperPower:
+    """The dampers' and the force's mean power of a given periodic motion, harmonic by harmonic (W).
+
+    For a model with cubic springs solved by harmonic balance: the springs, the masses and the cubic
+    springs store energy and dissipate none over a period, so the force's power equals the dampers'
+    sum where the motion balances the force (to the balance's truncation).
+
+    Parameters
+    ----------
+    model : Model
+        The model (cubic springs allowed).
+    values : mapping
+        Its scalar parameter values.
+    f_hz : array_like, shape (K,)
+        The harmonics' frequencies (Hz).
+    X : ndarray, complex, shape (K, n)
+        The motion's complex amplitudes at each (m).
+    force_on : str
+        The DOF or output the force acts on.
+    force : array_like, complex, shape (K,)
+        The force's amplitudes (N).
+
+    Returns
+    -------
+    DamperPower
+        Shapes (1, K): each harmonic's power (W); sum over the harmonics for the total.
+
+    Examples
+    --------
+    >>> from avglove.core.model import GROUND, Dof, Model, SpringDamper
+    >>> one = Model("1-DOF", [Dof("x", "m")], [SpringDamper(GROUND, "x", k="k", c="c")])
+    >>> X = np.array([[1e-3j]])  # 1 mm at 1 Hz, a quarter period ahead of the 2 N force
+    >>> p = harmonic_power(one, {"m": 1.0, "k": 10.0, "c": 3.0}, [1.0], X, "x", [2.0])
+    >>> float(p.dampers["c"][0, 0]) == 0.5 * 3.0 * (2 * np.pi) ** 2 * 1e-6
+    True
+    """
+    f = np.atleast_1d(np.asarray(f_hz, dtype=float))
+    dampers = [
+        (s, a, b)
+        for link in model.links
+        for s in link.coefficients().get("C", ())
+        for a, b in [(link.a, link.b)]
+    ]
+
+    def value(symbol: str) -> np.ndarray:
+        return np.full((1, 1), float(values[symbol]))
+
+    X = np.asarray(X, dtype=complex)[None]
+    return _motion_power(model, dampers, value, f, X, force_on, np.asarray(force, dtype=complex)[None])
 
 
 def _check_groups(groups: Mapping[str, Sequence[str]], *models: Model) -> dict[str, tuple[str, ...]]:

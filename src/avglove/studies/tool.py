@@ -3,7 +3,10 @@
 The tool model (:func:`avglove.core.tool.tool_model`) is linear, so the response
 to a periodic force is the sum of its harmonics' responses: at harmonic ``k``
 the acceleration of a site is ``a_k = -omega_k^2 X_k`` with ``X_k`` solved for
-the force ``F_k`` on the tool body. What a tool engineer reads (ISO 5349-1):
+the force ``F_k`` on the tool body. With a nonlinear absorber (a cubic spring)
+the harmonics couple, and every one of them (the mean included) is found by
+harmonic balance (:func:`avglove.solvers.nonlinear.forced_balance`). What a
+tool engineer reads (ISO 5349-1):
 
 - ``a_hw = sqrt(sum_k |W_h(f_k) a_k|^2 / 2)``, the W_h-weighted r.m.s.
   acceleration at the handle, the palm and the fingers (m/s^2);
@@ -40,10 +43,11 @@ from ..errors import AvgloveError
 from ..excitation import ForceHarmonics, PulseTrain, RotatingUnbalance
 from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
 from ..metrics.objectives import TOOL_OBJECTIVES
-from ..metrics.power import DEFAULT_GROUPS, damper_power
+from ..metrics.power import DEFAULT_GROUPS, damper_power, harmonic_power
 from ..metrics.weighting import BAND_LIMITS, wh_weighting
 from ..results import TabularResult
 from ..solvers.harmonic import harmonic_response
+from ..solvers.nonlinear import MAX_FORCED_HARMONIC, forced_balance
 from .optimization import DesignSpace, GloveProblem, OptimizationSettings, run_fingerprint, run_nsga2
 
 __all__ = [
@@ -96,7 +100,8 @@ class ToolConfiguration:
     mounted : bool
         The handle on its resilient mount ``(k_h, c_h)``, else bolted to the tool body.
     absorber : str or None
-        A linear absorber variant (``"tva"``, ``"tva-inerter"``) or None.
+        An absorber variant (:data:`~avglove.core.absorber.VARIANTS`) or None; the nonlinear ones are
+        solved by harmonic balance of every harmonic of the force (:func:`~avglove.solvers.nonlinear.forced_balance`).
     absorber_on : {"tool", "handle"}
         Where the absorber hangs.
 
@@ -119,11 +124,6 @@ class ToolConfiguration:
             if self.absorber not in VARIANTS:
                 raise AvgloveError(
                     f"absorber = {self.absorber!r} is not allowed; allowed: {', '.join(VARIANTS)}"
-                )
-            if self.absorber.startswith("nl"):
-                raise AvgloveError(
-                    f"absorber = {self.absorber!r}: a nonlinear absorber's response to a periodic force is "
-                    "not computed for tools (the balance here is linear); allowed: tva, tva-inerter"
                 )
         if self.absorber_on not in _ABSORBER_SITES:
             raise AvgloveError(f"absorber_on = {self.absorber_on!r} is not allowed; allowed: tool, handle")
@@ -153,8 +153,9 @@ class ToolResponse(TabularResult):
         W_h-weighted r.m.s. acceleration per site (m/s^2).
     a_rms : dict of str to float
         Unweighted r.m.s. acceleration per site (m/s^2).
-    truncation_bound : dict of str to float
-        Upper bound of the ``a_hw`` the harmonics left out would add, per site (m/s^2).
+    truncation_bound : dict of str to float or None
+        Upper bound of the ``a_hw`` the harmonics left out would add, per site (m/s^2); None for a
+        nonlinear absorber, whose response the linear transfer does not bound.
     input_power_w : float
         The mean power the force delivers (W).
     power_share : dict of str to float
@@ -177,7 +178,7 @@ class ToolResponse(TabularResult):
     X: np.ndarray
     a_hw: dict[str, float]
     a_rms: dict[str, float]
-    truncation_bound: dict[str, float]
+    truncation_bound: dict[str, float | None]
     input_power_w: float
     power_share: dict[str, float]
 
@@ -244,6 +245,23 @@ def _truncation_bounds(system: Any, force: ForceHarmonics, blow_hz: float) -> di
     }
 
 
+def _balanced(model: Model, values: Mapping[str, Any], force: ForceHarmonics) -> np.ndarray:
+    """The harmonics ``1 .. K`` of every DOF of a model with cubic springs under a periodic force (m)."""
+    K = force.n_harmonics
+    periodic = np.allclose(force.f_hz, force.f_hz[0] * np.arange(1, K + 1), rtol=1e-9, atol=0)
+    if not periodic:
+        raise AvgloveError(
+            "a nonlinear absorber needs a periodic force (harmonics k f_1): measured tones at other "
+            "frequencies are not balanced; use tva or tva-inerter"
+        )
+    if K > MAX_FORCED_HARMONIC:
+        raise AvgloveError(
+            f"harmonics = {K}: a nonlinear absorber is balanced with at most {MAX_FORCED_HARMONIC} harmonics"
+        )
+    F_h = np.concatenate([[force.mean_n], force.amplitude_n])
+    return forced_balance(model, values, float(force.f_hz[0]), F_h, dof="tool").X_h[1:]
+
+
 def tool_response(
     configuration: ToolConfiguration,
     values: Mapping[str, Any],
@@ -284,30 +302,37 @@ def tool_response(
     system = model.assemble(values)
     if system.batch_shape != ():
         raise AvgloveError("tool_response needs one design (scalar parameter values)")
-    response = harmonic_response(system, force.f_hz, force={"tool": force.amplitude_n})
+    if model.is_linear:
+        X = harmonic_response(system, force.f_hz, force={"tool": force.amplitude_n}).X
+        power = damper_power(values, force.f_hz, model, force_on="tool")  # per unit force, W per N^2
+        weights = np.abs(force.amplitude_n) ** 2
+        spacing = float(blow_hz) if blow_hz is not None else float(force.f_hz[0])
+        bound: dict[str, float | None] = _truncation_bounds(system, force, spacing)
+    else:
+        X = _balanced(model, values, force)
+        power = harmonic_power(model, values, force.f_hz, X, "tool", force.amplitude_n)  # W
+        weights = np.ones(force.f_hz.size)
+        bound = dict.fromkeys(SITES)  # the linear transfer bounds nothing for a nonlinear absorber
     omega = 2 * np.pi * force.f_hz
     a_hw, a_rms = {}, {}
     for site, dof in SITES.items():
-        a = -(omega**2) * response.dof(dof)
+        a = -(omega**2) * X[:, model.index(dof)]
         a_hw[site] = _weighted_rms(force.f_hz, a)
         a_rms[site] = float(np.sqrt(np.sum(np.abs(a) ** 2) / 2))
-    power = damper_power(values, force.f_hz, model, force_on="tool")
-    weights = np.abs(force.amplitude_n) ** 2
     supplied = float(np.sum(power.input[0] * weights))
     shares = {
         group: float(np.sum(part[0] * weights) / supplied)
         for group, symbols in TOOL_GROUPS.items()
         if (part := power.of(symbols)) is not None
     }
-    spacing = float(blow_hz) if blow_hz is not None else float(force.f_hz[0])
     return ToolResponse(
         configuration=configuration,
         model=model,
         force=force,
-        X=response.X,
+        X=X,
         a_hw=a_hw,
         a_rms=a_rms,
-        truncation_bound=_truncation_bounds(system, force, spacing),
+        truncation_bound=bound,
         input_power_w=supplied,
         power_share=shares,
     )
