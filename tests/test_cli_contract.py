@@ -104,6 +104,7 @@ WORK = {
     "--blow-hz": ["40", "0.5", "1000", "20"],
     "--pulse-ms": ["3", "25", "0.01", "2000"],
     "--mount-stiffness": ["3e4", "100", "1e8"],
+    "--task": ["grinder=3.2:1.5", "breaker=12:0.5", "x", "a=1:0", "a=-1:1", "this tool=1:1"],
 }
 """(``--spectrum`` and ``--samples`` here are the non-path options of that name: power's band spectrum and
 sensitivity's base sample; the path options of those names draw from :func:`_path_values`.)"""

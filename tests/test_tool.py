@@ -245,17 +245,36 @@ def test_the_tool_command_s_json(tmp_path):
     )  # fmt: skip
     assert code == 0, err
     data = json.loads(out)
-    assert set(data) == {"configurations", "settings"}
+    assert set(data) == {"configurations", "settings", "day"}
     assert list(data["configurations"]) == ["bare", "glove", "mount", "absorber", "combined"]
     for name, entry in data["configurations"].items():
         assert {"a_hw_handle", "a_hw_palm", "a_hw_fingers", "A8", "harmonics"} <= set(entry), name
         assert entry["A8"] == pytest.approx(entry["a_hw_handle"] * np.sqrt(2 / 8), rel=1e-12)
         assert entry["harmonics"] == 200
     assert data["configurations"]["mount"]["a_hw_handle"] < data["configurations"]["bare"]["a_hw_handle"]
+    for name, day in data["day"].items():  # this tool alone: its A(8) and its points
+        assert day["A8"] == pytest.approx(data["configurations"][name]["A8"], rel=1e-12)
+        assert day["tasks"][0]["points"] == pytest.approx(
+            data["configurations"][name]["exposure_points"], rel=1e-12
+        )
     assert json.loads((tmp_path / "run" / "tool.json").read_text()) == data
     assert (
         (tmp_path / "run" / "tool.csv").read_text().startswith("frequency_hz,force_amplitude_n,bare_a_handle")
     )
+
+
+def test_the_tool_command_s_day_of_several_tasks():
+    code, out, err = _cli("tool", "--excitation", "unbalance", "--hours", "3", "--task", "breaker=12:0.5",
+                          "drill=7.5:1.25", "--json")  # fmt: skip
+    assert code == 0, err
+    for name, day in json.loads(out)["day"].items():
+        a = json.loads(out)["configurations"][name]["a_hw_handle"]
+        tasks = [(a, 3.0), (12.0, 0.5), (7.5, 1.25)]
+        assert day["A8"] == pytest.approx(np.sqrt(sum(x**2 * T / 8 for x, T in tasks)), rel=1e-12)
+        points = [t["points"] for t in day["tasks"]]
+        np.testing.assert_allclose(points, [(x / 2.5) ** 2 * T / 8 * 100 for x, T in tasks], rtol=1e-12)
+    code, _, err = _cli("tool", "--task", "x=1:20", "y=1:3")
+    assert code == 2 and "--task with --hours 2: 25 hours in all is more than a day" in err, err
 
 
 @pytest.mark.parametrize(

@@ -173,6 +173,17 @@ def _add_treatment_options(parser: argparse.ArgumentParser) -> None:
     _option(
         parser, "--inertance-ratio", real(0, 1), "R", "tva-inerter: inertance / tool mass b_a/m_T, 0 to 1"
     )
+    parser.add_argument(
+        "--task",
+        dest="tasks",
+        nargs="+",
+        action="extend",
+        default=[],
+        metavar="NAME=A_HV:HOURS",
+        help="other tasks of the same day, each its vibration total value in m/s^2 and hours, e.g. "
+        "--task grinder=3.2:1.5: the JSON's day gives each configuration's A(8) = sqrt(sum a_i^2 T_i / 8 h) "
+        "with this tool's --hours and every task's exposure points (default: this tool only)",
+    )
     _option(
         parser,
         "--hours",
@@ -332,6 +343,45 @@ def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
     return train.harmonics(n), blow
 
 
+def _tasks(texts: list[str]) -> list[tuple[str, float, float]]:
+    """``--task NAME=A_HV:HOURS`` as ``(name, a_hv, hours)``."""
+    out = []
+    for text in texts:
+        name, equals, rest = text.partition("=")
+        a_text, colon, hours_text = rest.partition(":")
+        try:
+            a_hv, hours = float(a_text), float(hours_text)
+        except ValueError:
+            a_hv = hours = float("nan")
+        if not (equals and colon and name.strip()) or not (np.isfinite(a_hv) and a_hv >= 0):
+            raise AvgloveError(
+                f"--task {text!r} is not allowed: NAME=A_HV:HOURS, a_hv >= 0 m/s^2, e.g. grinder=3.2:1.5"
+            )
+        if not (np.isfinite(hours) and 0 < hours <= 24):
+            raise AvgloveError(
+                f"--task {text!r}: hours {hours_text!r} is not allowed: a number > 0 and <= 24"
+            )
+        out.append((name.strip(), a_hv, hours))
+    names = [t[0] for t in out]
+    if len(set(names)) != len(names) or "this tool" in names:
+        raise AvgloveError(f"--task names must differ from each other and from 'this tool'; got {names}")
+    return out
+
+
+def _day(texts: list[str], results: dict[str, Any], hours: float) -> dict[str, Any]:
+    """Per configuration: the day of this tool for ``hours`` and the ``--task`` tasks (A(8), points)."""
+    from ..metrics.exposure import daily_exposure_of_tasks
+
+    others = _tasks(texts)
+    try:
+        return {
+            name: daily_exposure_of_tasks([("this tool", r.a_hw["handle"], hours), *others]).to_dict()
+            for name, r in results.items()
+        }
+    except AvgloveError as error:
+        raise AvgloveError(f"--task with --hours {hours:g}: {str(error).removeprefix('tasks: ')}") from None
+
+
 def _configurations(args: argparse.Namespace, mounted: bool) -> list[Any]:
     """bare; glove; mount; absorber (each alone, the others on the bare hand); combined where two or more apply."""
     from ..studies.tool import ToolConfiguration
@@ -443,6 +493,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     }
     if optimization is not None:
         data["optimization"] = _optimization_data(*optimization)
+    data["day"] = _day(args.tasks, results, hours)
     rows = [
         [
             name,
