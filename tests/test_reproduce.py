@@ -1,11 +1,15 @@
 import csv
+import io
 import re
+import time
+from contextlib import redirect_stderr
 
 import numpy as np
 import pytest
 
 import avglove.reproduce as reproduce_package
 from avglove.cli import main
+from avglove.progress import Progress
 from avglove.reproduce import FIGURES, ORDER, SECTIONS
 from avglove.reproduce import reproduce as run_reproduce
 from avglove.reproduce.context import Context, Section, Settings
@@ -22,10 +26,54 @@ def quick_run(tmp_path_factory):
         returned.append(run_reproduce(*args, **kwargs))
         return returned[-1]
 
+    first = reproduce_package.SECTIONS[0]
+
+    def slowed(context):  # a stage that computes for a while without a word
+        time.sleep(2.5)
+        return first(context)
+
+    slowed.__module__ = first.__module__
+    log = _TimedLog()
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(reproduce_package, "reproduce", keep)
-        assert main(["reproduce", "--quick", "--quiet", "--out", str(out)]) == 0
+        patch.setattr(reproduce_package, "SECTIONS", (slowed, *reproduce_package.SECTIONS[1:]))
+        patch.setattr(Progress, "HEARTBEAT_S", HEARTBEAT_S)
+        with redirect_stderr(log):
+            assert main(["reproduce", "--quick", "--out", str(out)]) == 0
+    PROGRESS[:] = log.lines
     return out, returned[0]
+
+
+PROGRESS: list[tuple[float, str]] = []
+"""What the fixture's run wrote to standard error: (time, line)."""
+
+
+HEARTBEAT_S = 0.5
+"""The heartbeat of the fixture's run (the default, 8 s, scaled down so that a short run shows it)."""
+
+
+class _TimedLog(io.StringIO):
+    """Standard error that keeps when each line came."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.lines: list[tuple[float, str]] = []
+
+    def write(self, text: str) -> int:
+        self.lines += [(time.monotonic(), line) for line in text.splitlines() if line]
+        return super().write(text)
+
+
+def test_the_run_writes_a_line_at_least_every_heartbeat(quick_run):
+    """``reproduce 2>err | cat``: a line per stage and, within one (a slowed stage here), every heartbeat."""
+    assert quick_run and PROGRESS
+    lines = PROGRESS
+    times = np.array([t for t, _ in lines])
+    assert len(lines) > 2 * len(reproduce_package.SECTIONS), lines[:5]
+    gap = float(np.max(np.diff(times)))
+    assert gap < HEARTBEAT_S + 1.0, f"{gap:.2f} s without a line"
+    assert any("computing" in text and "(still working)" in text for _, text in lines[:8]), lines[:8]
+    assert Progress.HEARTBEAT_S + 0.5 <= 10.0  # the default: a line at least every 10 s
 
 
 @pytest.fixture(scope="module")

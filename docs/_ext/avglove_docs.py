@@ -29,9 +29,17 @@ def _reproduce(app: Any) -> None:
     folder = Path(app.srcdir) / "_build" / "reproduce"
     if (folder / "claims.csv").exists() and (folder / "comparison.csv").exists():
         return
-    from avglove.reproduce import reproduce
+    from sphinx.util import logging
 
-    reproduce(folder, quick=True)
+    from avglove.progress import Progress
+    from avglove.reproduce import STEPS, reproduce
+
+    logging.getLogger(__name__).info("avglove: running reproduce --quick for the tables the guide embeds")
+    bar = Progress(STEPS, "reproduce --quick (docs)", "steps")
+    try:
+        reproduce(folder, quick=True, on_step=lambda i, n, label: bar.update(i, label))
+    finally:
+        bar.close()
 
 
 def setup(app: Any) -> dict[str, Any]:

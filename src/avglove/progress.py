@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+import threading
 import time
 from typing import TextIO
 
@@ -15,7 +16,10 @@ class Progress:
     On a terminal the line ``label [#####.....] done/total unit  elapsed`` is
     redrawn in place; elsewhere (a pipe, a CI log) one plain line is written
     per stage (a change of ``note``), at most every ``interval_s`` seconds
-    otherwise, and at completion, so a log shows a long run is alive.
+    otherwise, and at completion. While a step takes long, a line is written
+    at least every ``heartbeat_s`` seconds all the same (a background thread):
+    what is being computed, how far the run is and, once a step is done, an
+    estimate of the time left; so a log shows a long run is alive.
 
     Parameters
     ----------
@@ -34,6 +38,9 @@ class Progress:
         Least time between plain lines.
     width : int, default 30
         Characters of the bar on a terminal.
+    heartbeat_s : float, optional
+        Longest time without a line while the run works (to half a second); default
+        :attr:`HEARTBEAT_S`; ``math.inf``: no heartbeat.
 
     Examples
     --------
@@ -45,6 +52,9 @@ class Progress:
     'optimize: 2/2 generations'
     """
 
+    HEARTBEAT_S = 8.0
+    """The default longest time without a line (s): with the half-second check, under 10 s."""
+
     def __init__(
         self,
         total: int,
@@ -55,6 +65,7 @@ class Progress:
         stream: TextIO | None = None,
         width: int = 30,
         interval_s: float = 5.0,
+        heartbeat_s: float | None = None,
     ) -> None:
         self.stream = stream if stream is not None else sys.stderr
         isatty = getattr(self.stream, "isatty", None)
@@ -69,34 +80,74 @@ class Progress:
         self._last_line = -float("inf")
         self._last_note = ""
         self._drawn = False
+        self._done = 0
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._beat: threading.Thread | None = None
+        every_s = self.HEARTBEAT_S if heartbeat_s is None else float(heartbeat_s)
+        if self.enabled and every_s < float("inf"):
+            self._beat = threading.Thread(target=self._heartbeat, args=(every_s,), daemon=True)
+            self._beat.start()
+
+    def _left(self, done: int, elapsed: float) -> str:
+        if done <= 0 or done >= self.total:
+            return ""
+        return f", about {elapsed / done * (self.total - done):.0f} s left"
+
+    def _heartbeat(self, every_s: float) -> None:
+        """Write a line when none was written for ``every_s`` seconds, until :meth:`close`."""
+        while not self._stop.wait(min(every_s / 4, 0.5)):
+            with self._lock:
+                now = time.perf_counter()
+                if now - max(self._last_line, self.start) < every_s or self._stop.is_set():
+                    continue
+                elapsed = now - self.start
+                working = f"  {self._last_note} (still working)" if self._last_note else "  (still working)"
+                if self.terminal:
+                    self._draw(self._done, elapsed, working)
+                else:
+                    self.stream.write(
+                        f"{self.label.strip()}: {self._done}/{self.total} {self.unit}, {elapsed:.1f} s"
+                        f"{self._left(self._done, elapsed)}{working}\n"
+                    )
+                self._last_line = now
+                self.stream.flush()
+
+    def _draw(self, done: int, elapsed: float, extra: str) -> None:
+        filled = int(self.width * min(done, self.total) / self.total)
+        bar = "#" * filled + "." * (self.width - filled)
+        self.stream.write(f"\r{self.label} [{bar}] {done}/{self.total} {self.unit}  {elapsed:5.1f} s{extra}")
+        self._drawn = True
 
     def update(self, done: int, note: str = "") -> None:
         """Report ``done`` of ``total``."""
         if not self.enabled:
             return
-        elapsed = time.perf_counter() - self.start
-        extra = f"  {note}" if note else ""
-        if self.terminal:
-            filled = int(self.width * min(done, self.total) / self.total)
-            bar = "#" * filled + "." * (self.width - filled)
-            self.stream.write(
-                f"\r{self.label} [{bar}] {done}/{self.total} {self.unit}  {elapsed:5.1f} s{extra}"
-            )
-            self._drawn = True
-        else:
+        with self._lock:
+            self._done = done
             now = time.perf_counter()
-            if not (
-                note != self._last_note or done >= self.total or now - self._last_line >= self.interval_s
-            ):
-                return
-            self._last_line, self._last_note = now, note
-            self.stream.write(
-                f"{self.label.strip()}: {done}/{self.total} {self.unit}, {elapsed:.1f} s{extra}\n"
-            )
-        self.stream.flush()
+            elapsed = now - self.start
+            extra = f"  {note}" if note else ""
+            if self.terminal:
+                self._draw(done, elapsed, extra)
+                self._last_line, self._last_note = now, note
+            else:
+                if not (
+                    note != self._last_note or done >= self.total or now - self._last_line >= self.interval_s
+                ):
+                    return
+                self._last_line, self._last_note = now, note
+                self.stream.write(
+                    f"{self.label.strip()}: {done}/{self.total} {self.unit}, {elapsed:.1f} s"
+                    f"{self._left(done, elapsed)}{extra}\n"
+                )
+            self.stream.flush()
 
     def close(self) -> None:
-        """End the bar's line (on a terminal)."""
+        """Stop the heartbeat and end the bar's line (on a terminal)."""
+        self._stop.set()
+        if self._beat is not None:
+            self._beat.join()
         if self.enabled and self.terminal and self._drawn:
             self.stream.write("\n")
             self.stream.flush()

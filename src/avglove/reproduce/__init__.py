@@ -187,7 +187,8 @@ def reproduce(
         :meth:`Settings.quick_run`: a smaller optimization (population 40, 60
         generations), a 10 s random record and coarser grids.
     on_step : callable, optional
-        ``on_step(i, n, label)`` after each of the :data:`STEPS` steps (progress).
+        ``on_step(i, n, label)`` before each step (``i`` done, label ``"computing <section>"``) and
+        after it (``"<section> done"``): progress.
 
     Returns
     -------
@@ -196,15 +197,17 @@ def reproduce(
     context = Context(out=Path(out), settings=Settings.quick_run() if quick else Settings.full())
     tick = on_step or (lambda i, n, label: None)
     for i, build in enumerate(SECTIONS, start=1):
+        tick(i - 1, STEPS, f"computing {build.__module__.rsplit('.', 1)[-1].replace('_', ' ')}")
         section = build(context)
         context.sections[section.name] = section
         for name, write in section.files.items():
             write(context.out / name)
-        tick(i, STEPS, section.name.replace("_", " "))
+        tick(i, STEPS, f"{section.name.replace('_', ' ')} done")
+    tick(STEPS - 1, STEPS, "writing the report")
     report = Report(TITLE, context.out)
     report.blocks = [block for name in ORDER for block in context.sections[name].blocks]
     report.write()
-    tick(STEPS, STEPS, "report")
+    tick(STEPS, STEPS, "report written")
     return ReproduceResult(
         out=context.out,
         figures=tuple(report.figures()),
