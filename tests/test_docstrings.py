@@ -108,3 +108,70 @@ def test_numpydoc_validation(qualified):
             kept.append((code, message))
         errors = kept
     assert not errors, "; ".join(f"{code} ({CHECKS[code]}): {message}" for code, message in errors)
+
+
+def _documented_constants(module: str) -> tuple[set[str], set[str]]:
+    """The module-level names a module assigns, and those of them with a docstring under the assignment."""
+    import ast
+
+    source = inspect.getsource(importlib.import_module(module))
+    body = ast.parse(source).body
+    assigned, documented = set(), set()
+    for node, after in zip(body, [*body[1:], None]):
+        targets = (
+            node.targets
+            if isinstance(node, ast.Assign)
+            else [node.target]
+            if isinstance(node, ast.AnnAssign)
+            else []
+        )
+        names = {t.id for t in targets if isinstance(t, ast.Name)}
+        assigned |= names
+        if (
+            isinstance(after, ast.Expr)
+            and isinstance(after.value, ast.Constant)
+            and isinstance(after.value.value, str)
+        ):
+            documented |= names
+    return assigned, documented
+
+
+def _public_constants() -> list[str]:
+    """Every public constant (in a module's ``__all__``, neither a function, a class nor a module), where defined."""
+    out = set()
+    for module in MODULES:
+        mod = importlib.import_module(module)
+        lazy = getattr(mod, "_LAZY", {})
+        for name in getattr(mod, "__all__", ()):
+            obj = getattr(mod, name)
+            if (
+                inspect.isfunction(obj)
+                or inspect.isclass(obj)
+                or inspect.ismodule(obj)
+                or name.startswith("__")
+            ):
+                continue
+            where = f"{module}.{lazy[name]}" if name in lazy else module
+            if name in _documented_constants(where)[0]:
+                out.add(f"{where}.{name}")
+    return sorted(out)
+
+
+CONSTANTS = tuple(_public_constants())
+"""Every public constant of the package, named by the module that assigns it."""
+
+
+def test_every_public_constant_is_found():
+    assert len(CONSTANTS) >= 60 and {
+        "avglove.core.model.BASE",
+        "avglove.core.parameters.GEL_GLOVE",
+        "avglove.core.handarm.GLOVED",
+        "avglove.metrics.weighting.RANGES",
+    } <= set(CONSTANTS), CONSTANTS[:10]
+
+
+@pytest.mark.parametrize("qualified", CONSTANTS)
+def test_every_public_constant_has_its_own_docstring(qualified):
+    """A docstring under the assignment: what the API reference shows (not its type's)."""
+    module, name = qualified.rsplit(".", 1)
+    assert name in _documented_constants(module)[1], f"{qualified}: no docstring under its assignment"

@@ -151,6 +151,28 @@ def test_comparison_statuses_are_honest(quick):
     assert c5 and all(r["status"] != "disagrees" for r in c5 if float(r["avglove"]) < 0.5)
 
 
+def test_the_report_has_contents_linking_every_section_and_no_markup_shows(quick):
+    import html as html_module
+
+    page = (quick / "report.html").read_text()
+    anchors = re.findall(r"<h2 id='([^']+)'>", page)
+    toc = re.search(r"<nav class='toc'>(.*?)</nav>", page, re.S)
+    assert toc and len(anchors) >= len(ORDER), len(anchors)
+    assert re.findall(r"href='#([^']+)'", toc.group(1)) == anchors
+    assert len(set(anchors)) == len(anchors)
+    body = re.sub(r"<nav class='toc'>.*?</nav>", " ", page, flags=re.S)
+    body = re.sub(r"<(code|style)[^>]*>.*?</\1>", " ", body, flags=re.S)  # code spans show as written
+    text = html_module.unescape(re.sub(r"<[^>]+>", " ", body))
+    assert "**" not in text and not re.search(r"(?<![\w*])\*\S[^*]*\S\*(?![\w*])", text), re.findall(
+        r".{30}\*.{30}", text
+    )[:3]
+    assert not re.search(r"(?<!\w)_[A-Za-z][^_]*_(?!\w)", text), re.findall(
+        r".{30}(?<!\w)_[A-Za-z].{30}", text
+    )[:3]
+    markdown = (quick / "report.md").read_text()
+    assert "Contents:" in markdown.split("##", 1)[0]
+
+
 def test_report_is_self_contained_and_shows_every_row(quick):
     html = (quick / "report.html").read_text()
     sources = re.findall(r"src='([^']*)'", html)

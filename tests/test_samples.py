@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from avglove.cli import main
@@ -12,10 +13,22 @@ from avglove.studies.samples import SAMPLES, sample_path, write_samples
 
 
 def test_the_shipped_samples_are_what_the_model_makes(tmp_path):
+    """Same columns, same numbers to 1e-12 (the last digit may move with the numpy and LAPACK builds)."""
+    from avglove.io import read_csv_columns
+
     for made in write_samples(tmp_path):
-        assert made.read_text() == sample_path(made.stem).read_text(), (
-            f"{made.name} differs from its generator"
-        )
+        shipped = sample_path(made.stem)
+        assert made.read_text().splitlines()[0] == shipped.read_text().splitlines()[0], made.name
+        names = made.read_text().splitlines()[0].split(",")
+        ours, theirs = read_csv_columns(made, names), read_csv_columns(shipped, names)
+        for name in names:
+            np.testing.assert_allclose(
+                ours[name],
+                theirs[name],
+                rtol=1e-12,
+                atol=0,
+                err_msg=f"{made.name} {name} differs from its generator",
+            )
 
 
 @pytest.mark.parametrize(

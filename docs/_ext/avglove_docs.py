@@ -1,4 +1,5 @@
-"""The project's Sphinx extension: generated pages (the CLI reference from the parsers, the reproduce tables)."""
+"""The project's Sphinx extension: generated pages (the CLI reference from the parsers, the reproduce tables),
+and the constants' own docstrings in the API reference."""
 
 from __future__ import annotations
 
@@ -42,7 +43,57 @@ def _reproduce(app: Any) -> None:
         bar.close()
 
 
+THESIS_ABBREVIATIONS = (
+    " Eq.",
+    " Eqs.",
+    " Sec.",
+    " Secs.",
+    " Fig.",
+    " Figs.",
+    "(Eq.",
+    "(Eqs.",
+    "(Sec.",
+    "(Fig.",
+)
+"""Abbreviations after which autosummary's one-line summaries must not stop ("(Eqs. 5.1-5.4)")."""
+
+
+def _attribute_docstring(name: str) -> list[str] | None:
+    """The docstring written under a module constant (``X = ...`` then a string), where ``name`` is one."""
+    import importlib
+
+    from sphinx.pycode import ModuleAnalyzer
+    from sphinx.errors import PycodeError
+
+    module_name, _, attribute = name.rpartition(".")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError:
+        return None
+    lazy = getattr(module, "_LAZY", {})  # avglove's package names come from their own modules
+    where = f"{module_name}.{lazy[attribute]}" if attribute in lazy else module_name
+    try:
+        docs = ModuleAnalyzer.for_module(where).find_attr_docs()
+    except PycodeError:
+        return None
+    found = docs.get(("", attribute))
+    return list(found) if found else None
+
+
+def _constant_docstrings(app: Any, what: str, name: str, obj: Any, options: Any, lines: list[str]) -> None:
+    """A module constant shows its own docstring, not that of its type (``str``, ``tuple``, ``Model``)."""
+    if what not in ("data", "attribute"):
+        return
+    own = _attribute_docstring(name)
+    if own:
+        lines[:] = [line.rstrip("\n") for line in own]
+
+
 def setup(app: Any) -> dict[str, Any]:
+    from sphinx.ext import autosummary
+
+    autosummary.WELL_KNOWN_ABBREVIATIONS = tuple(autosummary.WELL_KNOWN_ABBREVIATIONS) + THESIS_ABBREVIATIONS
     app.connect("builder-inited", _cli_reference)
     app.connect("builder-inited", _reproduce)
+    app.connect("autodoc-process-docstring", _constant_docstrings)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 import threading
 import time
+import weakref
 from typing import TextIO
 
 __all__ = ["Progress"]
@@ -86,7 +87,7 @@ class Progress:
         self._beat: threading.Thread | None = None
         every_s = self.HEARTBEAT_S if heartbeat_s is None else float(heartbeat_s)
         if self.enabled and every_s < float("inf"):
-            self._beat = threading.Thread(target=self._heartbeat, args=(every_s,), daemon=True)
+            self._beat = threading.Thread(target=_heartbeat, args=(weakref.ref(self), every_s), daemon=True)
             self._beat.start()
 
     def _left(self, done: int, elapsed: float) -> str:
@@ -94,24 +95,23 @@ class Progress:
             return ""
         return f", about {elapsed / done * (self.total - done):.0f} s left"
 
-    def _heartbeat(self, every_s: float) -> None:
-        """Write a line when none was written for ``every_s`` seconds, until :meth:`close`."""
-        while not self._stop.wait(min(every_s / 4, 0.5)):
-            with self._lock:
-                now = time.perf_counter()
-                if now - max(self._last_line, self.start) < every_s or self._stop.is_set():
-                    continue
-                elapsed = now - self.start
-                working = f"  {self._last_note} (still working)" if self._last_note else "  (still working)"
-                if self.terminal:
-                    self._draw(self._done, elapsed, working)
-                else:
-                    self.stream.write(
-                        f"{self.label.strip()}: {self._done}/{self.total} {self.unit}, {elapsed:.1f} s"
-                        f"{self._left(self._done, elapsed)}{working}\n"
-                    )
-                self._last_line = now
-                self.stream.flush()
+    def _beat_once(self, every_s: float) -> None:
+        """Write a line if none was written for ``every_s`` seconds."""
+        with self._lock:
+            now = time.perf_counter()
+            if now - max(self._last_line, self.start) < every_s or self._stop.is_set():
+                return
+            elapsed = now - self.start
+            working = f"  {self._last_note} (still working)" if self._last_note else "  (still working)"
+            if self.terminal:
+                self._draw(self._done, elapsed, working)
+            else:
+                self.stream.write(
+                    f"{self.label.strip()}: {self._done}/{self.total} {self.unit}, {elapsed:.1f} s"
+                    f"{self._left(self._done, elapsed)}{working}\n"
+                )
+            self._last_line = now
+            self.stream.flush()
 
     def _draw(self, done: int, elapsed: float, extra: str) -> None:
         filled = int(self.width * min(done, self.total) / self.total)
@@ -123,6 +123,8 @@ class Progress:
         """Report ``done`` of ``total``."""
         if not self.enabled:
             return
+        if done >= self.total:
+            self._stop.set()  # finished: nothing more to keep alive
         with self._lock:
             self._done = done
             now = time.perf_counter()
@@ -146,8 +148,26 @@ class Progress:
     def close(self) -> None:
         """Stop the heartbeat and end the bar's line (on a terminal)."""
         self._stop.set()
-        if self._beat is not None:
+        if self._beat is not None and self._beat is not threading.current_thread():
             self._beat.join()
         if self.enabled and self.terminal and self._drawn:
             self.stream.write("\n")
             self.stream.flush()
+
+
+def _heartbeat(ref: weakref.ref, every_s: float) -> None:
+    """The heartbeat thread: it holds its bar weakly, and ends with :meth:`Progress.close`, at completion,
+    or when the bar is garbage collected (a bar never closed does not keep a thread alive)."""
+    while True:
+        bar = ref()
+        if bar is None:
+            return
+        stop = bar._stop
+        del bar
+        if stop.wait(min(every_s / 4, 0.5)):
+            return
+        bar = ref()
+        if bar is None:
+            return
+        bar._beat_once(every_s)
+        del bar

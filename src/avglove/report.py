@@ -2,7 +2,10 @@
 
 Each figure is saved as ``figures/<name>.png`` with its data in
 ``data/<name>.csv``; the HTML embeds the PNGs (base64), so it opens offline.
-Text is Markdown-light: paragraphs, ``code`` spans and ``**bold**``.
+Text is Markdown-light: paragraphs, ``code`` spans, ``**bold**`` and ``*italic*``.
+Both open with a table of contents linking every section (the HTML's
+headings carry anchors; the Markdown's links follow GitHub's heading
+slugs).
 """
 
 from __future__ import annotations
@@ -19,15 +22,17 @@ import numpy as np
 
 from .results import atomic_write_text, write_csv
 
-__all__ = ["Report", "spelled", "compact"]
+__all__ = ["Report", "spelled", "compact", "slug", "CELL_DIGITS"]
 
 _CSS = """
 body { font-family: system-ui, sans-serif; max-width: 1100px; margin: 2em auto; padding: 0 1em;
        color: #222; line-height: 1.45; }
 h1 { border-bottom: 2px solid #444; } h2 { border-bottom: 1px solid #bbb; margin-top: 2em; }
 table { border-collapse: collapse; margin: 0.8em 0; font-size: 0.88em; }
-th, td { border: 1px solid #ccc; padding: 0.2em 0.55em; text-align: right; }
-th { background: #f0f0f0; } td:first-child, th:first-child { text-align: left; }
+th, td { border: 1px solid #ccc; padding: 0.2em 0.55em; text-align: left; vertical-align: top; }
+th { background: #f0f0f0; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
+nav.toc ol { columns: 2; } h2 a.anchor { color: #bbb; text-decoration: none; margin-left: 0.3em; }
+table { display: block; overflow-x: auto; max-width: 100%; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption, .caption { font-size: 0.9em; color: #444; } code { background: #f4f4f4; padding: 0 0.2em; }
 """
@@ -94,10 +99,53 @@ def compact(x: float) -> str:
     return f"{mantissa}e{int(exponent)}" if e else text
 
 
+_ITALIC = re.compile(r"(?<![\w*])\*(?=\S)([^*]+?)(?<=\S)\*(?![\w*])")
+_NUMBER = re.compile(r"[-+]?(\d[\d,]*\.?\d*|\.\d+)(e[-+]?\d+)?%?")
+
+
 def _inline_html(text: str) -> str:
-    escaped = html.escape(text)
-    escaped = re.sub(r"`([^`]+)`", r"<code>\1</code>", escaped)
-    return re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", escaped)
+    parts = re.split(r"(`[^`]+`)", text)  # code spans are kept as they are
+    out = []
+    for part in parts:
+        if part.startswith("`") and part.endswith("`") and len(part) > 1:
+            out.append(f"<code>{html.escape(part[1:-1])}</code>")
+            continue
+        escaped = html.escape(part)
+        escaped = re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", escaped)
+        out.append(_ITALIC.sub(r"<em>\1</em>", escaped))
+    return "".join(out)
+
+
+def slug(text: str, taken: set[str] | None = None) -> str:
+    """The anchor of a heading, as GitHub makes it (lower case, punctuation dropped, spaces to ``-``).
+
+    Parameters
+    ----------
+    text : str
+        The heading.
+    taken : set of str, optional
+        Anchors already used; a repeat gets ``-1``, ``-2``, .. and is added.
+
+    Returns
+    -------
+    str
+        The anchor.
+
+    Examples
+    --------
+    >>> used = set()
+    >>> slug("Time domain (Sec. 4.1, Fig. 4.1)", used), slug("Time domain (Sec. 4.1, Fig. 4.1)", used)
+    ('time-domain-sec-41-fig-41', 'time-domain-sec-41-fig-41-1')
+    """
+    base = re.sub(r"[^\w\- ]", "", text.strip().lower()).replace(" ", "-")
+    if taken is None:
+        return base
+    anchor, k = base, 0
+    while anchor in taken:
+        k += 1
+        anchor = f"{base}-{k}"
+    taken.add(anchor)
+    return anchor
 
 
 def _md_cell(text: str) -> str:
@@ -105,11 +153,15 @@ def _md_cell(text: str) -> str:
     return text.replace("|", "\\|")
 
 
+CELL_DIGITS = 4
+"""Significant digits of a number in a report table (the CSVs beside the report keep every digit)."""
+
+
 def _cell(value: Any) -> str:
     if isinstance(value, (float, np.floating)):
         if not np.isfinite(value):
             return "-"
-        return f"{float(value):.6g}"
+        return f"{float(value):.{CELL_DIGITS}g}"
     return str(value)
 
 
@@ -167,8 +219,23 @@ class Report:
         """Names of the figures added so far."""
         return [value[0] for kind, value in self.blocks if kind == "figure"]
 
+    def _contents(self) -> list[tuple[str, str]]:
+        """``(anchor, heading)`` of every section heading (level 2), in order."""
+        taken: set[str] = set()
+        return [
+            (slug(value[1], taken), value[1])
+            for kind, value in self.blocks
+            if kind == "heading" and value[0] == 2
+        ]
+
     def _markdown(self) -> str:
         lines = [f"# {self.title}", ""]
+        contents = self._contents()
+        if len(contents) > 1:
+            lines += ["Contents:", ""] + [
+                f"{i}. [{text}](#{anchor})" for i, (anchor, text) in enumerate(contents, 1)
+            ]
+            lines.append("")
         for kind, value in self.blocks:
             if kind == "heading":
                 level, text = value
@@ -196,10 +263,22 @@ class Report:
             f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(self.title)}</title>",
             f"<style>{_CSS}</style></head><body><h1>{html.escape(self.title)}</h1>",
         ]
+        contents = iter(self._contents())
+        toc = self._contents()
+        if len(toc) > 1:
+            items = "".join(f"<li><a href='#{anchor}'>{_inline_html(text)}</a></li>" for anchor, text in toc)
+            parts.append(f"<nav class='toc'><h2>Contents</h2><ol>{items}</ol></nav>")
         for kind, value in self.blocks:
             if kind == "heading":
                 level, text = value
-                parts.append(f"<h{level}>{_inline_html(text)}</h{level}>")
+                if level == 2:
+                    anchor = next(contents)[0]
+                    parts.append(
+                        f"<h2 id='{anchor}'>{_inline_html(text)}<a class='anchor' href='#{anchor}' "
+                        f"aria-label='link to this section'>#</a></h2>"
+                    )
+                else:
+                    parts.append(f"<h{level}>{_inline_html(text)}</h{level}>")
             elif kind == "text":
                 parts.append(f"<p>{_inline_html(value)}</p>")
             elif kind == "table":
@@ -207,7 +286,15 @@ class Report:
                 cap = f"<p class='caption'>{_inline_html(caption)}</p>" if caption else ""
                 head = "".join(f"<th>{_inline_html(h)}</th>" for h in header)
                 body = "".join(
-                    "<tr>" + "".join(f"<td>{_inline_html(c)}</td>" for c in row) + "</tr>" for row in rows
+                    "<tr>"
+                    + "".join(
+                        f"<td class='num'>{_inline_html(c)}</td>"
+                        if _NUMBER.fullmatch(c.strip())
+                        else f"<td>{_inline_html(c)}</td>"
+                        for c in row
+                    )
+                    + "</tr>"
+                    for row in rows
                 )
                 parts.append(f"{cap}<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
             else:

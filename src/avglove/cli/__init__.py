@@ -31,7 +31,9 @@ from ._common import EXIT_USAGE, Command, Parser, output_lock
 __all__ = ["main", "build_parser", "COMMANDS", "EXIT_USAGE", "EXIT_INTERNAL", "EXIT_INTERRUPTED"]
 
 EXIT_INTERNAL = 1
+"""The exit code of an internal error (a bug): one line, no traceback."""
 EXIT_INTERRUPTED = 130
+"""The exit code after Ctrl-C (as a shell reports SIGINT)."""
 
 
 @functools.cache

@@ -656,3 +656,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove absorber`` command: its options and what it runs."""

@@ -64,3 +64,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove compare`` command: its options and what it runs."""

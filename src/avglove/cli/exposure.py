@@ -128,3 +128,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove exposure`` command: its options and what it runs."""

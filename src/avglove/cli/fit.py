@@ -299,3 +299,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove fit`` command: its options and what it runs."""

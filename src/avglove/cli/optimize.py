@@ -194,3 +194,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove optimize`` command: its options and what it runs."""

@@ -65,3 +65,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove params`` command: its options and what it runs."""

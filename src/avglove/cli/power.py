@@ -140,3 +140,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove power`` command: its options and what it runs."""

@@ -70,3 +70,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove reproduce`` command: its options and what it runs."""

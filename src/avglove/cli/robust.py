@@ -342,9 +342,6 @@ def _optimize(
     data = {}
     lines = []
     for name in names:
-        bar = Progress(
-            settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None
-        )
         folder = out / name
         fingerprint = {
             "range": name,
@@ -362,6 +359,9 @@ def _optimize(
                 continue
         if client is not None:
             client.reset_counts()
+        bar = Progress(
+            settings.n_generations, f"{name:>8s}", "generations", enabled=False if args.quiet else None
+        )
         try:
             comparison = robust_comparison(
                 name,
@@ -422,6 +422,7 @@ EVALUATE = Command(
     run,
     FINISHED["evaluate"],
 )
+"""The ``avglove robust evaluate`` command: its options and what it runs."""
 
 OPTIMIZE = Command(
     "optimize",
@@ -432,3 +433,4 @@ OPTIMIZE = Command(
     run,
     FINISHED["optimize"],
 )
+"""The ``avglove robust optimize`` command: its options and what it runs."""

@@ -39,3 +39,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove sample`` command: its options and what it runs."""

@@ -40,3 +40,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove screen`` command: its options and what it runs."""

@@ -314,3 +314,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove sensitivity`` command: its options and what it runs."""

@@ -221,3 +221,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove serve`` command: its options and what it runs."""

@@ -169,3 +169,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove simulate`` command: its options and what it runs."""

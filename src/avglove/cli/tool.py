@@ -600,3 +600,4 @@ COMMAND = Command(
     run,
     FINISHED,
 )
+"""The ``avglove tool`` command: its options and what it runs."""

@@ -45,3 +45,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove transmissibility`` command: its options and what it runs."""

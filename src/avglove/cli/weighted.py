@@ -53,3 +53,4 @@ COMMAND = Command(
     add_arguments,
     run,
 )
+"""The ``avglove weighted`` command: its options and what it runs."""

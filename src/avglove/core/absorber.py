@@ -32,7 +32,9 @@ from .model import BASE, CubicSpring, Dof, Inerter, Model, SpringDamper
 __all__ = ["VARIANTS", "ABSORBER_DOF", "AbsorberParameters", "with_absorber", "with_rigid_mass", "RIGID_MASS"]
 
 VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
+"""The absorber variants: with an inerter, a cubic spring, both or neither."""
 ABSORBER_DOF = "z_a"
+"""The absorber's coordinate."""
 
 
 @dataclass(frozen=True)

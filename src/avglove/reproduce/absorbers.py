@@ -85,7 +85,7 @@ def _benefits(s: Section, context: Context) -> None:
         for route in benefit.rows():
             hv = route[-1]
             rows.append(
-                [name, *route[:-1], f"{hv:.6g}" if hv > 0 else f"0: the front lies beyond {reference}"]
+                [name, *route[:-1], f"{hv:.4g}" if hv > 0 else f"0: the front lies beyond {reference}"]
             )
         for label, gain in (
             ("gain of the absorber beyond the optimized glove", benefit.gain),

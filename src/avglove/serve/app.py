@@ -69,8 +69,11 @@ __all__ = [
 ]
 
 MAX_FREQUENCIES = 2000
+"""The most frequencies one evaluation request may ask for."""
 MAX_BODY_BYTES = 16 * 1024
+"""The largest request body the API reads (bytes); larger ones get 413."""
 MAX_PARETO_POINTS = 2000
+"""The most points of a front sent to the page (a larger front is subsampled evenly)."""
 MAX_PARETO_BYTES = 8 * 1024 * 1024
 """The largest ``pareto.csv`` the designer reads (bytes): a front of thousands of points is well under it."""
 MAX_JSON_DEPTH = 8

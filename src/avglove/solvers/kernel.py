@@ -55,6 +55,7 @@ except ImportError:  # pragma: no cover - depends on the environment
 HAVE_NUMBA = _numba is not None
 """Whether the numba executor is available."""
 BACKENDS = ("auto", "numpy", "numba")
+"""The kernel's executors: chosen by size, numpy, or numba."""
 
 # opcodes of the elimination sequence; row = (code, t, a, b, q)
 _INVERT = 0  # P[t] = 1 / D[a]                        (pivot inverse)

@@ -40,7 +40,9 @@ from ..results import atomic_write_bytes
 __all__ = ["FORMAT", "FORMAT_VERSION", "Checkpoint", "save_checkpoint", "load_checkpoint", "restore_nsga2"]
 
 FORMAT = "avglove-nsga2-checkpoint"
+"""The format name a checkpoint file carries."""
 FORMAT_VERSION = 1
+"""The checkpoint format version this avglove writes and reads."""
 
 _ARRAYS = ("pop_X", "pop_F", "pop_CV", "pop_rank", "pop_crowding", "pop_n_gen", "archive_X", "archive_F")
 

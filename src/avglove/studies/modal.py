@@ -35,6 +35,7 @@ from ..thesis import thesis_values
 __all__ = ["Modes", "modal_analysis", "ZoneBoundary", "zone_boundaries", "SQRT2"]
 
 SQRT2 = float(np.sqrt(2.0))
+"""sqrt(2): a 1-DOF base-excited system amplifies below ``sqrt(2) f_n`` and isolates above it."""
 
 _DEFINITION = {
     "finger": ("k_2", "m_f"),
