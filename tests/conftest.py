@@ -8,6 +8,26 @@ matplotlib.use("Agg")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 
+SLOW_FIRST = (
+    "test_reproduce.py",
+    "test_robust.py",
+    "test_cli_contract.py",
+    "test_fitting.py",
+    "test_optimize_cli.py",
+    "test_harmonic_balance.py",
+    "test_absorber.py",
+    "test_attractors.py",
+    "test_cli_cases.py",
+)
+"""The test files that take longest, run first: with ``--dist loadfile`` the workers then end together."""
+
+
+def pytest_collection_modifyitems(config, items):
+    """Order the items file by file with :data:`SLOW_FIRST` ahead (the order within a file is kept)."""
+    rank = {name: i for i, name in enumerate(SLOW_FIRST)}
+    items.sort(key=lambda item: rank.get(Path(str(item.fspath)).name, len(rank)))
+
+
 @pytest.fixture(scope="session")
 def shared_values_path():
     """The project's shared/thesis-values.json beside the checkout (absent in some clones)."""

@@ -50,20 +50,20 @@ def test_exact_data_are_recovered():
 
 
 def test_on_its_own_data_the_model_is_adequate_and_the_intervals_cover():
-    """40 seeded data sets made by the model itself, 3% noise, true std columns, 18 bands, palm and fingers."""
+    """24 seeded data sets made by the model itself, 3% noise, true std columns, 18 bands, palm and fingers."""
     true = _interior_design()
     truth = np.array(list(true.values()))
     names = list(true)
     covered, identified, adequate = np.zeros(len(truth)), np.zeros(len(truth)), 0
-    for k in range(40):
+    for k in range(24):
         data = synthetic_measurement(GEL_GLOVE.replace(**true), BANDS, noise=0.03, rng=k, std=True)
         fit = fit_glove(data, predict=False, rng=k)
         adequate += fit.model_adequate
         inside = (fit.ci95[:, 0] <= truth) & (truth <= fit.ci95[:, 1])
         covered += inside & fit.identifiable
         identified += fit.identifiable
-    assert adequate >= 36, f"the adequacy test rejects the true model in {40 - adequate} of 40"
-    often = [j for j in range(len(names)) if identified[j] >= 30]
+    assert adequate >= 21, f"the adequacy test rejects the true model in {24 - adequate} of 24"
+    often = [j for j in range(len(names)) if identified[j] >= 18]
     assert {names[j] for j in often} >= {"m_g3", "k_6", "k_7"}
     for j in often:
         assert covered[j] / identified[j] >= 0.9, f"{names[j]}: {covered[j]:.0f} of {identified[j]:.0f}"

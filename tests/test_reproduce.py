@@ -157,15 +157,15 @@ def test_the_report_has_contents_linking_every_section_and_no_markup_shows(quick
     page = (quick / "report.html").read_text()
     anchors = re.findall(r"<h2 id='([^']+)'>", page)
     toc = re.search(r"<nav class='toc'>(.*?)</nav>", page, re.S)
+    assert "<h2" not in toc.group(1)  # the contents are not a section
     assert toc and len(anchors) >= len(ORDER), len(anchors)
     assert re.findall(r"href='#([^']+)'", toc.group(1)) == anchors
     assert len(set(anchors)) == len(anchors)
     body = re.sub(r"<nav class='toc'>.*?</nav>", " ", page, flags=re.S)
     body = re.sub(r"<(code|style)[^>]*>.*?</\1>", " ", body, flags=re.S)  # code spans show as written
     text = html_module.unescape(re.sub(r"<[^>]+>", " ", body))
-    assert "**" not in text and not re.search(r"(?<![\w*])\*\S[^*]*\S\*(?![\w*])", text), re.findall(
-        r".{30}\*.{30}", text
-    )[:3]
+    markup = r"(?<![\w*^])\*{1,2}[A-Za-z][^*]*[A-Za-z.]\*{1,2}(?![\w*])"  # *a title*, **bold** (not c_7^*)
+    assert not re.search(markup, text), re.findall(r".{20}" + markup + r".{20}", text)[:3]
     assert not re.search(r"(?<!\w)_[A-Za-z][^_]*_(?!\w)", text), re.findall(
         r".{30}(?<!\w)_[A-Za-z].{30}", text
     )[:3]

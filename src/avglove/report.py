@@ -31,7 +31,8 @@ h1 { border-bottom: 2px solid #444; } h2 { border-bottom: 1px solid #bbb; margin
 table { border-collapse: collapse; margin: 0.8em 0; font-size: 0.88em; }
 th, td { border: 1px solid #ccc; padding: 0.2em 0.55em; text-align: left; vertical-align: top; }
 th { background: #f0f0f0; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
-nav.toc ol { columns: 2; } h2 a.anchor { color: #bbb; text-decoration: none; margin-left: 0.3em; }
+nav.toc ol { columns: 2; } .toc-title { font-weight: bold; font-size: 1.2em; }
+h2 a.anchor { color: #bbb; text-decoration: none; margin-left: 0.3em; } h2 a.anchor::after { content: "#"; }
 table { display: block; overflow-x: auto; max-width: 100%; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption, .caption { font-size: 0.9em; color: #444; } code { background: #f4f4f4; padding: 0 0.2em; }
@@ -267,7 +268,7 @@ class Report:
         toc = self._contents()
         if len(toc) > 1:
             items = "".join(f"<li><a href='#{anchor}'>{_inline_html(text)}</a></li>" for anchor, text in toc)
-            parts.append(f"<nav class='toc'><h2>Contents</h2><ol>{items}</ol></nav>")
+            parts.append(f"<nav class='toc'><p class='toc-title'>Contents</p><ol>{items}</ol></nav>")
         for kind, value in self.blocks:
             if kind == "heading":
                 level, text = value
@@ -275,7 +276,7 @@ class Report:
                     anchor = next(contents)[0]
                     parts.append(
                         f"<h2 id='{anchor}'>{_inline_html(text)}<a class='anchor' href='#{anchor}' "
-                        f"aria-label='link to this section'>#</a></h2>"
+                        f"aria-label='link to this section'></a></h2>"
                     )
                 else:
                     parts.append(f"<h{level}>{_inline_html(text)}</h{level}>")
