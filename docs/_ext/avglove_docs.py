@@ -62,8 +62,8 @@ def _attribute_docstring(name: str) -> list[str] | None:
     """The docstring written under a module constant (``X = ...`` then a string), where ``name`` is one."""
     import importlib
 
-    from sphinx.pycode import ModuleAnalyzer
     from sphinx.errors import PycodeError
+    from sphinx.pycode import ModuleAnalyzer
 
     module_name, _, attribute = name.rpartition(".")
     try:
