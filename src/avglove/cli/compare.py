@@ -49,10 +49,11 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         save_figure(plot_measured_overlay(result), out / "measured_overlay.png")
         save_figure(plot_measured_errors(result), out / "measured_errors.png")
     rows = [
-        [name, c.rms_log10_error, 20 * c.rms_log10_error, c.max_deviation]
+        [name, c.rms_log10_error, 20 * c.rms_log10_error, f"{100 * c.max_deviation:.3g}%"]
         for name, c in result.comparisons.items()
     ]
-    return result.to_dict(), table(["column", "rms log10 error", "rms error (dB)", "largest deviation"], rows)
+    header = ["column", "rms log10 error (-)", "rms error (dB)", "largest |measured/model - 1|"]
+    return result.to_dict(), table(header, rows)
 
 
 COMMAND = Command(

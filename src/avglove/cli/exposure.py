@@ -110,7 +110,14 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         for condition, value in getattr(result, site).items():
             rows.append([site, condition, value])
     text = table(
-        ["place", "condition", "a_hw (m/s^2)", f"A(8), {args.hours:g} h", "h to 2.5", "h to 5.0"],
+        [
+            "place",
+            "condition",
+            "a_hw (m/s^2)",
+            f"A(8) for {args.hours:g} h (m/s^2)",
+            f"hours to {ACTION_VALUE:g} m/s^2",
+            f"hours to {LIMIT_VALUE:g} m/s^2",
+        ],
         [[p, c, v.a_hw, v.A8, _hours(v.hours_to_action), _hours(v.hours_to_limit)] for p, c, v in rows],
     )
     text += (

@@ -94,7 +94,11 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         row: list[Any] = [float(f), data["input"]["ungloved"][i], data["input"]["gloved"][i]]
         row += [data["groups"][n]["ratio"][i] if "ratio" in data["groups"][n] else "-" for n in names]
         rows.append(row)
-    text = table(["f (Hz)", "input ungloved", "input gloved", *(f"{n} ratio" for n in names)], rows)
+    unit = "W per (m/s^2)^2"
+    text = table(
+        ["f (Hz)", f"input ungloved ({unit})", f"input gloved ({unit})", *(f"{n} ratio (-)" for n in names)],
+        rows,
+    )
     if spectrum is not None:
         values: Any = spectrum
         if args.measured is not None:
@@ -115,7 +119,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         ]
         text += (
             f"\n\n{args.range_name} range, {spectrum} spectrum: total power (W) and VPA-based transmissibility\n"
-            + table(["group", "ungloved", "gloved", "gloved/ungloved"], summary_rows)
+            + table(["group", "ungloved (W)", "gloved (W)", "gloved/ungloved (-)"], summary_rows)
         )
     data["settings"] = power_conventions(spectrum)
     if args.measured is not None:
