@@ -74,3 +74,24 @@ def test_an_unknown_parameter_names_the_valid_ones(capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "avglove params" in err
     assert all(name in err for name in PARAMETER_NAMES)
+
+
+def test_fit_and_compare_read_each_other_s_column_names(tmp_path, capsys):
+    """One quantity, two names: fit reads compare's palm_relative/finger_relative, compare reads T_p/T_f."""
+    from avglove.studies.fitting import Measurement
+    from avglove.studies.measured import read_measured
+
+    ours = tmp_path / "compare_named.csv"
+    ours.write_text("frequency_hz,palm_relative,finger_relative\n25,0.98,1.02\n50,0.95,1.05\n100,0.9,1.1\n")
+    fit_named = tmp_path / "fit_named.csv"
+    fit_named.write_text("frequency_hz,T_p,T_f\n25,0.98,1.02\n50,0.95,1.05\n100,0.9,1.1\n")
+    m = Measurement.from_csv(ours)
+    np.testing.assert_array_equal(m.T_p, [0.98, 0.95, 0.9])
+    np.testing.assert_array_equal(m.T_f, [1.02, 1.05, 1.1])
+    f, columns = read_measured(fit_named)
+    assert sorted(columns) == ["finger_relative", "palm_relative"]
+    np.testing.assert_array_equal(columns["palm_relative"], m.T_p)
+    both = tmp_path / "both.csv"
+    both.write_text("frequency_hz,T_p,palm_relative\n25,0.98,0.98\n")
+    assert main(["compare", "--measured", str(both)]) == 2
+    assert "columns T_p and palm_relative are the same quantity; give one of them" in capsys.readouterr().err

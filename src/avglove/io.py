@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import stat
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 import numpy as np
@@ -83,6 +83,7 @@ def read_csv_columns(
     *,
     required: Iterable[str] = (),
     option: str = "CSV",
+    aliases: Mapping[str, str] | None = None,
 ) -> dict[str, np.ndarray]:
     """Read a CSV file with a header row of column names and numeric rows.
 
@@ -96,6 +97,9 @@ def read_csv_columns(
         Columns that must be present.
     option : str
         Named in messages (e.g. ``"--measured"``).
+    aliases : mapping of str to str, optional
+        Other names accepted for a column (``{"palm_relative": "T_p"}``): read as the name they map to,
+        which the result uses; a file that gives both is refused.
 
     Returns
     -------
@@ -130,7 +134,14 @@ def read_csv_columns(
     if not rows:
         raise ConfigError(f"{where} is empty: it needs a header row of column names")
     header = [name.strip() for name in rows[0]]
+    aliases = dict(aliases or {})
+    named = [aliases.get(name, name) for name in header]
+    both = sorted({f"{a} and {b}" for a, b in zip(header, named) if a != b and b in header})
+    if both:
+        raise ConfigError(f"{where}: columns {both[0]} are the same quantity; give one of them")
     allowed = list(allowed)
+    header_as_typed, header = header, named
+    allowed += [alias for alias, name in aliases.items() if name in allowed]
     unknown = [name for name in header if name not in allowed]
     if unknown:
         raise ConfigError(f"{where}: unknown columns {unknown}; allowed: {', '.join(allowed)}")
@@ -151,9 +162,13 @@ def read_csv_columns(
             try:
                 values[i - 2, j] = float(cell)
             except ValueError:
-                raise ConfigError(f"{where} line {i}, column {header[j]}: {cell!r} is not a number") from None
+                raise ConfigError(
+                    f"{where} line {i}, column {header_as_typed[j]}: {cell!r} is not a number"
+                ) from None
             if not np.isfinite(values[i - 2, j]):
-                raise ConfigError(f"{where} line {i}, column {header[j]}: {cell.strip()!r} is not finite")
+                raise ConfigError(
+                    f"{where} line {i}, column {header_as_typed[j]}: {cell.strip()!r} is not finite"
+                )
     return {name: values[:, j] for j, name in enumerate(header)}
 
 

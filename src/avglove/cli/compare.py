@@ -27,7 +27,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         required=True,
         metavar="CSV",
         help="measured transmissibility: frequency_hz and any of palm_relative, finger_relative, "
-        "palm, finger, palm_ungloved, finger_ungloved; " + INPUT_FILE + " (required)",
+        "palm, finger, palm_ungloved, finger_ungloved (fit's T_p, T_f are read as palm_relative, "
+        "finger_relative); " + INPUT_FILE + " (required)",
     )
     add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
     add_parameter_options(parser)

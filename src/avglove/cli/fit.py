@@ -49,8 +49,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="CSV",
         help="the measured relative transmissibility: columns frequency_hz, T_p (palm, gloved over "
         "bare hand, the ISO 10819 quantity), optionally T_f (fingers) and T_p_std, T_f_std "
-        "(standard deviations, used as weights); increasing frequencies, narrow band or band "
-        "centres; " + INPUT_FILE,
+        "(standard deviations, used as weights); compare's names palm_relative, finger_relative (and "
+        "their _std) are read as the same; increasing frequencies, narrow band or band centres; "
+        + INPUT_FILE,
     )
     parser.add_argument(
         "--params",

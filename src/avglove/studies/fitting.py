@@ -52,6 +52,7 @@ from .optimization import DesignSpace
 
 __all__ = [
     "FIT_COLUMNS",
+    "FIT_ALIASES",
     "Measurement",
     "FitSpace",
     "fit_space",
@@ -72,6 +73,13 @@ __all__ = [
 
 FIT_COLUMNS = ("frequency_hz", "T_p", "T_f", "T_p_std", "T_f_std")
 """The columns of a measured-transmissibility CSV; ``frequency_hz`` and ``T_p`` are required."""
+FIT_ALIASES = {
+    "palm_relative": "T_p",
+    "finger_relative": "T_f",
+    "palm_relative_std": "T_p_std",
+    "finger_relative_std": "T_f_std",
+}
+"""The column names of ``compare`` (``avglove.studies.measured.MEASURED_COLUMNS``), accepted by ``fit`` too."""
 
 MAX_FREQUENCY_HZ = 20000.0
 """The highest measured frequency accepted (Hz): the top of one-third-octave band 43."""
@@ -203,10 +211,13 @@ class Measurement:
 
     @classmethod
     def from_csv(cls, path: str | Path, option: str = "--measured") -> Measurement:
-        """Read ``frequency_hz, T_p[, T_f][, T_p_std][, T_f_std]`` (:data:`FIT_COLUMNS`)."""
+        """Read ``frequency_hz, T_p[, T_f][, T_p_std][, T_f_std]`` (:data:`FIT_COLUMNS`; or ``compare``'s names,
+        :data:`FIT_ALIASES`)."""
         from ..io import read_csv_columns
 
-        data = read_csv_columns(path, FIT_COLUMNS, required=FIT_COLUMNS[:2], option=option)
+        data = read_csv_columns(
+            path, FIT_COLUMNS, required=FIT_COLUMNS[:2], option=option, aliases=FIT_ALIASES
+        )
         return cls(**{k: data.get(k) for k in FIT_COLUMNS}, source=f"{option} {str(path)!r}")
 
     @property

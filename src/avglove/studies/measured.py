@@ -27,7 +27,14 @@ from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import band_centre_hz
 from ..results import TabularResult
 
-__all__ = ["MEASURED_COLUMNS", "ColumnComparison", "MeasuredComparison", "read_measured", "compare_measured"]
+__all__ = [
+    "MEASURED_COLUMNS",
+    "MEASURED_ALIASES",
+    "ColumnComparison",
+    "MeasuredComparison",
+    "read_measured",
+    "compare_measured",
+]
 
 MEASURED_COLUMNS: Mapping[str, tuple[str, str]] = {
     "palm_relative": ("palm", "relative"),
@@ -38,6 +45,9 @@ MEASURED_COLUMNS: Mapping[str, tuple[str, str]] = {
     "finger_ungloved": ("finger", "ungloved"),
 }
 """Measured column name -> (site, kind) of the model quantity it is compared with."""
+
+MEASURED_ALIASES = {"T_p": "palm_relative", "T_f": "finger_relative"}
+"""The column names of ``fit`` (:data:`avglove.studies.fitting.FIT_COLUMNS`), accepted by ``compare`` too."""
 
 
 def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndarray, dict[str, np.ndarray]]:
@@ -72,7 +82,11 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
     (array([25., 50.]), {'palm_relative': array([0.98, 0.95])})
     """
     columns = read_csv_columns(
-        path, ("frequency_hz", *MEASURED_COLUMNS), required=("frequency_hz",), option=option
+        path,
+        ("frequency_hz", *MEASURED_COLUMNS),
+        required=("frequency_hz",),
+        option=option,
+        aliases=MEASURED_ALIASES,
     )
     f = columns.pop("frequency_hz")
     where = f"{option} {str(path)!r}"
