@@ -75,4 +75,9 @@ sphinx_gallery_conf = {
     "image_scrapers": ("matplotlib",),
     "show_memory": False,
     "show_signature": False,
+    # The index in the examples' numbering; no "<matplotlib.legend.Legend object at 0x..>" outputs.
+    "within_subsection_order": "sphinx_gallery.sorting.FileNameSortKey",
+    "ignore_repr_types": r"matplotlib\.",
+    # No execution-time pages: they load jQuery and DataTables from CDNs, and the docs work offline.
+    "write_computation_times": False,
 }
