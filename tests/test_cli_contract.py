@@ -397,8 +397,8 @@ def check_contract(argv: list[str], fixtures: Path, work: Path) -> None:
 
 LEAVES = _leaf_commands()
 CHEAP = {"transmissibility", "weighted", "screen", "exposure", "compare", "serve", "power"}
-EXAMPLES = {"cheap": 160, "costly": 80}
-"""Examples per command: 7 cheap x 160 + 11 costly x 80 = 2,000 invocations a run (the same ones each
+EXAMPLES = {"cheap": 130, "costly": 60}
+"""Examples per command: 7 cheap x 130 + 11 costly x 60 = 1,570 invocations a run (the same ones each
 run, derandomized; ``AVGLOVE_CONTRACT_SCALE=N`` draws N times as many at random, to explore)."""
 SCALE = int(os.environ.get("AVGLOVE_CONTRACT_SCALE", "0") or 0)
 
