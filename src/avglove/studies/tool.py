@@ -222,8 +222,9 @@ class ToolResponse(TabularResult):
         }
 
 
-def _weighted_rms(f_hz: np.ndarray, amplitude: np.ndarray) -> float:
-    return float(np.sqrt(np.sum(np.abs(wh_weighting(f_hz) * amplitude) ** 2) / 2))
+def _weighted_rms(f_hz: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
+    """``sqrt(sum_k |W_h(f_k) a_k|^2 / 2)`` over the last axis (harmonics) of acceleration amplitudes."""
+    return np.sqrt(np.sum(np.abs(wh_weighting(f_hz) * amplitude) ** 2, axis=-1) / 2)
 
 
 def _truncation_bounds(system: Any, force: ForceHarmonics, blow_hz: float) -> dict[str, float]:
@@ -317,7 +318,7 @@ def tool_response(
     a_hw, a_rms = {}, {}
     for site, dof in SITES.items():
         a = -(omega**2) * X[:, model.index(dof)]
-        a_hw[site] = _weighted_rms(force.f_hz, a)
+        a_hw[site] = float(_weighted_rms(force.f_hz, a))
         a_rms[site] = float(np.sqrt(np.sum(np.abs(a) ** 2) / 2))
     supplied = float(np.sum(power.input[0] * weights))
     shares = {
@@ -645,12 +646,9 @@ class ToolProblem(GloveProblem):
         X = np.atleast_2d(np.asarray(X, dtype=float))
         system = self.model.assemble(self._values(X))
         response = harmonic_response(system, self.force.f_hz, force={"tool": self.force.amplitude_n})
-        weight = wh_weighting(self.force.f_hz) * (2 * np.pi * self.force.f_hz) ** 2
+        omega2 = (2 * np.pi * self.force.f_hz) ** 2
         return np.stack(
-            [
-                np.sqrt(np.sum(np.abs(weight * response.dof(SITES[s])) ** 2, axis=-1) / 2)
-                for s in ("handle", "fingers")
-            ],
+            [_weighted_rms(self.force.f_hz, omega2 * response.dof(SITES[s])) for s in ("handle", "fingers")],
             axis=-1,
         )
 
