@@ -450,7 +450,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         tool = ToolParameters(m_T=m_T, m_hd=m_hd)
     else:
         zeta = or_default(args, "mount_damping_ratio", DEFAULTS)
-        c_h = 2 * zeta * float(np.sqrt(args.mount_stiffness * m_hd))
+        c_h = ToolParameters.mount_damping(args.mount_stiffness, m_hd, zeta)
         tool = ToolParameters(m_T=m_T, m_hd=m_hd, k_h=args.mount_stiffness, c_h=c_h)
     force, blow_hz = _force(args)
     absorber = _absorber(args, force)

@@ -25,6 +25,7 @@ absorber (:func:`avglove.core.absorber.with_absorber`) hangs on ``z_T`` or
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import Any
 
 import numpy as np
 
@@ -102,6 +103,17 @@ class ToolParameters:
     def mount_hz(self) -> float:
         """The handle's natural frequency on its mount, ``sqrt(k_h / m_hd) / (2 pi)`` (Hz; inf when bolted)."""
         return float(np.sqrt(self.k_h / self.m_hd) / (2 * np.pi))
+
+    @staticmethod
+    def mount_damping(k_h: Any, m_hd: float, zeta: Any) -> Any:
+        """The mount's damping ``c_h = 2 zeta sqrt(k_h m_hd)`` (N s/m) for a damping ratio ``zeta`` of the handle on it.
+
+        Examples
+        --------
+        >>> round(float(ToolParameters.mount_damping(1e4, 0.4, 0.1)), 3)
+        12.649
+        """
+        return 2 * zeta * np.sqrt(k_h * m_hd)
 
     def values(self) -> dict[str, float]:
         """The symbols the tool model reads (``k_h``, ``c_h`` only with a mount)."""

@@ -489,7 +489,7 @@ class ExampleTool:
 
 PERCUSSIVE_TOOL = ExampleTool(
     name="percussive tool",
-    tool=ToolParameters(5.0, 0.4, 1e4, 2 * 0.1 * float(np.sqrt(1e4 * 0.4))),
+    tool=ToolParameters(5.0, 0.4, 1e4, ToolParameters.mount_damping(1e4, 0.4, 0.1)),
     force=PulseTrain(blow_hz=40.0, peak_force_n=800.0, pulse_s=3e-3),
     hours=1.0,
 )
@@ -497,7 +497,7 @@ PERCUSSIVE_TOOL = ExampleTool(
 
 ROTARY_TOOL = ExampleTool(
     name="rotary tool",
-    tool=ToolParameters(2.5, 0.3, 5e4, 2 * 0.1 * float(np.sqrt(5e4 * 0.3))),
+    tool=ToolParameters(2.5, 0.3, 5e4, ToolParameters.mount_damping(5e4, 0.3, 0.1)),
     force=RotatingUnbalance(unbalance_kg_m=2e-4, rotation_hz=140.0),
     hours=3.0,
 )
@@ -618,7 +618,10 @@ class ToolProblem(GloveProblem):
         values |= {"m_T": self.tool.m_T, "m_hd": self.tool.m_hd}
         if self.design == "mount":
             k_h = column["k_h"]
-            return values | {"k_h": k_h, "c_h": 2 * column["zeta_h"] * np.sqrt(k_h * self.tool.m_hd)}
+            return values | {
+                "k_h": k_h,
+                "c_h": ToolParameters.mount_damping(k_h, self.tool.m_hd, column["zeta_h"]),
+            }
         if self.tool.mounted:
             values |= {"k_h": self.tool.k_h, "c_h": self.tool.c_h}
         m_a = column["mass_ratio"] * self.tool.m_T
