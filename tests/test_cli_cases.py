@@ -653,6 +653,41 @@ def test_ctrl_c_while_the_command_line_starts_is_one_line_and_exit_130():
     assert err.strip().count("\n") == 0 and out == ""
 
 
+@pytest.mark.parametrize("phase", ["while the commands load", "while the command runs"])
+def test_a_ctrl_c_that_python_drops_still_stops_the_command(monkeypatch, capsys, phase):
+    """Ctrl-C inside a ``__del__`` (as inside importlib's module-lock callback, where CI once caught
+    it): Python drops that KeyboardInterrupt and goes on; the command still exits 130 in one line."""
+    import dataclasses
+    import signal
+
+    import avglove.cli as cli
+
+    class Dropped:
+        def __del__(self):
+            signal.raise_signal(signal.SIGINT)
+
+    def dropping(function):
+        def wrapped(*args, **kwargs):
+            Dropped()  # made and dropped at once: its __del__ runs here
+            return function(*args, **kwargs)
+
+        return wrapped
+
+    if phase == "while the commands load":
+        monkeypatch.setattr(cli, "build_parser", dropping(cli.build_parser))
+    else:
+        command = cli._commands()["weighted"]
+        monkeypatch.setitem(
+            cli._commands(), "weighted", dataclasses.replace(command, run=dropping(command.run))
+        )
+    handler = signal.getsignal(signal.SIGINT)
+    assert cli.main(["weighted", "--range", "low", "--json"]) == 130
+    out, err = capsys.readouterr()
+    assert err.strip().endswith("interrupted") and err.strip().count("\n") == 0, err
+    assert "Exception ignored" not in err and out == ""
+    assert signal.getsignal(signal.SIGINT) is handler, "main() leaves the SIGINT handler as it found it"
+
+
 def test_the_version_is_answered_before_the_commands_load():
     import subprocess
     import sys

@@ -58,11 +58,20 @@ class start_server:
         self.port = self.server.effective_port
 
     def __enter__(self):
-        self.thread = threading.Thread(target=self.server.run, daemon=True)
+        self.closing = False
+        self.thread = threading.Thread(target=self._serve, daemon=True)
         self.thread.start()
         return f"http://127.0.0.1:{self.port}"
 
+    def _serve(self):
+        try:
+            self.server.run()
+        except (OSError, ValueError):  # select() on the sockets __exit__ closed under it (EBADF)
+            if not self.closing:
+                raise
+
     def __exit__(self, *exc):
+        self.closing = True
         self.server.close()
         self.thread.join(10)
 

@@ -15,33 +15,33 @@ shares (parameters, output folder, JSON, quiet) are declared once in
 from __future__ import annotations
 
 import argparse
+import contextlib
 import functools
 import json
 import os
+import signal
 import sys
+import threading
 import warnings
-from collections.abc import Sequence
-from typing import Any
+from collections.abc import Iterator, Sequence
+from typing import TYPE_CHECKING, Any
 
 from .._version import __version__
 from ..errors import AvgloveError, CompileCacheWarning
-from ..results import WrittenPaths, first_non_finite, recording_writes
-from ._common import EXIT_USAGE, Command, Parser, output_lock
+from ._codes import EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_USAGE
+
+if TYPE_CHECKING:
+    from ._common import Command
 
 __all__ = ["main", "build_parser", "COMMANDS", "EXIT_USAGE", "EXIT_INTERNAL", "EXIT_INTERRUPTED"]
-
-EXIT_INTERNAL = 1
-"""The exit code of an internal error (a bug): one line, no traceback."""
-EXIT_INTERRUPTED = 130
-"""The exit code after Ctrl-C (as a shell reports SIGINT)."""
 
 
 @functools.cache
 def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
     """Every command by name; a group (``simulate``, ``robust``) is ``(dest, help, {name: Command})``.
 
-    The command modules load here, on the first call, not when :mod:`avglove.cli` is imported: a Ctrl-C
-    while they load (numpy, scipy, numba) is answered like any other."""
+    The command modules load here, on the first call, not when :mod:`avglove.cli` is imported (which
+    loads no numpy): a Ctrl-C while they load (numpy, scipy, numba) is answered like any other."""
     from . import (
         absorber,
         compare,
@@ -118,6 +118,8 @@ def build_parser() -> argparse.ArgumentParser:
     >>> parser.parse_args(["weighted", "--range", "low"]).range_name
     'low'
     """
+    from ._common import Command, Parser
+
     parser = Parser(
         prog="avglove",
         description="Analyse anti-vibration gloves on a base-excited steering wheel "
@@ -165,10 +167,41 @@ def main(argv: Sequence[str] | None = None) -> int:
     if arguments == ["--version"]:  # answered before the command modules load
         print(f"avglove {__version__}")
         return 0
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), _interrupts() as interrupted:
         warnings.showwarning = _show_note
         _notes_shown()
-        return _run(arguments)
+        return _run(arguments, interrupted)
+
+
+@contextlib.contextmanager
+def _interrupts() -> Iterator[list[int]]:
+    """Ctrl-C raises :class:`KeyboardInterrupt` as usual and is also recorded in the list yielded.
+
+    Python drops an exception raised inside a weakref callback or a ``__del__`` ("Exception ignored
+    in ..."): a Ctrl-C that lands while importlib releases a module lock would be lost and the command
+    would go on to exit 0. The record is how :func:`_run` still answers it, and Python's report of the
+    dropped exception is not printed (the one line that :func:`_run` prints says it). Outside the main
+    thread (where no handler can be installed) the list stays empty and Python's own handling applies."""
+    seen: list[int] = []
+
+    def record(signum: int, frame: Any) -> None:
+        seen.append(signum)
+        raise KeyboardInterrupt
+
+    def report(unraisable: Any) -> None:
+        if not (seen and isinstance(unraisable.exc_value, KeyboardInterrupt)):
+            previous_hook(unraisable)
+
+    if threading.current_thread() is not threading.main_thread():
+        yield seen
+        return
+    previous, previous_hook = signal.signal(signal.SIGINT, record), sys.unraisablehook
+    sys.unraisablehook = report
+    try:
+        yield seen
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        sys.unraisablehook = previous_hook
 
 
 def _notes_shown() -> None:
@@ -181,11 +214,18 @@ def _show_note(message: Warning | str, category: type[Warning], *_: Any, **__: A
     print(f"avglove: note: {_one_line(Exception(str(message)))}", file=sys.stderr)
 
 
-def _run(arguments: list[str]) -> int:
-    """:func:`main` after ``--version``: parse, run the command, print its results."""
+def _run(arguments: list[str], interrupted: list[int]) -> int:
+    """:func:`main` after ``--version``: parse, run the command, print its results.
+
+    ``interrupted`` fills when a Ctrl-C comes (:func:`_interrupts`), even one that Python dropped."""
     try:
+        from ..results import WrittenPaths, first_non_finite, recording_writes
+        from ._common import output_lock
+
         parser = build_parser()
         args = parser.parse_args(arguments)
+        if interrupted:
+            raise KeyboardInterrupt
     except SystemExit as stop:
         return stop.code if isinstance(stop.code, int) else EXIT_USAGE
     except KeyboardInterrupt:  # while the command modules load: nothing was started
@@ -203,6 +243,8 @@ def _run(arguments: list[str]) -> int:
             warnings.simplefilter("error")
             _notes_shown()
             data, text = command.run(args)
+            if interrupted:  # a Ctrl-C that Python dropped: the command went on and finished
+                raise KeyboardInterrupt
         where = first_non_finite(data)
         if where is not None:
             raise AvgloveError(
@@ -242,6 +284,9 @@ def _run(arguments: list[str]) -> int:
         sys.stdout.flush()
     except BrokenPipeError:  # the reader (| head) left: the results are written; say nothing more
         _silence_stdout()
+    except KeyboardInterrupt:  # while the results print: they are written, the output may be cut
+        print(f"\n{label}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except OSError as error:  # a full disk (>/dev/full), a closed descriptor
         _silence_stdout()
         written.remove()

@@ -20,6 +20,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..io import MAX_INPUT_BYTES
+from ._codes import EXIT_USAGE
 
 __all__ = [
     "INPUT_FILE",
@@ -42,8 +43,6 @@ __all__ = [
 
 INPUT_FILE = f"a regular file of up to {MAX_INPUT_BYTES // 2**20} MiB"
 """What an input path must be, as each reading option's help says."""
-
-EXIT_USAGE = 2
 
 
 @dataclass(frozen=True)
