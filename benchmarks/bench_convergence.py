@@ -1,31 +1,40 @@
-"""Does `avglove optimize` converge at its defaults? Hypervolume against a long run, per range.
+"""Does `avglove optimize` converge at its defaults, and what does the convergence stop save? Per range.
 
-Run: ``python benchmarks/bench_convergence.py [--seeds 1 2 3 4 5] [--pop N --generations G]``
-(other settings than the defaults with ``--pop`` and ``--generations``).
+Run: ``python benchmarks/bench_convergence.py [--seeds 1 2 3 4 5] [--pop N] [--generations G]
+[--stop-tolerance T] [--stop-window W] [--processes P]``.
 
-For each range, a long run (population 500 x 1,000 generations, seed 1) gives
-the reference front; its ideal and nadir points normalise every front to
-[0, 1]^2, and the hypervolume is taken from the reference point (1.1, 1.1)
-(pymoo's ``HV``). Each seed's run at the defaults of
-:class:`avglove.studies.optimization.OptimizationSettings` is then timed
-(wall, this process, numba on every core) and its normalised hypervolume
-divided by the long run's. The last line is one JSON object:
-``{range: {"ratio": {seed: r}, "wall_s": {seed: s}}, "defaults": {...}, "total_wall_s_seed_1": s}``.
+For each range, a long run (population 500 x 1,000 generations, seed 1, no
+convergence stop) gives the reference front; its ideal and nadir points
+normalise every front to [0, 1]^2, and the hypervolume is taken from the
+reference point (1.1, 1.1) (pymoo's ``HV``). Each seed then runs twice:
+
+- **stop**: the defaults of :class:`avglove.studies.optimization.OptimizationSettings`
+  (or the options given), which stop once converged;
+- **full**: the same settings with ``stop_tolerance = 0``, every generation run
+  (the defaults before the convergence stop: 500 generations).
+
+Every run goes through :func:`avglove.studies.optimization.run_many` (worker
+processes, one numba thread each), and its time is the run's own
+``wall_time_s``, so both variants are timed alike in the same session. The
+last line is one JSON object: per range the normalised hypervolume ratio and
+the generations of each seed and variant, and overall ``worst_ratio_stop``,
+``worst_ratio_full`` and ``time_ratio`` (stop over full, summed over every run).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
-import time
 
 import numpy as np
 from pymoo.indicators.hv import HV
 
-from avglove.studies.optimization import GloveProblem, OptimizationSettings, run_nsga2
+from avglove.studies.optimization import OptimizationSettings, run_many
 
-LONG = OptimizationSettings(pop_size=500, n_generations=1000, seed=1)
+LONG = OptimizationSettings(pop_size=500, n_generations=1000, seed=1, stop_tolerance=0.0)
 REFERENCE = np.array([1.1, 1.1])
+RANGES = ("low", "medium", "high")
 
 
 def normalised_hypervolume(F: np.ndarray, ideal: np.ndarray, nadir: np.ndarray) -> float:
@@ -34,39 +43,69 @@ def normalised_hypervolume(F: np.ndarray, ideal: np.ndarray, nadir: np.ndarray) 
 
 
 def main() -> None:
+    defaults = OptimizationSettings()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
-    parser.add_argument("--pop", type=int, default=OptimizationSettings().pop_size)
-    parser.add_argument("--generations", type=int, default=OptimizationSettings().n_generations)
+    parser.add_argument("--pop", type=int, default=defaults.pop_size)
+    parser.add_argument("--generations", type=int, default=defaults.n_generations)
+    parser.add_argument("--stop-tolerance", type=float, default=defaults.stop_tolerance)
+    parser.add_argument("--stop-window", type=int, default=defaults.stop_window)
+    parser.add_argument("--processes", type=int, default=None)
     args = parser.parse_args()
-    defaults = OptimizationSettings(pop_size=args.pop, n_generations=args.generations)
-    out: dict[str, object] = {"defaults": defaults.as_dict(), "long_run": LONG.as_dict()}
-    total = 0.0
-    print(
-        f"settings: population {defaults.pop_size} x {defaults.n_generations} generations; "
-        f"reference: {LONG.pop_size} x {LONG.n_generations}"
+    stop = OptimizationSettings(
+        pop_size=args.pop,
+        n_generations=args.generations,
+        stop_tolerance=args.stop_tolerance,
+        stop_window=args.stop_window,
     )
-    for name in ("low", "medium", "high"):
-        start = time.perf_counter()
-        long_run = run_nsga2(GloveProblem(name), LONG)
-        long_s = time.perf_counter() - start
-        ideal, nadir = long_run.F.min(axis=0), long_run.F.max(axis=0)
-        reference = normalised_hypervolume(long_run.F, ideal, nadir)
-        ratios, walls = {}, {}
+    full = dataclasses.replace(stop, stop_tolerance=0.0)
+    print(f"stop: {stop.stop_rule} (population {stop.pop_size}); full: {full.stop_rule}")
+    print(f"reference: population {LONG.pop_size} x {LONG.n_generations} generations, seed {LONG.seed}")
+    jobs = [("weighted", name, LONG, False) for name in RANGES]
+    keys = []
+    for name in RANGES:
         for seed in args.seeds:
-            settings = OptimizationSettings(
-                pop_size=defaults.pop_size, n_generations=defaults.n_generations, seed=seed
-            )
-            start = time.perf_counter()
-            result = run_nsga2(GloveProblem(name), settings)
-            walls[seed] = time.perf_counter() - start
-            ratios[seed] = normalised_hypervolume(result.F, ideal, nadir) / reference
-        total += walls.get(1, 0.0)
-        shown = ", ".join(f"seed {s}: {r:.5f} ({walls[s]:.1f} s)" for s, r in ratios.items())
-        print(f"  {name:>6s}: long run {long_s:.0f} s, {len(long_run.F)} points; {shown}")
-        out[name] = {"ratio": ratios, "wall_s": walls, "long_run_s": long_s}
-    out["total_wall_s_seed_1"] = total
-    print(f"  all three ranges at seed 1: {total:.1f} s")
+            for variant, settings in (("stop", stop), ("full", full)):
+                jobs.append(("weighted", name, dataclasses.replace(settings, seed=seed), False))
+                keys.append((name, seed, variant))
+    results = run_many(jobs, processes=args.processes)
+    long_runs = dict(zip(RANGES, results[: len(RANGES)]))
+    out: dict[str, object] = {"stop": stop.as_dict(), "full": full.as_dict(), "long_run": LONG.as_dict()}
+    seconds = {"stop": 0.0, "full": 0.0}
+    worst = {"stop": 1.0, "full": 1.0}
+    for name in RANGES:
+        ideal, nadir = long_runs[name].F.min(axis=0), long_runs[name].F.max(axis=0)
+        reference = normalised_hypervolume(long_runs[name].F, ideal, nadir)
+        entry: dict[str, dict[str, dict[int, float]]] = {
+            variant: {"ratio": {}, "generations": {}, "wall_s": {}} for variant in ("stop", "full")
+        }
+        for (range_name, seed, variant), result in zip(keys, results[len(RANGES) :]):
+            if range_name != name:
+                continue
+            ratio = normalised_hypervolume(result.F, ideal, nadir) / reference
+            entry[variant]["ratio"][seed] = ratio
+            entry[variant]["generations"][seed] = result.generations
+            entry[variant]["wall_s"][seed] = result.wall_time_s
+            seconds[variant] += result.wall_time_s
+            worst[variant] = min(worst[variant], ratio)
+        shown = ", ".join(
+            f"seed {seed}: {entry['stop']['ratio'][seed]:.6f} at {entry['stop']['generations'][seed]} "
+            f"generations (full {entry['full']['ratio'][seed]:.6f})"
+            for seed in args.seeds
+        )
+        print(f"  {name:>6s}: long run {long_runs[name].wall_time_s:.0f} s; {shown}")
+        out[name] = entry
+    out.update(
+        worst_ratio_stop=worst["stop"],
+        worst_ratio_full=worst["full"],
+        wall_s_stop=seconds["stop"],
+        wall_s_full=seconds["full"],
+        time_ratio=seconds["stop"] / seconds["full"],
+    )
+    print(
+        f"  worst ratio: stop {worst['stop']:.6f}, full {worst['full']:.6f}; time stop/full "
+        f"{seconds['stop']:.0f} s / {seconds['full']:.0f} s = {seconds['stop'] / seconds['full']:.3f}"
+    )
     print(json.dumps(out))
 
 

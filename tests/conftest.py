@@ -1,8 +1,14 @@
 import os
-from pathlib import Path
 
-import matplotlib
-import pytest
+# One BLAS thread per worker, set before numpy loads: the two xdist workers share two cores, and
+# OpenBLAS's threads spin against each other's over many small solves (4x slower, measured).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+from pathlib import Path  # noqa: E402
+
+import matplotlib  # noqa: E402
+import pytest  # noqa: E402
 
 matplotlib.use("Agg")
 os.environ.setdefault("MPLBACKEND", "Agg")

@@ -88,7 +88,7 @@ def test_a_checkpoint_is_arrays_and_plain_json(interrupted):
         assert set(data.files) == {"meta", *checkpoint_module._ARRAYS}
         assert all(data[k].dtype != object for k in data.files)
         meta = json.loads(str(data["meta"]))
-    assert meta["format"] == "avglove-nsga2-checkpoint" and meta["format_version"] == 1
+    assert meta["format"] == "avglove-nsga2-checkpoint" and meta["format_version"] == 2
     assert meta["rng"]["bit_generator"] == "PCG64" and meta["generation"] == 7
     assert meta["settings_sha256"] == checkpoint_module.settings_sha256(meta["fingerprint"])
     source = Path(checkpoint_module.__file__).read_text()
@@ -131,6 +131,10 @@ def _hash(contents, meta):
     meta["fingerprint"]["seed"] = 5
 
 
+def _progress(contents, meta):
+    contents["hypervolume"] = contents["hypervolume"][:-1]
+
+
 def _dtype(contents, meta):
     contents["pop_rank"] = contents["pop_rank"].astype(float)
 
@@ -146,6 +150,7 @@ def _dtype(contents, meta):
         (_format_version, "has format version 99"),
         (_hash, "has settings that do not match their hash"),
         (_dtype, "has pop_rank of shape (8,) and dtype float64"),
+        (_progress, "has 5 hypervolume values; expected one per generation done (6)"),
     ],
 )
 def test_each_defect_is_one_line_naming_it(interrupted, damage, message):

@@ -60,6 +60,8 @@ WORK = {
     "--generations": ["1", "2"],
     "--subjects": ["1", "3"],
     "--checkpoint-every": ["1"],
+    "--stop-tolerance": ["0", "2e-5", "0.05"],
+    "--stop-window": ["1", "3"],
     "--duration": ["5", "8"],
     "--fs": ["5000", "3000"],
     "--resolution": ["1.25", "5"],

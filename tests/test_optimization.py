@@ -10,6 +10,7 @@ from avglove.studies.optimization import (
     OptimizationSettings,
     ParetoArchive,
     choose_sets,
+    has_converged,
     range_generator,
     run_nsga2,
 )
@@ -92,6 +93,13 @@ def test_design_space_errors(bounds, message):
         ({"checkpoint_every": 0}, "checkpoint_every = 0"),
         ({"seed": -1}, "seed = -1 is not allowed"),
         ({"pop_size": 10.5}, "pop_size = 10.5"),
+        ({"stop_window": 0}, "stop_window = 0 is not allowed: it must be a whole number from 1 to 100000"),
+        (
+            {"stop_tolerance": -1e-5},
+            "stop_tolerance = -1e-05 is not allowed: it must be a number from 0 to 0.1",
+        ),
+        ({"stop_tolerance": float("nan")}, "stop_tolerance = nan is not allowed"),
+        ({"stop_tolerance": True}, "stop_tolerance = True is not allowed"),
     ],
 )
 def test_settings_errors(kwargs, message):
@@ -143,6 +151,55 @@ def test_same_seed_same_front_different_seed_different_front():
     np.testing.assert_array_equal(a.F, b.F)
     assert a.F.shape != c.F.shape or not np.array_equal(a.F, c.F)
     assert a.n_evaluations == 16 * 8
+
+
+@pytest.mark.parametrize(
+    "history, tolerance, window, expected",
+    [
+        ([1.0, 2.0, 2.0], 1e-3, 2, False),  # grew by half over the window
+        ([1.0, 2.0, 2.0], 1e-3, 1, True),  # no growth over the last one
+        ([1.0, 2.0, 2.0], 1e-3, 3, False),  # not yet a whole window
+        ([1.0, 1.0, 1.0], 0.0, 1, False),  # tolerance 0: never
+        ([0.0, 0.0, 0.0], 0.5, 1, False),  # an empty hypervolume has not converged
+        ([1.0, 1.00002, 1.00003], 2e-5, 2, False),  # 3.0e-5 of 1.00003: above 2e-5
+        ([1.0, 1.00001, 1.00001], 2e-5, 2, True),  # 1.0e-5: below
+    ],
+)
+def test_the_convergence_rule(history, tolerance, window, expected):
+    assert has_converged(history, tolerance, window) is expected
+
+
+def test_a_run_stops_when_converged_and_says_so():
+    """A loose rule stops early: the front is that of the same run cut at that generation."""
+    loose = OptimizationSettings(pop_size=12, n_generations=60, seed=3, stop_tolerance=0.05, stop_window=3)
+    stopped = run_nsga2(GloveProblem("high"), loose, track_hypervolume=True)
+    assert stopped.stop_reason == "converged" and 3 < stopped.generations < 60, stopped.generations
+    history = stopped.hypervolume_history
+    assert np.all(np.isfinite(history[: stopped.generations])) and np.all(
+        np.isnan(history[stopped.generations :])
+    )
+    g = stopped.generations
+    assert history[g - 1] - history[g - 4] < 0.05 * history[g - 1]
+    assert not has_converged(history[: g - 1], 0.05, 3), "it stops at the first generation the rule holds"
+    assert stopped.n_evaluations == 12 * g and stopped.summary()["stopped"]["reason"] == "converged"
+    cut = run_nsga2(GloveProblem("high"), dataclasses.replace(loose, n_generations=g, stop_tolerance=0.0))
+    assert cut.stop_reason == "generation limit" and cut.generations == g
+    np.testing.assert_array_equal(stopped.F, cut.F)
+    assert "no convergence stop" in cut.summary()["stopped"]["rule"]
+
+
+def test_a_resumed_run_stops_where_the_whole_run_stops(tmp_path, interrupt_at):
+    """The hypervolume so far travels in the checkpoint: the window spans the interruption."""
+    settings = OptimizationSettings(
+        pop_size=12, n_generations=80, seed=3, checkpoint_every=2, stop_tolerance=0.02, stop_window=6
+    )
+    whole = run_nsga2(GloveProblem("high"), settings)
+    assert whole.stop_reason == "converged" and whole.generations > 10, whole.generations
+    checkpoint = tmp_path / "checkpoint.npz"
+    interrupt_at(GloveProblem("high"), settings, checkpoint, whole.generations - 3)
+    resumed = run_nsga2(GloveProblem("high"), settings, checkpoint=checkpoint, resume=True)
+    assert (resumed.generations, resumed.stop_reason) == (whole.generations, "converged")
+    np.testing.assert_array_equal(resumed.F, whole.F)
 
 
 def test_interrupted_run_resumes_to_the_same_front(tmp_path, interrupt_at):

@@ -65,7 +65,10 @@ def test_summary_json_contents(default_run):
     summary = json.loads((default_run / "high" / "summary.json").read_text())
     assert summary["seed"] == 1 and summary["range"] == "high" and summary["bands"] == list(range(23, 32))
     assert summary["settings"]["pop_size"] == 200 and summary["settings"]["n_generations"] == 500
-    assert summary["n_evaluations"] == 200 * 500
+    stopped = summary["stopped"]
+    assert stopped["reason"] in ("converged", "generation limit") and 1 < stopped["generation"] <= 500
+    assert summary["n_evaluations"] == 200 * stopped["generation"]
+    assert summary["settings"]["stop_tolerance"] == 2e-5 and summary["settings"]["stop_window"] == 50
     assert summary["reference_point"] == [0.5, 0.5] and 0 < summary["hypervolume"] < 0.25
     assert set(summary["sets"]) == {"set1", "set2", "set3"}
     s1, s3 = summary["sets"]["set1"], summary["sets"]["set3"]
@@ -302,3 +305,21 @@ def test_usage_errors(capsys, argv, message):
     code = main(argv)
     _, err = capsys.readouterr()
     assert code == 2 and message in err and err.count("\n") == 1
+
+
+def test_the_stop_options_and_config_keys_set_the_convergence_stop(capsys, tmp_path):
+    """--stop-tolerance 0 runs every generation; a loose stop from the config file stops early; the
+    table says how many generations each range took and why."""
+    common = ["optimize", "--range", "high", "--pop", "10", "--generations", "40"]
+    code, out, _ = run(capsys, *common, "--stop-tolerance", "0", "--out", tmp_path / "all")
+    assert code == 0 and " 40 (limit)" in out, out
+    summary = json.loads((tmp_path / "all/high/summary.json").read_text())
+    assert summary["stopped"]["reason"] == "generation limit" and summary["n_evaluations"] == 10 * 40
+    config = tmp_path / "stop.toml"
+    config.write_text("stop_tolerance = 0.05\nstop_window = 2\n")
+    code, out, _ = run(capsys, *common, "--config", config, "--out", tmp_path / "loose")
+    summary = json.loads((tmp_path / "loose/high/summary.json").read_text())
+    generation = summary["stopped"]["generation"]
+    assert code == 0 and summary["stopped"]["reason"] == "converged" and generation < 40, summary["stopped"]
+    assert f" {generation} (converged)" in out and summary["settings"]["stop_window"] == 2
+    assert "0.05 of itself over 2 generations" in summary["stopped"]["rule"]

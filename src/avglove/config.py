@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import tomllib
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -154,7 +155,8 @@ def read_parameter_file(path: str | Path) -> dict[str, float]:
 class OptimizeConfig:
     """What an ``avglove optimize --config`` file may set (all optional).
 
-    ``pop``, ``generations``, ``seed``, ``checkpoint_every`` (integers);
+    ``pop``, ``generations``, ``seed``, ``checkpoint_every``, ``stop_window`` (integers);
+    ``stop_tolerance`` (a number);
     ``[parameters]`` (fixed parameters changed from the gel glove);
     ``[variables]`` (``NAME = [lower, upper]``, replacing the nine of Sec. 5.2);
     ``[ranges]`` (``NAME = [first_band, last_band]``, extra named ranges);
@@ -162,8 +164,9 @@ class OptimizeConfig:
 
     Attributes
     ----------
-    settings : dict of str to int
-        ``pop``, ``generations``, ``seed``, ``checkpoint_every`` as given.
+    settings : dict of str to int or float
+        ``pop``, ``generations``, ``seed``, ``checkpoint_every``, ``stop_window``, ``stop_tolerance``
+        as given.
     parameters : dict of str to float
         The fixed parameters changed from the gel glove.
     variables : dict of str to (float, float) or None
@@ -183,14 +186,15 @@ class OptimizeConfig:
     ({'pop': 50}, {'k_s': 1000.0}, None)
     """
 
-    settings: dict[str, int] = field(default_factory=dict)
+    settings: dict[str, int | float] = field(default_factory=dict)
     parameters: dict[str, float] = field(default_factory=dict)
     variables: dict[str, tuple[float, float]] | None = None
     ranges: dict[str, tuple[int, int]] = field(default_factory=dict)
     reference_points: dict[str, tuple[float, float]] = field(default_factory=dict)
 
 
-_OPTIMIZE_INTEGERS = ("pop", "generations", "seed", "checkpoint_every")
+_OPTIMIZE_INTEGERS = ("pop", "generations", "seed", "checkpoint_every", "stop_window")
+_OPTIMIZE_NUMBERS = ("stop_tolerance",)
 _OPTIMIZE_TABLES = ("parameters", "variables", "ranges", "reference_points")
 
 
@@ -222,9 +226,9 @@ def read_optimize_config(path: str | Path) -> OptimizeConfig:
     """
     data = load_toml(path)
     where = f"--config {str(path)!r}"
-    unknown = sorted(set(data) - set(_OPTIMIZE_INTEGERS) - set(_OPTIMIZE_TABLES))
+    unknown = sorted(set(data) - set(_OPTIMIZE_INTEGERS) - set(_OPTIMIZE_NUMBERS) - set(_OPTIMIZE_TABLES))
     if unknown:
-        allowed = ", ".join(_OPTIMIZE_INTEGERS + _OPTIMIZE_TABLES)
+        allowed = ", ".join(_OPTIMIZE_INTEGERS + _OPTIMIZE_NUMBERS + _OPTIMIZE_TABLES)
         raise ConfigError(f"{where}: unknown keys {unknown}; allowed: {allowed}")
     settings = {}
     for key in _OPTIMIZE_INTEGERS:
@@ -233,6 +237,12 @@ def read_optimize_config(path: str | Path) -> OptimizeConfig:
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ConfigError(f"{where}: {key} = {value!r} is not an integer")
             settings[key] = value
+    for key in _OPTIMIZE_NUMBERS:
+        if key in data:
+            value = data[key]
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ConfigError(f"{where}: {key} = {value!r} is not a finite number")
+            settings[key] = float(value)
 
     def pairs(key: str, kind: type) -> dict[str, tuple[Any, Any]]:
         table = data.get(key, {})

@@ -39,6 +39,8 @@ __all__ = [
     "given",
     "or_default",
     "refuse_with",
+    "add_stop_options",
+    "stop_settings",
 ]
 
 INPUT_FILE = f"a regular file of up to {MAX_INPUT_BYTES // 2**20} MiB"
@@ -433,6 +435,39 @@ def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) ->
     """
     value = getattr(args, name)
     return defaults[name] if value is None else value
+
+
+def add_stop_options(parser: argparse.ArgumentParser, when: str = "") -> None:
+    """``--stop-tolerance`` and ``--stop-window``: when an NSGA-II run has converged (``when``: "with X: ")."""
+    from ..studies.optimization import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
+
+    defaults = OptimizationSettings()
+    parser.add_argument(
+        "--stop-tolerance",
+        dest="stop_tolerance",
+        type=real(*STOP_TOLERANCE_LIMITS),
+        metavar="FRACTION",
+        help=f"{when}stop once the archive's hypervolume grew by less than this fraction of itself over "
+        f"--stop-window generations; 0 runs every generation, {STOP_TOLERANCE_LIMITS[0]:g} to "
+        f"{STOP_TOLERANCE_LIMITS[1]:g} (default: {defaults.stop_tolerance:g})",
+    )
+    parser.add_argument(
+        "--stop-window",
+        dest="stop_window",
+        type=integer(*LIMITS["stop_window"]),
+        metavar="N",
+        help=f"{when}the generations over which --stop-tolerance measures the growth, "
+        f"{LIMITS['stop_window'][0]} to {LIMITS['stop_window'][1]} (default: {defaults.stop_window})",
+    )
+
+
+def stop_settings(args: argparse.Namespace) -> dict[str, Any]:
+    """The convergence stop the user gave (``--stop-tolerance``, ``--stop-window``), as settings fields."""
+    return {
+        name: getattr(args, name)
+        for name in ("stop_tolerance", "stop_window")
+        if getattr(args, name) is not None
+    }
 
 
 def refuse_with(args: argparse.Namespace, names: Sequence[str], reason: str) -> None:

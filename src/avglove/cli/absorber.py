@@ -16,6 +16,7 @@ from ._common import (
     add_output_options,
     add_parameter_options,
     add_report_options,
+    add_stop_options,
     choice,
     integer,
     inward,
@@ -24,6 +25,7 @@ from ._common import (
     parameters,
     real,
     refuse_with,
+    stop_settings,
     table,
 )
 
@@ -78,7 +80,7 @@ _EVALUATE_ONLY = (
 )
 _NONLINEAR_ONLY = ("k_nl", "levels", "f_range", "harmonics", "starts", "seed")
 
-_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations")
+_OPTIMIZE_ONLY = ("range_name", "max_mass_ratio", "pop", "generations", "stop_tolerance", "stop_window")
 """(``--seed`` seeds NSGA-II with ``--optimize`` and the basin check's random starts of a nonlinear variant.)"""
 """(``--min-damping-ratio`` applies in both modes: the optimizer's bound, or the check of ``--damping-ratio``.)"""
 
@@ -255,6 +257,7 @@ def _optimize_arguments(parser: argparse.ArgumentParser) -> None:
         type=integer(*LIMITS["n_generations"]),
         help=f"with --optimize: generations (default: {d['generations']})",
     )
+    add_stop_options(parser, "with --optimize: ")
     parser.add_argument(
         "--seed",
         type=integer(*LIMITS["seed"]),
@@ -377,7 +380,10 @@ def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
             f"{option} does not apply with --optimize: it designs for the gel glove of Table 4.1"
         )
     settings = OptimizationSettings(
-        pop_size=_value(args, "pop"), n_generations=_value(args, "generations"), seed=_value(args, "seed")
+        pop_size=_value(args, "pop"),
+        n_generations=_value(args, "generations"),
+        seed=_value(args, "seed"),
+        **stop_settings(args),
     )
     range_name = _value(args, "range_name")
     names = list(RANGES) if range_name == "all" else [range_name]

@@ -6,12 +6,13 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ..studies.optimization import LIMITS, PROBLEMS, OptimizationSettings
+from ..studies.optimization import LIMITS, PROBLEMS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 from ._common import (
     INPUT_FILE,
     Command,
     add_output_options,
     add_report_options,
+    add_stop_options,
     choice,
     folder_name,
     integer,
@@ -57,6 +58,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         dest="checkpoint_every",
         help=f"generations between checkpoints (default: {_DEFAULTS.checkpoint_every})",
     )
+    add_stop_options(parser)
     parser.add_argument(
         "--objectives",
         type=choice(*PROBLEMS),
@@ -67,7 +69,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--config",
         metavar="FILE",
-        help="TOML: pop, generations, seed, checkpoint_every, [parameters], [variables], "
+        help="TOML: pop, generations, seed, checkpoint_every, stop_tolerance, stop_window, [parameters], "
+        "[variables], "
         "[ranges], [reference_points]; " + INPUT_FILE + " (default: none)",
     )
     parser.add_argument(
@@ -91,6 +94,7 @@ _FIELDS = {
     "generations": "n_generations",
     "seed": "seed",
     "checkpoint_every": "checkpoint_every",
+    "stop_window": "stop_window",
 }
 """The configuration file's keys and the :class:`OptimizationSettings` fields they set."""
 
@@ -105,12 +109,20 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     config = read_optimize_config(args.config) if args.config else None
     chosen = dict(config.settings) if config else {}
     for key, value in chosen.items():  # the file's own key in the message, not the setting's field
+        if key == "stop_tolerance":
+            least, most = STOP_TOLERANCE_LIMITS
+            if not least <= value <= most:
+                raise AvgloveError(
+                    f"--config {args.config!r}: {key} = {value} is not allowed: a number from {least:g} to "
+                    f"{most:g}"
+                )
+            continue
         least, most = LIMITS[_FIELDS[key]]
         if not least <= value <= most:
             raise AvgloveError(
                 f"--config {args.config!r}: {key} = {value} is not allowed: a whole number from {least} to {most}"
             )
-    for key in ("pop", "generations", "seed", "checkpoint_every"):
+    for key in ("pop", "generations", "seed", "checkpoint_every", "stop_tolerance", "stop_window"):
         if getattr(args, key) is not None:
             chosen[key] = getattr(args, key)
     settings = OptimizationSettings(
@@ -118,6 +130,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         n_generations=chosen.get("generations", _DEFAULTS.n_generations),
         seed=chosen.get("seed", _DEFAULTS.seed),
         checkpoint_every=chosen.get("checkpoint_every", _DEFAULTS.checkpoint_every),
+        stop_tolerance=chosen.get("stop_tolerance", _DEFAULTS.stop_tolerance),
+        stop_window=chosen.get("stop_window", _DEFAULTS.stop_window),
     )
     fixed = {**(config.parameters if config else {}), **parse_assignments(args.assignments)}
     base = GEL_GLOVE.replace(**fixed)
@@ -164,6 +178,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "hypervolume": summary["hypervolume"],
             "reference_point": summary["reference_point"],
             "wall_time_s": summary["wall_time_s"],
+            "stopped": summary.get("stopped"),
             "objectives": list(objectives),
             "sets": {
                 k: {o: v[o] for o in dict.fromkeys((*objectives, "T_pw", "T_fw"))} for k, v in sets.items()
@@ -173,6 +188,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             [
                 job.name,
                 "done before" if skipped else f"{summary['wall_time_s']:.1f} s",
+                _stopped(summary.get("stopped")),
                 summary["n_front"],
                 f"{summary['hypervolume']:.6g}",
                 *(
@@ -181,8 +197,24 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 ),
             ]
         )
-    header = ["range", "time", "front", "hypervolume", f"Set 1 {'/'.join(objectives)}", "Set 2", "Set 3"]
+    header = [
+        "range",
+        "time",
+        "generations",
+        "front",
+        "hypervolume",
+        f"Set 1 {'/'.join(objectives)}",
+        "Set 2",
+        "Set 3",
+    ]
     return data, table(header, rows) + f"\nwritten to {folder_name(out)}<range>/"
+
+
+def _stopped(stopped: dict[str, Any] | None) -> str:
+    """The generations a run took and why it stopped there, as the table says it."""
+    if not stopped or stopped.get("generation") is None:
+        return "-"
+    return f"{stopped['generation']} ({'converged' if stopped['reason'] == 'converged' else 'limit'})"
 
 
 COMMAND = Command(

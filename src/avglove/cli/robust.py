@@ -14,6 +14,7 @@ from ._common import (
     add_output_options,
     add_parameter_options,
     add_report_options,
+    add_stop_options,
     choice,
     integer,
     or_default,
@@ -21,6 +22,7 @@ from ._common import (
     parameters,
     real,
     refuse_with,
+    stop_settings,
     table,
 )
 
@@ -121,6 +123,7 @@ def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
         type=integer(*LIMITS["n_generations"]),
         help=f"generations (default: {d['generations']})",
     )
+    add_stop_options(parser)
     add_output_options(
         parser, required=True, what="<range>/robust_pareto.csv, nominal_pareto.csv, summary.json", resume=True
     )
@@ -269,7 +272,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 "glove; only hand-arm parameters (the subjects' medians) may be set"
             )
         settings = OptimizationSettings(
-            pop_size=_value(args, "pop"), n_generations=_value(args, "generations"), seed=_value(args, "seed")
+            pop_size=_value(args, "pop"),
+            n_generations=_value(args, "generations"),
+            seed=_value(args, "seed"),
+            **stop_settings(args),
         )
     subjects = _subjects(args, params)
     out = output_folder(args)

@@ -17,6 +17,7 @@ from ._common import (
     add_output_options,
     add_parameter_options,
     add_report_options,
+    add_stop_options,
     choice,
     integer,
     or_default,
@@ -24,6 +25,7 @@ from ._common import (
     parameters,
     real,
     refuse_with,
+    stop_settings,
     table,
 )
 
@@ -214,6 +216,7 @@ def _add_optimize_options(parser: argparse.ArgumentParser) -> None:
         low, high = LIMITS[field]
         words = field.replace("_", " ").replace("n generations", "generations")
         _option(parser, name, integer(low, high), "N", f"with --optimize: NSGA-II's {words}, {low} to {high}")
+    add_stop_options(parser, "with --optimize: ")
     _option(
         parser,
         "--feed-force-n",
@@ -526,7 +529,17 @@ def _optimize(
     if args.optimize is None:
         refuse_with(
             args,
-            ("optimize_glove", "pop", "generations", "seed", "feed_force_n", "max_deflection_mm", "resume"),
+            (
+                "optimize_glove",
+                "pop",
+                "generations",
+                "seed",
+                "stop_tolerance",
+                "stop_window",
+                "feed_force_n",
+                "max_deflection_mm",
+                "resume",
+            ),
             "without --optimize",
         )
         return None
@@ -553,6 +566,7 @@ def _optimize(
         pop_size=or_default(args, "pop", DEFAULTS),
         n_generations=or_default(args, "generations", DEFAULTS),
         seed=or_default(args, "seed", DEFAULTS),
+        **stop_settings(args),
     )
     bar = Progress(settings.n_generations, "optimize", "generations", enabled=False if args.quiet else None)
     try:

@@ -9,7 +9,7 @@ import numpy as np
 from ..core.absorber import AbsorberParameters, with_absorber
 from ..core.handarm import GLOVED
 from ..core.parameters import GEL_GLOVE
-from ..metrics.balanced import BRANCH_MARGIN, RANDOM_STARTS, covering_response, level_transmissibility
+from ..metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
 from ..metrics.weighting import RANGES
 from ..plotting import plot_absorber, plot_attractors
@@ -62,25 +62,23 @@ def _benefits(s: Section, context: Context) -> None:
     glove_variables = len(context.results_of("optimization")["runs"]["low"][1].space.names)
     s.record(
         {
-            "pop_size": settings.pop_size,
-            "n_generations": settings.n_generations,
             "max_mass_ratio": MAX_MASS_RATIO,
             "min_damping_ratio": MIN_DAMPING_RATIO,
             "eu_action_value_m_s2": EU_ACTION_VALUE_M_S2,
         }
     )
+    benefits = {name: absorber_benefit(name, settings) for name in RANGES}
+    runs = [getattr(b, route) for b in benefits.values() for route in ("glove", "absorber", "joint", "rigid")]
     s.text(
         "A tuned absorber (mass m_a on k_a, c_a, optionally with an inerter b_a and a cubic spring k_nl) on the "
-        f"handle. NSGA-II (population {settings.pop_size}, {settings.n_generations} "
-        f"generations) designs the absorber alone, with the gel glove, and jointly with the "
-        f"{spelled(glove_variables)} glove "
+        f"handle. NSGA-II ({s.nsga2(settings, runs)}) designs the absorber alone, with the gel glove, and "
+        f"jointly with the {spelled(glove_variables)} glove "
         f"variables; the absorber mass is bounded by {MAX_MASS_RATIO:.0%} of m_H. The reference stays the bare hand "
         "on the bare wheel, so T counts glove and absorber together."
     )
     rows = []
     designs = []
-    for name in RANGES:
-        benefit = absorber_benefit(name, settings)
+    for name, benefit in benefits.items():
         reference = REFERENCE_POINTS[name]
         for route in benefit.rows():
             hv = route[-1]
@@ -179,18 +177,18 @@ def _nonlinear(s: Section, context: Context) -> None:
         ),
         data_a,
     )
-    _levels(s, values_a, linear_model, nonlinear_model)
+    _levels(s, values_a, linear_model, nonlinear_model, context.settings.basin_starts)
 
 
-def _levels(s: Section, values: dict[str, Any], linear_model: Any, nonlinear_model: Any) -> None:
+def _levels(s: Section, values: dict[str, Any], linear_model: Any, nonlinear_model: Any, starts: int) -> None:
     """The nonlinear absorber-inerter level by level: every band's attractors, best and worst per range."""
-    s.record({"basin": {"random_starts": RANDOM_STARTS, "seed": BASIN_SEED, "branch_margin": BRANCH_MARGIN}})
+    s.record({"basin": {"random_starts": starts, "seed": BASIN_SEED, "branch_margin": BRANCH_MARGIN}})
     levels: dict[str, dict[float, Any]] = {name: {} for name in RANGES}
     for z in LEVELS_M:
         response = covering_response(nonlinear_model, values, list(RANGES.values()), z)
         for name in RANGES:
             levels[name][z] = level_transmissibility(
-                values, name, z, nonlinear_model, response=response, seed=BASIN_SEED
+                values, name, z, nonlinear_model, response=response, starts=starts, seed=BASIN_SEED
             )
     rows = []
     for name in RANGES:
@@ -213,7 +211,7 @@ def _levels(s: Section, values: dict[str, Any], linear_model: Any, nonlinear_mod
         caption="The nonlinear absorber-inerter of the figure, level by level: each band centre excited at "
         f"base amplitude Z0; the branches followed from a factor {BRANCH_MARGIN:g} below the range's first "
         f"band to {BRANCH_MARGIN:g} above its last through every fold, and a basin check at every band "
-        f"(a time integration from rest and from {spelled(RANDOM_STARTS)} seeded random starts). Best and "
+        f"(a time integration from rest and from {spelled(starts)} seeded random starts). Best and "
         "worst put every band on its stable response of smallest and largest value (a balanced solution's "
         "fundamental; every frequency of a subharmonic at its own W_h weight), beside the linearised "
         "absorber (k_nl = 0); which one a hand meets depends on the history. The stroke is the cubic "

@@ -11,11 +11,12 @@ sections in the thesis's order and lays their blocks out into one report.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..metrics.balanced import RANDOM_STARTS
 from ..report import Report
 from ..studies.claims import Claim, ClaimBook
 from ..studies.comparison import Comparison
@@ -47,6 +48,9 @@ class Settings:
         Largest Sobol base sample (``None``: the study's own limit).
     fit_bootstrap : int
         Refits of the worked fit example's bootstrap.
+    basin_starts : int
+        Seeded random starts per band of the nonlinear absorber's basin check (besides the start from
+        rest).
 
     Examples
     --------
@@ -63,6 +67,7 @@ class Settings:
     absorber_optimization: OptimizationSettings
     sensitivity_max_samples: int | None
     fit_bootstrap: int
+    basin_starts: int
 
     @classmethod
     def full(cls) -> Settings:
@@ -82,6 +87,7 @@ class Settings:
             absorber_optimization=OptimizationSettings(pop_size=60, n_generations=100),
             sensitivity_max_samples=None,
             fit_bootstrap=200,
+            basin_starts=RANDOM_STARTS,
         )
 
     @classmethod
@@ -102,6 +108,7 @@ class Settings:
             absorber_optimization=OptimizationSettings(pop_size=30, n_generations=30),
             sensitivity_max_samples=2048,
             fit_bootstrap=20,
+            basin_starts=2,
         )
 
 
@@ -159,6 +166,42 @@ class Section(Report):
     def record(self, facts: Mapping[str, Any]) -> None:
         """Record several facts at once (a call's settings, say)."""
         self.facts.update(facts)
+
+    def nsga2(self, settings: OptimizationSettings, runs: Iterable[Any] = ()) -> str:
+        """NSGA-II's budget and stop in words, recorded as facts; with ``runs``, the generations they took.
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> s = Section(name="demo", title="", out=tempfile.mkdtemp())
+        >>> print(s.nsga2(OptimizationSettings(pop_size=40, n_generations=60)))
+        population 40, at most 60 generations, stopped once the archive's hypervolume grew by less than 2e-05 of itself over 50 generations
+        """
+        self.record(
+            {
+                "pop_size": settings.pop_size,
+                "n_generations": settings.n_generations,
+                "stop_tolerance": settings.stop_tolerance,
+                "stop_window": settings.stop_window,
+            }
+        )
+        if settings.stop_tolerance == 0:
+            text = f"population {settings.pop_size}, {settings.n_generations} generations"
+        else:
+            text = (
+                f"population {settings.pop_size}, at most {settings.n_generations} generations, stopped once the "
+                f"archive's hypervolume grew by less than {settings.stop_tolerance:g} of itself over "
+                f"{settings.stop_window} generations"
+            )
+        used = sorted(int(run.generations) for run in runs if run.generations is not None)
+        if used:
+            self.record({"generations_used": (used[0], used[-1])})
+            text += (
+                f"; the runs took {used[0]}"
+                + (f"-{used[-1]}" if used[-1] != used[0] else "")
+                + " generations"
+            )
+        return text
 
     def prose(self) -> Iterator[str]:
         """Every text written for a reader: headings, paragraphs, table and figure captions."""

@@ -36,6 +36,8 @@ def _spread_rows(name: str, runs: dict[int, object]) -> list[list[str]]:
             "",
         ]
     )
+    used = ", ".join(f"{r.generations} ({r.stop_reason})" for r in runs.values())
+    rows.append([name, "generations per seed", used, "", "", ""])
     return rows
 
 
@@ -72,19 +74,14 @@ def section(context: Context) -> Section:
             }
         )
         spread_rows += _spread_rows(name, runs[name])
-    s.record(
-        {
-            "seeds": (SEEDS[0], SEEDS[-1]),
-            "pop_size": settings.pop_size,
-            "n_generations": settings.n_generations,
-        }
-    )
+    s.record({"seeds": (SEEDS[0], SEEDS[-1])})
+    budget = s.nsga2(settings, [run for name in RANGES for run in runs[name].values()])
     s.figure(
         "fig_5_4_convergence",
         plot_curves(panels, "Hypervolume of the archive against generations"),
         f"Hypervolume of avglove's archive front after each generation for seeds {SEEDS[0]}-{SEEDS[-1]} "
-        f"(population {settings.pop_size}, {settings.n_generations} generations), per range, from the "
-        "reference points of the tables above (each bounds its front).",
+        f"({budget}), per range, from the reference points of the tables above (each bounds its front); "
+        "a line ends where its run stopped.",
         data,
     )
     s.table(

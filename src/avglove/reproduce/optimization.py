@@ -220,17 +220,10 @@ def section(context: Context) -> Section:
     s.heading("Multi-objective optimization (Sec. 5.2, Tables 5.1-5.3, Figs. 5.4-5.7)")
     runs, vpa_runs = _runs(context)
     space = runs[next(iter(RANGES))][settings.seed].space
-    s.record(
-        {
-            "pop_size": settings.pop_size,
-            "n_generations": settings.n_generations,
-            "seed": settings.seed,
-            "f_range_hz": F_RANGE_HZ,
-        }
-    )
+    s.record({"seed": settings.seed, "f_range_hz": F_RANGE_HZ})
+    budget = s.nsga2(settings, [run for name in RANGES for run in runs[name].values()])
     s.text(
-        f"pymoo NSGA-II, population {settings.pop_size}, {settings.n_generations} generations, seed "
-        f"{settings.seed}; the {spelled(len(space.names))} variables and bounds of Sec. 5.2, every other parameter "
+        f"pymoo NSGA-II, seed {settings.seed}, {budget}; the {spelled(len(space.names))} variables and bounds of Sec. 5.2, every other parameter "
         "at Table 4.1. "
         "Set 1 is the least T_pw, Set 3 the least T_fw, Set 2 the point nearest the ideal point after "
         "normalising both objectives over the front. `excess` is how much worse than the thesis's set "

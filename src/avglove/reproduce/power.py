@@ -120,14 +120,8 @@ def _vpa_fronts(s: Section, runs: dict[str, dict[int, Any]], vpa_runs: dict[str,
                 gel["fingers"]["transmissibility"],
             ]
         )
-    s.record(
-        {
-            "pop_size": settings.pop_size,
-            "n_generations": settings.n_generations,
-            "seed": settings.seed,
-            "neutral_ratio": 1,
-        }
-    )
+    s.record({"seed": settings.seed, "neutral_ratio": 1})
+    budget = s.nsga2(settings, vpa_runs.values())
     s.results["vpa"] = [
         {"range": r[0], "glove": r[1], "T_pw": r[2], "T_fw": r[3], "palm": r[4], "fingers": r[5]}
         for r in compare_rows
@@ -135,8 +129,7 @@ def _vpa_fronts(s: Section, runs: dict[str, dict[int, Any]], vpa_runs: dict[str,
     s.table(
         ["range", "glove", "T_pw", "T_fw", "VPA palm", "VPA fingers"],
         compare_rows,
-        caption=f"optimize --objectives vpa (population {settings.pop_size}, {settings.n_generations} "
-        f"generations, seed {settings.seed}) against the default objectives: each front's Set 2 evaluated in both "
+        caption=f"optimize --objectives vpa (seed {settings.seed}, {budget}) against the default objectives: each front's Set 2 evaluated in both "
         "pairs of "
         "objectives. VPA columns: gloved over ungloved power of the substructure over the range's bands, "
         "flat spectrum; below 1 the glove lowers the power the substructure absorbs.",

@@ -7,6 +7,8 @@ A checkpoint is one ``.npz`` file (written atomically) holding
   non-dominated rank and crowding distance, ``inf`` at a front's ends) and
   ``pop_n_gen`` (the generation each individual was born in);
 - ``archive_X``, ``archive_F``: the non-dominated archive;
+- ``hypervolume``: the archive's hypervolume after each generation done (what
+  the convergence stop reads; one fewer than pymoo's ``generation`` counter);
 - ``meta``: a JSON text with ``format`` (:data:`FORMAT`), ``format_version``,
   ``generation`` (completed iterations of pymoo's counter), ``n_eval``,
   ``wall_time_s``, ``fingerprint`` (every setting that shapes the front) and
@@ -41,10 +43,20 @@ __all__ = ["FORMAT", "FORMAT_VERSION", "Checkpoint", "save_checkpoint", "load_ch
 
 FORMAT = "avglove-nsga2-checkpoint"
 """The format name a checkpoint file carries."""
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 """The checkpoint format version this avglove writes and reads."""
 
-_ARRAYS = ("pop_X", "pop_F", "pop_CV", "pop_rank", "pop_crowding", "pop_n_gen", "archive_X", "archive_F")
+_ARRAYS = (
+    "pop_X",
+    "pop_F",
+    "pop_CV",
+    "pop_rank",
+    "pop_crowding",
+    "pop_n_gen",
+    "archive_X",
+    "archive_F",
+    "hypervolume",
+)
 
 
 def _pymoo_version() -> str:
@@ -74,7 +86,8 @@ class Checkpoint:
     rng_state : dict
         The PCG64 generator's state.
     arrays : dict of str to ndarray
-        The population (``pop_*``) and the archive (``archive_X``, ``archive_F``).
+        The population (``pop_*``), the archive (``archive_X``, ``archive_F``) and its
+        ``hypervolume`` after each generation.
 
     Examples
     --------
@@ -87,7 +100,8 @@ class Checkpoint:
     >>> algorithm.next(); algorithm.next()
     >>> archive = ParetoArchive(problem.n_var)
     >>> archive.add(algorithm.pop.get("X"), algorithm.pop.get("F"))
-    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5)
+    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5,
+    ...                        [0.1, 0.2])
     >>> c = load_checkpoint(path, {"run": 1}, n_var=9, pop_size=10, lower=problem.xl, upper=problem.xu,
     ...                     n_generations=4)
     >>> c.generation, c.wall_time_s, c.arrays["pop_X"].shape
@@ -102,7 +116,12 @@ class Checkpoint:
 
 
 def save_checkpoint(
-    path: str | Path, algorithm: Any, archive: Any, fingerprint: Mapping[str, Any], wall_time_s: float
+    path: str | Path,
+    algorithm: Any,
+    archive: Any,
+    fingerprint: Mapping[str, Any],
+    wall_time_s: float,
+    hypervolume: np.ndarray,
 ) -> Path:
     """Write the state of a pymoo NSGA-II ``algorithm`` and the ``archive`` to ``path`` atomically.
 
@@ -118,6 +137,8 @@ def save_checkpoint(
         The run's settings, stored with their hash.
     wall_time_s : float
         Seconds spent so far.
+    hypervolume : ndarray
+        The archive's hypervolume after each generation done (one value per generation).
 
     Returns
     -------
@@ -135,7 +156,8 @@ def save_checkpoint(
     >>> algorithm.next(); algorithm.next()
     >>> archive = ParetoArchive(problem.n_var)
     >>> archive.add(algorithm.pop.get("X"), algorithm.pop.get("F"))
-    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5)
+    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5,
+    ...                        [0.1, 0.2])
     >>> c = load_checkpoint(path, {"run": 1}, n_var=9, pop_size=10, lower=problem.xl, upper=problem.xu,
     ...                     n_generations=4)
     >>> path.suffix, c.n_eval
@@ -151,6 +173,7 @@ def save_checkpoint(
         "pop_n_gen": np.asarray(pop.get("n_gen"), dtype=np.int64),
         "archive_X": np.asarray(archive.X, dtype=float),
         "archive_F": np.asarray(archive.F, dtype=float),
+        "hypervolume": np.asarray(hypervolume, dtype=float),
     }
     meta = {
         "format": FORMAT,
@@ -281,7 +304,9 @@ def load_checkpoint(
         isinstance(rng, dict) and rng.get("bit_generator") == "PCG64" and isinstance(rng.get("state"), dict)
     ):
         raise _fail(file, "has no PCG64 generator state")
-    _check_arrays(file, contents, n_var=n_var, pop_size=pop_size, lower=lower, upper=upper)
+    _check_arrays(
+        file, contents, n_var=n_var, pop_size=pop_size, lower=lower, upper=upper, generation=generation
+    )
     return Checkpoint(
         generation=generation,
         n_eval=n_eval,
@@ -299,8 +324,15 @@ def _check_arrays(
     pop_size: int,
     lower: np.ndarray,
     upper: np.ndarray,
+    generation: int,
 ) -> None:
     """Raise where an array of the checkpoint has the wrong shape or dtype, or values it cannot have."""
+    done = generation - 1  # pymoo's counter is one ahead of the generations done
+    if contents["hypervolume"].size != done:
+        raise _fail(
+            file,
+            f"has {contents['hypervolume'].size} hypervolume values; expected one per generation done ({done})",
+        )
     n_archive = len(contents["archive_X"])
     shapes = {
         "pop_X": (pop_size, n_var),
@@ -311,6 +343,7 @@ def _check_arrays(
         "pop_n_gen": (pop_size,),
         "archive_X": (n_archive, n_var),
         "archive_F": (n_archive, 2),
+        "hypervolume": (contents["hypervolume"].size,),
     }
     for name, shape in shapes.items():
         array = contents[name]
@@ -332,8 +365,9 @@ def _check_arrays(
         np.any(contents["pop_rank"] < 0)
         or np.any(contents["pop_n_gen"] < 1)
         or np.any(contents["pop_CV"] < 0)
+        or np.any(contents["hypervolume"] < 0)
     ):
-        raise _fail(file, "has negative ranks, generations or constraint violations")
+        raise _fail(file, "has negative ranks, generations, constraint violations or hypervolumes")
 
 
 def restore_nsga2(algorithm: Any, checkpoint: Checkpoint) -> None:
@@ -357,7 +391,8 @@ def restore_nsga2(algorithm: Any, checkpoint: Checkpoint) -> None:
     >>> algorithm.next(); algorithm.next()
     >>> archive = ParetoArchive(problem.n_var)
     >>> archive.add(algorithm.pop.get("X"), algorithm.pop.get("F"))
-    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5)
+    >>> path = save_checkpoint(pathlib.Path(tempfile.mkdtemp()) / "run.npz", algorithm, archive, {"run": 1}, 0.5,
+    ...                        [0.1, 0.2])
     >>> c = load_checkpoint(path, {"run": 1}, n_var=9, pop_size=10, lower=problem.xl, upper=problem.xu,
     ...                     n_generations=4)
     >>> fresh = NSGA2(pop_size=10, seed=1)

@@ -21,7 +21,12 @@ reference point per range, :data:`REFERENCE_POINTS`, so that runs compare.
 Randomness comes from one ``numpy.random.Generator`` per range, derived from
 the seed and the range name, so a range gives the same front whether it runs
 alone or with the others. A run can checkpoint its whole state (population,
-generator, generation) and resume to the same front.
+generator, generation, the archive's hypervolume so far) and resume to the same front.
+
+A run stops when it has converged (:func:`has_converged`): when the archive's
+hypervolume has grown by less than ``stop_tolerance`` of itself over the last
+``stop_window`` generations; ``n_generations`` is the upper limit, and
+``stop_tolerance = 0`` runs every one of them.
 """
 
 from __future__ import annotations
@@ -30,7 +35,8 @@ import dataclasses
 import os
 import time
 import zlib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -58,6 +64,8 @@ __all__ = [
     "OptimizationSettings",
     "OptimizationResult",
     "LIMITS",
+    "STOP_TOLERANCE_LIMITS",
+    "has_converged",
     "REFERENCE_POINTS",
     "DEFAULT_REFERENCE_POINT",
     "OBJECTIVES",
@@ -367,8 +375,12 @@ LIMITS: dict[str, tuple[int, int]] = {
     "n_generations": (1, 100_000),
     "seed": (0, 2**63 - 1),
     "checkpoint_every": (1, 100_000),
+    "stop_window": (1, 100_000),
 }
-"""The allowed range of each :class:`OptimizationSettings` field (inclusive)."""
+"""The allowed range of each whole-number :class:`OptimizationSettings` field (inclusive)."""
+
+STOP_TOLERANCE_LIMITS = (0.0, 0.1)
+"""The allowed range of :attr:`OptimizationSettings.stop_tolerance` (inclusive; 0 never stops early)."""
 
 
 @dataclass(frozen=True)
@@ -380,19 +392,28 @@ class OptimizationSettings:
     pop_size : int, default 200
         Population size (2 to 10,000; :data:`LIMITS`).
     n_generations : int, default 500
-        Generations, the initial population counting as the first (1 to 100,000).
-        With these defaults every range reaches at least 0.999 of the
-        hypervolume of a 500 x 1,000 run (``benchmarks/bench_convergence.py``).
+        The most generations, the initial population counting as the first (1 to 100,000).
     seed : int, default 1
         Seed of the run; each range draws from its own generator
         (:func:`range_generator`).
     checkpoint_every : int, default 10
         Generations between checkpoints (>= 1).
+    stop_tolerance : float, default 2e-5
+        The run stops once the archive's hypervolume has grown by less than this fraction of itself
+        over the last ``stop_window`` generations (:func:`has_converged`); 0 runs all
+        ``n_generations`` (0 to 0.1).
+    stop_window : int, default 50
+        The generations over which the growth is measured (1 to 100,000).
+
+    Notes
+    -----
+    ``benchmarks/bench_convergence.py`` measures the defaults against a run of population 500 and
+    1,000 generations in every range for seeds 1-5, and against the same runs without the stop.
 
     Examples
     --------
     >>> OptimizationSettings(pop_size=40, n_generations=60)
-    OptimizationSettings(pop_size=40, n_generations=60, seed=1, checkpoint_every=10)
+    OptimizationSettings(pop_size=40, n_generations=60, seed=1, checkpoint_every=10, stop_tolerance=2e-05, stop_window=50)
     >>> OptimizationSettings(pop_size=1)
     Traceback (most recent call last):
     ...
@@ -403,6 +424,8 @@ class OptimizationSettings:
     n_generations: int = 500
     seed: int = 1
     checkpoint_every: int = 10
+    stop_tolerance: float = 2e-5
+    stop_window: int = 50
 
     def __post_init__(self) -> None:
         for name, (least, most) in LIMITS.items():
@@ -415,9 +438,66 @@ class OptimizationSettings:
                 raise AvgloveError(
                     f"{name} = {value!r} is not allowed: it must be a whole number from {least} to {most}"
                 )
+        least, most = STOP_TOLERANCE_LIMITS
+        value = self.stop_tolerance
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float, np.integer, np.floating))
+            or not least <= float(value) <= most  # NaN fails this too
+        ):
+            raise AvgloveError(
+                f"stop_tolerance = {value!r} is not allowed: it must be a number from {least:g} to {most:g}"
+            )
 
-    def as_dict(self) -> dict[str, int]:
-        return {f.name: int(getattr(self, f.name)) for f in dataclasses.fields(self)}
+    def as_dict(self) -> dict[str, int | float]:
+        return {
+            f.name: float(getattr(self, f.name)) if f.name == "stop_tolerance" else int(getattr(self, f.name))
+            for f in dataclasses.fields(self)
+        }
+
+    @property
+    def stop_rule(self) -> str:
+        """The stopping rule in words, as ``summary.json`` and the report say it."""
+        if self.stop_tolerance == 0:
+            return f"all {self.n_generations} generations (no convergence stop)"
+        return (
+            f"the archive's hypervolume grew by less than {self.stop_tolerance:g} of itself over "
+            f"{self.stop_window} generations, or {self.n_generations} generations"
+        )
+
+
+def has_converged(hypervolumes: np.ndarray, tolerance: float, window: int) -> bool:
+    """Whether the last ``window`` generations grew the hypervolume by less than ``tolerance`` of it.
+
+    Parameters
+    ----------
+    hypervolumes : array_like
+        The archive's hypervolume after each generation so far (non-decreasing).
+    tolerance : float
+        The relative growth below which the run has converged; 0 never converges.
+    window : int
+        The generations over which the growth is measured.
+
+    Returns
+    -------
+    bool
+        ``True`` when there are more than ``window`` values, the last is positive, and
+        ``last - hypervolumes[-1 - window] < tolerance * last``.
+
+    Examples
+    --------
+    >>> has_converged([1.0, 1.5, 1.99999, 2.0], 1e-4, 2)
+    False
+    >>> has_converged([1.0, 1.99999, 2.0, 2.0], 1e-4, 2)
+    True
+    >>> has_converged([0.0, 0.0, 0.0], 1e-4, 1)  # nothing inside the reference point yet
+    False
+    """
+    values = np.asarray(hypervolumes, dtype=float)
+    if tolerance <= 0 or values.size <= window:
+        return False
+    last, before = values[-1], values[-1 - window]
+    return bool(last > 0 and last - before < tolerance * last)
 
 
 def range_generator(seed: int, range_key: str) -> np.random.Generator:
@@ -508,6 +588,10 @@ class OptimizationResult(TabularResult):
         generation (NaN for generations before a resume).
     objectives : (str, str)
         The names of ``F``'s columns (default ``("T_pw", "T_fw")``).
+    generations : int or None
+        The generations run (the initial population counting as the first); ``None`` where not known.
+    stop_reason : str or None
+        ``"converged"`` (:func:`has_converged`) or ``"generation limit"``; ``None`` where not known.
 
     Examples
     --------
@@ -530,6 +614,8 @@ class OptimizationResult(TabularResult):
     base: Parameters
     hypervolume_history: np.ndarray | None = None
     objectives: tuple[str, str] = OBJECTIVES
+    generations: int | None = None
+    stop_reason: str | None = None
 
     @property
     def objective_labels(self) -> tuple[str, ...]:
@@ -587,6 +673,11 @@ class OptimizationResult(TabularResult):
                 "variables": self.space.as_dict(),
             },
             "n_evaluations": int(self.n_evaluations),
+            "stopped": {
+                "reason": self.stop_reason,
+                "generation": self.generations,
+                "rule": self.settings.stop_rule,
+            },
             "wall_time_s": self.wall_time_s,
             "avglove_version": __version__,
         }
@@ -674,6 +765,8 @@ def run_fingerprint(problem: GloveProblem, settings: OptimizationSettings, range
         "pop_size": int(settings.pop_size),
         "n_generations": int(settings.n_generations),
         "seed": int(settings.seed),
+        "stop_tolerance": float(settings.stop_tolerance),
+        "stop_window": int(settings.stop_window),
         "avglove_version": __version__,
     }
 
@@ -710,8 +803,13 @@ def run_nsga2(
     on_generation : callable, optional
         Called as ``on_generation(generation, n_generations)`` after each one.
     track_hypervolume : bool
-        Record the archive's hypervolume after every generation (convergence
-        evidence; :attr:`OptimizationResult.hypervolume_history`).
+        Return the archive's hypervolume after every generation (convergence
+        evidence; :attr:`OptimizationResult.hypervolume_history`, NaN after a convergence stop).
+
+    Notes
+    -----
+    The run stops at ``settings.n_generations`` or, before, when :func:`has_converged` says so of the
+    archive's hypervolume after each generation (from ``reference_point``).
 
     Returns
     -------
@@ -729,43 +827,36 @@ def run_nsga2(
     algorithm = NSGA2(pop_size=settings.pop_size, seed=range_generator(settings.seed, name))
     algorithm.setup(problem, termination=("n_gen", settings.n_generations), verbose=False)
     archive = ParetoArchive(problem.n_var)
-    spent = 0.0
+    spent, progress = 0.0, []  # seconds so far; the archive's hypervolume after each generation
     if resume and path is not None:
-        if path.with_suffix(".pkl").exists():
-            raise AvgloveError(
-                f"checkpoint {str(path.with_suffix('.pkl'))!r} is a pickle of an older avglove and is "
-                "not read (unpickling can run code); rerun without --resume, or with --overwrite"
-            )
-        restored = load_checkpoint(
-            path,
-            fingerprint,
-            n_var=problem.n_var,
-            pop_size=settings.pop_size,
-            lower=problem.xl,
-            upper=problem.xu,
-            n_generations=settings.n_generations,
-        )
-        if restored is not None:
-            restore_nsga2(algorithm, restored)
-            archive.X, archive.F = restored.arrays["archive_X"], restored.arrays["archive_F"]
-            spent = restored.wall_time_s
+        spent, progress = _resume(path, algorithm, archive, problem, settings, fingerprint)
     if reference_point is None:
         reference_point = problem.default_reference_point(name)
     reference = tuple(float(r) for r in reference_point)
     indicator = HV(ref_point=np.asarray(reference, dtype=float))
-    history = np.full(settings.n_generations, np.nan) if track_hypervolume else None
     start = time.perf_counter()
+    stop_reason = "generation limit"
     while algorithm.has_next():
         algorithm.next()
         archive.add(algorithm.off.get("X"), algorithm.off.get("F"))
         generation = int(algorithm.n_gen) - 1  # pymoo's n_gen counts the generation to come
-        if path is not None and (generation % settings.checkpoint_every == 0) and algorithm.has_next():
-            save_checkpoint(path, algorithm, archive, fingerprint, spent + time.perf_counter() - start)
-        if history is not None and 1 <= generation <= history.size:
-            history[generation - 1] = float(indicator(archive.F))
+        progress.append(float(indicator(archive.F)) if archive.F.size else 0.0)
+        done = has_converged(progress, settings.stop_tolerance, settings.stop_window)
+        if done:
+            stop_reason = "converged"
+        elif path is not None and generation % settings.checkpoint_every == 0 and algorithm.has_next():
+            save_checkpoint(
+                path, algorithm, archive, fingerprint, spent + time.perf_counter() - start, np.array(progress)
+            )
         if on_generation is not None:
             on_generation(generation, settings.n_generations)
+        if done:
+            break
     wall = spent + time.perf_counter() - start
+    history = None
+    if track_hypervolume:
+        history = np.full(settings.n_generations, np.nan)
+        history[: len(progress)] = progress
 
     X, F = archive.X, archive.F
     result = OptimizationResult(
@@ -783,10 +874,44 @@ def run_nsga2(
         base=problem.base,
         hypervolume_history=history,
         objectives=tuple(problem.objectives),
+        generations=len(progress),
+        stop_reason=stop_reason,
     )
     if path is not None:
         path.unlink(missing_ok=True)
     return result
+
+
+def _resume(
+    path: Path,
+    algorithm: Any,
+    archive: ParetoArchive,
+    problem: GloveProblem,
+    settings: OptimizationSettings,
+    fingerprint: dict[str, Any],
+) -> tuple[float, list[float]]:
+    """Put ``algorithm`` and ``archive`` in the state of the checkpoint at ``path``, where there is one.
+
+    Returns the seconds spent so far and the archive's hypervolume after each generation done."""
+    if path.with_suffix(".pkl").exists():
+        raise AvgloveError(
+            f"checkpoint {str(path.with_suffix('.pkl'))!r} is a pickle of an older avglove and is "
+            "not read (unpickling can run code); rerun without --resume, or with --overwrite"
+        )
+    restored = load_checkpoint(
+        path,
+        fingerprint,
+        n_var=problem.n_var,
+        pop_size=settings.pop_size,
+        lower=problem.xl,
+        upper=problem.xu,
+        n_generations=settings.n_generations,
+    )
+    if restored is None:
+        return 0.0, []
+    restore_nsga2(algorithm, restored)
+    archive.X, archive.F = restored.arrays["archive_X"], restored.arrays["archive_F"]
+    return restored.wall_time_s, [float(v) for v in restored.arrays["hypervolume"]]
 
 
 def _one_thread() -> None:  # pragma: no cover - runs in the worker processes
@@ -796,6 +921,23 @@ def _one_thread() -> None:  # pragma: no cover - runs in the worker processes
         import numba
 
         numba.set_num_threads(1)
+
+
+CHILD_THREADS = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+"""The environment :func:`run_many`'s worker processes start with, unless already set: one BLAS thread each
+(a worker per core; OpenBLAS's own threads would spin against the other workers')."""
+
+
+@contextmanager
+def _one_blas_thread_in_children() -> Iterator[None]:
+    """Set :data:`CHILD_THREADS` (where unset) for the processes started inside; restore afterwards."""
+    added = [name for name in CHILD_THREADS if name not in os.environ]
+    os.environ.update({name: CHILD_THREADS[name] for name in added})
+    try:
+        yield
+    finally:
+        for name in added:
+            os.environ.pop(name, None)
 
 
 def _run_job(
@@ -848,7 +990,8 @@ def run_many(
         max_workers=count, mp_context=multiprocessing.get_context("spawn"), initializer=_one_thread
     )
     try:
-        futures = [pool.submit(_run_job, *job) for job in jobs]
+        with _one_blas_thread_in_children():  # the workers start at the first submissions
+            futures = [pool.submit(_run_job, *job) for job in jobs]
         results = [future.result() for future in futures]
     except BaseException:
         pool.shutdown(wait=False, cancel_futures=True)
