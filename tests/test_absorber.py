@@ -209,6 +209,34 @@ def test_absorber_errors():
         AbsorberParameters(m_a=1.0, k_a=1.0, c_a=1.0, k_nl=-1.0)
 
 
+def test_the_first_line_says_whether_the_absorber_helps(capsys):
+    """At the defaults the absorber raises T_pw and T_fw a little in the medium and high ranges, while its
+    mass bolted rigidly on does better in every range (issue 33): the first line says so, with the
+    numbers; a design that helps is said to."""
+    import json
+
+    from avglove.cli import main
+
+    assert main(["absorber", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    ranges, rigid = data["ranges"], data["rigid_mass_baseline"]["ranges"]
+    raised = [
+        n for n, e in ranges.items() if not all(e["with"][o] < e["without"][o] for o in ("T_pw", "T_fw"))
+    ]
+    better = [n for n in ranges if all(rigid[n]["with"][o] < ranges[n]["with"][o] for o in ("T_pw", "T_fw"))]
+    assert raised == ["medium", "high"] and better == ["low", "medium", "high"], (raised, better)
+    high = ranges["high"]
+    assert data["verdict"].startswith("the absorber does not lower both T_pw and T_fw in medium (")
+    assert f"high (T_pw {high['with']['T_pw']:.6g} against {high['without']['T_pw']:.6g}" in data["verdict"]
+    assert "low (" not in data["verdict"] and "does better in low, medium, high" in data["verdict"]
+    assert main(["absorber"]) == 0
+    assert capsys.readouterr().out.splitlines()[0] == data["verdict"]
+    assert main(["absorber", "--mass-ratio", "0.1", "--tuning-hz", "200", "--json"]) == 0
+    other = json.loads(capsys.readouterr().out)
+    helps = all(e["with"][o] < e["without"][o] for e in other["ranges"].values() for o in ("T_pw", "T_fw"))
+    assert helps and other["verdict"] == "the absorber lowers T_pw and T_fw in every range"
+
+
 def test_cli_absorber_evaluate_and_optimize(capsys, tmp_path):
     import json
 

@@ -325,6 +325,15 @@ def test_module_entry_point_contract_without_a_terminal(tmp_path):
     assert Path(tmp_path).exists()
 
 
+def test_the_committed_reference_is_current():
+    """``docs/reference/cli.md`` is in the repository (it reads on GitHub) and equals what the parsers give."""
+    from avglove.cli._reference import END, START, reference_markdown
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "reference" / "cli.md").read_text("utf-8")
+    block = text[text.index(START) : text.index(END) + len(END)]
+    assert block == reference_markdown(), "run: python -m avglove.cli._reference docs/reference/cli.md"
+
+
 def test_the_generated_reference_has_every_command_and_option_and_the_readme_names_every_command():
     import argparse
 

@@ -150,6 +150,21 @@ def test_robust_against_nominal_on_the_same_population(client):
     assert rows["robust optimum set1"]["mean_T_pw"] <= rows["nominal optimum set1"]["mean_T_pw"] * 1.02
 
 
+def test_robust_evaluate_runs_in_process_unless_told_and_says_so(capsys, monkeypatch):
+    """One glove over the population is too little work for a cluster: no LocalCluster starts (issue 33)."""
+    import avglove.studies.cluster as cluster
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("robust evaluate started a LocalCluster by default")
+
+    monkeypatch.setattr(cluster, "local_cluster", refuse)
+    assert main(["robust", "evaluate", "--subjects", "5"]) == 0
+    last = capsys.readouterr().out.splitlines()[-1]
+    assert last == "ran in this process (the default of robust evaluate; --workers N runs it on Dask)"
+    assert main(["robust", "evaluate", "--subjects", "5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["cluster"] == {"in_process": True}
+
+
 def test_cli_robust_evaluate_json_and_csv_samples(capsys, tmp_path):
     code = main(["robust", "evaluate", "--subjects", "50", "--in-process", "--json"])
     data = json.loads(capsys.readouterr().out)

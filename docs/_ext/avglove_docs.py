@@ -7,21 +7,11 @@ from pathlib import Path
 from typing import Any
 
 
-def _write_if_changed(path: Path, text: str) -> None:
-    if not path.exists() or path.read_text(encoding="utf-8") != text:
-        path.write_text(text, encoding="utf-8")
-
-
 def _cli_reference(app: Any) -> None:
-    """``reference/cli.md``: every command and option, from :func:`avglove.cli._reference.reference_markdown`."""
-    from avglove.cli._reference import reference_markdown
+    """``reference/cli.md``'s generated block: every command and option (:func:`avglove.cli._reference.update`)."""
+    from avglove.cli._reference import update
 
-    text = (
-        "# Command-line reference\n\nGenerated from the command's own parsers when the documentation is built "
-        "(`avglove <command> --help` prints the same). What every command does on success, on a mistake and "
-        "when interrupted is in [the command line](../guide/cli.md).\n\n" + reference_markdown() + "\n"
-    )
-    _write_if_changed(Path(app.srcdir) / "reference" / "cli.md", text)
+    update(str(Path(app.srcdir) / "reference" / "cli.md"))
 
 
 def _reproduce(app: Any) -> None:

@@ -465,6 +465,8 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
         "ranges": {},
     }
     text = _linear_ranges(data, params, values, linear_model, absorber, at)
+    data["verdict"] = _verdict(data)
+    text = data["verdict"] + "\n" + text
     text += _designer(args, data, values, linear_model, absorber, attach)
     responses = None
     if nonlinear:
@@ -473,6 +475,32 @@ def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str
     if out is not None:
         _write_curves(out, params, values, linear_model, responses)
     return data, text
+
+
+def _verdict(data: dict[str, Any]) -> str:
+    """First, in words: where the absorber lowers both T_pw and T_fw, and where its mass alone does better."""
+    worse, rigid_better = [], []
+    for name, entry in data["ranges"].items():
+        without, with_ = entry["without"], entry["with"]
+        rigid = data["rigid_mass_baseline"]["ranges"][name]["with"]
+        if not all(with_[o] < without[o] for o in ("T_pw", "T_fw")):
+            raised = [o for o in ("T_pw", "T_fw") if with_[o] >= without[o]]
+            worse.append(
+                f"{name} ({', '.join(f'{o} {with_[o]:.6g} against {without[o]:.6g}' for o in raised)})"
+            )
+        if all(rigid[o] < with_[o] for o in ("T_pw", "T_fw")):
+            rigid_better.append(name)
+    model = " (linearised, k_nl = 0)" if data["variant"].startswith("nl") else ""
+    if not worse:
+        text = f"the absorber lowers T_pw and T_fw in every range{model}"
+    else:
+        text = f"the absorber does not lower both T_pw and T_fw in {'; '.join(worse)}{model}"
+    if rigid_better:
+        text += (
+            f"; its mass bolted rigidly on does better in {', '.join(rigid_better)}: tune it (--tuning-hz, "
+            "--damping-ratio) or design it (--optimize)"
+        )
+    return text
 
 
 def _linear_ranges(

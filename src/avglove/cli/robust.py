@@ -78,18 +78,28 @@ def _add_common(parser: argparse.ArgumentParser, mode: str) -> None:
     seed_help = "random seed of the subjects drawn" + (" and of NSGA-II" if mode == "optimize" else "")
     parser.add_argument("--seed", type=integer(*LIMITS["seed"]), help=f"{seed_help} (default: {d['seed']})")
     where = parser.add_mutually_exclusive_group()
+    default_place = (
+        "none: it runs in this process unless --workers is given"
+        if mode == "evaluate"
+        else f"a LocalCluster of {d['workers']} workers"
+    )
     where.add_argument(
         "--scheduler",
         metavar="ADDRESS",
-        help="an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)",
+        help=f"an existing Dask scheduler, tcp://HOST:PORT (default: {default_place})",
     )
     where.add_argument(
-        "--in-process", action="store_true", help="no Dask: evaluate in this process (default: off)"
+        "--in-process",
+        action="store_true",
+        help="no Dask: evaluate in this process"
+        + (" (the default)" if mode == "evaluate" else " (default: off)"),
     )
     parser.add_argument(
         "--workers",
         type=integer(1, MAX_WORKERS),
-        help=f"LocalCluster workers, 1 to {MAX_WORKERS} (default: {d['workers']})",
+        help=f"LocalCluster workers, 1 to {MAX_WORKERS} (default: "
+        + ("none: in this process" if mode == "evaluate" else str(d["workers"]))
+        + ")",
     )
 
 
@@ -189,8 +199,9 @@ def _connect(option_value: str) -> Any:
 
 
 def _client(args: argparse.Namespace) -> tuple[Any, Any]:
-    """A client for --scheduler, a LocalCluster by default, or none with --in-process."""
-    if args.in_process:
+    """A client for --scheduler, a LocalCluster (--workers; optimize's default), or none: --in-process and
+    evaluate's default (one evaluation of the subjects: starting workers takes longer than the work)."""
+    if args.in_process or (args.mode == "evaluate" and args.scheduler is None and args.workers is None):
         return None, None
     from dask.distributed import Client
 
@@ -202,20 +213,24 @@ def _client(args: argparse.Namespace) -> tuple[Any, Any]:
     return Client(cluster), cluster
 
 
-def _where(runner: Any) -> tuple[dict[str, Any], str]:
-    """Where the work ran, for the summary (JSON) and in words."""
+def _where(runner: Any, args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    """Where the work ran, for the summary (JSON) and in plain words."""
     if runner is None:
-        return {"in_process": True}, "ran in process (--in-process)"
+        why = (
+            "--in-process"
+            if args.in_process
+            else "the default of robust evaluate; --workers N runs it on Dask"
+        )
+        return {"in_process": True}, f"ran in this process ({why})"
     data = runner.summary()
     spread = ", ".join(str(n) for n in data["tasks_per_worker"].values()) or "none"
+    calls = data["calls_on_cluster"] + data["calls_in_process"]
     text = (
-        f"Dask: {data['workers']} worker(s) x {'/'.join(map(str, data['threads_per_worker']))} thread(s), "
-        f"numba threads per worker {'/'.join(map(str, data['numba_threads_per_worker']))}; "
-        f"{data['calls_on_cluster']} call(s) on the cluster (tasks per worker: {spread}), "
-        f"{data['calls_in_process']} in process"
+        f"ran on Dask, {data['workers']} worker(s): {data['calls_on_cluster']} of {calls} evaluation(s) "
+        f"there (tasks per worker: {spread})"
     )
-    if data["last_plan"] is not None:
-        text += f"; last call: {data['last_plan']['reason']}"
+    if data["calls_in_process"]:
+        text += f", {data['calls_in_process']} here (too small to pay for sending them)"
     return {"in_process": False, **data}, text
 
 
@@ -317,7 +332,7 @@ def _evaluate(
     rows = [[r, o, *data[r][o].values()] for r in RANGES for o in ("T_pw", "T_fw")]
     text = table(["range", "objective", "mean", "P5", "P50", "P95"], rows)
     text += f"\nscreening estimate passes for {data['screening_pass_share']:.1%} of {subjects.n} subjects"
-    data["cluster"], where = _where(client)
+    data["cluster"], where = _where(client, args)
     text += f"\n{where}"
     if out is not None:
         atomic_write_text(out / "population.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
@@ -384,7 +399,7 @@ def _optimize(
         robust = comparison["robust"]
         write_csv(robust.columns(), folder / "robust_pareto.csv")
         write_csv(comparison["nominal"].columns(), folder / "nominal_pareto.csv")
-        cluster_summary, where = _where(client)
+        cluster_summary, where = _where(client, args)
         summary = {
             "range": name,
             "statistic": args.statistic,
