@@ -184,7 +184,12 @@ def test_report_is_self_contained_and_shows_every_row(quick):
     with open(quick / "comparison.csv", newline="") as handle:
         for row in csv.DictReader(handle):
             assert row["quantity"] in markdown
-    assert markdown.count("gain of the absorber beyond the optimized glove") == 3  # one row per range
+    gains = markdown[markdown.index("| range | T_pw: beyond the optimized glove |") :].split("\n\n")[0]
+    rows = [line for line in gains.splitlines()[2:] if line.startswith("| ")]  # apart from the objective rows
+    assert [r.split(" | ")[0] for r in rows] == ["| low", "| medium", "| high"], gains
+    assert all(
+        re.fullmatch(r"-?\d+\.\d\d%", cell.strip(" |")) for r in rows for cell in r.split(" | ")[1:]
+    ), rows
     for number in (
         "3.2",
         "4.1",

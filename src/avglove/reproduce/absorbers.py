@@ -76,8 +76,7 @@ def _benefits(s: Section, context: Context) -> None:
         f"variables; the absorber mass is bounded by {MAX_MASS_RATIO:.0%} of m_H. The reference stays the bare hand "
         "on the bare wheel, so T counts glove and absorber together."
     )
-    rows = []
-    designs = []
+    rows, gains, designs = [], [], []
     for name, benefit in benefits.items():
         reference = REFERENCE_POINTS[name]
         for route in benefit.rows():
@@ -85,26 +84,38 @@ def _benefits(s: Section, context: Context) -> None:
             rows.append(
                 [name, *route[:-1], f"{hv:.4g}" if hv > 0 else f"0: the front lies beyond {reference}"]
             )
-        for label, gain in (
-            ("gain of the absorber beyond the optimized glove", benefit.gain),
-            (
-                "gain of the absorber beyond the glove optimized with its mass rigid",
-                benefit.gain_beyond_rigid_mass,
-            ),
-        ):
-            rows.append([name, label, gain["T_pw"], gain["T_fw"], "", "", ""])
+        gains.append(
+            [
+                name,
+                *(
+                    f"{gain[o]:.2%}"
+                    for gain in (benefit.gain, benefit.gain_beyond_rigid_mass)
+                    for o in ("T_pw", "T_fw")
+                ),
+            ]
+        )
         designs.append([name, *_design_row(benefit)])
     s.table(
         ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"],
         rows,
-        caption="The absorber's benefit per range: least objectives on each front; 'gain' is the relative "
-        "lowering of the least T_pw and T_fw by adding the absorber to the optimized glove; the rigid-mass "
-        f"route bolts the absorber's mass budget ({MAX_MASS_RATIO:.0%} of m_H) rigidly onto the handle and "
-        "optimizes the glove "
-        "with it, so the last gain is what the absorber's tuning adds beyond its mass. Hypervolumes "
-        "are from the range's reference point; a front that the point does not bound has none. The "
-        f"absorber's damping ratio is bounded below by {MIN_DAMPING_RATIO:g}, what an elastomer or a fluid "
-        "damper reaches.",
+        caption="The absorber's benefit per range: least objectives on each front. The rigid-mass route bolts "
+        f"the absorber's mass budget ({MAX_MASS_RATIO:.0%} of m_H) rigidly onto the handle and optimizes the "
+        "glove with it. Hypervolumes are from the range's reference point; a front that the point does not "
+        f"bound has none. The absorber's damping ratio is bounded below by {MIN_DAMPING_RATIO:g}, what an "
+        "elastomer or a fluid damper reaches.",
+    )
+    s.table(
+        [
+            "range",
+            "T_pw: beyond the optimized glove",
+            "T_fw: beyond the optimized glove",
+            "T_pw: beyond its mass rigid",
+            "T_fw: beyond its mass rigid",
+        ],
+        gains,
+        caption="What the absorber gains: the relative lowering of the least T_pw and T_fw by adding it to the "
+        "optimized glove, and beyond the glove optimized with the absorber's mass bolted rigidly on (what the "
+        "absorber's tuning adds beyond its mass); negative where the absorber's front is worse.",
     )
     s.table(
         [

@@ -7,6 +7,30 @@ import numpy as np
 from ..studies.comparison import INSENSITIVE_CHANGE, SOURCES
 from .context import Context, Section
 
+_VERBS = {
+    "agrees": ("agrees", "agree"),
+    "insensitive": ("is insensitive", "are insensitive"),
+    "documented choice": ("follows a documented choice", "follow a documented choice"),
+    "disagrees": ("disagrees", "disagree"),
+}
+"""Each status as a verb, singular and plural, for the counts in words."""
+
+
+def _counted(counts: dict[str, int]) -> str:
+    """``{"agrees": 89, "disagrees": 0, ...}`` in words: "89 agree and ..." (statuses with none left out).
+
+    Examples
+    --------
+    >>> _counted({"agrees": 89, "insensitive": 7, "documented choice": 1, "disagrees": 20})
+    '89 agree, 7 are insensitive, 1 follows a documented choice and 20 disagree'
+    >>> _counted({"agrees": 24, "insensitive": 0, "documented choice": 0, "disagrees": 0})
+    'all 24 agree'
+    """
+    parts = [f"{n} {_VERBS[k][n != 1]}" for k, n in counts.items() if n]
+    if len(parts) == 1:
+        return f"all {parts[0]}" if sum(counts.values()) > 1 else parts[0]
+    return ", ".join(parts[:-1]) + " and " + parts[-1]
+
 
 def section(context: Context) -> Section:
     """The comparison rows of every section, grouped, with the status counts; writes ``comparison.csv``.
@@ -40,10 +64,10 @@ def section(context: Context) -> Section:
     s.record({"insensitive_change": INSENSITIVE_CHANGE})
     s.record({f"{source} rows": sum(c.values()) for source, c in counts.items()})
     s.text(
-        "Status counts: "
-        + "; ".join(
-            f"{sum(c.values())} {source} numbers: " + ", ".join(f"{k} {v}" for k, v in c.items())
+        "; ".join(
+            f"Of the {sum(c.values())} {source} numbers, {_counted(c)}"
             for source, c in counts.items()
+            if sum(c.values())
         )
         + ". Within each section the rows that disagree come first. Statuses (avglove.studies.comparison): agrees "
         "within the thesis's printed precision (half a unit of its last printed digit, the tolerance column) plus "

@@ -714,12 +714,31 @@ def _trend(
             value, n = converged(lambda n: shares(n)[key[direction]], refine)
             holds = value >= TREND_SHARE
         falls, rises = shares(n)
-        return (
-            holds,
-            f"falls over {_share(falls)}, rises over {_share(rises)} of {_axis_words(lo, hi, 'linear', n)}",
-        )
+        return holds, _trend_words(falls, rises, lo, hi, n)
 
     return decide
+
+
+def _trend_words(falls: float, rises: float, lo: float, hi: float, n: int) -> str:
+    """A trend's evidence in words: at what share of the frequencies T moves one way at every step.
+
+    Examples
+    --------
+    >>> _trend_words(0.0, 0.0, 337, 500, 128)
+    'at none of 128 frequencies in 337-500 Hz does T fall, or rise, at every step of the sweep: the curves cross'
+    >>> _trend_words(0.69, 0.0, 5, 40, 256)
+    'T falls at every step of the sweep at 69% of 256 frequencies in 5-40 Hz; at the rest the curves cross'
+    """
+    where = f"{n:,} frequencies in {lo:g}-{hi:g} Hz"
+    if falls == 0 and rises == 0:
+        return f"at none of {where} does T fall, or rise, at every step of the sweep: the curves cross"
+    moves = [
+        f"{verb} at every step of the sweep at {_share(x)}"
+        for verb, x in (("falls", falls), ("rises", rises))
+        if x
+    ]
+    text = "T " + " and ".join(moves) + f" of {where}"
+    return text + ("; at the rest the curves cross" if falls + rises < 1 else "")
 
 
 def _as_drawn_similar(reading: Reading, refine: int) -> tuple[bool, str]:
