@@ -498,6 +498,7 @@ def plot_sweeps(
     logy: bool = False,
     reference: bool = False,
     title: str = "",
+    log_inset: bool = False,
 ) -> Any:
     """One panel per :class:`SweepResult`: ``kind`` transmissibility at ``site`` for each value.
 
@@ -518,6 +519,9 @@ def plot_sweeps(
         Also draw the ungloved curve.
     title : str
         Figure title.
+    log_inset : bool
+        Beside linear axes, an inset of each panel's curves on a logarithmic frequency axis (where the
+        linear axis squeezes them into its first few hertz), the legend below it.
 
     Returns
     -------
@@ -562,9 +566,28 @@ def plot_sweeps(
             else _YLABEL[kind].replace("transmissibility", f"{site} transmissibility")
         )
         _finish(panel, "frequency f (Hz)", ylabel, f"({letter}) varying {result.label}", 6.5)
+        if log_inset and not logx:
+            _log_inset(panel)
     if title:
         fig.suptitle(title)
     return fig
+
+
+def _log_inset(panel: Any) -> None:
+    """The panel's lines again, in an inset on a logarithmic frequency axis; the legend moved below it."""
+    inset = panel.inset_axes((0.42, 0.54, 0.55, 0.43))
+    for line in panel.get_lines():
+        x, y = line.get_data()
+        keep = np.asarray(x) > 0
+        inset.plot(
+            np.asarray(x)[keep], np.asarray(y)[keep], color=line.get_color(), ls=line.get_linestyle(), lw=1.0
+        )
+    inset.set_xscale("log")
+    inset.tick_params(labelsize=6)
+    inset.text(0.97, 0.88, "f (Hz), log axis", ha="right", fontsize=6.5, transform=inset.transAxes)
+    inset.grid(True, which="both", alpha=0.3)
+    tidy_log_axes(inset)
+    panel.legend(fontsize=6.5, loc="lower right", bbox_to_anchor=(1.0, 0.04))
 
 
 def plot_damping(studies: list[Any], title: str = "") -> Any:

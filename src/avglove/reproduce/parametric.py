@@ -80,10 +80,16 @@ def _figures(s: Section, palm: list[Any], finger: list[Any], logs: list[Any]) ->
     s.figure(
         "fig_4_2_palm_linear",
         plot_sweeps(
-            palm, "palm", "gloved", reference=True, title="Palm transmissibility with and without glove"
+            palm,
+            "palm",
+            "gloved",
+            reference=True,
+            title="Palm transmissibility with and without glove",
+            log_inset=True,
         ),
         "Fig. 4.2: palm transmissibility t_p with and without the glove for each palm-side glove "
-        "parameter, linear axes.",
+        "parameter, linear axes as the thesis draws them; each inset shows the same curves on a logarithmic "
+        "frequency axis.",
         _sweep_data(palm, "palm", ("ungloved", "gloved")),
     )
     fig43 = plot_sweeps(
