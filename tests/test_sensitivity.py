@@ -1,6 +1,7 @@
 """Sobol indices with SALib: known indices through the same code path, the thesis's design space, the CLI."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -130,6 +131,19 @@ def test_cli_sensitivity_json_files_and_settings(capsys, tmp_path):
     assert data["settings"]["variables"] == ["k_6", "k_7", "c_7"] and data["high"]["samples"] in (256, 512)
     for name in ("sensitivity.csv", "sensitivity.png", "sensitivity_heatmap.png"):
         assert (tmp_path / name).stat().st_size > 0
+    argv.remove("--json")
+    argv.remove("--quiet")
+    assert main([*argv, "--overwrite"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].split() == ["range", "variable", "T_pw", "S1", "T_pw", "ST", "T_fw", "S1", "T_fw", "ST"]
+    rows = [line.split() for line in lines[1:4]]
+    total = {v: max(data["high"][o]["ST"][v] for o in ("T_pw", "T_fw")) for v in ("k_6", "k_7", "c_7")}
+    assert [r[1] for r in rows] == sorted(total, key=lambda v: -total[v]), "largest total effect first"
+    for row in rows:  # two decimals with their 95% half-width, never e-notation or a negative zero
+        cells = row[2:]
+        assert all(re.fullmatch(r"-?\d\.\d\d|\+-", c) for c in cells) and "e-" not in " ".join(cells), row
+        value = data["high"]["T_pw"]["S1"][row[1]]
+        assert row[2] == f"{max(value, 0.0):.2f}" or value < -0.005, (row, value)
 
 
 @pytest.mark.parametrize(

@@ -266,7 +266,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "method": "SALib Sobol sequence (Saltelli), sobol.analyze, 95% bootstrap intervals",
     }
     rows = _rows(results)
-    text = table(COLUMNS, rows)
+    text = _readable_table(results)
     text += "\n" + "\n".join(
         f"{name}: N = {r.samples}, "
         + ("converged" if r.converged else f"not converged (largest ST_conf {r.history[-1][1]:.3f})")
@@ -291,6 +291,34 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         saved.finish()
         text += f"\nwritten to {folder_name(out)}"
     return data, text
+
+
+def _readable_table(results: dict[str, Any]) -> str:
+    """The indices for a person: a row per range and variable (largest total effect first), each index with
+    its 95% half-width to two decimals; a negative first-order estimate is sampling noise around 0 and shows
+    as such. ``sensitivity.csv`` and ``--json`` keep every digit."""
+
+    def shown(value: float, conf: float) -> str:
+        return (
+            f"{max(value, 0.0):.2f} +- {conf:.2f}"
+            if value > -max(conf, 0.005)
+            else f"{value:.2f} +- {conf:.2f}"
+        )
+
+    header = ["range", "variable"] + [f"{o} {k}" for o in ("T_pw", "T_fw") for k in ("S1", "ST")]
+    rows = []
+    for name, r in results.items():
+        order = sorted(range(len(r.names)), key=lambda j: -max(r.indices[o]["ST"][j] for o in r.indices))
+        for j in order:
+            rows.append(
+                [name, r.names[j]]
+                + [
+                    shown(r.indices[o][k][j], r.indices[o][f"{k}_conf"][j])
+                    for o in ("T_pw", "T_fw")
+                    for k in ("S1", "ST")
+                ]
+            )
+    return table(header, rows)
 
 
 def _rows(results: dict[str, Any]) -> list[list[Any]]:
