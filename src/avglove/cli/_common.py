@@ -264,14 +264,14 @@ def add_output_options(
         )
 
 
-def add_report_options(parser: argparse.ArgumentParser) -> None:
-    """``--json`` and ``--quiet``."""
-    parser.add_argument("--json", action="store_true", help="print JSON instead of a table (default: off)")
-    parser.add_argument(
-        "--quiet",
-        action="store_true",
-        help="no progress on stderr and no table (JSON is still printed with --json)",
-    )
+def add_report_options(
+    parser: argparse.ArgumentParser,
+    json_help: str = "print JSON instead of a table (default: off)",
+    quiet_help: str = "no progress on stderr and no table (JSON is still printed with --json)",
+) -> None:
+    """``--json`` and ``--quiet``, with help saying what they do for this command."""
+    parser.add_argument("--json", action="store_true", help=json_help)
+    parser.add_argument("--quiet", action="store_true", help=quiet_help)
 
 
 def parameters(args: argparse.Namespace, base: Any = None) -> Any:

@@ -65,7 +65,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=CHANNEL_TIMEOUT_S,
         help=f"seconds after which an idle or half-sent connection is closed (default: {CHANNEL_TIMEOUT_S})",
     )
-    add_report_options(parser)
+    add_report_options(
+        parser,
+        json_help='when the server stops (Ctrl-C), print {"url": ..., "stopped": true} on stdout (default: off)',
+        quiet_help="no line on stderr saying where the designer is served (the warning of a --host other machines "
+        "can reach stays)",
+    )
 
 
 def _bound_socket(host: str, port: int) -> Any:
