@@ -140,15 +140,36 @@ def test_pareto_errors(served, query, message):
 def test_runs_pareto_and_limits(served):
     root, url = served
     status, data = call(url, "/api/runs")
-    assert status == 200 and data["runs"] == [{"run": "run1", "ranges": ["low"]}]
+    assert status == 200 and data["runs"] == [{"run": "run1", "label": "run1", "ranges": ["low"]}]
     status, front = call(url, "/api/pareto?run=run1&range=low")
     assert status == 200 and front["variables"][0] == "m_g3" and len(front["points"]) >= 1
+    assert front["n_front"] == len(front["points"]), "a small front is sent whole"
     status, data = call(url, "/api/evaluate", raw=b'{"parameters": {"k_6": ' + b"1" * 20000 + b"}}")
     assert status == 413 and "over 16384 bytes" in data["error"]
     assert call(url, "/api/nothing")[0] == 404  # JSON, as every reply
     status, config = call(url, "/api/config")
     assert status == 200 and [v["name"] for v in config["variables"]][:3] == ["m_g3", "k_4", "k_5"]
     assert all(v["log"] for v in config["variables"] if v["name"][0] in "kc")
+
+
+def test_the_served_run_is_named_and_a_large_front_says_it_is_subsampled(tmp_path):
+    """``--data`` pointing at a run folder lists it by the folder's name, not "."; a front over
+    MAX_PARETO_POINTS comes evenly spaced with ``n_front`` counting all its points (issue 33)."""
+    from avglove.serve.app import MAX_PARETO_POINTS
+
+    run = tmp_path / "my-run"
+    (run / "low").mkdir(parents=True)
+    n = MAX_PARETO_POINTS + 501
+    rows = "\n".join(f"{0.05 + 1e-6 * i},{1 - i / n},{i / n}" for i in range(n))
+    (run / "low" / "pareto.csv").write_text("m_g3,T_pw,T_fw\n" + rows + "\n")
+    with start_server(run) as url:
+        status, data = call(url, "/api/runs")
+        assert status == 200 and data["runs"] == [
+            {"run": ".", "label": "my-run (the folder served)", "ranges": ["low"]}
+        ]
+        status, front = call(url, "/api/pareto?run=.&range=low")
+    assert status == 200 and front["n_front"] == n and len(front["points"]) == MAX_PARETO_POINTS
+    assert front["points"][0]["T_pw"] == 1.0 and front["points"][-1]["T_fw"] == (n - 1) / n, "both ends kept"
 
 
 def test_serve_binds_loopback_by_default():

@@ -277,7 +277,8 @@ def _runs(root: Path) -> list[dict[str, Any]]:
         run = folder.parent.relative_to(root).as_posix() or "."
         entry = next((e for e in out if e["run"] == run), None)
         if entry is None:
-            entry = {"run": run, "ranges": []}
+            label = run if run != "." else f"{root.name or root.as_posix()} (the folder served)"
+            entry = {"run": run, "label": label, "ranges": []}
             out.append(entry)
         entry["ranges"].append(folder.name)
     order = list(RANGES)
@@ -316,8 +317,9 @@ def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
     for i, row in enumerate(data, start=2):
         if len(row) != len(header):
             raise Unprocessable(f"{where}, line {i}: {len(row)} cells, the header has {len(header)}")
-    if len(data) > MAX_PARETO_POINTS:
-        keep = np.unique(np.linspace(0, len(data) - 1, MAX_PARETO_POINTS).round().astype(int))
+    n_front = len(data)
+    if n_front > MAX_PARETO_POINTS:
+        keep = np.unique(np.linspace(0, n_front - 1, MAX_PARETO_POINTS).round().astype(int))
         data = [data[i] for i in keep]
     try:
         values = np.array([[float(v) for v in row] for row in data])
@@ -334,6 +336,7 @@ def _pareto(root: Path, run: Any, range_name: Any) -> dict[str, Any]:
         "run": run,
         "range": range_name,
         "variables": names,
+        "n_front": n_front,
         "points": [
             {"parameters": dict(zip(names, row[:-2])), "T_pw": row[-2], "T_fw": row[-1]}
             for row in values.tolist()
@@ -379,7 +382,8 @@ def openapi() -> dict[str, Any]:
             "/api/evaluate": {"post": _evaluate_operation(errors(400, 403, 405, 413, 415, 422))},
             "/api/runs": {
                 "get": {
-                    "summary": "finished optimize runs under the served folder",
+                    "summary": 'finished optimize runs under the served folder: each run\'s folder (".": the '
+                    "served folder itself), a label to show and its ranges",
                     "responses": {
                         "200": {
                             "description": "the runs",
@@ -393,7 +397,8 @@ def openapi() -> dict[str, Any]:
             },
             "/api/pareto": {
                 "get": {
-                    "summary": "the points of one front",
+                    "summary": "the points of one front (at most MAX_PARETO_POINTS, evenly spaced; n_front "
+                    "counts them all)",
                     "parameters": [
                         {"name": "run", "in": "query", "required": True, "schema": {"type": "string"}},
                         {"name": "range", "in": "query", "required": True, "schema": {"enum": list(RANGES)}},
@@ -405,7 +410,7 @@ def openapi() -> dict[str, Any]:
                                 "application/json": {
                                     "schema": {
                                         "type": "object",
-                                        "required": ["run", "range", "variables", "points"],
+                                        "required": ["run", "range", "variables", "n_front", "points"],
                                     }
                                 }
                             },

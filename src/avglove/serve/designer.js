@@ -204,7 +204,7 @@ async function loadRuns() {
   run.replaceChildren();
   if (!ok) { say("runs", data.error); return; }
   state.runs = data.runs;
-  for (const r of data.runs) run.append(new Option(r.run, r.run));
+  for (const r of data.runs) run.append(new Option(r.label || r.run, r.run));
   if (!data.runs.length) run.append(new Option("(no runs)", ""));
   run.onchange = fillRanges;
   fillRanges();
@@ -242,7 +242,9 @@ async function loadFront() {
 function showPoint() {
   if (!state.front) return;
   const p = state.front.points[Number($("point").value)];
-  $("point-info").textContent = `point ${$("point").value} of ${state.front.points.length}: T_pw = ${fmt(p.T_pw)}, T_fw = ${fmt(p.T_fw)}`;
+  const shown = state.front.points.length, all = state.front.n_front || shown;
+  const of = shown < all ? `${shown} evenly spaced of the front's ${all}` : `${shown}`;
+  $("point-info").textContent = `point ${$("point").value} of ${of}: T_pw = ${fmt(p.T_pw)}, T_fw = ${fmt(p.T_fw)}`;
 }
 
 function fromUrl() {
