@@ -19,7 +19,11 @@ fig, ax = plt.subplots(figsize=(6, 3.6), constrained_layout=True)
 ax.semilogx(f_hz, result.palm.relative, label="palm T_p")
 ax.semilogx(f_hz, result.finger.relative, label="fingers T_f")
 ax.axhline(1.0, color="0.5", lw=0.8, ls=":")
-ax.set(xlabel="frequency (Hz)", ylabel="relative transmissibility (-)", title="gel glove, Table 4.1")
+ax.set(
+    xlabel="frequency (Hz)",
+    ylabel="relative transmissibility (-)",
+    title="gel glove, Table 4.1",
+)
 ax.legend()
 
 # %%

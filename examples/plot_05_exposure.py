@@ -21,14 +21,24 @@ rng = np.random.default_rng(2)
 signal = 0.8 * rng.standard_normal(t.size) + 2.0 * np.sin(2 * np.pi * 12.0 * t)
 result = predict_exposure(GEL_GLOVE, signal=signal, fs_hz=fs)
 
-print(f"handle: a_hw = {result.handle.a_hw:.3f} m/s^2, A(8) = {result.handle.A8:.3f} m/s^2")
+print(
+    f"handle: a_hw = {result.handle.a_hw:.3f} m/s^2, "
+    f"A(8) = {result.handle.A8:.3f} m/s^2"
+)
 for site in ("palm", "finger"):
     for which, exposure in getattr(result, site).items():
-        print(f"{site}, {which}: a_hw = {exposure.a_hw:.3f} m/s^2, A(8) = {exposure.A8:.3f} m/s^2")
+        print(
+            f"{site}, {which}: a_hw = {exposure.a_hw:.3f} m/s^2, "
+            f"A(8) = {exposure.A8:.3f} m/s^2"
+        )
 
 fig, ax = plt.subplots(figsize=(5.5, 3.4), constrained_layout=True)
 for k, which in enumerate(("ungloved", "gloved")):
-    values = [result.handle.a_hw, result.palm[which].a_hw, result.finger[which].a_hw]
+    values = [
+        result.handle.a_hw,
+        result.palm[which].a_hw,
+        result.finger[which].a_hw,
+    ]
     ax.bar(np.arange(3) + 0.38 * k, values, width=0.36, label=which)
 ax.set_xticks(np.arange(3) + 0.19, ["handle", "palm", "fingers"])
 ax.set(ylabel="a_hw (m/s^2)", title="W_h-weighted r.m.s. acceleration")

@@ -16,13 +16,26 @@ from avglove.plotting import plot_fit, plot_prediction
 from avglove.studies.fitting import synthetic_measurement
 
 true = GEL_GLOVE.replace(
-    m_g3=0.05, k_4=1500.0, k_5=1500.0, k_6=3e5, k_7=5e5, c_4=0.01, c_5=0.01, c_6=60.0, c_7=40.0
+    m_g3=0.05,
+    k_4=1500.0,
+    k_5=1500.0,
+    k_6=3e5,
+    k_7=5e5,
+    c_4=0.01,
+    c_5=0.01,
+    c_6=60.0,
+    c_7=40.0,
 )
-data = synthetic_measurement(true, band_centre_hz(np.arange(14, 32)), noise=0.03, rng=1, std=True)
+data = synthetic_measurement(
+    true, band_centre_hz(np.arange(14, 32)), noise=0.03, rng=1, std=True
+)
 fit = fit_glove(data, rng=1)
-for name, value, (lo, hi), ok in zip(fit.names, fit.values, fit.ci95, fit.identifiable):
+for name, value, (lo, hi), ok in zip(
+    fit.names, fit.values, fit.ci95, fit.identifiable
+):
     print(
-        f"{name:5s} {value:11.4g}  95% {lo:10.4g} - {hi:<10.4g} {'identified' if ok else 'not identified'}"
+        f"{name:5s} {value:11.4g}  95% {lo:10.4g} - {hi:<10.4g} "
+        f"{'identified' if ok else 'not identified'}"
         f"  (true {true[name]:g})"
     )
 

@@ -14,7 +14,9 @@ import numpy as np
 from avglove.plotting import plot_sobol
 from avglove.studies.sensitivity import glove_sensitivity
 
-result = glove_sensitivity("high", rng=np.random.default_rng(1), samples=512, max_samples=512)
+result = glove_sensitivity(
+    "high", rng=np.random.default_rng(1), samples=512, max_samples=512
+)
 for output, values in result.indices.items():
     ranked = sorted(zip(values["ST"], result.names), reverse=True)[:3]
     print(output, "largest ST:", ", ".join(f"{n} {v:.2f}" for v, n in ranked))

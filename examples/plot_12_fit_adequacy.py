@@ -20,14 +20,27 @@ from avglove.studies.fitting import Measurement
 
 f = band_centre_hz(np.arange(14, 32))
 true = GEL_GLOVE.replace(
-    m_g3=0.05, k_4=1500.0, k_5=1500.0, k_6=3e5, k_7=5e5, c_4=0.01, c_5=0.01, c_6=60.0, c_7=40.0
+    m_g3=0.05,
+    k_4=1500.0,
+    k_5=1500.0,
+    k_6=3e5,
+    k_7=5e5,
+    c_4=0.01,
+    c_5=0.01,
+    c_6=60.0,
+    c_7=40.0,
 )
 layer = AbsorberParameters.tuned(1.0, 0.1, 300.0, 0.05)
 r = transmissibility(
-    {**true.as_dict(), **layer.as_dict()}, f, model=with_absorber(GLOVED, "tva", attach="z_tp")
+    {**true.as_dict(), **layer.as_dict()},
+    f,
+    model=with_absorber(GLOVED, "tva", attach="z_tp"),
 )
 noise = np.random.default_rng(0).standard_normal((2, f.size)) * np.log10(1.03)
-T_p, T_f = np.ravel(r.palm.relative) * 10 ** noise[0], np.ravel(r.finger.relative) * 10 ** noise[1]
+T_p, T_f = (
+    np.ravel(r.palm.relative) * 10 ** noise[0],
+    np.ravel(r.finger.relative) * 10 ** noise[1],
+)
 data = Measurement(f, T_p, T_f, T_p_std=0.03 * T_p, T_f_std=0.03 * T_f)
 
 fit = fit_glove(data, predict=False)

@@ -28,7 +28,10 @@ results = compare_configurations(
 )
 for name, r in results.items():
     sites = ", ".join(f"{site} {value:.3g}" for site, value in r.a_hw.items())
-    print(f"{name:>9}: a_hw (m/s^2) {sites}; A(8) {r.A8(tool.hours):.3g} m/s^2 for {tool.hours:g} h")
+    print(
+        f"{name:>9}: a_hw (m/s^2) {sites}; "
+        f"A(8) {r.A8(tool.hours):.3g} m/s^2 for {tool.hours:g} h"
+    )
 
 # %%
 # The fingers, harmonic by harmonic: which of the blows' harmonics each way of holding the tool
@@ -39,7 +42,8 @@ plot_curves(
         {
             "x": f,
             "lines": {
-                name: np.abs(wh_weighting(f) * r.acceleration("fingers")) / np.sqrt(2)
+                name: np.abs(wh_weighting(f) * r.acceleration("fingers"))
+                / np.sqrt(2)
                 for name, r in results.items()
             },
             "logx": True,
