@@ -462,3 +462,18 @@ def test_a_section_reads_only_what_ran_before(tmp_path):
         context.results_of("optimization")
     context.sections["demo"] = Section(name="demo", title="", out=tmp_path, results={"x": 1})
     assert context.results_of("demo") == {"x": 1}
+
+
+def test_the_comparison_as_the_guide_embeds_it_is_the_csv_for_a_reader(quick, tmp_path):
+    """The docs embed comparison_shown.csv: the same rows, numbers to CELL_DIGITS, differences in percent."""
+    from avglove.report import CELL_DIGITS
+    from avglove.reproduce.comparison import SHOWN_COLUMNS, write_shown_csv
+
+    shown = write_shown_csv(quick / "comparison.csv", tmp_path / "shown.csv")
+    with open(quick / "comparison.csv", newline="") as a, open(shown, newline="") as b:
+        full, readable = list(csv.DictReader(a)), list(csv.DictReader(b))
+    assert list(readable[0]) == list(SHOWN_COLUMNS) and len(readable) == len(full)
+    for row, seen in zip(full, readable):
+        assert seen["quantity"] == row["quantity"] and seen["status"] == row["status"]
+        assert seen["avglove"] == f"{float(row['avglove']):.{CELL_DIGITS}g}"
+        assert seen["rel. diff"].endswith("%") or seen["rel. diff"].startswith("-")

@@ -16,10 +16,17 @@ def _cli_reference(app: Any) -> None:
 
 def _reproduce(app: Any) -> None:
     """Run ``avglove reproduce --quick`` once into ``_build/reproduce`` (beside the sources: the guide embeds its
-    tables by that path)."""
+    tables by that path), and write ``comparison_shown.csv``: its comparison with numbers for a reader."""
+    from avglove.reproduce.comparison import write_shown_csv
+
     folder = Path(app.srcdir) / "_build" / "reproduce"
-    if (folder / "claims.csv").exists() and (folder / "comparison.csv").exists():
-        return
+    if not ((folder / "claims.csv").exists() and (folder / "comparison.csv").exists()):
+        _run_quick(folder)
+    write_shown_csv(folder / "comparison.csv", folder / "comparison_shown.csv")
+
+
+def _run_quick(folder: Path) -> None:
+    """``avglove reproduce --quick`` into ``folder``, with its progress in the build's log."""
     from sphinx.util import logging
 
     from avglove.progress import Progress

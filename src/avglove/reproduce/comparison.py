@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
 import numpy as np
 
 from ..studies.comparison import INSENSITIVE_CHANGE, SOURCES
@@ -89,23 +93,74 @@ def section(context: Context) -> Section:
                 "status",
                 "note",
             ],
-            [
-                [
-                    r["quantity"],
-                    r["source"],
-                    r["reference"],
-                    r["avglove"],
-                    f"{r['rel_diff']:+.3%}" if np.isfinite(r["rel_diff"]) else "- (reference 0)",
-                    _percent(r["tolerance"]),
-                    _percent(r["model_tolerance"]),
-                    r["status"],
-                    r["note"],
-                ]
-                for r in rows
-            ],
+            [shown_cells(r)[1:] for r in rows],
             caption=section,
         )
     return s
+
+
+SHOWN_COLUMNS = (
+    "section",
+    "quantity",
+    "source",
+    "reference",
+    "avglove",
+    "rel. diff",
+    "tolerance",
+    "model tolerance",
+    "status",
+    "note",
+)
+"""The columns of a comparison row as a reader sees it (:func:`shown_cells`)."""
+
+
+def shown_cells(row: Mapping[str, Any]) -> list[Any]:
+    """One row of ``comparison.csv`` as a reader sees it: differences and tolerances as percentages.
+
+    The reference and avglove's value stay numbers (a report table rounds them to
+    :data:`~avglove.report.CELL_DIGITS`; ``comparison.csv`` keeps every digit).
+
+    Examples
+    --------
+    >>> shown_cells({"section": "s", "quantity": "q", "source": "thesis", "reference": 2.0, "avglove": 2.002,
+    ...              "rel_diff": 0.001, "tolerance": 0.0025, "model_tolerance": 1e-12, "status": "agrees",
+    ...              "note": ""})[4:8]
+    [2.002, '+0.100%', '0.25%', '1e-10%']
+    """
+    return [
+        row["section"],
+        row["quantity"],
+        row["source"],
+        row["reference"],
+        row["avglove"],
+        f"{row['rel_diff']:+.3%}" if np.isfinite(row["rel_diff"]) else "- (reference 0)",
+        _percent(row["tolerance"]),
+        _percent(row["model_tolerance"]),
+        row["status"],
+        row["note"],
+    ]
+
+
+def write_shown_csv(comparison_csv: str | Path, path: str | Path) -> Path:
+    """The rows of a ``comparison.csv`` as a reader sees them (:func:`shown_cells`, numbers to
+    :data:`~avglove.report.CELL_DIGITS` significant digits), for a page that embeds the table."""
+    import csv
+    import io
+
+    from ..report import CELL_DIGITS
+    from ..results import atomic_write_text
+
+    numbers = ("reference", "avglove", "rel_diff", "tolerance", "model_tolerance")
+    with open(comparison_csv, newline="", encoding="utf-8") as handle:
+        rows = [
+            {k: float(v) if k in numbers else v for k, v in row.items()} for row in csv.DictReader(handle)
+        ]
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(SHOWN_COLUMNS)
+    for row in rows:
+        writer.writerow([f"{v:.{CELL_DIGITS}g}" if isinstance(v, float) else v for v in shown_cells(row)])
+    return atomic_write_text(path, buffer.getvalue())
 
 
 def _percent(x: float) -> str:
