@@ -120,6 +120,16 @@ def shown_cells(row: Mapping[str, Any]) -> list[Any]:
     The reference and avglove's value stay numbers (a report table rounds them to
     :data:`~avglove.report.CELL_DIGITS`; ``comparison.csv`` keeps every digit).
 
+    Parameters
+    ----------
+    row : mapping
+        A row of :class:`~avglove.studies.comparison.Comparison` (the columns of ``comparison.csv``).
+
+    Returns
+    -------
+    list
+        Its cells in the order of :data:`SHOWN_COLUMNS`.
+
     Examples
     --------
     >>> shown_cells({"section": "s", "quantity": "q", "source": "thesis", "reference": 2.0, "avglove": 2.002,
@@ -142,8 +152,33 @@ def shown_cells(row: Mapping[str, Any]) -> list[Any]:
 
 
 def write_shown_csv(comparison_csv: str | Path, path: str | Path) -> Path:
-    """The rows of a ``comparison.csv`` as a reader sees them (:func:`shown_cells`, numbers to
-    :data:`~avglove.report.CELL_DIGITS` significant digits), for a page that embeds the table."""
+    r"""Write the rows of a ``comparison.csv`` as a reader sees them, for a page that embeds the table.
+
+    Each row goes through :func:`shown_cells`; numbers keep :data:`~avglove.report.CELL_DIGITS`
+    significant digits.
+
+    Parameters
+    ----------
+    comparison_csv : path
+        A ``comparison.csv`` written by ``avglove reproduce``.
+    path : path
+        The file written (atomically), with the columns :data:`SHOWN_COLUMNS`.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "c.csv").write_text(
+    ...     "section,quantity,source,reference,avglove,rel_diff,tolerance,model_tolerance,status,note\n"
+    ...     "s,q,thesis,2.0,2.0021234,0.0010617,0.0025,1e-12,agrees,\n")
+    >>> write_shown_csv(folder / "c.csv", folder / "shown.csv").read_text().splitlines()[1]
+    's,q,thesis,2,2.002,+0.106%,0.25%,1e-10%,agrees,'
+    """
     import csv
     import io
 
