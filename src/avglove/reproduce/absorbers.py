@@ -21,8 +21,6 @@ from .context import Context, Section
 
 FIGURE_ABSORBER = {"mass_ratio": 0.05, "f_a_hz": 10.0, "zeta": 0.05, "inertance_ratio": 0.05, "k_nl": 1e8}
 """The absorber-inerter of the figure: m_a / m_H, tuning (Hz), damping ratio, b_a / m_H, cubic k_nl (N/m^3)."""
-LEVELS_M = (0.002, 0.005, 0.01)
-"""Base displacement amplitudes of the nonlinear absorber (m)."""
 BRANCH_RANGE_HZ = (4.0, 40.0)
 """Where the figure follows the nonlinear absorber's branches (Hz)."""
 BASIN_SEED = 1
@@ -147,7 +145,8 @@ def _nonlinear(s: Section, context: Context) -> None:
         k_nl=a["k_nl"],
     )
     s.record(a)
-    s.record({"levels_m": LEVELS_M})
+    levels = context.settings.absorber_levels_m
+    s.record({"levels_m": levels})
     values_a = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
     f_a = np.geomspace(*F_RANGE_HZ, context.settings.n_frequencies)
     linear_model = with_absorber(GLOVED, "tva-inerter")
@@ -157,7 +156,7 @@ def _nonlinear(s: Section, context: Context) -> None:
         f"gel glove + absorber ({a['f_a_hz']:g} Hz, mu = {a['mass_ratio']:g}, inerter {a['inertance_ratio']:g} "
         "m_H)": transmissibility(values_a, f_a, model=linear_model),
     }
-    responses = {z: balance_response(nonlinear_model, values_a, *BRANCH_RANGE_HZ, z) for z in LEVELS_M}
+    responses = {z: balance_response(nonlinear_model, values_a, *BRANCH_RANGE_HZ, z) for z in levels}
     s.record({"branch_range_hz": BRANCH_RANGE_HZ})
     s.record(
         {
@@ -179,7 +178,7 @@ def _nonlinear(s: Section, context: Context) -> None:
         "Chapter 6 (future work): relative (a) palm and (b) finger transmissibility with and without a "
         f"tuned absorber-inerter on the handle; (c) the same absorber with a cubic spring (k_nl = {compact(a['k_nl'])} "
         "N/m^3): multi-harmonic balance with arclength continuation at "
-        f"{spelled(len(LEVELS_M))} base amplitudes, Floquet "
+        f"{spelled(len(levels))} base amplitudes, Floquet "
         "stability (dashed: unstable), folds marked. "
         + " ".join(
             f"Z0 = {z:g} m: H = {r.harmonics}, folds at {', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'}"
@@ -188,14 +187,21 @@ def _nonlinear(s: Section, context: Context) -> None:
         ),
         data_a,
     )
-    _levels(s, values_a, linear_model, nonlinear_model, context.settings.basin_starts)
+    _levels(s, values_a, linear_model, nonlinear_model, context.settings.basin_starts, levels)
 
 
-def _levels(s: Section, values: dict[str, Any], linear_model: Any, nonlinear_model: Any, starts: int) -> None:
+def _levels(
+    s: Section,
+    values: dict[str, Any],
+    linear_model: Any,
+    nonlinear_model: Any,
+    starts: int,
+    levels_m: tuple[float, ...],
+) -> None:
     """The nonlinear absorber-inerter level by level: every band's attractors, best and worst per range."""
     s.record({"basin": {"random_starts": starts, "seed": BASIN_SEED, "branch_margin": BRANCH_MARGIN}})
     levels: dict[str, dict[float, Any]] = {name: {} for name in RANGES}
-    for z in LEVELS_M:
+    for z in levels_m:
         response = covering_response(nonlinear_model, values, list(RANGES.values()), z)
         for name in RANGES:
             levels[name][z] = level_transmissibility(
@@ -228,7 +234,7 @@ def _levels(s: Section, values: dict[str, Any], linear_model: Any, nonlinear_mod
         "absorber (k_nl = 0); which one a hand meets depends on the history. The stroke is the cubic "
         "spring's largest relative displacement over any stable response of any band of the range.",
     )
-    worst = max(LEVELS_M)
+    worst = max(levels_m)
     shown = {f"{name} range, Z0 = {worst:g} m": levels[name][worst] for name in RANGES}
     s.figure(
         "fig_6_attractors",

@@ -51,6 +51,8 @@ class Settings:
     basin_starts : int
         Seeded random starts per band of the nonlinear absorber's basin check (besides the start from
         rest).
+    absorber_levels_m : tuple of float
+        Base displacement amplitudes of the nonlinear absorber (m).
 
     Examples
     --------
@@ -68,6 +70,7 @@ class Settings:
     sensitivity_max_samples: int | None
     fit_bootstrap: int
     basin_starts: int
+    absorber_levels_m: tuple[float, ...]
 
     @classmethod
     def full(cls) -> Settings:
@@ -88,6 +91,7 @@ class Settings:
             sensitivity_max_samples=None,
             fit_bootstrap=200,
             basin_starts=RANDOM_STARTS,
+            absorber_levels_m=(0.002, 0.005, 0.01),
         )
 
     @classmethod
@@ -109,6 +113,7 @@ class Settings:
             sensitivity_max_samples=2048,
             fit_bootstrap=20,
             basin_starts=2,
+            absorber_levels_m=(0.002, 0.01),
         )
 
 
