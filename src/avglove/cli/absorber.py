@@ -483,8 +483,8 @@ def _verdict(data: dict[str, Any]) -> str:
     for name, entry in data["ranges"].items():
         without, with_ = entry["without"], entry["with"]
         rigid = data["rigid_mass_baseline"]["ranges"][name]["with"]
-        if not all(with_[o] < without[o] for o in ("T_pw", "T_fw")):
-            raised = [o for o in ("T_pw", "T_fw") if with_[o] >= without[o]]
+        raised = [o for o in ("T_pw", "T_fw") if with_[o] >= without[o]]
+        if raised:
             worse.append(
                 f"{name} ({', '.join(f'{o} {with_[o]:.6g} against {without[o]:.6g}' for o in raised)})"
             )

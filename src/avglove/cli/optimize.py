@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from typing import Any
 
 from ..errors import AvgloveError
@@ -95,6 +96,7 @@ _FIELDS = {
     "seed": "seed",
     "checkpoint_every": "checkpoint_every",
     "stop_window": "stop_window",
+    "stop_tolerance": "stop_tolerance",
 }
 """The configuration file's keys and the :class:`OptimizationSettings` fields they set."""
 
@@ -122,17 +124,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             raise AvgloveError(
                 f"--config {args.config!r}: {key} = {value} is not allowed: a whole number from {least} to {most}"
             )
-    for key in ("pop", "generations", "seed", "checkpoint_every", "stop_tolerance", "stop_window"):
+    for key in _FIELDS:  # the options, named as the file's keys, over the file
         if getattr(args, key) is not None:
             chosen[key] = getattr(args, key)
-    settings = OptimizationSettings(
-        pop_size=chosen.get("pop", _DEFAULTS.pop_size),
-        n_generations=chosen.get("generations", _DEFAULTS.n_generations),
-        seed=chosen.get("seed", _DEFAULTS.seed),
-        checkpoint_every=chosen.get("checkpoint_every", _DEFAULTS.checkpoint_every),
-        stop_tolerance=chosen.get("stop_tolerance", _DEFAULTS.stop_tolerance),
-        stop_window=chosen.get("stop_window", _DEFAULTS.stop_window),
-    )
+    settings = dataclasses.replace(_DEFAULTS, **{_FIELDS[key]: value for key, value in chosen.items()})
     fixed = {**(config.parameters if config else {}), **parse_assignments(args.assignments)}
     base = GEL_GLOVE.replace(**fixed)
     space = DesignSpace.from_bounds(config.variables) if config and config.variables is not None else None

@@ -82,17 +82,7 @@ def section(context: Context) -> Section:
     )
     for section, rows in comparison.grouped():
         s.table(
-            [
-                "quantity",
-                "source",
-                "reference",
-                "avglove",
-                "rel. diff",
-                "tolerance",
-                "model tolerance",
-                "status",
-                "note",
-            ],
+            list(SHOWN_COLUMNS[1:]),
             [shown_cells(r)[1:] for r in rows],
             caption=section,
         )
@@ -180,22 +170,22 @@ def write_shown_csv(comparison_csv: str | Path, path: str | Path) -> Path:
     's,q,thesis,2,2.002,+0.106%,0.25%,1e-10%,agrees,'
     """
     import csv
-    import io
 
     from ..report import CELL_DIGITS
-    from ..results import atomic_write_text
+    from ..results import write_csv
 
     numbers = ("reference", "avglove", "rel_diff", "tolerance", "model_tolerance")
     with open(comparison_csv, newline="", encoding="utf-8") as handle:
         rows = [
             {k: float(v) if k in numbers else v for k, v in row.items()} for row in csv.DictReader(handle)
         ]
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(SHOWN_COLUMNS)
-    for row in rows:
-        writer.writerow([f"{v:.{CELL_DIGITS}g}" if isinstance(v, float) else v for v in shown_cells(row)])
-    return atomic_write_text(path, buffer.getvalue())
+    cells = [
+        [f"{v:.{CELL_DIGITS}g}" if isinstance(v, float) else v for v in shown_cells(row)] for row in rows
+    ]
+    return write_csv(
+        {name: np.array([row[i] for row in cells], dtype=object) for i, name in enumerate(SHOWN_COLUMNS)},
+        path,
+    )
 
 
 def _percent(x: float) -> str:

@@ -194,9 +194,8 @@ class Section(Report):
             text = f"population {settings.pop_size}, {settings.n_generations} generations"
         else:
             text = (
-                f"population {settings.pop_size}, at most {settings.n_generations} generations, stopped once the "
-                f"archive's hypervolume grew by less than {settings.stop_tolerance:g} of itself over "
-                f"{settings.stop_window} generations"
+                f"population {settings.pop_size}, at most {settings.n_generations} generations, stopped once "
+                f"{settings.stop_condition}"
             )
         used = sorted(int(run.generations) for run in runs if run.generations is not None)
         if used:

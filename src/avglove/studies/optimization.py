@@ -456,14 +456,19 @@ class OptimizationSettings:
         }
 
     @property
-    def stop_rule(self) -> str:
-        """The stopping rule in words, as ``summary.json`` and the report say it."""
-        if self.stop_tolerance == 0:
-            return f"all {self.n_generations} generations (no convergence stop)"
+    def stop_condition(self) -> str:
+        """When the run has converged, in words (:func:`has_converged`)."""
         return (
             f"the archive's hypervolume grew by less than {self.stop_tolerance:g} of itself over "
-            f"{self.stop_window} generations, or {self.n_generations} generations"
+            f"{self.stop_window} generations"
         )
+
+    @property
+    def stop_rule(self) -> str:
+        """The stopping rule in words, as ``summary.json`` says it."""
+        if self.stop_tolerance == 0:
+            return f"all {self.n_generations} generations (no convergence stop)"
+        return f"{self.stop_condition}, or {self.n_generations} generations"
 
 
 def has_converged(hypervolumes: np.ndarray, tolerance: float, window: int) -> bool:
