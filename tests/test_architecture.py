@@ -21,6 +21,7 @@ LAYERS = (
     "results",
     "progress",
     "thesis",
+    "limits",
     "io",
     "core",
     "solvers",

@@ -710,6 +710,36 @@ def test_the_version_is_answered_before_the_commands_load():
     assert out.splitlines()[0].startswith("avglove ") and out.splitlines()[1] == "[]", out
 
 
+_HELP_EVERYWHERE = """
+import contextlib, io, sys
+from avglove.cli import _commands, main
+from avglove.cli._common import Command
+lines = [["--help"]]
+for name, entry in _commands().items():
+    lines.append([name, "--help"])
+    if not isinstance(entry, Command):
+        lines += [[name, member, "--help"] for member in entry[2]]
+for argv in lines:
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main(argv) == 0, argv
+print(len(lines), sorted({m.split(".")[0] for m in sys.modules} & set(sys.argv[1:])))
+"""
+
+NUMERICAL = ("numpy", "scipy", "numba", "pymoo", "dask", "distributed", "matplotlib", "SALib", "waitress")
+"""The libraries a command loads when it runs, never to print its help."""
+
+
+def test_every_help_is_printed_without_a_numerical_library():
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-c", _HELP_EVERYWHERE, *NUMERICAL], capture_output=True, text=True, check=True
+    )
+    count, loaded = done.stdout.split(" ", 1)
+    assert int(count) >= 20 and loaded.strip() == "[]", done.stdout + done.stderr
+
+
 _NO_LOCATOR = (
     "import sys, numba.core.caching as caching; caching.CacheImpl._locator_classes = []; "
     "from avglove.cli import main; sys.exit(main(sys.argv[1:]))"
@@ -737,7 +767,7 @@ def test_without_a_writable_cache_the_commands_run_and_say_so_once(how, tmp_path
     import sys
 
     env = {k: v for k, v in os.environ.items() if k not in ("HOME", "NUMBA_CACHE_DIR")}
-    argv = ["weighted", "--range", "high", "--json"]
+    argv = ["robust", "evaluate", "--subjects", "20", "--json"]  # runs the compiled kernel
     if how == "no cache locator":
         command = [sys.executable, "-c", _NO_LOCATOR, *argv]
     else:
@@ -752,7 +782,7 @@ def test_without_a_writable_cache_the_commands_run_and_say_so_once(how, tmp_path
         command = [*prefix, sys.executable, "-m", "avglove", *argv]
     done = subprocess.run(command, capture_output=True, text=True, env=env, cwd="/", timeout=120)
     assert done.returncode == 0, done.stderr
-    assert json.loads(done.stdout)["high"]["T_fw"] > 0
+    assert json.loads(done.stdout)["high"]["T_fw"]["mean"] > 0
     assert done.stderr.count("\n") == 1 and done.stderr.startswith("avglove: note: numba finds no"), (
         done.stderr
     )

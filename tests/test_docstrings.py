@@ -166,7 +166,7 @@ def test_every_public_constant_is_found():
         "avglove.core.model.BASE",
         "avglove.core.parameters.GEL_GLOVE",
         "avglove.core.handarm.GLOVED",
-        "avglove.metrics.weighting.RANGES",
+        "avglove.limits.RANGES",
     } <= set(CONSTANTS), CONSTANTS[:10]
 
 

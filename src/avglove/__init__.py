@@ -42,9 +42,10 @@ _LAZY = {
         "metrics.transmissibility",
     ),
     **dict.fromkeys(
-        ("RANGES", "band_centre_hz", "band_numbers", "nominal_band_centre_hz", "wh_filter", "wh_weighting"),
+        ("band_centre_hz", "band_numbers", "nominal_band_centre_hz", "wh_filter", "wh_weighting"),
         "metrics.weighting",
     ),
+    "RANGES": "limits",
     **dict.fromkeys(("HarmonicResponse", "harmonic_response"), "solvers.harmonic"),
     **dict.fromkeys(("TimeDomainCheck", "time_domain_check"), "solvers.time"),
     **dict.fromkeys(("fit_glove", "Measurement"), "studies.fitting"),

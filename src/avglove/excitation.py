@@ -22,7 +22,7 @@ import numpy as np
 
 from .core.checks import as_positive_float
 from .errors import AvgloveError
-from .thesis import thesis_values
+from .limits import DEFAULT_PSD
 
 __all__ = [
     "RandomExcitation",
@@ -35,9 +35,6 @@ __all__ = [
     "PULSE_SHAPES",
     "force_spectrum",
 ]
-
-DEFAULT_PSD = float(thesis_values()["random_excitation_psd_m2_s4_per_hz"])
-"""The thesis's flat PSD of the random base acceleration, 3.0 (m/s^2)^2/Hz."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -11,12 +11,9 @@ from pathlib import Path
 import numpy as np
 
 from .errors import AvgloveError, ConfigError
+from .limits import MAX_INPUT_BYTES
 
 __all__ = ["read_csv_columns", "read_band_spectrum", "read_input", "SPECTRUM_COLUMNS", "MAX_INPUT_BYTES"]
-
-
-MAX_INPUT_BYTES = 64 * 2**20
-"""The largest input file avglove reads (64 MiB): a measurement or a configuration is far smaller."""
 
 
 def read_input(path: str | Path, option: str, kind: str) -> bytes:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import AvgloveError
-from ..io import MAX_INPUT_BYTES
+from ..limits import MAX_INPUT_BYTES
 from ._codes import EXIT_USAGE
 
 __all__ = [
@@ -439,7 +439,7 @@ def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) ->
 
 def add_stop_options(parser: argparse.ArgumentParser, when: str = "") -> None:
     """``--stop-tolerance`` and ``--stop-window``: when an NSGA-II run has converged (``when``: "with X: ")."""
-    from ..studies.optimization import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
+    from ..studies.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 
     defaults = OptimizationSettings()
     parser.add_argument(

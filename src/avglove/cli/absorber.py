@@ -6,10 +6,15 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ..metrics.balanced import RANDOM_STARTS
-from ..solvers.nonlinear import MAX_HARMONIC
-from ..studies.absorber import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO
-from ..studies.optimization import LIMITS
+from ..limits import (
+    ABSORBER_LIMITS,
+    EU_ACTION_VALUE_M_S2,
+    MAX_HARMONIC,
+    MIN_DAMPING_RATIO,
+    RANDOM_STARTS,
+    VARIANTS,
+)
+from ..studies.settings import LIMITS
 from ._common import (
     INPUT_FILE,
     Command,
@@ -31,7 +36,6 @@ from ._common import (
 
 __all__ = ["COMMAND"]
 
-VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
 FINISHED = ("absorber_transmissibility.csv", "absorber_joint_front_*.csv")
 DEFAULTS = {
     "mass_ratio": 0.05,

@@ -6,7 +6,7 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ..metrics.exposure import MIN_SIGNAL_RATE_HZ
+from ..limits import MIN_SIGNAL_RATE_HZ
 from ._common import (
     INPUT_FILE,
     Command,

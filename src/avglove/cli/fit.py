@@ -41,7 +41,7 @@ MAX_CANDIDATES = 2**20
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from ..studies.fitting import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
+    from ..limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
 
     parser.add_argument(
         "--measured",

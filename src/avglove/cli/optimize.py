@@ -7,7 +7,8 @@ import dataclasses
 from typing import Any
 
 from ..errors import AvgloveError
-from ..studies.optimization import LIMITS, PROBLEMS, STOP_TOLERANCE_LIMITS, OptimizationSettings
+from ..limits import OBJECTIVE_SETS
+from ..studies.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 from ._common import (
     INPUT_FILE,
     Command,
@@ -62,7 +63,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_stop_options(parser)
     parser.add_argument(
         "--objectives",
-        type=choice(*PROBLEMS),
+        type=choice(*OBJECTIVE_SETS),
         metavar="OBJECTIVES",
         help="weighted: (T_pw, T_fw); vpa: the VPA-based palm and finger transmissibility, "
         "gloved over ungloved absorbed power, flat band spectrum (default: weighted)",

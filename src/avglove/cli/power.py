@@ -5,9 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..core.checks import MAX_FREQUENCY_HZ
 from ..errors import AvgloveError
-from ..metrics.power import MIN_FREQUENCY_HZ, SPECTRA
+from ..limits import MAX_FREQUENCY_HZ, MIN_FREQUENCY_HZ, SPECTRA
 from ._common import (
     INPUT_FILE,
     Command,

@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..core.parameters import HAND_ARM_NAMES
 from ..errors import AvgloveError
-from ..studies.optimization import LIMITS
+from ..limits import HAND_ARM_NAMES
+from ..studies.settings import LIMITS
 from ._common import (
     INPUT_FILE,
     Command,

@@ -5,10 +5,18 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..metrics.screening import screening_estimate
+from ..thesis import thesis_values
 from ._common import Command, add_parameter_options, add_report_options, parameters
 
 __all__ = ["COMMAND"]
+
+_ISO = thesis_values()["iso_10819_screening"]
+_DESCRIPTION = (
+    f"ISO 10819 screening estimate: palm transmissibility <= {_ISO['T_M_max']:.2f} "
+    f"({_ISO['medium_hz'][0]}-{_ISO['medium_hz'][1]} Hz) and <= {_ISO['T_H_max']:.2f} "
+    f"({_ISO['high_hz'][0]}-{_ISO['high_hz'][1]} Hz), in the thesis's weighted form and the ISO "
+    "10819:2013 band-mean form."
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -17,6 +25,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..metrics.screening import screening_estimate
+
     result = screening_estimate(parameters(args))
     lines = ["ISO 10819 screening estimate (model-based, not a certification)"]
     for criterion, (m, h) in ((result.weighted, ("T_M", "T_H")), (result.band_mean, ("TR_M", "TR_H"))):
@@ -35,8 +45,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 COMMAND = Command(
     "screen",
     "model-based ISO 10819 screening estimate and verdict",
-    "ISO 10819 screening estimate: palm transmissibility <= 0.90 (25-200 Hz) and <= 0.60 (200-1250 Hz), "
-    "in the thesis's weighted form and the ISO 10819:2013 band-mean form.",
+    _DESCRIPTION,
     add_arguments,
     run,
 )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..studies.sensitivity import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, MAX_SAMPLES
+from ..limits import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, MAX_SAMPLES
 from ._common import (
     Command,
     add_output_options,

@@ -6,7 +6,7 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ..studies.random_excitation import DEFAULTS
+from ..limits import RANDOM_DEFAULTS as DEFAULTS
 from ._common import (
     Command,
     add_output_options,

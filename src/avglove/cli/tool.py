@@ -3,14 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import math
 from typing import Any
 
-import numpy as np
-
-from ..core.absorber import VARIANTS
-from ..core.checks import MAX_FREQUENCY_HZ
 from ..errors import AvgloveError
-from ..solvers.nonlinear import MAX_FORCED_HARMONIC
+from ..limits import MAX_FORCED_HARMONIC, MAX_FREQUENCY_HZ, VARIANTS
 from ._common import (
     INPUT_FILE,
     Command,
@@ -210,7 +207,7 @@ def _add_optimize_options(parser: argparse.ArgumentParser) -> None:
         help="with --optimize: hold the tool in the glove and optimize its nine variables (Sec. 5.2) too "
         "(default: the bare hand)",
     )
-    from ..studies.optimization import LIMITS
+    from ..studies.settings import LIMITS
 
     for name, field in (("--pop", "pop_size"), ("--generations", "n_generations"), ("--seed", "seed")):
         low, high = LIMITS[field]
@@ -266,6 +263,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
     """The force's harmonics and the spacing of those left out (a blow frequency), from the options."""
+    import numpy as np
+
     from ..excitation import PulseRecord, PulseTrain, RotatingUnbalance, force_spectrum
     from ..io import read_csv_columns
 
@@ -356,11 +355,11 @@ def _tasks(texts: list[str]) -> list[tuple[str, float, float]]:
             a_hv, hours = float(a_text), float(hours_text)
         except ValueError:
             a_hv = hours = float("nan")
-        if not (equals and colon and name.strip()) or not (np.isfinite(a_hv) and a_hv >= 0):
+        if not (equals and colon and name.strip()) or not (math.isfinite(a_hv) and a_hv >= 0):
             raise AvgloveError(
                 f"--task {text!r} is not allowed: NAME=A_HV:HOURS, a_hv >= 0 m/s^2, e.g. grinder=3.2:1.5"
             )
-        if not (np.isfinite(hours) and 0 < hours <= 24):
+        if not (math.isfinite(hours) and 0 < hours <= 24):
             raise AvgloveError(
                 f"--task {text!r}: hours {hours_text!r} is not allowed: a number > 0 and <= 24"
             )
@@ -440,6 +439,8 @@ def _absorber(args: argparse.Namespace, force: Any) -> Any:
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import json
+
+    import numpy as np
 
     from ..core.tool import ToolParameters
     from ..results import atomic_write_text, write_csv

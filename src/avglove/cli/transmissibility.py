@@ -5,8 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..core.checks import MAX_FREQUENCY_HZ
-from ..metrics.transmissibility import SITES, transmissibility
+from ..limits import MAX_FREQUENCY_HZ, SITES
 from ._common import Command, add_parameter_options, add_report_options, parameters, real, table
 
 __all__ = ["COMMAND"]
@@ -26,6 +25,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..metrics.transmissibility import transmissibility
+
     result = transmissibility(parameters(args), args.freq)
     header = ["f (Hz)"] + [f"{s} {k}" for s in SITES for k in ("t_no_glove", "t_glove", "T")]
     rows = []

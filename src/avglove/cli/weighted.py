@@ -5,8 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..metrics.transmissibility import weighted_transmissibility
-from ..metrics.weighting import RANGES
+from ..limits import RANGES
 from ._common import Command, add_parameter_options, add_report_options, choice, parameters, table
 
 __all__ = ["COMMAND"]
@@ -26,6 +25,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..metrics.transmissibility import weighted_transmissibility
+
     params = parameters(args)
     names = list(RANGES) if args.range_name == "all" else [args.range_name]
     results = {name: weighted_transmissibility(params, name) for name in names}

@@ -27,12 +27,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from ..limits import VARIANTS
 from .model import BASE, CubicSpring, Dof, Inerter, Model, SpringDamper
 
 __all__ = ["VARIANTS", "ABSORBER_DOF", "AbsorberParameters", "with_absorber", "with_rigid_mass", "RIGID_MASS"]
 
-VARIANTS = ("tva", "tva-inerter", "nltva", "nltva-inerter")
-"""The absorber variants: with an inerter, a cubic spring, both or neither."""
 ABSORBER_DOF = "z_a"
 """The absorber's coordinate."""
 

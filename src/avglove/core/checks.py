@@ -7,11 +7,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import AvgloveError, FrequencyError
+from ..limits import MAX_FREQUENCY_HZ
 
 __all__ = ["as_frequencies_hz", "as_positive_float", "MAX_FREQUENCY_HZ"]
-
-MAX_FREQUENCY_HZ = 1e5
-"""The highest frequency accepted (Hz): 80 times the top of the W_h band, far past the lumped model's range."""
 
 
 def as_frequencies_hz(f_hz: Any, name: str = "f_hz") -> np.ndarray:

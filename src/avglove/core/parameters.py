@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
+from ..limits import HAND_ARM_NAMES
 from ..thesis import thesis_values
 
 __all__ = [
@@ -341,10 +342,6 @@ GLOVE_NAMES: tuple[str, ...] = tuple(
 )
 """The glove's own parameters: ``m_g1..m_g6``, ``k_4..k_7``, ``c_4..c_7``."""
 
-HAND_ARM_NAMES: tuple[str, ...] = tuple(
-    n for n in PARAMETER_NAMES if n not in GLOVE_NAMES and n not in ("m_H", "k_s", "c_s")
-)
-"""The hand-arm system's parameters (not the glove, not the steering wheel)."""
 
 GEL_GLOVE: Parameters = Parameters.gel_glove()
 """The gel-filled glove of Table 4.1, with ``m_g2, m_g4, m_g6, k_7, c_7`` explicit."""

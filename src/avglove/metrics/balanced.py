@@ -63,6 +63,7 @@ import numpy as np
 from ..core.handarm import UNGLOVED
 from ..core.model import Model
 from ..errors import AvgloveError
+from ..limits import RANDOM_STARTS, SITES
 from ..solvers.attractors import MAX_PERIOD, Orbit, settled_orbits
 from ..solvers.harmonic import harmonic_response
 from ..solvers.nonlinear import BalancedResponse, _Balance, _floquet, _solve_between, balance_response
@@ -79,13 +80,10 @@ __all__ = [
     "MATCH_TOL",
 ]
 
-SITES = ("palm", "finger")
 
 BRANCH_MARGIN = 10.0
 """How far beyond a range the branches are followed: from its first band centre divided by this to its last
 times this (a decade each way)."""
-RANDOM_STARTS = 8
-"""Seeded random starts per band of the basin check (besides the start from rest)."""
 START_SPREAD = 1.5
 """Random starts lie within this many times each DOF's largest balanced amplitude at the band."""
 MATCH_TOL = 1e-2

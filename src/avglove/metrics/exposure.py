@@ -29,6 +29,7 @@ import numpy as np
 from ..core.checks import as_frequencies_hz, as_positive_float
 from ..core.handarm import GLOVED, UNGLOVED
 from ..errors import AvgloveError
+from ..limits import MIN_SIGNAL_RATE_HZ
 from ..solvers.harmonic import harmonic_response
 from ..solvers.timeseries import as_uniform_time
 from .weighting import wh_weighting
@@ -53,8 +54,6 @@ ACTION_VALUE = 2.5
 """Directive 2002/44/EC daily exposure action value A(8), m/s^2."""
 LIMIT_VALUE = 5.0
 """Directive 2002/44/EC daily exposure limit value A(8), m/s^2."""
-MIN_SIGNAL_RATE_HZ = 2500.0
-"""The lowest sample rate of an acceleration record (Hz): W_h weights content up to 1250 Hz."""
 
 _PLACES = ("handle", "base")
 _CHUNK = 20000

@@ -42,6 +42,7 @@ from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import BASE, GROUND, Model
 from ..core.parameters import GEL_GLOVE
 from ..errors import AvgloveError, ModelError
+from ..limits import MIN_FREQUENCY_HZ, SPECTRA
 from ..results import TabularResult
 from .weighting import band_centre_hz, band_numbers, wh_weighting
 
@@ -73,17 +74,12 @@ DEFAULT_GROUPS: dict[str, tuple[str, ...]] = {
 }
 """The substructures and the damping symbols whose power each sums."""
 
-MIN_FREQUENCY_HZ = 0.01
-"""The lowest frequency of a power (Hz): per unit acceleration the base moves 1 / omega^2 (2.5 km at 0.01 Hz)."""
 
 FLAT_BAND_RMS_M_S2 = 1.0
 """The band rms acceleration of the ``"flat"`` spectrum (m/s^2)."""
 
 BALANCE_RTOL = 1e-10
 """Relative tolerance to which the tests hold the input power equal to the dampers' sum."""
-
-SPECTRA = ("flat", "wh")
-"""Named band spectra: 1 m/s^2 rms per band, and the same W_h-weighted."""
 
 
 def _dampers(model: Model, *, cubic: bool = False) -> list[tuple[str, str, str]]:

@@ -25,6 +25,7 @@ import numpy as np
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import Model
 from ..errors import AvgloveError, SingularSystemError
+from ..limits import SITES
 from ..results import TabularResult, flat_table, jsonable, scalar_or_array
 from ..solvers.harmonic import HarmonicResponse, harmonic_response
 from .weighting import band_centre_hz, band_numbers, wh_weighting
@@ -38,9 +39,6 @@ __all__ = [
     "weighted_transmissibility",
     "weighted_ratio",
 ]
-
-SITES = ("palm", "finger")
-"""The measured sites: the outputs ``palm`` (``z_p``) and ``finger`` (``z_f``)."""
 
 
 @dataclass(frozen=True, eq=False)

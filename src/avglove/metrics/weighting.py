@@ -18,7 +18,6 @@ from __future__ import annotations
 import ast
 import math
 import operator
-from collections.abc import Mapping
 from functools import lru_cache
 from typing import Any
 
@@ -26,6 +25,7 @@ import numpy as np
 from scipy import signal
 
 from ..errors import FrequencyError
+from ..limits import RANGES
 from ..thesis import thesis_values
 
 __all__ = [
@@ -39,11 +39,6 @@ __all__ = [
     "band_numbers",
 ]
 
-RANGES: Mapping[str, tuple[int, int]] = {
-    name: (int(lo), int(hi))
-    for name, (lo, hi) in thesis_values()["optimization"]["ranges_band_numbers"].items()
-}
-"""The thesis's named band ranges (inclusive band numbers): low 6..14, medium 14..23, high 23..31."""
 
 BAND_LIMITS = (0, 43)
 """Band numbers allowed in a range: 1 Hz (band 0) to 20 kHz (band 43)."""

@@ -47,6 +47,7 @@ from scipy.linalg import expm
 
 from ..core.model import BASE, Model
 from ..errors import AvgloveError
+from ..limits import MAX_FORCED_HARMONIC, MAX_HARMONIC
 from ..results import TabularResult
 
 __all__ = [
@@ -65,8 +66,6 @@ __all__ = [
     "MAX_FORCED_HARMONIC",
 ]
 
-MAX_HARMONIC = 25
-"""The highest harmonic the balance takes (odd)."""
 
 _FLOQUET_STEPS = 64
 _PEAK_SAMPLES = 256
@@ -1106,10 +1105,6 @@ def time_steady_state(
         rtol=rtol,
         atol=atol,
     ).fundamental
-
-
-MAX_FORCED_HARMONIC = 120
-"""The most harmonics of a periodic force the forced balance takes (its Jacobian is dense)."""
 
 
 class _ForcedBalance(_Balance):

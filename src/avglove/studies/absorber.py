@@ -45,6 +45,7 @@ from ..core.handarm import GLOVED
 from ..core.model import BASE, Dof, Model, SpringDamper
 from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
+from ..limits import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO
 from ..metrics.designs import evaluate_designs, program_for
 from ..solvers.kernel import solve_outputs
 from .optimization import (
@@ -80,34 +81,9 @@ __all__ = [
 ABSORBER_KINDS = {"m_a": "mass", "k_a": "stiffness", "c_a": "damping", "b_a": "damping"}
 
 
-def _tuning_limits() -> tuple[float, float]:
-    from ..metrics.weighting import RANGES, band_centre_hz
-
-    first = min(b[0] for b in RANGES.values())
-    last = max(b[-1] for b in RANGES.values())
-    return float(band_centre_hz(first)) / 2, float(band_centre_hz(last)) * 2
-
-
-ABSORBER_LIMITS: dict[str, tuple[float, float]] = {
-    "mass_ratio": (1e-3, 1.0),
-    "f_a_hz": _tuning_limits(),
-    "zeta_a": (0.01, 0.5),
-    "inertance_ratio": (0.0, 0.5),
-}
-"""The widest absorber a design may have, as the optimizer bounds it (any range):
-mass ratio ``m_a / m_H`` up to 1 (:func:`absorber_space` caps it lower by
-``max_mass_ratio``), tuning frequency from half the lowest range's first band
-centre to twice the highest range's last (Hz), damping ratio, inertance ratio
-``b_a / m_H``."""
-
 MAX_MASS_RATIO = 0.1
 """The default bound of the absorber's mass ratio ``m_a / m_H``."""
-MIN_DAMPING_RATIO = 0.05
-"""The least absorber damping ratio a design may have by default: an elastomer's loss factor ``eta = 2 zeta``
-is seldom below 0.1, and a fluid damper reaches more (the optimizer's default lower bound)."""
 
-EU_ACTION_VALUE_M_S2 = 2.5
-"""The daily exposure action value for hand-arm vibration of Directive 2002/44/EC, ``A(8)`` (m/s^2, W_h-weighted)."""
 
 GRAVITY_M_S2 = 9.80665
 """Standard gravity (m/s^2)."""

@@ -46,6 +46,7 @@ from scipy.stats import qmc
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError
+from ..limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
 from ..results import TabularResult
 from .fit_diagnostics import Goodness, goodness_of_fit, leverage, profile_rises
 from .optimization import DesignSpace
@@ -84,8 +85,6 @@ FIT_ALIASES = {
 MAX_FREQUENCY_HZ = 20000.0
 """The highest measured frequency accepted (Hz): the top of one-third-octave band 43."""
 
-HAND_BOUND_FACTOR = 3.0
-"""A fitted parameter outside the nine glove variables, named without ``bounds``, spans its value / 3 to x 3."""
 
 MAX_RELATIVE_STDERR = 1.0
 """A relative standard error above this is reported beside the profile's verdict."""
@@ -106,10 +105,6 @@ PROFILE_EVALUATIONS = 30
 """A profile's refit stops after this many evaluations per parameter (its rise is then an upper bound)."""
 CONFIDENCE = 0.95
 """The level of the intervals and of the profile's threshold."""
-LOSSES = ("linear", "soft_l1", "huber")
-"""The losses of :func:`scipy.optimize.least_squares` a fit may use."""
-BOOTSTRAP_METHODS = ("studentized", "percentile")
-"""How the bootstrap's intervals are formed from its refits of leverage-corrected residuals."""
 RESOLUTION_LOG10 = float(np.log10(1.001))
 """The finest change of a curve a measurement resolves (0.1%), the floor of the noise in the sensitivity test."""
 

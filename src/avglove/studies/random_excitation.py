@@ -29,23 +29,14 @@ from typing import Any
 import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
-from ..excitation import DEFAULT_PSD, band_limited_noise
+from ..excitation import band_limited_noise
+from ..limits import RANDOM_DEFAULTS as DEFAULTS
 from ..metrics.spectral import h1_estimate
 from ..metrics.transmissibility import SITES, transmissibility
 from ..results import TabularResult, jsonable
 from ..solvers.timeseries import simulate
 
 __all__ = ["RandomSite", "RandomTransmissibility", "random_transmissibility", "DEFAULTS"]
-
-DEFAULTS: Mapping[str, Any] = {
-    "duration_s": 60.0,
-    "fs_hz": 5000.0,
-    "psd": DEFAULT_PSD,
-    "band_hz": (4.0, 1250.0),
-    "resolution_hz": 1.25,
-    "settle_s": 2.0,
-}
-"""The documented defaults of :func:`random_transmissibility`."""
 
 
 @dataclass(frozen=True, eq=False)

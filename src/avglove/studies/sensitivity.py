@@ -38,6 +38,7 @@ import numpy as np
 
 from ..core.parameters import GEL_GLOVE, HAND_ARM_NAMES, Parameters
 from ..errors import AvgloveError
+from ..limits import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, MAX_SAMPLES
 from ..metrics.designs import evaluate_designs
 from ..metrics.objectives import OBJECTIVES
 from ..metrics.weighting import RANGES
@@ -56,12 +57,6 @@ __all__ = [
     "CONFIDENCE",
 ]
 
-DEFAULT_SAMPLES = 1024
-"""The first base sample N (Saltelli's N; the model runs N (2k + 2) times)."""
-DEFAULT_TOLERANCE = 0.02
-"""Doubling N stops once every ST_conf is below this."""
-MAX_SAMPLES = 32768
-"""The largest base sample N the doubling reaches by default."""
 SECOND_ORDER_SAMPLES = 4096
 """The base sample of the second-order analysis, after the doubling (at most the N reached)."""
 RESAMPLES = 100
