@@ -457,3 +457,20 @@ def test_every_invocation_keeps_the_contract(path, command, fixtures, stand_ins)
         check()
     finally:
         shutil.rmtree(work_root, ignore_errors=True)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    values=st.lists(st.floats(allow_nan=False, allow_infinity=False), max_size=30),
+    bad=st.sampled_from([math.nan, math.inf, -math.inf]),
+    where=st.integers(0, 30),
+)
+def test_the_first_non_finite_number_is_found_where_it_is(values, bad, where):
+    """The reply check finds a NaN or infinity by its place, in a list of numbers or beside other data."""
+    from avglove.results import first_non_finite
+
+    assert first_non_finite({"a": values, "b": ["text", 10**400, True, values]}) is None
+    i = min(where, len(values))
+    spoilt = [*values[:i], bad, *values[i:]]
+    assert first_non_finite({"a": {"curve": spoilt}}) == f"a.curve[{i}]"
+    assert first_non_finite([["x", 1], spoilt]) == f"[1][{i}]"

@@ -376,8 +376,8 @@ def test_a_reply_that_would_hold_nan_is_a_422_naming_the_design(monkeypatch):
     real = app_module.screening_estimate
 
     class Broken:
-        def __init__(self, design):
-            self.inner = real(design)
+        def __init__(self, design, **options):
+            self.inner = real(design, **options)
 
         def to_dict(self):
             data = self.inner.to_dict()

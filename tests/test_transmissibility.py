@@ -109,3 +109,33 @@ def test_plot_returns_figure():
     fig = transmissibility(GEL_GLOVE.replace(k_6=[1e5, 1e6]), np.linspace(1, 500, 100)).plot(logy=True)
     assert len(fig.axes) == 2 and len(fig.axes[0].lines) == 2
     assert fig.axes[0].get_xlabel() == "frequency f (Hz)"
+
+
+def test_one_solve_gives_every_range_and_the_screening_to_the_last_bit():
+    """The designer's single solve: curves, the three ranges and the screening, as the separate calls give."""
+    from avglove import RANGES, screening_estimate
+    from avglove.metrics.weighting import band_centre_hz
+
+    designs = GEL_GLOVE.replace(k_4=np.array([1500.0, 2417.0, 6000.0]), c_6=np.array([20.0, 106.0, 300.0]))
+    curve = np.geomspace(1.0, 1250.0, 50)
+    both = transmissibility(designs, np.concatenate([curve, band_centre_hz(np.arange(6, 32))]))
+    alone = transmissibility(designs, curve)
+    np.testing.assert_array_equal(both.at(curve).palm.relative, alone.palm.relative)
+    np.testing.assert_array_equal(both.at(curve[::-1]).finger.gloved, alone.finger.gloved[:, ::-1])
+    for name in RANGES:
+        w, direct = both.weighted(name), weighted_transmissibility(designs, name)
+        np.testing.assert_array_equal(w.T_pw, direct.T_pw, err_msg=name)
+        np.testing.assert_array_equal(w.T_fw, direct.T_fw, err_msg=name)
+        assert w.bands.tolist() == direct.bands.tolist() and w.bands_name == name
+    shared = screening_estimate(designs, response=both).to_dict()
+    assert shared == screening_estimate(designs).to_dict()
+
+
+def test_a_result_refuses_frequencies_it_was_not_solved_at():
+    from avglove.errors import AvgloveError
+
+    r = transmissibility(GEL_GLOVE, [10.0, 100.0])
+    with pytest.raises(AvgloveError, match=r"not solved at \[50.0\] Hz"):
+        r.at([10.0, 50.0])
+    with pytest.raises(AvgloveError, match="not solved at"):
+        r.weighted("high")  # its band centres were not solved

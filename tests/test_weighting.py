@@ -44,6 +44,15 @@ def test_wh_filter_is_the_product_of_the_iso_8041_stages():
     assert b.shape == (4,) and a.shape == (7,)
 
 
+def test_wh_is_scipy_signal_freqs_of_the_filter_to_the_last_bit():
+    """The weighting evaluates the filter as scipy.signal.freqs does, without importing it."""
+    from scipy import signal
+
+    f = np.concatenate([np.geomspace(1e-3, 1e5, 2001), 10 ** (np.arange(0, 44) / 10)])
+    _, h = signal.freqs(*wh_filter(), worN=2 * np.pi * f)
+    np.testing.assert_array_equal(wh_weighting(f), np.abs(h))
+
+
 def test_wh_shape_and_asymptotes():
     assert wh_weighting(np.ones((2, 3)) * 10).shape == (2, 3)
     assert wh_weighting(0.01) < 1e-5 and wh_weighting(1e5) < 1e-4

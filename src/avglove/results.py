@@ -387,6 +387,11 @@ def first_non_finite(data: object, path: str = "") -> str | None:
     if isinstance(data, dict):
         items = ((f"{path}.{key}" if path else str(key), value) for key, value in data.items())
     elif isinstance(data, (list, tuple)):
+        try:
+            if all(map(math.isfinite, data)):  # numbers only, all finite: checked at C speed
+                return None
+        except (TypeError, OverflowError):  # it holds dicts, lists, strings or huge ints: each is looked at
+            pass
         items = ((f"{path}[{i}]", value) for i, value in enumerate(data))
     else:
         return None

@@ -27,7 +27,7 @@ import numpy as np
 
 from ..results import jsonable, scalar_or_array
 from ..thesis import thesis_values
-from .transmissibility import transmissibility, weighted_transmissibility
+from .transmissibility import TransmissibilityResult, transmissibility
 from .weighting import RANGES, band_centre_hz, band_numbers
 
 __all__ = ["ScreeningCriterion", "ScreeningResult", "screening_estimate", "LIMITS"]
@@ -130,13 +130,20 @@ class ScreeningResult:
         }
 
 
-def screening_estimate(params: Mapping[str, Any]) -> ScreeningResult:
+def screening_estimate(
+    params: Mapping[str, Any], *, response: TransmissibilityResult | None = None
+) -> ScreeningResult:
     """Estimate the ISO 10819 screening of a glove from the model.
+
+    Both forms read the relative palm transmissibility at the centres of bands 14 to 31, solved once.
 
     Parameters
     ----------
     params : Parameters or mapping
         Parameter values (arrays give leading batch axes).
+    response : TransmissibilityResult, optional
+        The design's transmissibility already solved at (at least) those band centres, e.g. with a
+        curve: nothing is solved again. Without it, they are solved here.
 
     Returns
     -------
@@ -150,8 +157,10 @@ def screening_estimate(params: Mapping[str, Any]) -> ScreeningResult:
     >>> s.weighted.medium_max, s.weighted.high_max
     (0.9, 0.6)
     """
-    medium = weighted_transmissibility(params, "medium")
-    high = weighted_transmissibility(params, "high")
+    lo, hi = RANGES["medium"][0], RANGES["high"][1]
+    centres = band_centre_hz(np.arange(lo, hi + 1))
+    solved = (response if response is not None else transmissibility(params, centres)).at(centres)
+    medium, high = solved.weighted("medium"), solved.weighted("high")
     weighted = ScreeningCriterion(
         convention="weighted",
         label="thesis form: W_h-weighted relative palm transmissibility T_pw, "
@@ -162,8 +171,7 @@ def screening_estimate(params: Mapping[str, Any]) -> ScreeningResult:
         high_max=LIMITS["high"],
     )
     bands = {name: band_numbers(name) for name in ("medium", "high")}
-    lo, hi = RANGES["medium"][0], RANGES["high"][1]
-    palm = transmissibility(params, band_centre_hz(np.arange(lo, hi + 1))).palm.relative
+    palm = solved.palm.relative
     means = {name: np.mean(palm[..., b - lo], axis=-1) for name, b in bands.items()}
     band_mean = ScreeningCriterion(
         convention="band_mean",

@@ -106,6 +106,71 @@ class TransmissibilityResult(TabularResult):
             raise ValueError(f"site = {name!r} is not allowed; allowed: {', '.join(SITES)}")
         return getattr(self, name)
 
+    def at(self, f_hz: Any) -> TransmissibilityResult:
+        """The result at some of its frequencies, in the order given (exactly as solved, no interpolation).
+
+        Parameters
+        ----------
+        f_hz : array_like, shape (G,)
+            Frequencies (Hz), each one of :attr:`frequency_hz`.
+
+        Returns
+        -------
+        TransmissibilityResult
+            The same transmissibilities, at ``f_hz``.
+
+        Raises
+        ------
+        AvgloveError
+            Where a frequency was not solved.
+
+        Examples
+        --------
+        >>> from avglove import GEL_GLOVE, transmissibility
+        >>> r = transmissibility(GEL_GLOVE, [10.0, 100.0, 1000.0])
+        >>> bool(r.at([100.0]).palm.relative[0] == r.palm.relative[1])
+        True
+        """
+        wanted = np.atleast_1d(np.asarray(f_hz, dtype=float))
+        order = np.argsort(self.frequency_hz, kind="stable")
+        where = order[np.clip(np.searchsorted(self.frequency_hz, wanted, sorter=order), 0, order.size - 1)]
+        missing = wanted[self.frequency_hz[where] != wanted]
+        if missing.size:
+            raise AvgloveError(f"the result was not solved at {missing[:3].tolist()} Hz")
+
+        def pick(site: SiteTransmissibility) -> SiteTransmissibility:
+            # in C order, as solved: a sum over the frequencies adds in the same order, to the last bit
+            kinds = ("ungloved", "gloved", "relative")
+            return SiteTransmissibility(*(np.ascontiguousarray(getattr(site, k)[..., where]) for k in kinds))
+
+        return TransmissibilityResult(frequency_hz=wanted, palm=pick(self.palm), finger=pick(self.finger))
+
+    def weighted(self, bands: Any = "medium") -> WeightedTransmissibility:
+        """The W_h-weighted transmissibility over a band range, from this result's band centres.
+
+        Parameters
+        ----------
+        bands : {"low", "medium", "high"} or (int, int), default "medium"
+            As :func:`weighted_transmissibility`; the result must hold the range's band centres
+            (:func:`~avglove.metrics.weighting.band_centre_hz`).
+
+        Returns
+        -------
+        WeightedTransmissibility
+            What :func:`weighted_transmissibility` returns for the same design, to the last bit.
+
+        Examples
+        --------
+        >>> from avglove import GEL_GLOVE, band_centre_hz, transmissibility, weighted_transmissibility
+        >>> r = transmissibility(GEL_GLOVE, band_centre_hz(range(6, 32)))
+        >>> r.weighted("high").T_pw == weighted_transmissibility(GEL_GLOVE, "high").T_pw
+        True
+        """
+        numbers = band_numbers(bands)
+        centres = self.at(band_centre_hz(numbers))
+        sites = {s: (centres.site(s).ungloved, centres.site(s).gloved) for s in SITES}
+        return _weighted(bands, numbers, centres.frequency_hz, sites)
+
     def to_dict(self) -> dict[str, Any]:
         """The CLI's JSON shape: ``{"frequency_hz": [...], "palm": {...}, "finger": {...}}``."""
         return {
@@ -216,7 +281,7 @@ def transmissibility(
     params: Mapping[str, Any],
     f_hz: Any,
     *,
-    reference: Model = UNGLOVED,
+    reference: Model | HarmonicResponse = UNGLOVED,
     model: Model = GLOVED,
     check_singular: bool = True,
 ) -> TransmissibilityResult:
@@ -228,9 +293,11 @@ def transmissibility(
         Parameter values (arrays give leading batch axes).
     f_hz : array_like, shape (F,)
         Frequencies (Hz), finite and >= 0.
-    reference, model : Model, optional
-        The ungloved reference and the gloved model; default the thesis's
-        4-DOF and 6-DOF models. Both need ``palm`` and ``finger`` outputs.
+    reference : Model or HarmonicResponse, optional
+        The ungloved reference model (default the thesis's 4-DOF model), or its response already
+        solved at ``f_hz`` (reused, not re-solved: a bare hand that stays while the glove changes).
+    model : Model, optional
+        The gloved model (default the 6-DOF model). Both need ``palm`` and ``finger`` outputs.
     check_singular : bool, default True
         Check for singular systems with a batched SVD; when False, non-finite
         results still raise :class:`SingularSystemError`.
@@ -282,8 +349,11 @@ def weighted_ratio(t: Any, f_hz: Any, axis: int = -1) -> np.ndarray:
     0.5
     """
     f = np.asarray(f_hz, dtype=float)
-    weight = (2 * np.pi * f) ** 2 * wh_weighting(f)
-    t = np.moveaxis(np.asarray(t, dtype=float), axis, -1)
+    return _ratio(np.moveaxis(np.asarray(t, dtype=float), axis, -1), (2 * np.pi * f) ** 2 * wh_weighting(f))
+
+
+def _ratio(t: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """:func:`weighted_ratio` over the last axis, given the bands' ``omega^2 W_h``."""
     return np.sqrt(np.sum((t * weight) ** 2, axis=-1) / np.sum(weight**2))
 
 
@@ -328,14 +398,23 @@ def weighted_transmissibility(
     numbers = band_numbers(bands)
     centres = band_centre_hz(numbers)
     f, sites = _site_amplitudes(params, centres, reference, model, check_singular)
+    return _weighted(bands, numbers, f, sites)
+
+
+def _weighted(
+    bands: Any, numbers: np.ndarray, f: np.ndarray, sites: Mapping[str, tuple[np.ndarray, np.ndarray]]
+) -> WeightedTransmissibility:
+    """The weighted result of ``{site: (t_ungloved, t_gloved)}`` at the band centres ``f``."""
+    weighting = wh_weighting(f)
+    weight = (2 * np.pi * f) ** 2 * weighting
     weighted = {
-        s: SiteTransmissibility.from_pair(weighted_ratio(u, f), weighted_ratio(g, f))
+        s: SiteTransmissibility.from_pair(_ratio(np.asarray(u, dtype=float), weight), _ratio(g, weight))
         for s, (u, g) in sites.items()
     }
     return WeightedTransmissibility(
         bands=numbers,
         frequency_hz=f,
-        weighting=wh_weighting(f),
+        weighting=weighting,
         palm=weighted["palm"],
         finger=weighted["finger"],
         bands_name=bands if isinstance(bands, str) else None,

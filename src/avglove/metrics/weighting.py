@@ -5,7 +5,8 @@ high-pass (``f_1``, ``Q_1``), a two-pole low-pass (``f_2``, ``Q_2``) and an
 acceleration-velocity transition ``K (1 + s/w_3) / (1 + s/(Q_4 w_4) + s^2/w_4^2)``.
 Its constants come from the package's copy of the thesis values
 (``iso_8041_Wh_filter``). It is built as an analog filter ``(b, a)`` and
-evaluated with :func:`scipy.signal.freqs`, so any frequency can be weighted,
+evaluated as :func:`scipy.signal.freqs` does (Horner's rule in ``s = i omega``,
+numerator over denominator, without importing :mod:`scipy.signal`), so any frequency can be weighted,
 including bands 6 and 7 that ISO 5349-1 Table A.2 does not tabulate.
 
 One-third-octave band ``n`` has the exact centre frequency ``10**(n/10)`` Hz
@@ -22,7 +23,6 @@ from functools import lru_cache
 from typing import Any
 
 import numpy as np
-from scipy import signal
 
 from ..errors import FrequencyError
 from ..limits import RANGES
@@ -132,7 +132,8 @@ def wh_weighting(f_hz: Any) -> np.ndarray:
     """
     f = np.asarray(f_hz, dtype=float)
     b, a = wh_filter()
-    _, h = signal.freqs(b, a, worN=2 * np.pi * f.reshape(-1))
+    s = 1j * (2 * np.pi * f.reshape(-1))
+    h = np.polyval(b, s) / np.polyval(a, s)  # scipy.signal.freqs's evaluation, to the last bit
     return np.abs(h).reshape(f.shape)
 
 

@@ -47,12 +47,14 @@ from flask import Flask, Response, request
 from werkzeug.exceptions import HTTPException
 
 from .._version import __version__
+from ..core.handarm import UNGLOVED
 from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, parameter_kind, parameter_unit
 from ..errors import AvgloveError, ModelError, SingularSystemError
-from ..metrics.screening import screening_estimate
-from ..metrics.transmissibility import transmissibility, weighted_transmissibility
-from ..metrics.weighting import RANGES
+from ..metrics.screening import ScreeningResult, screening_estimate
+from ..metrics.transmissibility import TransmissibilityResult, WeightedTransmissibility, transmissibility
+from ..metrics.weighting import RANGES, band_centre_hz
 from ..results import first_non_finite
+from ..solvers.harmonic import HarmonicResponse, harmonic_response
 from ..thesis import thesis_values
 
 __all__ = [
@@ -153,11 +155,76 @@ def design_from(changes: Any) -> Any:
     return GEL_GLOVE.replace(**values)
 
 
+_BAND_CENTRES = band_centre_hz(
+    np.arange(min(lo for lo, _ in RANGES.values()), max(hi for _, hi in RANGES.values()) + 1)
+)
+"""The centres of every band of the named ranges (the weighted values and the screening read them)."""
+
+
+@lru_cache(maxsize=64)
+def _bare_hand(hand: tuple[tuple[str, float], ...], n: int, f_min: float, f_max: float) -> HarmonicResponse:
+    """The bare hand's response on an update's frequencies, memoised: it stays while only the glove changes.
+
+    ``hand`` holds the values of every parameter the ungloved model reads (:attr:`Model.symbols`)."""
+    f_hz = np.concatenate([np.geomspace(f_min, f_max, n), _BAND_CENTRES])
+    return harmonic_response(UNGLOVED.assemble(dict(hand)), f_hz, check_singular=False)
+
+
 @lru_cache(maxsize=32)
 def _gel_glove_curves(n: int, f_min: float, f_max: float) -> dict[str, list[float]]:
     """The gel glove's relative transmissibility on a grid (the page's grey reference), memoised."""
     reference = transmissibility(GEL_GLOVE, np.geomspace(f_min, f_max, n))
     return {"palm": reference.palm.relative.tolist(), "finger": reference.finger.relative.tolist()}
+
+
+def reply_of(
+    design: Any,
+    result: TransmissibilityResult,
+    weighted: dict[str, WeightedTransmissibility],
+    screen: ScreeningResult,
+    reference: dict[str, list[float]],
+) -> dict[str, Any]:
+    """The ``/api/evaluate`` reply of a design's curves, weighted values and screening (JSON-ready).
+
+    Parameters
+    ----------
+    design : Parameters
+        The design.
+    result : TransmissibilityResult
+        Its transmissibility on the curve's frequencies.
+    weighted : dict of str to WeightedTransmissibility
+        Its weighted values by range name.
+    screen : ScreeningResult
+        Its screening estimate.
+    reference : dict
+        The gel glove's relative curves on the same frequencies, ``{"palm": [...], "finger": [...]}``.
+
+    Returns
+    -------
+    dict
+        The reply: ``frequency_hz``, ``palm``, ``finger``, ``weighted``, ``screen``, ``parameters``.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, screening_estimate, transmissibility, weighted_transmissibility
+    >>> r = transmissibility(GEL_GLOVE, [10.0, 100.0])
+    >>> same = {"palm": r.palm.relative.tolist(), "finger": r.finger.relative.tolist()}
+    >>> w = {"high": weighted_transmissibility(GEL_GLOVE, "high")}
+    >>> reply = reply_of(GEL_GLOVE, r, w, screening_estimate(GEL_GLOVE), same)
+    >>> sorted(reply), reply["weighted"]["high"]["bands"][:2]
+    (['finger', 'frequency_hz', 'palm', 'parameters', 'screen', 'weighted'], [23, 24])
+    """
+    return {
+        "frequency_hz": result.frequency_hz.tolist(),
+        "palm": {"relative": result.palm.relative.tolist(), "gel_glove": reference["palm"]},
+        "finger": {"relative": result.finger.relative.tolist(), "gel_glove": reference["finger"]},
+        "weighted": {
+            name: {"T_pw": w.T_pw, "T_fw": w.T_fw, "bands": [int(b) for b in w.bands]}
+            for name, w in weighted.items()
+        },
+        "screen": screen.to_dict(),
+        "parameters": {name: design[name] for name in PARAMETER_NAMES},
+    }
 
 
 def evaluate(body: dict[str, Any]) -> dict[str, Any]:
@@ -180,23 +247,19 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
     )
     changed = changed if len(changed) <= 80 else changed[:77] + "..."
     try:  # assembly refuses a loose hand; a singular solve shows as a non-finite reply, refused below
-        result = transmissibility(design, f, check_singular=False)
-        weighted = {name: weighted_transmissibility(design, name, check_singular=False) for name in RANGES}
-        screen = screening_estimate(design)
+        hand = tuple((name, design[name]) for name in sorted(UNGLOVED.symbols))
+        both = transmissibility(
+            design,
+            np.concatenate([f, _BAND_CENTRES]),
+            reference=_bare_hand(hand, n, f_min, f_max),
+            check_singular=False,
+        )
+        result = both.at(f)  # one assembly and one solve of each model for the curves and every range
+        weighted = {name: both.weighted(name) for name in RANGES}
+        screen = screening_estimate(design, response=both)
     except (ModelError, SingularSystemError) as error:
         raise Unprocessable(f"the design ({changed}) cannot be evaluated: {error}") from None
-    reference = _gel_glove_curves(n, f_min, f_max)
-    reply = {
-        "frequency_hz": f.tolist(),
-        "palm": {"relative": result.palm.relative.tolist(), "gel_glove": reference["palm"]},
-        "finger": {"relative": result.finger.relative.tolist(), "gel_glove": reference["finger"]},
-        "weighted": {
-            name: {"T_pw": w.T_pw, "T_fw": w.T_fw, "bands": [int(b) for b in w.bands]}
-            for name, w in weighted.items()
-        },
-        "screen": screen.to_dict(),
-        "parameters": {name: design[name] for name in PARAMETER_NAMES},
-    }
+    reply = reply_of(design, result, weighted, screen, _gel_glove_curves(n, f_min, f_max))
     where = first_non_finite(reply)
     if where is not None:
         raise Unprocessable(f"the design ({changed}) gives a non-finite response at {where}")
