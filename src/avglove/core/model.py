@@ -23,6 +23,7 @@ symbols it uses, so a model that uses no varying symbol assembles once.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -324,7 +325,7 @@ class Model:
                 f"allowed: {', '.join(self.dof_names + tuple(self.outputs))}"
             ) from None
 
-    @property
+    @functools.cached_property
     def symbols(self) -> frozenset[str]:
         """Every parameter symbol the linear model reads (nonlinear links excluded)."""
         used = {s for d in self.dofs for s in d.mass}
@@ -342,7 +343,7 @@ class Model:
     def is_linear(self) -> bool:
         return not self.nonlinear_links
 
-    @property
+    @functools.cached_property
     def stamps(self) -> tuple[Stamp, ...]:
         """Where each parameter sum enters the matrices: the model's assembly program.
 

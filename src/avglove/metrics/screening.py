@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import AvgloveError
 from ..results import jsonable, scalar_or_array
 from ..thesis import thesis_values
 from .transmissibility import TransmissibilityResult, transmissibility
@@ -131,7 +132,7 @@ class ScreeningResult:
 
 
 def screening_estimate(
-    params: Mapping[str, Any], *, response: TransmissibilityResult | None = None
+    params: Mapping[str, Any] | None, *, response: TransmissibilityResult | None = None
 ) -> ScreeningResult:
     """Estimate the ISO 10819 screening of a glove from the model.
 
@@ -139,8 +140,8 @@ def screening_estimate(
 
     Parameters
     ----------
-    params : Parameters or mapping
-        Parameter values (arrays give leading batch axes).
+    params : Parameters or mapping, or None
+        Parameter values (arrays give leading batch axes); None when ``response`` is given.
     response : TransmissibilityResult, optional
         The design's transmissibility already solved at (at least) those band centres, e.g. with a
         curve: nothing is solved again. Without it, they are solved here.
@@ -159,6 +160,8 @@ def screening_estimate(
     """
     lo, hi = RANGES["medium"][0], RANGES["high"][1]
     centres = band_centre_hz(np.arange(lo, hi + 1))
+    if response is None and params is None:
+        raise AvgloveError("screening_estimate needs the parameters or their solved response")
     solved = (response if response is not None else transmissibility(params, centres)).at(centres)
     medium, high = solved.weighted("medium"), solved.weighted("high")
     weighted = ScreeningCriterion(

@@ -27,8 +27,10 @@ about 1e-13 (tested).
 
 from __future__ import annotations
 
+import functools
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -256,18 +258,51 @@ def slot_coefficients(program: Program, values: Mapping[str, Any], n_designs: in
     >>> c.X.shape, c.terms.shape[0]
     ((1, 0), 0)
     """
-    index = {s: k for k, s in enumerate(program.slots)}
-    varying = sorted(k for k in program.model.symbols if np.ndim(values[k]))
-    column = {k: j for j, k in enumerate(varying)}
+    varying = tuple(k for k in _sorted_symbols(program) if np.ndim(values[k]))
+    plan = _split(program, varying)
     constant = np.zeros((3, program.n_slots))
     base = np.zeros((3, program.n_dof))
-    terms = []
+    fixed = [float(values[symbol]) for symbol in plan.symbols]
+    # added one at a time in the stamps' order (np.add.at is unbuffered): the sums of the loop it replaces
+    for target, rows in ((constant, plan.constant), (base, plan.base)):
+        if rows.size:
+            np.add.at(target, (rows[:, 0], rows[:, 1]), plan.sign[rows[:, 2]] * np.take(fixed, rows[:, 2]))
+    X = np.empty((n_designs, len(varying)))
+    for j, symbol in enumerate(varying):
+        X[:, j] = np.broadcast_to(np.asarray(values[symbol], dtype=float), (n_designs,))
+    return Coefficients(constant, base, plan.terms, X)
+
+
+@functools.lru_cache(maxsize=64)
+def _sorted_symbols(program: Program) -> tuple[str, ...]:
+    return tuple(sorted(program.model.symbols))
+
+
+@dataclass(frozen=True, eq=False)
+class _Split:
+    """A program's stamps split for one set of varying symbols: what :func:`slot_coefficients` repeats.
+
+    ``terms`` are the varying terms (:class:`Coefficients`); each row ``(kind, position, k)`` of
+    ``constant`` and ``base`` adds ``sign[k] * values[symbols[k]]`` to that entry."""
+
+    terms: np.ndarray
+    constant: np.ndarray
+    base: np.ndarray
+    symbols: tuple[str, ...]
+    sign: np.ndarray
+
+
+@functools.lru_cache(maxsize=256)
+def _split(program: Program, varying: tuple[str, ...]) -> _Split:
+    index = {s: k for k, s in enumerate(program.slots)}
+    column = {k: j for j, k in enumerate(varying)}
+    terms, rows, symbols, signs = [], {"constant": [], "base": []}, [], []
     for stamp in program.model.stamps:
         if stamp.col is not None and stamp.row > stamp.col:
             continue  # the symmetric twin
         kind = _KIND[stamp.matrix]
         target, position = (
-            (base, stamp.row) if stamp.col is None else (constant, index[(stamp.row, stamp.col)])
+            ("base", stamp.row) if stamp.col is None else ("constant", index[(stamp.row, stamp.col)])
         )
         for symbol in stamp.symbols:
             if symbol in column:
@@ -275,11 +310,16 @@ def slot_coefficients(program: Program, values: Mapping[str, Any], n_designs: in
                     (kind + (3 if stamp.col is None else 0), position, column[symbol], int(stamp.sign))
                 )
             else:
-                target[kind, position] += stamp.sign * float(values[symbol])
-    X = np.empty((n_designs, len(varying)))
-    for j, symbol in enumerate(varying):
-        X[:, j] = np.broadcast_to(np.asarray(values[symbol], dtype=float), (n_designs,))
-    return Coefficients(constant, base, np.array(terms, dtype=np.int64).reshape(-1, 4), X)
+                rows[target].append((kind, position, len(symbols)))
+                symbols.append(symbol)
+                signs.append(stamp.sign)
+    return _Split(
+        np.array(terms, dtype=np.int64).reshape(-1, 4),
+        np.array(rows["constant"], dtype=np.int64).reshape(-1, 3),
+        np.array(rows["base"], dtype=np.int64).reshape(-1, 3),
+        tuple(symbols),
+        np.array(signs, dtype=float),
+    )
 
 
 def _run_numpy(ops: np.ndarray, co: Coefficients, omega: np.ndarray, n: int, outputs, gain):
@@ -288,13 +328,14 @@ def _run_numpy(ops: np.ndarray, co: Coefficients, omega: np.ndarray, n: int, out
     entries = [np.repeat(co.constant[:, :, None], N, axis=2), np.repeat(co.base[:, :, None], N, axis=2)]
     for kind, position, col, sign in co.terms.tolist():
         entries[kind // 3][kind % 3, position] += sign * co.X[:, col]
-    w = omega[None, :]
+    w = omega[None, None, :]
 
-    def dynamic(k: np.ndarray, c: np.ndarray, m: np.ndarray) -> np.ndarray:
-        return k[:, None] - w**2 * m[:, None] + 1j * w * c[:, None]
+    def dynamic(k: np.ndarray, c: np.ndarray, m: np.ndarray) -> list[np.ndarray]:
+        """``k - omega^2 m + i omega c`` of every entry at once, shape (entries, N, F), as a list."""
+        return list(k[:, :, None] - w**2 * m[:, :, None] + 1j * w * c[:, :, None])
 
-    D = [dynamic(*entries[0][:, s]) for s in range(entries[0].shape[1])]
-    r = [dynamic(*entries[1][:, i]) for i in range(n)]
+    D = dynamic(*entries[0])
+    r = dynamic(*entries[1][:, :n])
     P: list[Any] = [None] * n
     x: list[Any] = [None] * n
     for code, t, a, b, q in ops.tolist():
@@ -462,6 +503,30 @@ if HAVE_NUMBA:  # pragma: no branch
     _run_numba = compile_cached(_run_numba)
 
 
+PARALLEL_MIN_DESIGNS = 128
+"""Below this many designs the compiled kernel runs on the calling thread alone.
+
+Its threads share out blocks of designs: below about 128-200 designs they gain nothing (18 or 200
+frequencies, 2 cores: 0.12 against 0.11 ms for one design, 0.17 against 0.18 ms for 100), and on a
+loaded machine a second thread's wake-up costs more than the solve (one design's 95th percentile 4.0 ms
+against 0.14 ms with a busy loop on the other core). From 200 designs they pay (0.20 against 0.24 ms,
+18 frequencies; 1.0 against 1.6 ms, 200 frequencies)."""
+
+
+@contextmanager
+def _threads_for(n_designs: int) -> Iterator[None]:
+    """numba's thread count for one call: one below :data:`PARALLEL_MIN_DESIGNS` (this thread's setting only)."""
+    if n_designs >= PARALLEL_MIN_DESIGNS:
+        yield
+        return
+    before = _numba.get_num_threads()
+    _numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        _numba.set_num_threads(before)
+
+
 def solve_outputs(
     program: Program,
     values: Mapping[str, Any],
@@ -517,26 +582,31 @@ def solve_outputs(
     result = np.zeros(shape, dtype=float if weighted else complex)
     for start in range(0, n_designs, chunk_size):
         stop = min(n_designs, start + chunk_size)
-        part = {k: (v[start:stop] if np.ndim(v) else v) for k, v in values.items()}
+        part = (
+            values
+            if n_designs <= chunk_size
+            else {k: (v[start:stop] if np.ndim(v) else v) for k, v in values.items()}
+        )
         co = slot_coefficients(program, part, stop - start)
         if use_numba:
             g = np.ascontiguousarray(gain if weighted else np.zeros(1), dtype=float)
             sums = result[start:stop] if weighted else np.zeros((0, 0))
             responses = np.zeros((0, 0, 0), dtype=complex) if weighted else result[start:stop]
-            _run_numba(
-                program.ops,
-                co.constant,
-                co.base,
-                co.terms,
-                np.ascontiguousarray(co.X),
-                omega,
-                program.n_dof,
-                outputs,
-                g,
-                sums,
-                responses,
-                weighted,
-            )
+            with _threads_for(stop - start):
+                _run_numba(
+                    program.ops,
+                    co.constant,
+                    co.base,
+                    co.terms,
+                    np.ascontiguousarray(co.X),
+                    omega,
+                    program.n_dof,
+                    outputs,
+                    g,
+                    sums,
+                    responses,
+                    weighted,
+                )
         else:
             result[start:stop] = _run_numpy(program.ops, co, omega, program.n_dof, program.outputs, gain)
     return result

@@ -124,9 +124,6 @@ EXAMPLE_GLOVE = {
 sample's "measured" glove."""
 COVARIANCE_DRAWS = 1000
 """Parameter sets drawn from the fit's covariance for the prediction's intervals without a bootstrap."""
-SMALL_BATCH = 4096
-"""Designs x frequencies below which a fit's evaluations use the numpy executor: for one design the compiled
-one's thread start costs more than the solve (1.6 against 0.34 ms measured, 18 frequencies)."""
 _SITES = {"T_p": "palm", "T_f": "finger"}
 
 
@@ -374,13 +371,9 @@ class _Model:
 
         U = np.atleast_2d(U)
         values, n = _design_values(self.space.from_u(U), self.space.names, self.base, {})
-        # a refit's single designs and difference batches: the numpy executor, which starts no threads
-        backend = "numpy" if n * self.f.size < SMALL_BATCH else "auto"
-        gloved = site_responses(values, n, self.f, GLOVED, backend=backend)
+        gloved = site_responses(values, n, self.f, GLOVED)
         if self.hand:
-            bare = {
-                s: np.abs(x) for s, x in site_responses(values, n, self.f, UNGLOVED, backend=backend).items()
-            }
+            bare = {s: np.abs(x) for s, x in site_responses(values, n, self.f, UNGLOVED).items()}
         else:
             bare = self.bare
         with np.errstate(all="ignore"):
@@ -1213,22 +1206,41 @@ def _settings(
     }
 
 
+def _solved(space: FitSpace, base: Parameters, U: np.ndarray, f_hz: np.ndarray) -> Any:
+    """The transmissibility of the designs ``U`` (fitting coordinates) at ``f_hz``, by the batched kernel.
+
+    Both models are solved once for every design (the bare hand once for all when the fit leaves it
+    alone); a non-finite value (a singular system) is refused as in the fit."""
+    from ..metrics.designs import _design_values, site_responses
+    from ..metrics.transmissibility import SiteTransmissibility, TransmissibilityResult
+
+    values, n = _design_values(space.from_u(U), space.names, base, {})
+    hand = bool(set(space.names) & UNGLOVED.symbols)
+    gloved = site_responses(values, n, f_hz, GLOVED)
+    bare = site_responses(values if hand else base.as_dict(), n if hand else 1, f_hz, UNGLOVED)
+    sites = {
+        s: SiteTransmissibility.from_pair(np.abs(bare[s]), np.abs(gloved[s])) for s in ("palm", "finger")
+    }
+    if not all(np.all(np.isfinite(site.relative)) for site in sites.values()):
+        raise AvgloveError(
+            "the model gave a non-finite transmissibility inside the bounds (a singular system)"
+        )
+    return TransmissibilityResult(frequency_hz=np.asarray(f_hz, dtype=float), **sites)
+
+
 def _predict(
     space: FitSpace, base: Parameters, u: np.ndarray, samples_u: np.ndarray, measured_hz: np.ndarray
 ) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
     from ..metrics.screening import screening_estimate
-    from ..metrics.transmissibility import transmissibility, weighted_transmissibility
     from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 
-    def values(U: np.ndarray) -> dict[str, Any]:
-        out = base.as_dict()
-        out.update({n: space.from_u(U)[:, j] for j, n in enumerate(space.names)})
-        return out
-
-    best, spread = values(u[None]), values(samples_u)
+    curve_hz = np.geomspace(*CURVE_HZ, 200)
+    lo, hi = min(b[0] for b in RANGES.values()), max(b[1] for b in RANGES.values())
+    f = np.concatenate([band_centre_hz(np.arange(lo, hi + 1)), curve_hz])
+    best, spread = _solved(space, base, u[None], f), _solved(space, base, samples_u, f)
     performance = {}
     for name in RANGES:
-        w, s = weighted_transmissibility(best, name), weighted_transmissibility(spread, name)
+        w, s = best.weighted(name), spread.weighted(name)
         performance[name] = {
             "T_pw": float(np.ravel(w.T_pw)[0]),
             "T_fw": float(np.ravel(w.T_fw)[0]),
@@ -1236,7 +1248,7 @@ def _predict(
             "T_fw_ci95": np.percentile(s.T_fw, [2.5, 97.5]).tolist(),
             **_extrapolation(band_centre_hz(band_numbers(name)), measured_hz),
         }
-    screen, screen_s = screening_estimate(best), screening_estimate(spread)
+    screen, screen_s = screening_estimate(None, response=best), screening_estimate(None, response=spread)
     screening = {}
     for criterion, sampled in ((screen.weighted, screen_s.weighted), (screen.band_mean, screen_s.band_mean)):
         medium, high = float(np.ravel(criterion.medium)[0]), float(np.ravel(criterion.high)[0])
@@ -1257,9 +1269,8 @@ def _predict(
             "passed": bool(criterion.passed),
             "pass_probability": float(np.mean(passes)),
         }
-    f = np.geomspace(*CURVE_HZ, 200)
-    curve_best, curve_spread = transmissibility(best, f), transmissibility(spread, f)
-    curves = {"frequency_hz": f}
+    curve_best, curve_spread = best.at(curve_hz), spread.at(curve_hz)
+    curves = {"frequency_hz": curve_hz}
     for site in ("palm", "finger"):
         curves[site] = np.ravel(curve_best.site(site).relative)
         curves[f"{site}_ci95"] = np.percentile(curve_spread.site(site).relative, [2.5, 97.5], axis=0)
