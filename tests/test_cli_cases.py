@@ -645,19 +645,20 @@ def test_every_option_that_reads_a_file_states_the_size_limit():
 
 
 def test_ctrl_c_while_the_command_line_starts_is_one_line_and_exit_130():
-    """SIGINT while the command modules load (numpy, scipy, numba: about a second): no traceback."""
+    """SIGINT while the command loads numpy, scipy and numba (its help loads none, so they load when it
+    runs: about a second): no traceback."""
     import signal
     import subprocess
     import sys
     import time
 
     with subprocess.Popen(
-        [sys.executable, "-m", "avglove", "weighted", "--range", "low", "--json"],
+        [sys.executable, "-m", "avglove", "robust", "evaluate", "--subjects", "200000", "--json"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
     ) as process:
-        time.sleep(0.4)
+        time.sleep(0.3)
         process.send_signal(signal.SIGINT)
         out, err = process.communicate(timeout=60)
     # 130 from the command, or the interpreter ending by the signal itself (-2): a shell shows 130 for both
