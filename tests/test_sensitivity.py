@@ -177,7 +177,7 @@ def test_an_interrupted_sensitivity_run_resumes_to_the_same_indices(tmp_path, mo
     assert main([*argv, "--out", str(tmp_path / "whole")]) == 0
     whole = json.loads((tmp_path / "whole" / "sensitivity.json").read_text())
 
-    real_round, calls = study._round, []
+    real_round, calls = study._outputs, []
 
     def interrupted(*args, **kwargs):
         calls.append(1)
@@ -186,12 +186,12 @@ def test_an_interrupted_sensitivity_run_resumes_to_the_same_indices(tmp_path, mo
         return real_round(*args, **kwargs)
 
     out = tmp_path / "parts"
-    monkeypatch.setattr(study, "_round", interrupted)
+    monkeypatch.setattr(study, "_outputs", interrupted)
     assert main([*argv, "--out", str(out)]) == 130
     assert "rerun with --resume" in capsys.readouterr().err
     saved = json.loads((out / "sensitivity.checkpoint.json").read_text())
     assert list(saved["done"]) == ["low"] and saved["current"]["range"] == "medium"
-    monkeypatch.setattr(study, "_round", real_round)
+    monkeypatch.setattr(study, "_outputs", real_round)
     assert main([*argv, "--out", str(out), "--resume"]) == 0
     assert json.loads((out / "sensitivity.json").read_text()) == whole
     assert not (out / "sensitivity.checkpoint.json").exists()
@@ -217,3 +217,25 @@ def test_resume_refuses_a_checkpoint_of_other_settings(tmp_path, capsys):
     assert main(["sensitivity", "--range", "high", "--out", str(out), "--resume"]) == 2
     err = capsys.readouterr().err
     assert "was written with other settings" in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("d, n, seed", [(2, 64, 1), (9, 512, 12345), (5, 256, 3)])
+def test_the_rounds_compute_salibs_own_design_and_indices_to_the_last_bit(d, n, seed):
+    """The quick paths (the design without SALib's row loop, the estimators without its repeated resampling)
+    give SALib's numbers exactly: the same N is reached and the same indices reported."""
+    from SALib.analyze import sobol as analyze
+    from SALib.sample import sobol as sample
+
+    from avglove.studies.sensitivity import _first_and_total, _saltelli
+
+    problem = {"num_vars": d, "names": [f"x{i}" for i in range(d)], "bounds": [[0.0, 1.0]] * d}
+    X = sample.sample(problem, n, calc_second_order=False, scramble=True, seed=seed)
+    np.testing.assert_array_equal(_saltelli(d, n, seed), X)
+    y = np.sin(2 * np.pi * X[:, 0]) + 7 * np.sin(2 * np.pi * X[:, 1]) ** 2 + 0.1 * X[:, -1] ** 4
+    expected = analyze.analyze(
+        problem, y, calc_second_order=False, num_resamples=100, conf_level=0.95, seed=seed
+    )
+    found = _first_and_total(problem, y, seed, first=True)
+    for key in ("S1", "S1_conf", "ST", "ST_conf"):
+        np.testing.assert_array_equal(found[key], expected[key], err_msg=key)
+    assert _first_and_total(problem, np.full_like(y, 2.0), seed, first=True) is None  # left to SALib

@@ -17,9 +17,13 @@ variance of each objective each parameter explains alone (first order,
   input are those of the input, so the unit-cube design carries over.
 - **Convergence.** The base sample ``N`` (a power of 2) is doubled until
   every ``ST_conf`` is below ``tolerance`` or ``max_samples`` is reached; the
-  ``N`` reached is reported. The rounds estimate first and total order
-  (``N (k + 2)`` runs); the second-order indices come from one more design
-  of base ``min(N, SECOND_ORDER_SAMPLES)`` (``N (2k + 2)`` runs).
+  ``N`` reached is reported. A round computes only what decides the next:
+  the total order's intervals (SALib's estimator and bootstrap draws, to the
+  last bit); a doubled design begins with the previous one (the Sobol
+  sequence's prefix), so only its new ``N (k + 2)`` runs are evaluated. First
+  and total order with their intervals come from SALib's analysis once, at the
+  ``N`` reached; the second-order indices from one more design of base
+  ``min(N, SECOND_ORDER_SAMPLES)`` (``N (2k + 2)`` runs).
 - **Glove and subject.** With the hand, a second analysis of the two groups
   (glove, hand) says how much of the variance is the glove's and how much
   the subject's.
@@ -345,11 +349,11 @@ def sobol_indices(
         rng.bit_generator.state = state["rng"]
         n, scramble_seed = int(state["n"]), int(state["scramble_seed"])
         history = [(int(a), float(b)) for a, b in state["history"]]
-    while True:  # first and total order: N (k + 2) runs a round
-        indices = _round(
-            evaluate, variables, problem, outputs, n, scramble_seed, int(rng.integers(2**31)), False
-        )
-        worst = float(max(np.max(i["ST_conf"]) for i in indices.values()))
+    Y = None
+    while True:  # total order decides the next round: N (k + 2) runs, the previous round's reused
+        seed = int(rng.integers(2**31))
+        Y = _outputs(evaluate, variables, problem, outputs, n, scramble_seed, False, Y)
+        worst = float(max(np.max(_total_order(problem, Y[:, k], seed)) for k in range(len(outputs))))
         history.append((n, worst))
         if on_round is not None:
             on_round(n, worst)
@@ -360,6 +364,7 @@ def sobol_indices(
             on_state(
                 {"n": n, "scramble_seed": scramble_seed, "history": history, "rng": rng.bit_generator.state}
             )
+    indices = _indices(problem, outputs, Y, seed, False)  # first order too, once, at the N reached
     bootstrap = int(rng.integers(2**31))
     second = _round(
         evaluate, variables, problem, outputs, min(n, SECOND_ORDER_SAMPLES), scramble_seed, bootstrap, True
@@ -370,6 +375,109 @@ def sobol_indices(
     if groups is not None:
         grouped = _group_indices(evaluate, variables, groups, outputs, n, scramble_seed, bootstrap)
     return SobolResult(tuple(names), indices, n, worst < tolerance, history, grouped)
+
+
+def _outputs(
+    evaluate: Callable[[np.ndarray], np.ndarray],
+    variables: Sequence[Variable],
+    problem: dict[str, Any],
+    outputs: Sequence[str],
+    n: int,
+    scramble_seed: int,
+    second: bool,
+    known: np.ndarray | None = None,
+) -> np.ndarray:
+    """The outputs (rows, outputs) on the Saltelli design of base ``n``.
+
+    ``known`` holds them on the design of a smaller base with the same seed: that design is the first rows
+    of this one (the Sobol sequence's prefix), so only the new rows are evaluated."""
+    if second or "groups" in problem:
+        from SALib.sample import sobol as sobol_sample
+
+        unit = sobol_sample.sample(problem, n, calc_second_order=second, scramble=True, seed=scramble_seed)
+    else:
+        unit = _saltelli(problem["num_vars"], n, scramble_seed)
+    done = 0 if known is None else len(known)
+    X = np.column_stack([v.from_unit(unit[done:, j]) for j, v in enumerate(variables)])
+    Y = np.asarray(evaluate(X), dtype=float).reshape(len(X), len(outputs))
+    if not np.all(np.isfinite(Y)):
+        raise AvgloveError("the model gave a non-finite output for a sampled point")
+    return Y if known is None else np.concatenate([known, Y])
+
+
+def _saltelli(d: int, n: int, seed: int) -> np.ndarray:
+    """SALib's first-order Saltelli design on the unit cube (``sobol.sample`` with ``calc_second_order=False``,
+    ``scramble=True``), the same numbers, built with whole-array copies instead of its loop over rows.
+
+    Per base point: the row of ``A``, then ``A`` with column ``j`` from ``B`` for each ``j``, then ``B``."""
+    from scipy.stats import qmc
+
+    base = qmc.Sobol(d=2 * d, scramble=True, seed=seed).random(n)
+    A, B = base[:, :d], base[:, d:]
+    rows = np.repeat(A[:, None, :], d + 2, axis=1)
+    own = np.arange(d)
+    rows[:, own + 1, own] = B
+    rows[:, d + 1] = B
+    return rows.reshape(-1, d) * 1.0 + 0.0  # SALib's scaling to the bounds [0, 1]
+
+
+def _first_and_total(
+    problem: dict[str, Any], y: np.ndarray, seed: int, first: bool
+) -> dict[str, np.ndarray] | None:
+    """``ST``, ``ST_conf`` (and with ``first`` ``S1``, ``S1_conf``) of one output of a first-order design, as
+    :func:`SALib.analyze.sobol.analyze` computes them: its normalisation, its bootstrap draws from ``seed``
+    and its estimators, to the last bit. SALib resamples and stacks the same arrays again for each variable;
+    here that is done once. None where SALib's own handling applies: an output that does not vary, or seed 0
+    (for which SALib draws from numpy's global generator)."""
+    from SALib.analyze.sobol import separate_output_values
+    from scipy.stats import norm
+
+    d = problem["num_vars"]
+    n = y.size // (d + 2)
+    if not seed or y.std() == 0:  # SALib draws from the global generator, or normalises a constant
+        return None
+    y = (y - y.mean()) / y.std()
+    A, B, AB, _ = separate_output_values(y, d, n, False)
+    r = np.random.default_rng(seed).integers(n, size=(n, RESAMPLES))
+    Ar, Br = A[r], B[r]
+    eps = np.finfo(float).eps
+    stacked, resampled = np.r_[A, B], np.r_[Ar, Br]
+    if np.ptp(stacked) <= eps or np.ptp(resampled) <= eps:
+        return None
+    Z = norm.ppf(0.5 + CONFIDENCE / 2)
+    variance, variances = np.var(stacked, axis=0), np.var(resampled, axis=0)
+
+    def ratio(numerator: np.ndarray, of: np.ndarray) -> np.ndarray:
+        return np.divide(numerator, of, out=np.zeros_like(of, dtype=np.float64), where=of > eps)
+
+    out: dict[str, list[Any]] = {"ST": [], "ST_conf": []} | ({"S1": [], "S1_conf": []} if first else {})
+    for j in range(d):
+        ABj, ABr = AB[:, j], AB[r, j]
+        out["ST"].append(ratio(0.5 * np.mean((A - ABj) ** 2, axis=0), variance))
+        out["ST_conf"].append(Z * ratio(0.5 * np.mean((Ar - ABr) ** 2, axis=0), variances).std(ddof=1))
+        if first:
+            out["S1"].append(ratio(np.mean(B * (ABj - A), axis=0), variance))
+            out["S1_conf"].append(Z * ratio(np.mean(Br * (ABr - Ar), axis=0), variances).std(ddof=1))
+    return {key: np.array(values, dtype=float) for key, values in out.items()}
+
+
+def _total_order(problem: dict[str, Any], y: np.ndarray, seed: int) -> np.ndarray:
+    """``ST_conf`` of one output: what decides the next round (SALib's, to the last bit)."""
+    found = _first_and_total(problem, y, seed, first=False)
+    return found["ST_conf"] if found is not None else np.asarray(_analyse(problem, y, seed, False)["ST_conf"])
+
+
+def _indices(
+    problem: dict[str, Any], outputs: Sequence[str], Y: np.ndarray, bootstrap: int, second: bool
+) -> dict[str, Any]:
+    """SALib's analysis of every output: first and total order (and second) with their intervals."""
+    keys = ("S1", "ST", "S1_conf", "ST_conf") + (("S2", "S2_conf") if second else ())
+    out = {}
+    for k, output in enumerate(outputs):
+        a = None if second or "groups" in problem else _first_and_total(problem, Y[:, k], bootstrap, True)
+        a = a if a is not None else _analyse(problem, Y[:, k], bootstrap, second)
+        out[output] = {key: np.asarray(a[key], dtype=float) for key in keys}
+    return out
 
 
 def _round(
@@ -383,19 +491,8 @@ def _round(
     second: bool,
 ) -> dict[str, Any]:
     """One Saltelli design of base size ``n``, evaluated and analysed for every output."""
-    from SALib.sample import sobol as sobol_sample
-
-    unit = sobol_sample.sample(problem, n, calc_second_order=second, scramble=True, seed=scramble_seed)
-    X = np.column_stack([v.from_unit(unit[:, j]) for j, v in enumerate(variables)])
-    Y = np.asarray(evaluate(X), dtype=float).reshape(len(X), len(outputs))
-    if not np.all(np.isfinite(Y)):
-        raise AvgloveError("the model gave a non-finite output for a sampled point")
-    keys = ("S1", "ST", "S1_conf", "ST_conf") + (("S2", "S2_conf") if second else ())
-    out = {}
-    for k, output in enumerate(outputs):
-        a = _analyse(problem, Y[:, k], bootstrap, second)
-        out[output] = {key: np.asarray(a[key], dtype=float) for key in keys}
-    return out
+    Y = _outputs(evaluate, variables, problem, outputs, n, scramble_seed, second)
+    return _indices(problem, outputs, Y, bootstrap, second)
 
 
 def _group_indices(
