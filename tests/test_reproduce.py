@@ -44,6 +44,13 @@ def quick_run(tmp_path_factory):
     return out, returned[0]
 
 
+@pytest.fixture(scope="module")
+def one_after_the_other(tmp_path_factory):
+    """``reproduce --quick --processes 1``: every section in this process, one after the other."""
+    out = tmp_path_factory.mktemp("sequential")
+    return out, reproduce_package.reproduce(out, quick=True, processes=1)
+
+
 PROGRESS: list[tuple[float, str]] = []
 """What the fixture's run wrote to standard error: (time, line)."""
 
@@ -319,9 +326,10 @@ def test_verdicts_under_every_reading(quick_run):
         assert claims[claim].evidence.replace("|", "\\|") in depends, claim
 
 
-def test_verdicts_do_not_depend_on_the_grid(quick_run):
-    """Every claim decided again on grids twice as fine gives the same verdict."""
-    _, result = quick_run
+def test_verdicts_do_not_depend_on_the_grid(one_after_the_other):
+    """Every claim decided again on grids twice as fine gives the same verdict (in the run that computed
+    the sections in this process, where their claims keep what rechecks them)."""
+    _, result = one_after_the_other
     rechecked = [c for c in result.claims if c.recheck is not None]
     assert len(rechecked) >= 55
     changed = [c.claim for c in rechecked if c.recheck() != c.holds]
@@ -477,3 +485,48 @@ def test_the_comparison_as_the_guide_embeds_it_is_the_csv_for_a_reader(quick, tm
         assert seen["quantity"] == row["quantity"] and seen["status"] == row["status"]
         assert seen["avglove"] == f"{float(row['avglove']):.{CELL_DIGITS}g}"
         assert seen["rel. diff"].endswith("%") or seen["rel. diff"].startswith("-")
+
+
+def test_the_report_is_the_same_byte_for_byte_one_section_after_the_other(quick_run, one_after_the_other):
+    """The fixture's run computed the sections that do not read each other at once, on the cores; one
+    after the other, in the thesis's order, every file comes out the same."""
+    out, _ = quick_run
+    tmp_path, _ = one_after_the_other
+    ours = {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
+    sequential = {p.relative_to(tmp_path): p.read_bytes() for p in sorted(tmp_path.rglob("*")) if p.is_file()}
+    assert sorted(ours) == sorted(sequential)
+    differ = [str(name) for name in ours if ours[name] != sequential[name]]
+    assert not differ, f"{len(differ)} of {len(ours)} files differ: {differ[:5]}"
+    assert len(ours) > 50
+
+
+def test_every_section_declares_the_sections_it_reads():
+    """What reproduce's waves rely on: a section reading another's results names it in NEEDS, and one
+    reading every section's rows or claims says NEEDS = "all"."""
+    import ast
+    import inspect
+    import sys
+
+    for build in SECTIONS:
+        module = sys.modules[build.__module__]
+        tree = ast.parse(inspect.getsource(module))
+        read, everything = set(), False
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute):
+                if node.func.attr == "results_of" and node.args and isinstance(node.args[0], ast.Constant):
+                    read.add(node.args[0].value)
+                everything |= (
+                    node.func.attr in ("comparison", "claims")
+                    and getattr(node.func.value, "id", "") == "context"
+                )
+            if isinstance(node, ast.Compare) and isinstance(node.left, ast.Constant):
+                if any(getattr(c, "attr", "") == "sections" for c in node.comparators):
+                    read.add(node.left.value)  # "optimization" in context.sections
+        declared = getattr(module, "NEEDS", ())
+        name = build.__module__
+        if everything:
+            assert declared == "all", name
+        else:
+            assert read <= set(declared) and declared != "all", (name, read, declared)
+    waves = reproduce_package.waves()
+    assert [len(w) for w in waves] == [1, 17, 1, 1, 1] and sum(len(w) for w in waves) == len(SECTIONS)

@@ -167,10 +167,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     if arguments == ["--version"]:  # answered before the command modules load
         print(f"avglove {__version__}")
         return 0
+    _one_blas_thread()
     with warnings.catch_warnings(), _interrupts() as interrupted:
         warnings.showwarning = _show_note
         _notes_shown()
         return _run(arguments, interrupted)
+
+
+def _one_blas_thread() -> None:
+    """One BLAS thread for the command's process, as for its worker processes, unless the environment says.
+
+    Set before numpy loads (the command line loads it only when a command runs): the solves are small
+    and batched, where OpenBLAS's threads cost more than they give (the test suite ran 2.6x slower
+    small-solve work with them), and a process and its workers then compute alike, to the last bit
+    (``reproduce`` with and without ``--processes 1``)."""
+    from ..studies.processes import CHILD_THREADS
+
+    if "numpy" not in sys.modules:
+        for name, value in CHILD_THREADS.items():
+            os.environ.setdefault(name, value)
 
 
 @contextlib.contextmanager

@@ -5,11 +5,13 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ._common import Command, add_output_options, add_report_options, folder_name, output_folder
+from ._common import Command, add_output_options, add_report_options, folder_name, integer, output_folder
 
 __all__ = ["COMMAND"]
 
 FINISHED = ("report.html", "comparison.csv")
+MAX_PROCESSES = 64
+"""The most worker processes ``--processes`` takes."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -21,6 +23,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="smaller optimization budget and coarser grids (default: the full run)",
     )
+    parser.add_argument(
+        "--processes",
+        type=integer(1, MAX_PROCESSES),
+        metavar="N",
+        help="worker processes for the sections that do not read each other, 1 to "
+        f"{MAX_PROCESSES}; 1 runs them one after the other, with the same report "
+        "(default: the cores)",
+    )
     add_report_options(parser)
 
 
@@ -31,7 +41,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     out = output_folder(args)
     bar = Progress(STEPS, "reproduce", "steps", enabled=False if args.quiet else None)
     try:
-        result = reproduce(out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label))
+        result = reproduce(
+            out, quick=args.quick, on_step=lambda i, n, label: bar.update(i, label), processes=args.processes
+        )
     finally:
         bar.close()
     worst = max(
@@ -49,6 +61,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "claims_that_do_not_hold": sum(not c.holds for c in result.claims),
         "figures": [str(f) for f in result.figures],
         "quick": args.quick,
+        "processes": args.processes,
         "tables_5_1_to_5_3_largest_abs_rel_diff": worst,
     }
     text = (

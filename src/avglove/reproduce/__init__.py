@@ -17,12 +17,13 @@ study is a new module and a line in each.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from ..report import Report
+from ..studies.claims import ClaimBook
 from . import (
     absorbers,
     claims,
@@ -48,7 +49,7 @@ from . import (
 )
 from .context import Context, Section, Settings
 
-__all__ = ["reproduce", "FIGURES", "ReproduceResult", "SECTIONS", "ORDER", "STEPS", "TITLE"]
+__all__ = ["reproduce", "waves", "FIGURES", "ReproduceResult", "SECTIONS", "ORDER", "STEPS", "TITLE"]
 
 TITLE = "avglove: reproducing the thesis"
 """The report's title."""
@@ -171,13 +172,141 @@ class ReproduceResult:
     sections: tuple[Section, ...] = ()
 
 
+def _module(build: Callable[[Context], Section]) -> Any:
+    import sys
+
+    return sys.modules[build.__module__]
+
+
+def _needs(build: Callable[[Context], Section], before: Sequence[str]) -> set[str]:
+    """The sections a section reads (its module's ``NEEDS``; ``"all"``: every section before it)."""
+    declared = getattr(_module(build), "NEEDS", ())
+    return set(before) if declared == "all" else set(declared)
+
+
+def _name(build: Callable[[Context], Section]) -> str:
+    return build.__module__.rsplit(".", 1)[-1]
+
+
+def waves(sections: Sequence[Callable[[Context], Section]] | None = None) -> list[list[Any]]:
+    """The sections in groups that can run at once, each group after the sections it reads.
+
+    A section runs once every section it reads (its module's ``NEEDS``) has run; one that takes every
+    core itself (its module's ``OWN_PROCESSES``) runs alone; the others that are ready run together.
+
+    Parameters
+    ----------
+    sections : sequence of callable, optional
+        The sections' functions, in the order they run one after the other (default :data:`SECTIONS`).
+
+    Returns
+    -------
+    list of list of callable
+        The groups, in order; within a group, in the order of ``sections``.
+
+    Examples
+    --------
+    >>> for wave in waves():
+    ...     print(", ".join(_name(m) for m in wave))
+    optimization
+    introduction, parameters, random_excitation, time_domain, modal, parametric, damping, one_dof, weighting, convergence, tradeoffs, absorbers, tools, power, sensitivity, fitting, screening
+    claims
+    comparison
+    summary
+    """
+    sections = SECTIONS if sections is None else sections
+    names = [_name(m) for m in sections]
+    needs = {name: _needs(m, names[:i]) for i, (name, m) in enumerate(zip(names, sections))}
+    done: set[str] = set()
+    out: list[list[Any]] = []
+    pending = list(sections)
+    while pending:
+        ready = [m for m in pending if needs[_name(m)] <= done]
+        alone = [m for m in ready if getattr(_module(m), "OWN_PROCESSES", False)]
+        wave = alone[:1] or ready
+        out.append(wave)
+        done |= {_name(m) for m in wave}
+        pending = [m for m in pending if m not in wave]
+    return out
+
+
+def _run_section(
+    build: Callable[[Context], Section] | str, out: Path, settings: Settings, read: dict[str, Section]
+) -> Section:
+    """One section, computed, its figures and files written: here (``build``, its function) or in a
+    worker (``build``, its module's name: the worker runs that module's ``section``).
+
+    ``read`` holds the sections it reads. Its files are written here (a writer does not travel between
+    processes), so the section returned has none left to write; from a worker, its claims come without
+    their :attr:`~avglove.studies.claims.Claim.recheck` (a closure over the section's data, which stays
+    there)."""
+    import importlib
+
+    context = Context(out=out, settings=settings)
+    context.sections.update(read)
+    worker = isinstance(build, str)
+    if worker:
+        build = importlib.import_module(f"{__name__}.{build}").section
+    section = build(context)
+    for name, write in section.files.items():
+        write(out / name)
+    section.files = {}
+    return _portable(section) if worker else section
+
+
+def _portable(section: Section) -> Section:
+    """The section as it travels between processes: its claims without their rechecks (closures)."""
+    import dataclasses
+
+    claims = ClaimBook([dataclasses.replace(c, recheck=None) for c in section.claims.claims])
+    return dataclasses.replace(section, claims=claims)
+
+
+def _compute(context: Context, tick: Callable[[int, int, str], None], processes: int | None) -> None:
+    """Every section into ``context.sections``: group by group (:func:`waves`), a group's sections at once
+    in worker processes, or one after the other here (``processes=1``, or a group of one)."""
+    from ..studies.processes import in_processes
+
+    order = [_name(m) for m in SECTIONS]
+    done = 0
+    for wave in waves() if processes != 1 else [[build] for build in SECTIONS]:
+        names = [_name(m) for m in wave]
+        here = len(wave) == 1 or processes == 1
+        what = names[0].replace("_", " ") if len(names) == 1 else f"{len(names)} sections at once"
+        tick(done, STEPS, f"computing {what}")
+        calls = [
+            (
+                m if here else name,
+                context.out,
+                context.settings,
+                {
+                    n: context.sections[n] if here else _portable(context.sections[n])
+                    for n in order
+                    if n in needs
+                },
+            )
+            for name, m in zip(names, wave)
+            for needs in [_needs(m, order[: order.index(name)])]
+        ]
+        for section in in_processes(_run_section, calls, 1 if here else processes):
+            context.sections[section.name] = section
+            done += 1
+            tick(done, STEPS, f"{section.name.replace('_', ' ')} done")
+        # in the order they run one after the other: the comparison and the claims read them so
+        context.sections = {n: context.sections[n] for n in order if n in context.sections}
+
+
 def reproduce(
     out: str | Path,
     *,
     quick: bool = False,
     on_step: Callable[[int, int, str], None] | None = None,
+    processes: int | None = None,
 ) -> ReproduceResult:
     """Run every study of the thesis and write the report into ``out``.
+
+    Sections that do not read each other run at once on the cores (:func:`waves`, each in a fresh
+    worker process); the report is the same, byte for byte, as with ``processes=1`` (tested).
 
     Parameters
     ----------
@@ -187,8 +316,11 @@ def reproduce(
         :meth:`Settings.quick_run`: a smaller optimization (population 40, 60
         generations), a 10 s random record and coarser grids.
     on_step : callable, optional
-        ``on_step(i, n, label)`` before each step (``i`` done, label ``"computing <section>"``) and
-        after it (``"<section> done"``): progress.
+        ``on_step(i, n, label)`` as the steps go: ``i`` done, label ``"computing <sections>"`` before a
+        group of sections and ``"<section> done"`` after each; progress.
+    processes : int, optional
+        Worker processes for the sections that run at once (default: the cores); 1 runs every section
+        here, one after the other in the order of :data:`SECTIONS`.
 
     Returns
     -------
@@ -196,13 +328,7 @@ def reproduce(
     """
     context = Context(out=Path(out), settings=Settings.quick_run() if quick else Settings.full())
     tick = on_step or (lambda i, n, label: None)
-    for i, build in enumerate(SECTIONS, start=1):
-        tick(i - 1, STEPS, f"computing {build.__module__.rsplit('.', 1)[-1].replace('_', ' ')}")
-        section = build(context)
-        context.sections[section.name] = section
-        for name, write in section.files.items():
-            write(context.out / name)
-        tick(i, STEPS, f"{section.name.replace('_', ' ')} done")
+    _compute(context, tick, processes)
     tick(STEPS - 1, STEPS, "writing the report")
     report = Report(TITLE, context.out)
     report.blocks = [block for name in ORDER for block in context.sections[name].blocks]

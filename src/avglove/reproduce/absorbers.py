@@ -267,6 +267,10 @@ def _levels(
     )
 
 
+NEEDS = ("optimization",)
+"""The sections whose results this one reads (:func:`avglove.reproduce.reproduce` runs them first)."""
+
+
 def section(context: Context) -> Section:
     """Absorbers designed per range (alone, with the glove, jointly, against their mass rigid) and a nonlinear one.
 

@@ -5,6 +5,9 @@ from __future__ import annotations
 from ..studies import claims as thesis_claims
 from .context import Context, Section
 
+NEEDS = "all"
+"""It reads every section that runs before it (their claims)."""
+
 
 def section(context: Context) -> Section:
     """The claims of every section so far, with the rules that decide them; writes ``claims.csv``.

@@ -36,6 +36,10 @@ def _counted(counts: dict[str, int]) -> str:
     return ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
+NEEDS = "all"
+"""It reads every section that runs before it (their comparison rows)."""
+
+
 def section(context: Context) -> Section:
     """The comparison rows of every section, grouped, with the status counts; writes ``comparison.csv``.
 

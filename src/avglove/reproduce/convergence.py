@@ -41,6 +41,10 @@ def _spread_rows(name: str, runs: dict[int, object]) -> list[list[str]]:
     return rows
 
 
+NEEDS = ("optimization",)
+"""The sections whose results this one reads (:func:`avglove.reproduce.reproduce` runs them first)."""
+
+
 def section(context: Context) -> Section:
     """The optimization section's runs of every seed: hypervolume histories and the spread of the sets.
 

@@ -202,6 +202,10 @@ def _table(s: Section, name: str, runs: dict[int, Any], seed: int, thesis_sets: 
     )
 
 
+OWN_PROCESSES = True
+"""Its runs take every core themselves (:func:`~avglove.studies.optimization.run_many`): it runs alone."""
+
+
 def section(context: Context) -> Section:
     """Every range's front, its sets beside the thesis's, the optimized gloves over the whole range, the claims.
 

@@ -136,6 +136,10 @@ def _vpa_fronts(s: Section, runs: dict[str, dict[int, Any]], vpa_runs: dict[str,
     )
 
 
+NEEDS = ("optimization",)
+"""The sections whose results this one reads (:func:`avglove.reproduce.reproduce` runs them first)."""
+
+
 def section(context: Context) -> Section:
     """Where the power goes (bare hand, gel glove, each Set 2) and the VPA-optimized gloves.
 

@@ -11,6 +11,9 @@ from ..studies.comparison import SOURCES
 from .context import Context, Section
 from .optimization import SEEDS
 
+NEEDS = "all"
+"""It reads every section that runs before it (their comparison rows and claims among them)."""
+
 
 def section(context: Context) -> Section:
     """Generated from every other section's comparison rows and claims.

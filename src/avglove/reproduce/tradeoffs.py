@@ -8,6 +8,9 @@ from ..metrics.weighting import RANGES
 from ..studies.tradeoffs import F_MAX_HZ, F_MIN_HZ, N_FREQUENCIES, trade_offs
 from .context import Context, Section
 
+NEEDS = ("optimization",)
+"""The sections whose results this one reads (:func:`avglove.reproduce.reproduce` runs them first)."""
+
 
 def section(context: Context) -> Section:
     """The nine sets and the gel glove over the whole range: their largest T and T_pw, T_fw in every range.

@@ -35,8 +35,7 @@ import dataclasses
 import os
 import time
 import zlib
-from collections.abc import Callable, Iterator, Mapping
-from contextlib import contextmanager
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -58,6 +57,7 @@ from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 from ..results import TabularResult, jsonable
 from ..thesis import table_set, thesis_values
 from .checkpoint import load_checkpoint, restore_nsga2, save_checkpoint
+from .processes import in_processes
 from .settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 
 __all__ = [
@@ -820,32 +820,6 @@ def _resume(
     return restored.wall_time_s, [float(v) for v in restored.arrays["hypervolume"]]
 
 
-def _one_thread() -> None:  # pragma: no cover - runs in the worker processes
-    from ..solvers.kernel import HAVE_NUMBA
-
-    if HAVE_NUMBA:
-        import numba
-
-        numba.set_num_threads(1)
-
-
-CHILD_THREADS = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
-"""The environment :func:`run_many`'s worker processes start with, unless already set: one BLAS thread each
-(a worker per core; OpenBLAS's own threads would spin against the other workers')."""
-
-
-@contextmanager
-def _one_blas_thread_in_children() -> Iterator[None]:
-    """Set :data:`CHILD_THREADS` (where unset) for the processes started inside; restore afterwards."""
-    added = [name for name in CHILD_THREADS if name not in os.environ]
-    os.environ.update({name: CHILD_THREADS[name] for name in added})
-    try:
-        yield
-    finally:
-        for name in added:
-            os.environ.pop(name, None)
-
-
 def _run_job(
     objectives: str, range_name: str, settings: OptimizationSettings, track: bool
 ) -> OptimizationResult:
@@ -860,8 +834,8 @@ def run_many(
     Each run is seeded by its own settings, so the results are those of
     :func:`run_nsga2` run one after the other (tested), in the order of
     ``jobs``. ``processes`` (default: the cores, at most one per job) worker
-    processes are started fresh (``spawn``), each with one numba thread;
-    ``processes=1`` runs here.
+    processes are started fresh (``spawn``), each with one numba thread
+    (:func:`~avglove.studies.processes.in_processes`); ``processes=1`` runs here.
 
     Parameters
     ----------
@@ -886,21 +860,4 @@ def run_many(
         if objectives not in PROBLEMS:
             raise AvgloveError(f"objectives = {objectives!r} is not allowed; allowed: {', '.join(PROBLEMS)}")
         band_numbers(range_name)
-    count = min(len(jobs), os.cpu_count() or 1) if processes is None else int(processes)
-    if count <= 1 or len(jobs) <= 1:
-        return [_run_job(*job) for job in jobs]
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    pool = ProcessPoolExecutor(
-        max_workers=count, mp_context=multiprocessing.get_context("spawn"), initializer=_one_thread
-    )
-    try:
-        with _one_blas_thread_in_children():  # the workers start at the first submissions
-            futures = [pool.submit(_run_job, *job) for job in jobs]
-        results = [future.result() for future in futures]
-    except BaseException:
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    pool.shutdown()
-    return results
+    return in_processes(_run_job, jobs, processes)
