@@ -501,7 +501,7 @@ def test_the_report_is_the_same_byte_for_byte_one_section_after_the_other(quick_
 
 
 def test_every_section_declares_the_sections_it_reads():
-    """What reproduce's waves rely on: a section reading another's results names it in NEEDS, and one
+    """What reproduce's scheduling relies on: a section reading another's results names it in NEEDS, and one
     reading every section's rows or claims says NEEDS = "all"."""
     import ast
     import inspect
@@ -528,5 +528,5 @@ def test_every_section_declares_the_sections_it_reads():
             assert declared == "all", name
         else:
             assert read <= set(declared) and declared != "all", (name, read, declared)
-    waves = reproduce_package.waves()
-    assert [len(w) for w in waves] == [1, 17, 1, 1, 1] and sum(len(w) for w in waves) == len(SECTIONS)
+    here = [build.__module__.rsplit(".", 1)[1] for build in SECTIONS if reproduce_package._runs_here(build)]
+    assert here == ["optimization", "claims", "comparison", "summary"], here

@@ -49,7 +49,7 @@ from . import (
 )
 from .context import Context, Section, Settings
 
-__all__ = ["reproduce", "waves", "FIGURES", "ReproduceResult", "SECTIONS", "ORDER", "STEPS", "TITLE"]
+__all__ = ["reproduce", "FIGURES", "ReproduceResult", "SECTIONS", "ORDER", "STEPS", "TITLE"]
 
 TITLE = "avglove: reproducing the thesis"
 """The report's title."""
@@ -188,48 +188,6 @@ def _name(build: Callable[[Context], Section]) -> str:
     return build.__module__.rsplit(".", 1)[-1]
 
 
-def waves(sections: Sequence[Callable[[Context], Section]] | None = None) -> list[list[Any]]:
-    """The sections in groups that can run at once, each group after the sections it reads.
-
-    A section runs once every section it reads (its module's ``NEEDS``) has run; one that takes every
-    core itself (its module's ``OWN_PROCESSES``) runs alone; the others that are ready run together.
-
-    Parameters
-    ----------
-    sections : sequence of callable, optional
-        The sections' functions, in the order they run one after the other (default :data:`SECTIONS`).
-
-    Returns
-    -------
-    list of list of callable
-        The groups, in order; within a group, in the order of ``sections``.
-
-    Examples
-    --------
-    >>> for wave in waves():
-    ...     print(", ".join(_name(m) for m in wave))
-    optimization
-    introduction, parameters, random_excitation, time_domain, modal, parametric, damping, one_dof, weighting, convergence, tradeoffs, absorbers, tools, power, sensitivity, fitting, screening
-    claims
-    comparison
-    summary
-    """
-    sections = SECTIONS if sections is None else sections
-    names = [_name(m) for m in sections]
-    needs = {name: _needs(m, names[:i]) for i, (name, m) in enumerate(zip(names, sections))}
-    done: set[str] = set()
-    out: list[list[Any]] = []
-    pending = list(sections)
-    while pending:
-        ready = [m for m in pending if needs[_name(m)] <= done]
-        alone = [m for m in ready if getattr(_module(m), "OWN_PROCESSES", False)]
-        wave = alone[:1] or ready
-        out.append(wave)
-        done |= {_name(m) for m in wave}
-        pending = [m for m in pending if m not in wave]
-    return out
-
-
 def _run_section(
     build: Callable[[Context], Section] | str, out: Path, settings: Settings, read: dict[str, Section]
 ) -> Section:
@@ -263,37 +221,84 @@ def _portable(section: Section) -> Section:
 
 
 def _compute(context: Context, tick: Callable[[int, int, str], None], processes: int | None) -> None:
-    """Every section into ``context.sections``: group by group (:func:`waves`), a group's sections at once
-    in worker processes, or one after the other here (``processes=1``, or a group of one)."""
-    from ..studies.processes import in_processes
+    """Every section into ``context.sections``, in the order of :data:`SECTIONS`.
 
-    order = [_name(m) for m in SECTIONS]
-    done = 0
-    for wave in waves() if processes != 1 else [[build] for build in SECTIONS]:
-        names = [_name(m) for m in wave]
-        here = len(wave) == 1 or processes == 1
-        what = names[0].replace("_", " ") if len(names) == 1 else f"{len(names)} sections at once"
-        tick(done, STEPS, f"computing {what}")
-        calls = [
-            (
-                m if here else name,
-                context.out,
-                context.settings,
-                {
-                    n: context.sections[n] if here else _portable(context.sections[n])
-                    for n in order
-                    if n in needs
-                },
-            )
-            for name, m in zip(names, wave)
-            for needs in [_needs(m, order[: order.index(name)])]
-        ]
-        for section in in_processes(_run_section, calls, 1 if here else processes):
-            context.sections[section.name] = section
-            done += 1
-            tick(done, STEPS, f"{section.name.replace('_', ' ')} done")
-        # in the order they run one after the other: the comparison and the claims read them so
-        context.sections = {n: context.sections[n] for n in order if n in context.sections}
+    With more than one process: every section whose reads (its module's ``NEEDS``) are done starts at
+    once, the longest first (its module's ``RUN_S``), in a worker process; one that takes every core
+    itself (``OWN_PROCESSES``: the optimization) or reads every section before it (``NEEDS = "all"``)
+    runs here meanwhile. With one, they run here one after the other."""
+    import os
+
+    from ..studies.processes import process_pool
+
+    order = [_name(build) for build in SECTIONS]
+    needs = {name: _needs(build, order[:i]) for i, (name, build) in enumerate(zip(order, SECTIONS))}
+    count = (os.cpu_count() or 1) if processes is None else processes
+    done: dict[str, Section] = {}
+
+    def read(name: str, portable: bool) -> dict[str, Section]:
+        return {n: _portable(done[n]) if portable else done[n] for n in order if n in needs[name]}
+
+    def finished(section: Section) -> None:
+        done[section.name] = section
+        tick(len(done), STEPS, f"{section.name.replace('_', ' ')} done")
+
+    if count <= 1:
+        for name, build in zip(order, SECTIONS):
+            tick(len(done), STEPS, f"computing {name.replace('_', ' ')}")
+            finished(_run_section(build, context.out, context.settings, read(name, False)))
+    else:
+        _overlapped(context, process_pool(count), needs, read, finished, tick)
+    context.sections = {n: done[n] for n in order}
+
+
+def _overlapped(
+    context: Context,
+    pool_context: Any,
+    needs: dict[str, set[str]],
+    read: Callable[[str, bool], dict[str, Section]],
+    finished: Callable[[Section], None],
+    tick: Callable[[int, int, str], None],
+) -> None:
+    """:func:`_compute` on several processes: the pool's sections and this process's, overlapped."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    pending = list(SECTIONS)
+    running: dict[Any, str] = {}
+    completed: set[str] = set()
+    with pool_context as pool:
+        while pending or running:
+            ready = [b for b in pending if needs[_name(b)] <= completed]
+            here = [b for b in ready if _runs_here(b)]
+            for build in sorted((b for b in ready if b not in here), key=_longest_first):
+                name = _name(build)
+                future = pool.submit(_run_section, name, context.out, context.settings, read(name, True))
+                running[future] = name
+                pending.remove(build)
+            if here:
+                build = here[0]
+                pending.remove(build)
+                tick(len(completed), STEPS, f"computing {_name(build).replace('_', ' ')}")
+                finished(_run_section(build, context.out, context.settings, read(_name(build), False)))
+                completed.add(_name(build))
+                continue
+            if not running:  # pragma: no cover - a NEEDS that names no section before it
+                raise RuntimeError(f"no section can start: {[_name(b) for b in pending]} wait on each other")
+            tick(len(completed), STEPS, f"computing {len(running)} sections at once")
+            ends, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in ends:
+                finished(future.result())
+                completed.add(running.pop(future))
+
+
+def _runs_here(build: Callable[[Context], Section]) -> bool:
+    """Whether a section runs in this process: its runs take every core, or it reads every section."""
+    module = _module(build)
+    return bool(getattr(module, "OWN_PROCESSES", False)) or getattr(module, "NEEDS", ()) == "all"
+
+
+def _longest_first(build: Callable[[Context], Section]) -> float:
+    return -float(getattr(_module(build), "RUN_S", 0.0))
 
 
 def reproduce(
@@ -305,8 +310,9 @@ def reproduce(
 ) -> ReproduceResult:
     """Run every study of the thesis and write the report into ``out``.
 
-    Sections that do not read each other run at once on the cores (:func:`waves`, each in a fresh
-    worker process); the report is the same, byte for byte, as with ``processes=1`` (tested).
+    Sections that do not read each other run at once on the cores, each in a fresh worker process, the
+    optimization (whose runs take the cores themselves) here meanwhile; the report is the same, byte for
+    byte, as with ``processes=1`` (tested).
 
     Parameters
     ----------

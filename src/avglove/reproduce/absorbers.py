@@ -16,7 +16,7 @@ from ..plotting import plot_absorber, plot_attractors
 from ..report import compact, spelled
 from ..solvers.nonlinear import balance_response
 from ..studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
-from ..studies.optimization import REFERENCE_POINTS
+from ..studies.optimization import REFERENCE_POINTS, DesignSpace
 from .context import Context, Section
 
 FIGURE_ABSORBER = {"mass_ratio": 0.05, "f_a_hz": 10.0, "zeta": 0.05, "inertance_ratio": 0.05, "k_nl": 1e8}
@@ -57,7 +57,7 @@ def _bound_note(designs: list[list[Any]]) -> str:
 def _benefits(s: Section, context: Context) -> None:
     """The absorber optimized alone, with the gel glove, jointly and against its mass rigid, per range."""
     settings = context.settings.absorber_optimization
-    glove_variables = len(context.results_of("optimization")["runs"]["low"][1].space.names)
+    glove_variables = len(DesignSpace.thesis().names)  # the glove's variables in absorber_benefit's runs
     s.record(
         {
             "max_mass_ratio": MAX_MASS_RATIO,
@@ -267,8 +267,9 @@ def _levels(
     )
 
 
-NEEDS = ("optimization",)
-"""The sections whose results this one reads (:func:`avglove.reproduce.reproduce` runs them first)."""
+RUN_S = 42.0
+"""Its time in a full run (s, one core, measured 2026-12-18): the sections that can start together start
+longest first (:func:`avglove.reproduce.reproduce`)."""
 
 
 def section(context: Context) -> Section:

@@ -26,6 +26,11 @@ CONFIDENCE = 0.95
 """The level of the fit's intervals (``ci95``)."""
 
 
+RUN_S = 5.1
+"""Its time in a full run (s, one core, measured 2026-12-18): the sections that can start together start
+longest first (:func:`avglove.reproduce.reproduce`)."""
+
+
 def section(context: Context) -> Section:
     """A synthetic measured glove, fitted; its parameters and predictions beside the true ones.
 

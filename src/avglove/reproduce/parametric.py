@@ -127,6 +127,11 @@ def _figures(s: Section, palm: list[Any], finger: list[Any], logs: list[Any]) ->
         )
 
 
+RUN_S = 6.8
+"""Its time in a full run (s, one core, measured 2026-12-18): the sections that can start together start
+longest first (:func:`avglove.reproduce.reproduce`)."""
+
+
 def section(context: Context) -> Section:
     """The sweeps of every glove parameter at the palm and the fingers, their claims and trend boundaries.
 

@@ -73,6 +73,11 @@ def _important(s: Section, results: dict[str, Any]) -> None:
     )
 
 
+RUN_S = 8.5
+"""Its time in a full run (s, one core, measured 2026-12-18): the sections that can start together start
+longest first (:func:`avglove.reproduce.reproduce`)."""
+
+
 def section(context: Context) -> Section:
     """Sobol indices of T_pw and T_fw per range, doubled until converged, beside the one-at-a-time study.
 

@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import Any
 
-__all__ = ["in_processes", "CHILD_THREADS"]
+__all__ = ["in_processes", "process_pool", "CHILD_THREADS"]
 
 CHILD_THREADS = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 """The environment the worker processes start with, unless already set: one BLAS thread each (a worker
@@ -40,6 +40,44 @@ def _one_blas_thread_in_children() -> Iterator[None]:
     finally:
         for name in added:
             os.environ.pop(name, None)
+
+
+@contextmanager
+def process_pool(processes: int) -> Iterator[Any]:
+    """A ``concurrent.futures`` pool of ``processes`` fresh workers (``spawn``), one thread each.
+
+    Parameters
+    ----------
+    processes : int
+        Worker processes.
+
+    Yields
+    ------
+    concurrent.futures.ProcessPoolExecutor
+        Submit to it inside the block (the workers start with :data:`CHILD_THREADS` there). On an
+        exception or a Ctrl-C inside the block, the calls not started are cancelled and the workers
+        left to end.
+
+    Examples
+    --------
+    >>> import math
+    >>> with process_pool(1) as pool:
+    ...     pool.submit(math.hypot, 3.0, 4.0).result()
+    5.0
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(
+        max_workers=processes, mp_context=multiprocessing.get_context("spawn"), initializer=_one_thread
+    )
+    try:
+        with _one_blas_thread_in_children():  # the workers start at the first submissions
+            yield pool
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown()
 
 
 def in_processes(
@@ -71,18 +109,6 @@ def in_processes(
     count = min(len(calls), os.cpu_count() or 1) if processes is None else int(processes)
     if count <= 1 or len(calls) <= 1:
         return [function(*arguments) for arguments in calls]
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    pool = ProcessPoolExecutor(
-        max_workers=count, mp_context=multiprocessing.get_context("spawn"), initializer=_one_thread
-    )
-    try:
-        with _one_blas_thread_in_children():  # the workers start at the first submissions
-            futures = [pool.submit(function, *arguments) for arguments in calls]
-        results = [future.result() for future in futures]
-    except BaseException:
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    pool.shutdown()
-    return results
+    with process_pool(count) as pool:
+        futures = [pool.submit(function, *arguments) for arguments in calls]
+        return [future.result() for future in futures]
