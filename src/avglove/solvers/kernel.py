@@ -45,6 +45,7 @@ __all__ = [
     "compile_program",
     "slot_coefficients",
     "solve_outputs",
+    "compile_kernel",
     "HAVE_NUMBA",
     "BACKENDS",
 ]
@@ -610,3 +611,30 @@ def solve_outputs(
         else:
             result[start:stop] = _run_numpy(program.ops, co, omega, program.n_dof, program.outputs, gain)
     return result
+
+
+def compile_kernel() -> bool:
+    """Compile the kernel in this process now, or load it from numba's on-disk cache.
+
+    Worker processes started afterwards then load it from the cache instead of each compiling it at
+    once (:func:`avglove.studies.processes.process_pool` calls this first).
+
+    Returns
+    -------
+    bool
+        Whether there is a compiled kernel (numba is installed).
+
+    Examples
+    --------
+    >>> compile_kernel() == HAVE_NUMBA
+    True
+    """
+    if not HAVE_NUMBA:
+        return False
+    from ..core.model import BASE, Dof, Model, SpringDamper
+
+    tiny = Model("one mass", (Dof("x", ("m",)),), (SpringDamper("x", BASE, ("k",), ("c",)),), {"out": "x"})
+    solve_outputs(
+        compile_program(tiny, ["out"]), {"m": 1.0, "k": 1.0, "c": 1.0}, 1, np.ones(1), backend="numba"
+    )
+    return True

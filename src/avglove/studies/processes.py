@@ -46,6 +46,9 @@ def _one_blas_thread_in_children() -> Iterator[None]:
 def process_pool(processes: int) -> Iterator[Any]:
     """A ``concurrent.futures`` pool of ``processes`` fresh workers (``spawn``), one thread each.
 
+    The kernel is compiled (or loaded from numba's cache) here first, so that a cold start compiles it
+    once rather than once in every worker at the same time.
+
     Parameters
     ----------
     processes : int
@@ -68,6 +71,9 @@ def process_pool(processes: int) -> Iterator[Any]:
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
+    from ..solvers.kernel import compile_kernel
+
+    compile_kernel()  # here, once: the workers load it from numba's cache instead of each compiling it
     pool = ProcessPoolExecutor(
         max_workers=processes, mp_context=multiprocessing.get_context("spawn"), initializer=_one_thread
     )
