@@ -412,7 +412,7 @@ def test_a_failed_run_removes_only_what_it_wrote(tmp_path, monkeypatch, capsys):
     (out / "before.txt").write_text("there before the run")
     theirs = out / "theirs" / "saved-meanwhile.txt"
 
-    def failing_reproduce(folder, *, quick=False, on_step=None):
+    def failing_reproduce(folder, *, quick=False, on_step=None, processes=None):
         atomic_write_text(Path(folder) / "figures" / "ours.png", "written by the run")
         code = f"import pathlib; p = pathlib.Path({str(theirs)!r}); p.parent.mkdir(); p.write_text('x')"
         subprocess.run([sys.executable, "-c", code], check=True)
@@ -433,7 +433,7 @@ def test_a_failed_run_into_a_new_folder_leaves_nothing(tmp_path, monkeypatch):
 
     out = tmp_path / "new" / "report"
 
-    def failing_reproduce(folder, *, quick=False, on_step=None):
+    def failing_reproduce(folder, *, quick=False, on_step=None, processes=None):
         atomic_write_text(Path(folder) / "data" / "a.csv", "x\n")
         raise AvgloveError("fails")
 

@@ -411,7 +411,7 @@ def stand_ins(monkeypatch):
     from avglove import reproduce as reproduce_module
     from avglove.cli import serve as serve_cli
 
-    def quick_reproduce(out, *, quick=False, on_step=None):
+    def quick_reproduce(out, *, quick=False, on_step=None, processes=None):
         from avglove.results import atomic_write_text
 
         atomic_write_text(Path(out) / "report.html", "<p>stand-in</p>\n")
