@@ -530,3 +530,31 @@ def test_every_section_declares_the_sections_it_reads():
             assert read <= set(declared) and declared != "all", (name, read, declared)
     here = [build.__module__.rsplit(".", 1)[1] for build in SECTIONS if reproduce_package._runs_here(build)]
     assert here == ["optimization", "claims", "comparison", "summary"], here
+
+
+def test_ctrl_c_at_the_terminal_stops_reproduce_and_its_workers_in_one_line(tmp_path):
+    """SIGINT to the whole process group (as a terminal sends it) while sections run in worker processes:
+    one line, exit 130, no worker's traceback, and nothing more is written once the command has ended."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    out = tmp_path / "report"
+    with subprocess.Popen(
+        [sys.executable, "-m", "avglove", "reproduce", "--quick", "--out", str(out), "--quiet"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    ) as process:
+        deadline = time.monotonic() + 60
+        while not (out / "figures").exists() and time.monotonic() < deadline:  # the workers are writing
+            time.sleep(0.2)
+        os.killpg(process.pid, signal.SIGINT)
+        _, err = process.communicate(timeout=60)
+    assert process.returncode in (130, -signal.SIGINT), (process.returncode, err)
+    assert "Traceback" not in err and err.strip().endswith("interrupted"), err
+    written = sorted(p.name for p in out.rglob("*"))
+    time.sleep(3)
+    assert sorted(p.name for p in out.rglob("*")) == written, "a worker went on writing"

@@ -22,6 +22,11 @@ per core; OpenBLAS's own threads would spin against the other workers')."""
 
 
 def _one_thread() -> None:  # pragma: no cover - runs in the worker processes
+    """A worker's start: one numba thread, and Ctrl-C left to the main process (a Ctrl-C at the terminal
+    reaches the whole process group; the main process answers it and ends the workers)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     from ..solvers.kernel import HAVE_NUMBA
 
     if HAVE_NUMBA:
@@ -80,8 +85,12 @@ def process_pool(processes: int) -> Iterator[Any]:
     try:
         with _one_blas_thread_in_children():  # the workers start at the first submissions
             yield pool
-    except BaseException:
+    except BaseException:  # an error or a Ctrl-C: nothing more is started, and what runs is ended
+        # the workers ignore Ctrl-C: end them (ProcessPoolExecutor has no public way before Python 3.14)
+        workers = list((getattr(pool, "_processes", None) or {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
+        for worker in workers:
+            worker.terminate()
         raise
     pool.shutdown()
 
