@@ -125,6 +125,7 @@ sample's "measured" glove."""
 COVARIANCE_DRAWS = 1000
 """Parameter sets drawn from the fit's covariance for the prediction's intervals without a bootstrap."""
 _SITES = {"T_p": "palm", "T_f": "finger"}
+_SINGULAR = "the model gave a non-finite transmissibility inside the bounds (a singular system)"
 
 
 @dataclass(frozen=True, eq=False)
@@ -360,28 +361,18 @@ class _Model:
         self.base = base
         self.f = measurement.frequency_hz
         self.sites = [_SITES[c] for c in measurement.curves]
-        self.hand = bool(set(space.names) & UNGLOVED.symbols)
-        if not self.hand:
+        self.bare = None  # the bare hand, solved once here where the fit leaves it alone
+        if not _varies_hand(space):
             bare = harmonic_response(UNGLOVED.assemble(base.as_dict()), self.f)
             self.bare = {s: np.abs(bare.dof(s)) for s in self.sites}
 
     def log10_T(self, U: np.ndarray) -> np.ndarray:
         """``(N, F x curves)`` for ``(N, p)`` parameter vectors in fitting coordinates."""
-        from ..metrics.designs import _design_values, site_responses
-
-        U = np.atleast_2d(U)
-        values, n = _design_values(self.space.from_u(U), self.space.names, self.base, {})
-        gloved = site_responses(values, n, self.f, GLOVED)
-        if self.hand:
-            bare = {s: np.abs(x) for s, x in site_responses(values, n, self.f, UNGLOVED).items()}
-        else:
-            bare = self.bare
+        gloved, bare = _amplitudes(self.space, self.base, U, self.f, self.bare)
         with np.errstate(all="ignore"):
-            out = np.concatenate([np.log10(np.abs(gloved[s]) / bare[s]) for s in self.sites], axis=-1)
+            out = np.concatenate([np.log10(gloved[s] / bare[s]) for s in self.sites], axis=-1)
         if not np.all(np.isfinite(out)):
-            raise AvgloveError(
-                "the model gave a non-finite transmissibility inside the bounds (a singular system)"
-            )
+            raise AvgloveError(_SINGULAR)
         return out
 
     def jacobian(self, u: np.ndarray, steps: np.ndarray) -> np.ndarray:
@@ -1206,25 +1197,38 @@ def _settings(
     }
 
 
-def _solved(space: FitSpace, base: Parameters, U: np.ndarray, f_hz: np.ndarray) -> Any:
-    """The transmissibility of the designs ``U`` (fitting coordinates) at ``f_hz``, by the batched kernel.
+def _varies_hand(space: FitSpace) -> bool:
+    """Whether the fit varies a parameter of the bare hand (the ungloved model)."""
+    return bool(set(space.names) & UNGLOVED.symbols)
 
-    Both models are solved once for every design (the bare hand once for all when the fit leaves it
-    alone); a non-finite value (a singular system) is refused as in the fit."""
+
+def _amplitudes(
+    space: FitSpace, base: Parameters, U: np.ndarray, f_hz: np.ndarray, bare: dict[str, np.ndarray] | None
+) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """``|x|`` at the palm and fingers with the glove and, from ``bare`` or solved here, without it: the
+    designs ``U`` (fitting coordinates) at ``f_hz``, by the batched kernel.
+
+    The bare hand is solved per design where the fit varies it, once for all where it does not."""
     from ..metrics.designs import _design_values, site_responses
+
+    values, n = _design_values(space.from_u(np.atleast_2d(U)), space.names, base, {})
+    gloved = {s: np.abs(x) for s, x in site_responses(values, n, f_hz, GLOVED).items()}
+    if bare is None:
+        hand = _varies_hand(space)
+        solved = site_responses(values if hand else base.as_dict(), n if hand else 1, f_hz, UNGLOVED)
+        bare = {s: np.abs(x) for s, x in solved.items()}
+    return gloved, bare
+
+
+def _solved(space: FitSpace, base: Parameters, U: np.ndarray, f_hz: np.ndarray) -> Any:
+    """The transmissibility of the designs ``U`` (fitting coordinates) at ``f_hz``, by the batched kernel
+    (:func:`_amplitudes`); a non-finite value (a singular system) is refused as in the fit."""
     from ..metrics.transmissibility import SiteTransmissibility, TransmissibilityResult
 
-    values, n = _design_values(space.from_u(U), space.names, base, {})
-    hand = bool(set(space.names) & UNGLOVED.symbols)
-    gloved = site_responses(values, n, f_hz, GLOVED)
-    bare = site_responses(values if hand else base.as_dict(), n if hand else 1, f_hz, UNGLOVED)
-    sites = {
-        s: SiteTransmissibility.from_pair(np.abs(bare[s]), np.abs(gloved[s])) for s in ("palm", "finger")
-    }
+    gloved, bare = _amplitudes(space, base, U, f_hz, None)
+    sites = {s: SiteTransmissibility.from_pair(bare[s], gloved[s]) for s in ("palm", "finger")}
     if not all(np.all(np.isfinite(site.relative)) for site in sites.values()):
-        raise AvgloveError(
-            "the model gave a non-finite transmissibility inside the bounds (a singular system)"
-        )
+        raise AvgloveError(_SINGULAR)
     return TransmissibilityResult(frequency_hz=np.asarray(f_hz, dtype=float), **sites)
 
 
