@@ -53,7 +53,7 @@ def test_the_absorber_tuning_range_spans_half_the_first_band_to_twice_the_last()
     first = min(lo for lo, _ in RANGES.values())
     last = max(hi for _, hi in RANGES.values())
     lo, hi = limits.ABSORBER_LIMITS["f_a_hz"]
-    assert (first, last) == (6, 31)
+    assert (first, last) == (6, 31) == limits.RANGES_SPAN
     assert lo == float(band_centre_hz(first)) / 2 and hi == float(band_centre_hz(last)) * 2
     assert lo == pytest.approx(1.990536, rel=1e-6) and hi == pytest.approx(2517.8508, rel=1e-7)
 

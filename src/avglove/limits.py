@@ -26,6 +26,7 @@ __all__ = [
     "VARIANTS",
     "HAND_ARM_NAMES",
     "RANGES",
+    "RANGES_SPAN",
     "SITES",
     "MAX_HARMONIC",
     "MAX_FORCED_HARMONIC",
@@ -72,6 +73,9 @@ RANGES: Mapping[str, tuple[int, int]] = {
     name: (int(lo), int(hi)) for name, (lo, hi) in _TABLE["optimization"]["ranges_band_numbers"].items()
 }
 """The thesis's named band ranges (inclusive band numbers): low 6..14, medium 14..23, high 23..31."""
+
+RANGES_SPAN: tuple[int, int] = (min(lo for lo, _ in RANGES.values()), max(hi for _, hi in RANGES.values()))
+"""The first and the last band of the named ranges taken together: 6 and 31."""
 
 
 SITES = ("palm", "finger")
@@ -136,8 +140,8 @@ def _band_centre_hz(band: int) -> float:
 ABSORBER_LIMITS: Mapping[str, tuple[float, float]] = {
     "mass_ratio": (1e-3, 1.0),
     "f_a_hz": (
-        _band_centre_hz(min(lo for lo, _ in RANGES.values())) / 2,
-        _band_centre_hz(max(hi for _, hi in RANGES.values())) * 2,
+        _band_centre_hz(RANGES_SPAN[0]) / 2,
+        _band_centre_hz(RANGES_SPAN[1]) * 2,
     ),
     "zeta_a": (0.01, 0.5),
     "inertance_ratio": (0.0, 0.5),

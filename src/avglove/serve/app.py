@@ -50,6 +50,7 @@ from .._version import __version__
 from ..core.handarm import UNGLOVED
 from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, parameter_kind, parameter_unit
 from ..errors import AvgloveError, ModelError, SingularSystemError
+from ..limits import RANGES_SPAN
 from ..metrics.screening import ScreeningResult, screening_estimate
 from ..metrics.transmissibility import TransmissibilityResult, WeightedTransmissibility, transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz
@@ -155,9 +156,7 @@ def design_from(changes: Any) -> Any:
     return GEL_GLOVE.replace(**values)
 
 
-_BAND_CENTRES = band_centre_hz(
-    np.arange(min(lo for lo, _ in RANGES.values()), max(hi for _, hi in RANGES.values()) + 1)
-)
+_BAND_CENTRES = band_centre_hz(np.arange(RANGES_SPAN[0], RANGES_SPAN[1] + 1))
 """The centres of every band of the named ranges (the weighted values and the screening read them)."""
 
 

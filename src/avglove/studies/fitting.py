@@ -46,7 +46,7 @@ from scipy.stats import qmc
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError
-from ..limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
+from ..limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES, RANGES_SPAN
 from ..results import TabularResult
 from .fit_diagnostics import Goodness, goodness_of_fit, leverage, profile_rises
 from .optimization import DesignSpace
@@ -1239,8 +1239,7 @@ def _predict(
     from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 
     curve_hz = np.geomspace(*CURVE_HZ, 200)
-    lo, hi = min(b[0] for b in RANGES.values()), max(b[1] for b in RANGES.values())
-    f = np.concatenate([band_centre_hz(np.arange(lo, hi + 1)), curve_hz])
+    f = np.concatenate([band_centre_hz(np.arange(RANGES_SPAN[0], RANGES_SPAN[1] + 1)), curve_hz])
     best, spread = _solved(space, base, u[None], f), _solved(space, base, samples_u, f)
     performance = {}
     for name in RANGES:
