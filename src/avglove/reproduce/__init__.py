@@ -10,7 +10,8 @@ thesis's text about a figure, checked, :mod:`avglove.studies.claims`),
 Each section of the report is a module of this package with a function
 ``section(context) -> Section`` (:mod:`avglove.reproduce.context`) that
 computes its data, draws its figures and writes its text from that data.
-:data:`SECTIONS` runs them in the thesis's order; :data:`ORDER` lays them out,
+:data:`SECTIONS` lists them in the thesis's order (each runs once the sections its module's ``NEEDS``
+names have run, several at once on the cores); :data:`ORDER` lays them out,
 the summary (computed last, from every other section) after the opening. A new
 study is a new module and a line in each.
 """
@@ -229,8 +230,6 @@ def _compute(context: Context, tick: Callable[[int, int, str], None], processes:
     runs here meanwhile. With one, they run here one after the other."""
     import os
 
-    from ..studies.processes import process_pool
-
     order = [_name(build) for build in SECTIONS]
     needs = {name: _needs(build, order[:i]) for i, (name, build) in enumerate(zip(order, SECTIONS))}
     count = (os.cpu_count() or 1) if processes is None else processes
@@ -248,27 +247,31 @@ def _compute(context: Context, tick: Callable[[int, int, str], None], processes:
             tick(len(done), STEPS, f"computing {name.replace('_', ' ')}")
             finished(_run_section(build, context.out, context.settings, read(name, False)))
     else:
-        _overlapped(context, process_pool(count), needs, read, finished, tick)
+        _overlapped(context, count, needs, done, read, finished, tick)
     context.sections = {n: done[n] for n in order}
 
 
 def _overlapped(
     context: Context,
-    pool_context: Any,
+    processes: int,
     needs: dict[str, set[str]],
+    done: dict[str, Section],
     read: Callable[[str, bool], dict[str, Section]],
     finished: Callable[[Section], None],
     tick: Callable[[int, int, str], None],
 ) -> None:
-    """:func:`_compute` on several processes: the pool's sections and this process's, overlapped."""
+    """:func:`_compute` on several processes: the pool's sections and this process's, overlapped.
+
+    ``done`` fills through ``finished`` as the sections end."""
     from concurrent.futures import FIRST_COMPLETED, wait
+
+    from ..studies.processes import process_pool
 
     pending = list(SECTIONS)
     running: dict[Any, str] = {}
-    completed: set[str] = set()
-    with pool_context as pool:
+    with process_pool(processes) as pool:
         while pending or running:
-            ready = [b for b in pending if needs[_name(b)] <= completed]
+            ready = [b for b in pending if needs[_name(b)] <= done.keys()]
             here = [b for b in ready if _runs_here(b)]
             for build in sorted((b for b in ready if b not in here), key=_longest_first):
                 name = _name(build)
@@ -278,17 +281,16 @@ def _overlapped(
             if here:
                 build = here[0]
                 pending.remove(build)
-                tick(len(completed), STEPS, f"computing {_name(build).replace('_', ' ')}")
+                tick(len(done), STEPS, f"computing {_name(build).replace('_', ' ')}")
                 finished(_run_section(build, context.out, context.settings, read(_name(build), False)))
-                completed.add(_name(build))
                 continue
             if not running:  # pragma: no cover - a NEEDS that names no section before it
                 raise RuntimeError(f"no section can start: {[_name(b) for b in pending]} wait on each other")
-            tick(len(completed), STEPS, f"computing {len(running)} sections at once")
+            tick(len(done), STEPS, f"computing {len(running)} sections at once")
             ends, _ = wait(running, return_when=FIRST_COMPLETED)
             for future in ends:
+                running.pop(future)
                 finished(future.result())
-                completed.add(running.pop(future))
 
 
 def _runs_here(build: Callable[[Context], Section]) -> bool:
@@ -322,8 +324,8 @@ def reproduce(
         :meth:`Settings.quick_run`: a smaller optimization (population 40, 60
         generations), a 10 s random record and coarser grids.
     on_step : callable, optional
-        ``on_step(i, n, label)`` as the steps go: ``i`` done, label ``"computing <sections>"`` before a
-        group of sections and ``"<section> done"`` after each; progress.
+        ``on_step(i, n, label)`` as the steps go: ``i`` done, label ``"computing <section>"`` or
+        ``"computing <k> sections at once"`` while they run and ``"<section> done"`` after each; progress.
     processes : int, optional
         Worker processes for the sections that run at once (default: the cores); 1 runs every section
         here, one after the other in the order of :data:`SECTIONS`.

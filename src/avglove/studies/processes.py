@@ -64,7 +64,7 @@ def process_pool(processes: int) -> Iterator[Any]:
     concurrent.futures.ProcessPoolExecutor
         Submit to it inside the block (the workers start with :data:`CHILD_THREADS` there). On an
         exception or a Ctrl-C inside the block, the calls not started are cancelled and the workers
-        left to end.
+        ended (they leave Ctrl-C to this process).
 
     Examples
     --------
