@@ -16,7 +16,7 @@ from ..plotting import plot_absorber, plot_attractors
 from ..report import compact, spelled
 from ..solvers.nonlinear import balance_response
 from ..studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
-from ..studies.optimization import REFERENCE_POINTS, DesignSpace
+from ..studies.optimization import REFERENCE_POINTS
 from .context import Context, Section
 
 FIGURE_ABSORBER = {"mass_ratio": 0.05, "f_a_hz": 10.0, "zeta": 0.05, "inertance_ratio": 0.05, "k_nl": 1e8}
@@ -57,7 +57,6 @@ def _bound_note(designs: list[list[Any]]) -> str:
 def _benefits(s: Section, context: Context) -> None:
     """The absorber optimized alone, with the gel glove, jointly and against its mass rigid, per range."""
     settings = context.settings.absorber_optimization
-    glove_variables = len(DesignSpace.thesis().names)  # the glove's variables in absorber_benefit's runs
     s.record(
         {
             "max_mass_ratio": MAX_MASS_RATIO,
@@ -67,6 +66,7 @@ def _benefits(s: Section, context: Context) -> None:
     )
     benefits = {name: absorber_benefit(name, settings) for name in RANGES}
     runs = [getattr(b, route) for b in benefits.values() for route in ("glove", "absorber", "joint", "rigid")]
+    glove_variables = len(runs[0].space.names)  # the glove's variables, as its own runs took them
     s.text(
         "A tuned absorber (mass m_a on k_a, c_a, optionally with an inerter b_a and a cubic spring k_nl) on the "
         f"handle. NSGA-II ({s.nsga2(settings, runs)}) designs the absorber alone, with the gel glove, and "
