@@ -18,6 +18,7 @@ ROOT = Path(avglove.__file__).parent
 LAYERS = (
     "_version",
     "errors",
+    "files",
     "results",
     "progress",
     "thesis",

@@ -405,7 +405,7 @@ def test_a_failed_run_removes_only_what_it_wrote(tmp_path, monkeypatch, capsys):
 
     from avglove import reproduce as reproduce_module
     from avglove.errors import AvgloveError
-    from avglove.results import atomic_write_text
+    from avglove.files import atomic_write_text
 
     out = tmp_path / "shared"
     out.mkdir()
@@ -429,7 +429,7 @@ def test_a_failed_run_removes_only_what_it_wrote(tmp_path, monkeypatch, capsys):
 def test_a_failed_run_into_a_new_folder_leaves_nothing(tmp_path, monkeypatch):
     from avglove import reproduce as reproduce_module
     from avglove.errors import AvgloveError
-    from avglove.results import atomic_write_text
+    from avglove.files import atomic_write_text
 
     out = tmp_path / "new" / "report"
 

@@ -412,7 +412,7 @@ def stand_ins(monkeypatch):
     from avglove.cli import serve as serve_cli
 
     def quick_reproduce(out, *, quick=False, on_step=None, processes=None):
-        from avglove.results import atomic_write_text
+        from avglove.files import atomic_write_text
 
         atomic_write_text(Path(out) / "report.html", "<p>stand-in</p>\n")
         return reproduce_module.ReproduceResult(Path(out), (), [])

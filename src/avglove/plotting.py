@@ -261,7 +261,7 @@ def save_figure(fig: Any, path: Any, dpi: int = 120) -> Any:
 
     import matplotlib.pyplot as plt
 
-    from .results import atomic_write_bytes
+    from .files import atomic_write_bytes
 
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=dpi)

@@ -20,7 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from .results import atomic_write_text, write_csv
+from .files import atomic_write_text
+from .results import write_csv
 
 __all__ = ["Report", "spelled", "compact", "slug", "CELL_DIGITS"]
 

@@ -1,4 +1,4 @@
-"""Helpers shared by the result objects: flat tables, CSV and pandas export."""
+"""Helpers shared by the result objects: flat tables, CSV and pandas export (written by :mod:`avglove.files`)."""
 
 from __future__ import annotations
 
@@ -6,28 +6,21 @@ import csv
 import io
 import math
 import os
-import tempfile
-from collections.abc import Iterator, Mapping
-from contextlib import contextmanager
-from dataclasses import dataclass, field
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+
+from .files import atomic_write_text
 
 __all__ = [
     "TabularResult",
     "flat_table",
     "write_csv",
-    "atomic_write_bytes",
-    "atomic_write_text",
-    "remove_partial_writes",
     "first_non_finite",
     "to_pandas",
     "jsonable",
     "scalar_or_array",
-    "WrittenPaths",
-    "recording_writes",
-    "make_folder",
 ]
 
 
@@ -69,230 +62,6 @@ def flat_table(
     for name, values in fields.items():
         columns[name] = np.broadcast_to(values, batch_shape + (n_f,)).reshape(-1)
     return columns
-
-
-def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
-    """Write ``data`` to ``path`` atomically: a temporary file beside it, flushed, then renamed.
-
-    A reader (or a run killed mid-write) sees the old file or the new one, never a part.
-
-    Parameters
-    ----------
-    path : path
-        The file written.
-    data : bytes
-        Its content.
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Examples
-    --------
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> atomic_write_bytes(folder / "a.bin", b"\\x00\\x01").read_bytes()
-    b'\\x00\\x01'
-    """
-    target = Path(path)
-    make_folder(target.parent)
-    existed = os.path.lexists(target)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    if not existed:
-        for record in _RECORDS:
-            record.files.append(target)
-    return target
-
-
-@dataclass
-class WrittenPaths:
-    """The files and folders this process created while a :func:`recording_writes` block ran.
-
-    Attributes
-    ----------
-    files : list of Path
-        Files written by :func:`atomic_write_bytes` that did not exist before.
-    folders : list of Path
-        Folders made by :func:`make_folder`.
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> root = Path(tempfile.mkdtemp())
-    >>> (root / "theirs.txt").write_text("kept") and None
-    >>> with recording_writes() as written:
-    ...     _ = atomic_write_text(root / "run" / "ours.txt", "removed")
-    >>> written.remove()
-    >>> sorted(p.name for p in root.iterdir())
-    ['theirs.txt']
-    """
-
-    files: list[Path] = field(default_factory=list)
-    folders: list[Path] = field(default_factory=list)
-
-    def remove(self) -> None:
-        """Remove the files, then the folders that are empty (deepest first); nothing else is touched."""
-        for file in reversed(self.files):
-            try:
-                file.unlink()
-            except OSError:
-                pass
-        for folder in sorted(self.folders, key=lambda p: len(p.parts), reverse=True):
-            try:
-                folder.rmdir()  # only an empty folder: another program's files keep it
-            except OSError:
-                pass
-
-
-_RECORDS: list[WrittenPaths] = []
-
-
-@contextmanager
-def recording_writes(record: WrittenPaths | None = None) -> Iterator[WrittenPaths]:
-    """Record the files and folders created inside the block (a failed run removes exactly those).
-
-    Parameters
-    ----------
-    record : WrittenPaths, optional
-        Where to record (a new one by default).
-
-    Yields
-    ------
-    WrittenPaths
-        What was created, with :meth:`WrittenPaths.remove`.
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> root = Path(tempfile.mkdtemp())
-    >>> with recording_writes() as written:
-    ...     _ = atomic_write_text(root / "a.txt", "x")
-    >>> [p.name for p in written.files]
-    ['a.txt']
-    """
-    record = record if record is not None else WrittenPaths()
-    _RECORDS.append(record)
-    try:
-        yield record
-    finally:
-        _RECORDS.remove(record)
-
-
-def make_folder(path: str | os.PathLike[str]) -> Path:
-    """Make ``path`` and its missing parents, recording the ones made (see :func:`recording_writes`).
-
-    Parameters
-    ----------
-    path : path
-        The folder.
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> root = Path(tempfile.mkdtemp())
-    >>> with recording_writes() as written:
-    ...     _ = make_folder(root / "a" / "b")
-    >>> [p.name for p in written.folders]
-    ['a', 'b']
-    """
-    folder = Path(path)
-    missing = []
-    ancestor = folder
-    while not os.path.lexists(ancestor) and ancestor != ancestor.parent:
-        missing.append(ancestor)
-        ancestor = ancestor.parent
-    for made in reversed(missing):
-        try:
-            made.mkdir()
-        except FileExistsError:
-            continue
-        for record in _RECORDS:
-            record.folders.append(made)
-    if not folder.is_dir():
-        folder.mkdir(parents=True, exist_ok=True)  # raises what the system says
-    return folder
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def remove_partial_writes(folder: str | os.PathLike[str]) -> list[Path]:
-    """Remove what interrupted atomic writes left in ``folder`` (their ``.NAME.*.tmp`` files).
-
-    A run killed between creating a temporary file and renaming it leaves
-    such a file; resuming calls this first. Returns the paths removed.
-
-    Parameters
-    ----------
-    folder : path
-        The folder cleaned (not its sub-folders).
-
-    Returns
-    -------
-    list of Path
-        The files removed.
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> folder = Path(tempfile.mkdtemp())
-    >>> _ = (folder / ".summary.json.x1y2.tmp").write_text("partial")
-    >>> [p.name for p in remove_partial_writes(folder)]
-    ['.summary.json.x1y2.tmp']
-    """
-    target = Path(folder)
-    if not target.is_dir():
-        return []
-    removed = []
-    for path in sorted(target.glob(".*.tmp")):
-        if path.is_file():
-            path.unlink(missing_ok=True)
-            removed.append(path)
-    return removed
-
-
-def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
-    """Write UTF-8 ``text`` to ``path`` atomically (see :func:`atomic_write_bytes`).
-
-    Parameters
-    ----------
-    path : path
-        The file written.
-    text : str
-        Its content.
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Examples
-    --------
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> atomic_write_text(folder / "a.txt", "done").read_text()
-    'done'
-    """
-    return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def write_csv(columns: Mapping[str, np.ndarray], path: str | os.PathLike[str]) -> Path:

@@ -234,11 +234,12 @@ def _run(arguments: list[str], interrupted: list[int]) -> int:
 
     ``interrupted`` fills when a Ctrl-C comes (:func:`_interrupts`), even one that Python dropped."""
     try:
-        from ._common import output_lock
+        from ..files import output_lock
 
         parser = build_parser()
         args = parser.parse_args(arguments)  # --help ends here, before numpy loads with the results
-        from ..results import WrittenPaths, first_non_finite, recording_writes
+        from ..files import WrittenPaths, recording_writes
+        from ..results import first_non_finite
 
         if interrupted:
             raise KeyboardInterrupt

@@ -12,8 +12,7 @@ import argparse
 import math
 import os
 import re
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -289,7 +288,7 @@ def output_folder(args: argparse.Namespace) -> Path | None:
     """
     if getattr(args, "out", None) is None:
         return None
-    from ..studies.runs import check_output_dir
+    from ..files import check_output_dir
 
     target = check_output_dir(args.out)
     if target.is_dir() and not args.overwrite and not getattr(args, "resume", False):
@@ -303,122 +302,6 @@ def output_folder(args: argparse.Namespace) -> Path | None:
                 f"give {hint}--overwrite to replace it, or another folder"
             )
     return target
-
-
-LOCK = ".avglove.lock"
-"""The file that marks an output folder as being written by a running command."""
-
-
-@contextmanager
-def output_lock(out: str | None, command: str) -> Iterator[None]:
-    """Hold ``--out``'s lock while the block runs: a second run on the same folder is refused.
-
-    The lock is a file (:data:`LOCK`) holding the running command's process id, host and command line. One
-    left by a run that was killed (its process is gone from this host) is taken over.
-
-    Parameters
-    ----------
-    out : str or None
-        The ``--out`` folder (None: nothing to lock).
-    command : str
-        The command, as the message names it.
-
-    Yields
-    ------
-    None
-        While the lock is held.
-
-    Raises
-    ------
-    AvgloveError
-        Naming the run that holds the folder.
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> folder = tempfile.mkdtemp()
-    >>> with output_lock(folder, "avglove optimize"):
-    ...     with output_lock(folder, "avglove optimize"):
-    ...         pass
-    Traceback (most recent call last):
-    ...
-    avglove.errors.AvgloveError: --out ... is being written by another avglove run (avglove optimize, process ...
-    """
-    import json
-    import socket
-    import time
-
-    if out is None:
-        yield
-        return
-    from ..results import make_folder
-
-    try:
-        lock = make_folder(out) / LOCK
-    except (OSError, ValueError):  # not a folder that can be made: the command's own checks say why
-        yield
-        return
-    mine = {"pid": os.getpid(), "host": socket.gethostname(), "command": command, "started": time.time()}
-    for _ in range(2):
-        try:
-            fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-        except FileExistsError:
-            holder = _lock_holder(lock)
-            if holder is not None and _alive(holder, mine["host"]):
-                since = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(holder.get("started", 0)))
-                raise AvgloveError(
-                    f"--out {out!r} is being written by another avglove run ({holder.get('command', '?')}, "
-                    f"process {holder.get('pid', '?')} on {holder.get('host', '?')}, started {since}): wait for it "
-                    "or give another folder"
-                ) from None
-            try:  # a killed run's lock (or an unreadable one): take it over
-                os.unlink(lock)
-            except FileNotFoundError:
-                pass
-            continue
-        except OSError:  # a folder we cannot write: the command's own checks say why
-            yield
-            return
-        with os.fdopen(fd, "w") as handle:
-            json.dump(mine, handle)
-        break
-    else:
-        raise AvgloveError(f"--out {out!r}: its lock {LOCK} could not be taken")
-    try:
-        yield
-    finally:
-        holder = _lock_holder(lock)
-        if holder is not None and holder.get("pid") == mine["pid"] and holder.get("host") == mine["host"]:
-            try:
-                os.unlink(lock)
-            except OSError:
-                pass
-
-
-def _lock_holder(lock: Path) -> dict[str, Any] | None:
-    import json
-
-    try:
-        holder = json.loads(lock.read_text())
-    except (OSError, ValueError):
-        return None
-    return holder if isinstance(holder, dict) else None
-
-
-def _alive(holder: dict[str, Any], host: str) -> bool:
-    """Whether the process that holds a lock still runs (always assumed, for another host)."""
-    pid = holder.get("pid")
-    if holder.get("host") != host:
-        return True
-    if not isinstance(pid, int) or pid <= 0:
-        return False
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # another user's process: it exists
-        return True
-    return True
 
 
 def given(args: argparse.Namespace, *names: str) -> list[str]:

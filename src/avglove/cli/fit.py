@@ -221,8 +221,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             file=sys.stderr,
         )
     text = _text(fit, data)
+    from ..files import atomic_write_text
     from ..plotting import plot_fit, plot_prediction, save_figure
-    from ..results import atomic_write_text
 
     fit.to_csv(out / "fit.csv")
     save_figure(plot_fit(fit), out / "fit.png")

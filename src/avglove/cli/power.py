@@ -72,8 +72,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import json
 
+    from ..files import atomic_write_text
     from ..metrics.power import power_conventions, vibration_power, vpa_transmissibility
-    from ..results import atomic_write_text
 
     if args.range_name is None:
         refuse_with(args, ("spectrum", "measured"), "with --freq (a band spectrum needs --range)")

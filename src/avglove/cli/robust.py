@@ -320,8 +320,9 @@ def _evaluate(
 
     import numpy as np
 
+    from ..files import atomic_write_text
     from ..metrics.weighting import RANGES
-    from ..results import atomic_write_text, write_csv
+    from ..results import write_csv
     from ..studies.robust import evaluate_population
     from ..thesis import thesis_values
 
@@ -352,9 +353,10 @@ def _optimize(
     import json
 
     from .._version import __version__
+    from ..files import atomic_write_text, remove_partial_writes
     from ..metrics.weighting import RANGES
     from ..progress import Progress
-    from ..results import atomic_write_text, remove_partial_writes, write_csv
+    from ..results import write_csv
     from ..studies.robust import robust_comparison
     from ..studies.runs import completed_summary
 

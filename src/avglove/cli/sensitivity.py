@@ -102,7 +102,7 @@ class _Checkpoint:
     def _write(self) -> None:
         import json
 
-        from ..results import atomic_write_text
+        from ..files import atomic_write_text
 
         if self.path is None:
             return
@@ -183,10 +183,11 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import numpy as np
 
     from ..errors import AvgloveError
+    from ..files import atomic_write_text
     from ..metrics.weighting import RANGES
     from ..plotting import plot_sobol, plot_sobol_heatmap, save_figure
     from ..progress import Progress
-    from ..results import atomic_write_text, write_csv
+    from ..results import write_csv
     from ..studies.sensitivity import SobolResult, design_variables, glove_sensitivity
 
     if not args.include_hand:

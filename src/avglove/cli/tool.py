@@ -443,7 +443,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import numpy as np
 
     from ..core.tool import ToolParameters
-    from ..results import atomic_write_text, write_csv
+    from ..files import atomic_write_text
+    from ..results import write_csv
     from ..studies.tool import SITES, compare_configurations
 
     params = parameters(args)

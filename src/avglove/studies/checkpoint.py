@@ -37,7 +37,7 @@ import numpy as np
 
 from .._version import __version__
 from ..errors import AvgloveError
-from ..results import atomic_write_bytes
+from ..files import atomic_write_bytes
 
 __all__ = ["FORMAT", "FORMAT_VERSION", "Checkpoint", "save_checkpoint", "load_checkpoint", "restore_nsga2"]
 

@@ -705,7 +705,7 @@ def _keep_nominal(folder: Path, result: Any, fingerprint: dict[str, Any]) -> Non
     import io
     import json
 
-    from ..results import atomic_write_bytes
+    from ..files import atomic_write_bytes
     from .checkpoint import settings_sha256
 
     meta = {

@@ -19,7 +19,6 @@ skips a range whose ``summary.json`` was written with the same settings.
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,9 +28,10 @@ import numpy as np
 
 from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
+from ..files import atomic_write_text, make_folder, remove_partial_writes
 from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
-from ..results import atomic_write_text, make_folder, remove_partial_writes, write_csv
+from ..results import write_csv
 from .optimization import (
     PROBLEMS,
     DesignSpace,
@@ -42,7 +42,7 @@ from .optimization import (
     run_nsga2,
 )
 
-__all__ = ["RangeJob", "plan_ranges", "run_range", "check_output_dir", "completed_summary"]
+__all__ = ["RangeJob", "plan_ranges", "run_range", "completed_summary"]
 
 CHECKPOINT = "checkpoint.npz"
 
@@ -155,72 +155,6 @@ def plan_ranges(
         point = points.get(name, problem.default_reference_point(name))
         jobs.append(RangeJob(name, problem, settings, tuple(float(v) for v in point)))
     return jobs
-
-
-def check_output_dir(path: str | os.PathLike[str], option: str = "--out") -> Path:
-    """Check that ``path`` is, or can be made, a writable folder; leave nothing behind.
-
-    The folders missing below the nearest existing one are made and a file
-    is created in the deepest, then all of it is removed again: what the
-    operating system refuses (no such device, a read-only or virtual file
-    system, a name too long) is found here, before any work.
-
-    Parameters
-    ----------
-    path : path
-        The folder.
-    option : str, default "--out"
-        The option that named it, as messages give it.
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Raises
-    ------
-    AvgloveError
-        Naming the path and why it cannot be written.
-
-    Examples
-    --------
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp()) / "new" / "run"
-    >>> check_output_dir(folder) == folder, folder.exists()
-    (True, False)
-    """
-    import tempfile
-
-    text = os.fspath(path)
-    if not text or "\0" in text:
-        raise AvgloveError(f"{option} {text!r} is not allowed: give a folder name")
-    target = Path(text)
-    made: list[Path] = []
-    try:
-        if target.exists() and not target.is_dir():
-            raise AvgloveError(f"{option} {text!r} exists and is not a folder")
-        missing = []
-        ancestor = target
-        while not ancestor.exists():
-            missing.append(ancestor)
-            ancestor = ancestor.parent
-        if not ancestor.is_dir():
-            raise AvgloveError(f"{option} {text!r} cannot be created: {str(ancestor)!r} is not a folder")
-        for folder in reversed(missing):
-            folder.mkdir()
-            made.append(folder)
-        fd, probe = tempfile.mkstemp(prefix=".avglove-probe.", dir=target)
-        os.close(fd)
-        os.unlink(probe)
-    except OSError as error:
-        raise AvgloveError(f"{option} {text!r} cannot be written: {error.strerror or error}") from None
-    finally:
-        for folder in reversed(made):
-            try:
-                folder.rmdir()
-            except OSError:
-                pass
-    return target
 
 
 def completed_summary(

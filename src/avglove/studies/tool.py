@@ -717,8 +717,9 @@ def optimize_tool(
     import json
     from pathlib import Path
 
+    from ..files import atomic_write_text, make_folder, remove_partial_writes
     from ..plotting import plot_pareto_front, save_figure
-    from ..results import atomic_write_text, make_folder, remove_partial_writes, write_csv
+    from ..results import write_csv
     from .runs import CHECKPOINT, completed_summary
 
     path = Path(folder) if folder is not None else None
