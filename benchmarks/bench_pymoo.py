@@ -15,7 +15,7 @@ gives the reference front, and its hypervolume from the range's fixed reference 
 
 Each run records the wall time at every generation; the time to a target is the time of the first
 generation whose hypervolume reaches that fraction of the long run's ("never" where none does). The runs
-share the cores (:func:`~avglove.studies.processes.in_processes`, one thread each), avglove's and pymoo's
+share the cores (:func:`~avglove.parallel.processes.in_processes`, one thread each), avglove's and pymoo's
 interleaved. The last line is one JSON object: per range and target the median time of each and their
 ratio (pymoo over avglove), and how many runs reached it.
 """
@@ -28,8 +28,8 @@ import time
 
 import numpy as np
 
+from avglove.parallel.processes import in_processes
 from avglove.studies.optimization import REFERENCE_POINTS, OptimizationSettings, run_nsga2
-from avglove.studies.processes import in_processes
 
 LONG = OptimizationSettings(pop_size=500, n_generations=1000, seed=1, stop_tolerance=0.0)
 RANGES = ("low", "medium", "high")

@@ -6,14 +6,14 @@ An *evaluation* is one row-band: one design for one subject over one band
 (a 6-DOF solve and the ungloved reference of that subject). The default size
 is 600 designs x 1,000 subjects x the 9 bands of the high range = 5.4 million
 evaluations. Every figure is the best of 5 warm runs, the kinds interleaved so
-that a slow spell of the machine hits all alike (the compiled kernel loaded, every worker warmed by :class:`avglove.studies.cluster.DaskRunner`,
+that a slow spell of the machine hits all alike (the compiled kernel loaded, every worker warmed by :class:`avglove.parallel.cluster.DaskRunner`,
 the subjects already on the workers):
 
 - ``in_process_s``: in this process, numba on every core;
 - ``dask_1_s``, ``dask_2_s``: one and both workers of a LocalCluster of 2
-  single-threaded workers (:func:`avglove.studies.cluster.local_cluster`;
+  single-threaded workers (:func:`avglove.parallel.cluster.local_cluster`;
   one worker: every task sent to the first), the chunks planned by
-  :func:`avglove.studies.cluster.plan_chunks`; ``tasks`` is the 2-worker plan's;
+  :func:`avglove.parallel.cluster.plan_chunks`; ``tasks`` is the 2-worker plan's;
 - ``efficiency_2 = dask_1_s / (2 dask_2_s)``;
 - ``task_overhead_s``: the wall time per task of a batch of 200 no-op tasks
   sent the way the chunks are, on the 2-worker cluster (best of 5);
@@ -36,7 +36,7 @@ import time
 import numpy as np
 from _timing import best
 
-from avglove.studies.cluster import (
+from avglove.parallel.cluster import (
     MIN_TASK_ROW_BANDS,
     OVERHEAD_SHARE,
     DaskRunner,
@@ -159,7 +159,7 @@ def main() -> None:
     )
     print(
         f"  least task for <= {OVERHEAD_SHARE:.0%} overhead: {overhead / (OVERHEAD_SHARE * row_band_s):,.0f} "
-        f"evaluations measured, {MIN_TASK_ROW_BANDS:,} in the code (avglove.studies.cluster)"
+        f"evaluations measured, {MIN_TASK_ROW_BANDS:,} in the code (avglove.parallel.cluster)"
     )
     print(f"  identical results in process and on one and two workers: {identical}")
     print("  model (see the docstring): W workers, compute / W + tasks x overhead")

@@ -31,6 +31,7 @@ LAYERS = (
     "plotting",
     "metrics",
     "report",
+    "parallel",
     "studies",
     "serve",
     "reproduce",

@@ -140,9 +140,9 @@ def _peer(reply: bytes | None):
 @pytest.mark.parametrize("reply", [None, b"\xff" * 64 + b"garbage" * 100], ids=["silent", "garbage"])
 def test_a_peer_that_is_not_a_scheduler_is_an_error_within_30_s(reply, monkeypatch):
     """(The connection timeout shortened to 2 s here: the silent peer is answered when it runs out.)"""
-    import avglove.cli.robust
+    import avglove.parallel.scheduler
 
-    monkeypatch.setattr(avglove.cli.robust, "CONNECT_TIMEOUT_S", 2.0)
+    monkeypatch.setattr(avglove.parallel.scheduler, "CONNECT_TIMEOUT_S", 2.0)
     server = _peer(reply)
     try:
         start = time.monotonic()

@@ -45,7 +45,7 @@ EXAMPLE_EXEMPT = {
     "avglove.reproduce.summary.section": "the summary of the other sections, Tables 5.1-5.3's among them: "
     "tests/test_reproduce.py checks it on a --quick run",
     "avglove.reproduce.reproduce": "every section of the report (35 s --quick): tests/test_reproduce.py",
-    "avglove.studies.cluster.local_cluster": "starts worker processes: tests/test_robust.py starts one",
+    "avglove.parallel.cluster.local_cluster": "starts worker processes: tests/test_robust.py starts one",
 }
 """Names validated without an Examples section, and why."""
 

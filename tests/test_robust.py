@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from avglove import GEL_GLOVE, AvgloveError, weighted_transmissibility
 from avglove.cli import main
 from avglove.core.parameters import HAND_ARM_NAMES
-from avglove.studies.cluster import (
+from avglove.parallel.cluster import (
     MAX_TASK_ROWS,
     MIN_TASK_ROW_BANDS,
     TASKS_PER_SLOT,
@@ -152,7 +152,7 @@ def test_robust_against_nominal_on_the_same_population(client):
 
 def test_robust_evaluate_runs_in_process_unless_told_and_says_so(capsys, monkeypatch):
     """One glove over the population is too little work for a cluster: no LocalCluster starts (issue 33)."""
-    import avglove.studies.cluster as cluster
+    import avglove.parallel.cluster as cluster
 
     def refuse(*args, **kwargs):
         raise AssertionError("robust evaluate started a LocalCluster by default")

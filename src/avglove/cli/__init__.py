@@ -181,7 +181,7 @@ def _one_blas_thread() -> None:
     and batched, where OpenBLAS's threads cost more than they give (the test suite ran 2.6x slower
     small-solve work with them), and a process and its workers then compute alike, to the last bit
     (``reproduce`` with and without ``--processes 1``)."""
-    from ..studies.processes import CHILD_THREADS
+    from ..parallel.processes import CHILD_THREADS
 
     if "numpy" not in sys.modules:
         for name, value in CHILD_THREADS.items():

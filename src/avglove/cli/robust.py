@@ -7,6 +7,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import HAND_ARM_NAMES
+from ..parallel.scheduler import check_scheduler
 from ..studies.settings import LIMITS
 from ._common import (
     INPUT_FILE,
@@ -40,8 +41,6 @@ DEFAULTS = {
 }
 MAX_SUBJECTS = 1_000_000
 MAX_WORKERS = 64
-CONNECT_TIMEOUT_S = 10.0
-"""How long a connection to ``--scheduler`` may take, handshake included (s)."""
 
 _LEAST_CORRELATION = -1.0 / (len(HAND_ARM_NAMES) - 1)
 FINISHED = {
@@ -145,59 +144,6 @@ def _value(args: argparse.Namespace, name: str) -> Any:
     return or_default(args, name, DEFAULTS)
 
 
-def check_scheduler(address: str) -> str:
-    """``address`` as ``tcp://HOST:PORT``, or a one-line error saying what is allowed."""
-    import re
-
-    text = address.strip()
-    if "://" not in text:
-        text = "tcp://" + text
-    match = re.fullmatch(r"tcp://(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9.-]+):([0-9]{1,5})", text)
-    if match is None or not 0 < int(match.group(2)) < 65536:
-        raise AvgloveError(
-            f"--scheduler {address!r} is not allowed: a Dask scheduler address tcp://HOST:PORT "
-            "(port 1 to 65535)"
-        )
-    return text
-
-
-def _connect(option_value: str) -> Any:
-    """A client of the scheduler at ``--scheduler``, or a one-line error within :data:`CONNECT_TIMEOUT_S`.
-
-    The connection is made in a helper thread that is given up on at the deadline: a peer that accepts
-    and then says nothing (or garbage) would otherwise hold the handshake for minutes.
-    """
-    import queue
-    import threading
-
-    import dask
-    from dask.distributed import Client
-
-    address = check_scheduler(option_value)
-    timeout = f"{CONNECT_TIMEOUT_S:g}s"
-    answer: queue.Queue = queue.Queue()
-
-    def connect() -> None:
-        try:
-            with dask.config.set({"distributed.comm.timeouts.connect": timeout}):
-                answer.put(Client(address, timeout=timeout, set_as_default=False))
-        except BaseException as error:  # noqa: BLE001 - handed to the caller, who reports it
-            answer.put(error)
-
-    threading.Thread(target=connect, name="avglove-scheduler-connect", daemon=True).start()
-    try:
-        result = answer.get(timeout=CONNECT_TIMEOUT_S + 5)
-    except queue.Empty:
-        raise AvgloveError(
-            f"--scheduler {option_value!r} cannot be used: no Dask scheduler answered within "
-            f"{CONNECT_TIMEOUT_S + 5:g} s"
-        ) from None
-    if isinstance(result, BaseException):
-        reason = " ".join(str(result).split()) or type(result).__name__
-        raise AvgloveError(f"--scheduler {option_value!r} cannot be used: {reason[:200]}") from None
-    return result
-
-
 def _client(args: argparse.Namespace) -> tuple[Any, Any]:
     """A client for --scheduler, a LocalCluster (--workers; optimize's default), or none: --in-process and
     evaluate's default (one evaluation of the subjects: starting workers takes longer than the work)."""
@@ -205,10 +151,12 @@ def _client(args: argparse.Namespace) -> tuple[Any, Any]:
         return None, None
     from dask.distributed import Client
 
-    from ..studies.cluster import local_cluster
+    from ..parallel.cluster import local_cluster
 
     if args.scheduler is not None:
-        return _connect(args.scheduler), None
+        from ..parallel.scheduler import connect_scheduler
+
+        return connect_scheduler(args.scheduler), None
     cluster = local_cluster(_value(args, "workers"))
     return Client(cluster), cluster
 
@@ -298,7 +246,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     runner = None
     try:
         if client is not None:
-            from ..studies.cluster import DaskRunner
+            from ..parallel.cluster import DaskRunner
 
             runner = DaskRunner(client)
         if args.mode == "evaluate":

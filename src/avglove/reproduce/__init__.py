@@ -265,7 +265,7 @@ def _overlapped(
     ``done`` fills through ``finished`` as the sections end."""
     from concurrent.futures import FIRST_COMPLETED, wait
 
-    from ..studies.processes import process_pool
+    from ..parallel.processes import process_pool
 
     pending = list(SECTIONS)
     running: dict[Any, str] = {}

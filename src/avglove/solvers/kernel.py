@@ -617,7 +617,7 @@ def compile_kernel() -> bool:
     """Compile the kernel in this process now, or load it from numba's on-disk cache.
 
     Worker processes started afterwards then load it from the cache instead of each compiling it at
-    once (:func:`avglove.studies.processes.process_pool` calls this first).
+    once (:func:`avglove.parallel.processes.process_pool` calls this first).
 
     Returns
     -------

@@ -54,10 +54,10 @@ from ..metrics.designs import evaluate_designs
 from ..metrics.objectives import OBJECTIVE_LABELS, OBJECTIVES, VPA_OBJECTIVES, objective_labels
 from ..metrics.transmissibility import weighted_transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
+from ..parallel.processes import in_processes
 from ..results import TabularResult, jsonable
 from ..thesis import table_set, thesis_values
 from .checkpoint import load_checkpoint, restore_nsga2, save_checkpoint
-from .processes import in_processes
 from .settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 
 __all__ = [
@@ -835,7 +835,7 @@ def run_many(
     :func:`run_nsga2` run one after the other (tested), in the order of
     ``jobs``. ``processes`` (default: the cores, at most one per job) worker
     processes are started fresh (``spawn``), each with one numba thread
-    (:func:`~avglove.studies.processes.in_processes`); ``processes=1`` runs here.
+    (:func:`~avglove.parallel.processes.in_processes`); ``processes=1`` runs here.
 
     Parameters
     ----------

@@ -13,7 +13,7 @@
 - **Robust optimization** (:class:`RobustProblem`): NSGA-II on a statistic of
   ``(T_pw, T_fw)`` over the population (``"mean"`` or a percentile such as
   ``"p95"``).
-- **Scale-out** (:mod:`avglove.studies.cluster`): the subjects x designs
+- **Scale-out** (:mod:`avglove.parallel.cluster`): the subjects x designs
   rows are cut into chunks sized to the cluster's worker threads, each one
   kernel call; in process they run in a loop, with a Dask client as tasks on
   its workers (in process where the work is too small to pay for the tasks).
@@ -36,7 +36,7 @@ from ..io import read_csv_columns
 from ..metrics.designs import evaluate_designs
 from ..metrics.screening import LIMITS
 from ..metrics.weighting import RANGES
-from .cluster import KERNEL_ROWS, plan_chunks, run_plan, runner_for
+from ..parallel.cluster import KERNEL_ROWS, plan_chunks, run_plan, runner_for
 from .optimization import DesignSpace, GloveProblem
 
 __all__ = [
@@ -243,7 +243,7 @@ def _rows(
 ) -> np.ndarray:
     """Rows ``start .. stop`` of designs x subjects: objectives (rows, 2). One task.
 
-    The rows go to the kernel :data:`~avglove.studies.cluster.KERNEL_ROWS` at a
+    The rows go to the kernel :data:`~avglove.parallel.cluster.KERNEL_ROWS` at a
     time, so that the working set stays in cache whatever the task's size.
     """
     base = Parameters(**base_values)
@@ -281,7 +281,7 @@ def evaluate_rows(
     base : Parameters
         Every parameter that is neither a design variable nor a subject's.
     client : dask.distributed.Client or DaskRunner, optional
-        Where the tasks run; the rows are cut by :func:`~avglove.studies.cluster.plan_chunks`
+        Where the tasks run; the rows are cut by :func:`~avglove.parallel.cluster.plan_chunks`
         for its worker threads (in process where the work is too small to pay
         for the tasks). None: in process.
     chunk_rows : int, optional
@@ -578,7 +578,7 @@ class RobustProblem(GloveProblem):
         }
 
     def attach(self, client: Any) -> RobustProblem:
-        """Evaluate on ``client`` (a Dask client or :class:`~avglove.studies.cluster.DaskRunner`; None: in process)."""
+        """Evaluate on ``client`` (a Dask client or :class:`~avglove.parallel.cluster.DaskRunner`; None: in process)."""
         self._client = runner_for(client)
         return self
 
