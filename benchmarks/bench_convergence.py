@@ -8,12 +8,12 @@ convergence stop) gives the reference front; its ideal and nadir points
 normalise every front to [0, 1]^2, and the hypervolume is taken from the
 reference point (1.1, 1.1) (pymoo's ``HV``). Each seed then runs twice:
 
-- **stop**: the defaults of :class:`avglove.studies.optimization.OptimizationSettings`
+- **stop**: the defaults of :class:`avglove.optimize.settings.OptimizationSettings`
   (or the options given), which stop once converged;
 - **full**: the same settings with ``stop_tolerance = 0``, every generation run
   (the defaults before the convergence stop: 500 generations).
 
-Every run goes through :func:`avglove.studies.optimization.run_many` (worker
+Every run goes through :func:`avglove.optimize.runs.run_many` (worker
 processes, one numba thread each), and its time is the run's own
 ``wall_time_s``, so both variants are timed alike in the same session. The
 last line is one JSON object: per range the normalised hypervolume ratio and
@@ -30,7 +30,8 @@ import json
 import numpy as np
 from pymoo.indicators.hv import HV
 
-from avglove.studies.optimization import OptimizationSettings, run_many
+from avglove.optimize.runs import run_many
+from avglove.optimize.settings import OptimizationSettings
 
 LONG = OptimizationSettings(pop_size=500, n_generations=1000, seed=1, stop_tolerance=0.0)
 REFERENCE = np.array([1.1, 1.1])

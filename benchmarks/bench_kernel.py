@@ -31,9 +31,9 @@ from _timing import best
 
 from avglove import GEL_GLOVE, GLOVED, UNGLOVED, band_centre_hz, band_numbers, harmonic_response, wh_weighting
 from avglove.metrics.designs import evaluate_designs
+from avglove.optimize.space import DesignSpace
 from avglove.solvers.kernel import HAVE_NUMBA
 from avglove.solvers.timeseries import state_space
-from avglove.studies.optimization import DesignSpace
 
 SPACE = DesignSpace.thesis()
 F_HZ = band_centre_hz(band_numbers("high"))

@@ -4,9 +4,9 @@ Run: ``python benchmarks/bench_pymoo.py [--seeds 1 2 3 4 5] [--processes P]``.
 
 For each range, a long avglove run (population 500 x 1,000 generations, seed 1, no convergence stop)
 gives the reference front, and its hypervolume from the range's fixed reference point
-(:data:`avglove.studies.optimization.REFERENCE_POINTS`) the target. Each seed then runs:
+(:data:`avglove.optimize.problem.REFERENCE_POINTS`) the target. Each seed then runs:
 
-- **avglove**: :func:`~avglove.studies.optimization.run_nsga2` at the ``optimize`` defaults (population
+- **avglove**: :func:`~avglove.optimize.nsga2.run_nsga2` at the ``optimize`` defaults (population
   200, the convergence stop, at most 500 generations); its progress is the archive's hypervolume after
   each generation;
 - **pymoo**: pymoo's ``NSGA2(pop_size=200)`` with its default operators, seeded alike, on a vectorised
@@ -28,8 +28,10 @@ import time
 
 import numpy as np
 
+from avglove.optimize.nsga2 import run_nsga2
+from avglove.optimize.problem import REFERENCE_POINTS
+from avglove.optimize.settings import OptimizationSettings
 from avglove.parallel.processes import in_processes
-from avglove.studies.optimization import REFERENCE_POINTS, OptimizationSettings, run_nsga2
 
 LONG = OptimizationSettings(pop_size=500, n_generations=1000, seed=1, stop_tolerance=0.0)
 RANGES = ("low", "medium", "high")
@@ -38,13 +40,13 @@ GENERATIONS = 500
 
 
 def _long(range_name: str) -> np.ndarray:
-    from avglove.studies.optimization import GloveProblem
+    from avglove.optimize.problem import GloveProblem
 
     return run_nsga2(GloveProblem(range_name), LONG).F
 
 
 def _avglove(range_name: str, seed: int) -> dict:
-    from avglove.studies.optimization import GloveProblem
+    from avglove.optimize.problem import GloveProblem
 
     times: list[float] = []
     start = time.perf_counter()
@@ -65,7 +67,7 @@ def _pymoo(range_name: str, seed: int) -> dict:
     from pymoo.optimize import minimize
 
     from avglove.metrics.designs import evaluate_designs
-    from avglove.studies.optimization import DesignSpace
+    from avglove.optimize.space import DesignSpace
 
     space = DesignSpace.thesis()
 

@@ -36,6 +36,7 @@ import time
 import numpy as np
 from _timing import best
 
+from avglove.optimize.space import DesignSpace
 from avglove.parallel.cluster import (
     MIN_TASK_ROW_BANDS,
     OVERHEAD_SHARE,
@@ -43,7 +44,6 @@ from avglove.parallel.cluster import (
     local_cluster,
     plan_chunks,
 )
-from avglove.studies.optimization import DesignSpace
 from avglove.studies.robust import evaluate_rows, evaluate_statistic, lognormal_subjects
 
 BANDS = (23, 31)

@@ -10,11 +10,9 @@ small population keeps the example quick; ``avglove optimize`` runs 200 x 500 by
 # %%
 import matplotlib.pyplot as plt
 
-from avglove.studies.optimization import (
-    GloveProblem,
-    OptimizationSettings,
-    run_nsga2,
-)
+from avglove.optimize.nsga2 import run_nsga2
+from avglove.optimize.problem import GloveProblem
+from avglove.optimize.settings import OptimizationSettings
 
 result = run_nsga2(
     GloveProblem("high"),

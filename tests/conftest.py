@@ -84,7 +84,7 @@ def kill_9_when():
 @pytest.fixture
 def interrupt_at():
     """``interrupt_at(problem, settings, checkpoint, generation)``: run NSGA-II and stop it (Ctrl-C) there."""
-    from avglove.studies.optimization import run_nsga2
+    from avglove.optimize.nsga2 import run_nsga2
 
     def run(problem, settings, checkpoint, generation):
         def stop(done, total):

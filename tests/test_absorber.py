@@ -20,6 +20,7 @@ from avglove import (
 from avglove.core.absorber import AbsorberParameters, with_absorber
 from avglove.core.model import CubicSpring, Inerter
 from avglove.errors import AvgloveError, ParameterError
+from avglove.optimize.settings import OptimizationSettings
 from avglove.solvers.nonlinear import continue_branch, hb_residual, time_steady_state
 from avglove.studies.absorber import (
     AbsorberProblem,
@@ -29,7 +30,6 @@ from avglove.studies.absorber import (
     h_inf_optimum,
     optimize_peak,
 )
-from avglove.studies.optimization import OptimizationSettings
 
 
 def test_inerter_to_ground_adds_its_inertance_to_the_apparent_mass():
@@ -297,9 +297,9 @@ def test_cli_absorber_errors(capsys, argv, message):
 
 def test_a_rigid_mass_is_the_handle_made_heavier_and_zero_is_no_mass():
     from avglove.core.absorber import RIGID_MASS, with_rigid_mass
+    from avglove.optimize.problem import GloveProblem
     from avglove.solvers.harmonic import harmonic_response
     from avglove.studies.absorber import RigidMassProblem
-    from avglove.studies.optimization import GloveProblem
 
     f = np.geomspace(1, 1250, 60)
     rigid = harmonic_response(with_rigid_mass(GLOVED).assemble({**GEL_GLOVE.as_dict(), RIGID_MASS: 0.262}), f)

@@ -32,6 +32,7 @@ LAYERS = (
     "metrics",
     "report",
     "parallel",
+    "optimize",
     "studies",
     "serve",
     "reproduce",

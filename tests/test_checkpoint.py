@@ -11,10 +11,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import avglove.studies.checkpoint as checkpoint_module
+import avglove.optimize.checkpoint as checkpoint_module
 from avglove.cli import main
 from avglove.errors import AvgloveError
-from avglove.studies.optimization import GloveProblem, OptimizationSettings, run_nsga2
+from avglove.optimize.nsga2 import run_nsga2
+from avglove.optimize.problem import GloveProblem
+from avglove.optimize.settings import OptimizationSettings
 
 SETTINGS = OptimizationSettings(pop_size=8, n_generations=10, seed=4, checkpoint_every=2)
 

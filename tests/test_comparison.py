@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from avglove import GEL_GLOVE
+from avglove.optimize.space import DesignSpace
 from avglove.studies.comparison import (
     CONVENTIONS,
     Comparison,
@@ -11,7 +12,6 @@ from avglove.studies.comparison import (
     rounding_bound,
     weighted_conventions,
 )
-from avglove.studies.optimization import DesignSpace
 from avglove.thesis import table_set
 
 SPACE = DesignSpace.thesis()

@@ -14,10 +14,10 @@ from avglove.errors import AvgloveError
 from avglove.metrics.screening import screening_estimate
 from avglove.metrics.transmissibility import weighted_transmissibility
 from avglove.metrics.weighting import band_centre_hz
+from avglove.optimize.space import DesignSpace
 from avglove.reproduce.fitting import FIT_EXAMPLE
 from avglove.results import write_csv
 from avglove.studies.fitting import Measurement, fit_glove, fit_space, synthetic_measurement
-from avglove.studies.optimization import DesignSpace
 
 BANDS = band_centre_hz(np.arange(14, 32))
 """18 one-third-octave bands, 25-1250 Hz."""

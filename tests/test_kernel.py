@@ -19,8 +19,8 @@ from avglove import (
     weighted_transmissibility,
 )
 from avglove.metrics.designs import evaluate_designs, site_responses
+from avglove.optimize.space import DesignSpace
 from avglove.solvers.kernel import HAVE_NUMBA, compile_program, solve_outputs
-from avglove.studies.optimization import DesignSpace
 
 BACKENDS = [
     "numpy",

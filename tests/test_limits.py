@@ -59,7 +59,7 @@ def test_the_absorber_tuning_range_spans_half_the_first_band_to_twice_the_last()
 
 
 def test_the_objective_sets_are_the_optimization_problems():
-    from avglove.studies.optimization import PROBLEMS, GloveProblem, VPAProblem
+    from avglove.optimize.problem import PROBLEMS, GloveProblem, VPAProblem
 
     assert PROBLEMS == {"weighted": GloveProblem, "vpa": VPAProblem}
     assert tuple(PROBLEMS) == limits.OBJECTIVE_SETS
@@ -69,7 +69,7 @@ def test_the_optimization_settings_refuse_what_they_did_with_numpy_types():
     import numpy as np
 
     from avglove.errors import AvgloveError
-    from avglove.studies.optimization import OptimizationSettings
+    from avglove.optimize.settings import OptimizationSettings
 
     assert OptimizationSettings(pop_size=np.int64(20), stop_tolerance=np.float32(1e-3)).pop_size == 20
     for bad in ({"pop_size": np.float64(20.0)}, {"pop_size": True}, {"stop_tolerance": float("nan")}):

@@ -4,16 +4,12 @@ import numpy as np
 import pytest
 
 from avglove import GEL_GLOVE, AvgloveError, ParameterError, weighted_transmissibility
-from avglove.studies.optimization import (
-    DesignSpace,
-    GloveProblem,
-    OptimizationSettings,
-    ParetoArchive,
-    choose_sets,
-    has_converged,
-    range_generator,
-    run_nsga2,
-)
+from avglove.optimize.convergence import ParetoArchive, has_converged
+from avglove.optimize.nsga2 import range_generator, run_nsga2
+from avglove.optimize.problem import GloveProblem
+from avglove.optimize.sets import choose_sets
+from avglove.optimize.settings import OptimizationSettings
+from avglove.optimize.space import DesignSpace
 
 
 def test_default_space_is_section_5_2(thesis):
@@ -241,7 +237,7 @@ def test_checkpoint_of_other_settings_is_refused(tmp_path, interrupt_at):
 
 
 def test_runs_on_several_cores_equal_runs_one_after_the_other():
-    from avglove.studies.optimization import run_many
+    from avglove.optimize.runs import run_many
 
     small = OptimizationSettings(pop_size=12, n_generations=6)
     jobs = [

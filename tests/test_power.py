@@ -19,7 +19,7 @@ from avglove.metrics.power import (
     vpa_transmissibility,
 )
 from avglove.metrics.weighting import band_centre_hz, band_numbers
-from avglove.studies.optimization import VPAProblem
+from avglove.optimize.problem import VPAProblem
 
 F_HZ = np.geomspace(1.0, 1250.0, 200)
 ABSORBER = {"m_a": 0.26, "k_a": 6.5e5, "c_a": 40.0, "b_a": 0.02}

@@ -9,6 +9,9 @@ from hypothesis import strategies as st
 from avglove import GEL_GLOVE, AvgloveError, weighted_transmissibility
 from avglove.cli import main
 from avglove.core.parameters import HAND_ARM_NAMES
+from avglove.optimize.nsga2 import run_nsga2
+from avglove.optimize.settings import OptimizationSettings
+from avglove.optimize.space import DesignSpace
 from avglove.parallel.cluster import (
     MAX_TASK_ROWS,
     MIN_TASK_ROW_BANDS,
@@ -17,7 +20,6 @@ from avglove.parallel.cluster import (
     local_cluster,
     plan_chunks,
 )
-from avglove.studies.optimization import DesignSpace, OptimizationSettings, run_nsga2
 from avglove.studies.robust import (
     RobustProblem,
     Subjects,

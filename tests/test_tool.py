@@ -331,7 +331,8 @@ def test_a_mount_is_no_softer_than_the_feed_force_allows():
 
 
 def test_tool_optimization_is_seeded_and_resumes_to_the_same_front(tmp_path, interrupt_at):
-    from avglove.studies.optimization import OptimizationSettings, run_nsga2
+    from avglove.optimize.nsga2 import run_nsga2
+    from avglove.optimize.settings import OptimizationSettings
 
     settings = OptimizationSettings(pop_size=12, n_generations=12, seed=5, checkpoint_every=2)
     whole = run_nsga2(_problem("absorber"), settings)

@@ -161,4 +161,4 @@ EU_ACTION_VALUE_M_S2 = 2.5
 """The daily exposure action value for hand-arm vibration of Directive 2002/44/EC, ``A(8)`` (m/s^2, W_h-weighted)."""
 
 OBJECTIVE_SETS = ("weighted", "vpa")
-"""The objectives ``optimize --objectives`` offers, by name (:data:`avglove.studies.optimization.PROBLEMS`)."""
+"""The objectives ``optimize --objectives`` offers, by name (:data:`avglove.optimize.problem.PROBLEMS`)."""

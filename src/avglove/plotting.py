@@ -125,7 +125,7 @@ def plot_pareto_front(
     --------
     >>> import matplotlib; matplotlib.use("Agg")
     >>> import numpy as np
-    >>> from avglove.studies.optimization import GloveProblem, OptimizationSettings, run_nsga2
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings, run_nsga2
     >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=20, n_generations=5))
     >>> fig = plot_pareto_front(result)
     >>> fig.axes[0].get_xlabel()

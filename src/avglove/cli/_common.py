@@ -322,7 +322,7 @@ def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) ->
 
 def add_stop_options(parser: argparse.ArgumentParser, when: str = "") -> None:
     """``--stop-tolerance`` and ``--stop-window``: when an NSGA-II run has converged (``when``: "with X: ")."""
-    from ..studies.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
+    from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 
     defaults = OptimizationSettings()
     parser.add_argument(

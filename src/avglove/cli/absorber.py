@@ -14,7 +14,7 @@ from ..limits import (
     RANDOM_STARTS,
     VARIANTS,
 )
-from ..studies.settings import LIMITS
+from ..optimize.settings import LIMITS
 from ._common import (
     INPUT_FILE,
     Command,
@@ -374,9 +374,9 @@ def _designer(
 
 def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
     from ..metrics.weighting import RANGES
+    from ..optimize.settings import OptimizationSettings
     from ..results import write_csv
     from ..studies.absorber import absorber_benefit
-    from ..studies.optimization import OptimizationSettings
 
     if args.assignments or args.config:
         option = "--set" if args.assignments else "--config"

@@ -8,7 +8,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import OBJECTIVE_SETS
-from ..studies.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
+from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 from ._common import (
     INPUT_FILE,
     Command,
@@ -105,9 +105,9 @@ _FIELDS = {
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..config import parse_assignments, read_optimize_config
     from ..core.parameters import GEL_GLOVE
+    from ..optimize.runs import plan_ranges, run_range
+    from ..optimize.space import DesignSpace
     from ..progress import Progress
-    from ..studies.optimization import DesignSpace
-    from ..studies.runs import plan_ranges, run_range
 
     config = read_optimize_config(args.config) if args.config else None
     chosen = dict(config.settings) if config else {}

@@ -17,7 +17,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, PHYSICAL_MAX, parameter_kind, parameter_unit
-    from ..studies.optimization import DesignSpace
+    from ..optimize.space import DesignSpace
 
     values = parameters(args)
     design = DesignSpace.thesis()

@@ -7,8 +7,8 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import HAND_ARM_NAMES
+from ..optimize.settings import LIMITS
 from ..parallel.scheduler import check_scheduler
-from ..studies.settings import LIMITS
 from ._common import (
     INPUT_FILE,
     Command,
@@ -217,7 +217,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if args.mode == "optimize":
         import numpy as np
 
-        from ..studies.optimization import OptimizationSettings
+        from ..optimize.settings import OptimizationSettings
         from ..studies.robust import statistic
 
         try:
@@ -303,10 +303,10 @@ def _optimize(
     from .._version import __version__
     from ..files import atomic_write_text, remove_partial_writes
     from ..metrics.weighting import RANGES
+    from ..optimize.runs import completed_summary
     from ..progress import Progress
     from ..results import write_csv
     from ..studies.robust import robust_comparison
-    from ..studies.runs import completed_summary
 
     range_name = _value(args, "range_name")
     names = list(RANGES) if range_name == "all" else [range_name]

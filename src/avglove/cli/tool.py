@@ -207,7 +207,7 @@ def _add_optimize_options(parser: argparse.ArgumentParser) -> None:
         help="with --optimize: hold the tool in the glove and optimize its nine variables (Sec. 5.2) too "
         "(default: the bare hand)",
     )
-    from ..studies.settings import LIMITS
+    from ..optimize.settings import LIMITS
 
     for name, field in (("--pop", "pop_size"), ("--generations", "n_generations"), ("--seed", "seed")):
         low, high = LIMITS[field]
@@ -524,8 +524,8 @@ def _optimize(
     args: argparse.Namespace, tool: Any, force: Any, params: Any, out: Any
 ) -> tuple[Any, dict] | None:
     """Run ``--optimize`` (resumable in ``out/optimization``); None without it."""
+    from ..optimize.settings import OptimizationSettings
     from ..progress import Progress
-    from ..studies.optimization import OptimizationSettings
     from ..studies.tool import ToolProblem, optimize_tool
 
     if args.optimize is None:

@@ -1,6 +1,6 @@
 """Independent calls on several cores: fresh worker processes, one thread each, results in order.
 
-:func:`in_processes` is what :func:`~avglove.studies.optimization.run_many` (NSGA-II runs) and
+:func:`in_processes` is what :func:`~avglove.optimize.runs.run_many` (NSGA-II runs) and
 :func:`avglove.reproduce.reproduce` (the report's independent sections) share. The workers are
 started fresh (``spawn``: nothing of the caller's state but the arguments travels), each with one
 numba thread and one BLAS thread (:data:`CHILD_THREADS`), since a worker runs on each core; the

@@ -12,11 +12,11 @@ from ..core.parameters import GEL_GLOVE
 from ..metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
 from ..metrics.weighting import RANGES
+from ..optimize.problem import REFERENCE_POINTS
 from ..plotting import plot_absorber, plot_attractors
 from ..report import compact, spelled
 from ..solvers.nonlinear import balance_response
 from ..studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
-from ..studies.optimization import REFERENCE_POINTS
 from .context import Context, Section
 
 FIGURE_ABSORBER = {"mass_ratio": 0.05, "f_a_hz": 10.0, "zeta": 0.05, "inertance_ratio": 0.05, "k_nl": 1e8}

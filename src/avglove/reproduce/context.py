@@ -17,10 +17,10 @@ from pathlib import Path
 from typing import Any
 
 from ..metrics.balanced import RANDOM_STARTS
+from ..optimize.settings import OptimizationSettings
 from ..report import Report
 from ..studies.claims import Claim, ClaimBook
 from ..studies.comparison import Comparison
-from ..studies.optimization import OptimizationSettings
 from ..thesis import thesis_values
 
 __all__ = ["Context", "Section", "Settings"]

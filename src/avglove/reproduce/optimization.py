@@ -10,6 +10,9 @@ import numpy as np
 from ..core.parameters import GEL_GLOVE
 from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz
+from ..optimize.problem import GloveProblem
+from ..optimize.result import compare_with_thesis
+from ..optimize.runs import run_many
 from ..plotting import plot_pareto_front, plot_relative_comparison
 from ..report import spelled
 from ..studies import claims as thesis_claims
@@ -21,7 +24,6 @@ from ..studies.comparison import (
     rounding_bound,
     weighted_conventions,
 )
-from ..studies.optimization import GloveProblem, compare_with_thesis, run_many
 from ..thesis import table_set
 from .context import Context, Section
 
@@ -203,7 +205,7 @@ def _table(s: Section, name: str, runs: dict[int, Any], seed: int, thesis_sets: 
 
 
 OWN_PROCESSES = True
-"""Its runs take every core themselves (:func:`~avglove.studies.optimization.run_many`): it runs alone."""
+"""Its runs take every core themselves (:func:`~avglove.optimize.runs.run_many`): it runs alone."""
 
 
 def section(context: Context) -> Section:

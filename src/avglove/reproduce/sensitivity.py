@@ -9,9 +9,9 @@ import numpy as np
 from ..core.parameters import GEL_GLOVE, parameter_unit
 from ..metrics.designs import evaluate_designs
 from ..metrics.weighting import RANGES
+from ..optimize.space import DesignSpace
 from ..plotting import plot_sobol, plot_sobol_heatmap
 from ..studies.comparison import one_at_a_time_changes
-from ..studies.optimization import DesignSpace
 from ..studies.sensitivity import CONFIDENCE, DEFAULT_TOLERANCE, MAX_SAMPLES, glove_sensitivity
 from .context import Context, Section
 

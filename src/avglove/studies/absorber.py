@@ -47,17 +47,12 @@ from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
 from ..limits import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2, MIN_DAMPING_RATIO
 from ..metrics.designs import evaluate_designs, program_for
+from ..optimize.nsga2 import range_generator, run_nsga2
+from ..optimize.problem import DEFAULT_REFERENCE_POINT, REFERENCE_POINTS, GloveProblem
+from ..optimize.result import OptimizationResult
+from ..optimize.settings import OptimizationSettings
+from ..optimize.space import DesignSpace
 from ..solvers.kernel import solve_outputs
-from .optimization import (
-    DEFAULT_REFERENCE_POINT,
-    REFERENCE_POINTS,
-    DesignSpace,
-    GloveProblem,
-    OptimizationResult,
-    OptimizationSettings,
-    range_generator,
-    run_nsga2,
-)
 
 __all__ = [
     "den_hartog",

@@ -47,9 +47,9 @@ from ..core.handarm import GLOVED, UNGLOVED
 from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ..errors import AvgloveError
 from ..limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES, RANGES_SPAN
+from ..optimize.space import DesignSpace
 from ..results import TabularResult
 from .fit_diagnostics import Goodness, goodness_of_fit, leverage, profile_rises
-from .optimization import DesignSpace
 
 __all__ = [
     "FIT_COLUMNS",

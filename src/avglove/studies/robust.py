@@ -36,8 +36,9 @@ from ..io import read_csv_columns
 from ..metrics.designs import evaluate_designs
 from ..metrics.screening import LIMITS
 from ..metrics.weighting import RANGES
+from ..optimize.problem import GloveProblem
+from ..optimize.space import DesignSpace
 from ..parallel.cluster import KERNEL_ROWS, plan_chunks, run_plan, runner_for
-from .optimization import DesignSpace, GloveProblem
 
 __all__ = [
     "Subjects",
@@ -646,12 +647,12 @@ def robust_comparison(
     --------
     >>> import numpy as np
     >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
-    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> from avglove.optimize import OptimizationSettings
     >>> r = robust_comparison("high", subjects, OptimizationSettings(pop_size=10, n_generations=3))
     >>> sorted(r)
     ['dominance', 'nominal', 'robust', 'rows']
     """
-    from .optimization import run_fingerprint, run_nsga2
+    from ..optimize.nsga2 import run_fingerprint, run_nsga2
 
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
     client = runner_for(client)
@@ -706,7 +707,7 @@ def _keep_nominal(folder: Path, result: Any, fingerprint: dict[str, Any]) -> Non
     import json
 
     from ..files import atomic_write_bytes
-    from .checkpoint import settings_sha256
+    from ..optimize.checkpoint import settings_sha256
 
     meta = {
         "fingerprint": fingerprint,
@@ -728,7 +729,10 @@ def _finished_nominal(folder: Path | None, problem: GloveProblem, settings: Any,
 
     from pymoo.indicators.hv import HV
 
-    from .optimization import REFERENCE_POINTS, OptimizationResult, choose_sets, run_fingerprint
+    from ..optimize.nsga2 import run_fingerprint
+    from ..optimize.problem import REFERENCE_POINTS
+    from ..optimize.result import OptimizationResult
+    from ..optimize.sets import choose_sets
 
     if folder is None or not (folder / NOMINAL_FRONT).is_file():
         return None
@@ -780,7 +784,8 @@ def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tu
 
     from pymoo.indicators.hv import HV
 
-    from .optimization import ParetoArchive, choose_sets
+    from ..optimize.convergence import ParetoArchive
+    from ..optimize.sets import choose_sets
 
     on_population = problem.evaluate_designs(nominal.X)
     archive = ParetoArchive(problem.n_var)

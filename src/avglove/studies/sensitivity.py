@@ -6,7 +6,7 @@ variance of each objective each parameter explains alone (first order,
 ``S1``) and with all its interactions (total, ``ST``).
 
 - **Inputs.** ``m_g3`` uniform within its bounds; stiffness and damping
-  log-uniform within theirs (:class:`~avglove.studies.optimization.DesignSpace`).
+  log-uniform within theirs (:class:`~avglove.optimize.space.DesignSpace`).
   With ``include_hand`` the hand-arm parameters join, each lognormal with
   median its nominal value and the robust study's coefficient of variation
   (:func:`~avglove.studies.robust.lognormal_subjects`; a distribution, not bounds).
@@ -46,7 +46,7 @@ from ..limits import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, MAX_SAMPLES
 from ..metrics.designs import evaluate_designs
 from ..metrics.objectives import OBJECTIVES
 from ..metrics.weighting import RANGES
-from .optimization import DesignSpace
+from ..optimize.space import DesignSpace
 
 __all__ = [
     "Variable",

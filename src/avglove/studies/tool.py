@@ -45,10 +45,13 @@ from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposu
 from ..metrics.objectives import TOOL_OBJECTIVES
 from ..metrics.power import DEFAULT_GROUPS, damper_power, harmonic_power
 from ..metrics.weighting import BAND_LIMITS, wh_weighting
+from ..optimize.nsga2 import run_fingerprint, run_nsga2
+from ..optimize.problem import GloveProblem
+from ..optimize.settings import OptimizationSettings
+from ..optimize.space import DesignSpace
 from ..results import TabularResult
 from ..solvers.harmonic import harmonic_response
 from ..solvers.nonlinear import MAX_FORCED_HARMONIC, forced_balance
-from .optimization import DesignSpace, GloveProblem, OptimizationSettings, run_fingerprint, run_nsga2
 
 __all__ = [
     "SITES",
@@ -718,9 +721,9 @@ def optimize_tool(
     from pathlib import Path
 
     from ..files import atomic_write_text, make_folder, remove_partial_writes
+    from ..optimize.runs import CHECKPOINT, completed_summary
     from ..plotting import plot_pareto_front, save_figure
     from ..results import write_csv
-    from .runs import CHECKPOINT, completed_summary
 
     path = Path(folder) if folder is not None else None
     fingerprint = run_fingerprint(problem, settings, problem.range_name)

@@ -93,7 +93,7 @@ class Checkpoint:
     --------
     >>> import tempfile, pathlib
     >>> from pymoo.algorithms.moo.nsga2 import NSGA2
-    >>> from avglove.studies.optimization import GloveProblem, ParetoArchive
+    >>> from avglove.optimize import GloveProblem, ParetoArchive
     >>> problem = GloveProblem("high")
     >>> algorithm = NSGA2(pop_size=10, seed=1)
     >>> _ = algorithm.setup(problem, termination=("n_gen", 4), verbose=False)
@@ -149,7 +149,7 @@ def save_checkpoint(
     --------
     >>> import tempfile, pathlib
     >>> from pymoo.algorithms.moo.nsga2 import NSGA2
-    >>> from avglove.studies.optimization import GloveProblem, ParetoArchive
+    >>> from avglove.optimize import GloveProblem, ParetoArchive
     >>> problem = GloveProblem("high")
     >>> algorithm = NSGA2(pop_size=10, seed=1)
     >>> _ = algorithm.setup(problem, termination=("n_gen", 4), verbose=False)
@@ -213,7 +213,7 @@ def load_checkpoint(
     path : path
         The checkpoint file.
     fingerprint : mapping
-        The settings of the run resumed (:func:`~avglove.studies.optimization.run_fingerprint`): they
+        The settings of the run resumed (:func:`~avglove.optimize.nsga2.run_fingerprint`): they
         must equal the checkpoint's.
     n_var, pop_size : int
         The problem's variables and the population size.
@@ -384,7 +384,7 @@ def restore_nsga2(algorithm: Any, checkpoint: Checkpoint) -> None:
     --------
     >>> import tempfile, pathlib
     >>> from pymoo.algorithms.moo.nsga2 import NSGA2
-    >>> from avglove.studies.optimization import GloveProblem, ParetoArchive
+    >>> from avglove.optimize import GloveProblem, ParetoArchive
     >>> problem = GloveProblem("high")
     >>> algorithm = NSGA2(pop_size=10, seed=1)
     >>> _ = algorithm.setup(problem, termination=("n_gen", 4), verbose=False)

@@ -12,7 +12,7 @@
   (Figs. 5.5-5.7: Set 2 against the gel glove).
 
 While it runs, ``DIR/<range>/checkpoint.npz`` holds the state every few
-generations as data (:mod:`~avglove.studies.checkpoint`), written atomically; ``resume=True`` continues from it, and
+generations as data (:mod:`~avglove.optimize.checkpoint`), written atomically; ``resume=True`` continues from it, and
 skips a range whose ``summary.json`` was written with the same settings.
 """
 
@@ -31,18 +31,15 @@ from ..errors import AvgloveError
 from ..files import atomic_write_text, make_folder, remove_partial_writes
 from ..metrics.transmissibility import transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
+from ..parallel.processes import in_processes
 from ..results import write_csv
-from .optimization import (
-    PROBLEMS,
-    DesignSpace,
-    GloveProblem,
-    OptimizationResult,
-    OptimizationSettings,
-    run_fingerprint,
-    run_nsga2,
-)
+from .nsga2 import run_fingerprint, run_nsga2
+from .problem import PROBLEMS, GloveProblem
+from .result import OptimizationResult
+from .settings import OptimizationSettings
+from .space import DesignSpace
 
-__all__ = ["RangeJob", "plan_ranges", "run_range", "completed_summary"]
+__all__ = ["RangeJob", "plan_ranges", "run_range", "completed_summary", "write_outputs", "run_many"]
 
 CHECKPOINT = "checkpoint.npz"
 
@@ -64,7 +61,7 @@ class RangeJob:
 
     Examples
     --------
-    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> from avglove.optimize import OptimizationSettings
     >>> job = plan_ranges("high", OptimizationSettings(pop_size=10, n_generations=3))[0]
     >>> job.name, job.reference_point
     ('high', (0.5, 0.5))
@@ -109,7 +106,7 @@ def plan_ranges(
     reference_points : mapping, optional
         Hypervolume reference points by range name, overriding the defaults.
     objectives : str
-        A key of :data:`~avglove.studies.optimization.PROBLEMS`: ``"weighted"``
+        A key of :data:`~avglove.optimize.problem.PROBLEMS`: ``"weighted"``
         (``T_pw, T_fw``) or ``"vpa"`` (the VPA-based palm and finger transmissibility).
 
     Returns
@@ -124,7 +121,7 @@ def plan_ranges(
 
     Examples
     --------
-    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> from avglove.optimize import OptimizationSettings
     >>> [job.name for job in plan_ranges("all", OptimizationSettings(pop_size=10, n_generations=3))]
     ['low', 'medium', 'high']
     """
@@ -226,7 +223,7 @@ def run_range(
     Examples
     --------
     >>> import tempfile, pathlib
-    >>> from avglove.studies.optimization import OptimizationSettings
+    >>> from avglove.optimize import OptimizationSettings
     >>> job = plan_ranges("high", OptimizationSettings(pop_size=10, n_generations=3))[0]
     >>> out = pathlib.Path(tempfile.mkdtemp())
     >>> summary, skipped = run_range(job, out)
@@ -276,3 +273,46 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
     )
     save_figure(fig, folder / "relative_transmissibility.png")
     atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
+
+
+def _run_job(
+    objectives: str, range_name: str, settings: OptimizationSettings, track: bool
+) -> OptimizationResult:
+    return run_nsga2(PROBLEMS[objectives](range_name), settings, track_hypervolume=track)
+
+
+def run_many(
+    jobs: list[tuple[str, str, OptimizationSettings, bool]], *, processes: int | None = None
+) -> list[OptimizationResult]:
+    """Independent NSGA-II runs ``(objectives, range_name, settings, track_hypervolume)``, on several cores.
+
+    Each run is seeded by its own settings, so the results are those of
+    :func:`run_nsga2` run one after the other (tested), in the order of
+    ``jobs``. ``processes`` (default: the cores, at most one per job) worker
+    processes are started fresh (``spawn``), each with one numba thread
+    (:func:`~avglove.parallel.processes.in_processes`); ``processes=1`` runs here.
+
+    Parameters
+    ----------
+    jobs : list of (str, str, OptimizationSettings, bool)
+        Per run: a key of :data:`PROBLEMS`, a range name, the settings, whether to track the hypervolume.
+    processes : int, optional
+        Worker processes.
+
+    Returns
+    -------
+    list of OptimizationResult
+        In the order of ``jobs``.
+
+    Examples
+    --------
+    >>> small = OptimizationSettings(pop_size=10, n_generations=3)
+    >>> [r.range_name for r in run_many([("weighted", "high", small, False), ("vpa", "low", small, False)],
+    ...                                 processes=1)]
+    ['high', 'low']
+    """
+    for objectives, range_name, _, _ in jobs:
+        if objectives not in PROBLEMS:
+            raise AvgloveError(f"objectives = {objectives!r} is not allowed; allowed: {', '.join(PROBLEMS)}")
+        band_numbers(range_name)
+    return in_processes(_run_job, jobs, processes)

@@ -1,6 +1,6 @@
 """NSGA-II's settings, and their limits, in a module that loads no numerical library.
 
-:class:`OptimizationSettings` is re-exported by :mod:`avglove.studies.optimization`, where the runs
+:class:`OptimizationSettings` is re-exported by :mod:`avglove.optimize`, where the runs
 that take it live; the command line reads its defaults and limits from here to state them in its help
 without loading pymoo or numpy.
 """
@@ -40,12 +40,12 @@ class OptimizationSettings:
         The most generations, the initial population counting as the first (1 to 100,000).
     seed : int, default 1
         Seed of the run; each range draws from its own generator
-        (:func:`~avglove.studies.optimization.range_generator`).
+        (:func:`~avglove.optimize.nsga2.range_generator`).
     checkpoint_every : int, default 10
         Generations between checkpoints (>= 1).
     stop_tolerance : float, default 2e-5
         The run stops once the archive's hypervolume has grown by less than this fraction of itself
-        over the last ``stop_window`` generations (:func:`~avglove.studies.optimization.has_converged`); 0 runs all
+        over the last ``stop_window`` generations (:func:`~avglove.optimize.convergence.has_converged`); 0 runs all
         ``n_generations`` (0 to 0.1).
     stop_window : int, default 50
         The generations over which the growth is measured (1 to 100,000).
@@ -102,7 +102,7 @@ class OptimizationSettings:
 
     @property
     def stop_condition(self) -> str:
-        """When the run has converged, in words (:func:`~avglove.studies.optimization.has_converged`)."""
+        """When the run has converged, in words (:func:`~avglove.optimize.convergence.has_converged`)."""
         return (
             f"the archive's hypervolume grew by less than {self.stop_tolerance:g} of itself over "
             f"{self.stop_window} generations"
