@@ -46,6 +46,8 @@ EXAMPLE_EXEMPT = {
     "tests/test_reproduce.py checks it on a --quick run",
     "avglove.reproduce.reproduce": "every section of the report (35 s --quick): tests/test_reproduce.py",
     "avglove.parallel.cluster.local_cluster": "starts worker processes: tests/test_robust.py starts one",
+    "avglove.parallel.scheduler.connect_scheduler": "needs a running Dask scheduler: tests/test_cli_cases.py "
+    "connects to peers that are not one",
 }
 """Names validated without an Examples section, and why."""
 

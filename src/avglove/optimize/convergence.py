@@ -50,6 +50,26 @@ class ParetoArchive:
     archive keeps every non-dominated design it has seen, so the front
     reported is denser and never loses a point to crowding truncation.
     Rows are kept sorted by ``T_pw``, then ``T_fw``; exact duplicates are dropped.
+
+    Parameters
+    ----------
+    n_var : int
+        The design variables (the columns of :attr:`X`).
+
+    Attributes
+    ----------
+    X : ndarray, shape (n, n_var)
+        The archived designs.
+    F : ndarray, shape (n, 2)
+        Their objectives.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> archive = ParetoArchive(1)
+    >>> archive.add(np.array([[0.0], [1.0], [2.0]]), np.array([[1.0, 2.0], [2.0, 1.0], [2.0, 2.0]]))
+    >>> archive.F.tolist()
+    [[1.0, 2.0], [2.0, 1.0]]
     """
 
     def __init__(self, n_var: int) -> None:

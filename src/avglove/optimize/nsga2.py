@@ -52,7 +52,28 @@ def range_generator(seed: int, range_key: str) -> np.random.Generator:
 
 
 def run_fingerprint(problem: GloveProblem, settings: OptimizationSettings, range_name: str) -> dict[str, Any]:
-    """What a checkpoint must match to be resumed: everything that shapes the front."""
+    """What a checkpoint must match to be resumed: everything that shapes the front.
+
+    Parameters
+    ----------
+    problem : GloveProblem
+        The problem (its :meth:`~GloveProblem.fingerprint`).
+    settings : OptimizationSettings
+        NSGA-II's settings.
+    range_name : str
+        The range's name.
+
+    Returns
+    -------
+    dict
+        JSON-ready: the range, the problem, the settings that shape the front, avglove's version.
+
+    Examples
+    --------
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings
+    >>> sorted(run_fingerprint(GloveProblem("high"), OptimizationSettings(), "high"))[:4]
+    ['avglove_version', 'bands', 'base', 'n_generations']
+    """
     return {
         "range": range_name,
         **problem.fingerprint(),

@@ -254,7 +254,31 @@ def run_range(
 
 
 def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, Any]) -> None:
-    """Write ``pareto.csv``, the figures, then ``summary.json`` (last: it marks completion)."""
+    """Write ``pareto.csv``, the figures, then ``summary.json`` (last: it marks completion).
+
+    Parameters
+    ----------
+    result : OptimizationResult
+        The run.
+    folder : Path
+        Its folder (made where missing).
+    summary : dict
+        The content of ``summary.json``.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings, run_nsga2
+    >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=10, n_generations=2))
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> write_outputs(result, folder, result.summary())
+    >>> sorted(p.name for p in folder.iterdir())
+    ['front.png', 'pareto.csv', 'relative_transmissibility.png', 'summary.json']
+    """
     from ..plotting import plot_pareto_front, plot_relative_comparison, save_figure
 
     make_folder(folder)
