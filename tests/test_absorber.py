@@ -21,7 +21,9 @@ from avglove.core.absorber import AbsorberParameters, with_absorber
 from avglove.core.model import CubicSpring, Inerter
 from avglove.errors import AvgloveError, ParameterError
 from avglove.optimize.settings import OptimizationSettings
-from avglove.solvers.nonlinear import continue_branch, hb_residual, time_steady_state
+from avglove.solvers.balance.continuation import continue_branch
+from avglove.solvers.balance.harmonics import hb_residual
+from avglove.solvers.balance.periodic import time_steady_state
 from avglove.studies.absorber import (
     AbsorberProblem,
     PeakProblem,

@@ -19,7 +19,7 @@ from avglove.errors import AvgloveError
 from avglove.metrics.balanced import covering_response, level_transmissibility
 from avglove.metrics.transmissibility import weighted_transmissibility
 from avglove.metrics.weighting import band_centre_hz, wh_weighting
-from avglove.solvers.attractors import settled_orbits
+from avglove.solvers.balance.attractors import settled_orbits
 
 
 def _absorber():

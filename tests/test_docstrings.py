@@ -76,7 +76,7 @@ PUBLIC = sorted({n for m in MODULES for n in _public(m)})
 def test_the_public_api_is_checked():
     assert len(PUBLIC) >= 250 and {
         "avglove.fit_glove",
-        "avglove.solvers.nonlinear.balance_response",
+        "avglove.solvers.balance.response.balance_response",
         "avglove.reproduce.modal.section",
         "avglove.cli.main",
         "avglove.studies.robust.Subjects",

@@ -15,14 +15,11 @@ from avglove.core.handarm import GLOVED
 from avglove.core.parameters import GEL_GLOVE
 from avglove.errors import AvgloveError
 from avglove.metrics.balanced import level_transmissibility
-from avglove.solvers.nonlinear import (
-    _Balance,
-    balance_response,
-    continue_branch,
-    floquet_multipliers,
-    hb_residual,
-    periodic_steady_state,
-)
+from avglove.solvers.balance.continuation import continue_branch
+from avglove.solvers.balance.floquet import floquet_multipliers
+from avglove.solvers.balance.harmonics import _Balance, hb_residual
+from avglove.solvers.balance.periodic import periodic_steady_state
+from avglove.solvers.balance.response import balance_response
 
 F_RANGE = DEFAULTS["f_range"]
 

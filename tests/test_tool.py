@@ -370,7 +370,7 @@ def test_a_nonlinear_absorber_under_blows_is_the_settled_time_integration():
     """Every harmonic of the blows balanced together against DOP853 of the full equations, 100 periods on."""
     from scipy.integrate import solve_ivp
 
-    from avglove.solvers.nonlinear import forced_balance
+    from avglove.solvers.balance.forced import forced_balance
 
     train = PulseTrain(blow_hz=40.0, peak_force_n=800.0, pulse_s=3e-3)
     force = train.harmonics(100)

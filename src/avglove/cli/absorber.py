@@ -562,7 +562,7 @@ def _balanced(
     """The nonlinear variants: the balanced branches per level and the level-dependent T_pw, T_fw per range."""
     import numpy as np
 
-    from ..solvers.nonlinear import balance_response
+    from ..solvers.balance.response import balance_response
 
     text = "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0); the balanced ones follow"
     lo, hi = _value(args, "f_range")

@@ -211,7 +211,7 @@ class CubicSpring:
     """A cubic (hardening for ``k_nl > 0``) spring: force ``k_nl (x_i - x_j)^3`` (N/m^3).
 
     Nonlinear: linear assembly ignores it; harmonic balance and time
-    integration (:mod:`avglove.solvers.nonlinear`) include it.
+    integration (:mod:`avglove.solvers.balance`) include it.
 
     Attributes
     ----------

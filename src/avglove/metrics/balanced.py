@@ -14,7 +14,7 @@ its responses are found two ways:
    centre every crossing of these branches is solved and its Floquet
    multipliers say whether it is stable.
 2. **A basin check by time integration**
-   (:func:`~avglove.solvers.attractors.settled_orbits`): from rest and from
+   (:func:`~avglove.solvers.balance.attractors.settled_orbits`): from rest and from
    ``starts`` seeded random states (each DOF uniform within
    :data:`START_SPREAD` times its largest balanced amplitude at that band,
    its velocity within ``omega`` times that), the full equations are
@@ -64,9 +64,12 @@ from ..core.handarm import UNGLOVED
 from ..core.model import Model
 from ..errors import AvgloveError
 from ..limits import RANDOM_STARTS, SITES
-from ..solvers.attractors import MAX_PERIOD, Orbit, settled_orbits
+from ..solvers.balance.attractors import MAX_PERIOD, Orbit, settled_orbits
+from ..solvers.balance.continuation import _solve_between
+from ..solvers.balance.floquet import _floquet
+from ..solvers.balance.harmonics import _Balance
+from ..solvers.balance.response import BalancedResponse, balance_response
 from ..solvers.harmonic import harmonic_response
-from ..solvers.nonlinear import BalancedResponse, _Balance, _floquet, _solve_between, balance_response
 from .weighting import band_centre_hz, band_numbers, wh_weighting
 
 __all__ = [
@@ -362,7 +365,7 @@ def covering_response(
     Z_0 : float
         Base displacement amplitude (m).
     harmonics : int, optional
-        The highest harmonic; by default :func:`~avglove.solvers.nonlinear.balance_response` chooses it.
+        The highest harmonic; by default :func:`~avglove.solvers.balance.response.balance_response` chooses it.
     margin : float
         The branches run from the lowest band centre over ``margin`` to the highest times ``margin``.
 

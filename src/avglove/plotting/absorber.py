@@ -16,8 +16,8 @@ def plot_absorber(curves: dict[str, Any], responses: dict[float, Any] | None = N
     absorber, the balanced absorber amplitude against frequency at each excitation level.
 
     ``responses`` maps each base amplitude ``Z_0`` (m) to a
-    :class:`~avglove.solvers.nonlinear.BalancedResponse` (or an
-    :class:`~avglove.solvers.nonlinear.HBBranch`): stable points solid,
+    :class:`~avglove.solvers.balance.response.BalancedResponse` (or an
+    :class:`~avglove.solvers.balance.continuation.HBBranch`): stable points solid,
     unstable ones dashed, folds marked.
 
     Parameters

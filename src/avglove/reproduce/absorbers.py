@@ -15,7 +15,7 @@ from ..metrics.weighting import RANGES
 from ..optimize.problem import REFERENCE_POINTS
 from ..plotting import plot_absorber, plot_attractors
 from ..report import compact, spelled
-from ..solvers.nonlinear import balance_response
+from ..solvers.balance.response import balance_response
 from ..studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
 from .context import Context, Section
 

@@ -5,7 +5,7 @@ to a periodic force is the sum of its harmonics' responses: at harmonic ``k``
 the acceleration of a site is ``a_k = -omega_k^2 X_k`` with ``X_k`` solved for
 the force ``F_k`` on the tool body. With a nonlinear absorber (a cubic spring)
 the harmonics couple, and every one of them (the mean included) is found by
-harmonic balance (:func:`avglove.solvers.nonlinear.forced_balance`). What a
+harmonic balance (:func:`avglove.solvers.balance.forced.forced_balance`). What a
 tool engineer reads (ISO 5349-1):
 
 - ``a_hw = sqrt(sum_k |W_h(f_k) a_k|^2 / 2)``, the W_h-weighted r.m.s.
@@ -50,8 +50,8 @@ from ..optimize.problem import GloveProblem
 from ..optimize.settings import OptimizationSettings
 from ..optimize.space import DesignSpace
 from ..results import TabularResult
+from ..solvers.balance.forced import MAX_FORCED_HARMONIC, forced_balance
 from ..solvers.harmonic import harmonic_response
-from ..solvers.nonlinear import MAX_FORCED_HARMONIC, forced_balance
 
 __all__ = [
     "SITES",
@@ -104,7 +104,7 @@ class ToolConfiguration:
         The handle on its resilient mount ``(k_h, c_h)``, else bolted to the tool body.
     absorber : str or None
         An absorber variant (:data:`~avglove.core.absorber.VARIANTS`) or None; the nonlinear ones are
-        solved by harmonic balance of every harmonic of the force (:func:`~avglove.solvers.nonlinear.forced_balance`).
+        solved by harmonic balance of every harmonic of the force (:func:`~avglove.solvers.balance.forced.forced_balance`).
     absorber_on : {"tool", "handle"}
         Where the absorber hangs.
 

@@ -41,9 +41,9 @@ from typing import Any
 
 import numpy as np
 
-from ..core.model import BASE, Model
-from ..errors import AvgloveError
-from .kernel import HAVE_NUMBA, compile_cached
+from ...core.model import BASE, Model
+from ...errors import AvgloveError
+from ..kernel import HAVE_NUMBA, compile_cached
 
 __all__ = [
     "Orbit",
