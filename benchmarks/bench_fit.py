@@ -2,7 +2,7 @@
 
 Run: ``python benchmarks/bench_fit.py`` (needs lmfit: ``pip install -e ".[bench]"``).
 
-1. Time. :func:`avglove.studies.fitting.fit_glove` with its prediction (4,096 Sobol candidates screened,
+1. Time. :func:`avglove.studies.fit.fit_glove` with its prediction (4,096 Sobol candidates screened,
    the best 8 refined, the profiles, the prediction's intervals from 1,000 covariance draws) on a
    synthetic palm measurement (3% noise, bands 14-31), against a plain baseline in the same run: the
    same 8 starts refined by ``least_squares`` with its own 2-point Jacobian and one dense
@@ -31,7 +31,8 @@ from avglove.core.handarm import GLOVED, UNGLOVED
 from avglove.core.parameters import GEL_GLOVE
 from avglove.metrics.weighting import band_centre_hz
 from avglove.solvers.harmonic import harmonic_response
-from avglove.studies.fitting import _Model, fit_glove, fit_space, synthetic_measurement
+from avglove.studies.fit import fit_glove, fit_space, synthetic_measurement
+from avglove.studies.fit.problem import _Model
 
 NAMES = ("m_g3", "k_4", "k_6", "k_7", "c_6", "c_7")
 TRUE = GEL_GLOVE.replace(m_g3=0.05, k_4=1500.0, k_6=3e5, k_7=5e5, c_6=60.0, c_7=40.0)

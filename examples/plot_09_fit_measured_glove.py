@@ -13,7 +13,7 @@ import numpy as np
 from avglove import GEL_GLOVE, fit_glove
 from avglove.metrics.weighting import band_centre_hz
 from avglove.plotting import plot_fit, plot_prediction
-from avglove.studies.fitting import synthetic_measurement
+from avglove.studies.fit import synthetic_measurement
 
 true = GEL_GLOVE.replace(
     m_g3=0.05,

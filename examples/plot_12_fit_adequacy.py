@@ -16,7 +16,7 @@ from avglove import GEL_GLOVE, GLOVED, fit_glove, transmissibility
 from avglove.core.absorber import AbsorberParameters, with_absorber
 from avglove.metrics.weighting import band_centre_hz
 from avglove.plotting import plot_fit
-from avglove.studies.fitting import Measurement
+from avglove.studies.fit import Measurement
 
 f = band_centre_hz(np.arange(14, 32))
 true = GEL_GLOVE.replace(

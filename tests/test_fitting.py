@@ -17,7 +17,7 @@ from avglove.metrics.weighting import band_centre_hz
 from avglove.optimize.space import DesignSpace
 from avglove.reproduce.fitting import FIT_EXAMPLE
 from avglove.results import write_csv
-from avglove.studies.fitting import Measurement, fit_glove, fit_space, synthetic_measurement
+from avglove.studies.fit import Measurement, fit_glove, fit_space, synthetic_measurement
 
 BANDS = band_centre_hz(np.arange(14, 32))
 """18 one-third-octave bands, 25-1250 Hz."""

@@ -28,7 +28,7 @@ from avglove import limits
         ("avglove.metrics.power", "SPECTRA", None),
         ("avglove.excitation", "DEFAULT_PSD", None),
         ("avglove.studies.random_excitation", "DEFAULTS", "RANDOM_DEFAULTS"),
-        ("avglove.studies.fitting", "LOSSES", None),
+        ("avglove.studies.fit", "LOSSES", None),
         ("avglove.studies.sensitivity", "MAX_SAMPLES", None),
         ("avglove.studies.absorber", "ABSORBER_LIMITS", None),
         ("avglove", "RANGES", None),

@@ -78,7 +78,7 @@ def test_an_unknown_parameter_names_the_valid_ones(capsys):
 
 def test_fit_and_compare_read_each_other_s_column_names(tmp_path, capsys):
     """One quantity, two names: fit reads compare's palm_relative/finger_relative, compare reads T_p/T_f."""
-    from avglove.studies.fitting import Measurement
+    from avglove.studies.fit import Measurement
     from avglove.studies.measured import read_measured
 
     ours = tmp_path / "compare_named.csv"

@@ -48,7 +48,7 @@ _LAZY = {
     "RANGES": "limits",
     **dict.fromkeys(("HarmonicResponse", "harmonic_response"), "solvers.harmonic"),
     **dict.fromkeys(("TimeDomainCheck", "time_domain_check"), "solvers.time"),
-    **dict.fromkeys(("fit_glove", "Measurement"), "studies.fitting"),
+    **dict.fromkeys(("fit_glove", "Measurement"), "studies.fit"),
 }
 """Where each public name lives: its module loads on first use, so ``import avglove`` (and the command line's
 start, ``avglove --version``) does not wait for numpy, scipy, numba or pymoo."""

@@ -156,7 +156,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import numpy as np
 
     from ..core.parameters import GEL_GLOVE
-    from ..studies.fitting import Measurement, fit_glove, fit_space
+    from ..studies.fit import Measurement, fit_glove, fit_space
 
     measurement = Measurement.from_csv(args.measured, "--measured")
     bounds = _bounds(args.bounds)
@@ -186,7 +186,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         )
     out = output_folder(args)
     from ..progress import Progress
-    from ..studies.fitting import PROFILE_FRACTIONS
+    from ..studies.fit import PROFILE_FRACTIONS
 
     total = _value(args, "starts") + p * len(PROFILE_FRACTIONS) + _value(args, "bootstrap")
     bar = Progress(total, "fit", "refits", enabled=False if args.quiet else None)

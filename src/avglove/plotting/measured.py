@@ -104,7 +104,7 @@ def plot_fit(fit: Any, title: str = "") -> Any:
     Parameters
     ----------
     fit : GloveFit
-        The result of :func:`~avglove.studies.fitting.fit_glove`.
+        The result of :func:`~avglove.studies.fit.fit_glove`.
     title : str, optional
         The figure's title (a default is given).
 
@@ -117,7 +117,7 @@ def plot_fit(fit: Any, title: str = "") -> Any:
     >>> import numpy as np
     >>> from avglove import GEL_GLOVE
     >>> from avglove.metrics.weighting import band_centre_hz
-    >>> from avglove.studies.fitting import fit_glove, synthetic_measurement
+    >>> from avglove.studies.fit import fit_glove, synthetic_measurement
     >>> data = synthetic_measurement(GEL_GLOVE.replace(k_6=3e5), band_centre_hz(np.arange(14, 32)), rng=2)
     >>> fit = fit_glove(data, params=["k_6", "c_6"], starts=2, predict=False)
     >>> len(plot_fit(fit).axes)
@@ -186,7 +186,7 @@ def plot_prediction(fit: Any, title: str = "") -> Any:
     Parameters
     ----------
     fit : GloveFit
-        The result of :func:`~avglove.studies.fitting.fit_glove` with its prediction.
+        The result of :func:`~avglove.studies.fit.fit_glove` with its prediction.
     title : str, optional
         The figure's title (a default is given).
 
@@ -199,7 +199,7 @@ def plot_prediction(fit: Any, title: str = "") -> Any:
     >>> import numpy as np
     >>> from avglove import GEL_GLOVE
     >>> from avglove.metrics.weighting import band_centre_hz
-    >>> from avglove.studies.fitting import fit_glove, synthetic_measurement
+    >>> from avglove.studies.fit import fit_glove, synthetic_measurement
     >>> data = synthetic_measurement(GEL_GLOVE.replace(k_6=3e5), band_centre_hz(np.arange(14, 32)), rng=2)
     >>> fit = fit_glove(data, params=["k_6", "c_6"], starts=2)
     >>> len(plot_prediction(fit).axes)

@@ -11,11 +11,11 @@ from ..metrics.transmissibility import weighted_transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
 from ..plotting import CI95_Z, plot_fit, plot_prediction
 from ..report import spelled
-from ..studies.fitting import CURVE_HZ, EXAMPLE_GLOVE, fit_glove, synthetic_measurement
+from ..studies.fit import CURVE_HZ, EXAMPLE_GLOVE, fit_glove, synthetic_measurement
 from .context import Context, Section
 
 FIT_EXAMPLE = EXAMPLE_GLOVE
-"""The worked example's "measured" glove (:data:`avglove.studies.fitting.EXAMPLE_GLOVE`)."""
+"""The worked example's "measured" glove (:data:`avglove.studies.fit.EXAMPLE_GLOVE`)."""
 BANDS = (14, 31)
 """The one-third-octave bands of the synthetic measurement."""
 NOISE = 0.03

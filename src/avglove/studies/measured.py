@@ -47,7 +47,7 @@ MEASURED_COLUMNS: Mapping[str, tuple[str, str]] = {
 """Measured column name -> (site, kind) of the model quantity it is compared with."""
 
 MEASURED_ALIASES = {"T_p": "palm_relative", "T_f": "finger_relative"}
-"""The column names of ``fit`` (:data:`avglove.studies.fitting.FIT_COLUMNS`), accepted by ``compare`` too."""
+"""The column names of ``fit`` (:data:`avglove.studies.fit.FIT_COLUMNS`), accepted by ``compare`` too."""
 
 
 def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndarray, dict[str, np.ndarray]]:

@@ -3,7 +3,7 @@
 A new user needs a file of the right shape before they have one of their own:
 
 - ``fit``: a "measured" relative palm and finger transmissibility (``avglove fit --measured``) of the
-  worked example glove of the report (:data:`~avglove.studies.fitting.EXAMPLE_GLOVE`) in the 18
+  worked example glove of the report (:data:`~avglove.studies.fit.EXAMPLE_GLOVE`) in the 18
   one-third-octave bands 25-1250 Hz, times 3% multiplicative noise, with std columns;
 - ``compare``: the same kind of curve as ``compare --measured`` names it (``palm_relative``,
   ``finger_relative``), the gel glove of Table 4.1 in the bands 4-1250 Hz, times 3% noise;
@@ -60,7 +60,7 @@ def sample_columns(name: str) -> dict[str, np.ndarray]:
     from ..core.parameters import GEL_GLOVE
     from ..metrics.transmissibility import transmissibility
     from ..metrics.weighting import band_centre_hz
-    from .fitting import EXAMPLE_GLOVE, synthetic_measurement
+    from .fit import EXAMPLE_GLOVE, synthetic_measurement
 
     if name not in SAMPLES:
         raise AvgloveError(f"sample {name!r} is not one of {', '.join(SAMPLES)}")

@@ -1,6 +1,6 @@
 """Whether a fitted model explains its data, which values stand out, and which parameters the data pin.
 
-The checks a fit of :func:`~avglove.studies.fitting.fit_glove` makes of itself:
+The checks a fit of :func:`~avglove.studies.fit.fit_glove` makes of itself:
 
 - :func:`goodness_of_fit`: with stated standard deviations, the chi-square of
   the weighted residuals on ``n - p`` degrees of freedom and its p-value;
