@@ -24,7 +24,7 @@ import numpy as np
 from avglove.core.parameters import GEL_GLOVE
 from avglove.metrics.transmissibility import weighted_transmissibility
 from avglove.metrics.weighting import RANGES, band_centre_hz
-from avglove.reproduce.fitting import FIT_EXAMPLE
+from avglove.reproduce.sections.fitting import FIT_EXAMPLE
 from avglove.studies.fit import fit_glove, synthetic_measurement
 
 BANDS = band_centre_hz(np.arange(14, 32))

@@ -5,7 +5,7 @@ import pytest
 
 from avglove import GEL_GLOVE
 from avglove.optimize.space import DesignSpace
-from avglove.studies.comparison import (
+from avglove.reproduce.comparison import (
     CONVENTIONS,
     Comparison,
     printed_precision,

@@ -38,13 +38,15 @@ MODULES = tuple(_modules())
 """The modules whose public names are validated."""
 
 EXAMPLE_EXEMPT = {
-    f"avglove.reproduce.{name}.section": "a report section that runs NSGA-II, a Sobol study or a fit "
+    f"avglove.reproduce.sections.{name}.section": "a report section that runs NSGA-II, a Sobol study or a fit "
     "(tens of seconds): tests/test_reproduce.py runs it on a --quick run"
     for name in ("optimization", "convergence", "absorbers", "power", "sensitivity", "fitting")
 } | {
-    "avglove.reproduce.summary.section": "the summary of the other sections, Tables 5.1-5.3's among them: "
+    "avglove.reproduce.sections.summary.section": "the summary of the other sections, Tables 5.1-5.3's among them: "
     "tests/test_reproduce.py checks it on a --quick run",
     "avglove.reproduce.reproduce": "every section of the report (35 s --quick): tests/test_reproduce.py",
+    "avglove.reproduce.scheduler.compute": "every section of the report, as reproduce runs it: "
+    "tests/test_reproduce.py runs it on the cores and one section after the other",
     "avglove.parallel.cluster.local_cluster": "starts worker processes: tests/test_robust.py starts one",
     "avglove.parallel.scheduler.connect_scheduler": "needs a running Dask scheduler: tests/test_cli_cases.py "
     "connects to peers that are not one",
@@ -77,7 +79,7 @@ def test_the_public_api_is_checked():
     assert len(PUBLIC) >= 250 and {
         "avglove.fit_glove",
         "avglove.solvers.balance.response.balance_response",
-        "avglove.reproduce.modal.section",
+        "avglove.reproduce.sections.modal.section",
         "avglove.cli.main",
         "avglove.studies.robust.Subjects",
     } <= set(PUBLIC)

@@ -15,7 +15,7 @@ from avglove.metrics.screening import screening_estimate
 from avglove.metrics.transmissibility import weighted_transmissibility
 from avglove.metrics.weighting import band_centre_hz
 from avglove.optimize.space import DesignSpace
-from avglove.reproduce.fitting import FIT_EXAMPLE
+from avglove.reproduce.sections.fitting import FIT_EXAMPLE
 from avglove.results import write_csv
 from avglove.studies.fit import Measurement, fit_glove, fit_space, synthetic_measurement
 

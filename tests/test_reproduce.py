@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import avglove.reproduce as reproduce_package
+import avglove.reproduce.scheduler as scheduler
 from avglove.cli import main
 from avglove.progress import Progress
 from avglove.reproduce import FIGURES, ORDER, SECTIONS
@@ -26,7 +27,7 @@ def quick_run(tmp_path_factory):
         returned.append(run_reproduce(*args, **kwargs))
         return returned[-1]
 
-    first = reproduce_package.SECTIONS[0]
+    first = scheduler.SECTIONS[0]
 
     def slowed(context):  # a stage that computes for a while without a word
         time.sleep(2.5)
@@ -36,7 +37,7 @@ def quick_run(tmp_path_factory):
     log = _TimedLog()
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(reproduce_package, "reproduce", keep)
-        patch.setattr(reproduce_package, "SECTIONS", (slowed, *reproduce_package.SECTIONS[1:]))
+        patch.setattr(scheduler, "SECTIONS", (slowed, *scheduler.SECTIONS[1:]))
         patch.setattr(Progress, "HEARTBEAT_S", HEARTBEAT_S)
         with redirect_stderr(log):
             assert main(["reproduce", "--quick", "--out", str(out)]) == 0
@@ -129,7 +130,7 @@ def test_comparison_statuses_are_honest(quick):
     """Every row's status follows the rule: within the printed precision plus the model tolerance agrees; else
     insensitive where the objectives do not care, a documented choice where another convention's number (in the
     note) is within it, disagrees otherwise."""
-    from avglove.studies.comparison import STATUSES, printed_precision
+    from avglove.reproduce.comparison import STATUSES, printed_precision
 
     with open(quick / "comparison.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
@@ -231,7 +232,7 @@ def _claims(quick):
 
 
 def test_claims_cover_every_figure_of_chapters_4_and_5(quick):
-    from avglove.studies.claims import COLUMNS
+    from avglove.reproduce.claims import COLUMNS
 
     rows = _claims(quick)
     assert (
@@ -305,7 +306,7 @@ READING_DEPENDENT = (
 
 def test_verdicts_under_every_reading(quick_run):
     """Rows whose verdict a reading changes say so in holds_under and in the report's 'depends' table."""
-    from avglove.studies.claims import depends_on_reading
+    from avglove.reproduce.claims import depends_on_reading
 
     out, result = quick_run
     claims = {c.claim: c for c in result.claims}
@@ -337,7 +338,7 @@ def test_verdicts_do_not_depend_on_the_grid(one_after_the_other):
 
 
 def test_a_share_converges_on_its_grid():
-    from avglove.studies.claims import GRID_TOL, converged, midpoints
+    from avglove.reproduce.claims import GRID_TOL, converged, midpoints
 
     value, n = converged(lambda n: float(np.mean(midpoints(5.0, 40.0, n, "linear") < 12.5)))
     assert value == pytest.approx(7.5 / 35, rel=GRID_TOL) and n > 64
@@ -414,10 +415,10 @@ def test_reproduce_is_a_short_loop_over_one_module_per_section():
     source = inspect.getsource(run_reproduce)
     node = ast.parse(source).body[0]
     assert node.end_lineno - node.lineno + 1 < 60
-    folder = Path(reproduce_package.__file__).parent
+    folder = Path(reproduce_package.__file__).parent / "sections"
     modules = {f.__module__.rsplit(".", 1)[1] for f in SECTIONS}
     assert modules == set(ORDER) and len(ORDER) == len(SECTIONS) == len(modules)
-    assert {p.stem for p in folder.glob("*.py")} == modules | {"__init__", "context"}
+    assert {p.stem for p in folder.glob("*.py")} == modules | {"__init__"}
 
 
 def test_every_figure_comes_from_a_section(quick_run):
@@ -528,7 +529,7 @@ def test_every_section_declares_the_sections_it_reads():
             assert declared == "all", name
         else:
             assert read <= set(declared) and declared != "all", (name, read, declared)
-    here = [build.__module__.rsplit(".", 1)[1] for build in SECTIONS if reproduce_package._runs_here(build)]
+    here = [build.__module__.rsplit(".", 1)[1] for build in SECTIONS if scheduler._runs_here(build)]
     assert here == ["optimization", "claims", "comparison", "summary"], here
 
 

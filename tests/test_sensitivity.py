@@ -11,7 +11,7 @@ from avglove.cli import main
 from avglove.errors import AvgloveError
 from avglove.metrics.designs import evaluate_designs
 from avglove.optimize.space import DesignSpace
-from avglove.studies.comparison import insensitive_variables
+from avglove.reproduce.comparison import insensitive_variables
 from avglove.studies.sensitivity import Variable, glove_sensitivity, sobol_indices
 
 ISHIGAMI_S1 = np.array(

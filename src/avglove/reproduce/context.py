@@ -19,9 +19,9 @@ from typing import Any
 from ..metrics.balanced import RANDOM_STARTS
 from ..optimize.settings import OptimizationSettings
 from ..report import Report
-from ..studies.claims import Claim, ClaimBook
-from ..studies.comparison import Comparison
 from ..thesis import thesis_values
+from .claims import Claim, ClaimBook
+from .comparison import Comparison
 
 __all__ = ["Context", "Section", "Settings"]
 

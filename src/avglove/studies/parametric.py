@@ -14,7 +14,7 @@
   400-1250 Hz the palm's 1-DOF model is then the closer to the 6-DOF
   relative transmissibility (r.m.s. log10 error 0.13 against the finger's
   0.34), as Sec. 5.1 says; its largest deviation is still beyond what
-  :data:`avglove.studies.claims.FAIR` calls fair, so ``claims.csv`` records
+  :data:`avglove.reproduce.claims.FAIR` calls fair, so ``claims.csv`` records
   Sec. 5.1's "fairly" as not holding. Taking the bone masses as well
   (``m_p + m_g2 + m_tp + m_g4``) puts the palm resonance at 84 Hz and misses
   the high range by a factor of ten.

@@ -104,9 +104,8 @@ def fit_glove(
     Data made by the model are fitted back:
 
     >>> import numpy as np
-    >>> from avglove import GEL_GLOVE
     >>> from avglove.metrics.weighting import band_centre_hz
-    >>> from avglove.studies.fit import fit_glove, synthetic_measurement
+    >>> from avglove.studies.fit import synthetic_measurement
     >>> true = GEL_GLOVE.replace(k_6=3e5, c_6=60.0, k_7=5e5)
     >>> data = synthetic_measurement(true, band_centre_hz(np.arange(14, 32)), noise=0.0)
     >>> fit = fit_glove(data, params=["k_6", "c_6", "k_7"], starts=2, predict=False)

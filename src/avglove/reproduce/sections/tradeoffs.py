@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..metrics.weighting import RANGES
-from ..studies.tradeoffs import F_MAX_HZ, F_MIN_HZ, N_FREQUENCIES, trade_offs
-from .context import Context, Section
+from ...metrics.weighting import RANGES
+from ...studies.tradeoffs import F_MAX_HZ, F_MIN_HZ, N_FREQUENCIES, trade_offs
+from ..context import Context, Section
 
 NEEDS = ("optimization",)
 """The sections whose results this one reads (:func:`avglove.reproduce.reproduce` runs them first)."""

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .._version import __version__
-from .context import Context, Section
+from ..._version import __version__
+from ..context import Context, Section
 
 THESIS_TITLE = "Analysis of an Anti-vibration Glove for Vibration Suppression of a Steering Wheel"
 """The title of the thesis the report reproduces."""

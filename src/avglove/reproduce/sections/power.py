@@ -6,9 +6,9 @@ from typing import Any
 
 import numpy as np
 
-from ..core.handarm import GLOVED, UNGLOVED
-from ..core.parameters import GEL_GLOVE
-from ..metrics.power import (
+from ...core.handarm import GLOVED, UNGLOVED
+from ...core.parameters import GEL_GLOVE
+from ...metrics.power import (
     BALANCE_RTOL,
     DEFAULT_GROUPS,
     FLAT_BAND_RMS_M_S2,
@@ -17,16 +17,20 @@ from ..metrics.power import (
     vibration_power,
     vpa_transmissibility,
 )
-from ..metrics.transmissibility import weighted_transmissibility
-from ..metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
-from ..plotting import plot_power_shares
-from ..report import compact
-from .context import Context, Section
+from ...metrics.transmissibility import weighted_transmissibility
+from ...metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
+from ...plotting import plot_power_shares
+from ...report import compact
+from ..context import Context, Section
 
 BANDS = (6, 31)
 """The one-third-octave bands of the power figure and table."""
 HAND = ("fingers", "palm", "arm", "glove")
 """The groups of the hand-arm system and the glove, in the figure's order."""
+
+
+FIGURES = ("fig_vpa_shares",)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _shares(s: Section, runs: dict[str, dict[int, Any]], seed: int) -> None:

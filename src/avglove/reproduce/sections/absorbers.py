@@ -6,18 +6,18 @@ from typing import Any
 
 import numpy as np
 
-from ..core.absorber import AbsorberParameters, with_absorber
-from ..core.handarm import GLOVED
-from ..core.parameters import GEL_GLOVE
-from ..metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
-from ..metrics.transmissibility import transmissibility, weighted_transmissibility
-from ..metrics.weighting import RANGES
-from ..optimize.problem import REFERENCE_POINTS
-from ..plotting import plot_absorber, plot_attractors
-from ..report import compact, spelled
-from ..solvers.balance.response import balance_response
-from ..studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
-from .context import Context, Section
+from ...core.absorber import AbsorberParameters, with_absorber
+from ...core.handarm import GLOVED
+from ...core.parameters import GEL_GLOVE
+from ...metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
+from ...metrics.transmissibility import transmissibility, weighted_transmissibility
+from ...metrics.weighting import RANGES
+from ...optimize.problem import REFERENCE_POINTS
+from ...plotting import plot_absorber, plot_attractors
+from ...report import compact, spelled
+from ...solvers.balance.response import balance_response
+from ...studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
+from ..context import Context, Section
 
 FIGURE_ABSORBER = {"mass_ratio": 0.05, "f_a_hz": 10.0, "zeta": 0.05, "inertance_ratio": 0.05, "k_nl": 1e8}
 """The absorber-inerter of the figure: m_a / m_H, tuning (Hz), damping ratio, b_a / m_H, cubic k_nl (N/m^3)."""
@@ -27,6 +27,10 @@ BASIN_SEED = 1
 """The seed of the basin check's random starts."""
 F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of the linear curves (Hz)."""
+
+
+FIGURES = ("fig_6_absorber", "fig_6_attractors")
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _design_row(benefit: Any) -> list[Any]:

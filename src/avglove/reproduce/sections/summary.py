@@ -4,15 +4,19 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..metrics.weighting import RANGES, nominal_band_centre_hz
-from ..report import spelled
-from ..studies.claims import READINGS, ClaimBook, depends_on_reading
-from ..studies.comparison import SOURCES
-from .context import Context, Section
+from ...metrics.weighting import RANGES, nominal_band_centre_hz
+from ...report import spelled
+from ..claims import READINGS, ClaimBook, depends_on_reading
+from ..comparison import SOURCES
+from ..context import Context, Section
 from .optimization import SEEDS
 
 NEEDS = "all"
 """It reads every section that runs before it (their comparison rows and claims among them)."""
+
+
+SHOWN_AFTER = "introduction"
+"""The report shows the summary right after its opening, though it is computed last."""
 
 
 def section(context: Context) -> Section:

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from ..core.parameters import GEL_GLOVE
-from ..metrics.screening import LIMITS, screening_estimate
-from ..metrics.weighting import RANGES, nominal_band_centre_hz
-from .context import Context, Section
+from ...core.parameters import GEL_GLOVE
+from ...metrics.screening import LIMITS, screening_estimate
+from ...metrics.weighting import RANGES, nominal_band_centre_hz
+from ..context import Context, Section
 
 
 def _span(name: str) -> str:

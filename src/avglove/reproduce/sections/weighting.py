@@ -4,14 +4,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..metrics.weighting import band_centre_hz, nominal_band_centre_hz, wh_weighting
-from ..plotting import plot_curves
-from .context import Context, Section
+from ...metrics.weighting import band_centre_hz, nominal_band_centre_hz, wh_weighting
+from ...plotting import plot_curves
+from ..context import Context, Section
 
 F_RANGE_HZ = (1.0, 5000.0)
 """The frequency range of Fig. 5.8 (Hz)."""
 EXACT = 1e-12
 """The model tolerance of W_h: the filter in closed form, to rounding."""
+
+
+FIGURES = ("fig_5_8_wh",)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def section(context: Context) -> Section:

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.parameters import GEL_GLOVE
-from ..studies.random_excitation import random_transmissibility
-from .context import Context, Section
+from ...core.parameters import GEL_GLOVE
+from ...studies.random_excitation import random_transmissibility
+from ..context import Context, Section
 
 SEED = 1
 """Seed of the random record."""
@@ -14,6 +14,10 @@ ERROR_BAND_HZ = (10.0, 500.0)
 """Where the estimate is compared with the analytical curve (Hz)."""
 MIN_COHERENCE = 0.99
 """Least coherence of a compared frequency."""
+
+
+FIGURES = ("fig_3_2_random_excitation",)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def section(context: Context) -> Section:

@@ -6,13 +6,13 @@ from typing import Any
 
 import numpy as np
 
-from ..core.parameters import GEL_GLOVE
-from ..metrics.transmissibility import weighted_transmissibility
-from ..metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
-from ..plotting import CI95_Z, plot_fit, plot_prediction
-from ..report import spelled
-from ..studies.fit import CURVE_HZ, EXAMPLE_GLOVE, fit_glove, synthetic_measurement
-from .context import Context, Section
+from ...core.parameters import GEL_GLOVE
+from ...metrics.transmissibility import weighted_transmissibility
+from ...metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
+from ...plotting import CI95_Z, plot_fit, plot_prediction
+from ...report import spelled
+from ...studies.fit import CURVE_HZ, EXAMPLE_GLOVE, fit_glove, synthetic_measurement
+from ..context import Context, Section
 
 FIT_EXAMPLE = EXAMPLE_GLOVE
 """The worked example's "measured" glove (:data:`avglove.studies.fit.EXAMPLE_GLOVE`)."""
@@ -29,6 +29,10 @@ CONFIDENCE = 0.95
 RUN_S = 5.1
 """Its time in a full run (s, one core, measured 2026-12-18): the sections that can start together start
 longest first (:func:`avglove.reproduce.reproduce`)."""
+
+
+FIGURES = ("fig_fit", "fig_fit_prediction")
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def section(context: Context) -> Section:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from ..core.parameters import GEL_GLOVE, TIES, parameter_unit
-from ..report import spelled
-from .context import Context, Section
+from ...core.parameters import GEL_GLOVE, TIES, parameter_unit
+from ...report import spelled
+from ..context import Context, Section
 
 
 def section(context: Context) -> Section:

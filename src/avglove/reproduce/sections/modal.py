@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
-from ..core.handarm import GLOVED, UNGLOVED
-from ..core.parameters import GEL_GLOVE
-from ..studies import claims as thesis_claims
-from ..studies.modal import modal_analysis, zone_boundaries
-from .context import Context, Section
+from ...core.handarm import GLOVED, UNGLOVED
+from ...core.parameters import GEL_GLOVE
+from ...studies.modal import modal_analysis, zone_boundaries
+from ..claims import ClaimBook
+from ..context import Context, Section
 
 EXACT = 1e-12
 """The model tolerance of a boundary: sqrt(2 k / m) in closed form, to rounding."""
@@ -113,6 +116,34 @@ def section(context: Context) -> Section:
         )
         + ".",
     )
-    thesis_claims.zone_claims(s.claims, boundaries, context.values["damping_study_hz"])
+    _zone_claims(s.claims, boundaries, context.values["damping_study_hz"])
     s.results["boundaries"] = boundaries
     return s
+
+
+def _zone_claims(
+    book: ClaimBook, boundaries: Mapping[str, Any], damping_hz: Mapping[str, Mapping[str, float]]
+) -> None:
+    """Sec. 4.2: each site's f_A lies in its amplification zone and its f_I in its isolation zone.
+
+    Parameters
+    ----------
+    book : ClaimBook
+        Where the claims go.
+    boundaries : mapping of str to ZoneBoundary
+        Per site, the model's boundary (:func:`~avglove.studies.modal.zone_boundaries`).
+    damping_hz : mapping
+        Per site, the thesis's ``{"f_A", "f_I"}`` (Hz).
+    """
+    for site, b in boundaries.items():
+        study = damping_hz[site]
+        book.add(
+            "Figs. 4.6-4.7",
+            f"{site}: f_A = {study['f_A']:g} Hz lies in the amplification zone and f_I = {study['f_I']:g} Hz in "
+            "the isolation zone",
+            study["f_A"] < b.boundary_hz < study["f_I"],
+            f"zone boundary sqrt(2) f_n = {b.boundary_hz:.4g} Hz",
+            section="Sec. 4.2",
+            thesis_text="The amplification region of the fingers and palm corresponds to the excitation "
+            "frequencies below 322Hz and 43Hz, respectively.",
+        )

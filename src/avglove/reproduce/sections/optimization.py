@@ -3,20 +3,22 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
-from ..core.parameters import GEL_GLOVE
-from ..metrics.transmissibility import transmissibility
-from ..metrics.weighting import RANGES, band_centre_hz
-from ..optimize.problem import GloveProblem
-from ..optimize.result import compare_with_thesis
-from ..optimize.runs import run_many
-from ..plotting import plot_pareto_front, plot_relative_comparison
-from ..report import spelled
-from ..studies import claims as thesis_claims
-from ..studies.comparison import (
+from ...core.parameters import GEL_GLOVE
+from ...metrics.transmissibility import transmissibility
+from ...metrics.weighting import RANGES, band_centre_hz
+from ...optimize.problem import GloveProblem
+from ...optimize.result import compare_with_thesis
+from ...optimize.runs import run_many
+from ...plotting import plot_pareto_front, plot_relative_comparison
+from ...report import spelled
+from ...thesis import table_set
+from ..claims import DRAWN_POINTS, NEAR_BOUND, ClaimBook, converged, midpoints, share_words
+from ..comparison import (
     CONVENTIONS,
     INSENSITIVE_CHANGE,
     insensitive_variables,
@@ -24,8 +26,7 @@ from ..studies.comparison import (
     rounding_bound,
     weighted_conventions,
 )
-from ..thesis import table_set
-from .context import Context, Section
+from ..context import Context, Section
 
 SEEDS = (1, 2, 3, 4, 5)
 """The seeds of each range's runs: the settings' seed for the tables and figures, all for the convergence study."""
@@ -39,6 +40,13 @@ F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of Figs. 5.5-5.7 (Hz)."""
 SHADE_DECADES = 0.05
 """The shaded band of Figs. 5.5-5.7 reaches this far (in decades) beyond the band centres: the band edges."""
+
+
+FIGURES = (
+    *(f"fig_5_4_front_{name}" for name in RANGES),
+    *(f"fig_{FIGURE_NUMBERS[name].replace('.', '_')}_optimized_{name}" for name in RANGES),
+)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _runs(context: Context) -> tuple[dict[str, dict[int, Any]], dict[str, Any]]:
@@ -240,10 +248,174 @@ def section(context: Context) -> Section:
         thesis_sets = compare_with_thesis(result)
         _figures(s, name, result, thesis_sets, n_f)
         _table(s, name, runs[name], settings.seed, thesis_sets)
-    thesis_claims.optimization_claims(
+    _optimization_claims(
         s.claims,
         {name: runs[name][settings.seed] for name in RANGES},
         {name: f"Fig. {number}" for name, number in FIGURE_NUMBERS.items()},
     )
     s.results.update(runs=runs, vpa_runs=vpa_runs, settings=settings)
     return s
+
+
+def _band_share(result: Any, site: str, refine: int = 0) -> tuple[float, int]:
+    """Share of the range's band (log frequency) where Set 2's relative T is below the gel glove's."""
+    from ...metrics.transmissibility import transmissibility
+    from ...metrics.weighting import band_centre_hz
+
+    lo, hi = (float(x) for x in band_centre_hz(result.bands[[0, -1]]))
+
+    def share(n: int) -> float:
+        f = midpoints(lo, hi, n, "log")
+        ours = transmissibility(result.set_design("set2"), f).site(site).relative
+        gel = transmissibility(GEL_GLOVE, f).site(site).relative
+        return float(np.mean(ours < gel))
+
+    return converged(share, refine)
+
+
+def _position(result: Any, set_name: str, name: str) -> float:
+    """Where a set's value of ``name`` lies in its bounds, 0 (lower) to 1 (upper), log for stiffness and damping."""
+    j = result.space.names.index(name)
+    lo, hi, x = (
+        float(result.space.lower[j]),
+        float(result.space.upper[j]),
+        float(result.X[result.sets[set_name], j]),
+    )
+    if name[0] in "kc" and lo > 0:
+        return float(np.log(x / lo) / np.log(hi / lo))
+    return (x - lo) / (hi - lo)
+
+
+def _optimization_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[str, str]) -> None:
+    """Sec. 5.2 and Sec. 6.1: the fronts, the sets' values at their bounds, the optimized gloves per range.
+
+    Parameters
+    ----------
+    book : ClaimBook
+        Where the claims go.
+    results : mapping of str to OptimizationResult
+        Each range's front (seed 1).
+    figures : mapping of str to str
+        Each range's figure of its optimized glove (``"Fig. 5.5"``).
+    """
+
+    sec = "Sec. 5.2"
+    for name, result in results.items():
+        s1, s3 = result.sets["set1"], result.sets["set3"]
+        F = result.F
+        book.add(
+            "Fig. 5.4",
+            f"{name} range: the least T_pw and the least T_fw are different designs (a trade-off)",
+            s1 != s3 and F[s1, 1] > F[s3, 1] and F[s3, 0] > F[s1, 0],
+            f"Set 1 ({F[s1, 0]:.4g}, {F[s1, 1]:.4g}), Set 3 ({F[s3, 0]:.4g}, {F[s3, 1]:.4g})",
+            section=sec,
+            thesis_text="From Fig. 5.4, we can observe that there is always a trade-off between two objective "
+            "functions, i.e., a true minima point of T_{pw} does not coincide with the true minima of T_{fw}.",
+        )
+    high = results["high"]
+    positions = {n: _position(high, "set1", n) for n in ("c_7", "k_7")}
+    book.add(
+        "Table 5.3",
+        "high range: the c_7 and k_7 of the least T_pw (Set 1) sit close to their lower bounds",
+        all(p <= NEAR_BOUND for p in positions.values()),
+        "positions in their (log) bounds: "
+        + ", ".join(f"{n} {p:.1%}" for n, p in positions.items())
+        + f" (close: within {NEAR_BOUND:.0%})",
+        section=sec,
+        thesis_text="From Tables 5.3 we observe that the c_7 and k_7 which minimize palm transmissibility in the ... "
+        "high frequency range settle close to the lower bounds",
+    )
+    for name, table, end in (("low", "Table 5.1", "upper"), ("high", "Table 5.3", "lower")):
+        result = results[name]
+        pos = {(s, n): _position(result, s, n) for s in ("set1", "set2", "set3") for n in ("k_6", "k_7")}
+        ok = all((p >= 1 - NEAR_BOUND) if end == "upper" else (p <= NEAR_BOUND) for p in pos.values())
+        book.add(
+            table,
+            f"{name} range: k_6 and k_7 of Sets 1-3 settle at their {end} bounds",
+            ok,
+            "positions in their log bounds: "
+            + ", ".join(f"Set {s[-1]} {n} {p:.0%}" for (s, n), p in pos.items()),
+            section=sec,
+            thesis_text="optimum values of k_6 and k_7 settle down to their high and lower bounds for the low and high "
+            "frequency ranges respectively.",
+        )
+    low = results["low"]
+    j = low.space.names.index("k_4")
+    rank = np.argsort(np.argsort(low.X[:, j]))
+    corr = [float(np.corrcoef(rank, np.argsort(np.argsort(low.F[:, i])))[0, 1]) for i in (0, 1)]
+    book.add(
+        "Table 5.1",
+        "low range: along the front, a lower k_4 goes with a lower T_pw and a higher T_fw",
+        corr[0] > 0 and corr[1] < 0,
+        f"rank correlation of k_4 with T_pw {corr[0]:+.2f} and with T_fw {corr[1]:+.2f} over {len(low.F)} front points",
+        section=sec,
+        thesis_text="reducing the stiffness of the glove material at the backside of the hand, k_4, will result in a "
+        "glove that provides better palm transmissibility, but worse finger transmissibility.",
+    )
+    _glove_claims(book, results, figures)
+
+
+def _glove_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[str, str]) -> None:
+    """Figs. 5.5-5.7 and Sec. 6.1: each range's optimized glove against the gel glove."""
+    from ...metrics.transmissibility import transmissibility, weighted_transmissibility
+    from ...metrics.weighting import band_centre_hz
+
+    sec = "Sec. 5.2"
+    for name, result in results.items():
+        gel = weighted_transmissibility(GEL_GLOVE, name)
+        set2 = weighted_transmissibility(result.set_design("set2"), name)
+        shares = {site: _band_share(result, site) for site in ("palm", "finger")}
+        where = ", ".join(f"T_{s[0]} lower over {share_words(v)}" for s, (v, _) in shares.items())
+        grid = f"log frequency over the band, {max(n for _, n in shares.values()):,} points at most"
+        weighted = f"T_pw {set2.T_pw:.4g} vs {gel.T_pw:.4g}, T_fw {set2.T_fw:.4g} vs {gel.T_fw:.4g}"
+        if name == "low":
+            book.add(
+                figures[name],
+                "low range: the optimized glove (Set 2) attenuates more at the fingers than the gel glove",
+                set2.T_fw < gel.T_fw,
+                f"{weighted}; {where} ({grid})",
+                section=sec,
+                thesis_text="From Fig. 5.5 we can observe that the anti-vibration glove, with optimum glove "
+                "parameters, is more effective at attenuating vibrations in the low frequency region at the fingers",
+            )
+            lo, hi = (float(x) for x in band_centre_hz(result.bands[[0, -1]]))
+            top = float(
+                np.max(
+                    transmissibility(
+                        result.set_design("set2"), midpoints(lo, hi, DRAWN_POINTS, "log")
+                    ).finger.relative
+                )
+            )
+            book.add(
+                figures[name],
+                "low range: the optimized glove isolates rather than amplifies at the fingers",
+                top < 1,
+                f"largest T_f over the band {top:.4g}",
+                section=sec,
+                thesis_text="The optimized anti-vibration glove isolates rather than amplifies vibration to the finger "
+                "unlike most typical anti-vibration gloves",
+            )
+        else:
+            book.add(
+                figures[name],
+                f"{name} range: the optimized glove (Set 2) performs better than the gel glove",
+                set2.T_pw < gel.T_pw and set2.T_fw < gel.T_fw,
+                f"{weighted}; {where} ({grid})",
+                section=sec,
+                thesis_text="In both the medium and high frequency ranges as seen in Fig. 5.6, the optimal AV glove "
+                "performs better than the glove described in Table 4.1.",
+            )
+    for name, result in results.items():
+        shares = {site: _band_share(result, site) for site in ("palm", "finger")}
+        book.add(
+            figures[name],
+            f"{name} range: the optimized glove (Set 2) transmits less than the gel glove at most frequencies of the "
+            "band, at the palm and at the fingers",
+            all(v > 0.5 for v, _ in shares.values()),
+            ", ".join(f"T_{s[0]} lower over {share_words(v)}" for s, (v, _) in shares.items())
+            + f" of the band (log frequency, {max(n for _, n in shares.values()):,} points at most)",
+            section="Sec. 6.1",
+            thesis_text="We also observed that for these optimum parameters the transmissibility at most frequencies "
+            "were minimum as compared to the parameters of a gel-filled AV glove.",
+            recheck=lambda result=result: all(_band_share(result, s, 1)[0] > 0.5 for s in ("palm", "finger")),
+        )

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.handarm import GLOVED
-from ..core.parameters import GEL_GLOVE
-from ..metrics.transmissibility import transmissibility
-from ..plotting import plot_curves
-from ..studies import claims as thesis_claims
-from ..studies.parametric import ONE_DOF_MASSES, ONE_DOF_SWEEP_HZ, one_dof
-from .context import Context, Section
+from ...core.handarm import GLOVED
+from ...core.parameters import GEL_GLOVE
+from ...metrics.transmissibility import transmissibility
+from ...plotting import plot_curves
+from ...studies.parametric import ONE_DOF_MASSES, ONE_DOF_SWEEP_HZ, one_dof
+from ..claims import DRAWN_POINTS, FAIR, TREND_SHARE, ClaimBook, converged, grid_words, midpoints, share_words
+from ..context import Context, Section
 
 F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of Fig. 5.2 (Hz)."""
@@ -20,6 +20,14 @@ C_7_N_S_M = (10.0, 200.0)
 """The span of c_7 in Fig. 5.3b (N s/m), linear."""
 CURVES = 5
 """Curves per panel of Fig. 5.3."""
+
+
+ONE_DOF_CLAIM_RANGE_HZ = (400.0, 1250.0)
+"""Where Sec. 5.1 says the palm's 1-DOF model fairly follows the 6-DOF model (Hz)."""
+
+
+FIGURES = ("fig_5_2_one_dof", "fig_5_3_one_dof_sweep")
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _panel(x: np.ndarray, lines: dict[str, np.ndarray], ylabel: str, title: str, **extra: object) -> dict:
@@ -59,7 +67,7 @@ def section(context: Context) -> Section:
     s = context.section("one_dof")
     n_f = context.settings.n_frequencies
     s.heading("1-DOF approximations (Sec. 5.1, Figs. 5.2-5.3)")
-    claim = thesis_claims.ONE_DOF_CLAIM_RANGE_HZ
+    claim = ONE_DOF_CLAIM_RANGE_HZ
     s.record({"n_dof": GLOVED.n_dof, "claim_range_hz": claim})
     s.text(
         "Main masses (not stated in the thesis): finger "
@@ -140,5 +148,73 @@ def section(context: Context) -> Section:
             **{f"c_7={c:.6g}": row for c, row in zip(c7, tc)},
         },
     )
-    thesis_claims.one_dof_claims(s.claims, k7, c7)
+    _one_dof_claims(s.claims, k7, c7)
     return s
+
+
+def _one_dof_claims(book: ClaimBook, k_7: np.ndarray, c_7: np.ndarray) -> None:
+    """Sec. 5.1, Figs. 5.2-5.3: the 1-DOF approximations against the 6-DOF model, and their sweeps.
+
+    Parameters
+    ----------
+    book : ClaimBook
+        Where the claims go.
+    k_7, c_7 : ndarray
+        The values of Fig. 5.3's sweeps (N/m, N s/m).
+    """
+    from ...metrics.transmissibility import transmissibility
+
+    lo, hi = ONE_DOF_CLAIM_RANGE_HZ
+
+    def follows(site: str, refine: int) -> tuple[float, float]:
+        f = midpoints(lo, hi, DRAWN_POINTS * 2**refine, "log")
+        ratio = one_dof(site, f) / transmissibility(GEL_GLOVE, f).site(site).relative
+        i = int(np.argmax(np.abs(ratio - 1)))
+        return float(abs(ratio[i] - 1)), float(f[i])
+
+    for site, panel, fairly, quote in (
+        (
+            "palm",
+            "Fig. 5.2b",
+            True,
+            "From Fig. 5.2b, it can be seen that the 1DOF model estimates the "
+            "transmissibility at the palm fairly between 400Hz and 1250Hz.",
+        ),
+        (
+            "finger",
+            "Fig. 5.2a",
+            False,
+            "However, the 1DOF model estimate for the finger does not estimate the "
+            "transmissibility at the palm correctly.",
+        ),
+    ):
+        worst, at = follows(site, 0)
+        book.add(
+            panel,
+            f"the {site}'s 1-DOF model {'fairly follows' if fairly else 'does not follow'} the 6-DOF model over "
+            f"{lo:g}-{hi:g} Hz",
+            (worst <= FAIR) == fairly,
+            f"largest |1-DOF / 6-DOF - 1| {worst:.3g} at {at:.4g} Hz (fairly: {FAIR:.0%})",
+            section="Sec. 5.1",
+            thesis_text=quote,
+            recheck=lambda site=site, fairly=fairly: (follows(site, 1)[0] <= FAIR) == fairly,
+        )
+    f_lo, f_hi = ONE_DOF_SWEEP_HZ
+    for name, values, panel in (("k_7", np.asarray(k_7), "Fig. 5.3a"), ("c_7", np.asarray(c_7), "Fig. 5.3b")):
+        smallest = int(np.argmin(values))
+
+        def share(n: int, name: str = name, values: np.ndarray = values, smallest: int = smallest) -> float:
+            T = one_dof("palm", midpoints(f_lo, f_hi, n, "log"), GEL_GLOVE.replace(**{name: values}))
+            return float(np.mean(np.argmin(T, axis=0) == smallest))
+
+        value, n = converged(share)
+        book.add(
+            panel,
+            f"the smallest {name} transmits least over {f_lo:g}-{f_hi:g} Hz",
+            value >= TREND_SHARE,
+            f"least over {share_words(value)} of {grid_words(f_lo, f_hi, 'log', n)}",
+            section="Sec. 5.1",
+            thesis_text="From Fig. 5.3a and b, we obtain the smallest transmissibility when the visco-elastic "
+            "properties are smallest.",
+            recheck=lambda share=share: converged(share, 1)[0] >= TREND_SHARE,
+        )

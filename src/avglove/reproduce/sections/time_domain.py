@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
-from ..core.handarm import GLOVED, UNGLOVED
-from ..core.parameters import GEL_GLOVE
-from ..plotting import plot_time_histories
-from ..solvers.time import time_domain_check
-from ..studies import claims as thesis_claims
-from .context import Context, Section
+from ...core.handarm import GLOVED, UNGLOVED
+from ...core.parameters import GEL_GLOVE
+from ...plotting import plot_time_histories
+from ...solvers.time import time_domain_check
+from ..claims import ClaimBook
+from ..context import Context, Section
 
 N_PERIODS = 10
 """Forcing periods integrated from the steady state."""
+
+
+FIGURES = ("fig_4_1_time_histories",)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def section(context: Context) -> Section:
@@ -87,7 +91,29 @@ def section(context: Context) -> Section:
         ["model", "DOF", "max |numerical - analytical| / amplitude"],
         [[label.split(" ", 1)[1], dof, check.relative_error(dof)] for label, (check, dof) in panels.items()],
     )
-    thesis_claims.time_domain_claims(
+    _time_domain_claims(
         s.claims, {label: check.relative_error(dof) for label, (check, dof) in panels.items()}
     )
     return s
+
+
+def _time_domain_claims(book: ClaimBook, errors: dict[str, float]) -> None:
+    """Fig. 4.1: the numerical and analytical responses agree.
+
+    Parameters
+    ----------
+    book : ClaimBook
+        Where the claim goes.
+    errors : dict of str to float
+        The largest ``|numerical - analytical| / amplitude`` per panel.
+    """
+    worst = max(errors.values())
+    book.add(
+        "Fig. 4.1",
+        "numerical and analytical responses agree excellently",
+        worst < 1e-6,
+        f"largest |numerical - analytical| / amplitude {worst:.2g} over {len(errors)} panels",
+        section="Sec. 4.1",
+        thesis_text="From Fig. 4.1, we can observe that there is an excellent agreement between the numerical "
+        "simulations and analytical solutions for the given values of system parameters.",
+    )

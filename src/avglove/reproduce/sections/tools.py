@@ -6,12 +6,12 @@ from typing import Any
 
 import numpy as np
 
-from ..core.parameters import GEL_GLOVE
-from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure_of_tasks
-from ..metrics.weighting import wh_weighting
-from ..plotting import plot_curves
-from ..solvers.harmonic import harmonic_response
-from ..studies.tool import (
+from ...core.parameters import GEL_GLOVE
+from ...metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure_of_tasks
+from ...metrics.weighting import wh_weighting
+from ...plotting import plot_curves
+from ...solvers.harmonic import harmonic_response
+from ...studies.tool import (
     PERCUSSIVE_TOOL,
     ROTARY_TOOL,
     SITES,
@@ -20,10 +20,14 @@ from ..studies.tool import (
     compare_configurations,
     tool_values,
 )
-from .context import Context, Section
+from ..context import Context, Section
 
 F_RESPONSE_HZ = (5.0, 1250.0)
 """The range of the rotary tool's response per unit force in the figure (Hz)."""
+
+
+FIGURES = ("fig_tools",)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _verdict(a8: float) -> str:

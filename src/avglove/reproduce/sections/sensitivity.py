@@ -6,14 +6,14 @@ from typing import Any
 
 import numpy as np
 
-from ..core.parameters import GEL_GLOVE, parameter_unit
-from ..metrics.designs import evaluate_designs
-from ..metrics.weighting import RANGES
-from ..optimize.space import DesignSpace
-from ..plotting import plot_sobol, plot_sobol_heatmap
-from ..studies.comparison import one_at_a_time_changes
-from ..studies.sensitivity import CONFIDENCE, DEFAULT_TOLERANCE, MAX_SAMPLES, glove_sensitivity
-from .context import Context, Section
+from ...core.parameters import GEL_GLOVE, parameter_unit
+from ...metrics.designs import evaluate_designs
+from ...metrics.weighting import RANGES
+from ...optimize.space import DesignSpace
+from ...plotting import plot_sobol, plot_sobol_heatmap
+from ...studies.sensitivity import CONFIDENCE, DEFAULT_TOLERANCE, MAX_SAMPLES, glove_sensitivity
+from ..comparison import one_at_a_time_changes
+from ..context import Context, Section
 
 SEED = 1
 """Seed of the Sobol samples."""
@@ -21,6 +21,10 @@ IMPORTANT_ST = 0.05
 """A total Sobol index from which the report calls a parameter important."""
 IMPORTANT_OAT = 0.01
 """A one-at-a-time change (relative, across the bounds, around the gel glove) from which it does."""
+
+
+FIGURES = ("fig_sobol", "fig_sobol_heatmap")
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _names(names: set[str], order: list[str]) -> str:

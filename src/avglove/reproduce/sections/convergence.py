@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..metrics.weighting import RANGES
-from ..plotting import plot_curves
-from ..report import spelled
-from .context import Context, Section
+from ...metrics.weighting import RANGES
+from ...plotting import plot_curves
+from ...report import spelled
+from ..context import Context, Section
 from .optimization import SEEDS, SETS
+
+FIGURES = ("fig_5_4_convergence",)
+"""The figures this section writes (``figures/<name>.png``, ``data/<name>.csv``)."""
 
 
 def _spread_rows(name: str, runs: dict[int, object]) -> list[list[str]]:
