@@ -269,6 +269,41 @@ def test_every_claim_quotes_the_thesis_at_the_strength_of_its_words(quick):
             assert "every frequency" in quote, r
 
 
+def test_the_shipped_quotations_are_the_thesiss_and_each_is_used():
+    """data/thesis_quotes.json: every quotation is found in the thesis's text, every key is quoted by a
+    section, and every trend interval names one of them."""
+    import ast
+    import json
+    from importlib import resources
+    from pathlib import Path
+
+    seed = sorted((Path(__file__).parents[2] / "shared" / "seed").glob("*.txt"))
+    if not seed:
+        pytest.skip("the thesis's text (../shared/seed) is not beside this checkout")
+
+    def plain(text):
+        return re.sub(r"\s+([,.;:)])", r"\1", " ".join(text.split()))
+
+    thesis = plain(seed[0].read_text())
+    data = json.loads(resources.files("avglove").joinpath("data/thesis_quotes.json").read_text("utf-8"))
+    for key, text in data["quotes"].items():
+        for part in text.split(" ... "):
+            assert plain(part.replace("[m_g1, a misprint] ", "")).strip(" .") in thesis, (key, part)
+    folder = Path(reproduce_package.__file__).parent / "sections"
+    used = {
+        node.args[0].value
+        for path in folder.glob("*.py")
+        for node in ast.walk(ast.parse(path.read_text()))
+        if isinstance(node, ast.Call)
+        and getattr(node.func, "id", "") == "quote"
+        and node.args
+        and isinstance(node.args[0], ast.Constant)
+    }
+    used |= {i["quote"] for t in data["trends"] for i in t["intervals"]}
+    assert used == set(data["quotes"]), used ^ set(data["quotes"])
+    assert len(set(data["quotes"].values())) == len(data["quotes"]), "a quotation stands twice"
+
+
 def _numbers(text):
     return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", text)]
 

@@ -36,8 +36,11 @@ typed by hand.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import resources
 from typing import Any
 
 import numpy as np
@@ -63,6 +66,8 @@ __all__ = [
     "GRID_TOL",
     "converged",
     "depends_on_reading",
+    "quote",
+    "thesis_trends",
 ]
 
 TREND_SHARE = 0.8
@@ -90,6 +95,60 @@ DRAWN_POINTS = 4096
 """Midpoints of the curves that descriptions of a drawn figure are judged on (twice as many to recheck)."""
 COLUMNS = ("figure", "claim", "holds", "evidence", "section", "thesis_text", "holds_under")
 """The columns of ``claims.csv``."""
+
+
+@lru_cache(maxsize=1)
+def _quotations() -> dict[str, Any]:
+    text = resources.files("avglove").joinpath("data/thesis_quotes.json").read_text("utf-8")
+    return json.loads(text)
+
+
+def quote(key: str) -> str:
+    """The thesis's own words for a claim, from the shipped ``data/thesis_quotes.json``.
+
+    Parameters
+    ----------
+    key : str
+        The quotation's key (the figure or table the statement is about, and what it says).
+
+    Returns
+    -------
+    str
+        The words as printed in the thesis (its markup kept, ``m_{g4}``).
+
+    Raises
+    ------
+    KeyError
+        For a key the file does not hold.
+
+    Examples
+    --------
+    >>> quote("fig_4_1_agreement")[:40]
+    'From Fig. 4.1, we can observe that there'
+    """
+    quotes = _quotations()["quotes"]
+    if key not in quotes:
+        raise KeyError(f"no thesis quotation {key!r} in data/thesis_quotes.json")
+    return quotes[key]
+
+
+def thesis_trends() -> list[dict[str, Any]]:
+    """Sec. 4.2's trends on Figs. 4.4-4.5, as shipped data: per swept parameter, its intervals.
+
+    Returns
+    -------
+    list of dict
+        Each ``{"parameter", "site", "figure", "intervals"}``, the intervals ``{"direction", "lo_hz",
+        "hi_hz", "quote"}`` (``direction``: ``"decreases"``, ``"increases"`` or ``"no trend"``; ``quote``: a
+        key of :func:`quote`), in the thesis's order.
+
+    Examples
+    --------
+    >>> first = thesis_trends()[0]
+    >>> first["parameter"], first["intervals"][0]["direction"], first["intervals"][0]["lo_hz"]
+    ('m_g4', 'decreases', 3)
+    """
+    return json.loads(json.dumps(_quotations()["trends"]))
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from ..claims import (
     describe,
     grid_words,
     midpoints,
+    quote,
     share_words,
     value_words,
 )
@@ -254,43 +255,37 @@ def _damping_claims(book: ClaimBook) -> None:
     add(
         "Fig. 4.6a",
         "increasing c_4 lowers T_f at both f_A and f_I",
-        "From Figure. 4.6a, we can observe that with an increase in c_4, the relative transmissibility decreases "
-        "irrespective of the excitation frequencies.",
+        quote("fig_4_6a_c_4_lowers"),
         _lowers("c_4", "finger"),
     )
     add(
         "Fig. 4.6b",
         "T_f first falls with c_6 to a minimum c_6*, then rises to a constant",
-        "the relative transmissibility first decreases with an increase in the value of c_6 and reaches a minimum "
-        "value at c_6^*. ... starts increasing again and asymptotically reaches a constant value.",
+        quote("fig_4_6b_c_6_minimum"),
         _minimum_then_constant("c_6", "finger"),
     )
     add(
         "Fig. 4.6c",
         "T_f falls with c_7 and reaches a constant",
-        "with an increase in c_7, the relative transmissibility decreases and asymptotically reaches a constant "
-        "value.",
+        quote("fig_4_6c_c_7_constant"),
         _falls_to_constant,
     )
     add(
         "Fig. 4.6b-c",
         "T_f at f_I stays below T_f at f_A for every c_6 and c_7",
-        "the relative finger transmissibility corresponding to f_I always remains lower than the transmissibility "
-        "corresponding to f_A irrespective of the value of c_6 and c_7.",
+        quote("figs_4_6b_c_f_i_below_f_a"),
         _f_i_below,
     )
     add(
         "Fig. 4.6a",
         "with rising c_4, T_f(f_A) drops below T_f(f_I) at c_4*, then rises above it again",
-        "As the value of c_4 increases, the relative finger transmissibility corresponding to f_A becomes lower than "
-        "the transmissibility corresponding to f_I after a critical value of $c_4(c_4^*)$.",
+        quote("fig_4_6a_f_a_below_f_i"),
         _crossings,
     )
     add(
         "Fig. 4.7a",
         "only low c_4 gives better palm isolation at f_A",
-        "From Figure. 4.7a, we observe that only low values of c_4 provide better isolation at the palm for the "
-        "excitation frequency corresponding to the amplification zone.",
+        quote("fig_4_7a_low_c_4"),
         _low_c4_best("T_A"),
     )
 
@@ -301,27 +296,24 @@ def _damping_claims(book: ClaimBook) -> None:
     add(
         "Fig. 4.7a",
         "at f_I, low c_4 is not what gives better palm isolation",
-        "However, this observation is not valid for the case of excitation frequency in the isolation zone.",
+        quote("fig_4_7a_not_in_isolation"),
         not_at_f_i,
     )
     add(
         "Fig. 4.7c",
         "T_p first falls with c_7 to a minimum c_7*, then rises to a constant",
-        "with an increase in c_7 the transmissibility of the palm decreases to a minimum value at c_7^* after which "
-        "it increases again and asymptotically reaches a constant value.",
+        quote("fig_4_7c_c_7_minimum"),
         _minimum_then_constant("c_7", "palm"),
     )
     add(
         "Fig. 4.7b",
         "c_6 has no significant effect on the palm",
-        "we observe that c_6 has no significant effect on the performance of AV glove for the vibration isolation "
-        "of palm (Fig. 4.7b).",
+        quote("fig_4_7b_c_6_no_effect"),
         _no_palm_effect,
     )
     add(
         "Figs. 4.6-4.7",
         "the damping curves are not monotonous, and their direction changes with the frequency",
-        "we observe the effect of the parameters studied on the performance of glove is not monotonous and changes "
-        "from one frequency to another frequency.",
+        quote("figs_4_6_4_7_not_monotonous"),
         _not_monotonous,
     )

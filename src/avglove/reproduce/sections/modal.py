@@ -10,7 +10,7 @@ import numpy as np
 from ...core.handarm import GLOVED, UNGLOVED
 from ...core.parameters import GEL_GLOVE
 from ...studies.modal import modal_analysis, zone_boundaries
-from ..claims import ClaimBook
+from ..claims import ClaimBook, quote
 from ..context import Context, Section
 
 EXACT = 1e-12
@@ -144,6 +144,5 @@ def _zone_claims(
             study["f_A"] < b.boundary_hz < study["f_I"],
             f"zone boundary sqrt(2) f_n = {b.boundary_hz:.4g} Hz",
             section="Sec. 4.2",
-            thesis_text="The amplification region of the fingers and palm corresponds to the excitation "
-            "frequencies below 322Hz and 43Hz, respectively.",
+            thesis_text=quote("figs_4_6_4_7_zones"),
         )

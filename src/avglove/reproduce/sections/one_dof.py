@@ -9,7 +9,17 @@ from ...core.parameters import GEL_GLOVE
 from ...metrics.transmissibility import transmissibility
 from ...plotting import plot_curves
 from ...studies.parametric import ONE_DOF_MASSES, ONE_DOF_SWEEP_HZ, one_dof
-from ..claims import DRAWN_POINTS, FAIR, TREND_SHARE, ClaimBook, converged, grid_words, midpoints, share_words
+from ..claims import (
+    DRAWN_POINTS,
+    FAIR,
+    TREND_SHARE,
+    ClaimBook,
+    converged,
+    grid_words,
+    midpoints,
+    quote,
+    share_words,
+)
 from ..context import Context, Section
 
 F_RANGE_HZ = (1.0, 1250.0)
@@ -172,20 +182,18 @@ def _one_dof_claims(book: ClaimBook, k_7: np.ndarray, c_7: np.ndarray) -> None:
         i = int(np.argmax(np.abs(ratio - 1)))
         return float(abs(ratio[i] - 1)), float(f[i])
 
-    for site, panel, fairly, quote in (
+    for site, panel, fairly, words in (
         (
             "palm",
             "Fig. 5.2b",
             True,
-            "From Fig. 5.2b, it can be seen that the 1DOF model estimates the "
-            "transmissibility at the palm fairly between 400Hz and 1250Hz.",
+            quote("fig_5_2b_palm"),
         ),
         (
             "finger",
             "Fig. 5.2a",
             False,
-            "However, the 1DOF model estimate for the finger does not estimate the "
-            "transmissibility at the palm correctly.",
+            quote("fig_5_2a_finger"),
         ),
     ):
         worst, at = follows(site, 0)
@@ -196,7 +204,7 @@ def _one_dof_claims(book: ClaimBook, k_7: np.ndarray, c_7: np.ndarray) -> None:
             (worst <= FAIR) == fairly,
             f"largest |1-DOF / 6-DOF - 1| {worst:.3g} at {at:.4g} Hz (fairly: {FAIR:.0%})",
             section="Sec. 5.1",
-            thesis_text=quote,
+            thesis_text=words,
             recheck=lambda site=site, fairly=fairly: (follows(site, 1)[0] <= FAIR) == fairly,
         )
     f_lo, f_hi = ONE_DOF_SWEEP_HZ
@@ -214,7 +222,6 @@ def _one_dof_claims(book: ClaimBook, k_7: np.ndarray, c_7: np.ndarray) -> None:
             value >= TREND_SHARE,
             f"least over {share_words(value)} of {grid_words(f_lo, f_hi, 'log', n)}",
             section="Sec. 5.1",
-            thesis_text="From Fig. 5.3a and b, we obtain the smallest transmissibility when the visco-elastic "
-            "properties are smallest.",
+            thesis_text=quote("fig_5_3_smallest_transmits_least"),
             recheck=lambda share=share: converged(share, 1)[0] >= TREND_SHARE,
         )

@@ -17,7 +17,7 @@ from ...optimize.runs import run_many
 from ...plotting import plot_pareto_front, plot_relative_comparison
 from ...report import spelled
 from ...thesis import table_set
-from ..claims import DRAWN_POINTS, NEAR_BOUND, ClaimBook, converged, midpoints, share_words
+from ..claims import DRAWN_POINTS, NEAR_BOUND, ClaimBook, converged, midpoints, quote, share_words
 from ..comparison import (
     CONVENTIONS,
     INSENSITIVE_CHANGE,
@@ -309,8 +309,7 @@ def _optimization_claims(book: ClaimBook, results: Mapping[str, Any], figures: M
             s1 != s3 and F[s1, 1] > F[s3, 1] and F[s3, 0] > F[s1, 0],
             f"Set 1 ({F[s1, 0]:.4g}, {F[s1, 1]:.4g}), Set 3 ({F[s3, 0]:.4g}, {F[s3, 1]:.4g})",
             section=sec,
-            thesis_text="From Fig. 5.4, we can observe that there is always a trade-off between two objective "
-            "functions, i.e., a true minima point of T_{pw} does not coincide with the true minima of T_{fw}.",
+            thesis_text=quote("fig_5_4_trade_off"),
         )
     high = results["high"]
     positions = {n: _position(high, "set1", n) for n in ("c_7", "k_7")}
@@ -322,8 +321,7 @@ def _optimization_claims(book: ClaimBook, results: Mapping[str, Any], figures: M
         + ", ".join(f"{n} {p:.1%}" for n, p in positions.items())
         + f" (close: within {NEAR_BOUND:.0%})",
         section=sec,
-        thesis_text="From Tables 5.3 we observe that the c_7 and k_7 which minimize palm transmissibility in the ... "
-        "high frequency range settle close to the lower bounds",
+        thesis_text=quote("table_5_3_c_7_k_7"),
     )
     for name, table, end in (("low", "Table 5.1", "upper"), ("high", "Table 5.3", "lower")):
         result = results[name]
@@ -336,8 +334,7 @@ def _optimization_claims(book: ClaimBook, results: Mapping[str, Any], figures: M
             "positions in their log bounds: "
             + ", ".join(f"Set {s[-1]} {n} {p:.0%}" for (s, n), p in pos.items()),
             section=sec,
-            thesis_text="optimum values of k_6 and k_7 settle down to their high and lower bounds for the low and high "
-            "frequency ranges respectively.",
+            thesis_text=quote("tables_5_1_5_3_k_6_k_7_at_bounds"),
         )
     low = results["low"]
     j = low.space.names.index("k_4")
@@ -349,8 +346,7 @@ def _optimization_claims(book: ClaimBook, results: Mapping[str, Any], figures: M
         corr[0] > 0 and corr[1] < 0,
         f"rank correlation of k_4 with T_pw {corr[0]:+.2f} and with T_fw {corr[1]:+.2f} over {len(low.F)} front points",
         section=sec,
-        thesis_text="reducing the stiffness of the glove material at the backside of the hand, k_4, will result in a "
-        "glove that provides better palm transmissibility, but worse finger transmissibility.",
+        thesis_text=quote("table_5_1_k_4"),
     )
     _glove_claims(book, results, figures)
 
@@ -375,8 +371,7 @@ def _glove_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[
                 set2.T_fw < gel.T_fw,
                 f"{weighted}; {where} ({grid})",
                 section=sec,
-                thesis_text="From Fig. 5.5 we can observe that the anti-vibration glove, with optimum glove "
-                "parameters, is more effective at attenuating vibrations in the low frequency region at the fingers",
+                thesis_text=quote("fig_5_5_more_effective"),
             )
             lo, hi = (float(x) for x in band_centre_hz(result.bands[[0, -1]]))
             top = float(
@@ -392,8 +387,7 @@ def _glove_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[
                 top < 1,
                 f"largest T_f over the band {top:.4g}",
                 section=sec,
-                thesis_text="The optimized anti-vibration glove isolates rather than amplifies vibration to the finger "
-                "unlike most typical anti-vibration gloves",
+                thesis_text=quote("fig_5_5_fingers_isolated"),
             )
         else:
             book.add(
@@ -402,8 +396,7 @@ def _glove_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[
                 set2.T_pw < gel.T_pw and set2.T_fw < gel.T_fw,
                 f"{weighted}; {where} ({grid})",
                 section=sec,
-                thesis_text="In both the medium and high frequency ranges as seen in Fig. 5.6, the optimal AV glove "
-                "performs better than the glove described in Table 4.1.",
+                thesis_text=quote("fig_5_6_better_than_gel"),
             )
     for name, result in results.items():
         shares = {site: _band_share(result, site) for site in ("palm", "finger")}
@@ -415,7 +408,6 @@ def _glove_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[
             ", ".join(f"T_{s[0]} lower over {share_words(v)}" for s, (v, _) in shares.items())
             + f" of the band (log frequency, {max(n for _, n in shares.values()):,} points at most)",
             section="Sec. 6.1",
-            thesis_text="We also observed that for these optimum parameters the transmissibility at most frequencies "
-            "were minimum as compared to the parameters of a gel-filled AV glove.",
+            thesis_text=quote("sec_6_1_least_at_most_frequencies"),
             recheck=lambda result=result: all(_band_share(result, s, 1)[0] > 0.5 for s in ("palm", "finger")),
         )

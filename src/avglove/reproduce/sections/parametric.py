@@ -28,7 +28,9 @@ from ..claims import (
     midpoints,
     monotone,
     prominences,
+    quote,
     share_words,
+    thesis_trends,
 )
 from ..context import Context, Section
 
@@ -232,221 +234,18 @@ def _curves(
     return getattr(_sweep(name, reading, lo, hi, n, axis).site(site), kind)
 
 
-_TRENDS = (  # Sec. 4.2 on Figs. 4.4-4.5: (parameter, site, panel, [(direction, lo, hi, the thesis's words), ...])
-    (
-        "m_g4",
-        "palm",
-        "Fig. 4.4b",
+def _trends() -> list[tuple[str, str, str, list[tuple[str, float, float, str]]]]:
+    """Sec. 4.2's trends (:func:`~avglove.reproduce.claims.thesis_trends`) as ``(parameter, site, panel,
+    [(direction, lo, hi, the thesis's words), ...])``."""
+    return [
         (
-            (
-                "decreases",
-                3,
-                70,
-                "From Fig. 4.4b increasing m_{g4}, results in a decrease in transmissibility between "
-                "3Hz and 70 Hz and 337Hz to 500Hz.",
-            ),
-            (
-                "decreases",
-                337,
-                500,
-                "From Fig. 4.4b increasing m_{g4}, results in a decrease in transmissibility "
-                "between 3Hz and 70 Hz and 337Hz to 500Hz.",
-            ),
-            (
-                "increases",
-                70,
-                234,
-                "Between 70Hz and 234 Hz, an increase in m_{g4} causes an increase in transmissibility",
-            ),
-            (
-                "no trend",
-                234,
-                337,
-                "from 234Hz to 337 Hz, there is no specific trend in how transmissibility changes "
-                "with an increase in m_{g4}.",
-            ),
-        ),
-    ),
-    (
-        "m_g2",
-        "palm",
-        "Fig. 4.4c",
-        (
-            (
-                "decreases",
-                3,
-                500,
-                "When m_{g2}, is increased the transmissibility decreases between 3Hz and 500Hz as "
-                "shown in Fig. 4.4c.",
-            ),
-        ),
-    ),
-    (
-        "c_7",
-        "palm",
-        "Fig. 4.4d",
-        (
-            (
-                "decreases",
-                1,
-                500,
-                "An increase in the damping parameter of the glove at the palm side, c_7, causes "
-                "transmissibility at the palm to decrease(Fig. 4.4d).",
-            ),
-        ),
-    ),
-    (
-        "k_7",
-        "palm",
-        "Fig. 4.4e",
-        (
-            (
-                "decreases",
-                5,
-                40,
-                "Between 5Hz to 40Hz and 135Hz to 267Hz, an increase in the stiffness of the glove k_7 "
-                "causes a decrease in transmissibility.",
-            ),
-            (
-                "decreases",
-                135,
-                267,
-                "Between 5Hz to 40Hz and 135Hz to 267Hz, an increase in the stiffness of the glove "
-                "k_7 causes a decrease in transmissibility.",
-            ),
-            (
-                "increases",
-                40,
-                135,
-                "From 40Hz to 135Hz and 462Hz to 500Hz, an increase in k_7 causes transmissibility to "
-                "increase.",
-            ),
-            (
-                "increases",
-                462,
-                500,
-                "From 40Hz to 135Hz and 462Hz to 500Hz, an increase in k_7 causes transmissibility "
-                "to increase.",
-            ),
-            (
-                "no trend",
-                267,
-                462,
-                "Between 267Hz to 462Hz we observe no specific trend in how transmissibility changes "
-                "with an increase in k_7.",
-            ),
-        ),
-    ),
-    (
-        "m_g3",
-        "finger",
-        "Fig. 4.5b",
-        (
-            (
-                "decreases",
-                3.8,
-                63.98,
-                "an increase in m_{g3} causes the transmissibility between 3.8Hz to 63.98Hz and "
-                "345.2Hz to 500Hz at the finger to decrease.",
-            ),
-            (
-                "decreases",
-                345.2,
-                500,
-                "an increase in m_{g3} causes the transmissibility between 3.8Hz to 63.98Hz and "
-                "345.2Hz to 500Hz at the finger to decrease.",
-            ),
-            (
-                "increases",
-                63,
-                221,
-                "From 63Hz to 221Hz the transmissibility at the finger increases when m_{g3} is increased.",
-            ),
-            (
-                "no trend",
-                221,
-                345,
-                "Between 221Hz and 345Hz, there is no distinctive trend in how transmissibility "
-                "changes with changing m_{g3}.",
-            ),
-        ),
-    ),
-    (
-        "m_g1",
-        "finger",
-        "Fig. 4.5c",
-        (
-            (
-                "decreases",
-                3,
-                29,
-                "between 3Hz to 29Hz and 137Hz to 500Hz, increasing m_{g3} [m_g1, a misprint] "
-                "decreases transmissibility.",
-            ),
-            (
-                "decreases",
-                137,
-                500,
-                "between 3Hz to 29Hz and 137Hz to 500Hz, increasing m_{g3} [m_g1, a misprint] "
-                "decreases transmissibility.",
-            ),
-            (
-                "increases",
-                29,
-                108,
-                "While between 29Hz and 108Hz, an increase in m_{g1} leads to an increase in "
-                "transmissibility.",
-            ),
-        ),
-    ),
-    (
-        "c_6",
-        "finger",
-        "Fig. 4.5d",
-        (
-            (
-                "decreases",
-                1,
-                235,
-                "Between 0Hz and 235Hz, an increase in c_6 causes transmissibility at the finger to decrease",
-            ),
-            (
-                "increases",
-                482,
-                500,
-                "between 482Hz and 500Hz an increase in c_6 leads to an increase in transmissibility.",
-            ),
-            (
-                "no trend",
-                235,
-                482,
-                "Between 235Hz and 482Hz, there is no distinctive trend in how the transmissibility "
-                "changes with an increase in c_6.",
-            ),
-        ),
-    ),
-    (
-        "k_6",
-        "finger",
-        "Fig. 4.5e",
-        (
-            (
-                "decreases",
-                1,
-                164,
-                "when k_6 is increased a decrease in transmissibility is observed between 0Hz and "
-                "164Hz as shown in Fig. 4.5e.",
-            ),
-            (
-                "no trend",
-                164,
-                500,
-                "Between 164Hz and 500Hz, there is no distinctive trend in how the transmissibility "
-                "changes with an increase in k_6.",
-            ),
-        ),
-    ),
-)
+            t["parameter"],
+            t["site"],
+            t["figure"],
+            [(i["direction"], i["lo_hz"], i["hi_hz"], quote(i["quote"])) for i in t["intervals"]],
+        )
+        for t in thesis_trends()
+    ]
 
 
 def _trend(
@@ -679,49 +478,43 @@ def _parametric_claims(book: ClaimBook) -> None:
     add(
         "Fig. 4.2",
         "as drawn, t_p with the glove is almost that without it, whatever the glove's parameters",
-        "it also seems that the transmissibility response of the palm with the glove is almost similar to the one "
-        "without the glove and is independent of the glove's parameters.",
+        quote("fig_4_2_similar"),
         _as_drawn_similar,
     )
     add(
         "Fig. 4.2",
         "as drawn, each curve shows its primary resonance peak and no second or third",
-        "the peak value of the curve represents the instance of primary resonance. However, the frequency "
-        "corresponding to the second and third resonance is not evident.",
+        quote("fig_4_2_peaks"),
         _fig_4_2_peaks,
     )
     add(
         "Fig. 4.3a",
         "as drawn on log axes, the palm curves for different glove masses (m_g4) cannot be told apart",
-        "it is difficult to observe the impact of different masses of the glove on the transmissibility at the palm "
-        "on the log scale.",
+        quote("fig_4_3a_masses"),
         _indistinguishable("m_g4", "palm"),
     )
     add(
         "Fig. 4.3a",
         "as drawn on log axes, the palm's first resonance peak is evident and its second slight",
-        "As shown in Fig. 4.3(a), the first resonance peak is evident while the appearance of the second resonance "
-        "peak is slightly apparent.",
+        quote("fig_4_3a_peaks"),
         _fig_4_3a_peaks,
     )
     add(
         "Fig. 4.3b",
         "as drawn on log axes, the finger curves for different glove masses (m_g3) cannot be told apart",
-        "As seen from Fig. 4.3(b), it is almost impossible to distinguish between the transmissibility plots for "
-        "different masses of the AV glove",
+        quote("fig_4_3b_masses"),
         _indistinguishable("m_g3", "finger"),
     )
     add(
         "Fig. 4.3b",
         "as drawn on log axes, the fingers' resonance peaks are more apparent than the palm's",
-        "even though the appearance of resonance peaks on the transmissibility plot is more apparent.",
+        quote("fig_4_3b_peaks"),
         _fig_4_3b_peaks,
     )
     add(
         "Figs. 4.4-4.5",
         "as drawn, the relative curves show more evident resonance peaks than the absolute ones",
-        "the instances of the primary and secondary resonances are more evident in relative transmissibility than "
-        "in absolute transmissibility.",
+        quote("figs_4_4_4_5_relative_peaks"),
         _relative_peaks,
     )
     _sweep_claims(add)
@@ -733,8 +526,7 @@ def _sweep_claims(add: Callable[..., None]) -> None:
         add(
             panel,
             f"{name} (glove mass on the handle) has no significant effect on T_{site[0]}",
-            "the masses of the glove in direct contact with the handle does not influence the transmissibility "
-            "significantly.",
+            quote("figs_4_4a_4_5a_handle_masses"),
             _negligible(name, site),
         )
     for names, site, panel in (
@@ -744,48 +536,43 @@ def _sweep_claims(add: Callable[..., None]) -> None:
         add(
             panel,
             f"{', '.join(names)} (in contact with the hand) change T_{site[0]} significantly",
-            "However, the other glove parameters, which are in direct contact with the hand, significantly influence "
-            "the performance of the glove.",
+            quote("figs_4_4_4_5_hand_side_significant"),
             _significant(names, site),
         )
-    for name, site, panel, items in _TRENDS:
-        for direction, lo, hi, quote in items:
+    for name, site, panel, items in _trends():
+        for direction, lo, hi, words in items:
             q = f"T_{site[0]}"
             claim = (
                 f"no specific trend of {q} with {name} between {lo:g}-{hi:g} Hz"
                 if direction == "no trend"
                 else f"increasing {name} {direction} {q} between {lo:g}-{hi:g} Hz"
             )
-            add(panel, claim, quote, _trend(name, site, direction, lo, hi))
+            add(panel, claim, words, _trend(name, site, direction, lo, hi))
         if name == "m_g2":
             add(
                 panel,
                 "the curves for different m_g2 converge at 30 Hz",
-                "It is worth noting that at 30Hz the transmissibility values for the different values of m_{g2} "
-                "converge at the same value.",
+                quote("fig_4_4c_m_g2_converge_30_hz"),
                 _converge_30_hz,
             )
         if name == "c_7":
             add(
                 panel,
                 "the difference between the c_7 curves grows with frequency",
-                "It can be seen that as the frequency increases, the difference in transmissibility for the "
-                "different values of c_7 increase.",
+                quote("fig_4_4d_c_7_difference_grows"),
                 _difference_grows,
             )
         if name == "m_g1":
             add(
                 panel,
                 "increasing m_g1 moves the dominant resonance peak to a higher frequency",
-                "When m_{g1} is increased, the dominant resonant peaks, apparent in the transmissibility curve shifts "
-                "to a higher frequency",
+                quote("fig_4_5c_m_g1_peak_moves"),
                 _peak_moves,
             )
     add(
         "Figs. 4.4-4.5",
         "each glove parameter in contact with the hand lowers T somewhere in 1-500 Hz and raises it "
         "elsewhere",
-        "we can observe that the effect of different glove parameters on the relative "
-        "transmissibility is not uniform over a wide frequency range, in our case 0-500 Hz.",
+        quote("figs_4_4_4_5_not_uniform"),
         _not_uniform,
     )

@@ -6,7 +6,7 @@ from ...core.handarm import GLOVED, UNGLOVED
 from ...core.parameters import GEL_GLOVE
 from ...plotting import plot_time_histories
 from ...solvers.time import time_domain_check
-from ..claims import ClaimBook
+from ..claims import ClaimBook, quote
 from ..context import Context, Section
 
 N_PERIODS = 10
@@ -114,6 +114,5 @@ def _time_domain_claims(book: ClaimBook, errors: dict[str, float]) -> None:
         worst < 1e-6,
         f"largest |numerical - analytical| / amplitude {worst:.2g} over {len(errors)} panels",
         section="Sec. 4.1",
-        thesis_text="From Fig. 4.1, we can observe that there is an excellent agreement between the numerical "
-        "simulations and analytical solutions for the given values of system parameters.",
+        thesis_text=quote("fig_4_1_agreement"),
     )
