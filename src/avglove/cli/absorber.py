@@ -303,57 +303,160 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return _evaluate(args, params, out)
 
 
-def _damping_check(zeta: float, lower: float) -> dict[str, Any]:
-    upper = ABSORBER_LIMITS["zeta_a"][1]
-    return {
-        "value": zeta,
-        "lower_bound": lower,
-        "upper_bound": upper,
-        "within": bool(lower <= zeta <= upper),
-        "lower_bound_is": "the least an elastomer (loss factor 2 zeta) or a fluid damper reaches",
-    }
-
-
-def _designer(
-    args: argparse.Namespace,
-    data: dict[str, Any],
-    values: dict[str, Any],
-    model: Any,
-    absorber: Any,
-    attach: str,
-) -> str:
-    """The stroke per range, the static deflection and the damping-ratio check: into ``data``, and as text."""
+def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
     from ..metrics.weighting import RANGES
-    from ..studies.absorber import absorber_stroke, static_deflection
+    from ..optimize.settings import OptimizationSettings
+    from ..results import write_csv
+    from ..studies.absorber.evaluation import optimized_absorbers
+
+    if args.assignments or args.config:
+        option = "--set" if args.assignments else "--config"
+        raise AvgloveError(
+            f"{option} does not apply with --optimize: it designs for the gel glove of Table 4.1"
+        )
+    settings = OptimizationSettings(
+        pop_size=_value(args, "pop"),
+        n_generations=_value(args, "generations"),
+        seed=_value(args, "seed"),
+        **stop_settings(args),
+    )
+    range_name = _value(args, "range_name")
+    done = optimized_absorbers(
+        list(RANGES) if range_name == "all" else [range_name],
+        settings,
+        inerter="inerter" in args.variant,
+        max_mass_ratio=_value(args, "max_mass_ratio"),
+        min_damping_ratio=_value(args, "min_damping_ratio"),
+    )
+    data = {name: entry for name, (_, entry) in done.items()}
+    rows = [[name, *r] for name, (benefit, _) in done.items() for r in benefit.rows()]
+    if out is not None:
+        for name, (benefit, _) in done.items():
+            write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
+    header = ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"]
+    gains = "\n".join(
+        f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
+        f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
+        f"optimized glove, {d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_pw']:.1%} and "
+        f"{d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_fw']:.1%} beyond the glove "
+        f"optimized with its mass ({d['rigid_mass_baseline']['mass_kg']:.4g} kg) rigid on the handle"
+        for n, d in data.items()
+    )
+    return data, table(header, rows) + "\n" + gains
+
+
+def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:
+    from ..studies.absorber import evaluation
+
+    nonlinear = args.variant.startswith("nl")
+    design = evaluation.absorber_design(
+        params,
+        args.variant,
+        mass_ratio=_value(args, "mass_ratio"),
+        tuning_hz=_value(args, "tuning_hz"),
+        damping_ratio=_value(args, "damping_ratio"),
+        inertance_ratio=_value(args, "inertance_ratio") if "inerter" in args.variant else 0.0,
+        k_nl=_value(args, "k_nl") if nonlinear else 0.0,
+        at=_value(args, "at"),
+    )
+    ranges, rigid = evaluation.linear_ranges(params, design)
+    data: dict[str, Any] = {
+        "absorber": design.absorber.as_dict(),
+        "variant": args.variant,
+        "at": design.at,
+        "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear",
+        "ranges": ranges,
+        "rigid_mass_baseline": rigid,
+    }
+    data["verdict"] = _verdict(evaluation.verdict(ranges, rigid), ranges, nonlinear)
+    text = data["verdict"] + "\n" + _ranges_table(data, design)
+    text += _designer(args, data, design)
+    responses = None
+    if nonlinear:
+        responses, balanced = _balanced(args, data, design)
+        text += balanced
+    if out is not None:
+        evaluation.write_curves(out, params, design, responses)
+    return data, text
+
+
+def _verdict(found: dict[str, Any], ranges: dict[str, Any], nonlinear: bool) -> str:
+    """First, in words: where the absorber lowers both T_pw and T_fw, and where its mass alone does better."""
+    worse = []
+    for name, raised in found["raised"].items():
+        with_, without = ranges[name]["with"], ranges[name]["without"]
+        worse.append(f"{name} ({', '.join(f'{o} {with_[o]:.6g} against {without[o]:.6g}' for o in raised)})")
+    model = " (linearised, k_nl = 0)" if nonlinear else ""
+    if not worse:
+        text = f"the absorber lowers T_pw and T_fw in every range{model}"
+    else:
+        text = f"the absorber does not lower both T_pw and T_fw in {'; '.join(worse)}{model}"
+    if found["rigid_better"]:
+        text += (
+            f"; its mass bolted rigidly on does better in {', '.join(found['rigid_better'])}: tune it "
+            "(--tuning-hz, --damping-ratio) or design it (--optimize)"
+        )
+    return text
+
+
+def _ranges_table(data: dict[str, Any], design: Any) -> str:
+    """T_pw, T_fw per range without, with the absorber's mass rigid, and with the (linear) absorber."""
+    rows = []
+    for name, entry in data["ranges"].items():
+        without, with_ = entry["without"], entry["with"]
+        rigid = data["rigid_mass_baseline"]["ranges"][name]["with"]
+        rows.append(
+            [
+                name,
+                without["T_pw"],
+                rigid["T_pw"],
+                with_["T_pw"],
+                without["T_fw"],
+                rigid["T_fw"],
+                with_["T_fw"],
+            ]
+        )
+    text = table(
+        [
+            "range",
+            "T_pw glove",
+            "T_pw + rigid mass",
+            "T_pw + absorber",
+            "T_fw glove",
+            "T_fw + rigid mass",
+            "T_fw + absorber",
+        ],
+        rows,
+    )
+    return text + (
+        f"\nrigid mass: the absorber's {design.absorber.m_a:.4g} kg bolted onto the handle"
+        if design.at == "handle"
+        else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)"
+    )
+
+
+def _designer(args: argparse.Namespace, data: dict[str, Any], design: Any) -> str:
+    """The stroke per range, the static deflection and the damping-ratio check: into ``data``, and as text."""
+    from ..studies.absorber.evaluation import designer_checks
 
     spectrum = None
     if args.handle_spectrum is not None:
         from ..io import read_band_spectrum
 
         spectrum = read_band_spectrum(args.handle_spectrum, "--handle-spectrum")
-    strokes = {}
-    for name in RANGES:
-        try:
-            strokes[name] = absorber_stroke(
-                values,
-                model,
-                name,
-                spectrum=spectrum,
-                attach=attach,
-                handle_acceleration_m_s2=_value(args, "handle_accel"),
-            )
-        except AvgloveError as error:
-            if spectrum is None:
-                raise
-            raise AvgloveError(f"--handle-spectrum {args.handle_spectrum!r}: {error}") from None
-    data["stroke"] = {
-        "model": "linear"
-        if not args.variant.startswith("nl")
-        else "linearised (k_nl = 0); the balanced stroke per level is in level_dependent",
-        "ranges": {n: s.to_dict() for n, s in strokes.items()},
-    }
-    data["static_deflection_m"] = static_deflection(absorber.m_a, absorber.k_a, absorber.k_nl)
-    data["damping_ratio"] = _damping_check(_value(args, "damping_ratio"), _value(args, "min_damping_ratio"))
+    try:
+        checks, strokes = designer_checks(
+            design,
+            damping_ratio=_value(args, "damping_ratio"),
+            min_damping_ratio=_value(args, "min_damping_ratio"),
+            spectrum=spectrum,
+            handle_acceleration_m_s2=_value(args, "handle_accel"),
+        )
+    except AvgloveError as error:
+        if spectrum is None:
+            raise
+        raise AvgloveError(f"--handle-spectrum {args.handle_spectrum!r}: {error}") from None
+    data.update(checks)
     first = next(iter(strokes.values()))
     lines = [
         f"stroke ({first.basis}): largest amplitude "
@@ -372,267 +475,49 @@ def _designer(
     return "\n" + "\n".join(lines)
 
 
-def _optimize(args: argparse.Namespace, out: Any) -> tuple[dict[str, Any], str]:
-    from ..metrics.weighting import RANGES
-    from ..optimize.settings import OptimizationSettings
-    from ..results import write_csv
-    from ..studies.absorber import absorber_benefit
-
-    if args.assignments or args.config:
-        option = "--set" if args.assignments else "--config"
-        raise AvgloveError(
-            f"{option} does not apply with --optimize: it designs for the gel glove of Table 4.1"
-        )
-    settings = OptimizationSettings(
-        pop_size=_value(args, "pop"),
-        n_generations=_value(args, "generations"),
-        seed=_value(args, "seed"),
-        **stop_settings(args),
-    )
-    range_name = _value(args, "range_name")
-    names = list(RANGES) if range_name == "all" else [range_name]
-    data: dict[str, Any] = {}
-    rows = []
-    for name in names:
-        benefit = absorber_benefit(
-            name,
-            settings,
-            inerter="inerter" in args.variant,
-            max_mass_ratio=_value(args, "max_mass_ratio"),
-            min_damping_ratio=_value(args, "min_damping_ratio"),
-        )
-        keys = ("route", "min_T_pw", "min_T_fw", "set2_T_pw", "set2_T_fw", "hypervolume")
-        routes = [dict(zip(keys, r)) for r in benefit.rows()]
-        data[name] = {
-            "routes": routes[:3],
-            "gain_beyond_optimized_glove": benefit.gain,
-            "rigid_mass_baseline": {
-                **routes[3],
-                "mass_kg": benefit.rigid_mass_kg,
-                "gain_of_the_absorber_beyond_it": benefit.gain_beyond_rigid_mass,
-            },
-            "joint_set2_absorber": _set2_absorber(benefit, _value(args, "min_damping_ratio")),
-        }
-        rows += [[name, *r] for r in benefit.rows()]
-        if out is not None:
-            write_csv(benefit.joint.columns(), out / f"absorber_joint_front_{name}.csv")
-    header = ["range", "design", "least T_pw", "least T_fw", "Set 2 T_pw", "Set 2 T_fw", "hypervolume"]
-    gains = "\n".join(
-        f"{n}: the absorber lowers the least T_pw by {d['gain_beyond_optimized_glove']['T_pw']:.1%} "
-        f"and the least T_fw by {d['gain_beyond_optimized_glove']['T_fw']:.1%} beyond the "
-        f"optimized glove, {d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_pw']:.1%} and "
-        f"{d['rigid_mass_baseline']['gain_of_the_absorber_beyond_it']['T_fw']:.1%} beyond the glove "
-        f"optimized with its mass ({d['rigid_mass_baseline']['mass_kg']:.4g} kg) rigid on the handle"
-        for n, d in data.items()
-    )
-    return data, table(header, rows) + "\n" + gains
-
-
-def _set2_absorber(benefit: Any, min_damping_ratio: float) -> dict[str, Any]:
-    """The joint front's Set 2 absorber: its parameters, stroke at the action value, static deflection, damping."""
-    design = benefit.joint_set2_design()
-    return {
-        **design["values"],
-        "f_a_hz": design["absorber"].f_a_hz,
-        "stroke": design["stroke"].to_dict(),
-        "static_deflection_m": design["static_deflection_m"],
-        "damping_ratio": _damping_check(design["absorber"].zeta, min_damping_ratio),
-    }
-
-
-def _evaluate(args: argparse.Namespace, params: Any, out: Any) -> tuple[dict[str, Any], str]:
-    from ..core.absorber import AbsorberParameters, with_absorber
-    from ..core.handarm import GLOVED
-    from ..core.model import BASE
-
-    nonlinear = args.variant.startswith("nl")
-    inerter = _value(args, "inertance_ratio") if "inerter" in args.variant else 0.0
-    k_nl = _value(args, "k_nl") if nonlinear else 0.0
-    absorber = AbsorberParameters.tuned(
-        params.m_H,
-        _value(args, "mass_ratio"),
-        _value(args, "tuning_hz"),
-        _value(args, "damping_ratio"),
-        b_a=inerter * params.m_H,
-        k_nl=k_nl,
-    )
-    values = {**params.as_dict(), **absorber.as_dict()}
-    at = _value(args, "at")
-    attach = "z_H" if at == "handle" else BASE
-    model = with_absorber(GLOVED, args.variant, attach=attach)
-    linear_model = with_absorber(GLOVED, args.variant.removeprefix("nl"), attach=attach)
-    data: dict[str, Any] = {
-        "absorber": absorber.as_dict(),
-        "variant": args.variant,
-        "at": at,
-        "ranges_model": "linear (k_nl = 0)" if nonlinear else "linear",
-        "ranges": {},
-    }
-    text = _linear_ranges(data, params, values, linear_model, absorber, at)
-    data["verdict"] = _verdict(data)
-    text = data["verdict"] + "\n" + text
-    text += _designer(args, data, values, linear_model, absorber, attach)
-    responses = None
-    if nonlinear:
-        responses, balanced = _balanced(args, data, model, values)
-        text += balanced
-    if out is not None:
-        _write_curves(out, params, values, linear_model, responses)
-    return data, text
-
-
-def _verdict(data: dict[str, Any]) -> str:
-    """First, in words: where the absorber lowers both T_pw and T_fw, and where its mass alone does better."""
-    worse, rigid_better = [], []
-    for name, entry in data["ranges"].items():
-        without, with_ = entry["without"], entry["with"]
-        rigid = data["rigid_mass_baseline"]["ranges"][name]["with"]
-        raised = [o for o in ("T_pw", "T_fw") if with_[o] >= without[o]]
-        if raised:
-            worse.append(
-                f"{name} ({', '.join(f'{o} {with_[o]:.6g} against {without[o]:.6g}' for o in raised)})"
-            )
-        if all(rigid[o] < with_[o] for o in ("T_pw", "T_fw")):
-            rigid_better.append(name)
-    model = " (linearised, k_nl = 0)" if data["variant"].startswith("nl") else ""
-    if not worse:
-        text = f"the absorber lowers T_pw and T_fw in every range{model}"
-    else:
-        text = f"the absorber does not lower both T_pw and T_fw in {'; '.join(worse)}{model}"
-    if rigid_better:
-        text += (
-            f"; its mass bolted rigidly on does better in {', '.join(rigid_better)}: tune it (--tuning-hz, "
-            "--damping-ratio) or design it (--optimize)"
-        )
-    return text
-
-
-def _linear_ranges(
-    data: dict[str, Any], params: Any, values: dict[str, Any], linear_model: Any, absorber: Any, at: str
-) -> str:
-    """T_pw, T_fw per range without, with the absorber's mass rigid, and with the (linear) absorber."""
-    from ..core.absorber import RIGID_MASS, with_rigid_mass
-    from ..core.handarm import GLOVED
-    from ..metrics.transmissibility import weighted_transmissibility
-    from ..metrics.weighting import RANGES
-
-    rigid_values = {**params.as_dict(), RIGID_MASS: absorber.m_a}
-    rigid_model = with_rigid_mass(GLOVED, "z_H") if at == "handle" else None
-    data["rigid_mass_baseline"] = {"mass_kg": absorber.m_a, "at": at, "ranges": {}}
-    rows = []
-    for name in RANGES:
-        without = weighted_transmissibility(params, name)
-        with_ = weighted_transmissibility(values, name, model=linear_model)
-        data["ranges"][name] = {
-            "without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
-            "with": {"T_pw": with_.T_pw, "T_fw": with_.T_fw},
-        }
-        rigid = (
-            without
-            if rigid_model is None
-            else weighted_transmissibility(rigid_values, name, model=rigid_model)
-        )
-        data["rigid_mass_baseline"]["ranges"][name] = {
-            "without": {"T_pw": without.T_pw, "T_fw": without.T_fw},
-            "with": {"T_pw": rigid.T_pw, "T_fw": rigid.T_fw},
-        }
-        rows.append([name, without.T_pw, rigid.T_pw, with_.T_pw, without.T_fw, rigid.T_fw, with_.T_fw])
-    text = table(
-        [
-            "range",
-            "T_pw glove",
-            "T_pw + rigid mass",
-            "T_pw + absorber",
-            "T_fw glove",
-            "T_fw + rigid mass",
-            "T_fw + absorber",
-        ],
-        rows,
-    )
-    return text + (
-        f"\nrigid mass: the absorber's {absorber.m_a:.4g} kg bolted onto the handle"
-        if rigid_model is not None
-        else "\nrigid mass: a mass bolted onto the moving base changes nothing (the base motion is imposed)"
-    )
-
-
-def _balanced(
-    args: argparse.Namespace, data: dict[str, Any], model: Any, values: dict[str, Any]
-) -> tuple[dict[float, Any], str]:
+def _balanced(args: argparse.Namespace, data: dict[str, Any], design: Any) -> tuple[dict[float, Any], str]:
     """The nonlinear variants: the balanced branches per level and the level-dependent T_pw, T_fw per range."""
     import numpy as np
 
-    from ..solvers.balance.response import balance_response
+    from ..metrics.balanced import BRANCH_MARGIN
+    from ..studies.absorber.evaluation import LEVEL_DEFINITION, balanced_levels, level_by_level
 
-    text = "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0); the balanced ones follow"
-    lo, hi = _value(args, "f_range")
     levels = _value(args, "levels")
-    responses = {z: balance_response(model, values, lo, hi, z, harmonics=args.harmonics) for z in levels}
-    data["nonlinear"] = {}
-    for z, r in responses.items():
-        first = r.branches[0]
-        data["nonlinear"][str(z)] = {
-            "frequency_hz": first.frequency_hz.tolist(),
-            "palm_amplitude_per_Z0": (first.amplitude("palm") / z).tolist(),
-            "absorber_amplitude_per_Z0": (first.amplitude("z_a") / z).tolist(),
-            **r.to_dict(dofs=("palm", "finger", "z_a")),
-        }
+    responses, data["nonlinear"] = balanced_levels(design, _value(args, "f_range"), levels, args.harmonics)
+    text = "\nT_pw and T_fw above are of the linearised absorber (k_nl = 0); the balanced ones follow"
     text += "\nharmonic balance:\n" + "\n".join(
         f"  Z0 = {z:g} m: H = {r.harmonics}, {sum(len(b.omega_rad_s) for b in r.branches)} points "
         f"({sum(int(np.sum(~b.stable)) for b in r.branches)} unstable), folds at "
         f"{', '.join(f'{f:.4g}' for f in r.folds_hz) or 'none'} Hz; {r.end_state}"
         for z, r in responses.items()
     )
-    return responses, text + _level_dependent(args, data, model, values, levels)
-
-
-def _level_dependent(
-    args: argparse.Namespace, data: dict[str, Any], model: Any, values: dict[str, Any], levels: list[float]
-) -> str:
-    """Each band centre at each level: every band's attractors, and the best and worst T_pw, T_fw per range
-    beside the linearised ones."""
-    from ..metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
-    from ..metrics.weighting import RANGES
-
-    data["level_dependent"] = {
-        "definition": "each band centre excited at the base displacement amplitude Z0 (the level); the "
-        f"branches followed from a factor {BRANCH_MARGIN:g} below the lowest band to {BRANCH_MARGIN:g} "
-        "above the highest, and a basin check by time integration from rest and from seeded random "
-        "starts at every band. T_*_best and T_*_worst: every band on its attractor of smallest and "
-        "largest value (a balanced solution's fundamental, every frequency of a subharmonic or "
-        "non-periodic attractor); T_pw, T_fw: the stable balanced solution of least response (the "
-        "absorber moving least: not the best case); *_upper: the largest, equal to *_worst; "
-        "*_with_harmonics adding every harmonic weighted at its own frequency",
-        "ranges": {},
-    }
-    starts, seed = _value(args, "starts"), _value(args, "seed")
-    levels_by_range: dict[str, dict[float, Any]] = {name: {} for name in RANGES}
-    for z in levels:
-        response = covering_response(model, values, list(RANGES.values()), z, harmonics=args.harmonics)
-        for name in RANGES:
-            levels_by_range[name][z] = level_transmissibility(
-                values, name, z, model, response=response, starts=starts, seed=seed
-            )
+    by_range = level_by_level(
+        design.model,
+        design.values,
+        levels,
+        starts=_value(args, "starts"),
+        seed=_value(args, "seed"),
+        harmonics=args.harmonics,
+    )
+    data["level_dependent"] = {"definition": LEVEL_DEFINITION.format(margin=BRANCH_MARGIN), "ranges": {}}
     level_rows = []
-    for name in RANGES:
+    for name, levels_of in by_range.items():
         linear = data["ranges"][name]["with"]
         entry: dict[str, Any] = {"linear": linear, "levels": {}}
-        for z, level in levels_by_range[name].items():
+        for z, level in levels_of.items():
             entry["levels"][str(z)] = level.to_dict()
-            level_rows.append(_level_row(name, z, linear["T_pw"], linear["T_fw"], level))
+            level_rows.append(
+                {"range": name, "Z0 (m)": z, "T_pw linear": linear["T_pw"], "T_fw linear": linear["T_fw"]}
+                | level.summary()
+            )
         data["level_dependent"]["ranges"][name] = entry
-    return (
+    return responses, text + (
         "\nbalanced weighted transmissibility per level (each band centre at base amplitude Z0; best and "
         "worst: every band on its stable response of least and largest value):\n"
         + table(list(level_rows[0]), [list(row.values()) for row in level_rows])
         + "\n"
         + _level_notes(level_rows)
     )
-
-
-def _level_row(name: str, z: float, T_pw: float, T_fw: float, level: Any) -> dict[str, Any]:
-    """One row of the level table: a range at a level, beside the linearised absorber."""
-    return {"range": name, "Z0 (m)": z, "T_pw linear": T_pw, "T_fw linear": T_fw, **level.summary()}
 
 
 def _level_notes(rows: list[dict[str, Any]]) -> str:
@@ -653,33 +538,6 @@ def _level_notes(rows: list[dict[str, Any]]) -> str:
             "response breaks symmetry: even harmonics); the band is described by the time series"
         )
     return "\n".join(notes)
-
-
-def _write_curves(out: Any, params: Any, values: dict[str, Any], linear_model: Any, responses: Any) -> None:
-    """``absorber_transmissibility.csv`` and ``absorber.png``: the glove with and without the absorber."""
-    import numpy as np
-
-    from ..metrics.transmissibility import SITES, transmissibility
-    from ..plotting import plot_absorber, save_figure
-    from ..results import write_csv
-
-    f = np.geomspace(1.0, 1250.0, 400)
-    curves = {
-        "gel glove": transmissibility(params, f),
-        "gel glove + absorber": transmissibility(values, f, model=linear_model),
-    }
-    write_csv(
-        {
-            "frequency_hz": f,
-            **{
-                f"{site}_{k.replace(' ', '_').replace('+', 'plus')}": c.site(site).relative
-                for k, c in curves.items()
-                for site in SITES
-            },
-        },
-        out / "absorber_transmissibility.csv",
-    )
-    save_figure(plot_absorber(curves, responses), out / "absorber.png")
 
 
 COMMAND = Command(

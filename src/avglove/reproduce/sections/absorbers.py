@@ -6,10 +6,10 @@ from typing import Any
 
 import numpy as np
 
-from ...core.absorber import AbsorberParameters, with_absorber
+from ...core.absorber import with_absorber
 from ...core.handarm import GLOVED
 from ...core.parameters import GEL_GLOVE
-from ...metrics.balanced import BRANCH_MARGIN, covering_response, level_transmissibility
+from ...metrics.balanced import BRANCH_MARGIN
 from ...metrics.transmissibility import transmissibility, weighted_transmissibility
 from ...metrics.weighting import RANGES
 from ...optimize.problem import REFERENCE_POINTS
@@ -17,6 +17,7 @@ from ...plotting import plot_absorber, plot_attractors
 from ...report import compact, spelled
 from ...solvers.balance.response import balance_response
 from ...studies.absorber import EU_ACTION_VALUE_M_S2, MAX_MASS_RATIO, MIN_DAMPING_RATIO, absorber_benefit
+from ...studies.absorber.evaluation import absorber_design, level_by_level
 from ..context import Context, Section
 
 FIGURE_ABSORBER = {"mass_ratio": 0.05, "f_a_hz": 10.0, "zeta": 0.05, "inertance_ratio": 0.05, "k_nl": 1e8}
@@ -140,18 +141,19 @@ def _benefits(s: Section, context: Context) -> None:
 def _nonlinear(s: Section, context: Context) -> None:
     """The figure's absorber-inerter, linear and with a cubic spring, and its level-dependent T per range."""
     a = FIGURE_ABSORBER
-    absorber = AbsorberParameters.tuned(
-        GEL_GLOVE.m_H,
-        a["mass_ratio"],
-        a["f_a_hz"],
-        a["zeta"],
-        b_a=a["inertance_ratio"] * GEL_GLOVE.m_H,
+    design = absorber_design(
+        GEL_GLOVE,
+        "nltva-inerter",
+        mass_ratio=a["mass_ratio"],
+        tuning_hz=a["f_a_hz"],
+        damping_ratio=a["zeta"],
+        inertance_ratio=a["inertance_ratio"],
         k_nl=a["k_nl"],
     )
     s.record(a)
     levels = context.settings.absorber_levels_m
     s.record({"levels_m": levels})
-    values_a = {**GEL_GLOVE.as_dict(), **absorber.as_dict()}
+    values_a, linear_model, nonlinear_model = design.values, design.linear_model, design.model
     f_a = np.geomspace(*F_RANGE_HZ, context.settings.n_frequencies)
     linear_model = with_absorber(GLOVED, "tva-inerter")
     nonlinear_model = with_absorber(GLOVED, "nltva-inerter")
@@ -204,13 +206,7 @@ def _levels(
 ) -> None:
     """The nonlinear absorber-inerter level by level: every band's attractors, best and worst per range."""
     s.record({"basin": {"random_starts": starts, "seed": BASIN_SEED, "branch_margin": BRANCH_MARGIN}})
-    levels: dict[str, dict[float, Any]] = {name: {} for name in RANGES}
-    for z in levels_m:
-        response = covering_response(nonlinear_model, values, list(RANGES.values()), z)
-        for name in RANGES:
-            levels[name][z] = level_transmissibility(
-                values, name, z, nonlinear_model, response=response, starts=starts, seed=BASIN_SEED
-            )
+    levels = level_by_level(nonlinear_model, values, levels_m, starts=starts, seed=BASIN_SEED)
     rows = []
     for name in RANGES:
         linear = weighted_transmissibility(values, name, model=linear_model)
