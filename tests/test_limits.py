@@ -32,6 +32,9 @@ from avglove import limits
         ("avglove.studies.sensitivity", "MAX_SAMPLES", None),
         ("avglove.studies.absorber", "ABSORBER_LIMITS", None),
         ("avglove", "RANGES", None),
+        ("avglove.metrics.exposure", "ACTION_VALUE", "EU_ACTION_VALUE_M_S2"),
+        ("avglove.metrics.exposure", "LIMIT_VALUE", "EU_LIMIT_VALUE_M_S2"),
+        ("avglove.studies.absorber", "EU_ACTION_VALUE_M_S2", None),
     ],
 )
 def test_each_module_re_exports_the_same_object(module, name, alias):

@@ -45,6 +45,7 @@ __all__ = [
     "ABSORBER_LIMITS",
     "MIN_DAMPING_RATIO",
     "EU_ACTION_VALUE_M_S2",
+    "EU_LIMIT_VALUE_M_S2",
     "OBJECTIVE_SETS",
 ]
 
@@ -159,6 +160,9 @@ is seldom below 0.1, and a fluid damper reaches more (the optimizer's default lo
 
 EU_ACTION_VALUE_M_S2 = 2.5
 """The daily exposure action value for hand-arm vibration of Directive 2002/44/EC, ``A(8)`` (m/s^2, W_h-weighted)."""
+
+EU_LIMIT_VALUE_M_S2 = 5.0
+"""The daily exposure limit value for hand-arm vibration of Directive 2002/44/EC, ``A(8)`` (m/s^2, W_h-weighted)."""
 
 OBJECTIVE_SETS = ("weighted", "vpa")
 """The objectives ``optimize --objectives`` offers, by name (:data:`avglove.optimize.problem.PROBLEMS`)."""

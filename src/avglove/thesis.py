@@ -67,9 +67,10 @@ def table_set(range_name: str, set_name: str) -> tuple[dict[str, float], dict[st
     from .errors import AvgloveError
 
     tables = _load()["tables_5_1_to_5_3"]
-    if range_name not in ("low", "medium", "high"):
+    ranges = _load()["optimization"]["ranges_band_numbers"]
+    if range_name not in ranges:
         raise AvgloveError(
-            f"range_name = {range_name!r} is not a thesis range; allowed: 'low', 'medium', 'high'"
+            f"range_name = {range_name!r} is not a thesis range; allowed: {', '.join(map(repr, ranges))}"
         )
     if set_name not in tables[range_name]:
         raise AvgloveError(f"set_name = {set_name!r} is not in Table 5.x; allowed: 'set1', 'set2', 'set3'")

@@ -320,6 +320,141 @@ def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) ->
     return defaults[name] if value is None else value
 
 
+def ranges_in_words(with_bands: bool = False) -> str:
+    """The named ranges, as a help line lists them: ``low, medium or high`` (with their bands).
+
+    Examples
+    --------
+    >>> ranges_in_words()
+    'low, medium, high'
+    >>> ranges_in_words(with_bands=True)
+    'low (bands 6-14), medium (14-23), high (23-31)'
+    """
+    from ..limits import RANGES
+
+    words = [
+        f"{name} ({'bands ' if i == 0 else ''}{lo}-{hi})" if with_bands else name
+        for i, (name, (lo, hi)) in enumerate(RANGES.items())
+    ]
+    return ", ".join(words)
+
+
+def add_range_option(
+    parser: Any,
+    *,
+    every: bool = True,
+    default: str | None = None,
+    shown: str | None = None,
+    when: str = "",
+    more: str = "",
+    also: str = "",
+) -> None:
+    """``--range`` (``args.range_name``): one of the named ranges (:data:`~avglove.limits.RANGES`), or all.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser or argument group
+        Where the option goes.
+    every : bool
+        Whether ``all`` (every range) is allowed.
+    default : str, optional
+        The parser's default (``None``: not given).
+    shown : str, optional
+        The default the help states, where the command supplies it (default ``default``).
+    when : str
+        What the option depends on, as the help opens (``"with --optimize: "``).
+    more : str
+        What the help adds after the choices (``": the band centres, ..."``).
+    also : str
+        Another value the command allows, named in the help (``"a range of --config"``); with it the
+        parser leaves the value to the command to check.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> parser = Parser(prog="demo")
+    >>> add_range_option(parser, default="all")
+    >>> parser.parse_args(["--range", "high"]).range_name
+    'high'
+    >>> parser.parse_args([]).range_name
+    'all'
+    """
+    from ..limits import RANGES
+
+    names = [ranges_in_words(with_bands=not (when or also or more))] + ([also] if also else [])
+    if every:
+        listed = f"{', '.join(names)} or all"
+    else:
+        first, _, last = ", ".join(names).rpartition(", ")
+        listed = f"{first} or {last}"
+    shown = shown if shown is not None else default
+    parser.add_argument(
+        "--range",
+        dest="range_name",
+        type=None if also else choice(*RANGES, *(["all"] if every else [])),
+        default=default,
+        metavar="RANGE",
+        help=f"{when}{listed}{more}" + (f" (default: {shown})" if shown is not None else ""),
+    )
+
+
+def add_nsga2_options(
+    parser: Any,
+    defaults: Any,
+    *,
+    when: str = "",
+    seed: str = "random seed",
+    from_config: bool = False,
+) -> None:
+    """``--pop``, ``--generations`` and ``--seed``, then the convergence stop (:func:`add_stop_options`).
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        Where the options go.
+    defaults : mapping
+        The command's defaults: ``pop``, ``generations`` and ``seed``.
+    when : str
+        What the options depend on, as the help of each but ``--seed`` opens (``"with --optimize: "``).
+    seed : str
+        What the seed seeds, as its help says it, whole (``""``: no ``--seed`` here).
+    from_config : bool
+        Whether a ``--config`` file may give them instead (the help says so).
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> parser = Parser(prog="demo")
+    >>> add_nsga2_options(parser, {"pop": 200, "generations": 500, "seed": 1})
+    >>> args = parser.parse_args(["--pop", "40"])
+    >>> args.pop, args.generations, args.seed
+    (40, None, None)
+    """
+    from ..optimize.settings import LIMITS
+
+    config = ", or the --config file's" if from_config else ""
+    for option, field, words, key in (
+        ("--pop", "pop_size", "population size", "pop"),
+        ("--generations", "n_generations", "generations", "generations"),
+        ("--seed", "seed", seed, "seed"),
+    ):
+        if not words:
+            continue
+        low, high = LIMITS[field]
+        parser.add_argument(
+            option,
+            type=integer(low, high),
+            help=f"{'' if key == 'seed' else when}{words}, {low} to {high} (default: {defaults[key]}{config})",
+        )
+    add_stop_options(parser, when)
+
+
 def add_stop_options(parser: argparse.ArgumentParser, when: str = "") -> None:
     """``--stop-tolerance`` and ``--stop-window``: when an NSGA-II run has converged (``when``: "with X: ")."""
     from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings

@@ -14,14 +14,14 @@ from ..limits import (
     RANDOM_STARTS,
     VARIANTS,
 )
-from ..optimize.settings import LIMITS
 from ._common import (
     INPUT_FILE,
     Command,
+    add_nsga2_options,
     add_output_options,
     add_parameter_options,
+    add_range_option,
     add_report_options,
-    add_stop_options,
     choice,
     integer,
     inward,
@@ -237,13 +237,7 @@ def _optimize_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="optimize the absorber alone and with the glove, NSGA-II (default: evaluate one)",
     )
-    parser.add_argument(
-        "--range",
-        dest="range_name",
-        type=choice("low", "medium", "high", "all"),
-        metavar="RANGE",
-        help="with --optimize: low, medium, high or all (default: all)",
-    )
+    add_range_option(parser, shown="all", when="with --optimize: ")
     parser.add_argument(
         "--max-mass-ratio",
         type=real(mass[0], mass[1], low_open=True),
@@ -251,22 +245,12 @@ def _optimize_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"with --optimize: bound on m_a/m_H, above {mass[0]:g} and up to {mass[1]:g} "
         f"(default: {d['max_mass_ratio']:g})",
     )
-    parser.add_argument(
-        "--pop",
-        type=integer(*LIMITS["pop_size"]),
-        help=f"with --optimize: population size (default: {d['pop']})",
-    )
-    parser.add_argument(
-        "--generations",
-        type=integer(*LIMITS["n_generations"]),
-        help=f"with --optimize: generations (default: {d['generations']})",
-    )
-    add_stop_options(parser, "with --optimize: ")
-    parser.add_argument(
-        "--seed",
-        type=integer(*LIMITS["seed"]),
-        help="random seed: of NSGA-II with --optimize, of the basin check's random starts with a nonlinear "
-        f"variant (default: {d['seed']})",
+    add_nsga2_options(
+        parser,
+        d,
+        when="with --optimize: ",
+        seed="random seed: of NSGA-II with --optimize, of the basin check's random starts with a nonlinear "
+        "variant",
     )
 
 

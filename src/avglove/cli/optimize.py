@@ -12,9 +12,10 @@ from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSetti
 from ._common import (
     INPUT_FILE,
     Command,
+    add_nsga2_options,
     add_output_options,
+    add_range_option,
     add_report_options,
-    add_stop_options,
     choice,
     folder_name,
     integer,
@@ -30,29 +31,11 @@ _DEFAULTS = OptimizationSettings()
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--range",
-        dest="range_name",
-        default="all",
-        metavar="RANGE",
-        help="low, medium, high, a range of --config, or all (default: all)",
-    )
-    parser.add_argument(
-        "--pop",
-        type=integer(*LIMITS["pop_size"]),
-        help=f"population size, {LIMITS['pop_size'][0]} to {LIMITS['pop_size'][1]} "
-        f"(default: {_DEFAULTS.pop_size}, or the --config file's)",
-    )
-    parser.add_argument(
-        "--generations",
-        type=integer(*LIMITS["n_generations"]),
-        help=f"generations, 1 to {LIMITS['n_generations'][1]} "
-        f"(default: {_DEFAULTS.n_generations}, or the --config file's)",
-    )
-    parser.add_argument(
-        "--seed",
-        type=integer(*LIMITS["seed"]),
-        help=f"random seed, 0 to {LIMITS['seed'][1]} (default: {_DEFAULTS.seed})",
+    add_range_option(parser, default="all", also="a range of --config")
+    add_nsga2_options(
+        parser,
+        {"pop": _DEFAULTS.pop_size, "generations": _DEFAULTS.n_generations, "seed": _DEFAULTS.seed},
+        from_config=True,
     )
     parser.add_argument(
         "--checkpoint-every",
@@ -60,7 +43,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         dest="checkpoint_every",
         help=f"generations between checkpoints (default: {_DEFAULTS.checkpoint_every})",
     )
-    add_stop_options(parser)
     parser.add_argument(
         "--objectives",
         type=choice(*OBJECTIVE_SETS),

@@ -12,6 +12,7 @@ from ._common import (
     Command,
     add_output_options,
     add_parameter_options,
+    add_range_option,
     add_report_options,
     choice,
     output_folder,
@@ -35,13 +36,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="F",
         help=f"frequencies in Hz, {MIN_FREQUENCY_HZ:g} to {MAX_FREQUENCY_HZ:g}",
     )
-    where.add_argument(
-        "--range",
-        dest="range_name",
-        type=choice("low", "medium", "high"),
-        metavar="RANGE",
-        help="low, medium or high: the band centres, with band powers, totals and the VPA-based "
-        "transmissibility for --spectrum",
+    add_range_option(
+        where,
+        every=False,
+        more=": the band centres, with band powers, totals and the VPA-based transmissibility for --spectrum",
     )
     parser.add_argument(
         "--spectrum",

@@ -12,11 +12,11 @@ from ..parallel.scheduler import check_scheduler
 from ._common import (
     INPUT_FILE,
     Command,
+    add_nsga2_options,
     add_output_options,
     add_parameter_options,
+    add_range_option,
     add_report_options,
-    add_stop_options,
-    choice,
     integer,
     or_default,
     output_folder,
@@ -112,27 +112,13 @@ def add_evaluate_arguments(parser: argparse.ArgumentParser) -> None:
 def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
     d = DEFAULTS
     _add_common(parser, "optimize")
-    parser.add_argument(
-        "--range",
-        dest="range_name",
-        type=choice("low", "medium", "high", "all"),
-        metavar="RANGE",
-        help="low, medium, high or all (default: all)",
-    )
+    add_range_option(parser, shown="all")
     parser.add_argument(
         "--statistic",
         default="mean",
         help="statistic over the subjects: mean or a percentile p0 ... p100, e.g. p95 (default: mean)",
     )
-    parser.add_argument(
-        "--pop", type=integer(*LIMITS["pop_size"]), help=f"population size (default: {d['pop']})"
-    )
-    parser.add_argument(
-        "--generations",
-        type=integer(*LIMITS["n_generations"]),
-        help=f"generations (default: {d['generations']})",
-    )
-    add_stop_options(parser)
+    add_nsga2_options(parser, d, seed="")
     add_output_options(
         parser, required=True, what="<range>/robust_pareto.csv, nominal_pareto.csv, summary.json", resume=True
     )

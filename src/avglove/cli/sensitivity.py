@@ -10,8 +10,8 @@ from ._common import (
     Command,
     add_output_options,
     add_parameter_options,
+    add_range_option,
     add_report_options,
-    choice,
     folder_name,
     integer,
     or_default,
@@ -116,13 +116,7 @@ class _Checkpoint:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--range",
-        dest="range_name",
-        type=choice("low", "medium", "high", "all"),
-        metavar="RANGE",
-        help="low, medium, high or all (default: all)",
-    )
+    add_range_option(parser, shown="all")
     parser.add_argument(
         "--variables",
         nargs="+",

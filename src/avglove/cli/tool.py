@@ -7,14 +7,20 @@ import math
 from typing import Any
 
 from ..errors import AvgloveError
-from ..limits import MAX_FORCED_HARMONIC, MAX_FREQUENCY_HZ, VARIANTS
+from ..limits import (
+    EU_ACTION_VALUE_M_S2,
+    EU_LIMIT_VALUE_M_S2,
+    MAX_FORCED_HARMONIC,
+    MAX_FREQUENCY_HZ,
+    VARIANTS,
+)
 from ._common import (
     INPUT_FILE,
     Command,
+    add_nsga2_options,
     add_output_options,
     add_parameter_options,
     add_report_options,
-    add_stop_options,
     choice,
     integer,
     or_default,
@@ -207,13 +213,10 @@ def _add_optimize_options(parser: argparse.ArgumentParser) -> None:
         help="with --optimize: hold the tool in the glove and optimize its nine variables (Sec. 5.2) too "
         "(default: the bare hand)",
     )
-    from ..optimize.settings import LIMITS
 
-    for name, field in (("--pop", "pop_size"), ("--generations", "n_generations"), ("--seed", "seed")):
-        low, high = LIMITS[field]
-        words = field.replace("_", " ").replace("n generations", "generations")
-        _option(parser, name, integer(low, high), "N", f"with --optimize: NSGA-II's {words}, {low} to {high}")
-    add_stop_options(parser, "with --optimize: ")
+    add_nsga2_options(
+        parser, DEFAULTS, when="with --optimize: ", seed="with --optimize: NSGA-II's random seed"
+    )
     _option(
         parser,
         "--feed-force-n",
@@ -492,8 +495,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 **absorber.as_dict(),
             },
             "A8_from": "handle",
-            "action_value_m_s2": 2.5,
-            "limit_value_m_s2": 5.0,
+            "action_value_m_s2": EU_ACTION_VALUE_M_S2,
+            "limit_value_m_s2": EU_LIMIT_VALUE_M_S2,
         },
     }
     if optimization is not None:

@@ -6,20 +6,20 @@ import argparse
 from typing import Any
 
 from ..limits import RANGES
-from ._common import Command, add_parameter_options, add_report_options, choice, parameters, table
+from ._common import (
+    Command,
+    add_parameter_options,
+    add_range_option,
+    add_report_options,
+    parameters,
+    table,
+)
 
 __all__ = ["COMMAND"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--range",
-        dest="range_name",
-        type=choice(*RANGES, "all"),
-        default="all",
-        metavar="RANGE",
-        help="low (bands 6-14), medium (14-23), high (23-31) or all (default: all)",
-    )
+    add_range_option(parser, default="all")
     add_parameter_options(parser)
     add_report_options(parser)
 

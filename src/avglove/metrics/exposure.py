@@ -29,7 +29,7 @@ import numpy as np
 from ..core.checks import as_frequencies_hz, as_positive_float
 from ..core.handarm import GLOVED, UNGLOVED
 from ..errors import AvgloveError
-from ..limits import MIN_SIGNAL_RATE_HZ
+from ..limits import EU_ACTION_VALUE_M_S2, EU_LIMIT_VALUE_M_S2, MIN_SIGNAL_RATE_HZ
 from ..solvers.harmonic import harmonic_response
 from ..solvers.timeseries import as_uniform_time
 from .weighting import wh_weighting
@@ -50,10 +50,10 @@ __all__ = [
     "predict_exposure",
 ]
 
-ACTION_VALUE = 2.5
-"""Directive 2002/44/EC daily exposure action value A(8), m/s^2."""
-LIMIT_VALUE = 5.0
-"""Directive 2002/44/EC daily exposure limit value A(8), m/s^2."""
+ACTION_VALUE = EU_ACTION_VALUE_M_S2
+"""Directive 2002/44/EC daily exposure action value A(8), m/s^2 (:data:`avglove.limits.EU_ACTION_VALUE_M_S2`)."""
+LIMIT_VALUE = EU_LIMIT_VALUE_M_S2
+"""Directive 2002/44/EC daily exposure limit value A(8), m/s^2 (:data:`avglove.limits.EU_LIMIT_VALUE_M_S2`)."""
 
 _PLACES = ("handle", "base")
 _CHUNK = 20000

@@ -14,18 +14,16 @@ from ..errors import ParameterError
 from ..limits import OBJECTIVE_SETS
 from ..metrics.designs import evaluate_designs
 from ..metrics.objectives import OBJECTIVES, VPA_OBJECTIVES
-from ..metrics.weighting import band_centre_hz, band_numbers
+from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
 from ..results import jsonable
 from .space import DesignSpace
 
 __all__ = ["GloveProblem", "VPAProblem", "PROBLEMS", "REFERENCE_POINTS", "DEFAULT_REFERENCE_POINT"]
 
 
-REFERENCE_POINTS: Mapping[str, tuple[float, float]] = {
-    "low": (1.0, 1.0),
-    "medium": (1.1, 1.2),
-    "high": (0.5, 0.5),
-}
+REFERENCE_POINTS: Mapping[str, tuple[float, float]] = dict(
+    zip(RANGES, ((1.0, 1.0), (1.1, 1.2), (0.5, 0.5)), strict=True)
+)
 """Hypervolume reference points ``(T_pw, T_fw)`` per named range.
 
 ``T = 1`` is a glove that changes nothing; the medium point is wider because

@@ -30,9 +30,9 @@ from ..context import Context, Section
 
 SEEDS = (1, 2, 3, 4, 5)
 """The seeds of each range's runs: the settings' seed for the tables and figures, all for the convergence study."""
-FIGURE_NUMBERS = {"low": "5.5", "medium": "5.6", "high": "5.7"}
+FIGURE_NUMBERS = dict(zip(RANGES, ("5.5", "5.6", "5.7"), strict=True))
 """The thesis's figure of each range's optimized glove."""
-TABLE_NUMBERS = {"low": "5.1", "medium": "5.2", "high": "5.3"}
+TABLE_NUMBERS = dict(zip(RANGES, ("5.1", "5.2", "5.3"), strict=True))
 """The thesis's table of each range's sets."""
 SETS = ("set1", "set2", "set3")
 """The sets of each table."""
