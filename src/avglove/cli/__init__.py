@@ -9,7 +9,7 @@ interruption (Ctrl-C) exits 130 and keeps checkpoints for ``--resume``.
 Each command module declares a :class:`~avglove.cli._common.Command`: its
 options (``add_arguments``) and its work (``run``); the options every command
 shares (parameters, output folder, JSON, quiet) are declared once in
-:mod:`avglove.cli._common`.
+:mod:`avglove.cli._options`.
 """
 
 from __future__ import annotations

@@ -14,7 +14,6 @@ import os
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from ..errors import AvgloveError
@@ -29,17 +28,10 @@ __all__ = [
     "real",
     "integer",
     "choice",
-    "add_parameter_options",
-    "add_output_options",
-    "add_report_options",
-    "parameters",
-    "output_folder",
     "table",
     "given",
     "or_default",
     "refuse_with",
-    "add_stop_options",
-    "stop_settings",
 ]
 
 INPUT_FILE = f"a regular file of up to {MAX_INPUT_BYTES // 2**20} MiB"
@@ -218,92 +210,6 @@ def choice(*values: str) -> Callable[[str], str]:
     return check
 
 
-def add_parameter_options(parser: argparse.ArgumentParser) -> None:
-    """``--set NAME=VALUE ...`` and ``--config FILE``: the parameter set used."""
-    parser.add_argument(
-        "--set",
-        dest="assignments",
-        nargs="+",
-        action="extend",
-        default=[],
-        metavar="NAME=VALUE",
-        help="change parameters of the gel-glove preset (Table 4.1), SI units (kg, N/m, N s/m), "
-        "e.g. --set m_g3=0.1302 k_4=1000 (default: none)",
-    )
-    parser.add_argument(
-        "--config",
-        metavar="FILE",
-        help="TOML file of NAME = value parameter pairs, applied before --set; "
-        + INPUT_FILE
-        + " (default: none)",
-    )
-
-
-def add_output_options(
-    parser: argparse.ArgumentParser, *, required: bool, what: str, resume: bool = False
-) -> None:
-    """``--out DIR``, ``--overwrite`` and, for resumable commands, ``--resume``."""
-    parser.add_argument(
-        "--out",
-        required=required,
-        metavar="DIR",
-        help=f"output folder for {what}" + ("" if required else " (default: write nothing)"),
-    )
-    parser.add_argument(
-        "--overwrite",
-        action="store_true",
-        help="replace the results of a previous run in --out (default: refuse)",
-    )
-    if resume:
-        parser.add_argument(
-            "--resume",
-            action="store_true",
-            help="continue an interrupted run in --out from its checkpoints and skip "
-            "completed parts (default: off)",
-        )
-
-
-def add_report_options(
-    parser: argparse.ArgumentParser,
-    json_help: str = "print JSON instead of a table (default: off)",
-    quiet_help: str = "no progress on stderr and no table (JSON is still printed with --json)",
-) -> None:
-    """``--json`` and ``--quiet``, with help saying what they do for this command."""
-    parser.add_argument("--json", action="store_true", help=json_help)
-    parser.add_argument("--quiet", action="store_true", help=quiet_help)
-
-
-def parameters(args: argparse.Namespace, base: Any = None) -> Any:
-    """The parameter set of ``--config`` then ``--set``, on ``base`` (default the gel glove)."""
-    from ..config import parameters_from
-    from ..core.parameters import GEL_GLOVE
-
-    return parameters_from(args.assignments, args.config, base=GEL_GLOVE if base is None else base)
-
-
-def output_folder(args: argparse.Namespace) -> Path | None:
-    """Check ``--out`` (writable, not a previous run unless ``--overwrite``/``--resume``); create nothing.
-
-    A previous run is recognised by the command's :attr:`Command.finished` patterns.
-    """
-    if getattr(args, "out", None) is None:
-        return None
-    from ..files import check_output_dir
-
-    target = check_output_dir(args.out)
-    if target.is_dir() and not args.overwrite and not getattr(args, "resume", False):
-        found = sorted(
-            str(p.relative_to(target)) for pattern in args._command.finished for p in target.glob(pattern)
-        )
-        if found:
-            hint = "--resume to continue it, " if hasattr(args, "resume") else ""
-            raise AvgloveError(
-                f"--out {args.out!r} already holds a previous run ({found[0]}): "
-                f"give {hint}--overwrite to replace it, or another folder"
-            )
-    return target
-
-
 def given(args: argparse.Namespace, *names: str) -> list[str]:
     """The options among ``names`` (attribute names) that the user gave (not left at ``None``/off), as typed."""
     values = {name: getattr(args, name, None) for name in names}
@@ -318,174 +224,6 @@ def or_default(args: argparse.Namespace, name: str, defaults: dict[str, Any]) ->
     """
     value = getattr(args, name)
     return defaults[name] if value is None else value
-
-
-def ranges_in_words(with_bands: bool = False) -> str:
-    """The named ranges, as a help line lists them: ``low, medium or high`` (with their bands).
-
-    Examples
-    --------
-    >>> ranges_in_words()
-    'low, medium, high'
-    >>> ranges_in_words(with_bands=True)
-    'low (bands 6-14), medium (14-23), high (23-31)'
-    """
-    from ..limits import RANGES
-
-    words = [
-        f"{name} ({'bands ' if i == 0 else ''}{lo}-{hi})" if with_bands else name
-        for i, (name, (lo, hi)) in enumerate(RANGES.items())
-    ]
-    return ", ".join(words)
-
-
-def add_range_option(
-    parser: Any,
-    *,
-    every: bool = True,
-    default: str | None = None,
-    shown: str | None = None,
-    when: str = "",
-    more: str = "",
-    also: str = "",
-) -> None:
-    """``--range`` (``args.range_name``): one of the named ranges (:data:`~avglove.limits.RANGES`), or all.
-
-    Parameters
-    ----------
-    parser : argparse.ArgumentParser or argument group
-        Where the option goes.
-    every : bool
-        Whether ``all`` (every range) is allowed.
-    default : str, optional
-        The parser's default (``None``: not given).
-    shown : str, optional
-        The default the help states, where the command supplies it (default ``default``).
-    when : str
-        What the option depends on, as the help opens (``"with --optimize: "``).
-    more : str
-        What the help adds after the choices (``": the band centres, ..."``).
-    also : str
-        Another value the command allows, named in the help (``"a range of --config"``); with it the
-        parser leaves the value to the command to check.
-
-    Returns
-    -------
-    None
-
-    Examples
-    --------
-    >>> parser = Parser(prog="demo")
-    >>> add_range_option(parser, default="all")
-    >>> parser.parse_args(["--range", "high"]).range_name
-    'high'
-    >>> parser.parse_args([]).range_name
-    'all'
-    """
-    from ..limits import RANGES
-
-    names = [ranges_in_words(with_bands=not (when or also or more))] + ([also] if also else [])
-    if every:
-        listed = f"{', '.join(names)} or all"
-    else:
-        first, _, last = ", ".join(names).rpartition(", ")
-        listed = f"{first} or {last}"
-    shown = shown if shown is not None else default
-    parser.add_argument(
-        "--range",
-        dest="range_name",
-        type=None if also else choice(*RANGES, *(["all"] if every else [])),
-        default=default,
-        metavar="RANGE",
-        help=f"{when}{listed}{more}" + (f" (default: {shown})" if shown is not None else ""),
-    )
-
-
-def add_nsga2_options(
-    parser: Any,
-    defaults: Any,
-    *,
-    when: str = "",
-    seed: str = "random seed",
-    from_config: bool = False,
-) -> None:
-    """``--pop``, ``--generations`` and ``--seed``, then the convergence stop (:func:`add_stop_options`).
-
-    Parameters
-    ----------
-    parser : argparse.ArgumentParser
-        Where the options go.
-    defaults : mapping
-        The command's defaults: ``pop``, ``generations`` and ``seed``.
-    when : str
-        What the options depend on, as the help of each but ``--seed`` opens (``"with --optimize: "``).
-    seed : str
-        What the seed seeds, as its help says it, whole (``""``: no ``--seed`` here).
-    from_config : bool
-        Whether a ``--config`` file may give them instead (the help says so).
-
-    Returns
-    -------
-    None
-
-    Examples
-    --------
-    >>> parser = Parser(prog="demo")
-    >>> add_nsga2_options(parser, {"pop": 200, "generations": 500, "seed": 1})
-    >>> args = parser.parse_args(["--pop", "40"])
-    >>> args.pop, args.generations, args.seed
-    (40, None, None)
-    """
-    from ..optimize.settings import LIMITS
-
-    config = ", or the --config file's" if from_config else ""
-    for option, field, words, key in (
-        ("--pop", "pop_size", "population size", "pop"),
-        ("--generations", "n_generations", "generations", "generations"),
-        ("--seed", "seed", seed, "seed"),
-    ):
-        if not words:
-            continue
-        low, high = LIMITS[field]
-        parser.add_argument(
-            option,
-            type=integer(low, high),
-            help=f"{'' if key == 'seed' else when}{words}, {low} to {high} (default: {defaults[key]}{config})",
-        )
-    add_stop_options(parser, when)
-
-
-def add_stop_options(parser: argparse.ArgumentParser, when: str = "") -> None:
-    """``--stop-tolerance`` and ``--stop-window``: when an NSGA-II run has converged (``when``: "with X: ")."""
-    from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
-
-    defaults = OptimizationSettings()
-    parser.add_argument(
-        "--stop-tolerance",
-        dest="stop_tolerance",
-        type=real(*STOP_TOLERANCE_LIMITS),
-        metavar="FRACTION",
-        help=f"{when}stop once the archive's hypervolume grew by less than this fraction of itself over "
-        f"--stop-window generations; 0 runs every generation, {STOP_TOLERANCE_LIMITS[0]:g} to "
-        f"{STOP_TOLERANCE_LIMITS[1]:g} (default: {defaults.stop_tolerance:g})",
-    )
-    parser.add_argument(
-        "--stop-window",
-        dest="stop_window",
-        type=integer(*LIMITS["stop_window"]),
-        metavar="N",
-        help=f"{when}the generations over which --stop-tolerance measures the growth, "
-        f"{LIMITS['stop_window'][0]} to {LIMITS['stop_window'][1]} (default: {defaults.stop_window})",
-    )
-
-
-def stop_settings(args: argparse.Namespace) -> dict[str, Any]:
-    """The convergence stop the user gave (``--stop-tolerance``, ``--stop-window``), as settings fields."""
-    return {
-        name: getattr(args, name)
-        for name in ("stop_tolerance", "stop_window")
-        if getattr(args, name) is not None
-    }
 
 
 def refuse_with(args: argparse.Namespace, names: Sequence[str], reason: str) -> None:

@@ -5,16 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ._common import (
-    INPUT_FILE,
-    Command,
-    add_output_options,
-    add_parameter_options,
-    add_report_options,
-    output_folder,
-    parameters,
-    table,
-)
+from ._common import INPUT_FILE, Command, table
+from ._options import add_output_options, add_parameter_options, add_report_options, output_folder, parameters
 
 __all__ = ["COMMAND"]
 

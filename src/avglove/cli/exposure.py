@@ -7,16 +7,8 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import MIN_SIGNAL_RATE_HZ
-from ._common import (
-    INPUT_FILE,
-    Command,
-    add_parameter_options,
-    add_report_options,
-    choice,
-    parameters,
-    real,
-    table,
-)
+from ._common import INPUT_FILE, Command, choice, real, table
+from ._options import add_parameter_options, add_report_options, parameters
 
 __all__ = ["COMMAND"]
 

@@ -6,21 +6,8 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ._common import (
-    INPUT_FILE,
-    Command,
-    add_output_options,
-    add_parameter_options,
-    add_report_options,
-    choice,
-    folder_name,
-    integer,
-    or_default,
-    output_folder,
-    parameters,
-    real,
-    table,
-)
+from ._common import INPUT_FILE, Command, choice, folder_name, integer, or_default, real, table
+from ._options import add_output_options, add_parameter_options, add_report_options, output_folder, parameters
 
 __all__ = ["COMMAND"]
 

@@ -9,18 +9,13 @@ from typing import Any
 from ..errors import AvgloveError
 from ..limits import OBJECTIVE_SETS
 from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
-from ._common import (
-    INPUT_FILE,
-    Command,
+from ._common import INPUT_FILE, Command, choice, folder_name, integer, table
+from ._options import (
     add_nsga2_options,
     add_output_options,
     add_range_option,
     add_report_options,
-    choice,
-    folder_name,
-    integer,
     output_folder,
-    table,
 )
 
 __all__ = ["COMMAND"]

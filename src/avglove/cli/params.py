@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ._common import Command, add_parameter_options, add_report_options, parameters, table
+from ._common import Command, table
+from ._options import add_parameter_options, add_report_options, parameters
 
 __all__ = ["COMMAND"]
 

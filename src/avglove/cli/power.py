@@ -7,19 +7,14 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import MAX_FREQUENCY_HZ, MIN_FREQUENCY_HZ, SPECTRA
-from ._common import (
-    INPUT_FILE,
-    Command,
+from ._common import INPUT_FILE, Command, choice, real, refuse_with, table
+from ._options import (
     add_output_options,
     add_parameter_options,
     add_range_option,
     add_report_options,
-    choice,
     output_folder,
     parameters,
-    real,
-    refuse_with,
-    table,
 )
 
 __all__ = ["COMMAND"]

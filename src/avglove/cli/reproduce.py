@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ._common import Command, add_output_options, add_report_options, folder_name, integer, output_folder
+from ._common import Command, folder_name, integer
+from ._options import add_output_options, add_report_options, output_folder
 
 __all__ = ["COMMAND"]
 

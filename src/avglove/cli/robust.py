@@ -9,22 +9,16 @@ from ..errors import AvgloveError
 from ..limits import HAND_ARM_NAMES
 from ..optimize.settings import LIMITS
 from ..parallel.scheduler import check_scheduler
-from ._common import (
-    INPUT_FILE,
-    Command,
+from ._common import INPUT_FILE, Command, integer, or_default, real, refuse_with, table
+from ._options import (
     add_nsga2_options,
     add_output_options,
     add_parameter_options,
     add_range_option,
     add_report_options,
-    integer,
-    or_default,
     output_folder,
     parameters,
-    real,
-    refuse_with,
     stop_settings,
-    table,
 )
 
 __all__ = ["EVALUATE", "OPTIMIZE"]

@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ._common import Command, add_report_options, choice
+from ._common import Command, choice
+from ._options import add_report_options
 
 __all__ = ["COMMAND"]
 

@@ -6,7 +6,8 @@ import argparse
 from typing import Any
 
 from ..thesis import thesis_values
-from ._common import Command, add_parameter_options, add_report_options, parameters
+from ._common import Command
+from ._options import add_parameter_options, add_report_options, parameters
 
 __all__ = ["COMMAND"]
 

@@ -6,20 +6,14 @@ import argparse
 from typing import Any
 
 from ..limits import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, MAX_SAMPLES
-from ._common import (
-    Command,
+from ._common import Command, folder_name, integer, or_default, real, refuse_with, table
+from ._options import (
     add_output_options,
     add_parameter_options,
     add_range_option,
     add_report_options,
-    folder_name,
-    integer,
-    or_default,
     output_folder,
     parameters,
-    real,
-    refuse_with,
-    table,
 )
 
 __all__ = ["COMMAND"]

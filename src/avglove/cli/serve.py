@@ -7,7 +7,8 @@ import sys
 from typing import Any
 
 from ..errors import AvgloveError
-from ._common import Command, add_report_options, integer
+from ._common import Command, integer
+from ._options import add_report_options
 
 __all__ = ["COMMAND", "make_server"]
 

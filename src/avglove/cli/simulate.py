@@ -7,17 +7,8 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import RANDOM_DEFAULTS as DEFAULTS
-from ._common import (
-    Command,
-    add_output_options,
-    add_parameter_options,
-    add_report_options,
-    integer,
-    output_folder,
-    parameters,
-    real,
-    table,
-)
+from ._common import Command, integer, real, table
+from ._options import add_output_options, add_parameter_options, add_report_options, output_folder, parameters
 
 __all__ = ["COMMAND"]
 

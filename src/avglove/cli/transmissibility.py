@@ -6,7 +6,8 @@ import argparse
 from typing import Any
 
 from ..limits import MAX_FREQUENCY_HZ, SITES
-from ._common import Command, add_parameter_options, add_report_options, parameters, real, table
+from ._common import Command, real, table
+from ._options import add_parameter_options, add_report_options, parameters
 
 __all__ = ["COMMAND"]
 

@@ -6,14 +6,8 @@ import argparse
 from typing import Any
 
 from ..limits import RANGES
-from ._common import (
-    Command,
-    add_parameter_options,
-    add_range_option,
-    add_report_options,
-    parameters,
-    table,
-)
+from ._common import Command, table
+from ._options import add_parameter_options, add_range_option, add_report_options, parameters
 
 __all__ = ["COMMAND"]
 

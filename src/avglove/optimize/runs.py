@@ -39,7 +39,15 @@ from .result import OptimizationResult
 from .settings import OptimizationSettings
 from .space import DesignSpace
 
-__all__ = ["RangeJob", "plan_ranges", "run_range", "completed_summary", "write_outputs", "run_many"]
+__all__ = [
+    "RangeJob",
+    "plan_ranges",
+    "run_range",
+    "run_in_folder",
+    "completed_summary",
+    "write_outputs",
+    "run_many",
+]
 
 CHECKPOINT = "checkpoint.npz"
 
@@ -232,25 +240,98 @@ def run_range(
     >>> run_range(job, out, resume=True)[1]
     True
     """
-    folder = out / job.name
-    fingerprint = job.fingerprint
-    if resume:
+    return run_in_folder(
+        job.problem,
+        job.settings,
+        out / job.name,
+        fingerprint=job.fingerprint,
+        write=write_outputs,
+        resume=resume,
+        on_generation=on_generation,
+        range_name=job.name,
+        reference_point=job.reference_point,
+    )
+
+
+def run_in_folder(
+    problem: GloveProblem,
+    settings: OptimizationSettings,
+    folder: Path | None,
+    *,
+    fingerprint: dict[str, Any],
+    write: Callable[[OptimizationResult, Path, dict[str, Any]], None],
+    resume: bool = False,
+    on_generation: Callable[[int, int], None] | None = None,
+    summary: Callable[[OptimizationResult], dict[str, Any]] | None = None,
+    **run_options: Any,
+) -> tuple[dict[str, Any], bool]:
+    """One NSGA-II run kept in a folder: a finished one found again, a checkpoint continued, or a new run.
+
+    What every optimizing command shares: with ``resume``, what an interrupted write left is removed and
+    a run finished with the same ``fingerprint`` is returned as it is; else the run goes (from its
+    checkpoint, ``folder/checkpoint.npz``, where ``resume``) and ``write`` puts its files in ``folder``,
+    ``summary.json`` last.
+
+    Parameters
+    ----------
+    problem : GloveProblem
+        The problem (any study's problem derives from it).
+    settings : OptimizationSettings
+        NSGA-II's settings.
+    folder : Path or None
+        The run's folder (None: nothing is kept, nothing resumed).
+    fingerprint : dict
+        What a finished run or a checkpoint must match (:func:`~avglove.optimize.nsga2.run_fingerprint`).
+    write : callable
+        ``write(result, folder, summary)``: the run's files.
+    resume : bool
+        Return a finished run, continue a checkpoint.
+    on_generation : callable, optional
+        ``on_generation(done, total)`` after each generation.
+    summary : callable, optional
+        What the study adds to the result's summary (``summary(result) -> dict``).
+    **run_options
+        Passed to :func:`~avglove.optimize.nsga2.run_nsga2` (``range_name``, ``reference_point``).
+
+    Returns
+    -------
+    summary : dict
+        The run's summary and its ``fingerprint``: the content of ``summary.json``.
+    skipped : bool
+        Whether a finished run was found.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings, run_fingerprint
+    >>> problem, settings = GloveProblem("high"), OptimizationSettings(pop_size=8, n_generations=2)
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> fingerprint = run_fingerprint(problem, settings, "high")
+    >>> first = run_in_folder(problem, settings, folder, fingerprint=fingerprint, write=write_outputs)
+    >>> run_in_folder(problem, settings, folder, fingerprint=fingerprint, write=write_outputs, resume=True)[1]
+    True
+    """
+    if resume and folder is not None:
         remove_partial_writes(folder)
         done = completed_summary(folder, fingerprint)
         if done is not None:
             return done, True
     result = run_nsga2(
-        job.problem,
-        job.settings,
-        range_name=job.name,
-        reference_point=job.reference_point,
-        checkpoint=folder / CHECKPOINT,
+        problem,
+        settings,
+        checkpoint=folder / CHECKPOINT if folder is not None else None,
         resume=resume,
         on_generation=on_generation,
+        **run_options,
     )
-    summary = {**result.summary(), "fingerprint": fingerprint}
-    write_outputs(result, folder, summary)
-    return summary, False
+    content = {
+        **result.summary(),
+        **(summary(result) if summary is not None else {}),
+        "fingerprint": fingerprint,
+    }
+    if folder is not None:
+        write(result, folder, content)
+    return content, False
 
 
 def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, Any]) -> None:

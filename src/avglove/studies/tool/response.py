@@ -1,81 +1,47 @@
-"""A hand-held tool, its operating force, and what reaches the hand: bare, gloved, mounted, with an absorber.
-
-The tool model (:func:`avglove.core.tool.tool_model`) is linear, so the response
-to a periodic force is the sum of its harmonics' responses: at harmonic ``k``
-the acceleration of a site is ``a_k = -omega_k^2 X_k`` with ``X_k`` solved for
-the force ``F_k`` on the tool body. With a nonlinear absorber (a cubic spring)
-the harmonics couple, and every one of them (the mean included) is found by
-harmonic balance (:func:`avglove.solvers.balance.forced.forced_balance`). What a
-tool engineer reads (ISO 5349-1):
-
-- ``a_hw = sqrt(sum_k |W_h(f_k) a_k|^2 / 2)``, the W_h-weighted r.m.s.
-  acceleration at the handle, the palm and the fingers (m/s^2);
-- ``A(8) = a_hw sqrt(T / 8 h)`` from the handle's value for ``T`` hours a day
-  of trigger time, against the EU action (2.5 m/s^2) and limit (5 m/s^2)
-  values;
-- the share of the input power each substructure dissipates (fingers, palm,
-  arm, glove, mount, absorber; :func:`avglove.metrics.power.damper_power`
-  with a force on the tool body).
-
-The harmonics left out of a pulse train carry a force of known r.m.s.
-``F_rest`` (:class:`avglove.excitation.ForceHarmonics`); the ``a_hw`` they
-would add is at most ``F_rest sup_{f > f_H} |W_h(f) omega^2 X(f) / F|``,
-the sup taken on a fine logarithmic grid above the last harmonic kept (the
-reported bound).
-"""
+"""What reaches the hand from a tool's periodic force: each configuration's response, its ``a_hw`` at
+the handle, palm and fingers, ``A(8)``, the power shares and the truncation bound."""
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..core.absorber import VARIANTS, AbsorberParameters, with_absorber
-from ..core.checks import MAX_FREQUENCY_HZ
-from ..core.handarm import GLOVED, UNGLOVED
-from ..core.model import Model
-from ..core.parameters import GEL_GLOVE, Parameters
-from ..core.tool import HANDLE_DOF, ToolParameters, tool_model
-from ..errors import AvgloveError
-from ..excitation import ForceHarmonics, PulseTrain, RotatingUnbalance
-from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
-from ..metrics.objectives import TOOL_OBJECTIVES
-from ..metrics.power import DEFAULT_GROUPS, damper_power, harmonic_power
-from ..metrics.weighting import BAND_LIMITS, wh_weighting
-from ..optimize.nsga2 import run_fingerprint, run_nsga2
-from ..optimize.problem import GloveProblem
-from ..optimize.settings import OptimizationSettings
-from ..optimize.space import DesignSpace
-from ..results import TabularResult
-from ..solvers.balance.forced import MAX_FORCED_HARMONIC, forced_balance
-from ..solvers.harmonic import harmonic_response
+from ...core.absorber import VARIANTS, AbsorberParameters, with_absorber
+from ...core.checks import MAX_FREQUENCY_HZ
+from ...core.handarm import GLOVED, UNGLOVED
+from ...core.model import Model
+from ...core.tool import HANDLE_DOF, ToolParameters, tool_model
+from ...errors import AvgloveError
+from ...excitation import ForceHarmonics, PulseTrain, RotatingUnbalance
+from ...metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
+from ...metrics.power import DEFAULT_GROUPS, damper_power, harmonic_power
+from ...metrics.weighting import wh_weighting
+from ...results import TabularResult
+from ...solvers.balance.forced import MAX_FORCED_HARMONIC, forced_balance
+from ...solvers.harmonic import harmonic_response
 
 __all__ = [
     "SITES",
     "TOOL_GROUPS",
+    "BOUND_GRID_POINTS",
     "ToolConfiguration",
     "ToolResponse",
     "tool_response",
     "tool_values",
     "compare_configurations",
-    "BOUND_GRID_POINTS",
+    "treatments",
     "ExampleTool",
     "PERCUSSIVE_TOOL",
     "ROTARY_TOOL",
-    "DESIGNS",
-    "MOUNT_BOUNDS",
-    "ABSORBER_BOUNDS",
-    "ToolProblem",
-    "optimize_tool",
-    "FEED_FORCE_N",
-    "MAX_DEFLECTION_M",
 ]
+
 
 SITES = {"handle": HANDLE_DOF, "palm": "palm", "fingers": "finger"}
 """The sites read, and the DOF or output of the tool model each is."""
+
 
 TOOL_GROUPS: dict[str, tuple[str, ...]] = {
     **{name: symbols for name, symbols in DEFAULT_GROUPS.items() if name != "pad"},
@@ -84,8 +50,10 @@ TOOL_GROUPS: dict[str, tuple[str, ...]] = {
 """The substructures whose share of the input power is reported, and their damping symbols: those of
 :data:`~avglove.metrics.power.DEFAULT_GROUPS` with the handle mount in place of the steering column's pad."""
 
+
 BOUND_GRID_POINTS = 4000
 """Points of the logarithmic grid (from the first harmonic left out to 100 kHz) on which the truncation bound's sup is taken."""
+
 
 _ABSORBER_SITES = ("tool", "handle")
 
@@ -423,6 +391,49 @@ def compare_configurations(
     return out
 
 
+def treatments(
+    *, glove: bool, mounted: bool, absorber: str | None, absorber_on: str = "tool"
+) -> list[ToolConfiguration]:
+    """The configurations a tool is compared in: bare; each treatment alone; all of them where two or more.
+
+    Parameters
+    ----------
+    glove : bool
+        Whether the gel glove is a treatment.
+    mounted : bool
+        Whether the handle's resilient mount is one.
+    absorber : str or None
+        The absorber's variant (``tva``, ...), or None.
+    absorber_on : {"tool", "handle"}
+        Where the absorber sits.
+
+    Returns
+    -------
+    list of ToolConfiguration
+        ``bare``, then ``glove``, ``mount``, ``absorber`` (each alone, on the bare hand but the glove's) and
+        ``combined`` where two or more apply.
+
+    Examples
+    --------
+    >>> [c.name for c in treatments(glove=True, mounted=False, absorber="tva")]
+    ['bare', 'glove', 'absorber', 'combined']
+    """
+    out = [ToolConfiguration("bare")]
+    if glove:
+        out.append(ToolConfiguration("glove", glove=True))
+    if mounted:
+        out.append(ToolConfiguration("mount", mounted=True))
+    if absorber:
+        out.append(ToolConfiguration("absorber", absorber=absorber, absorber_on=absorber_on))
+    if glove + mounted + bool(absorber) >= 2:
+        out.append(
+            ToolConfiguration(
+                "combined", glove=glove, mounted=mounted, absorber=absorber, absorber_on=absorber_on
+            )
+        )
+    return out
+
+
 @dataclass(frozen=True)
 class ExampleTool:
     """An illustrative tool (not a measured one): its values, its force and a day's trigger time.
@@ -480,14 +491,8 @@ class ExampleTool:
         )
 
     def configurations(self) -> list[ToolConfiguration]:
-        """Bare hand, glove, mount and absorber alone, and all three together."""
-        return [
-            ToolConfiguration("bare"),
-            ToolConfiguration("glove", glove=True),
-            ToolConfiguration("mount", mounted=True),
-            ToolConfiguration("absorber", absorber="tva"),
-            ToolConfiguration("combined", glove=True, mounted=True, absorber="tva"),
-        ]
+        """Bare hand, glove, mount and absorber alone, and all three together (:func:`treatments`)."""
+        return treatments(glove=True, mounted=True, absorber="tva")
 
 
 PERCUSSIVE_TOOL = ExampleTool(
@@ -498,6 +503,7 @@ PERCUSSIVE_TOOL = ExampleTool(
 )
 """A hammer-drill-like tool: a half-sine blow train on a 5 kg body, 1 h trigger time a day."""
 
+
 ROTARY_TOOL = ExampleTool(
     name="rotary tool",
     tool=ToolParameters(2.5, 0.3, 5e4, ToolParameters.mount_damping(5e4, 0.3, 0.1)),
@@ -505,248 +511,3 @@ ROTARY_TOOL = ExampleTool(
     hours=3.0,
 )
 """A grinder-like tool: a rotating unbalance on a 2.5 kg body, 3 h trigger time a day."""
-
-
-DESIGNS = ("mount", "absorber")
-"""What :class:`ToolProblem` designs: the resilient handle mount or an absorber on the tool."""
-
-MOUNT_BOUNDS = {"k_h": (1e3, 1e6), "zeta_h": (0.02, 1.0)}
-"""The mount's variables: stiffness (N/m) and damping ratio for the handle mass, ``c_h = 2 zeta sqrt(k_h m_hd)``;
-the stiffness's lower bound is raised to what keeps the handle's static deflection under the feed force
-within its limit (:class:`ToolProblem`)."""
-
-FEED_FORCE_N = 100.0
-"""The operator's feed force on the handle (N), which a resilient mount must carry."""
-MAX_DEFLECTION_M = 5e-3
-"""The largest static deflection of the handle on its mount under the feed force (m)."""
-
-ABSORBER_BOUNDS = {"mass_ratio": (0.01, 0.2), "f_a_hz": (0.5, 2.0), "zeta_a": (0.02, 0.5)}
-"""The absorber's variables: mass / tool mass, tuning frequency (as multiples of the force's first
-harmonic) and damping ratio."""
-
-
-class ToolProblem(GloveProblem):
-    """Minimise ``(a_hw handle, a_hw fingers)`` of a tool over its handle mount or an absorber (and the glove).
-
-    Vectorized: a population is one batched solve over designs and harmonics.
-
-    Parameters
-    ----------
-    tool : ToolParameters
-        The tool (its ``k_h``, ``c_h`` are replaced by the variables when the mount is designed).
-    force : ForceHarmonics
-        The operating force.
-    design : {"mount", "absorber"}
-        What is designed.
-    glove : bool
-        Hold the tool in the glove and optimize the glove's nine variables (Sec. 5.2) too; else the
-        bare hand.
-    absorber_on : {"tool", "handle"}
-        Where the absorber hangs (``design="absorber"``).
-    base : Parameters
-        The hand-arm and glove parameters that are not variables.
-    name : str
-        The run's name (its sub-folder).
-    feed_force_n, max_deflection_m : float
-        The feed force (N) and the static deflection it may cause on the mount (m): the mount's
-        stiffness is at least their ratio (a softer mount isolates better but lets the handle sink).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from avglove.excitation import RotatingUnbalance
-    >>> problem = ToolProblem(ToolParameters(2.5, 0.3), RotatingUnbalance(2e-4, 140.0).harmonics())
-    >>> problem.space.names, float(problem.xl[0]), problem.evaluate(np.vstack([problem.xl, problem.xu])).shape
-    (('k_h', 'zeta_h'), 20000.0, (2, 2))
-    """
-
-    objectives = TOOL_OBJECTIVES
-
-    def __init__(
-        self,
-        tool: ToolParameters,
-        force: ForceHarmonics,
-        *,
-        design: str = "mount",
-        glove: bool = False,
-        absorber_on: str = "tool",
-        base: Parameters = GEL_GLOVE,
-        name: str = "tool",
-        feed_force_n: float = FEED_FORCE_N,
-        max_deflection_m: float = MAX_DEFLECTION_M,
-    ) -> None:
-        if design not in DESIGNS:
-            raise AvgloveError(f"design = {design!r} is not allowed; allowed: {', '.join(DESIGNS)}")
-        self.tool, self.force, self.design, self.glove = tool, force, design, bool(glove)
-        first = float(force.f_hz[0])
-        stiffest = MOUNT_BOUNDS["k_h"][1]
-        softest = max(MOUNT_BOUNDS["k_h"][0], float(feed_force_n) / float(max_deflection_m))
-        if softest >= stiffest:
-            raise AvgloveError(
-                f"a feed force of {feed_force_n:g} N within {max_deflection_m * 1e3:g} mm needs a mount stiffer than "
-                f"{stiffest:g} N/m, the stiffest designed"
-            )
-        self.feed = (float(feed_force_n), float(max_deflection_m))
-        bounds = (
-            {"k_h": (softest, stiffest), "zeta_h": MOUNT_BOUNDS["zeta_h"]}
-            if design == "mount"
-            else {
-                k: (lo * first, hi * first) if k == "f_a_hz" else (lo, hi)
-                for k, (lo, hi) in ABSORBER_BOUNDS.items()
-            }
-        )
-        names, lower, upper = list(bounds), [b[0] for b in bounds.values()], [b[1] for b in bounds.values()]
-        if self.glove:
-            thesis = DesignSpace.thesis()
-            names, lower, upper = [*thesis.names, *names], [*thesis.lower, *lower], [*thesis.upper, *upper]
-        space = DesignSpace(tuple(names), lower, upper, extra=dict.fromkeys(bounds, "positive"))
-        self.configuration = ToolConfiguration(
-            name,
-            glove=self.glove,
-            mounted=design == "mount" or tool.mounted,
-            absorber="tva" if design == "absorber" else None,
-            absorber_on=absorber_on,
-        )
-        self.model = self.configuration.model()
-        super().__init__(BAND_LIMITS, space, base, name=name)
-        untreated = ToolConfiguration(
-            "untreated", glove=self.glove, mounted=tool.mounted and design != "mount"
-        )
-        before = tool_response(untreated, tool_values(base.as_dict(), tool), force)
-        self.untreated = (before.a_hw["handle"], before.a_hw["fingers"])
-
-    def _values(self, X: np.ndarray) -> dict[str, Any]:
-        column = {n: X[:, j] for j, n in enumerate(self.space.names)}
-        values = {**self.base.as_dict(), **{n: column[n] for n in self.space.names if n in self.base.names()}}
-        values |= {"m_T": self.tool.m_T, "m_hd": self.tool.m_hd}
-        if self.design == "mount":
-            k_h = column["k_h"]
-            return values | {
-                "k_h": k_h,
-                "c_h": ToolParameters.mount_damping(k_h, self.tool.m_hd, column["zeta_h"]),
-            }
-        if self.tool.mounted:
-            values |= {"k_h": self.tool.k_h, "c_h": self.tool.c_h}
-        m_a = column["mass_ratio"] * self.tool.m_T
-        k_a = m_a * (2 * np.pi * column["f_a_hz"]) ** 2
-        return values | {"m_a": m_a, "k_a": k_a, "c_a": 2 * column["zeta_a"] * np.sqrt(k_a * m_a), "b_a": 0.0}
-
-    def design_values(self, parameters: Mapping[str, float]) -> dict[str, float]:
-        """Every value the model reads for one design ``{variable: value}`` (a Set of the front).
-
-        Parameters
-        ----------
-        parameters : mapping
-            A value for each variable.
-
-        Returns
-        -------
-        dict of str to float
-            For :func:`tool_response` with :attr:`configuration`.
-        """
-        row = np.array([[float(parameters[n]) for n in self.space.names]])
-        return {k: float(np.asarray(v, dtype=float).reshape(-1)[0]) for k, v in self._values(row).items()}
-
-    def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
-        """``[a_hw handle, a_hw fingers]`` (m/s^2) of each row of ``X``, shape (N, 2)."""
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        system = self.model.assemble(self._values(X))
-        response = harmonic_response(system, self.force.f_hz, force={"tool": self.force.amplitude_n})
-        omega2 = (2 * np.pi * self.force.f_hz) ** 2
-        return np.stack(
-            [_weighted_rms(self.force.f_hz, omega2 * response.dof(SITES[s])) for s in ("handle", "fingers")],
-            axis=-1,
-        )
-
-    def default_reference_point(self, range_name: str) -> tuple[float, float]:
-        """The untreated tool's ``a_hw`` at the handle and the fingers, times 1.1."""
-        return (1.1 * self.untreated[0], 1.1 * self.untreated[1])
-
-    def fingerprint(self) -> dict[str, Any]:
-        """Everything that shapes the front (for checkpoints and a finished run's summary)."""
-        digest = hashlib.sha256(
-            np.ascontiguousarray(self.force.f_hz).tobytes()
-            + np.ascontiguousarray(self.force.amplitude_n).tobytes()
-        ).hexdigest()
-        return {
-            **super().fingerprint(),
-            "problem": type(self).__name__,
-            "design": self.design,
-            "glove": self.glove,
-            "absorber_on": self.configuration.absorber_on,
-            "tool": self.tool.values(),
-            "force_sha256": digest,
-            "feed_force_n": self.feed[0],
-            "max_deflection_m": self.feed[1],
-        }
-
-
-def optimize_tool(
-    problem: ToolProblem,
-    settings: OptimizationSettings,
-    folder: Any = None,
-    *,
-    resume: bool = False,
-    on_generation: Any = None,
-) -> tuple[dict[str, Any], bool]:
-    """NSGA-II on a :class:`ToolProblem`, checkpointed and resumable in ``folder`` as ``optimize`` is.
-
-    Parameters
-    ----------
-    problem : ToolProblem
-    settings : OptimizationSettings
-    folder : path, optional
-        Where ``pareto.csv``, ``front.png``, ``summary.json`` (written last) and the checkpoint go.
-    resume : bool
-        Return a finished run's summary, or continue its checkpoint.
-    on_generation : callable, optional
-        ``on_generation(done, total)`` after each generation.
-
-    Returns
-    -------
-    summary : dict
-        ``sets`` (Set 1-3 with their variables and objectives), ``hypervolume``, ``untreated``, ...
-    skipped : bool
-        Whether a finished run was found.
-
-    Examples
-    --------
-    >>> from avglove.excitation import RotatingUnbalance
-    >>> problem = ToolProblem(ToolParameters(2.5, 0.3), RotatingUnbalance(2e-4, 140.0).harmonics())
-    >>> summary, _ = optimize_tool(problem, OptimizationSettings(pop_size=8, n_generations=3))
-    >>> summary["objectives"], summary["sets"]["set1"]["a_hw_handle"] < problem.untreated[0]
-    (['a_hw_handle', 'a_hw_fingers'], True)
-    """
-    import json
-    from pathlib import Path
-
-    from ..files import atomic_write_text, make_folder, remove_partial_writes
-    from ..optimize.runs import CHECKPOINT, completed_summary
-    from ..plotting import plot_pareto_front, save_figure
-    from ..results import write_csv
-
-    path = Path(folder) if folder is not None else None
-    fingerprint = run_fingerprint(problem, settings, problem.range_name)
-    if resume and path is not None:
-        remove_partial_writes(path)
-        done = completed_summary(path, fingerprint)
-        if done is not None:
-            return done, True
-    result = run_nsga2(
-        problem,
-        settings,
-        checkpoint=path / CHECKPOINT if path is not None else None,
-        resume=resume,
-        on_generation=on_generation,
-    )
-    summary = {
-        **result.summary(),
-        "untreated": dict(zip(problem.objectives, problem.untreated, strict=True)),
-        "fingerprint": fingerprint,
-    }
-    if path is not None:
-        make_folder(path)
-        write_csv(result.columns(), path / "pareto.csv")
-        save_figure(plot_pareto_front(result), path / "front.png")
-        atomic_write_text(path / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
-    return summary, False
