@@ -45,10 +45,10 @@ def _cli(*argv):
         (
             ["robust", "optimize", "--range", "low", "--subjects", "3", "--in-process"],
             [
-                "low/checkpoint_nominal.npz",
+                "low/nominal/checkpoint.npz",
                 "low/checkpoint.npz",
                 "low/checkpoint.pkl",
-                "low/checkpoint_nominal.pkl",
+                "low/nominal/checkpoint.pkl",
             ],
         ),
     ],

@@ -22,7 +22,6 @@ from .checkpoint import load_checkpoint, restore_nsga2, save_checkpoint
 from .convergence import ParetoArchive, has_converged
 from .problem import GloveProblem
 from .result import OptimizationResult
-from .sets import choose_sets
 from .settings import OptimizationSettings
 
 
@@ -173,22 +172,16 @@ def run_nsga2(
         history = np.full(settings.n_generations, np.nan)
         history[: len(progress)] = progress
 
-    X, F = archive.X, archive.F
-    result = OptimizationResult(
+    result = OptimizationResult.from_front(
+        problem,
+        settings,
+        archive.X,
+        archive.F,
         range_name=name,
-        bands=problem.bands,
-        space=problem.space,
-        X=X,
-        F=F,
-        sets=choose_sets(F),
-        hypervolume=float(indicator(F)),
         reference_point=reference,
-        settings=settings,
         n_evaluations=int(algorithm.evaluator.n_eval),
         wall_time_s=wall,
-        base=problem.base,
         hypervolume_history=history,
-        objectives=tuple(problem.objectives),
         generations=len(progress),
         stop_reason=stop_reason,
     )

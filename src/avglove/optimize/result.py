@@ -82,6 +82,82 @@ class OptimizationResult(TabularResult):
     generations: int | None = None
     stop_reason: str | None = None
 
+    @classmethod
+    def from_front(
+        cls,
+        problem: Any,
+        settings: OptimizationSettings,
+        X: np.ndarray,
+        F: np.ndarray,
+        *,
+        range_name: str,
+        reference_point: tuple[float, float],
+        n_evaluations: int,
+        wall_time_s: float,
+        **found: Any,
+    ) -> OptimizationResult:
+        """The result of a front ``(X, F)`` of ``problem``: its Sets 1-3 and hypervolume computed here.
+
+        What a run (:func:`~avglove.optimize.nsga2.run_nsga2`) and a run read back from its folder
+        (:func:`~avglove.optimize.runs.load_result`) both build.
+
+        Parameters
+        ----------
+        problem : GloveProblem
+            The problem (its bands, design space, fixed parameters and objectives).
+        settings : OptimizationSettings
+            NSGA-II's settings.
+        X, F : ndarray, shapes (n, k) and (n, 2)
+            The non-dominated designs and their objectives.
+        range_name : str
+            The range's name.
+        reference_point : (float, float)
+            The hypervolume reference.
+        n_evaluations : int
+            Designs evaluated.
+        wall_time_s : float
+            Seconds spent.
+        **found
+            ``hypervolume_history``, ``generations``, ``stop_reason`` where known.
+
+        Returns
+        -------
+        OptimizationResult
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from avglove.optimize import GloveProblem, OptimizationSettings
+        >>> problem = GloveProblem("high")
+        >>> X = np.vstack([problem.xl, problem.xu])
+        >>> r = OptimizationResult.from_front(problem, OptimizationSettings(), X, problem.evaluate(X),
+        ...                                   range_name="high", reference_point=(0.5, 0.5), n_evaluations=2,
+        ...                                   wall_time_s=0.0)
+        >>> sorted(r.sets), r.hypervolume >= 0
+        (['set1', 'set2', 'set3'], True)
+        """
+        from pymoo.indicators.hv import HV
+
+        from .sets import choose_sets
+
+        reference = tuple(float(r) for r in reference_point)
+        return cls(
+            range_name=range_name,
+            bands=problem.bands,
+            space=problem.space,
+            X=X,
+            F=F,
+            sets=choose_sets(F),
+            hypervolume=float(HV(ref_point=np.asarray(reference, dtype=float))(F)),
+            reference_point=reference,
+            settings=settings,
+            n_evaluations=int(n_evaluations),
+            wall_time_s=float(wall_time_s),
+            base=problem.base,
+            objectives=tuple(problem.objectives),
+            **found,
+        )
+
     @property
     def objective_labels(self) -> tuple[str, ...]:
         """The axis label of each objective (:data:`avglove.metrics.objectives.OBJECTIVE_LABELS`)."""

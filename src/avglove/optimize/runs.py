@@ -46,6 +46,8 @@ __all__ = [
     "run_in_folder",
     "completed_summary",
     "write_outputs",
+    "write_front",
+    "load_result",
     "run_many",
 ]
 
@@ -332,6 +334,115 @@ def run_in_folder(
     if folder is not None:
         write(result, folder, content)
     return content, False
+
+
+def write_front(
+    result: OptimizationResult, folder: Path, summary: dict[str, Any], *, figure: bool = True
+) -> None:
+    """Write ``pareto.csv``, ``front.png`` (with ``figure``), then ``summary.json`` (last: it marks completion).
+
+    The folder :func:`load_result` reads back.
+
+    Parameters
+    ----------
+    result : OptimizationResult
+        The run.
+    folder : Path
+        Its folder (made where missing).
+    summary : dict
+        The content of ``summary.json``.
+    figure : bool
+        Whether to draw the front.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings, run_nsga2
+    >>> result = run_nsga2(GloveProblem("high"), OptimizationSettings(pop_size=8, n_generations=2))
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> write_front(result, folder, result.summary(), figure=False)
+    >>> sorted(p.name for p in folder.iterdir())
+    ['pareto.csv', 'summary.json']
+    """
+    from ..plotting import plot_pareto_front, save_figure
+
+    make_folder(folder)
+    write_csv(result.columns(), folder / "pareto.csv")
+    if figure:
+        save_figure(plot_pareto_front(result), folder / "front.png")
+    atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
+
+
+def load_result(
+    folder: Path, problem: GloveProblem, settings: OptimizationSettings, fingerprint: dict[str, Any]
+) -> OptimizationResult | None:
+    """A finished run read back from its folder (:func:`write_front`), where it was run with ``fingerprint``.
+
+    Parameters
+    ----------
+    folder : Path
+        The run's folder: ``summary.json`` and ``pareto.csv``.
+    problem : GloveProblem
+        The problem it was run on.
+    settings : OptimizationSettings
+        Its settings.
+    fingerprint : dict
+        What the run must have had (:func:`~avglove.optimize.nsga2.run_fingerprint`).
+
+    Returns
+    -------
+    OptimizationResult or None
+        The front to the last digit (the CSV holds every digit), its sets and hypervolume; None where the
+        folder holds no such run, or one that does not fit the problem (it is then run again).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings, run_fingerprint, run_nsga2
+    >>> problem, settings = GloveProblem("high"), OptimizationSettings(pop_size=8, n_generations=2)
+    >>> result = run_nsga2(problem, settings)
+    >>> fingerprint = run_fingerprint(problem, settings, "high")
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> write_front(result, folder, {**result.summary(), "fingerprint": fingerprint}, figure=False)
+    >>> again = load_result(folder, problem, settings, fingerprint)
+    >>> bool(np.array_equal(again.F, result.F)), again.hypervolume == result.hypervolume
+    (True, True)
+    """
+    import csv
+
+    summary = completed_summary(folder, fingerprint)
+    if summary is None:
+        return None
+    names = [*problem.space.names, *problem.objectives]
+    try:
+        with open(folder / "pareto.csv", newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+        table = np.array([[float(row[n]) for n in names] for row in rows], dtype=float).reshape(
+            -1, len(names)
+        )
+        stopped = summary.get("stopped") or {}
+        counts = int(summary["n_evaluations"]), float(summary["wall_time_s"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None  # not usable: the run is redone
+    X, F = table[:, : problem.n_var], table[:, problem.n_var :]
+    if not (len(X) and np.all(np.isfinite(table)) and np.all(X >= problem.xl) and np.all(X <= problem.xu)):
+        return None
+    return OptimizationResult.from_front(
+        problem,
+        settings,
+        X,
+        F,
+        range_name=summary.get("range", problem.range_name),
+        reference_point=tuple(summary["reference_point"]),
+        n_evaluations=counts[0],
+        wall_time_s=counts[1],
+        generations=stopped.get("generation"),
+        stop_reason=stopped.get("reason"),
+    )
 
 
 def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, Any]) -> None:

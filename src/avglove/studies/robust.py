@@ -652,22 +652,11 @@ def robust_comparison(
     >>> sorted(r)
     ['dominance', 'nominal', 'robust', 'rows']
     """
-    from ..optimize.nsga2 import run_fingerprint, run_nsga2
+    from ..optimize.nsga2 import run_nsga2
 
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
     client = runner_for(client)
-    nominal_problem = GloveProblem(range_name)
-    nominal = _finished_nominal(folder, nominal_problem, settings, range_name) if resume else None
-    if nominal is None:
-        nominal = run_nsga2(
-            nominal_problem,
-            settings,
-            range_name=range_name,
-            checkpoint=None if folder is None else folder / "checkpoint_nominal.npz",
-            resume=resume,
-        )
-        if folder is not None:
-            _keep_nominal(folder, nominal, run_fingerprint(nominal_problem, settings, range_name))
+    nominal = _nominal_run(folder, range_name, settings, resume)
     problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
     searched = run_nsga2(
         problem,
@@ -698,78 +687,34 @@ def robust_comparison(
     return {"nominal": nominal, "robust": robust, "rows": rows, "dominance": dominance}
 
 
-NOMINAL_FRONT = "nominal_front.npz"
-"""A finished nominal run of ``robust optimize`` (kept so that ``--resume`` does not redo it)."""
+NOMINAL = "nominal"
+"""The sub-folder of a range that keeps its finished nominal run (``pareto.csv``, ``summary.json``: the run
+folder :func:`~avglove.optimize.runs.load_result` reads), so that ``--resume`` does not redo it."""
 
 
-def _keep_nominal(folder: Path, result: Any, fingerprint: dict[str, Any]) -> None:
-    import io
-    import json
+def _nominal_run(folder: Path | None, range_name: str, settings: Any, resume: bool) -> Any:
+    """The nominal optimum of the range: read back from ``folder/nominal`` where ``resume`` finds it, else run
+    (checkpointed there) and kept there."""
+    from ..optimize.nsga2 import run_fingerprint, run_nsga2
+    from ..optimize.runs import CHECKPOINT, load_result, write_front
 
-    from ..files import atomic_write_bytes
-    from ..optimize.checkpoint import settings_sha256
-
-    meta = {
-        "fingerprint": fingerprint,
-        "settings_sha256": settings_sha256(fingerprint),
-        "n_evaluations": int(result.n_evaluations),
-        "wall_time_s": float(result.wall_time_s),
-    }
-    buffer = io.BytesIO()
-    np.savez(
-        buffer, X=np.asarray(result.X, float), F=np.asarray(result.F, float), meta=np.array(json.dumps(meta))
-    )
-    atomic_write_bytes(folder / NOMINAL_FRONT, buffer.getvalue())
-
-
-def _finished_nominal(folder: Path | None, problem: GloveProblem, settings: Any, range_name: str) -> Any:
-    """The nominal run kept in ``folder`` for these settings, rebuilt; None where there is none (or it differs)."""
-    import json
-    import zipfile
-
-    from pymoo.indicators.hv import HV
-
-    from ..optimize.nsga2 import run_fingerprint
-    from ..optimize.problem import REFERENCE_POINTS
-    from ..optimize.result import OptimizationResult
-    from ..optimize.sets import choose_sets
-
-    if folder is None or not (folder / NOMINAL_FRONT).is_file():
-        return None
-    try:
-        with (folder / NOMINAL_FRONT).open("rb") as handle, np.load(handle, allow_pickle=False) as data:
-            X, F, meta = np.array(data["X"]), np.array(data["F"]), json.loads(str(data["meta"]))
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
-        return None  # not usable: the nominal run is redone
-    if meta.get("fingerprint") != run_fingerprint(problem, settings, range_name):
-        return None
-    ok = (
-        X.ndim == 2
-        and X.shape[1] == problem.n_var
-        and F.shape == (len(X), 2)
-        and len(X) > 0
-        and np.all(np.isfinite(X))
-        and np.all(np.isfinite(F))
-        and np.all(X >= problem.xl)
-        and np.all(X <= problem.xu)
-    )
-    if not ok:
-        return None
-    reference = tuple(float(v) for v in REFERENCE_POINTS[range_name])
-    return OptimizationResult(
+    problem = GloveProblem(range_name)
+    fingerprint = run_fingerprint(problem, settings, range_name)
+    where = None if folder is None else folder / NOMINAL
+    if resume and where is not None:
+        found = load_result(where, problem, settings, fingerprint)
+        if found is not None:
+            return found
+    nominal = run_nsga2(
+        problem,
+        settings,
         range_name=range_name,
-        bands=problem.bands,
-        space=problem.space,
-        X=X,
-        F=F,
-        sets=choose_sets(F),
-        hypervolume=float(HV(ref_point=np.asarray(reference))(F)),
-        reference_point=reference,
-        settings=settings,
-        n_evaluations=int(meta["n_evaluations"]),
-        wall_time_s=float(meta["wall_time_s"]),
-        base=problem.base,
+        checkpoint=None if where is None else where / CHECKPOINT,
+        resume=resume,
     )
+    if where is not None:
+        write_front(nominal, where, {**nominal.summary(), "fingerprint": fingerprint}, figure=False)
+    return nominal
 
 
 def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tuple[Any, dict[str, int]]:

@@ -294,29 +294,15 @@ def optimize_tool(
     """
     from pathlib import Path
 
-    from ...optimize.runs import run_in_folder
+    from ...optimize.runs import run_in_folder, write_front
 
     return run_in_folder(
         problem,
         settings,
         Path(folder) if folder is not None else None,
         fingerprint=run_fingerprint(problem, settings, problem.range_name),
-        write=_write_front,
+        write=write_front,
         resume=resume,
         on_generation=on_generation,
         summary=lambda result: {"untreated": dict(zip(problem.objectives, problem.untreated, strict=True))},
     )
-
-
-def _write_front(result: Any, folder: Any, summary: dict[str, Any]) -> None:
-    """``pareto.csv``, ``front.png``, then ``summary.json``: a tool optimization's folder."""
-    import json
-
-    from ...files import atomic_write_text, make_folder
-    from ...plotting import plot_pareto_front, save_figure
-    from ...results import write_csv
-
-    make_folder(folder)
-    write_csv(result.columns(), folder / "pareto.csv")
-    save_figure(plot_pareto_front(result), folder / "front.png")
-    atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
