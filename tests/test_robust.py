@@ -298,7 +298,9 @@ def test_kill_during_the_second_range_then_resume_redoes_no_finished_work(tmp_pa
     ]
     assert main(args + ["--out", str(tmp_path / "whole")]) == 0
     killed = tmp_path / "killed"
-    marker = killed / "medium" / "nominal" / "summary.json"  # medium's nominal run is done: its robust run is under way
+    marker = (
+        killed / "medium" / "nominal" / "summary.json"
+    )  # medium's nominal run is done: its robust run is under way
     kill_9_when([*args, "--out", killed], marker)
     assert marker.exists() and not (killed / "medium" / "summary.json").exists(), (
         "killed inside the second range"

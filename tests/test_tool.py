@@ -91,7 +91,9 @@ def test_the_tool_model_replaces_the_pad_by_the_tool():
         assert mounted.n_dof == hand.n_dof + 1 and rigid.n_dof == hand.n_dof
         assert "m_T" in rigid.dofs[rigid.index(HANDLE_DOF)].mass and "m_H" not in rigid.symbols
         assert {"k_h", "c_h"} <= mounted.symbols and "k_s" not in mounted.symbols
-    with pytest.raises(ParameterError, match="k_h = -1 is outside"):
+    with pytest.raises(
+        ParameterError, match="k_h = -1.0 is outside its physical range: a stiffness must be > 0"
+    ):
         ToolParameters(m_T=1.0, m_hd=0.1, k_h=-1.0)
 
 

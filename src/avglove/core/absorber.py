@@ -26,14 +26,19 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ModelError, ParameterError
+from ..errors import ModelError
 from ..limits import VARIANTS
 from .model import BASE, CubicSpring, Dof, Inerter, Model, SpringDamper
+from .parameters import physical_value
 
 __all__ = ["VARIANTS", "ABSORBER_DOF", "AbsorberParameters", "with_absorber", "with_rigid_mass", "RIGID_MASS"]
 
 ABSORBER_DOF = "z_a"
 """The absorber's coordinate."""
+
+
+_KINDS = {"m_a": "mass", "k_a": "stiffness", "c_a": "damping", "b_a": "inertance", "k_nl": "cubic stiffness"}
+"""The kind of each absorber parameter (:func:`~avglove.core.parameters.physical_value`)."""
 
 
 @dataclass(frozen=True)
@@ -69,17 +74,9 @@ class AbsorberParameters:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            value = getattr(self, f.name)
-            try:
-                number = float(value)
-            except (TypeError, ValueError):
-                raise ParameterError(f"{f.name} = {value!r} is not a number") from None
-            if not np.isfinite(number) or (number <= 0 if f.name == "m_a" else number < 0):
-                allowed = "> 0" if f.name == "m_a" else ">= 0"
-                raise ParameterError(
-                    f"{f.name} = {number!r} is outside its physical range: it must be finite and {allowed}"
-                )
-            object.__setattr__(self, f.name, number)
+            object.__setattr__(
+                self, f.name, float(physical_value(f.name, getattr(self, f.name), _KINDS[f.name]))
+            )
 
     @classmethod
     def tuned(

@@ -37,12 +37,14 @@ __all__ = [
     "parameter_kind",
     "parameter_unit",
     "PHYSICAL_MAX",
+    "physical_value",
 ]
 
-_UNITS = {"mass": "kg", "stiffness": "N/m", "damping": "N s/m"}
+_UNITS = {"mass": "kg", "stiffness": "N/m", "damping": "N s/m", "inertance": "kg", "cubic stiffness": "N/m^3"}
 
-PHYSICAL_MAX = {"mass": 1e4, "stiffness": 1e15, "damping": 1e12}
-"""The largest value of each kind accepted: 10 t, 1e15 N/m, 1e12 N s/m."""
+PHYSICAL_MAX = {"mass": 1e4, "stiffness": 1e15, "damping": 1e12, "inertance": 1e4, "cubic stiffness": 1e20}
+"""The largest value of each kind accepted: 10 t, 1e15 N/m, 1e12 N s/m; an inerter's 10 t and a cubic
+spring's 1e20 N/m^3 (its force stays finite to the last digit over any stroke the models reach)."""
 
 
 def _p(kind: str, doc: str) -> Any:
@@ -232,23 +234,69 @@ class Parameters:
 
 
 def _checked_value(name: str, value: Any) -> Any:
-    kind = _KINDS[name]
+    return physical_value(name, value, _KINDS[name])
+
+
+def physical_value(
+    name: str, value: Any, kind: str, *, positive: bool | None = None, infinite: str = ""
+) -> Any:
+    """``value`` checked against the physical range of its ``kind``: finite, ``> 0`` for a mass, ``>= 0``
+    otherwise, and at most :data:`PHYSICAL_MAX`.
+
+    Every parameter object checks its values here (the hand-arm model's, an absorber's, a tool's).
+
+    Parameters
+    ----------
+    name : str
+        The parameter's symbol, as the message names it.
+    value : float or array_like
+        Its value (an array: a batch of designs).
+    kind : {"mass", "stiffness", "damping", "inertance", "cubic stiffness"}
+        Its kind.
+    positive : bool, optional
+        Whether 0 is refused (default: for a mass only).
+    infinite : str
+        Where ``inf`` is allowed, what it means (``"a handle bolted on"``); empty: not allowed.
+
+    Returns
+    -------
+    float or ndarray
+        The value as a float, or a read-only float array.
+
+    Raises
+    ------
+    ParameterError
+        Naming the symbol, the value and the range of its kind.
+
+    Examples
+    --------
+    >>> physical_value("k_a", 1e3, "stiffness")
+    1000.0
+    >>> physical_value("m_a", 0.0, "mass")
+    Traceback (most recent call last):
+    ...
+    avglove.errors.ParameterError: m_a = 0.0 is outside its physical range: a mass must be > 0 and <= 10000 kg
+    """
     try:
         array = np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(f"{name} = {value!r} is not a number") from None
-    if not np.all(np.isfinite(array)):
+    bolted = bool(infinite) and array.ndim == 0 and array == np.inf
+    if not bolted and not np.all(np.isfinite(array)):
         raise ParameterError(f"{name} = {_show(array)} is not finite; a {kind} must be finite")
     ceiling = PHYSICAL_MAX[kind]
-    if kind == "mass":
+    if kind == "mass" if positive is None else positive:
         bad = (array <= 0) | (array > ceiling)
-        allowed = f"> 0 and <= {ceiling:g} kg"
+        allowed = f"> 0 and <= {ceiling:g} {_UNITS[kind]}"
     else:
         bad = (array < 0) | (array > ceiling)
         allowed = f">= 0 and <= {ceiling:g} {_UNITS[kind]}"
-    if np.any(bad):
+    if np.any(bad) and not bolted:
         shown = _show(array[bad].flat[0]) if array.ndim else _show(array)
-        raise ParameterError(f"{name} = {shown} is outside its physical range: a {kind} must be {allowed}")
+        or_inf = f" (or inf for {infinite})" if infinite else ""
+        raise ParameterError(
+            f"{name} = {shown} is outside its physical range: a {kind} must be {allowed}{or_inf}"
+        )
     if array.ndim == 0:
         return float(array)
     array.setflags(write=False)

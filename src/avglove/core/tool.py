@@ -29,10 +29,10 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ModelError, ParameterError
+from ..errors import ModelError
 from .handarm import GLOVED, OUTPUTS
 from .model import BASE, Dof, Model, SpringDamper
-from .parameters import PHYSICAL_MAX
+from .parameters import physical_value
 
 __all__ = ["TOOL_DOF", "HANDLE_DOF", "TOOL_OUTPUTS", "ToolParameters", "tool_model"]
 
@@ -77,22 +77,15 @@ class ToolParameters:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            value = getattr(self, f.name)
-            try:
-                number = float(value)
-            except (TypeError, ValueError):
-                raise ParameterError(f"{f.name} = {value!r} is not a number") from None
-            kind = _KINDS[f.name]
-            rigid = f.name == "k_h" and number == float("inf")
-            low_ok = number > 0 if kind != "damping" else number >= 0
-            if not rigid and not (np.isfinite(number) and low_ok and number <= PHYSICAL_MAX[kind]):
-                bound = "> 0" if kind != "damping" else ">= 0"
-                raise ParameterError(
-                    f"{f.name} = {number:g} is outside its physical range: a {kind} must be {bound} "
-                    f"and <= {PHYSICAL_MAX[kind]:g}"
-                    + (" (or inf for a handle bolted on)" if f.name == "k_h" else "")
-                )
-            object.__setattr__(self, f.name, number)
+            mount = f.name == "k_h"  # a mount carries the handle: > 0, or inf for no mount
+            value = physical_value(
+                f.name,
+                getattr(self, f.name),
+                _KINDS[f.name],
+                positive=True if mount else None,
+                infinite="a handle bolted on" if mount else "",
+            )
+            object.__setattr__(self, f.name, float(value))
 
     @property
     def mounted(self) -> bool:
