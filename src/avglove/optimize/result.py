@@ -12,14 +12,18 @@ from .._version import __version__
 from ..core.parameters import Parameters
 from ..metrics.designs import evaluate_designs
 from ..metrics.objectives import OBJECTIVES, objective_labels
-from ..metrics.transmissibility import weighted_transmissibility
-from ..metrics.weighting import RANGES
+from ..metrics.transmissibility import transmissibility, weighted_transmissibility
+from ..metrics.weighting import RANGES, band_centre_hz
 from ..results import TabularResult
 from ..thesis import table_set
 from .settings import OptimizationSettings
 from .space import DesignSpace
 
 __all__ = ["OptimizationResult", "compare_with_thesis"]
+
+
+SHADE_DECADES = 0.05
+"""How far the shaded band of :meth:`OptimizationResult.plot_set2` reaches beyond the range (decades)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -177,6 +181,60 @@ class OptimizationResult(TabularResult):
     def set_design(self, name: str) -> Parameters:
         """The full parameter set of Set 1, 2 or 3."""
         return self.base.replace(**self.set_parameters(name))
+
+    def plot(self, thesis_sets: dict[str, Any] | None = None) -> Any:
+        """The front with its Sets 1-3 and, optionally, the thesis's (Fig. 5.4;
+        :func:`~avglove.plotting.plot_pareto_front`).
+
+        Parameters
+        ----------
+        thesis_sets : dict, optional
+            :func:`compare_with_thesis` of this result, to draw the thesis's sets beside.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from ..plotting import plot_pareto_front
+
+        return plot_pareto_front(self, thesis_sets)
+
+    def plot_set2(
+        self,
+        f_hz: np.ndarray,
+        *,
+        title: str,
+        label: str = "optimized glove (Set 2)",
+        shade_decades: float = SHADE_DECADES,
+    ) -> tuple[Any, dict[str, Any]]:
+        """Set 2's relative transmissibility beside the fixed parameters' glove over ``f_hz``, the range shaded
+        (Figs. 5.5-5.7): what the glove does outside the band it was optimized for is in view.
+
+        Parameters
+        ----------
+        f_hz : array_like
+            Frequencies (Hz).
+        title : str
+            The figure's title.
+        label : str
+            Set 2's curve in the legend.
+        shade_decades : float
+            How far the shaded band reaches beyond the range's first and last band centres (decades).
+
+        Returns
+        -------
+        figure : matplotlib.figure.Figure
+        curves : dict of str to TransmissibilityResult
+            ``{"gel-filled glove (Table 4.1)": ..., label: ...}``, as drawn.
+        """
+        from ..plotting import plot_relative_comparison
+
+        lo, hi = band_centre_hz(self.bands[[0, -1]]) * 10 ** np.array([-shade_decades, shade_decades])
+        curves = {
+            "gel-filled glove (Table 4.1)": transmissibility(self.base, f_hz),
+            label: transmissibility(self.set_design("set2"), f_hz),
+        }
+        return plot_relative_comparison(curves, band_hz=(lo, hi), title=title), curves
 
     def summary(self) -> dict[str, Any]:
         """The content of ``summary.json``."""

@@ -29,8 +29,7 @@ import numpy as np
 from ..core.parameters import GEL_GLOVE, Parameters
 from ..errors import AvgloveError
 from ..files import atomic_write_text, make_folder, remove_partial_writes
-from ..metrics.transmissibility import transmissibility
-from ..metrics.weighting import RANGES, band_centre_hz, band_numbers
+from ..metrics.weighting import RANGES, band_numbers
 from ..parallel.processes import in_processes
 from ..results import write_csv
 from .nsga2 import run_fingerprint, run_nsga2
@@ -368,12 +367,12 @@ def write_front(
     >>> sorted(p.name for p in folder.iterdir())
     ['pareto.csv', 'summary.json']
     """
-    from ..plotting import plot_pareto_front, save_figure
+    from ..plotting import save_figure
 
     make_folder(folder)
     write_csv(result.columns(), folder / "pareto.csv")
     if figure:
-        save_figure(plot_pareto_front(result), folder / "front.png")
+        save_figure(result.plot(), folder / "front.png")
     atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
 
 
@@ -471,22 +470,13 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
     >>> sorted(p.name for p in folder.iterdir())
     ['front.png', 'pareto.csv', 'relative_transmissibility.png', 'summary.json']
     """
-    from ..plotting import plot_pareto_front, plot_relative_comparison, save_figure
+    from ..plotting import save_figure
 
     make_folder(folder)
     write_csv(result.columns(), folder / "pareto.csv")
-    save_figure(plot_pareto_front(result, summary.get("thesis_sets")), folder / "front.png")
-    lo, hi = band_centre_hz(result.bands[[0, -1]]) * 10 ** np.array([-0.05, 0.05])
+    save_figure(result.plot(summary.get("thesis_sets")), folder / "front.png")
     f = np.geomspace(1.0, 1250.0, 800)  # the whole range: what the glove does outside its band shows
-    curves = {
-        "gel-filled glove (Table 4.1)": transmissibility(result.base, f),
-        "optimized glove (Set 2)": transmissibility(result.set_design("set2"), f),
-    }
-    fig = plot_relative_comparison(
-        curves,
-        band_hz=(lo, hi),
-        title=f"Optimized glove, {result.range_name} range (cf. Figs. 5.5-5.7)",
-    )
+    fig, _ = result.plot_set2(f, title=f"Optimized glove, {result.range_name} range (cf. Figs. 5.5-5.7)")
     save_figure(fig, folder / "relative_transmissibility.png")
     atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
 

@@ -14,7 +14,6 @@ from ...metrics.weighting import RANGES, band_centre_hz
 from ...optimize.problem import GloveProblem
 from ...optimize.result import compare_with_thesis
 from ...optimize.runs import run_many
-from ...plotting import plot_pareto_front, plot_relative_comparison
 from ...report import spelled
 from ...thesis import table_set
 from ..claims import DRAWN_POINTS, NEAR_BOUND, ClaimBook, converged, midpoints, quote, share_words
@@ -38,8 +37,6 @@ SETS = ("set1", "set2", "set3")
 """The sets of each table."""
 F_RANGE_HZ = (1.0, 1250.0)
 """The frequency range of Figs. 5.5-5.7 (Hz)."""
-SHADE_DECADES = 0.05
-"""The shaded band of Figs. 5.5-5.7 reaches this far (in decades) beyond the band centres: the band edges."""
 
 
 FIGURES = (
@@ -66,20 +63,20 @@ def _runs(context: Context) -> tuple[dict[str, dict[int, Any]], dict[str, Any]]:
 def _figures(s: Section, name: str, result: Any, thesis_sets: dict[str, Any], n_f: int) -> None:
     s.figure(
         f"fig_5_4_front_{name}",
-        plot_pareto_front(result, thesis_sets),
+        result.plot(thesis_sets),
         f"Fig. 5.4 ({name} range): Pareto front of T_pw and T_fw with avglove's Sets 1-3 and the "
         f"thesis's (Table {TABLE_NUMBERS[name]}).",
         result.columns(),
     )
-    lo, hi = band_centre_hz(result.bands[[0, -1]]) * 10 ** np.array([-SHADE_DECADES, SHADE_DECADES])
     f = np.geomspace(*F_RANGE_HZ, 2 * n_f)
-    curves = {
-        "gel-filled glove (Table 4.1)": transmissibility(GEL_GLOVE, f),
-        "optimized glove (avglove Set 2)": transmissibility(result.set_design("set2"), f),
-    }
+    figure, curves = result.plot_set2(
+        f,
+        title=f"Optimized glove, {name} range",
+        label="optimized glove (avglove Set 2)",
+    )
     s.figure(
         f"fig_{FIGURE_NUMBERS[name].replace('.', '_')}_optimized_{name}",
-        plot_relative_comparison(curves, band_hz=(lo, hi), title=f"Optimized glove, {name} range"),
+        figure,
         f"Fig. {FIGURE_NUMBERS[name]}: relative (a) finger and (b) palm transmissibility of the "
         f"optimized glove (Set 2) and the gel glove over {F_RANGE_HZ[0]:g}-{F_RANGE_HZ[1]:g} Hz, the {name} "
         "range (its band edges) shaded: what the glove does outside the band it was optimized for is in view.",
@@ -259,8 +256,6 @@ def section(context: Context) -> Section:
 
 def _band_share(result: Any, site: str, refine: int = 0) -> tuple[float, int]:
     """Share of the range's band (log frequency) where Set 2's relative T is below the gel glove's."""
-    from ...metrics.transmissibility import transmissibility
-    from ...metrics.weighting import band_centre_hz
 
     lo, hi = (float(x) for x in band_centre_hz(result.bands[[0, -1]]))
 
@@ -353,8 +348,7 @@ def _optimization_claims(book: ClaimBook, results: Mapping[str, Any], figures: M
 
 def _glove_claims(book: ClaimBook, results: Mapping[str, Any], figures: Mapping[str, str]) -> None:
     """Figs. 5.5-5.7 and Sec. 6.1: each range's optimized glove against the gel glove."""
-    from ...metrics.transmissibility import transmissibility, weighted_transmissibility
-    from ...metrics.weighting import band_centre_hz
+    from ...metrics.transmissibility import weighted_transmissibility
 
     sec = "Sec. 5.2"
     for name, result in results.items():
