@@ -30,7 +30,7 @@ import json
 import numpy as np
 from pymoo.indicators.hv import HV
 
-from avglove.optimize.runs import run_many
+from avglove.optimize.runs import plan_ranges, run_many
 from avglove.optimize.settings import OptimizationSettings
 
 LONG = OptimizationSettings(pop_size=500, n_generations=1000, seed=1, stop_tolerance=0.0)
@@ -62,12 +62,12 @@ def main() -> None:
     full = dataclasses.replace(stop, stop_tolerance=0.0)
     print(f"stop: {stop.stop_rule} (population {stop.pop_size}); full: {full.stop_rule}")
     print(f"reference: population {LONG.pop_size} x {LONG.n_generations} generations, seed {LONG.seed}")
-    jobs = [("weighted", name, LONG, False) for name in RANGES]
+    jobs = [job for name in RANGES for job in plan_ranges(name, LONG)]
     keys = []
     for name in RANGES:
         for seed in args.seeds:
             for variant, settings in (("stop", stop), ("full", full)):
-                jobs.append(("weighted", name, dataclasses.replace(settings, seed=seed), False))
+                jobs += plan_ranges(name, dataclasses.replace(settings, seed=seed))
                 keys.append((name, seed, variant))
     results = run_many(jobs, processes=args.processes)
     long_runs = dict(zip(RANGES, results[: len(RANGES)]))

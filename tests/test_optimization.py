@@ -237,13 +237,13 @@ def test_checkpoint_of_other_settings_is_refused(tmp_path, interrupt_at):
 
 
 def test_runs_on_several_cores_equal_runs_one_after_the_other():
-    from avglove.optimize.runs import run_many
+    from avglove.optimize.runs import plan_ranges, run_many
 
     small = OptimizationSettings(pop_size=12, n_generations=6)
     jobs = [
-        ("weighted", "high", small, True),
-        ("vpa", "medium", small, False),
-        ("weighted", "low", dataclasses.replace(small, seed=4), False),
+        *plan_ranges("high", small, track_hypervolume=True),
+        *plan_ranges("medium", small, objectives="vpa"),
+        *plan_ranges("low", dataclasses.replace(small, seed=4)),
     ]
     pooled = run_many(jobs, processes=2)
     here = run_many(jobs, processes=1)
@@ -252,5 +252,5 @@ def test_runs_on_several_cores_equal_runs_one_after_the_other():
         np.testing.assert_array_equal(a.X, b.X)
         assert a.objectives == b.objectives and a.range_name == b.range_name
     np.testing.assert_array_equal(pooled[0].hypervolume_history, here[0].hypervolume_history)
-    with pytest.raises(AvgloveError, match="objectives = 'x'"):
-        run_many([("x", "high", small, False)])
+    with pytest.raises(AvgloveError, match="--objectives 'x' is not allowed"):
+        plan_ranges("high", small, objectives="x")

@@ -19,7 +19,7 @@ skips a range whose ``summary.json`` was written with the same settings.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -67,6 +67,8 @@ class RangeJob:
         NSGA-II's settings.
     reference_point : (float, float)
         The hypervolume reference.
+    track_hypervolume : bool
+        Whether the run keeps the archive's hypervolume after every generation (convergence evidence).
 
     Examples
     --------
@@ -80,6 +82,7 @@ class RangeJob:
     problem: GloveProblem
     settings: OptimizationSettings
     reference_point: tuple[float, float]
+    track_hypervolume: bool = False
 
     @property
     def fingerprint(self) -> dict[str, Any]:
@@ -98,6 +101,7 @@ def plan_ranges(
     extra_ranges: Mapping[str, tuple[int, int]] | None = None,
     reference_points: Mapping[str, tuple[float, float]] | None = None,
     objectives: str = "weighted",
+    track_hypervolume: bool = False,
 ) -> list[RangeJob]:
     """Validate everything and return the jobs; nothing is run or written.
 
@@ -117,6 +121,8 @@ def plan_ranges(
     objectives : str
         A key of :data:`~avglove.optimize.problem.PROBLEMS`: ``"weighted"``
         (``T_pw, T_fw``) or ``"vpa"`` (the VPA-based palm and finger transmissibility).
+    track_hypervolume : bool
+        Whether each run keeps its hypervolume after every generation.
 
     Returns
     -------
@@ -159,7 +165,7 @@ def plan_ranges(
     for name in names:
         problem = PROBLEMS[objectives](name if name in RANGES else ranges[name], space, base, name=name)
         point = points.get(name, problem.default_reference_point(name))
-        jobs.append(RangeJob(name, problem, settings, tuple(float(v) for v in point)))
+        jobs.append(RangeJob(name, problem, settings, tuple(float(v) for v in point), track_hypervolume))
     return jobs
 
 
@@ -481,27 +487,30 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
     atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
 
 
-def _run_job(
-    objectives: str, range_name: str, settings: OptimizationSettings, track: bool
-) -> OptimizationResult:
-    return run_nsga2(PROBLEMS[objectives](range_name), settings, track_hypervolume=track)
+def _run_job(job: RangeJob) -> OptimizationResult:
+    return run_nsga2(
+        job.problem,
+        job.settings,
+        range_name=job.name,
+        reference_point=job.reference_point,
+        track_hypervolume=job.track_hypervolume,
+    )
 
 
-def run_many(
-    jobs: list[tuple[str, str, OptimizationSettings, bool]], *, processes: int | None = None
-) -> list[OptimizationResult]:
-    """Independent NSGA-II runs ``(objectives, range_name, settings, track_hypervolume)``, on several cores.
+def run_many(jobs: Sequence[RangeJob], *, processes: int | None = None) -> list[OptimizationResult]:
+    """Independent NSGA-II runs, on several cores (:func:`plan_ranges` makes the jobs).
 
     Each run is seeded by its own settings, so the results are those of
-    :func:`run_nsga2` run one after the other (tested), in the order of
+    :func:`~avglove.optimize.nsga2.run_nsga2` run one after the other (tested), in the order of
     ``jobs``. ``processes`` (default: the cores, at most one per job) worker
     processes are started fresh (``spawn``), each with one numba thread
     (:func:`~avglove.parallel.processes.in_processes`); ``processes=1`` runs here.
 
     Parameters
     ----------
-    jobs : list of (str, str, OptimizationSettings, bool)
-        Per run: a key of :data:`PROBLEMS`, a range name, the settings, whether to track the hypervolume.
+    jobs : sequence of RangeJob
+        The runs: each its range, problem, settings, reference point, and whether it tracks its
+        hypervolume.
     processes : int, optional
         Worker processes.
 
@@ -513,12 +522,8 @@ def run_many(
     Examples
     --------
     >>> small = OptimizationSettings(pop_size=10, n_generations=3)
-    >>> [r.range_name for r in run_many([("weighted", "high", small, False), ("vpa", "low", small, False)],
-    ...                                 processes=1)]
+    >>> jobs = plan_ranges("high", small) + plan_ranges("low", small, objectives="vpa")
+    >>> [r.range_name for r in run_many(jobs, processes=1)]
     ['high', 'low']
     """
-    for objectives, range_name, _, _ in jobs:
-        if objectives not in PROBLEMS:
-            raise AvgloveError(f"objectives = {objectives!r} is not allowed; allowed: {', '.join(PROBLEMS)}")
-        band_numbers(range_name)
-    return in_processes(_run_job, jobs, processes)
+    return in_processes(_run_job, [(job,) for job in jobs], processes)

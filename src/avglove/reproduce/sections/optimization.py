@@ -13,7 +13,7 @@ from ...metrics.transmissibility import transmissibility
 from ...metrics.weighting import RANGES, band_centre_hz
 from ...optimize.problem import GloveProblem
 from ...optimize.result import compare_with_thesis
-from ...optimize.runs import run_many
+from ...optimize.runs import plan_ranges, run_many
 from ...report import spelled
 from ...thesis import table_set
 from ..claims import DRAWN_POINTS, NEAR_BOUND, ClaimBook, converged, midpoints, quote, share_words
@@ -50,11 +50,12 @@ def _runs(context: Context) -> tuple[dict[str, dict[int, Any]], dict[str, Any]]:
     """The seeded runs of every range, and one VPA run per range for the power section, on every core."""
     settings = context.settings.optimization
     jobs = [
-        ("weighted", name, dataclasses.replace(settings, seed=seed), True)
+        job
         for name in RANGES
         for seed in SEEDS
+        for job in plan_ranges(name, dataclasses.replace(settings, seed=seed), track_hypervolume=True)
     ]
-    jobs += [("vpa", name, settings, False) for name in RANGES]
+    jobs += [job for name in RANGES for job in plan_ranges(name, settings, objectives="vpa")]
     finished = iter(run_many(jobs))
     runs = {name: {seed: next(finished) for seed in SEEDS} for name in RANGES}
     return runs, {name: next(finished) for name in RANGES}
