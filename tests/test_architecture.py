@@ -43,6 +43,15 @@ LAYERS = (
 MAX_LINES = 120
 """The longest function or method, counted from its ``def`` to its last line, decorators aside."""
 
+MAX_FILE_LINES = 800
+"""The longest source file."""
+
+MAX_COMMAND_LINES = 400
+"""The longest module of ``cli/``: a command parses, refuses, calls and prints."""
+
+GUIDE = Path(__file__).resolve().parents[1] / "docs" / "guide" / "layout.md"
+"""The layout guide, which names every module and the layers."""
+
 
 def _name(path: Path) -> str:
     parts = list(path.relative_to(ROOT.parent).with_suffix("").parts)
@@ -167,6 +176,32 @@ def test_no_function_is_too_long():
     lengths = [entry for module, path in MODULES.items() for entry in _lengths(path.read_text(), module)]
     long = [f"{name} ({n} lines)" for name, n in lengths if n > MAX_LINES]
     assert not long, f"functions over {MAX_LINES} lines: " + "; ".join(long)
+
+
+def test_no_source_file_is_too_long():
+    long = [
+        f"{module} ({n} lines)"
+        for module, path in MODULES.items()
+        if (n := len(path.read_text().splitlines()))
+        > (MAX_COMMAND_LINES if ".cli." in module else MAX_FILE_LINES)
+    ]
+    assert not long, f"files over {MAX_FILE_LINES} lines (cli/: {MAX_COMMAND_LINES}): " + "; ".join(long)
+
+
+def _guide_blocks() -> list[str]:
+    text = GUIDE.read_text("utf-8")
+    return [block.split("\n", 1)[1] for block in text.split("```text")[1:]]
+
+
+def test_the_layout_guide_names_every_module_and_the_layers():
+    """docs/guide/layout.md's tree names every package and module of src/avglove; its layer rule is LAYERS."""
+    import re
+
+    tree, layers = (block.split("```")[0] for block in _guide_blocks()[:2])
+    words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", tree))
+    unnamed = [m for m in MODULES if m.count(".") and m.rsplit(".", 1)[1] not in words | {"__main__"}]
+    assert not unnamed, f"modules the layout guide does not name: {unnamed}"
+    assert tuple(" ".join(layers.split()).split(", ")) == LAYERS, layers
 
 
 def test_the_length_check_counts_every_line():
