@@ -39,76 +39,6 @@ def _power_of_two(text: str) -> int:
     return value
 
 
-CHECKPOINT = "sensitivity.checkpoint.json"
-"""The file in ``--out`` that an interrupted run continues from with ``--resume`` (removed when it finishes)."""
-
-
-class _Checkpoint:
-    """The rounds done so far, as data: each finished range's indices and the generator after it, and the state
-    of the range under way after its last round. Without ``--out`` nothing is kept."""
-
-    def __init__(self, out: Any, fingerprint: dict[str, Any], *, resume: bool) -> None:
-        import json
-
-        from ..errors import AvgloveError
-        from ..io import read_input
-
-        self.path = None if out is None else out / CHECKPOINT
-        self.fingerprint = json.loads(json.dumps(fingerprint))
-        self.done: dict[str, Any] = {}
-        self.current: dict[str, Any] | None = None
-        if resume and self.path is not None and self.path.exists():
-            try:
-                saved = json.loads(read_input(self.path, "--resume", "checkpoint").decode("utf-8"))
-                ok = isinstance(saved, dict) and saved.get("format") == "avglove-sensitivity-checkpoint"
-            except ValueError:
-                ok = False
-            if not ok:
-                raise AvgloveError(f"--resume: {str(self.path)!r} is not a sensitivity checkpoint")
-            if saved["fingerprint"] != self.fingerprint:
-                differ = sorted(
-                    k for k in self.fingerprint if saved["fingerprint"].get(k) != self.fingerprint[k]
-                )
-                raise AvgloveError(
-                    f"--resume: {str(self.path)!r} was written with other settings ({', '.join(differ)}); "
-                    "rerun with the same settings or without --resume"
-                )
-            self.done, self.current = saved["done"], saved["current"]
-
-    def state_of(self, name: str) -> dict[str, Any] | None:
-        """Where the range ``name`` stopped, if it was under way."""
-        return self.current["state"] if self.current and self.current["range"] == name else None
-
-    def save_round(self, name: str, state: dict[str, Any]) -> None:
-        self.current = {"range": name, "state": state}
-        self._write()
-
-    def save_range(self, name: str, result: dict[str, Any], rng_state: dict[str, Any]) -> None:
-        self.done[name] = {"result": result, "rng": rng_state}
-        self.current = None
-        self._write()
-
-    def finish(self) -> None:
-        """The run's results are written: the checkpoint is no longer needed."""
-        if self.path is not None:
-            self.path.unlink(missing_ok=True)
-
-    def _write(self) -> None:
-        import json
-
-        from ..files import atomic_write_text
-
-        if self.path is None:
-            return
-        data = {
-            "format": "avglove-sensitivity-checkpoint",
-            "fingerprint": self.fingerprint,
-            "done": self.done,
-            "current": self.current,
-        }
-        atomic_write_text(self.path, json.dumps(data))
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_range_option(parser, shown="all")
     parser.add_argument(
@@ -176,7 +106,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..plotting import plot_sobol, plot_sobol_heatmap, save_figure
     from ..progress import Progress
     from ..results import write_csv
-    from ..studies.sensitivity import SobolResult, design_variables, glove_sensitivity
+    from ..studies.sensitivity import SobolCheckpoint, SobolResult, design_variables, glove_sensitivity
 
     if not args.include_hand:
         refuse_with(args, ("cv",), "without --include-hand (no hand-arm parameter is sampled)")
@@ -210,7 +140,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "seed": _value(args, "seed"),
         "parameters": params.as_dict(),
     }
-    saved = _Checkpoint(out, fingerprint, resume=args.resume)
+    saved = SobolCheckpoint(out, fingerprint, resume=args.resume)
     results = {}
     rounds = int(np.log2(most // samples)) + 1
     for name in names:

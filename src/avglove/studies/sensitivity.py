@@ -55,6 +55,8 @@ __all__ = [
     "SobolResult",
     "sobol_indices",
     "glove_sensitivity",
+    "SobolCheckpoint",
+    "CHECKPOINT",
     "DEFAULT_SAMPLES",
     "DEFAULT_TOLERANCE",
     "MAX_SAMPLES",
@@ -601,3 +603,99 @@ def glove_sensitivity(
         state=state,
         on_state=on_state,
     )
+
+
+CHECKPOINT = "sensitivity.checkpoint.json"
+"""The file in ``--out`` that an interrupted run continues from with ``--resume`` (removed when it finishes)."""
+
+
+class SobolCheckpoint:
+    """The rounds of a Sobol study done so far, as data: each finished range's indices and the generator after
+    it, and the state of the range under way after its last round (JSON, written atomically).
+
+    Parameters
+    ----------
+    out : Path or None
+        The run's folder (None: nothing is kept).
+    fingerprint : dict
+        The settings a checkpoint must have been written with to be continued.
+    resume : bool
+        Continue the checkpoint in ``out``, where there is one.
+
+    Raises
+    ------
+    AvgloveError
+        With ``resume``, for a file that is not such a checkpoint or was written with other settings
+        (naming them).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> out = pathlib.Path(tempfile.mkdtemp())
+    >>> saved = SobolCheckpoint(out, {"seed": 1}, resume=False)
+    >>> saved.save_round("low", {"n": 64})
+    >>> SobolCheckpoint(out, {"seed": 1}, resume=True).state_of("low")
+    {'n': 64}
+    """
+
+    def __init__(self, out: Any, fingerprint: dict[str, Any], *, resume: bool) -> None:
+        import json
+
+        from ..io import read_input
+
+        self.path = None if out is None else out / CHECKPOINT
+        self.fingerprint = json.loads(json.dumps(fingerprint))
+        self.done: dict[str, Any] = {}
+        self.current: dict[str, Any] | None = None
+        if resume and self.path is not None and self.path.exists():
+            try:
+                saved = json.loads(read_input(self.path, "--resume", "checkpoint").decode("utf-8"))
+                ok = isinstance(saved, dict) and saved.get("format") == "avglove-sensitivity-checkpoint"
+            except ValueError:
+                ok = False
+            if not ok:
+                raise AvgloveError(f"--resume: {str(self.path)!r} is not a sensitivity checkpoint")
+            if saved["fingerprint"] != self.fingerprint:
+                differ = sorted(
+                    k for k in self.fingerprint if saved["fingerprint"].get(k) != self.fingerprint[k]
+                )
+                raise AvgloveError(
+                    f"--resume: {str(self.path)!r} was written with other settings ({', '.join(differ)}); "
+                    "rerun with the same settings or without --resume"
+                )
+            self.done, self.current = saved["done"], saved["current"]
+
+    def state_of(self, name: str) -> dict[str, Any] | None:
+        """Where the range ``name`` stopped, if it was under way."""
+        return self.current["state"] if self.current and self.current["range"] == name else None
+
+    def save_round(self, name: str, state: dict[str, Any]) -> None:
+        """Keep the state of the range ``name`` after a round."""
+        self.current = {"range": name, "state": state}
+        self._write()
+
+    def save_range(self, name: str, result: dict[str, Any], rng_state: dict[str, Any]) -> None:
+        """Keep a finished range's result and the generator's state after it."""
+        self.done[name] = {"result": result, "rng": rng_state}
+        self.current = None
+        self._write()
+
+    def finish(self) -> None:
+        """The run's results are written: the checkpoint is no longer needed."""
+        if self.path is not None:
+            self.path.unlink(missing_ok=True)
+
+    def _write(self) -> None:
+        import json
+
+        from ..files import atomic_write_text
+
+        if self.path is None:
+            return
+        data = {
+            "format": "avglove-sensitivity-checkpoint",
+            "fingerprint": self.fingerprint,
+            "done": self.done,
+            "current": self.current,
+        }
+        atomic_write_text(self.path, json.dumps(data))
