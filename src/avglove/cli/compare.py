@@ -35,12 +35,12 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     f, measured = read_measured(args.measured)
     result = compare_measured(params, f, measured)
     if out is not None:
-        from ..plotting import plot_measured_errors, plot_measured_overlay, save_figure
+        from ..plotting import save_figure
         from ..results import write_csv
 
         write_csv(result.columns(), out / "measured_comparison.csv")
-        save_figure(plot_measured_overlay(result), out / "measured_overlay.png")
-        save_figure(plot_measured_errors(result), out / "measured_errors.png")
+        save_figure(result.plot(), out / "measured_overlay.png")
+        save_figure(result.plot_errors(), out / "measured_errors.png")
     rows = [
         [name, c.rms_log10_error, 20 * c.rms_log10_error, f"{100 * c.max_deviation:.3g}%"]
         for name, c in result.comparisons.items()

@@ -209,11 +209,11 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         )
     text = _text(fit, data)
     from ..files import atomic_write_text
-    from ..plotting import plot_fit, plot_prediction, save_figure
+    from ..plotting import save_figure
 
     fit.to_csv(out / "fit.csv")
-    save_figure(plot_fit(fit), out / "fit.png")
-    save_figure(plot_prediction(fit), out / "prediction.png")
+    save_figure(fit.plot(), out / "fit.png")
+    save_figure(fit.plot_prediction(), out / "prediction.png")
     atomic_write_text(out / "fit.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
     text += f"\nwritten to {folder_name(out)}"
     return data, text

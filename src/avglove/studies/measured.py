@@ -182,6 +182,28 @@ class MeasuredComparison(TabularResult):
     frequency_hz: np.ndarray
     comparisons: dict[str, ColumnComparison]
 
+    def plot(self) -> Any:
+        """Model and measurement on one axis per site (:func:`~avglove.plotting.plot_measured_overlay`).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from ..plotting import plot_measured_overlay
+
+        return plot_measured_overlay(self)
+
+    def plot_errors(self) -> Any:
+        """Model over measurement per site (:func:`~avglove.plotting.plot_measured_errors`).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from ..plotting import plot_measured_errors
+
+        return plot_measured_errors(self)
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "frequency_hz": self.frequency_hz.tolist(),

@@ -9,7 +9,7 @@ import numpy as np
 from ...core.parameters import GEL_GLOVE
 from ...metrics.transmissibility import weighted_transmissibility
 from ...metrics.weighting import RANGES, band_centre_hz, nominal_band_centre_hz
-from ...plotting import CI95_Z, plot_fit, plot_prediction
+from ...plotting import CI95_Z
 from ...report import spelled
 from ...studies.fit import CURVE_HZ, EXAMPLE_GLOVE, fit_glove, synthetic_measurement
 from ..context import Context, Section
@@ -122,7 +122,7 @@ def section(context: Context) -> Section:
     _prediction_table(s, fit, true, level)
     s.figure(
         "fig_fit",
-        plot_fit(fit),
+        fit.plot(),
         f"The synthetic measurement ({level}: {CI95_Z:g} std) and the fitted curves, and the residuals; the "
         "title says whether the model explains the data.",
         fit.columns(),
@@ -133,7 +133,7 @@ def section(context: Context) -> Section:
         curves[f"{site}_low"], curves[f"{site}_high"] = fit.curves[f"{site}_ci95"]
     s.figure(
         "fig_fit_prediction",
-        plot_prediction(fit),
+        fit.plot_prediction(),
         f"The fitted glove over {CURVE_HZ[0]:g}-{CURVE_HZ[1]:g} Hz with its {level} band, "
         f"and its T_pw, T_fw per range with their {level} intervals.",
         curves,

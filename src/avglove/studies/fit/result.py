@@ -136,6 +136,39 @@ class GloveFit(TabularResult):
         """The fitted glove as a parameter set (the rest from ``base``)."""
         return base.replace(**dict(zip(self.names, self.values.tolist())))
 
+    def plot(self, title: str = "") -> Any:
+        """Each measured curve and the fitted one, and the residuals (%) (:func:`~avglove.plotting.plot_fit`).
+
+        Parameters
+        ----------
+        title : str, optional
+            The figure's title (a default is given).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from ...plotting import plot_fit
+
+        return plot_fit(self, title)
+
+    def plot_prediction(self, title: str = "") -> Any:
+        """The fitted glove on the steering wheel, with its 95% band (:func:`~avglove.plotting.plot_prediction`;
+        a fit made with ``predict=True``).
+
+        Parameters
+        ----------
+        title : str, optional
+            The figure's title (a default is given).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from ...plotting import plot_prediction
+
+        return plot_prediction(self, title)
+
     def columns(self) -> dict[str, np.ndarray]:
         m = self.measurement
         f = m.frequency_hz
