@@ -330,6 +330,16 @@ class ClaimBook(TabularResult):
         self.claims.append(entry)
         return entry
 
+    def decider(self, section: str, kind: str) -> Callable[..., Claim]:
+        """``add(figure, claim, thesis_text, decide)``: :meth:`decide` for the claims of one section and kind."""
+
+        def add(
+            figure: str, claim: str, thesis_text: str, decide: Callable[[Reading, int], tuple[bool, str]]
+        ) -> Claim:
+            return self.decide(figure, claim, section, thesis_text, kind, decide)
+
+        return add
+
     @property
     def disagreements(self) -> list[Claim]:
         """The claims that do not hold under the report's reading."""

@@ -247,10 +247,7 @@ def _damping_claims(book: ClaimBook) -> None:
     book : ClaimBook
         Where the claims go.
     """
-    sec = "Sec. 4.2"
-
-    def add(figure: str, claim: str, quote: str, decide: Callable[[Reading, int], tuple[bool, str]]) -> None:
-        book.decide(figure, claim, sec, quote, "damping", decide)
+    add = book.decider("Sec. 4.2", "damping")
 
     add(
         "Fig. 4.6a",

@@ -470,10 +470,7 @@ def _parametric_claims(book: ClaimBook) -> None:
     book : ClaimBook
         Where the claims go.
     """
-    sec = "Sec. 4.2"
-
-    def add(figure: str, claim: str, quote: str, decide: Callable[[Reading, int], tuple[bool, str]]) -> None:
-        book.decide(figure, claim, sec, quote, "parametric", decide)
+    add = book.decider("Sec. 4.2", "parametric")
 
     add(
         "Fig. 4.2",
