@@ -51,7 +51,7 @@ def section(context: Context) -> Section:
     )
     reports = [r.name for r in c.READINGS if r is next(q for q in c.READINGS if q.kind == r.kind)]
     s.text(
-        "Each row quotes the thesis and tests what its words say (avglove.reproduce.claims): a trend holds over "
+        f"Each row quotes the thesis and tests what its words say ({ledger.__name__}): a trend holds over "
         f"{c.TREND_SHARE:.0%} or more of its interval, 'no specific trend' below {c.NO_TREND_SHARE:.0%} monotone, "
         "'performs better' on the band's weighted value, 'at most frequencies' over more than half the band, a "
         f"description of a drawn curve on the curve as drawn (a difference or a peak shows from {c.AS_DRAWN:.0%} of "

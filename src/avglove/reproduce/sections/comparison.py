@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..comparison import INSENSITIVE_CHANGE, SHOWN_COLUMNS, SOURCES, shown_cells
+from ..comparison import INSENSITIVE_CHANGE, SHOWN_COLUMNS, SOURCES, Comparison, shown_cells
 from ..context import Context, Section
 
 _VERBS = {
@@ -71,7 +71,7 @@ def section(context: Context) -> Section:
             for source, c in counts.items()
             if sum(c.values())
         )
-        + ". Within each section the rows that disagree come first. Statuses (avglove.reproduce.comparison): agrees "
+        + f". Within each section the rows that disagree come first. Statuses ({Comparison.__module__}): agrees "
         "within the thesis's printed precision (half a unit of its last printed digit, the tolerance column) plus "
         "how precisely avglove knows its own number (the model tolerance: the solver's accuracy, the spread over the "
         "seeds, the rounding of the printed inputs); insensitive (the objectives change by less than "
