@@ -99,13 +99,15 @@ def output_folder(args: argparse.Namespace) -> Path | None:
     return target
 
 
-def ranges_in_words(with_bands: bool = False) -> str:
-    """The named ranges, as a help line lists them: ``low, medium or high`` (with their bands).
+def ranges_in_words(with_bands: bool = False, last: str = "") -> str:
+    """The named ranges, as a help line lists them (with their bands; ``last`` before the last one).
 
     Examples
     --------
     >>> ranges_in_words()
     'low, medium, high'
+    >>> ranges_in_words(last="and")
+    'low, medium and high'
     >>> ranges_in_words(with_bands=True)
     'low (bands 6-14), medium (14-23), high (23-31)'
     """
@@ -115,6 +117,8 @@ def ranges_in_words(with_bands: bool = False) -> str:
         f"{name} ({'bands ' if i == 0 else ''}{lo}-{hi})" if with_bands else name
         for i, (name, (lo, hi)) in enumerate(RANGES.items())
     ]
+    if last and len(words) > 1:
+        return f"{', '.join(words[:-1])} {last} {words[-1]}"
     return ", ".join(words)
 
 

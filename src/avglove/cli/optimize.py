@@ -1,4 +1,4 @@
-"""``avglove optimize``: NSGA-II glove optimization over the low, medium and high ranges."""
+"""``avglove optimize``: NSGA-II glove optimization over the thesis's named ranges (:data:`~avglove.limits.RANGES`)."""
 
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ from ._options import (
     add_range_option,
     add_report_options,
     output_folder,
+    ranges_in_words,
 )
 
 __all__ = ["COMMAND"]
@@ -192,7 +193,7 @@ def _stopped(stopped: dict[str, Any] | None) -> str:
 
 COMMAND = Command(
     "optimize",
-    "NSGA-II optimization of the glove over the low, medium and high ranges",
+    f"NSGA-II optimization of the glove over the {ranges_in_words(last='and')} ranges",
     "Minimise (T_pw, T_fw) with pymoo's NSGA-II over the nine glove variables of Sec. 5.2 "
     "(or those of --config), and write DIR/<range>/pareto.csv, summary.json and figures.",
     add_arguments,
