@@ -10,9 +10,7 @@ small population keeps the example quick; ``avglove optimize`` runs 200 x 500 by
 # %%
 import matplotlib.pyplot as plt
 
-from avglove.optimize.nsga2 import run_nsga2
-from avglove.optimize.problem import GloveProblem
-from avglove.optimize.settings import OptimizationSettings
+from avglove.optimize import GloveProblem, OptimizationSettings, run_nsga2
 
 result = run_nsga2(
     GloveProblem("high"),

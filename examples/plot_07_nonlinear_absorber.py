@@ -13,7 +13,7 @@ import numpy as np
 
 from avglove import GEL_GLOVE, GLOVED
 from avglove.core.absorber import AbsorberParameters, with_absorber
-from avglove.solvers.balance.response import balance_response
+from avglove.solvers.balance import balance_response
 
 absorber = AbsorberParameters.tuned(GEL_GLOVE.m_H, 0.05, 10.0, 0.05, k_nl=1e8)
 model = with_absorber(GLOVED, "nltva")

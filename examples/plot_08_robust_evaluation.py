@@ -11,7 +11,7 @@ subject.
 import matplotlib.pyplot as plt
 import numpy as np
 
-from avglove.optimize.space import DesignSpace
+from avglove.optimize import DesignSpace
 from avglove.studies.robust import evaluate_population, lognormal_subjects
 
 space = DesignSpace.thesis()
