@@ -78,12 +78,14 @@ def update(path: str) -> bool:
     """Replace the reference between :data:`START` and :data:`END` in the file ``path``; True if it changed."""
     from pathlib import Path
 
+    from ..files import atomic_write_text
+
     file = Path(path)
     text = file.read_text("utf-8")
     start, end = text.index(START), text.index(END) + len(END)
     new = text[:start] + reference_markdown() + text[end:]
     if new != text:
-        file.write_text(new, "utf-8")
+        atomic_write_text(file, new)
     return new != text
 
 
