@@ -21,10 +21,12 @@ reproduce it:
   Jacobian (``t`` quantile of ``n - p`` degrees of freedom where the noise is
   estimated), and with ``bootstrap = B`` from a seeded residual bootstrap (B
   refits to the fitted curve plus resampled residuals, percentile intervals).
-- **Identifiability**, in words: a parameter is not identified where its
-  relative standard error exceeds 100%, its correlation with another has
-  magnitude above 0.95, or sweeping it across its bounds (the others at the
-  fit) moves the model curve by less than the noise.
+- **Identifiability**, in words: a parameter is not identified where the data
+  cannot see it (sweeping it across its bounds, the others at the fit, moves
+  the model curve by less than the noise), where it sits at a bound, or where
+  its profile does not rise above the chi-square threshold on both sides of
+  the fit; its relative standard error and its largest correlation are said
+  beside.
 - **Prediction**: T_pw and T_fw per range and the ISO 10819 screening
   estimate of the fitted glove (both conventions), with 95% intervals from the
   bootstrap's parameter sets or, without it, from parameter sets drawn from

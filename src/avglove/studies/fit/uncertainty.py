@@ -17,7 +17,6 @@ from .space import FitSpace
 
 __all__ = [
     "CONFIDENCE",
-    "MAX_RELATIVE_STDERR",
     "MAX_CORRELATION",
     "AT_BOUND",
     "PROFILE_FRACTIONS",
@@ -26,8 +25,6 @@ __all__ = [
 ]
 
 
-MAX_RELATIVE_STDERR = 1.0
-"""A relative standard error above this is reported beside the profile's verdict."""
 
 
 MAX_CORRELATION = 0.95
