@@ -39,7 +39,7 @@ MAX_WORKERS = 64
 _LEAST_CORRELATION = -1.0 / (len(HAND_ARM_NAMES) - 1)
 FINISHED = {
     "evaluate": ("population.json",),
-    "optimize": ("*/summary.json", "*/checkpoint*", "*/nominal/*"),
+    "optimize": ("*/summary.json", "*/checkpoint*", "*/nominal/*", "*/nominal_front.npz"),
 }
 
 
