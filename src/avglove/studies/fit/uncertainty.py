@@ -25,8 +25,6 @@ __all__ = [
 ]
 
 
-
-
 MAX_CORRELATION = 0.95
 """A correlation above this is reported; alone it does not make a parameter unidentified."""
 
