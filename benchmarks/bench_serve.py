@@ -11,7 +11,9 @@ in: the latency of a health request (``GET /api/config`` on a new connection,
 20 of them) while 500 idle keep-alive connections are held open, while 150
 connections send their headers at one byte a second, and while 64 clients
 post heavy evaluations (2,000 frequencies) back to back: p95 of each, the
-target 2 s; (4) with Playwright and Chromium installed, the in-page time from
+target 2 s; (4) on a second server with a 2 s channel timeout (the test suite's), how soon an idle and a
+half-sent connection are closed (as a ratio of the timeout) and how soon a body over the cap is refused
+(413, from its headers); (5) with Playwright and Chromium installed, the in-page time from
 a slider ``input`` event to the redrawn curves, over 30 moves. The
 one-update target is 50 ms. The last line is one JSON object.
 """
@@ -161,6 +163,48 @@ def _reachability(port: int) -> dict[str, dict[str, float]]:
     return out
 
 
+def _closing(folder: str, channel_timeout_s: int = 2) -> dict[str, float]:
+    """Seconds until the server closes an idle and a half-sent connection, and until it refuses an
+    over-cap body, on a server of its own with ``channel_timeout_s``."""
+    import socket
+
+    server = make_server(
+        argparse.Namespace(
+            host="127.0.0.1",
+            port=0,
+            data=folder,
+            allow_hosts=[],
+            threads=THREADS,
+            channel_timeout=channel_timeout_s,
+        )
+    )
+    threading.Thread(target=server.run, daemon=True).start()
+    port = server.effective_port
+
+    def until_closed(first: bytes) -> float:
+        with socket.create_connection(("127.0.0.1", port), timeout=10 * channel_timeout_s) as connection:
+            start = time.perf_counter()
+            if first:
+                connection.sendall(first)
+            while connection.recv(65536):
+                pass
+            return time.perf_counter() - start
+
+    out = {
+        "channel_timeout_s": float(channel_timeout_s),
+        "idle_close_s": until_closed(b""),
+        "half_sent_close_s": until_closed(
+            b"POST /api/evaluate HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 100\r\n\r\n{"
+        ),
+        "over_cap_413_s": until_closed(
+            f"POST /api/evaluate HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {256 * 1024 * 1024}\r\nConnection: close\r\n\r\n{{".encode()
+        ),
+    }
+    server.close()
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--screenshot", help="also save a screenshot of the page here")
@@ -223,6 +267,15 @@ def main() -> None:
             f"(target 2000 ms), {r['failed']} failed"
         )
     result["reachability"] = reach
+    closing = _closing(folder)
+    print(
+        f"channel timeout {closing['channel_timeout_s']:g} s: an idle connection closed after "
+        f"{closing['idle_close_s']:.2f} s ({closing['idle_close_s'] / closing['channel_timeout_s']:.2f}x the "
+        f"timeout), a half-sent one after {closing['half_sent_close_s']:.2f} s "
+        f"({closing['half_sent_close_s'] / closing['channel_timeout_s']:.2f}x); a body over the cap refused "
+        f"(413) after {closing['over_cap_413_s'] * 1e3:.1f} ms"
+    )
+    result["closing"] = closing
 
     executable = shutil.which("chromium")
     try:

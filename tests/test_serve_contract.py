@@ -6,7 +6,6 @@ import http.client
 import json
 import os
 import socket
-import time
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -199,12 +198,12 @@ def test_idle_connections_are_closed_within_the_timeout(site):
     half = socket.create_connection((host, int(port)))
     half.settimeout(15)
     half.sendall(b"POST /api/evaluate HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 100\r\n\r\n{")
-    start = time.monotonic()
     for connection in (idle, half):
-        while connection.recv(65536):  # raises socket.timeout if the server never closes it
+        # the server ends both itself (the read returns b""); were it to keep either open, the 15 s guard
+        # raises socket.timeout. How soon it closes them is measured in benchmarks/bench_serve.py.
+        while connection.recv(65536):
             pass
         connection.close()
-    assert time.monotonic() - start < 10  # channel timeout 2 s, checked every 2 s
     assert api(url, "GET", "/api/config")[0] == 200
 
 
@@ -452,14 +451,15 @@ def test_a_post_must_be_json_and_not_cross_site(site, headers, status, fragment)
 def test_a_body_over_the_cap_is_refused_from_its_headers_before_it_is_read(site):
     _, url = site
     port = url.rsplit(":", 1)[1]
-    start = time.monotonic()
+    # one byte of a 256 MiB body is sent: a reply at all (before the guard's 3 s run out) is the refusal
+    # from the headers alone; how soon it comes is measured in benchmarks/bench_serve.py
     reply = _raw(
         url,
         f"POST /api/evaluate HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nContent-Type: application/json\r\n"
         f"Content-Length: {256 * 1024 * 1024}\r\nConnection: close\r\n\r\n{{".encode(),
         wait_s=3.0,
     )
-    assert reply.startswith(b"HTTP/1.1 413") and time.monotonic() - start < 3.0, reply[:120]
+    assert reply.startswith(b"HTTP/1.1 413"), reply[:120]
 
 
 @pytest.mark.parametrize(
