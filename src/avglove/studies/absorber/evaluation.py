@@ -31,6 +31,7 @@ from ...core.handarm import GLOVED
 from ...core.model import BASE, Model
 from ...core.parameters import Parameters
 from ...limits import ABSORBER_LIMITS, EU_ACTION_VALUE_M_S2
+from ...metrics.objectives import OBJECTIVES
 from ...metrics.weighting import RANGES
 from .design import AbsorberBenefit, absorber_benefit
 from .stroke import absorber_stroke, static_deflection
@@ -48,8 +49,6 @@ __all__ = [
     "optimized_absorbers",
     "write_curves",
 ]
-
-OBJECTIVES = ("T_pw", "T_fw")
 
 LEVEL_DEFINITION = (
     "each band centre excited at the base displacement amplitude Z0 (the level); the "
