@@ -342,11 +342,18 @@ def run_in_folder(
 
 
 def write_front(
-    result: OptimizationResult, folder: Path, summary: dict[str, Any], *, figure: bool = True
+    result: OptimizationResult,
+    folder: Path,
+    summary: dict[str, Any],
+    *,
+    figure: bool = True,
+    set2: bool = False,
 ) -> None:
-    """Write ``pareto.csv``, ``front.png`` (with ``figure``), then ``summary.json`` (last: it marks completion).
+    """Write ``pareto.csv``, ``front.png`` (with ``figure``; the thesis's sets on it where ``summary`` has
+    them), ``relative_transmissibility.png`` (with ``set2``), then ``summary.json`` (last: it marks
+    completion).
 
-    The folder :func:`load_result` reads back.
+    The folder :func:`load_result` reads back; :func:`write_outputs` is this with every figure.
 
     Parameters
     ----------
@@ -358,6 +365,8 @@ def write_front(
         The content of ``summary.json``.
     figure : bool
         Whether to draw the front.
+    set2 : bool
+        Whether to draw Set 2 beside the gel glove over 1-1250 Hz (:meth:`OptimizationResult.plot_set2`).
 
     Returns
     -------
@@ -378,7 +387,11 @@ def write_front(
     make_folder(folder)
     write_csv(result.columns(), folder / "pareto.csv")
     if figure:
-        save_figure(result.plot(), folder / "front.png")
+        save_figure(result.plot(summary.get("thesis_sets")), folder / "front.png")
+    if set2:
+        f = np.geomspace(1.0, 1250.0, 800)  # the whole range: what the glove does outside its band shows
+        fig, _ = result.plot_set2(f, title=f"Optimized glove, {result.range_name} range (cf. Figs. 5.5-5.7)")
+        save_figure(fig, folder / "relative_transmissibility.png")
     atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
 
 
@@ -476,15 +489,7 @@ def write_outputs(result: OptimizationResult, folder: Path, summary: dict[str, A
     >>> sorted(p.name for p in folder.iterdir())
     ['front.png', 'pareto.csv', 'relative_transmissibility.png', 'summary.json']
     """
-    from ..plotting import save_figure
-
-    make_folder(folder)
-    write_csv(result.columns(), folder / "pareto.csv")
-    save_figure(result.plot(summary.get("thesis_sets")), folder / "front.png")
-    f = np.geomspace(1.0, 1250.0, 800)  # the whole range: what the glove does outside its band shows
-    fig, _ = result.plot_set2(f, title=f"Optimized glove, {result.range_name} range (cf. Figs. 5.5-5.7)")
-    save_figure(fig, folder / "relative_transmissibility.png")
-    atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2) + "\n")
+    write_front(result, folder, summary, set2=True)
 
 
 def _run_job(job: RangeJob) -> OptimizationResult:
