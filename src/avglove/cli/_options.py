@@ -168,12 +168,9 @@ def add_range_option(
     """
     from ..limits import RANGES
 
-    names = [ranges_in_words(with_bands=not (when or also or more))] + ([also] if also else [])
-    if every:
-        listed = f"{', '.join(names)} or all"
-    else:
-        first, _, last = ", ".join(names).rpartition(", ")
-        listed = f"{first} or {last}"
+    words = ranges_in_words(with_bands=not (when or also or more), last="" if every or also else "or")
+    choices = [words, *([also] if also else []), *(["all"] if every else [])]
+    listed = words if len(choices) == 1 else f"{', '.join(choices[:-1])} or {choices[-1]}"
     shown = shown if shown is not None else default
     parser.add_argument(
         "--range",
