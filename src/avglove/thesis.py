@@ -4,7 +4,8 @@ The file ``data/thesis_values.json`` is a verbatim copy of the project's
 ``shared/thesis-values.json``: Table 4.1 (gel-filled glove), the ties used in
 Sec. 4.1, the optimization bounds of Sec. 5.2, Tables 5.1-5.3, ISO 5349-1
 Table A.2 and the ISO 8041 W_h filter constants. Values are read from there,
-never retyped.
+never retyped. ``data/thesis_quotes.json`` holds the thesis's own words that
+``avglove reproduce``'s claims quote (:func:`thesis_quotes`).
 """
 
 from __future__ import annotations
@@ -15,13 +16,17 @@ from functools import lru_cache
 from importlib import resources
 from typing import Any
 
-__all__ = ["thesis_values", "table_set"]
+__all__ = ["thesis_values", "thesis_quotes", "table_set"]
 
 
-@lru_cache(maxsize=1)
+@lru_cache(maxsize=2)
+def _shipped(name: str) -> dict[str, Any]:
+    """A JSON file of the package's ``data/``, parsed once."""
+    return json.loads(resources.files("avglove").joinpath(f"data/{name}").read_text("utf-8"))
+
+
 def _load() -> dict[str, Any]:
-    text = resources.files("avglove").joinpath("data/thesis_values.json").read_text("utf-8")
-    return json.loads(text)
+    return _shipped("thesis_values.json")
 
 
 def thesis_values() -> dict[str, Any]:
@@ -39,6 +44,23 @@ def thesis_values() -> dict[str, Any]:
     454779
     """
     return copy.deepcopy(_load())
+
+
+def thesis_quotes() -> dict[str, Any]:
+    """Return a deep copy of the thesis's words its checked statements quote (``data/thesis_quotes.json``).
+
+    Returns
+    -------
+    dict
+        ``quotes`` (``{key: the words as printed}``) and ``trends`` (Sec. 4.2's trends on Figs. 4.4-4.5,
+        each interval naming the key of its words).
+
+    Examples
+    --------
+    >>> thesis_quotes()["quotes"]["fig_4_1_agreement"][:14]
+    'From Fig. 4.1,'
+    """
+    return copy.deepcopy(_shipped("thesis_quotes.json"))
 
 
 def table_set(range_name: str, set_name: str) -> tuple[dict[str, float], dict[str, float]]:

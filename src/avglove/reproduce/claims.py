@@ -36,11 +36,8 @@ typed by hand.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from functools import lru_cache
-from importlib import resources
 from typing import Any
 
 import numpy as np
@@ -50,6 +47,7 @@ from ..studies.parametric import (
     DAMPING_RANGE_N_S_M,
     SPREAD,
 )
+from ..thesis import thesis_quotes
 
 __all__ = [
     "Claim",
@@ -97,12 +95,6 @@ COLUMNS = ("figure", "claim", "holds", "evidence", "section", "thesis_text", "ho
 """The columns of ``claims.csv``."""
 
 
-@lru_cache(maxsize=1)
-def _quotations() -> dict[str, Any]:
-    text = resources.files("avglove").joinpath("data/thesis_quotes.json").read_text("utf-8")
-    return json.loads(text)
-
-
 def quote(key: str) -> str:
     """The thesis's own words for a claim, from the shipped ``data/thesis_quotes.json``.
 
@@ -126,7 +118,7 @@ def quote(key: str) -> str:
     >>> quote("fig_4_1_agreement")[:40]
     'From Fig. 4.1, we can observe that there'
     """
-    quotes = _quotations()["quotes"]
+    quotes = thesis_quotes()["quotes"]
     if key not in quotes:
         raise KeyError(f"no thesis quotation {key!r} in data/thesis_quotes.json")
     return quotes[key]
@@ -148,7 +140,7 @@ def thesis_trends() -> list[dict[str, Any]]:
     >>> first["parameter"], first["intervals"][0]["direction"], first["intervals"][0]["lo_hz"]
     ('m_g4', 'decreases', 3)
     """
-    return json.loads(json.dumps(_quotations()["trends"]))
+    return thesis_quotes()["trends"]
 
 
 @dataclass(frozen=True)
