@@ -49,7 +49,19 @@ _LAZY = {
     **dict.fromkeys(("OptimizationSettings", "LIMITS", "STOP_TOLERANCE_LIMITS"), "settings"),
     **dict.fromkeys(("Checkpoint", "save_checkpoint", "load_checkpoint", "restore_nsga2"), "checkpoint"),
     **dict.fromkeys(
-        ("RangeJob", "plan_ranges", "run_range", "completed_summary", "write_outputs", "run_many"), "runs"
+        (
+            "RangeJob",
+            "plan_ranges",
+            "run_range",
+            "run_in_folder",
+            "result_in_folder",
+            "completed_summary",
+            "write_outputs",
+            "write_front",
+            "load_result",
+            "run_many",
+        ),
+        "runs",
     ),
 }
 """Where each public name lives."""

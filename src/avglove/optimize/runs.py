@@ -43,6 +43,7 @@ __all__ = [
     "plan_ranges",
     "run_range",
     "run_in_folder",
+    "result_in_folder",
     "completed_summary",
     "write_outputs",
     "write_front",
@@ -323,14 +324,7 @@ def run_in_folder(
         done = completed_summary(folder, fingerprint)
         if done is not None:
             return done, True
-    result = run_nsga2(
-        problem,
-        settings,
-        checkpoint=folder / CHECKPOINT if folder is not None else None,
-        resume=resume,
-        on_generation=on_generation,
-        **run_options,
-    )
+    result = _checkpointed(problem, settings, folder, resume, on_generation=on_generation, **run_options)
     content = {
         **result.summary(),
         **(summary(result) if summary is not None else {}),
@@ -339,6 +333,76 @@ def run_in_folder(
     if folder is not None:
         write(result, folder, content)
     return content, False
+
+
+def result_in_folder(
+    problem: GloveProblem,
+    settings: OptimizationSettings,
+    folder: Path | None,
+    *,
+    fingerprint: dict[str, Any],
+    resume: bool = False,
+    **run_options: Any,
+) -> OptimizationResult:
+    """:func:`run_in_folder` for a study that needs the front itself: a finished run read back
+    (:func:`load_result`), else run (from its checkpoint, where ``resume``) and kept (:func:`write_front`,
+    without figures).
+
+    Parameters
+    ----------
+    problem : GloveProblem
+        The problem.
+    settings : OptimizationSettings
+        NSGA-II's settings.
+    folder : Path or None
+        The run's folder (None: nothing is kept, nothing resumed).
+    fingerprint : dict
+        What a finished run or a checkpoint must match.
+    resume : bool
+        Read a finished run back, continue a checkpoint.
+    **run_options
+        Passed to :func:`~avglove.optimize.nsga2.run_nsga2` (``range_name``, ``on_generation``).
+
+    Returns
+    -------
+    OptimizationResult
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from avglove.optimize import GloveProblem, OptimizationSettings, run_fingerprint
+    >>> problem, settings = GloveProblem("high"), OptimizationSettings(pop_size=8, n_generations=2)
+    >>> folder, fingerprint = pathlib.Path(tempfile.mkdtemp()), run_fingerprint(problem, settings, "high")
+    >>> first = result_in_folder(problem, settings, folder, fingerprint=fingerprint)
+    >>> again = result_in_folder(problem, settings, folder, fingerprint=fingerprint, resume=True)
+    >>> bool(np.array_equal(first.F, again.F))
+    True
+    """
+    if resume and folder is not None:
+        found = load_result(folder, problem, settings, fingerprint)
+        if found is not None:
+            return found
+    result = _checkpointed(problem, settings, folder, resume, **run_options)
+    if folder is not None:
+        write_front(result, folder, {**result.summary(), "fingerprint": fingerprint}, figure=False)
+    return result
+
+
+def _checkpointed(
+    problem: GloveProblem,
+    settings: OptimizationSettings,
+    folder: Path | None,
+    resume: bool,
+    **run_options: Any,
+) -> OptimizationResult:
+    """The run, checkpointed in ``folder`` (continued from there where ``resume``)."""
+    return run_nsga2(
+        problem,
+        settings,
+        checkpoint=folder / CHECKPOINT if folder is not None else None,
+        resume=resume,
+        **run_options,
+    )
 
 
 def write_front(

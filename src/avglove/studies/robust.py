@@ -695,26 +695,18 @@ folder :func:`~avglove.optimize.runs.load_result` reads), so that ``--resume`` d
 def _nominal_run(folder: Path | None, range_name: str, settings: Any, resume: bool) -> Any:
     """The nominal optimum of the range: read back from ``folder/nominal`` where ``resume`` finds it, else run
     (checkpointed there) and kept there."""
-    from ..optimize.nsga2 import run_fingerprint, run_nsga2
-    from ..optimize.runs import CHECKPOINT, load_result, write_front
+    from ..optimize.nsga2 import run_fingerprint
+    from ..optimize.runs import result_in_folder
 
     problem = GloveProblem(range_name)
-    fingerprint = run_fingerprint(problem, settings, range_name)
-    where = None if folder is None else folder / NOMINAL
-    if resume and where is not None:
-        found = load_result(where, problem, settings, fingerprint)
-        if found is not None:
-            return found
-    nominal = run_nsga2(
+    return result_in_folder(
         problem,
         settings,
-        range_name=range_name,
-        checkpoint=None if where is None else where / CHECKPOINT,
+        None if folder is None else folder / NOMINAL,
+        fingerprint=run_fingerprint(problem, settings, range_name),
         resume=resume,
+        range_name=range_name,
     )
-    if where is not None:
-        write_front(nominal, where, {**nominal.summary(), "fingerprint": fingerprint}, figure=False)
-    return nominal
 
 
 def _with_nominal_front(robust: Any, nominal: Any, problem: RobustProblem) -> tuple[Any, dict[str, int]]:
