@@ -141,6 +141,7 @@ CHOICES = {
     "--absorber": ["none", "tva", "tva-inerter", "nltva"],
     "--absorber-on": ["tool", "handle", "base"],
     "--optimize": ["mount", "absorber", "glove"],
+    "--axis": ["x_h", "y_h", "z_h", "z"],
 }
 """Ordinary values of options that take one of a few words."""
 
@@ -160,6 +161,7 @@ FILES = {
     "ranges.toml": "[ranges]\nx = [30, 20]\n",
     "spectrum.csv": "frequency_hz,acceleration_rms_m_s2\n16,1.0\n31.5,2.0\n63,1.0\n",
     "spectrum_negative.csv": "frequency_hz,acceleration_rms_m_s2\n16,-1.0\n",
+    "impedance.csv": "frequency_hz,modulus,phase_deg\n10,145,29\n40,315,-1\n100,158,-1\n400,243,21\n",
     "spectrum_high.csv": "frequency_hz,acceleration_rms_m_s2\n"
     + "".join(f"{f},1.5\n" for f in (200, 250, 315, 400, 500, 630, 800, 1000, 1250)),
     "signal.csv": "acceleration_m_s2\n" + "\n".join(str((i % 7) - 3) for i in range(600)) + "\n",
@@ -195,6 +197,12 @@ def fixtures():
     root = Path(tempfile.mkdtemp(prefix="avglove-contract-"))
     for name, text in FILES.items():
         (root / name).write_text(text)
+    from avglove.core.hands import hand_preset
+
+    hand = hand_preset("dong2007-grip").to_toml()
+    (root / "hand.toml").write_text(hand)
+    (root / "hand_unlinked.toml").write_text(hand.replace('b = "finger_skin"', 'b = "z_1"'))
+    (root / "hand_negative.toml").write_text(hand.replace("M2 = 0.0897", "M2 = -0.0897"))
     (root / "binary.csv").write_bytes(b"\xff\xfe\x00garbage\x00")
     (root / "folder").mkdir()
     yield root
@@ -274,9 +282,11 @@ def _path_values(option: str, fixtures: Path, work: Path) -> list[str]:
             "fit.csv",
             "fit_std.csv",
             "fit_descending.csv",
+            "impedance.csv",
         ],
         "--samples": ["samples.csv", "samples_huge.csv", "measured.csv"],
         "--pulse-record": ["force_record.csv", "force_short.csv", "force_spectrum.csv"],
+        "--hand": ["hand.toml", "hand_unlinked.toml", "hand_negative.toml", "glove.toml", "bad.toml"],
         "--force-spectrum": [
             "force_spectrum.csv",
             "force_spectrum_repeated.csv",
@@ -284,6 +294,12 @@ def _path_values(option: str, fixtures: Path, work: Path) -> list[str]:
             "spectrum.csv",
         ],
     }[option]
+    if option == "--hand":
+        return (
+            ["thesis", "dong2007-grip", "dong2013-x", "dong2099", ""]
+            + [str(fixtures / n) for n in named]
+            + common
+        )
     return [str(fixtures / n) for n in named] + common
 
 
@@ -297,6 +313,7 @@ PATH_OPTIONS = {
     "--samples",
     "--pulse-record",
     "--force-spectrum",
+    "--hand",
 }
 
 

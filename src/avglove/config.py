@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from .core.hands import Hand
 from .core.parameters import GEL_GLOVE, Parameters
 from .errors import ConfigError, ParameterError
-from .io import read_input
+from .io import load_toml
+from .limits import HAND_ARM_NAMES
 
 __all__ = [
     "parse_assignments",
@@ -20,6 +21,7 @@ __all__ = [
     "OptimizeConfig",
     "read_optimize_config",
     "parameters_from",
+    "hand_parameters_from",
 ]
 
 
@@ -62,39 +64,6 @@ def parse_assignments(items: Iterable[str], option: str = "--set") -> dict[str, 
             raise ConfigError(f"{option} names {name!r} twice")
         out[name] = value
     return out
-
-
-def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
-    """Parse a TOML file; every failure is a one-line :class:`ConfigError` naming ``option``.
-
-    Parameters
-    ----------
-    path : path
-        The file.
-    option : str, default "--config"
-        The option that named it, as messages give it.
-
-    Returns
-    -------
-    dict
-        The parsed table.
-
-    Examples
-    --------
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "a.toml").write_text("k_4 = 1000\\n")
-    >>> load_toml(folder / "a.toml")
-    {'k_4': 1000}
-    """
-    file = Path(path)
-    if not str(path):
-        raise ConfigError(f"{option} '' is not allowed: give a TOML file")
-    data = read_input(file, option, "TOML")
-    try:
-        return tomllib.loads(data.decode("utf-8-sig"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
-        raise ConfigError(f"{option} {str(file)!r} is not valid TOML: {error}") from None
 
 
 def _numbers(table: Any, where: str) -> dict[str, float]:
@@ -314,3 +283,64 @@ def parameters_from(
         except ParameterError as error:
             raise ParameterError(f"--set {typed[name]}: {error}") from None
     return params
+
+
+def hand_parameters_from(
+    hand: Hand,
+    assignments: Iterable[str] = (),
+    config: str | Path | None = None,
+    base: Parameters = GEL_GLOVE,
+) -> tuple[Hand, Parameters]:
+    """The hand and the parameter set, each changed by the TOML file and the ``NAME=VALUE`` assignments.
+
+    A name the hand reads changes the hand (:meth:`~avglove.core.hands.Hand.replace`); any other
+    changes the parameter set (the glove's and the steering wheel's symbols). A hand that takes the
+    parameter set's values (the thesis's) is returned as it is, with :func:`parameters_from`'s set.
+    A hand-arm symbol of the thesis's hand that this hand does not read is refused, not ignored.
+
+    Parameters
+    ----------
+    hand : Hand
+        The hand changed.
+    assignments : iterable of str
+        ``NAME=VALUE`` items (``--set``), applied last.
+    config : path, optional
+        A TOML parameter file (``--config``).
+    base : Parameters, default GEL_GLOVE
+        The parameter set changed.
+
+    Returns
+    -------
+    (Hand, Parameters)
+
+    Examples
+    --------
+    >>> from avglove.core.hands import hand_preset
+    >>> hand, params = hand_parameters_from(hand_preset("dong2013-x"), ["K0=2000", "k_4=900"])
+    >>> hand.values["K0"], params.k_4
+    (2000.0, 900.0)
+    """
+    if hand.takes_parameter_set:
+        return hand, parameters_from(assignments, config, base)
+    items = list(assignments)
+    typed = {item.partition("=")[0].strip(): f"--set {item.strip()}" for item in items}
+    changes: list[tuple[str, float, str]] = []
+    if config is not None:
+        where = f"--config {str(config)!r}"
+        changes += [(name, value, where) for name, value in read_parameter_file(config).items()]
+    changes += [(name, value, typed[name]) for name, value in parse_assignments(items).items()]
+    params = base
+    for name, value, where in changes:
+        try:
+            if name in hand.symbols:
+                hand = hand.replace(**{name: value})
+            elif name in HAND_ARM_NAMES:
+                raise ParameterError(
+                    f"hand {hand.name!r} does not use {name!r} (a symbol of the thesis's hand); "
+                    f"its parameters: {', '.join(hand.symbols)}"
+                )
+            else:
+                params = params.replace(**{name: value})
+        except ParameterError as error:
+            raise ParameterError(f"{where}: {error}") from None
+    return hand, params

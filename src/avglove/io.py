@@ -1,19 +1,28 @@
-"""Reading measured data from CSV files: named numeric columns, checked."""
+"""Reading input files: measured data from CSV (named numeric columns, checked) and TOML tables."""
 
 from __future__ import annotations
 
 import csv
 import io
 import stat
+import tomllib
 from collections.abc import Iterable, Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from .errors import AvgloveError, ConfigError
 from .limits import MAX_INPUT_BYTES
 
-__all__ = ["read_csv_columns", "read_band_spectrum", "read_input", "SPECTRUM_COLUMNS", "MAX_INPUT_BYTES"]
+__all__ = [
+    "load_toml",
+    "read_csv_columns",
+    "read_band_spectrum",
+    "read_input",
+    "SPECTRUM_COLUMNS",
+    "MAX_INPUT_BYTES",
+]
 
 
 def read_input(path: str | Path, option: str, kind: str) -> bytes:
@@ -72,6 +81,39 @@ def read_input(path: str | Path, option: str, kind: str) -> bytes:
     if len(data) > MAX_INPUT_BYTES:
         raise ConfigError(f"{where} grew past {MAX_INPUT_BYTES:,} bytes while it was read")
     return data
+
+
+def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
+    """Parse a TOML file; every failure is a one-line :class:`ConfigError` naming ``option``.
+
+    Parameters
+    ----------
+    path : path
+        The file.
+    option : str, default "--config"
+        The option that named it, as messages give it.
+
+    Returns
+    -------
+    dict
+        The parsed table.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "a.toml").write_text("k_4 = 1000\\n")
+    >>> load_toml(folder / "a.toml")
+    {'k_4': 1000}
+    """
+    file = Path(path)
+    if not str(path):
+        raise ConfigError(f"{option} '' is not allowed: give a TOML file")
+    data = read_input(file, option, "TOML")
+    try:
+        return tomllib.loads(data.decode("utf-8-sig"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
+        raise ConfigError(f"{option} {str(file)!r} is not valid TOML: {error}") from None
 
 
 def read_csv_columns(

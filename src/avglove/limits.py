@@ -16,6 +16,7 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Mapping
+from importlib import resources
 from typing import Any
 
 from .thesis import thesis_values
@@ -47,6 +48,10 @@ __all__ = [
     "EU_ACTION_VALUE_M_S2",
     "EU_LIMIT_VALUE_M_S2",
     "OBJECTIVE_SETS",
+    "AXES",
+    "HANDS",
+    "DEFAULT_HAND",
+    "ISO10068_SPAN_HZ",
 ]
 
 _TABLE = thesis_values()
@@ -166,3 +171,21 @@ EU_LIMIT_VALUE_M_S2 = 5.0
 
 OBJECTIVE_SETS = ("weighted", "vpa")
 """The objectives ``optimize --objectives`` offers, by name (:data:`avglove.optimize.problem.PROBLEMS`)."""
+
+AXES = ("x_h", "y_h", "z_h")
+"""The translational axes of the basicentric coordinate system of ISO 5349-1 (the hand's axes)."""
+
+DEFAULT_HAND = "thesis"
+"""The hand every command evaluates unless ``--hand`` names another: the thesis's Table 4.1 model."""
+
+HANDS: tuple[str, ...] = (DEFAULT_HAND,) + tuple(
+    sorted(
+        entry.name.removesuffix(".toml")
+        for entry in resources.files("avglove").joinpath("data/hands").iterdir()
+        if entry.name.endswith(".toml") and entry.name != f"{DEFAULT_HAND}.toml"
+    )
+)
+"""The published hand-arm models shipped as presets (``data/hands/NAME.toml``), the thesis's first."""
+
+ISO10068_SPAN_HZ = (10.0, 500.0)
+"""The frequencies the reference impedance of ISO 10068:2012 covers (Hz): its first and last one-third-octave centre."""

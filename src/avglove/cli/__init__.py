@@ -47,6 +47,8 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
         compare,
         exposure,
         fit,
+        fit_hand,
+        impedance,
         optimize,
         params,
         power,
@@ -88,6 +90,8 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
         "params": params.COMMAND,
         "sample": sample.COMMAND,
         "tool": tool.COMMAND,
+        "impedance": impedance.COMMAND,
+        "fit-hand": fit_hand.COMMAND,
     }
 
 

@@ -1,4 +1,4 @@
-"""The options several commands share, declared once: the parameters (--set, --config), the output folder
+"""The options several commands share, declared once: the hand (--hand), the parameters (--set, --config), the output folder
 (--out, --overwrite, --resume), the report (--json, --quiet), a range (--range) and NSGA-II's budget and stop
 (--pop, --generations, --seed, --stop-tolerance, --stop-window); and reading them back.
 """
@@ -66,6 +66,48 @@ def add_report_options(
     """``--json`` and ``--quiet``, with help saying what they do for this command."""
     parser.add_argument("--json", action="store_true", help=json_help)
     parser.add_argument("--quiet", action="store_true", help=quiet_help)
+
+
+def add_hand_option(parser: argparse.ArgumentParser) -> None:
+    """``--hand NAME|FILE``: the hand-arm model evaluated (a preset or a hand file), the thesis's by default."""
+    from ..limits import DEFAULT_HAND, HANDS
+
+    parser.add_argument(
+        "--hand",
+        default=DEFAULT_HAND,
+        metavar="HAND",
+        help=f"the hand-arm model: a preset ({', '.join(HANDS)}) or a hand file (TOML, {INPUT_FILE}); "
+        "--set and --config also change the hand's own parameters (avglove params --hand lists them) "
+        f"(default: {DEFAULT_HAND})",
+    )
+
+
+def hand_and_parameters(args: argparse.Namespace, base: Any = None) -> tuple[Any, Any]:
+    """The hand of ``--hand`` and the parameter set, each changed by ``--config`` then ``--set``."""
+    from ..config import hand_parameters_from
+    from ..core.hands import get_hand
+    from ..core.parameters import GEL_GLOVE
+
+    return hand_parameters_from(
+        get_hand(args.hand), args.assignments, args.config, base=GEL_GLOVE if base is None else base
+    )
+
+
+def hand_on_wheel(args: argparse.Namespace, base: Any = None) -> tuple[Any, Any, dict[str, Any]]:
+    """The hand of ``--hand``, the values its coupled models assemble from, and ``{reference, model}``.
+
+    ``reference`` and ``model`` are the hand's ungloved and gloved models on the steering wheel, as the
+    metrics take them (the thesis's hand: ``UNGLOVED`` and ``GLOVED``, its values the parameter set).
+    """
+    hand, params = hand_and_parameters(args, base)
+    return hand, hand.values_for(params), {"reference": hand.ungloved, "model": hand.gloved}
+
+
+def with_hand(hand: Any, data: dict[str, Any], text: str) -> tuple[dict[str, Any], str]:
+    """A command's output, naming the hand where it is not the thesis's (whose output stays as it was)."""
+    if hand.takes_parameter_set:
+        return data, text
+    return {**data, "hand": hand.name}, f"{text}\nhand: {hand.name} ({hand.title or hand.axis})"
 
 
 def parameters(args: argparse.Namespace, base: Any = None) -> Any:

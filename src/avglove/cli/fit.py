@@ -6,29 +6,17 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ._common import INPUT_FILE, Command, choice, folder_name, integer, or_default, real, table
+from ._common import INPUT_FILE, Command, folder_name, table
+from ._fit_options import add_fit_options, checked_space, enough_values, fit_value, run_fit
 from ._options import add_output_options, add_parameter_options, add_report_options, output_folder, parameters
 
 __all__ = ["COMMAND"]
 
 FINISHED = ("fit.json",)
-DEFAULTS = {
-    "starts": 8,
-    "bootstrap": 0,
-    "seed": 1,
-    "candidates": 4096,
-    "alpha": 0.01,
-    "loss": "linear",
-    "outlier_threshold": 3.5,
-    "bootstrap_method": "studentized",
-}
-MAX_STARTS = 1000
-MAX_BOOTSTRAP = 10000
-MAX_CANDIDATES = 2**20
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from ..limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
+    from ..limits import HAND_BOUND_FACTOR
 
     parser.add_argument(
         "--measured",
@@ -48,116 +36,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         f"k_6 k_7 c_4 c_5 c_6 c_7, within its bounds; another parameter spans its value / "
         f"{HAND_BOUND_FACTOR:g} to x {HAND_BOUND_FACTOR:g} unless --bounds gives it)",
     )
-    parser.add_argument(
-        "--bounds",
-        nargs="+",
-        action="extend",
-        default=[],
-        metavar="NAME=LO,HI",
-        help="bounds of a fitted parameter in SI units, e.g. --bounds k_6=1e5,5e5 (default: as "
-        "--params says)",
-    )
-    parser.add_argument(
-        "--starts",
-        type=integer(1, MAX_STARTS),
-        help=f"best screened candidates refined by least squares (default: {DEFAULTS['starts']})",
-    )
-    parser.add_argument(
-        "--candidates",
-        type=integer(1, MAX_CANDIDATES),
-        help=f"Sobol candidates screened with the batched kernel, rounded up to a power of 2 "
-        f"(default: {DEFAULTS['candidates']})",
-    )
-    parser.add_argument(
-        "--bootstrap",
-        type=integer(0, MAX_BOOTSTRAP),
-        metavar="B",
-        help="residual-bootstrap refits for the intervals, 400 or more for studentized intervals that hold the "
-        "truth as often as they say (default: 0, intervals from the Jacobian)",
-    )
-    parser.add_argument(
-        "--bootstrap-method",
-        type=choice(*BOOTSTRAP_METHODS),
-        metavar="METHOD",
-        help="how the bootstrap's intervals are formed from its refits of leverage-corrected residuals: "
-        f"{' or '.join(BOOTSTRAP_METHODS)} (default: {DEFAULTS['bootstrap_method']})",
-    )
-    parser.add_argument(
-        "--alpha",
-        type=real(0, 1, low_open=True, high_open=True),
-        metavar="A",
-        help="level of the test whether the model explains the data (chi-square with std columns, else the "
-        f"residuals' runs and largest value), above 0 and below 1 (default: {DEFAULTS['alpha']:g})",
-    )
-    parser.add_argument(
-        "--loss",
-        type=choice(*LOSSES),
-        metavar="LOSS",
-        help=f"least squares' loss, {', '.join(LOSSES)}: a robust one gives outlying values less weight "
-        f"(default: {DEFAULTS['loss']})",
-    )
-    parser.add_argument(
-        "--outlier-threshold",
-        type=real(1, 1e6),
-        metavar="Z",
-        help="a value whose standardized residual exceeds this is named an outlier and the fit repeated "
-        f"without it, 1 to 1e6 (default: {DEFAULTS['outlier_threshold']:g})",
-    )
-    parser.add_argument(
-        "--seed",
-        type=integer(0, 2**63 - 1),
-        help=f"random seed of the sample, the bootstrap and the prediction (default: {DEFAULTS['seed']})",
-    )
+    add_fit_options(parser, seed="the sample, the bootstrap and the prediction", example="k_6=1e5,5e5")
     add_output_options(parser, required=True, what="fit.json, fit.csv, fit.png and prediction.png")
     add_parameter_options(parser)
     add_report_options(parser)
 
 
-def _value(args: argparse.Namespace, name: str) -> Any:
-    return or_default(args, name, DEFAULTS)
-
-
-def _bounds(items: list[str]) -> dict[str, tuple[float, float]]:
-    out: dict[str, tuple[float, float]] = {}
-    for item in items:
-        name, eq, rest = item.partition("=")
-        parts = rest.split(",")
-        try:
-            if not eq or len(parts) != 2:
-                raise ValueError
-            lo, hi = float(parts[0]), float(parts[1])
-        except ValueError:
-            raise AvgloveError(
-                f"--bounds {item!r} is not allowed: give NAME=LO,HI, e.g. k_6=1e5,5e5"
-            ) from None
-        name = name.strip()
-        if name in out:
-            raise AvgloveError(f"--bounds {item!r} is not allowed: {name} is given twice")
-        out[name] = (lo, hi)
-    return out
-
-
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import json
-
-    import numpy as np
 
     from ..core.parameters import GEL_GLOVE
     from ..studies.fit import Measurement, fit_glove, fit_space
 
     measurement = Measurement.from_csv(args.measured, "--measured")
-    bounds = _bounds(args.bounds)
-    names = args.params
-    try:
-        space = fit_space(names, {})
-    except AvgloveError as error:
-        raise AvgloveError(f"--params {' '.join(names or [])}: {error}") from None
-    for item, (name, pair) in zip(args.bounds, bounds.items()):
-        try:
-            fit_space(space.names, {name: pair})
-        except AvgloveError as error:
-            message = str(error).removeprefix(f"variable {name}: ")
-            raise AvgloveError(f"--bounds {item!r} is not allowed: {message}") from None
+    space, bounds = checked_space(args, fit_space, "k_6=1e5,5e5")
     params = parameters(args)
     fixed = [n for n in space.names if params[n] != GEL_GLOVE[n]]
     if fixed:
@@ -165,39 +57,17 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             f"--set/--config {fixed[0]} does not apply: {fixed[0]} is fitted (leave it out of "
             "--params to fix it)"
         )
-    p = len(space.names)
-    if measurement.n_values <= p:
-        raise AvgloveError(
-            f"--measured {args.measured!r}: {measurement.n_values} measured values for {p} fitted "
-            "parameters: need more values than parameters (fit fewer with --params, or measure more)"
-        )
+    enough_values(args, measurement.n_values, len(space.names))
     out = output_folder(args)
-    from ..progress import Progress
-    from ..studies.fit import PROFILE_FRACTIONS
-
-    total = _value(args, "starts") + p * len(PROFILE_FRACTIONS) + _value(args, "bootstrap")
-    bar = Progress(total, "fit", "refits", enabled=False if args.quiet else None)
-    try:
-        fit = fit_glove(
-            measurement,
-            params=space.names,
-            bounds=bounds,
-            base=params,
-            starts=_value(args, "starts"),
-            candidates=_value(args, "candidates"),
-            bootstrap=_value(args, "bootstrap"),
-            bootstrap_method=_value(args, "bootstrap_method"),
-            alpha=_value(args, "alpha"),
-            loss=_value(args, "loss"),
-            outlier_threshold=_value(args, "outlier_threshold"),
-            rng=np.random.default_rng(_value(args, "seed")),
-            on_progress=lambda done, _total, stage: bar.update(done, stage),
-        )
-    finally:
-        bar.close()
+    fit = run_fit(
+        args,
+        "fit",
+        len(space.names),
+        lambda **settings: fit_glove(measurement, params=space.names, bounds=bounds, base=params, **settings),
+    )
     data = fit.to_dict()
     data["settings"]["measured"] = args.measured
-    data["settings"]["seed"] = _value(args, "seed")
+    data["settings"]["seed"] = fit_value(args, "seed")
     goodness = data["goodness_of_fit"]
     if not goodness["model_adequate"]:
         import sys

@@ -6,25 +6,49 @@ import argparse
 from typing import Any
 
 from ._common import Command, table
-from ._options import add_parameter_options, add_report_options, parameters
+from ._options import add_hand_option, add_parameter_options, add_report_options, hand_and_parameters
 
 __all__ = ["COMMAND"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from ..core.parameters import GEL_GLOVE, PARAMETER_NAMES, PHYSICAL_MAX, parameter_kind, parameter_unit
+    from ..core.parameters import (
+        GEL_GLOVE,
+        KIND_UNITS,
+        PARAMETER_NAMES,
+        PHYSICAL_MAX,
+        parameter_kind,
+        parameter_unit,
+    )
+    from ..limits import HAND_ARM_NAMES
     from ..optimize.space import DesignSpace
 
-    values = parameters(args)
+    hand, values = hand_and_parameters(args)
     design = DesignSpace.thesis()
     data: dict[str, Any] = {}
     rows = []
+    if not hand.takes_parameter_set:
+        own = hand.parameter_values()
+        for name, kind in hand.kinds.items():
+            unit = KIND_UNITS[kind]
+            data[name] = {
+                "kind": kind,
+                "unit": unit,
+                "value": float(own[name]),
+                "hand": hand.name,
+                "design_bounds": None,
+                "physical_max": PHYSICAL_MAX[kind],
+            }
+            rows.append([name, kind, unit, float(own[name]), "-", "-", f"0 to {PHYSICAL_MAX[kind]:g}"])
     for name in PARAMETER_NAMES:
+        if not hand.takes_parameter_set and name in HAND_ARM_NAMES:
+            continue
         kind = parameter_kind(name)
         bounds = None
         if name in design.names:
@@ -54,7 +78,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "\nvalue: the set used (Table 4.1 unless --set/--config change it); design bounds: the nine glove "
         "variables the optimizer and the fit vary; allowed: what --set accepts"
     )
-    return {"parameters": data}, text
+    if hand.takes_parameter_set:
+        return {"parameters": data}, text
+    text += f"\nhand: {hand.title or hand.name} ({hand.axis}); its parameters first, from {hand.citation or 'its file'}"
+    return {"hand": hand.describe(), "parameters": data}, text
 
 
 COMMAND = Command(

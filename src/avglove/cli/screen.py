@@ -7,7 +7,7 @@ from typing import Any
 
 from ..thesis import thesis_values
 from ._common import Command
-from ._options import add_parameter_options, add_report_options, parameters
+from ._options import add_hand_option, add_parameter_options, add_report_options, hand_on_wheel, with_hand
 
 __all__ = ["COMMAND"]
 
@@ -21,14 +21,17 @@ _DESCRIPTION = (
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from ..metrics.screening import screening_estimate
+    from ..metrics.screening import SCREENING_CENTRES_HZ, screening_estimate
+    from ..metrics.transmissibility import transmissibility
 
-    result = screening_estimate(parameters(args))
+    hand, values, models = hand_on_wheel(args)
+    result = screening_estimate(None, response=transmissibility(values, SCREENING_CENTRES_HZ, **models))
     lines = ["ISO 10819 screening estimate (model-based, not a certification)"]
     for criterion, (m, h) in ((result.weighted, ("T_M", "T_H")), (result.band_mean, ("TR_M", "TR_H"))):
         lines.append(f"  {criterion.label}")
@@ -40,7 +43,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             lines.append(f"    {name} = {value:.4f}  (limit <= {limit:.2f}: {mark})")
         lines.append(f"    -> {'pass' if criterion.passed else 'fail'}")
     lines.append(f"verdict (thesis's weighted form): {result.verdict}")
-    return result.to_dict(), "\n".join(lines)
+    return with_hand(hand, result.to_dict(), "\n".join(lines))
 
 
 COMMAND = Command(

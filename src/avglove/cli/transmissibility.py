@@ -7,7 +7,7 @@ from typing import Any
 
 from ..limits import MAX_FREQUENCY_HZ, SITES
 from ._common import Command, real, table
-from ._options import add_parameter_options, add_report_options, parameters
+from ._options import add_hand_option, add_parameter_options, add_report_options, hand_on_wheel, with_hand
 
 __all__ = ["COMMAND"]
 
@@ -21,6 +21,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="F",
         help=f"frequencies in Hz, 0 to {MAX_FREQUENCY_HZ:g} (required)",
     )
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -28,7 +29,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..metrics.transmissibility import transmissibility
 
-    result = transmissibility(parameters(args), args.freq)
+    hand, values, models = hand_on_wheel(args)
+    result = transmissibility(values, args.freq, **models)
     header = ["f (Hz)"] + [f"{s} {k}" for s in SITES for k in ("t_no_glove", "t_glove", "T")]
     rows = []
     for i, f in enumerate(result.frequency_hz):
@@ -37,7 +39,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             r = result.site(site)
             row += [float(r.ungloved[i]), float(r.gloved[i]), float(r.relative[i])]
         rows.append(row)
-    return result.to_dict(), table(header, rows)
+    return with_hand(hand, result.to_dict(), table(header, rows))
 
 
 COMMAND = Command(

@@ -7,13 +7,21 @@ from typing import Any
 
 from ..limits import RANGES
 from ._common import Command, table
-from ._options import add_parameter_options, add_range_option, add_report_options, parameters
+from ._options import (
+    add_hand_option,
+    add_parameter_options,
+    add_range_option,
+    add_report_options,
+    hand_on_wheel,
+    with_hand,
+)
 
 __all__ = ["COMMAND"]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_range_option(parser, default="all")
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -21,9 +29,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..metrics.transmissibility import weighted_transmissibility
 
-    params = parameters(args)
+    hand, values, models = hand_on_wheel(args)
     names = list(RANGES) if args.range_name == "all" else [args.range_name]
-    results = {name: weighted_transmissibility(params, name) for name in names}
+    results = {name: weighted_transmissibility(values, name, **models) for name in names}
     data = {
         name: {k: v for k, v in r.to_dict().items() if k in ("bands", "T_pw", "T_fw")}
         for name, r in results.items()
@@ -38,7 +46,11 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         ]
         for name, r in results.items()
     ]
-    return data, table(["range", "bands", "f (Hz)", "T_pw", "T_fw"], rows)
+    text = table(["range", "bands", "f (Hz)", "T_pw", "T_fw"], rows)
+    if hand.takes_parameter_set:
+        return data, text
+    _, text = with_hand(hand, {}, text)
+    return {name: {**values, "hand": hand.name} for name, values in data.items()}, text
 
 
 COMMAND = Command(

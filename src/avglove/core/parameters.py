@@ -37,10 +37,18 @@ __all__ = [
     "parameter_kind",
     "parameter_unit",
     "PHYSICAL_MAX",
+    "KIND_UNITS",
     "physical_value",
 ]
 
-_UNITS = {"mass": "kg", "stiffness": "N/m", "damping": "N s/m", "inertance": "kg", "cubic stiffness": "N/m^3"}
+KIND_UNITS = {
+    "mass": "kg",
+    "stiffness": "N/m",
+    "damping": "N s/m",
+    "inertance": "kg",
+    "cubic stiffness": "N/m^3",
+}
+"""The SI unit of each kind of parameter."""
 
 PHYSICAL_MAX = {"mass": 1e4, "stiffness": 1e15, "damping": 1e12, "inertance": 1e4, "cubic stiffness": 1e20}
 """The largest value of each kind accepted: 10 t, 1e15 N/m, 1e12 N s/m; an inerter's 10 t and a cubic
@@ -48,7 +56,7 @@ spring's 1e20 N/m^3 (its force stays finite to the last digit over any stroke th
 
 
 def _p(kind: str, doc: str) -> Any:
-    return field(metadata={"kind": kind, "unit": _UNITS[kind], "doc": doc})
+    return field(metadata={"kind": kind, "unit": KIND_UNITS[kind], "doc": doc})
 
 
 @dataclass(frozen=True, eq=False)
@@ -287,10 +295,10 @@ def physical_value(
     ceiling = PHYSICAL_MAX[kind]
     if kind == "mass" if positive is None else positive:
         bad = (array <= 0) | (array > ceiling)
-        allowed = f"> 0 and <= {ceiling:g} {_UNITS[kind]}"
+        allowed = f"> 0 and <= {ceiling:g} {KIND_UNITS[kind]}"
     else:
         bad = (array < 0) | (array > ceiling)
-        allowed = f">= 0 and <= {ceiling:g} {_UNITS[kind]}"
+        allowed = f">= 0 and <= {ceiling:g} {KIND_UNITS[kind]}"
     if np.any(bad) and not bolted:
         shown = _show(array[bad].flat[0]) if array.ndim else _show(array)
         or_inf = f" (or inf for {infinite})" if infinite else ""
@@ -367,7 +375,7 @@ def parameter_unit(name: str) -> str:
     >>> parameter_unit("k_s")
     'N/m'
     """
-    return _UNITS[parameter_kind(name)]
+    return KIND_UNITS[parameter_kind(name)]
 
 
 def _tie_group(name: str) -> tuple[str, ...]:

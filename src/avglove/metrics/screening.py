@@ -31,11 +31,14 @@ from ..thesis import thesis_values
 from .transmissibility import TransmissibilityResult, transmissibility
 from .weighting import RANGES, band_centre_hz, band_numbers
 
-__all__ = ["ScreeningCriterion", "ScreeningResult", "screening_estimate", "LIMITS"]
+__all__ = ["ScreeningCriterion", "ScreeningResult", "screening_estimate", "LIMITS", "SCREENING_CENTRES_HZ"]
 
 _ISO = thesis_values()["iso_10819_screening"]
 LIMITS: Mapping[str, float] = {"medium": float(_ISO["T_M_max"]), "high": float(_ISO["T_H_max"])}
 """Largest allowed palm transmissibility: medium 0.90, high 0.60 (ISO 10819)."""
+
+SCREENING_CENTRES_HZ = band_centre_hz(np.arange(RANGES["medium"][0], RANGES["high"][1] + 1))
+"""The band centres the screening reads (Hz): bands 14 to 31, the medium and high ranges together."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -158,8 +161,8 @@ def screening_estimate(
     >>> s.weighted.medium_max, s.weighted.high_max
     (0.9, 0.6)
     """
-    lo, hi = RANGES["medium"][0], RANGES["high"][1]
-    centres = band_centre_hz(np.arange(lo, hi + 1))
+    lo = RANGES["medium"][0]
+    centres = SCREENING_CENTRES_HZ
     if response is None and params is None:
         raise AvgloveError("screening_estimate needs the parameters or their solved response")
     solved = (response if response is not None else transmissibility(params, centres)).at(centres)

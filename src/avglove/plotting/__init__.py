@@ -11,13 +11,15 @@ non-GUI backend (``MPLBACKEND=Agg``) as usual.
 - :mod:`~avglove.plotting.absorber`: absorbers and attractors;
 - :mod:`~avglove.plotting.power`: vibration power shares;
 - :mod:`~avglove.plotting.sensitivity`: Sobol indices;
-- :mod:`~avglove.plotting.model`: a model's diagram.
+- :mod:`~avglove.plotting.model`: a model's diagram;
+- :mod:`~avglove.plotting.impedance`: driving-point impedance against ISO 10068.
 """
 
 from __future__ import annotations
 
 from .absorber import plot_absorber, plot_attractors
 from .base import CI95_Z, save_figure, tidy_log_axes
+from .impedance import plot_impedance
 from .measured import plot_fit, plot_measured_errors, plot_measured_overlay, plot_prediction
 from .model import model_layout, plot_model
 from .optimization import plot_pareto_front
@@ -37,6 +39,7 @@ __all__ = [
     "CI95_Z",
     "save_figure",
     "tidy_log_axes",
+    "plot_impedance",
     "plot_transmissibility",
     "plot_relative_comparison",
     "plot_random_transmissibility",

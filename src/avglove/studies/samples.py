@@ -9,7 +9,10 @@ A new user needs a file of the right shape before they have one of their own:
   ``finger_relative``), the gel glove of Table 4.1 in the bands 4-1250 Hz, times 3% noise;
 - ``exposure``: a one-third-octave acceleration spectrum of a handle (``exposure --spectrum``):
   the thesis's flat random excitation (``random_excitation_psd_m2_s4_per_hz``) as band r.m.s.
-  values in the bands 4-1250 Hz.
+  values in the bands 4-1250 Hz;
+- ``impedance-x``, ``impedance-y``, ``impedance-z``: a driving-point impedance (``fit-hand --measured``):
+  the ISO 10068:2012 reference mean of that axis at its 18 centres, 10-500 Hz (not made by the model:
+  read from the shipped reference, :data:`~avglove.metrics.impedance.ISO10068_SOURCE`).
 
 The files ship in ``avglove/data/samples``; :func:`sample_path` finds them and ``avglove sample NAME``
 prints the path. :func:`sample_columns` makes each from the model, and a test checks the shipped files
@@ -32,6 +35,10 @@ SAMPLES = {
     "fit": "a measured relative palm and finger transmissibility with std columns (avglove fit --measured)",
     "compare": "a measured relative palm and finger transmissibility (avglove compare --measured)",
     "exposure": "a one-third-octave acceleration spectrum of a handle (avglove exposure --spectrum)",
+    **{
+        f"impedance-{axis[0]}": f"the ISO 10068 mean driving-point impedance, {axis} (avglove fit-hand --measured)"
+        for axis in ("x_h", "y_h", "z_h")
+    },
 }
 """The samples by name, with what each is for."""
 
@@ -44,7 +51,7 @@ def sample_columns(name: str) -> dict[str, np.ndarray]:
 
     Parameters
     ----------
-    name : {"fit", "compare", "exposure"}
+    name : {"fit", "compare", "exposure", "impedance-x", "impedance-y", "impedance-z"}
         The sample.
 
     Returns
@@ -64,6 +71,15 @@ def sample_columns(name: str) -> dict[str, np.ndarray]:
 
     if name not in SAMPLES:
         raise AvgloveError(f"sample {name!r} is not one of {', '.join(SAMPLES)}")
+    if name.startswith("impedance-"):
+        from ..metrics.impedance import iso10068_range
+
+        reference = iso10068_range(f"{name[-1]}_h")
+        return {
+            "frequency_hz": reference.frequency_hz,
+            "modulus": reference.modulus_mean,
+            "phase_deg": reference.phase_mean_deg,
+        }
     if name == "fit":
         m = synthetic_measurement(
             GEL_GLOVE.replace(**EXAMPLE_GLOVE),
@@ -133,8 +149,8 @@ def write_samples(folder: Any) -> list[Path]:
     Examples
     --------
     >>> import tempfile
-    >>> [p.name for p in write_samples(tempfile.mkdtemp())]
-    ['fit.csv', 'compare.csv', 'exposure.csv']
+    >>> [p.name for p in write_samples(tempfile.mkdtemp())][:4]
+    ['fit.csv', 'compare.csv', 'exposure.csv', 'impedance-x.csv']
     """
     from ..results import write_csv
 

@@ -37,12 +37,14 @@ The package's rooms, as lmfit splits its parameters, minimizer and confidence:
 :mod:`~avglove.studies.fit.problem`, :mod:`~avglove.studies.fit.uncertainty`,
 :mod:`~avglove.studies.fit.prediction`, :mod:`~avglove.studies.fit.diagnostics` (leverage, standardized
 residuals, the runs test, goodness of fit), :mod:`~avglove.studies.fit.result` and
-:mod:`~avglove.studies.fit.minimizer` (:func:`fit_glove`).
+:mod:`~avglove.studies.fit.minimizer` (:func:`fit_glove`); :mod:`~avglove.studies.fit.hand` identifies a hand
+from a measured driving-point impedance with the same machinery (:func:`fit_hand`).
 """
 
 from __future__ import annotations
 
 from ...limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
+from .hand import IMPEDANCE_COLUMNS, HandFit, ImpedanceMeasurement, fit_hand, hand_fit_space
 from .measurement import FIT_ALIASES, FIT_COLUMNS, MAX_FREQUENCY_HZ, Measurement, synthetic_measurement
 from .minimizer import ALPHA, EXAMPLE_GLOVE, OUTLIER_THRESHOLD, fit_glove
 from .prediction import CURVE_HZ
@@ -70,4 +72,9 @@ __all__ = [
     "LOSSES",
     "BOOTSTRAP_METHODS",
     "EXAMPLE_GLOVE",
+    "IMPEDANCE_COLUMNS",
+    "ImpedanceMeasurement",
+    "hand_fit_space",
+    "HandFit",
+    "fit_hand",
 ]

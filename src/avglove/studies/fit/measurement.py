@@ -72,20 +72,7 @@ class Measurement:
 
     def __post_init__(self) -> None:
         where = self.source
-        f = np.asarray(self.frequency_hz, dtype=float).reshape(-1)
-        if f.size == 0:
-            raise AvgloveError(f"{where}: no frequencies")
-        if not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(f > MAX_FREQUENCY_HZ):
-            i = int(np.argmax(~np.isfinite(f) | (f <= 0) | (f > MAX_FREQUENCY_HZ)))
-            raise AvgloveError(
-                f"{where}: frequency_hz {f[i]:g} (row {i + 1}) is not allowed: frequencies must be "
-                f"> 0 and <= {MAX_FREQUENCY_HZ:g} Hz"
-            )
-        if np.any(np.diff(f) <= 0):
-            i = int(np.argmax(np.diff(f) <= 0)) + 1
-            raise AvgloveError(
-                f"{where}: frequency_hz must increase; row {i + 1} ({f[i]:g}) follows {f[i - 1]:g}"
-            )
+        f = _increasing_frequencies(self.frequency_hz, where)
         object.__setattr__(self, "frequency_hz", f)
         for name in ("T_p", "T_f", "T_p_std", "T_f_std"):
             value = getattr(self, name)
@@ -144,6 +131,25 @@ class Measurement:
         return np.concatenate(
             [getattr(self, f"{c}_std") / (getattr(self, c) * np.log(10)) for c in self.curves]
         )
+
+
+def _increasing_frequencies(value: Any, where: str) -> np.ndarray:
+    """A measurement's frequencies: some, finite, > 0, at most :data:`MAX_FREQUENCY_HZ`, increasing."""
+    f = np.asarray(value, dtype=float).reshape(-1)
+    if f.size == 0:
+        raise AvgloveError(f"{where}: no frequencies")
+    if not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(f > MAX_FREQUENCY_HZ):
+        i = int(np.argmax(~np.isfinite(f) | (f <= 0) | (f > MAX_FREQUENCY_HZ)))
+        raise AvgloveError(
+            f"{where}: frequency_hz {f[i]:g} (row {i + 1}) is not allowed: frequencies must be "
+            f"> 0 and <= {MAX_FREQUENCY_HZ:g} Hz"
+        )
+    if np.any(np.diff(f) <= 0):
+        i = int(np.argmax(np.diff(f) <= 0)) + 1
+        raise AvgloveError(
+            f"{where}: frequency_hz must increase; row {i + 1} ({f[i]:g}) follows {f[i - 1]:g}"
+        )
+    return f
 
 
 def _value_labels(measurement: Measurement) -> list[tuple[str, float]]:

@@ -26,7 +26,24 @@ RESOLUTION_LOG10 = float(np.log10(1.001))
 _SINGULAR = "the model gave a non-finite transmissibility inside the bounds (a singular system)"
 
 
-class _Model:
+class _Curves:
+    """What the least squares needs of a model: its curves ``log10_T`` for a batch of parameter vectors (fitting
+    coordinates), their Jacobian, and the fitted space (``space``)."""
+
+    space: FitSpace
+
+    def log10_T(self, U: np.ndarray) -> np.ndarray:  # pragma: no cover - each model defines it
+        raise NotImplementedError
+
+    def jacobian(self, u: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """``d log10 T / du`` by central differences, every perturbed design in one batch."""
+        p = u.size
+        E = np.diag(steps)
+        T = self.log10_T(np.vstack([u + E, u - E]))
+        return ((T[:p] - T[p:]) / (2 * steps)[:, None]).T
+
+
+class _Model(_Curves):
     """The fitted curves, ``log10`` of the relative transmissibility at the measured frequencies, batched."""
 
     def __init__(self, measurement: Measurement, space: FitSpace, base: Parameters) -> None:
@@ -50,16 +67,9 @@ class _Model:
             raise AvgloveError(_SINGULAR)
         return out
 
-    def jacobian(self, u: np.ndarray, steps: np.ndarray) -> np.ndarray:
-        """``d log10 T / du`` by central differences, every perturbed design in one batch."""
-        p = u.size
-        E = np.diag(steps)
-        T = self.log10_T(np.vstack([u + E, u - E]))
-        return ((T[:p] - T[p:]) / (2 * steps)[:, None]).T
-
 
 def _refine(
-    model: _Model,
+    model: _Curves,
     y: np.ndarray,
     sigma: np.ndarray,
     u0: np.ndarray,
@@ -113,7 +123,7 @@ def _refine(
     return result
 
 
-def _sensitivity(model: _Model, u: np.ndarray, n: int = 25) -> np.ndarray:
+def _sensitivity(model: _Curves, u: np.ndarray, n: int = 25) -> np.ndarray:
     """Per parameter, the largest change of the model curve (log10) as it sweeps its bounds, the others at ``u``."""
     p = u.size
     grid = np.linspace(model.space.u_lower, model.space.u_upper, n)  # (n, p)
@@ -145,7 +155,7 @@ def _steps(space: Any) -> np.ndarray:
 class _Problem:
     """What every refit shares: the model, the data, their weights, the space and the loss."""
 
-    model: _Model
+    model: _Curves
     y: np.ndarray
     sigma: np.ndarray
     space: FitSpace

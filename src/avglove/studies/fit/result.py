@@ -12,7 +12,52 @@ from ...results import TabularResult
 from .diagnostics import Goodness
 from .measurement import Measurement, _value_labels
 
-__all__ = ["GloveFit"]
+__all__ = ["GloveFit", "fitted_parameters"]
+
+
+def fitted_parameters(fit: Any) -> dict[str, dict[str, Any]]:
+    """Each fitted parameter of a fit (a glove's or a hand's) as JSON: value, stderr, intervals, identifiability.
+
+    Parameters
+    ----------
+    fit : GloveFit or HandFit
+        Any fit with ``names``, ``values``, ``stderr``, ``ci95``, ``ci95_jacobian``, ``identifiable``,
+        ``reasons`` and ``at_bound``.
+
+    Returns
+    -------
+    dict
+        ``{name: {"value", "stderr", "ci95", "ci95_jacobian", "identifiable", "reason", "at_bound"}}``.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> fit = SimpleNamespace(names=("k",), values=[1.0], stderr=[0.1], ci95=[(0.8, 1.2)], ci95_jacobian=[(0.8, 1.2)],
+    ...                       identifiable=[True], reasons=("seen",), at_bound=[False])
+    >>> fitted_parameters(fit)["k"]["ci95"]
+    [0.8, 1.2]
+    """
+    return {
+        n: {
+            "value": float(v),
+            "stderr": float(s),
+            "ci95": [float(a), float(b)],
+            "ci95_jacobian": [float(c), float(d)],
+            "identifiable": bool(i),
+            "reason": r,
+            "at_bound": bool(at),
+        }
+        for n, v, s, (a, b), (c, d), i, r, at in zip(
+            fit.names,
+            fit.values,
+            fit.stderr,
+            fit.ci95,
+            fit.ci95_jacobian,
+            fit.identifiable,
+            fit.reasons,
+            fit.at_bound,
+        )
+    }
 
 
 @dataclass(frozen=True, eq=False)
@@ -185,28 +230,13 @@ class GloveFit(TabularResult):
         """The ``fit.json`` of ``avglove fit``."""
         return {
             "parameters": {
-                n: {
-                    "value": float(v),
-                    "stderr": float(s),
-                    "ci95": [float(a), float(b)],
-                    "ci95_jacobian": [float(c), float(d)],
-                    "identifiable": bool(i),
-                    "reason": r,
-                    "at_bound": bool(at),
+                name: {
+                    **entry,
                     "profile_rise_below": None if np.isnan(below) else float(below),
                     "profile_rise_above": None if np.isnan(above) else float(above),
                 }
-                for n, v, s, (a, b), (c, d), i, r, at, below, above in zip(
-                    self.names,
-                    self.values,
-                    self.stderr,
-                    self.ci95,
-                    self.ci95_jacobian,
-                    self.identifiable,
-                    self.reasons,
-                    self.at_bound,
-                    self.profiles["below"],
-                    self.profiles["above"],
+                for (name, entry), below, above in zip(
+                    fitted_parameters(self).items(), self.profiles["below"], self.profiles["above"]
                 )
             },
             "goodness_of_fit": self.goodness.to_dict(),
