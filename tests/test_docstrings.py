@@ -40,7 +40,7 @@ MODULES = tuple(_modules())
 EXAMPLE_EXEMPT = {
     f"avglove.reproduce.sections.{name}.section": "a report section that runs NSGA-II, a Sobol study or a fit "
     "(tens of seconds): tests/test_reproduce.py runs it on a --quick run"
-    for name in ("optimization", "convergence", "absorbers", "power", "sensitivity", "fitting")
+    for name in ("optimization", "convergence", "absorbers", "power", "sensitivity", "fitting", "hands")
 } | {
     "avglove.reproduce.sections.summary.section": "the summary of the other sections, Tables 5.1-5.3's among them: "
     "tests/test_reproduce.py checks it on a --quick run",

@@ -22,6 +22,7 @@ __all__ = [
     "read_optimize_config",
     "parameters_from",
     "hand_parameters_from",
+    "hand_change",
 ]
 
 
@@ -332,15 +333,43 @@ def hand_parameters_from(
     params = base
     for name, value, where in changes:
         try:
-            if name in hand.symbols:
-                hand = hand.replace(**{name: value})
-            elif name in HAND_ARM_NAMES:
-                raise ParameterError(
-                    f"hand {hand.name!r} does not use {name!r} (a symbol of the thesis's hand); "
-                    f"its parameters: {', '.join(hand.symbols)}"
-                )
-            else:
-                params = params.replace(**{name: value})
+            hand, params = hand_change(hand, params, name, value)
         except ParameterError as error:
             raise ParameterError(f"{where}: {error}") from None
     return hand, params
+
+
+def hand_change(hand: Hand, params: Parameters, name: str, value: float) -> tuple[Hand, Parameters]:
+    """One ``NAME = value`` applied where it belongs: to the hand if it reads ``name``, else to the set.
+
+    A hand that takes the parameter set's values (the thesis's) leaves every name to the set; for another
+    hand, a symbol of the thesis's hand it does not read is refused (:class:`ParameterError`).
+
+    Parameters
+    ----------
+    hand : Hand
+    params : Parameters
+    name : str
+    value : float
+
+    Returns
+    -------
+    (Hand, Parameters)
+
+    Examples
+    --------
+    >>> from avglove.core.hands import hand_preset
+    >>> hand, params = hand_change(hand_preset("dong2007-grip"), GEL_GLOVE, "k1", 4000.0)
+    >>> hand.values["k1"], params is GEL_GLOVE
+    (4000.0, True)
+    """
+    if hand.takes_parameter_set:
+        return hand, params.replace(**{name: value})
+    if name in hand.symbols:
+        return hand.replace(**{name: value}), params
+    if name in HAND_ARM_NAMES:
+        raise ParameterError(
+            f"hand {hand.name!r} does not use {name!r} (a symbol of the thesis's hand); "
+            f"its parameters: {', '.join(hand.symbols)}"
+        )
+    return hand, params.replace(**{name: value})

@@ -105,7 +105,7 @@ def hand_on_wheel(args: argparse.Namespace, base: Any = None) -> tuple[Any, Any,
 
 def with_hand(hand: Any, data: dict[str, Any], text: str) -> tuple[dict[str, Any], str]:
     """A command's output, naming the hand where it is not the thesis's (whose output stays as it was)."""
-    if hand.takes_parameter_set:
+    if hand.is_thesis:
         return data, text
     return {**data, "hand": hand.name}, f"{text}\nhand: {hand.name} ({hand.title or hand.axis})"
 

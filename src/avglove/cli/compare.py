@@ -6,7 +6,15 @@ import argparse
 from typing import Any
 
 from ._common import INPUT_FILE, Command, table
-from ._options import add_output_options, add_parameter_options, add_report_options, output_folder, parameters
+from ._options import (
+    add_hand_option,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    hand_on_wheel,
+    output_folder,
+    with_hand,
+)
 
 __all__ = ["COMMAND"]
 
@@ -23,6 +31,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "finger_relative); " + INPUT_FILE + " (required)",
     )
     add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -30,10 +39,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..studies.measured import compare_measured, read_measured
 
-    params = parameters(args)
+    hand, params, models = hand_on_wheel(args)
     out = output_folder(args)
     f, measured = read_measured(args.measured)
-    result = compare_measured(params, f, measured)
+    result = compare_measured(params, f, measured, **models)
     if out is not None:
         from ..plotting import save_figure
         from ..results import write_csv
@@ -46,7 +55,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         for name, c in result.comparisons.items()
     ]
     header = ["column", "rms log10 error (-)", "rms error (dB)", "largest |measured/model - 1|"]
-    return result.to_dict(), table(header, rows)
+    return with_hand(hand, result.to_dict(), table(header, rows))
 
 
 COMMAND = Command(

@@ -8,7 +8,7 @@ from typing import Any
 from ..errors import AvgloveError
 from ..limits import MIN_SIGNAL_RATE_HZ
 from ._common import INPUT_FILE, Command, choice, real, table
-from ._options import add_parameter_options, add_report_options, parameters
+from ._options import add_hand_option, add_parameter_options, add_report_options, hand_on_wheel, with_hand
 
 __all__ = ["COMMAND"]
 
@@ -48,6 +48,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="H",
         help="daily exposure in hours, up to 24 (default: 8)",
     )
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -63,12 +64,12 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, predict_exposure
     from ..metrics.transmissibility import SITES
 
-    params = parameters(args)
+    hand, params, models = hand_on_wheel(args)
     if args.spectrum is not None:
         if args.fs is not None:
             raise AvgloveError("--fs does not apply with --spectrum, only with --signal")
         f_hz, a_rms = read_band_spectrum(args.spectrum, "--spectrum")
-        result = predict_exposure(params, spectrum=(f_hz, a_rms), at=args.at, hours=args.hours)
+        result = predict_exposure(params, spectrum=(f_hz, a_rms), at=args.at, hours=args.hours, **models)
     else:
         data = read_csv_columns(
             args.signal, ("time_s", "acceleration_m_s2"), required=("acceleration_m_s2",), option="--signal"
@@ -96,6 +97,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             at=args.at,
             hours=args.hours,
             option="--signal",
+            **models,
         )
     rows = [["handle", "(measured)" if args.at == "handle" else "(predicted)", result.handle]]
     for site in SITES:
@@ -116,7 +118,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         f"\nEU 2002/44/EC: action value {ACTION_VALUE} m/s^2, limit value {LIMIT_VALUE} m/s^2"
         "\n'> 24': not reached within a day"
     )
-    return result.to_dict(), text
+    return with_hand(hand, result.to_dict(), text)
 
 
 COMMAND = Command(

@@ -8,7 +8,15 @@ from typing import Any
 from ..errors import AvgloveError
 from ._common import INPUT_FILE, Command, folder_name, table
 from ._fit_options import add_fit_options, checked_space, enough_values, fit_value, run_fit
-from ._options import add_output_options, add_parameter_options, add_report_options, output_folder, parameters
+from ._options import (
+    add_hand_option,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+    hand_and_parameters,
+    output_folder,
+    with_hand,
+)
 
 __all__ = ["COMMAND"]
 
@@ -38,6 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     add_fit_options(parser, seed="the sample, the bootstrap and the prediction", example="k_6=1e5,5e5")
     add_output_options(parser, required=True, what="fit.json, fit.csv, fit.png and prediction.png")
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -46,11 +55,18 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import json
 
     from ..core.parameters import GEL_GLOVE
+    from ..limits import HAND_ARM_NAMES
     from ..studies.fit import Measurement, fit_glove, fit_space
 
     measurement = Measurement.from_csv(args.measured, "--measured")
     space, bounds = checked_space(args, fit_space, "k_6=1e5,5e5")
-    params = parameters(args)
+    hand, params = hand_and_parameters(args)
+    foreign = [n for n in space.names if n in HAND_ARM_NAMES and not hand.takes_parameter_set]
+    if foreign:
+        raise AvgloveError(
+            f"--params {foreign[0]} does not apply: hand {hand.name!r} does not use it (on another hand, fit "
+            "names glove parameters; fit-hand identifies a hand)"
+        )
     fixed = [n for n in space.names if params[n] != GEL_GLOVE[n]]
     if fixed:
         raise AvgloveError(
@@ -63,9 +79,13 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         args,
         "fit",
         len(space.names),
-        lambda **settings: fit_glove(measurement, params=space.names, bounds=bounds, base=params, **settings),
+        lambda **settings: fit_glove(
+            measurement, params=space.names, bounds=bounds, base=params, hand=hand, **settings
+        ),
     )
     data = fit.to_dict()
+    if not hand.is_thesis:
+        data["hand"] = hand.name
     data["settings"]["measured"] = args.measured
     data["settings"]["seed"] = fit_value(args, "seed")
     goodness = data["goodness_of_fit"]
@@ -77,7 +97,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "and identifiability are conditional on it",
             file=sys.stderr,
         )
-    text = _text(fit, data)
+    _, text = with_hand(hand, {}, _text(fit, data))
     from ..files import atomic_write_text
     from ..plotting import save_figure
 

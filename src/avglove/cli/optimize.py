@@ -11,12 +11,14 @@ from ..limits import OBJECTIVE_SETS
 from ..optimize.settings import LIMITS, STOP_TOLERANCE_LIMITS, OptimizationSettings
 from ._common import INPUT_FILE, Command, choice, folder_name, integer, table
 from ._options import (
+    add_hand_option,
     add_nsga2_options,
     add_output_options,
     add_range_option,
     add_report_options,
     output_folder,
     ranges_in_words,
+    with_hand,
 )
 
 __all__ = ["COMMAND"]
@@ -63,6 +65,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="change fixed parameters of the gel glove, after the --config file's "
         "[parameters], SI units (default: none)",
     )
+    add_hand_option(parser)
     add_output_options(
         parser, required=True, what="<range>/pareto.csv, summary.json and figures", resume=True
     )
@@ -81,7 +84,8 @@ _FIELDS = {
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from ..config import parse_assignments, read_optimize_config
+    from ..config import hand_change, parse_assignments, read_optimize_config
+    from ..core.hands import get_hand
     from ..core.parameters import GEL_GLOVE
     from ..optimize.runs import plan_ranges, run_range
     from ..optimize.space import DesignSpace
@@ -108,7 +112,15 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             chosen[key] = getattr(args, key)
     settings = dataclasses.replace(_DEFAULTS, **{_FIELDS[key]: value for key, value in chosen.items()})
     fixed = {**(config.parameters if config else {}), **parse_assignments(args.assignments)}
-    base = GEL_GLOVE.replace(**fixed)
+    assigned = parse_assignments(args.assignments)
+    hand, base = get_hand(args.hand), GEL_GLOVE
+    for name, value in fixed.items():
+        try:
+            hand, base = hand_change(hand, base, name, value)
+        except AvgloveError as error:
+            typed = {item.partition("=")[0].strip(): item.strip() for item in args.assignments}
+            where = f"--set {typed[name]}" if name in assigned else f"--config {args.config!r}"
+            raise AvgloveError(f"{where}: {error}") from None
     space = DesignSpace.from_bounds(config.variables) if config and config.variables is not None else None
     jobs = plan_ranges(
         args.range_name,
@@ -118,9 +130,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         extra_ranges=config.ranges if config else None,
         reference_points=config.reference_points if config else None,
         objectives=args.objectives or "weighted",
+        hand=hand,
     )
     optimized = {n for job in jobs for n in job.problem.space.names}
-    assigned = parse_assignments(args.assignments)
     for name in fixed:
         if name in optimized:
             where = f"--set {name}" if name in assigned else f"--config {args.config!r}: {name}"
@@ -181,7 +193,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "Set 2",
         "Set 3",
     ]
-    return data, table(header, rows) + f"\nwritten to {folder_name(out)}<range>/"
+    return with_hand(hand, data, table(header, rows) + f"\nwritten to {folder_name(out)}<range>/")
 
 
 def _stopped(stopped: dict[str, Any] | None) -> str:

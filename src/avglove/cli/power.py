@@ -9,12 +9,14 @@ from ..errors import AvgloveError
 from ..limits import MAX_FREQUENCY_HZ, MIN_FREQUENCY_HZ, SPECTRA
 from ._common import INPUT_FILE, Command, choice, real, refuse_with, table
 from ._options import (
+    add_hand_option,
     add_output_options,
     add_parameter_options,
     add_range_option,
     add_report_options,
+    hand_on_wheel,
     output_folder,
-    parameters,
+    with_hand,
 )
 
 __all__ = ["COMMAND"]
@@ -58,6 +60,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "from the ungloved model) or the column base (default: handle)",
     )
     add_output_options(parser, required=False, what="power.json and power.csv")
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -66,19 +69,19 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     import json
 
     from ..files import atomic_write_text
-    from ..metrics.power import power_conventions, vibration_power, vpa_transmissibility
+    from ..metrics.power import hand_groups, power_conventions, vibration_power, vpa_transmissibility
 
     if args.range_name is None:
         refuse_with(args, ("spectrum", "measured"), "with --freq (a band spectrum needs --range)")
     if args.measured is None:
         refuse_with(args, ("at",), "without --measured")
-    params = parameters(args)
+    hand, params, models = hand_on_wheel(args)
     out = output_folder(args)
     spectrum = None if args.range_name is None else (args.spectrum or "flat")
     if args.range_name is not None:
-        result = vibration_power(params, bands=args.range_name)
+        result = vibration_power(params, bands=args.range_name, groups=hand_groups(hand), **models)
     else:
-        result = vibration_power(params, f_hz=args.freq)
+        result = vibration_power(params, f_hz=args.freq, groups=hand_groups(hand), **models)
     data = result.to_dict()
     names = list(data["groups"])
     rows = []
@@ -99,7 +102,14 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
             f_hz, a_rms = read_band_spectrum(args.measured, "--measured")
             try:
-                base = measured_band_spectrum(params, f_hz, a_rms, args.range_name, at=args.at or "handle")
+                base = measured_band_spectrum(
+                    params,
+                    f_hz,
+                    a_rms,
+                    args.range_name,
+                    at=args.at or "handle",
+                    reference=models["reference"],
+                )
             except AvgloveError as error:
                 raise AvgloveError(f"--measured {args.measured!r}: {error}") from None
             values = base * band_spectrum(spectrum, args.range_name)
@@ -120,6 +130,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "at": args.at or "handle",
             "base_band_rms_m_s2": base.tolist(),
         }
+    data, text = with_hand(hand, data, text)
     if out is not None:
         result.to_csv(out / "power.csv")
         atomic_write_text(out / "power.json", json.dumps(data, indent=2, allow_nan=False) + "\n")

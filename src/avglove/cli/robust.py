@@ -20,6 +20,7 @@ from ._options import (
     parameters,
     stop_settings,
 )
+from ._population import population
 
 __all__ = ["EVALUATE", "OPTIMIZE"]
 
@@ -110,7 +111,16 @@ def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--statistic",
         default="mean",
-        help="statistic over the subjects: mean or a percentile p0 ... p100, e.g. p95 (default: mean)",
+        help="statistic over the subjects (or the --hands): mean or a percentile p0 ... p100, e.g. p95; p100 is "
+        "the worst (default: mean)",
+    )
+    from ..limits import HANDS
+
+    parser.add_argument(
+        "--hands",
+        metavar="HAND,HAND,...",
+        help=f"design against these hands at once instead of drawn subjects: presets ({', '.join(HANDS)}) or "
+        "hand files, comma-separated; evaluated in this process (default: none, the subjects)",
     )
     add_nsga2_options(parser, d, seed="")
     add_output_options(
@@ -127,7 +137,11 @@ def _value(args: argparse.Namespace, name: str) -> Any:
 def _client(args: argparse.Namespace) -> tuple[Any, Any]:
     """A client for --scheduler, a LocalCluster (--workers; optimize's default), or none: --in-process and
     evaluate's default (one evaluation of the subjects: starting workers takes longer than the work)."""
-    if args.in_process or (args.mode == "evaluate" and args.scheduler is None and args.workers is None):
+    if (
+        args.in_process
+        or getattr(args, "hands", None) is not None
+        or (args.mode == "evaluate" and args.scheduler is None and args.workers is None)
+    ):
         return None, None
     from dask.distributed import Client
 
@@ -147,6 +161,8 @@ def _where(runner: Any, args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         why = (
             "--in-process"
             if args.in_process
+            else "--hands: a few hands, no cluster"
+            if getattr(args, "hands", None) is not None
             else "the default of robust evaluate; --workers N runs it on Dask"
         )
         return {"in_process": True}, f"ran in this process ({why})"
@@ -160,32 +176,6 @@ def _where(runner: Any, args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if data["calls_in_process"]:
         text += f", {data['calls_in_process']} here (too small to pay for sending them)"
     return {"in_process": False, **data}, text
-
-
-def _subjects(args: argparse.Namespace, params: Any) -> Any:
-    import numpy as np
-
-    from ..studies.robust import check_subjects, lognormal_subjects, subjects_from_csv
-
-    if args.samples is not None:
-        refuse_with(
-            args, ("subjects", "cv", "correlation"), "with --samples (the subjects are read, not drawn)"
-        )
-        if args.mode == "evaluate":
-            refuse_with(args, ("seed",), "with --samples (nothing is drawn)")
-        subjects = subjects_from_csv(args.samples, params)
-        where = "--samples row"
-    else:
-        subjects = lognormal_subjects(
-            _value(args, "subjects"),
-            rng=np.random.default_rng(_value(args, "seed")),
-            cv=_value(args, "cv"),
-            correlation=_value(args, "correlation"),
-            base=params,
-        )
-        where = "drawn subject"
-    check_subjects(subjects, params, where=where)
-    return subjects
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
@@ -220,7 +210,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             seed=_value(args, "seed"),
             **stop_settings(args),
         )
-    subjects = _subjects(args, params)
+    subjects = population(args, params, _value)
     out = output_folder(args)
     client, cluster = _client(args)
     runner = None
@@ -286,6 +276,7 @@ def _optimize(
     from ..optimize.runs import completed_summary
     from ..progress import Progress
     from ..results import write_csv
+    from ..studies.hands import HandSet
     from ..studies.robust import robust_comparison
 
     range_name = _value(args, "range_name")
@@ -301,6 +292,9 @@ def _optimize(
             "subjects_sha256": subjects.sha256,
             "avglove_version": __version__,
         }
+        hands = subjects.names if isinstance(subjects, HandSet) else None
+        if hands is not None:  # a population of hands: named apart, so no run of subjects is taken for it
+            fingerprint = {**fingerprint, "hands": list(hands)}
         if args.resume:
             remove_partial_writes(folder)
             done = completed_summary(folder, fingerprint, ("robust_pareto.csv", "nominal_pareto.csv"))
@@ -334,7 +328,7 @@ def _optimize(
             "range": name,
             "statistic": args.statistic,
             "subjects": subjects.n,
-            "cv": None if args.samples else _value(args, "cv"),
+            "cv": None if args.samples or hands is not None else _value(args, "cv"),
             "samples": args.samples,
             "seed": _value(args, "seed"),
             "settings": settings.as_dict(),
@@ -345,6 +339,8 @@ def _optimize(
             "fingerprint": fingerprint,
             "cluster": cluster_summary,
         }
+        if hands is not None:
+            summary["hands"] = subjects.as_data()
         atomic_write_text(folder / "summary.json", json.dumps(summary, indent=2, allow_nan=False) + "\n")
         data[name] = summary
         lines.append(
@@ -357,7 +353,7 @@ def _optimize(
                     "nominal T_pw",
                     "nominal T_fw",
                 ],
-                [[name, *r.values()] for r in comparison["rows"]],
+                [[name, *(v for k, v in r.items() if k != "on_each_hand")] for r in comparison["rows"]],
             )
         )
         lines.append(f"{name}: {where}")

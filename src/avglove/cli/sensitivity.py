@@ -8,12 +8,14 @@ from typing import Any
 from ..limits import DEFAULT_SAMPLES, DEFAULT_TOLERANCE, MAX_SAMPLES
 from ._common import Command, folder_name, integer, or_default, real, refuse_with, table
 from ._options import (
+    add_hand_option,
     add_output_options,
     add_parameter_options,
     add_range_option,
     add_report_options,
+    hand_and_parameters,
     output_folder,
-    parameters,
+    with_hand,
 )
 
 __all__ = ["COMMAND"]
@@ -87,6 +89,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_output_options(
         parser, required=False, what="sensitivity.json, sensitivity.csv and figures", resume=True
     )
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -114,7 +117,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     if samples > most:
         raise AvgloveError(f"--samples {samples} is not allowed: at most --max-samples ({most})")
     sampled = [v.name for v in design_variables(args.variables)]
-    params = parameters(args)
+    hand, params = hand_and_parameters(args)
     from ..core.parameters import GEL_GLOVE
 
     fixed = [n for n in sampled if params[n] != GEL_GLOVE[n]]
@@ -140,6 +143,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "seed": _value(args, "seed"),
         "parameters": params.as_dict(),
     }
+    if not hand.is_thesis:  # the thesis's hand adds nothing: its runs resume as they always did
+        fingerprint["hand"] = {**hand.describe(), "values": hand.parameter_values(params)}
     saved = SobolCheckpoint(out, fingerprint, resume=args.resume)
     results = {}
     rounds = int(np.log2(most // samples)) + 1
@@ -167,6 +172,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 ),
                 state=saved.state_of(name),
                 on_state=lambda state, name=name: saved.save_round(name, state),
+                hand=hand,
             )
         finally:
             bar.close()
@@ -198,6 +204,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             for name, r in results.items()
             for output, g in r.groups.items()
         )
+    data, text = with_hand(hand, data, text)
     if out is not None:
         write_csv(
             {c: np.array([row[i] for row in rows]) for i, c in enumerate(COLUMNS)}, out / "sensitivity.csv"

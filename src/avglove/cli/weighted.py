@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         for name, r in results.items()
     ]
     text = table(["range", "bands", "f (Hz)", "T_pw", "T_fw"], rows)
-    if hand.takes_parameter_set:
+    if hand.is_thesis:
         return data, text
     _, text = with_hand(hand, {}, text)
     return {name: {**values, "hand": hand.name} for name, values in data.items()}, text

@@ -191,6 +191,18 @@ class Hand:
         return tuple(self.kinds)
 
     @property
+    def is_thesis(self) -> bool:
+        """Whether this is the thesis's hand: its values the parameter set's, its coupled models ``UNGLOVED`` and
+        ``GLOVED`` themselves. A study on it is the study it always was (no hand in its fingerprints).
+
+        Examples
+        --------
+        >>> hand_preset("thesis").is_thesis, hand_preset("dong2013-x").is_thesis
+        (True, False)
+        """
+        return self.values is None and self.gloved is GLOVED and self.ungloved is UNGLOVED
+
+    @property
     def takes_parameter_set(self) -> bool:
         """Whether the hand's values are the parameter set's own (the thesis's hand)."""
         return self.values is None
@@ -319,6 +331,32 @@ class Hand:
         ]
         model = Model("gloved", dofs, links, {"palm": self.palm, "finger": self.finger})
         return GLOVED if model == GLOVED else model
+
+    @property
+    def on_wheel(self) -> dict[str, Model]:
+        """``{"reference": ungloved, "model": gloved}``, as the metrics take the two coupled models."""
+        return {"reference": self.ungloved, "model": self.gloved}
+
+    @functools.cached_property
+    def damper_groups(self) -> dict[str, tuple[str, ...]]:
+        """The hand's dampers by substructure: ``fingers`` (a link at the finger mass or the finger skin),
+        ``palm`` (at the palm skin) and ``arm`` (the rest, from the hand towards the trunk), the first two
+        in file order.
+
+        For the thesis's hand: ``c_1, c_2``; ``c_3``; ``c_w, c_0`` as the power study groups them.
+
+        Examples
+        --------
+        >>> hand_preset("dong2007-grip").damper_groups
+        {'fingers': ('c2', 'c4'), 'palm': ('c3',), 'arm': ('c1',)}
+        """
+        groups: dict[str, list[str]] = {"fingers": [], "palm": [], "arm": []}
+        for link in self.links:
+            ends = {link.a, link.b}
+            name = "fingers" if ends & {self.finger, FINGER_SKIN} else "palm" if PALM_SKIN in ends else "arm"
+            groups[name] += link.c
+        groups["arm"].reverse()  # from the hand towards the trunk
+        return {name: tuple(symbols) for name, symbols in groups.items() if symbols}
 
     def natural_frequencies(self, params: Mapping[str, Any] = GEL_GLOVE) -> list[float]:
         """The undamped natural frequencies with the handle fixed (Hz), lowest first.

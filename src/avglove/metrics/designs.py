@@ -23,7 +23,7 @@ import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import Model
-from ..core.parameters import GEL_GLOVE, Parameters, parameter_kind
+from ..core.parameters import GEL_GLOVE, parameter_kind
 from ..errors import ParameterError, SingularSystemError
 from ..solvers.harmonic import harmonic_response
 from ..solvers.kernel import Program, compile_program, solve_outputs
@@ -101,7 +101,7 @@ class DesignEvaluation:
 
 
 def _design_values(
-    X: Any, names: Sequence[str], base: Parameters, extra: Mapping[str, tuple[float, str]]
+    X: Any, names: Sequence[str], base: Mapping[str, Any], extra: Mapping[str, tuple[float, str]]
 ) -> tuple[dict[str, Any], int]:
     X = np.asarray(X, dtype=float)
     if X.ndim != 2 or X.shape[1] != len(names):
@@ -110,7 +110,7 @@ def _design_values(
         )
     if len(set(names)) != len(names):
         raise ParameterError(f"names repeat a variable: {list(names)}")
-    values: dict[str, Any] = base.as_dict()
+    values: dict[str, Any] = base.as_dict() if hasattr(base, "as_dict") else {k: base[k] for k in base}
     values.update({name: value for name, (value, _) in extra.items()})
     for j, name in enumerate(names):
         kind = extra[name][1] if name in extra else parameter_kind(name)
@@ -175,8 +175,9 @@ def evaluate_designs(
     names: Sequence[str] | None = None,
     bands: Any = "medium",
     *,
-    base: Parameters = GEL_GLOVE,
+    base: Mapping[str, Any] = GEL_GLOVE,
     model: Model = GLOVED,
+    reference: Model = UNGLOVED,
     extra: Mapping[str, tuple[float, str]] | None = None,
     responses: bool = False,
     backend: str = "auto",
@@ -193,11 +194,14 @@ def evaluate_designs(
         The k variables; default the nine of Sec. 5.2 (``m_g3, k_4, ..., c_7``).
     bands : str or (int, int), default "medium"
         A named range or first and last band numbers.
-    base : Parameters
-        Every parameter that is not a variable (default the gel glove).
+    base : Parameters or mapping
+        Every parameter that is not a variable (default the gel glove; on another hand, its
+        :meth:`~avglove.core.hands.Hand.values_for`).
     model : Model
-        The model evaluated (default the 6-DOF gloved model); the reference
-        is always the 4-DOF ungloved model, so an absorber's benefit counts.
+        The model evaluated (default the 6-DOF gloved model).
+    reference : Model
+        The bare hand the ratios divide by (default the 4-DOF ungloved model, also for a model with an
+        absorber, so that an absorber's benefit counts; on another hand, its ``ungloved``).
     extra : mapping of str to (float, kind), optional
         Symbols of ``model`` that are not hand-arm/glove parameters (an
         absorber's ``m_a, k_a, c_a, b_a``): their fixed value and kind
@@ -244,15 +248,15 @@ def evaluate_designs(
     else:
         x = None
         gloved = solve_outputs(program, values, n, omega, gain=gain, backend=backend, chunk_size=chunk_size)
-    if set(names) & UNGLOVED.symbols:
-        reference = solve_outputs(
-            program_for(UNGLOVED), values, n, omega, gain=gain, backend=backend, chunk_size=chunk_size
+    if set(names) & reference.symbols:
+        bare = solve_outputs(
+            program_for(reference), values, n, omega, gain=gain, backend=backend, chunk_size=chunk_size
         )
     else:
-        h = harmonic_response(UNGLOVED.assemble(base), f)
-        reference = np.array([[np.sum(gain * np.abs(h.dof(s)) ** 2) for s in SITES]])
+        h = harmonic_response(reference.assemble(base), f)
+        bare = np.array([[np.sum(gain * np.abs(h.dof(s)) ** 2) for s in SITES]])
     with np.errstate(all="ignore"):
-        T = np.sqrt(gloved / reference)
+        T = np.sqrt(gloved / bare)
     if check_finite and not np.all(np.isfinite(T)):
         i = int(np.argmax(~np.all(np.isfinite(T), axis=1)))
         raise SingularSystemError(f"design row {i} gives a non-finite response (a singular system)")

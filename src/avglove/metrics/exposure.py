@@ -28,6 +28,7 @@ import numpy as np
 
 from ..core.checks import as_frequencies_hz, as_positive_float
 from ..core.handarm import GLOVED, UNGLOVED
+from ..core.model import Model
 from ..errors import AvgloveError
 from ..limits import EU_ACTION_VALUE_M_S2, EU_LIMIT_VALUE_M_S2, MIN_SIGNAL_RATE_HZ
 from ..solvers.harmonic import harmonic_response
@@ -371,7 +372,9 @@ class ExposureResult:
         }
 
 
-def _transfer(params: Mapping[str, Any], f_hz: np.ndarray, at: str) -> dict[str, np.ndarray]:
+def _transfer(
+    params: Mapping[str, Any], f_hz: np.ndarray, at: str, reference: Model, model: Model
+) -> dict[str, np.ndarray]:
     """Complex ratios from the measured motion to handle, palm and finger, by model, chunked."""
     out: dict[str, list[np.ndarray]] = {
         k: [] for k in ("handle", "palm_ungloved", "palm_gloved", "finger_ungloved", "finger_gloved")
@@ -380,8 +383,8 @@ def _transfer(params: Mapping[str, Any], f_hz: np.ndarray, at: str) -> dict[str,
     for start in range(0, f_hz.size, _CHUNK):
         f = f_hz[start : start + _CHUNK]
         fp = np.where(f > 0, f, 1.0)  # DC carries no weight (W_h(0) = 0)
-        u = harmonic_response(UNGLOVED.assemble(params), fp)
-        g = harmonic_response(GLOVED.assemble(params), fp)
+        u = harmonic_response(reference.assemble(params), fp)
+        g = harmonic_response(model.assemble(params), fp)
         measured = u.dof("z_H") if at == "handle" else np.ones(f.size)
         out["handle"].append(u.dof("z_H") / measured)
         for site in ("palm", "finger"):
@@ -400,6 +403,8 @@ def predict_exposure(
     at: str = "handle",
     hours: float = 8.0,
     option: str = "signal",
+    reference: Model = UNGLOVED,
+    model: Model = GLOVED,
 ) -> ExposureResult:
     """Predict ``a_hw`` and ``A(8)`` at the handle, palm and fingers, without and with the glove.
 
@@ -424,6 +429,8 @@ def predict_exposure(
         Sample times of ``signal`` (s), instead of ``fs_hz``.
     option : str, default "signal"
         The option that gave the input, as messages name it.
+    reference, model : Model, optional
+        The ungloved and gloved models (default the thesis's; a hand's ``on_wheel``).
 
     Returns
     -------
@@ -451,7 +458,7 @@ def predict_exposure(
         a = np.asarray(spectrum[1], dtype=float)
         if a.shape != f.shape or np.any(~np.isfinite(a)) or np.any(a < 0):
             raise AvgloveError("acceleration_rms_m_s2 must be finite, >= 0 and one per frequency")
-        ratios = _transfer(params, f, at)
+        ratios = _transfer(params, f, at, reference, model)
 
         def a_hw(key: str) -> float:
             return weighted_rms_spectrum(f, np.abs(ratios[key]) * a)
@@ -470,7 +477,7 @@ def predict_exposure(
             )
         f = np.fft.rfftfreq(a.size, 1 / fs)
         A = np.fft.rfft(a)
-        ratios = _transfer(params, f, at)
+        ratios = _transfer(params, f, at, reference, model)
 
         def a_hw(key: str) -> float:
             return float(np.sqrt(_weighted_power(ratios[key] * A, f, a.size)))

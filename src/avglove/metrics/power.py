@@ -60,6 +60,7 @@ __all__ = [
     "measured_band_spectrum",
     "vpa_transmissibility",
     "power_conventions",
+    "hand_groups",
     "FLAT_BAND_RMS_M_S2",
     "BALANCE_RTOL",
 ]
@@ -566,7 +567,13 @@ def spectrum_in_bands(f_hz: Any, a_rms: Any, bands: Any) -> np.ndarray:
 
 
 def measured_band_spectrum(
-    params: Mapping[str, Any], f_hz: Any, a_rms: Any, bands: Any, at: str = "handle"
+    params: Mapping[str, Any],
+    f_hz: Any,
+    a_rms: Any,
+    bands: Any,
+    at: str = "handle",
+    *,
+    reference: Model = UNGLOVED,
 ) -> np.ndarray:
     """The base's band rms accelerations over ``bands`` from a measured one-third-octave spectrum.
 
@@ -583,6 +590,8 @@ def measured_band_spectrum(
         Where it was measured: at the steering wheel, taken as the handle motion of the ungloved
         system (as ISO 5349-2 measures with a bare hand; the base motion follows from the
         ungloved model, as in :func:`~avglove.metrics.exposure.predict_exposure`), or at the column base.
+    reference : Model, default UNGLOVED
+        The ungloved model that carries a handle measurement to the base (a hand's ``ungloved``).
 
     Returns
     -------
@@ -603,7 +612,7 @@ def measured_band_spectrum(
     a = spectrum_in_bands(f_hz, a_rms, bands)
     centres = band_centre_hz(band_numbers(bands))
     if at == "handle":
-        a = a / np.abs(harmonic_response(UNGLOVED.assemble(params), centres).dof("z_H"))
+        a = a / np.abs(harmonic_response(reference.assemble(params), centres).dof("z_H"))
     if not np.any(a > 0):
         raise AvgloveError("the measured spectrum is 0 in every band of the range")
     return a
@@ -660,6 +669,29 @@ def vpa_transmissibility(result: VPAResult, spectrum: Any = "flat", bands: Any =
         key: float(np.sum(weight * getattr(result, key).input[0])) for key in ("ungloved", "gloved")
     }
     return out
+
+
+def hand_groups(hand: Any) -> dict[str, tuple[str, ...]]:
+    """The substructures of a hand on the wheel: its own dampers' groups, then the glove's, the pad's and an
+    absorber's as :data:`DEFAULT_GROUPS` has them (for the thesis's hand: :data:`DEFAULT_GROUPS` itself).
+
+    Parameters
+    ----------
+    hand : Hand
+        The hand (:class:`~avglove.core.hands.Hand`), whose :attr:`~avglove.core.hands.Hand.damper_groups`
+        lead.
+
+    Returns
+    -------
+    dict of str to tuple of str
+
+    Examples
+    --------
+    >>> from avglove.core.hands import hand_preset
+    >>> hand_groups(hand_preset("thesis")) == DEFAULT_GROUPS
+    True
+    """
+    return {**hand.damper_groups, **{k: DEFAULT_GROUPS[k] for k in ("glove", "pad", "absorber")}}
 
 
 def power_conventions(spectrum: str | None) -> dict[str, Any]:

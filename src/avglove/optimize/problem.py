@@ -55,6 +55,8 @@ class GloveProblem(Problem):
         The range's name; default ``bands`` when it is a name.
     backend : {"auto", "numpy", "numba"}
         The kernel's executor.
+    hand : Hand, optional
+        The hand the glove is designed on (:mod:`avglove.core.hands`); default the thesis's.
 
     Raises
     ------
@@ -81,9 +83,11 @@ class GloveProblem(Problem):
         base: Parameters = GEL_GLOVE,
         name: str | None = None,
         backend: str = "auto",
+        hand: Any = None,
     ) -> None:
         self.space = space if space is not None else DesignSpace.thesis()
         self.base = base
+        self.hand = _other_hand(hand)
         self.bands = band_numbers(bands)
         self._check_lower_corner()
         self.range_name = name or (bands if isinstance(bands, str) else None)
@@ -97,12 +101,12 @@ class GloveProblem(Problem):
         corner of the bounds has the fewest non-zero coefficients: where it
         ties the hand to the handle, every design does.
         """
-        from ..core.handarm import GLOVED
         from ..errors import ModelError
 
         corner = {n: float(lo) for n, lo in zip(self.space.names, self.space.lower) if n in self.base.names()}
+        values, models = self.on_hand(self.base.replace(**corner))
         try:
-            GLOVED.assemble(self.base.replace(**corner))
+            models["model"].assemble(values)
         except ModelError as error:
             zero = ", ".join(n for n, v in corner.items() if v == 0) or "none"
             raise ParameterError(
@@ -110,14 +114,24 @@ class GloveProblem(Problem):
                 f"hand to the handle ({error}); raise one of them above 0"
             ) from None
 
+    def on_hand(self, params: Parameters) -> tuple[Mapping[str, Any], dict[str, Any]]:
+        """The values the models assemble from and ``{reference, model}``, on this problem's hand."""
+        from ..core.handarm import GLOVED, UNGLOVED
+
+        if self.hand is None:
+            return params, {"reference": UNGLOVED, "model": GLOVED}
+        return self.hand.values_for(params), self.hand.on_wheel
+
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
         """Return ``[T_pw, T_fw]`` for each row of ``X``, shape (N, 2) (:func:`evaluate_designs`)."""
+        base, models = self.on_hand(self.base)
         return evaluate_designs(
             X,
             self.space.names,
             (int(self.bands[0]), int(self.bands[-1])),
-            base=self.base,
+            base=base,
             backend=self.backend,
+            **models,
         ).F
 
     def _evaluate(self, X: np.ndarray, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
@@ -129,12 +143,18 @@ class GloveProblem(Problem):
 
     def fingerprint(self) -> dict[str, Any]:
         """Everything about the problem that shapes a front (for checkpoints)."""
-        return {
+        out = {
             "problem": type(self).__name__,
             "bands": [int(b) for b in self.bands],
             "variables": self.space.as_dict(),
             "base": {k: jsonable(v) for k, v in self.base.as_dict().items()},
         }
+        if self.hand is not None:  # the thesis's hand adds nothing: its runs resume as they always did
+            out["hand"] = {
+                **self.hand.describe(),
+                "values": {k: float(v) for k, v in self.hand.parameter_values(self.base).items()},
+            }
+        return out
 
 
 class VPAProblem(GloveProblem):
@@ -159,6 +179,9 @@ class VPAProblem(GloveProblem):
         The range's name in results.
     backend : {"auto", "numpy", "numba"}
         The kernel's executor.
+    hand : Hand, optional
+        The hand the glove is designed on (default the thesis's); its dampers grouped by
+        :func:`~avglove.metrics.power.hand_groups`.
 
     Examples
     --------
@@ -179,27 +202,30 @@ class VPAProblem(GloveProblem):
         name: str | None = None,
         backend: str = "auto",
         spectrum: str = "flat",
+        hand: Any = None,
     ) -> None:
-        from ..core.handarm import UNGLOVED
-        from ..metrics.power import DEFAULT_GROUPS, band_spectrum, damper_power
+        from ..metrics.power import DEFAULT_GROUPS, band_spectrum, damper_power, hand_groups
 
-        super().__init__(bands, space, base, name=name, backend=backend)
+        super().__init__(bands, space, base, name=name, backend=backend, hand=hand)
         self.spectrum = spectrum
         a = band_spectrum(spectrum, (int(self.bands[0]), int(self.bands[-1])))
         self._weight = 2 * a**2
-        self._groups = (DEFAULT_GROUPS["palm"], DEFAULT_GROUPS["fingers"])
-        reference = damper_power(base.as_dict(), band_centre_hz(self.bands), UNGLOVED)
+        groups = DEFAULT_GROUPS if self.hand is None else hand_groups(self.hand)
+        self._groups = (groups["palm"], groups["fingers"])
+        values, models = self.on_hand(base)
+        values = values.as_dict() if hasattr(values, "as_dict") else dict(values)
+        reference = damper_power(values, band_centre_hz(self.bands), models["reference"])
         self._ungloved = np.array([np.sum(self._weight * reference.of(g)[0]) for g in self._groups])
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
         """``[VPA_palm, VPA_fingers]`` for each row of ``X``, shape (N, 2)."""
-        from ..core.handarm import GLOVED
         from ..metrics.power import damper_power
 
         X = np.atleast_2d(np.asarray(X, dtype=float))
-        values = self.base.as_dict()
+        base, models = self.on_hand(self.base)
+        values = base.as_dict() if hasattr(base, "as_dict") else dict(base)
         values.update({name: X[:, j] for j, name in enumerate(self.space.names)})
-        power = damper_power(values, band_centre_hz(self.bands), GLOVED, n_designs=X.shape[0])
+        power = damper_power(values, band_centre_hz(self.bands), models["model"], n_designs=X.shape[0])
         gloved = np.column_stack([power.of(g) @ self._weight for g in self._groups])
         return gloved / self._ungloved
 
@@ -208,6 +234,11 @@ class VPAProblem(GloveProblem):
 
     def fingerprint(self) -> dict[str, Any]:
         return {**super().fingerprint(), "spectrum": self.spectrum}
+
+
+def _other_hand(hand: Any) -> Any:
+    """``hand``, or None for the thesis's (whose problem is the one it always was, fingerprint and all)."""
+    return None if hand is None or hand.is_thesis else hand
 
 
 PROBLEMS: dict[str, type[GloveProblem]] = dict(zip(OBJECTIVE_SETS, (GloveProblem, VPAProblem), strict=True))

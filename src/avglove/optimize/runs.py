@@ -103,6 +103,7 @@ def plan_ranges(
     reference_points: Mapping[str, tuple[float, float]] | None = None,
     objectives: str = "weighted",
     track_hypervolume: bool = False,
+    hand: Any = None,
 ) -> list[RangeJob]:
     """Validate everything and return the jobs; nothing is run or written.
 
@@ -124,6 +125,8 @@ def plan_ranges(
         (``T_pw, T_fw``) or ``"vpa"`` (the VPA-based palm and finger transmissibility).
     track_hypervolume : bool
         Whether each run keeps its hypervolume after every generation.
+    hand : Hand, optional
+        The hand the gloves are designed on (default the thesis's).
 
     Returns
     -------
@@ -164,7 +167,9 @@ def plan_ranges(
     space = space if space is not None else DesignSpace.thesis()
     jobs = []
     for name in names:
-        problem = PROBLEMS[objectives](name if name in RANGES else ranges[name], space, base, name=name)
+        problem = PROBLEMS[objectives](
+            name if name in RANGES else ranges[name], space, base, name=name, hand=hand
+        )
         point = points.get(name, problem.default_reference_point(name))
         jobs.append(RangeJob(name, problem, settings, tuple(float(v) for v in point), track_hypervolume))
     return jobs

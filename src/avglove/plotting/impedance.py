@@ -60,4 +60,5 @@ def plot_impedance(results: Any, reference: Any, title: str = "", measured: Any 
     bottom.set_ylim(min(-90.0, float(np.min(reference.phase_lower_deg))), 90.0)
     _finish(top, "", "|Z| (N s/m)", title or "Driving-point impedance")
     _finish(bottom, "frequency (Hz)", "phase of Z (deg)", "")
+    bottom.get_legend().remove()  # the top panel's legend names every line
     return fig

@@ -36,7 +36,7 @@ typed by hand.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -318,6 +318,45 @@ class ClaimBook(TabularResult):
             thesis_text,
             under,
             lambda: bool(decide(readings[0], 1)[0]),
+        )
+        self.claims.append(entry)
+        return entry
+
+    def add_across(
+        self,
+        figure: str,
+        claim: str,
+        outcomes: Mapping[str, tuple[bool, str]],
+        *,
+        section: str = "",
+        thesis_text: str = "",
+    ) -> Claim:
+        """Add a claim decided on several cases (hands): it holds where it holds on every one.
+
+        ``outcomes`` is ``{case: (holds, evidence)}``; ``holds_under`` lists the cases on which it holds, and
+        the evidence is each case's, the cases where it fails first.
+
+        Examples
+        --------
+        >>> book = ClaimBook()
+        >>> c = book.add_across("Table 5.1", "x", {"thesis": (True, "0.9 < 1"), "other": (False, "1.1 > 1")})
+        >>> c.holds, c.holds_under, c.evidence
+        (False, ('thesis',), 'not on other: 1.1 > 1; on thesis: 0.9 < 1')
+        """
+        failing = [f"{case}: {text}" for case, (ok, text) in outcomes.items() if not ok]
+        holding = [f"{case}: {text}" for case, (ok, text) in outcomes.items() if ok]
+        evidence = "; ".join(
+            ([f"not on {'; '.join(failing)}"] if failing else [])
+            + ([f"on {'; '.join(holding)}"] if holding else [])
+        )
+        entry = Claim(
+            figure,
+            claim,
+            all(ok for ok, _ in outcomes.values()),
+            evidence,
+            section,
+            thesis_text,
+            tuple(case for case, (ok, _) in outcomes.items() if ok),
         )
         self.claims.append(entry)
         return entry

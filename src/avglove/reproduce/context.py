@@ -53,6 +53,8 @@ class Settings:
         rest).
     absorber_levels_m : tuple of float
         Base displacement amplitudes of the nonlinear absorber (m).
+    hand_fit_candidates : int
+        Sobol candidates screened by each hand fitted to the ISO 10068 mean (``fit-hand --candidates``).
 
     Examples
     --------
@@ -71,6 +73,7 @@ class Settings:
     fit_bootstrap: int
     basin_starts: int
     absorber_levels_m: tuple[float, ...]
+    hand_fit_candidates: int
 
     @classmethod
     def full(cls) -> Settings:
@@ -92,6 +95,7 @@ class Settings:
             fit_bootstrap=200,
             basin_starts=RANDOM_STARTS,
             absorber_levels_m=(0.002, 0.005, 0.01),
+            hand_fit_candidates=4096,
         )
 
     @classmethod
@@ -114,6 +118,7 @@ class Settings:
             fit_bootstrap=20,
             basin_starts=2,
             absorber_levels_m=(0.002, 0.01),
+            hand_fit_candidates=1024,
         )
 
 

@@ -41,6 +41,7 @@ SECTION_MODULES = (
     "power",
     "sensitivity",
     "fitting",
+    "hands",
     "screening",
     "claims",
     "comparison",

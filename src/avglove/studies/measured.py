@@ -217,7 +217,14 @@ class MeasuredComparison(TabularResult):
         return out
 
 
-def compare_measured(params: Mapping[str, Any], f_hz: Any, measured: Mapping[str, Any]) -> MeasuredComparison:
+def compare_measured(
+    params: Mapping[str, Any],
+    f_hz: Any,
+    measured: Mapping[str, Any],
+    *,
+    reference: Any = None,
+    model: Any = None,
+) -> MeasuredComparison:
     """Compare measured columns (see :data:`MEASURED_COLUMNS`) with the model.
 
     Parameters
@@ -228,6 +235,8 @@ def compare_measured(params: Mapping[str, Any], f_hz: Any, measured: Mapping[str
         The measured frequencies (Hz).
     measured : mapping of str to array_like
         Measured columns by name (:data:`MEASURED_COLUMNS`).
+    reference, model : Model, optional
+        The ungloved and gloved models (default the thesis's; a hand's ``on_wheel``).
 
     Returns
     -------
@@ -246,7 +255,8 @@ def compare_measured(params: Mapping[str, Any], f_hz: Any, measured: Mapping[str
     True
     """
     f = np.asarray(f_hz, dtype=float)
-    model = transmissibility(params, f)
+    models = {k: v for k, v in (("reference", reference), ("model", model)) if v is not None}
+    model = transmissibility(params, f, **models)
     bands = np.rint(10 * np.log10(f)).astype(int)
     out = {}
     for name, values in measured.items():

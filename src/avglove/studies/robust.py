@@ -623,8 +623,9 @@ def robust_comparison(
     ----------
     range_name : str
         The range.
-    subjects : Subjects
-        The population.
+    subjects : Subjects or HandSet
+        The population: subjects drawn or read, or several hands (:class:`~avglove.studies.hands.HandSet`,
+        evaluated in this process; each row also gives the design on every hand).
     settings : OptimizationSettings
         NSGA-II's budget for both runs.
     statistic_name : str, default "mean"
@@ -657,7 +658,11 @@ def robust_comparison(
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
     client = runner_for(client)
     nominal = _nominal_run(folder, range_name, settings, resume)
-    problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
+    hands = not isinstance(subjects, Subjects)
+    if hands:
+        problem = subjects.problem(range_name, statistic_name, name=range_name)
+    else:
+        problem = RobustProblem(range_name, subjects, statistic_name, name=range_name).attach(client)
     searched = run_nsga2(
         problem,
         settings,
@@ -670,20 +675,27 @@ def robust_comparison(
     rows = []
     for label, result in (("nominal optimum", nominal), ("robust optimum", robust)):
         X = np.array([result.X[result.sets[k]] for k in ("set1", "set2", "set3")])
-        on_population = evaluate_statistic(
-            X, result.space.names, subjects, RANGES[range_name], statistic_name, client=client
-        )
+        if hands:
+            each = problem.per_hand(X)
+            on_population = statistic(each, statistic_name, axis=1)
+        else:
+            on_population = evaluate_statistic(
+                X, result.space.names, subjects, RANGES[range_name], statistic_name, client=client
+            )
         on_nominal = evaluate_designs(X, result.space.names, range_name).F
         for k, set_name in enumerate(("set1", "set2", "set3")):
-            rows.append(
-                {
-                    "design": f"{label} {set_name}",
-                    f"{statistic_name}_T_pw": float(on_population[k, 0]),
-                    f"{statistic_name}_T_fw": float(on_population[k, 1]),
-                    "nominal_T_pw": float(on_nominal[k, 0]),
-                    "nominal_T_fw": float(on_nominal[k, 1]),
+            row = {
+                "design": f"{label} {set_name}",
+                f"{statistic_name}_T_pw": float(on_population[k, 0]),
+                f"{statistic_name}_T_fw": float(on_population[k, 1]),
+                "nominal_T_pw": float(on_nominal[k, 0]),
+                "nominal_T_fw": float(on_nominal[k, 1]),
+            }
+            if hands:
+                row["on_each_hand"] = {
+                    h: [float(v) for v in each[k, i]] for i, h in enumerate(subjects.names)
                 }
-            )
+            rows.append(row)
     return {"nominal": nominal, "robust": robust, "rows": rows, "dominance": dominance}
 
 

@@ -149,15 +149,19 @@ def design_variables(names: Sequence[str] | None = None, space: DesignSpace | No
     return out
 
 
-def hand_variables(base: Parameters = GEL_GLOVE, cv: float = 0.2) -> list[Variable]:
+def hand_variables(
+    base: Mapping[str, Any] = GEL_GLOVE, cv: float = 0.2, names: Sequence[str] = HAND_ARM_NAMES
+) -> list[Variable]:
     """The hand-arm parameters, lognormal with median ``base`` and coefficient of variation ``cv``.
 
     Parameters
     ----------
-    base : Parameters
+    base : Parameters or mapping
         The medians.
     cv : float, default 0.2
         The coefficient of variation.
+    names : sequence of str
+        The parameters (default the thesis's hand's; another hand's :attr:`~avglove.core.hands.Hand.symbols`).
 
     Returns
     -------
@@ -170,7 +174,7 @@ def hand_variables(base: Parameters = GEL_GLOVE, cv: float = 0.2) -> list[Variab
     >>> v.distribution, v.high
     ('lognormal', 0.2)
     """
-    return [Variable(name, "lognormal", float(base[name]), float(cv)) for name in HAND_ARM_NAMES]
+    return [Variable(name, "lognormal", float(base[name]), float(cv)) for name in names]
 
 
 @dataclass(frozen=True, eq=False)
@@ -540,6 +544,7 @@ def glove_sensitivity(
     on_round: Callable[[int, float], None] | None = None,
     state: Mapping[str, Any] | None = None,
     on_state: Callable[[dict[str, Any]], None] | None = None,
+    hand: Any = None,
 ) -> SobolResult:
     """Sobol indices of ``T_pw`` and ``T_fw`` over the design space of Sec. 5.2 for one range.
 
@@ -566,6 +571,8 @@ def glove_sensitivity(
         ``on_round(N, largest ST_conf)`` after each round.
     state, on_state : optional
         Resume from, and report, the doubling's state (:func:`sobol_indices`).
+    hand : Hand, optional
+        The hand the glove is on (default the thesis's); with ``include_hand``, its own parameters are sampled.
 
     Returns
     -------
@@ -582,14 +589,18 @@ def glove_sensitivity(
         raise AvgloveError(f"--range {range_name!r} is not allowed: one of {', '.join(RANGES)}")
     inputs = design_variables(variables)
     groups = None
+    other = hand is not None and not hand.is_thesis
+    values = hand.values_for(base) if other else base
+    models = hand.on_wheel if other else {}
+    extra = {s: (values[s], kind) for s, kind in hand.kinds.items()} if other else {}
     if include_hand:
-        hand = hand_variables(base, cv)
-        groups = {"glove": [v.name for v in inputs], "hand": [v.name for v in hand]}
-        inputs = inputs + hand
+        sampled = hand_variables(values, cv, hand.symbols if other else HAND_ARM_NAMES)
+        groups = {"glove": [v.name for v in inputs], "hand": [v.name for v in sampled]}
+        inputs = inputs + sampled
     names = [v.name for v in inputs]
 
     def evaluate(X: np.ndarray) -> np.ndarray:
-        return evaluate_designs(X, names, range_name, base=base).F
+        return evaluate_designs(X, names, range_name, base=values, extra=extra, **models).F
 
     return sobol_indices(
         evaluate,

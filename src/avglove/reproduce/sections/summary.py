@@ -39,6 +39,7 @@ def section(context: Context) -> Section:
     _reproduces(s, context, comparison)
     everywhere = sum(not c.holds_under for c in book.claims)
     depends = sum(depends_on_reading(c) for c in book.claims)
+    across = sum(bool(c.holds_under) and not depends_on_reading(c) for c in disagree)
     s.record(
         {
             "claims": len(book.claims),
@@ -46,15 +47,18 @@ def section(context: Context) -> Section:
             "disagree": len(disagree),
             "everywhere": everywhere,
             "depends": depends,
+            "across": across,
         }
     )
     s.text(
         f"**What disagrees.** Of the thesis's {len(book.claims)} statements about its figures that avglove "
         f"checks, **{len(book.claims) - len(disagree)} hold** and **{len(disagree)} do not** for the model under the "
-        f"report's reading; {everywhere} fail under every reading of what the thesis leaves open, and the verdicts "
-        f"of {depends} depend on it (claims.csv, and the next section)."
+        f"report's reading; {everywhere} fail under every reading of what the thesis leaves open, the verdicts "
+        f"of {depends} depend on it, and {across} hold on some of the hands of the section on other hands but not "
+        "on every one (claims.csv, and the next section)."
     )
     _glove_maker(s, context)
+    _hands(s, context)
     s.text(
         f"**Beyond the thesis.** The checks of its text (claims.csv); NSGA-II's convergence over "
         f"{spelled(len(SEEDS))} seeds; "
@@ -62,7 +66,8 @@ def section(context: Context) -> Section:
         "steering wheel (its Chapter 6), with their stability, stroke and what they add beyond their mass; "
         "where the vibration power goes, and gloves optimized for it; which glove parameters matter "
         "across the whole design space (Sobol indices); a glove model identified from a measured "
-        "transmissibility and predicted on the wheel."
+        "transmissibility and predicted on the wheel; the published hand-arm models beside the thesis's, every "
+        "hand against ISO 10068, and which of the thesis's conclusions hold on every hand."
     )
     _disagreements(s, book)
     return s
@@ -139,18 +144,64 @@ def _glove_maker(s: Section, context: Context) -> None:
     )
 
 
+def _hands(s: Section, context: Context) -> None:
+    """How the thesis's hand compares with ISO 10068, and which optimization conclusions hold on every hand."""
+    hands = context.results_of("hands")
+    thesis = hands["iso_checks"]["thesis"]
+    outside = [row for row in thesis["centres"] if not row["modulus_inside"]]
+    conclusions = hands["conclusions"]
+    every = [c for c in conclusions if c.holds]
+    thesis_only = [c for c in conclusions if not c.holds and c.holds_under == ("thesis",)]
+    some = [c for c in conclusions if not c.holds and c.holds_under != ("thesis",)]
+    s.record(
+        {
+            "thesis_iso": {k: v for k, v in thesis.items() if k != "centres"},
+            "thesis_outside": [(r["frequency_hz"], r["modulus_excess"]) for r in outside],
+            "n_hands": len(hands["hands"]),
+            "conclusions": len(conclusions),
+            "on_every_hand": len(every),
+        }
+    )
+
+    def listed(claims: list[Any]) -> str:
+        return "; ".join(c.claim for c in claims) or "none"
+
+    s.text(
+        f"**Other hands.** The thesis's hand against the ISO 10068 {thesis['axis']} range: |Z| inside at "
+        f"{thesis['modulus_inside']} of its {thesis['n']} centres"
+        + (
+            " (outside at "
+            + ", ".join(f"{r['frequency_hz']:g} Hz, {r['modulus_excess']:+.0%}" for r in outside)
+            + ")"
+            if outside
+            else ""
+        )
+        + f", the phase at {thesis['phase_inside']}. Of the thesis's {len(conclusions)} optimization conclusions "
+        f"checked on {len(hands['hands'])} hands (the published presets and hands fitted to the ISO means), "
+        f"{len(every)} hold on every hand: {listed(every)}. On the thesis's hand only: {listed(thesis_only)}. "
+        f"On some hands, not all: {listed(some)} (claims.csv, holds_under, names them)."
+    )
+
+
 def _disagreements(s: Section, book: ClaimBook) -> None:
     """The claims that fail under every reading, and those whose verdict depends on the reading."""
     everywhere = [c for c in book.claims if not c.holds_under]
     depends = [c for c in book.claims if depends_on_reading(c)]
+    across = [c for c in book.disagreements if c.holds_under and not depends_on_reading(c)]
     reports = "; ".join(r.name for r in READINGS if r is next(q for q in READINGS if q.kind == r.kind))
     s.record(
-        {"fail_everywhere": len(everywhere), "depend": len(depends), "readings": [r.name for r in READINGS]}
+        {
+            "fail_everywhere": len(everywhere),
+            "depend": len(depends),
+            "across": len(across),
+            "readings": [r.name for r in READINGS],
+        }
     )
     s.heading("Where the model and the thesis's text disagree")
     s.text(
         f"{len(everywhere)} statements fail under every reading of what the thesis leaves open; the verdicts of "
-        f"{len(depends)} depend on the reading. The report's reading is {reports} (claims.csv, holds_under)."
+        f"{len(depends)} depend on the reading; {len(across)} hold on some hands, not on every one. The report's "
+        f"reading is {reports} (claims.csv, holds_under)."
     )
     s.table(
         ["figure", "the thesis's text", "tested", "the model gives"],
@@ -183,4 +234,13 @@ def _disagreements(s: Section, book: ClaimBook) -> None:
         "factors on the Table 4.1 value a parametric sweep spans; 'pairs proportional' moves the glove parameters the "
         "thesis pairs together (Chapter 4 says it keeps them proportional); the damping study runs to the value "
         "named. The figures below show the report's reading.",
+    )
+    s.table(
+        ["figure", "the thesis's text", "tested", "holds on", "the model gives"],
+        [
+            [c.figure, f"{c.section}: {c.thesis_text}", c.claim, "; ".join(c.holds_under), c.evidence]
+            for c in across
+        ],
+        caption="Holds on some hands, not on every one (the section on other hands): the hands it holds on, and each "
+        "hand's numbers, those where it fails first.",
     )

@@ -57,6 +57,7 @@ def fit_glove(
     loss: str = "linear",
     outlier_threshold: float = OUTLIER_THRESHOLD,
     on_progress: Any = None,
+    hand: Any = None,
 ) -> GloveFit:
     """Fit glove parameters to a measured relative transmissibility, test the fit, predict the glove on the wheel.
 
@@ -69,26 +70,23 @@ def fit_glove(
         Bounds of fitted parameters (SI units), overriding :func:`fit_space`'s.
     base : Parameters
         Every other parameter (default the gel glove of Table 4.1).
-    starts : int
-        Best screened candidates refined by least squares.
-    candidates : int
-        Sobol candidates screened (rounded up to a power of two).
-    bootstrap : int
-        Residual-bootstrap refits (0: intervals from the Jacobian).
-    bootstrap_method : {"studentized", "percentile"}
-        How the bootstrap's intervals are formed (see the module's notes).
+    starts, candidates : int
+        Best screened candidates refined by least squares; Sobol candidates screened (rounded up to a power of 2).
+    bootstrap, bootstrap_method : int, {"studentized", "percentile"}
+        Residual-bootstrap refits (0: intervals from the Jacobian), and how their intervals are formed.
     rng : numpy.random.Generator or int
         Seeds the Sobol sample, the bootstrap and the covariance draws.
     predict : bool, default True
         Also the performance, screening and curves with their intervals.
-    alpha : float
-        The level of the adequacy test (:func:`~avglove.studies.fit.diagnostics.goodness_of_fit`).
-    loss : {"linear", "soft_l1", "huber"}
-        :func:`scipy.optimize.least_squares`' loss: a robust one gives less weight to outlying values.
+    alpha, loss : float, {"linear", "soft_l1", "huber"}
+        The level of the adequacy test (:func:`~avglove.studies.fit.diagnostics.goodness_of_fit`), and
+        :func:`scipy.optimize.least_squares`' loss (a robust one gives outlying values less weight).
     outlier_threshold : float
         Values whose standardized residual exceeds this are named outliers (and refitted without).
     on_progress : callable, optional
         ``on_progress(done, total, stage)`` after each start, profile and bootstrap refit.
+    hand : Hand, optional
+        The hand the glove was measured on and is predicted on (default the thesis's).
 
     Returns
     -------
@@ -125,6 +123,7 @@ def fit_glove(
         outlier_threshold=outlier_threshold,
         loss=loss,
         bootstrap_method=bootstrap_method,
+        hand=hand,
     )
     model = _Model(measurement, space, base)
     problem = _Problem(model, measurement.log10_values(), measurement.log10_sigma(), space, loss)

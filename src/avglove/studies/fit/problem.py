@@ -10,7 +10,6 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import qmc
 
-from ...core.handarm import GLOVED, UNGLOVED
 from ...core.parameters import Parameters
 from ...errors import AvgloveError
 from .measurement import _SITES, Measurement
@@ -55,7 +54,8 @@ class _Model(_Curves):
         self.sites = [_SITES[c] for c in measurement.curves]
         self.bare = None  # the bare hand, solved once here where the fit leaves it alone
         if not _varies_hand(space):
-            bare = harmonic_response(UNGLOVED.assemble(base.as_dict()), self.f)
+            values, ungloved, _ = space.on_hand(base)
+            bare = harmonic_response(ungloved.assemble(values), self.f)
             self.bare = {s: np.abs(bare.dof(s)) for s in self.sites}
 
     def log10_T(self, U: np.ndarray) -> np.ndarray:
@@ -218,11 +218,13 @@ def _amplitudes(
     The bare hand is solved per design where the fit varies it, once for all where it does not."""
     from ...metrics.designs import _design_values, site_responses
 
-    values, n = _design_values(space.from_u(np.atleast_2d(U)), space.names, base, {})
-    gloved = {s: np.abs(x) for s, x in site_responses(values, n, f_hz, GLOVED).items()}
+    on_hand, ungloved, gloved_model = space.on_hand(base)
+    values, n = _design_values(space.from_u(np.atleast_2d(U)), space.names, on_hand, {})
+    gloved = {s: np.abs(x) for s, x in site_responses(values, n, f_hz, gloved_model).items()}
     if bare is None:
         hand = _varies_hand(space)
-        solved = site_responses(values if hand else base.as_dict(), n if hand else 1, f_hz, UNGLOVED)
+        fixed = on_hand.as_dict() if hasattr(on_hand, "as_dict") else dict(on_hand)
+        solved = site_responses(values if hand else fixed, n if hand else 1, f_hz, ungloved)
         bare = {s: np.abs(x) for s, x in solved.items()}
     return gloved, bare
 

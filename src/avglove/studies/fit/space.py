@@ -4,12 +4,12 @@ they are."""
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 
-from ...core.handarm import UNGLOVED
+from ...core.handarm import GLOVED, UNGLOVED
 from ...core.parameters import GEL_GLOVE, Parameters, parameter_kind
 from ...errors import AvgloveError
 from ...limits import BOOTSTRAP_METHODS, HAND_BOUND_FACTOR, LOSSES
@@ -31,6 +31,8 @@ class FitSpace:
         Their bounds (SI units).
     log : ndarray of bool
         Which are fitted as ``log10`` of their value.
+    hand : Hand or None
+        The hand the glove is fitted on (None: the thesis's).
 
     Examples
     --------
@@ -43,6 +45,13 @@ class FitSpace:
     lower: np.ndarray
     upper: np.ndarray
     log: np.ndarray
+    hand: Any = None
+
+    def on_hand(self, base: Any) -> tuple[Any, Any, Any]:
+        """The values the models assemble from, the ungloved and the gloved model, on this space's hand."""
+        if self.hand is None:
+            return base, UNGLOVED, GLOVED
+        return self.hand.values_for(base), self.hand.ungloved, self.hand.gloved
 
     def to_u(self, theta: np.ndarray) -> np.ndarray:
         theta = np.asarray(theta, dtype=float)
@@ -132,11 +141,14 @@ def fit_space(
 
 
 def _checked_space(
-    measurement: Measurement, params: Any, bounds: Any, base: Parameters, **settings: Any
+    measurement: Measurement, params: Any, bounds: Any, base: Parameters, hand: Any = None, **settings: Any
 ) -> FitSpace:
-    """The fitted space, with more values than parameters, and the settings checked."""
+    """The fitted space on ``hand`` (None: the thesis's), with more values than parameters, and the settings
+    checked."""
     _check_settings(**settings)
     space = fit_space(params, bounds, base)
+    if hand is not None and not hand.is_thesis:
+        space = replace(space, hand=hand)
     p = len(space.names)
     if measurement.n_values <= p:
         raise AvgloveError(
@@ -164,4 +176,4 @@ def _check_settings(**settings: Any) -> None:
 
 def _varies_hand(space: FitSpace) -> bool:
     """Whether the fit varies a parameter of the bare hand (the ungloved model)."""
-    return bool(set(space.names) & UNGLOVED.symbols)
+    return bool(set(space.names) & space.on_hand({})[1].symbols)
