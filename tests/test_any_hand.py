@@ -167,3 +167,40 @@ def test_optimize_on_another_hand_resumes_and_names_it(tmp_path, capsys):
     assert code == 0 and "done before" in stdout
     code, _, err = run(capsys, "optimize", "--hand", OTHER, "--set", "m_p=1", "--out", str(tmp_path / "x"))
     assert code == 2 and "does not use 'm_p'" in err
+
+
+def test_tool_on_another_hand_uses_its_models_and_dampers(capsys):
+    from avglove.core.tool import ToolParameters
+    from avglove.excitation import RotatingUnbalance
+    from avglove.studies.tool import ToolConfiguration, tool_groups, tool_response, tool_values
+
+    hand = hand_preset("dong2007-grip")
+    assert ToolConfiguration("bare", hand=hand_preset("thesis")).hand is None
+    configuration = ToolConfiguration("bare", hand=hand)
+    assert "z_1" in configuration.model().dof_names
+    force = RotatingUnbalance(1e-4, 100.0).harmonics()
+    values = tool_values(dict(hand.values_for(GEL_GLOVE)), ToolParameters(m_T=2.0, m_hd=0.2))
+    response = tool_response(configuration, values, force)
+    assert set(response.power_share) <= set(tool_groups(hand)) and "c2" in tool_groups(hand)["fingers"]
+    assert sum(response.power_share.values()) == pytest.approx(1.0, abs=1e-9)
+    code, out, err = run(capsys, "tool", "--hand", "dong2007-grip", "--json")
+    assert code == 0 and json.loads(out)["hand"] == "dong2007-grip", err
+
+
+def test_the_designer_evaluates_on_the_hand_asked_for():
+    from avglove.serve.app import create_app, evaluate
+
+    body = {"parameters": {"k_6": 3e5}, "n_frequencies": 10}
+    thesis = evaluate(body)
+    assert evaluate({**body, "hand": "thesis"}) == thesis and "hand" not in thesis
+    other = evaluate({**body, "hand": OTHER})
+    hand = hand_preset(OTHER)
+    expected = weighted_transmissibility(hand.values_for(GEL_GLOVE.replace(k_6=3e5)), "high", **hand.on_wheel)
+    assert other["hand"] == OTHER
+    assert other["weighted"]["high"]["T_pw"] == pytest.approx(expected.T_pw, rel=1e-12)
+    client = create_app(".", hand=hand).test_client()
+    assert client.get("/api/config").get_json()["hand"]["name"] == OTHER
+    reply = client.post("/api/evaluate", json=body).get_json()
+    assert reply["hand"] == OTHER
+    refused = client.post("/api/evaluate", json={**body, "hand": "/etc/passwd"})
+    assert refused.status_code == 400 and "is not allowed" in refused.get_json()["error"]

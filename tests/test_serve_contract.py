@@ -241,7 +241,7 @@ def test_openapi_describes_every_route_and_method(site):
         evaluate["responses"]["200"]["content"]["application/json"]["schema"]["required"]
     ) <= set(data)
     schema = evaluate["requestBody"]["content"]["application/json"]["schema"]
-    assert set(schema["properties"]) == {"parameters", "n_frequencies", "f_min_hz", "f_max_hz"}
+    assert set(schema["properties"]) == {"parameters", "n_frequencies", "f_min_hz", "f_max_hz", "hand"}
 
 
 JSONISH = st.recursive(

@@ -68,17 +68,22 @@ def add_report_options(
     parser.add_argument("--quiet", action="store_true", help=quiet_help)
 
 
-def add_hand_option(parser: argparse.ArgumentParser) -> None:
-    """``--hand NAME|FILE``: the hand-arm model evaluated (a preset or a hand file), the thesis's by default."""
+def add_hand_option(parser: argparse.ArgumentParser, settable: bool = True) -> None:
+    """``--hand NAME|FILE``: the hand-arm model evaluated (a preset or a hand file), the thesis's by default;
+    ``settable``: the command's ``--set`` and ``--config`` change its values too."""
     from ..limits import DEFAULT_HAND, HANDS
 
+    changed = (
+        "--set and --config also change the hand's own parameters (avglove params --hand lists them) "
+        if settable
+        else ""
+    )
     parser.add_argument(
         "--hand",
         default=DEFAULT_HAND,
         metavar="HAND",
         help=f"the hand-arm model: a preset ({', '.join(HANDS)}) or a hand file (TOML, {INPUT_FILE}); "
-        "--set and --config also change the hand's own parameters (avglove params --hand lists them) "
-        f"(default: {DEFAULT_HAND})",
+        f"{changed}(default: {DEFAULT_HAND})",
     )
 
 

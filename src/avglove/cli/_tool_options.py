@@ -12,7 +12,13 @@ from ..limits import (
     VARIANTS,
 )
 from ._common import INPUT_FILE, choice, integer, real
-from ._options import add_nsga2_options, add_output_options, add_parameter_options, add_report_options
+from ._options import (
+    add_hand_option,
+    add_nsga2_options,
+    add_output_options,
+    add_parameter_options,
+    add_report_options,
+)
 
 EXCITATIONS = ("pulse", "unbalance", "spectrum")
 
@@ -245,5 +251,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         what="tool.json, tool.csv and optimization/ (pareto.csv, summary.json)",
         resume=True,
     )
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)

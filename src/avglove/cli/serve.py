@@ -8,7 +8,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ._common import Command, integer
-from ._options import add_report_options
+from ._options import add_hand_option, add_report_options
 
 __all__ = ["COMMAND", "make_server"]
 
@@ -66,6 +66,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=CHANNEL_TIMEOUT_S,
         help=f"seconds after which an idle or half-sent connection is closed (default: {CHANNEL_TIMEOUT_S})",
     )
+    add_hand_option(parser, settable=False)
     add_report_options(
         parser,
         json_help='when the server stops (Ctrl-C), print {"url": ..., "stopped": true} on stdout (default: off)',
@@ -103,7 +104,7 @@ def make_server(args: argparse.Namespace) -> Any:
     ----------
     args : argparse.Namespace
         The parsed ``avglove serve`` options (``data``, ``host``, ``port``, ``allow_hosts``, ``threads``,
-        ``channel_timeout``, ``allow_remote``).
+        ``channel_timeout``, ``allow_remote``, optionally ``hand``).
 
     Returns
     -------
@@ -136,7 +137,10 @@ def make_server(args: argparse.Namespace) -> Any:
             raise AvgloveError(
                 f"--allow-host {name!r} is not allowed: a host name such as designer.lab.example"
             )
-    app = create_app(args.data, host=args.host, allow_hosts=tuple(args.allow_hosts))
+    from ..core.hands import get_hand
+
+    hand = get_hand(getattr(args, "hand", "thesis"))
+    app = create_app(args.data, host=args.host, allow_hosts=tuple(args.allow_hosts), hand=hand)
     sock = _bound_socket(args.host, args.port)
     try:
         server = create_server(

@@ -14,7 +14,7 @@ from ..limits import (
     MAX_FREQUENCY_HZ,
 )
 from ._common import Command, or_default, refuse_with, table
-from ._options import output_folder, parameters, stop_settings
+from ._options import hand_and_parameters, output_folder, stop_settings, with_hand
 from ._tool_options import DEFAULTS, NONLINEAR_HARMONICS, add_arguments
 
 __all__ = ["COMMAND", "DEFAULTS"]
@@ -186,7 +186,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..results import write_csv
     from ..studies.tool import SITES, compare_configurations, optimization_summary, treatments
 
-    params = parameters(args)
+    hand, params = hand_and_parameters(args)
+    values = hand.values_for(params)
+    values = values.as_dict() if hasattr(values, "as_dict") else dict(values)
     out = output_folder(args)
     m_T, m_hd = or_default(args, "tool_mass", DEFAULTS), or_default(args, "handle_mass", DEFAULTS)
     if args.mount_stiffness is None:
@@ -205,11 +207,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         mounted=tool.mounted,
         absorber=None if variant == "none" else variant,
         absorber_on=or_default(args, "absorber_on", DEFAULTS),
+        hand=hand,
     )
-    results = compare_configurations(
-        configurations, params.as_dict(), tool, force, absorber=absorber, blow_hz=blow_hz
-    )
-    optimization = _optimize(args, tool, force, params, out)
+    results = compare_configurations(configurations, values, tool, force, absorber=absorber, blow_hz=blow_hz)
+    optimization = _optimize(args, tool, force, params, out, hand)
     if optimization is not None:
         from ..studies.tool import tool_response
 
@@ -257,6 +258,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     text = f"{force.description}; A(8) from the handle for {hours:g} h a day\n" + table(
         ["configuration", *(f"a_hw {site} (m/s^2)" for site in SITES), "A(8) (m/s^2)", "EU value"], rows
     )
+    data, text = with_hand(hand, data, text)
     if out is not None:
         columns = {"frequency_hz": force.f_hz, "force_amplitude_n": np.abs(force.amplitude_n)}
         for name, r in results.items():
@@ -267,7 +269,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 
 def _optimize(
-    args: argparse.Namespace, tool: Any, force: Any, params: Any, out: Any
+    args: argparse.Namespace, tool: Any, force: Any, params: Any, out: Any, hand: Any = None
 ) -> tuple[Any, dict] | None:
     """Run ``--optimize`` (resumable in ``out/optimization``); None without it."""
     from ..optimize.settings import OptimizationSettings
@@ -309,6 +311,7 @@ def _optimize(
         name="optimized",
         feed_force_n=or_default(args, "feed_force_n", DEFAULTS),
         max_deflection_m=or_default(args, "max_deflection_mm", DEFAULTS) / 1e3,
+        hand=hand,
     )
     settings = OptimizationSettings(
         pop_size=or_default(args, "pop", DEFAULTS),

@@ -226,11 +226,31 @@ def reply_of(
     }
 
 
-def evaluate(body: dict[str, Any]) -> dict[str, Any]:
-    """The ``/api/evaluate`` computation, without HTTP (the benchmark times it too)."""
-    unknown = sorted(set(body) - {"parameters", "n_frequencies", "f_min_hz", "f_max_hz"})
+def _hand_of(body: dict[str, Any], served: Any) -> Any:
+    """The hand a request names (``"hand"``: a preset, or the served hand's name), else the served one."""
+    from ..core.hands import hand_preset
+    from ..limits import HANDS
+
+    name = body.get("hand")
+    if name is None:
+        return served
+    allowed = [*HANDS] + ([served.name] if served.name not in HANDS else [])
+    if not isinstance(name, str) or name not in allowed:
+        raise BadRequest(f"hand = {_short(name)} is not allowed; allowed: {', '.join(allowed)}")
+    return served if name == served.name else hand_preset(name)
+
+
+def evaluate(body: dict[str, Any], hand: Any = None) -> dict[str, Any]:
+    """The ``/api/evaluate`` computation, without HTTP (the benchmark times it too), on ``hand`` (default the
+    thesis's; the body's ``"hand"`` may name a preset instead)."""
+    from ..core.hands import hand_preset
+
+    unknown = sorted(set(body) - {"parameters", "n_frequencies", "f_min_hz", "f_max_hz", "hand"})
     if unknown:
-        raise BadRequest(f"unknown keys {unknown}; allowed: parameters, n_frequencies, f_min_hz, f_max_hz")
+        raise BadRequest(
+            f"unknown keys {unknown}; allowed: parameters, n_frequencies, f_min_hz, f_max_hz, hand"
+        )
+    chosen = _hand_of(body, hand_preset("thesis") if hand is None else hand)
     design = design_from(body.get("parameters"))
     n = body.get("n_frequencies", 400)
     if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_FREQUENCIES:
@@ -246,11 +266,20 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
     )
     changed = changed if len(changed) <= 80 else changed[:77] + "..."
     try:  # assembly refuses a loose hand; a singular solve shows as a non-finite reply, refused below
-        hand = tuple((name, design[name]) for name in sorted(UNGLOVED.symbols))
+        if chosen.is_thesis:
+            bare: Any = _bare_hand(
+                tuple((name, design[name]) for name in sorted(UNGLOVED.symbols)), n, f_min, f_max
+            )
+            gel = _gel_glove_curves(n, f_min, f_max)
+        else:  # another hand: its bare response solved here (the memo keeps the thesis's)
+            bare = chosen.ungloved
+            reference = transmissibility(chosen.values_for(GEL_GLOVE), f, **chosen.on_wheel)
+            gel = {"palm": reference.palm.relative.tolist(), "finger": reference.finger.relative.tolist()}
         both = transmissibility(
-            design,
+            chosen.values_for(design),
             np.concatenate([f, _BAND_CENTRES]),
-            reference=_bare_hand(hand, n, f_min, f_max),
+            reference=bare,
+            model=chosen.gloved,
             check_singular=False,
         )
         result = both.at(f)  # one assembly and one solve of each model for the curves and every range
@@ -258,14 +287,16 @@ def evaluate(body: dict[str, Any]) -> dict[str, Any]:
         screen = screening_estimate(design, response=both)
     except (ModelError, SingularSystemError) as error:
         raise Unprocessable(f"the design ({changed}) cannot be evaluated: {error}") from None
-    reply = reply_of(design, result, weighted, screen, _gel_glove_curves(n, f_min, f_max))
+    reply = reply_of(design, result, weighted, screen, gel)
+    if not chosen.is_thesis:
+        reply["hand"] = chosen.name
     where = first_non_finite(reply)
     if where is not None:
         raise Unprocessable(f"the design ({changed}) gives a non-finite response at {where}")
     return reply
 
 
-def _config() -> dict[str, Any]:
+def _config(hand: Any = None) -> dict[str, Any]:
     opt = thesis_values()["optimization"]
     variables = [
         {
@@ -278,12 +309,15 @@ def _config() -> dict[str, Any]:
         }
         for name, lo, hi in zip(opt["variables"], opt["lower"], opt["upper"])
     ]
-    return {
+    out = {
         "parameters": GEL_GLOVE.as_dict(),
         "variables": variables,
         "ranges": {k: list(v) for k, v in RANGES.items()},
         "max_frequencies": MAX_FREQUENCIES,
     }
+    if hand is not None and not hand.is_thesis:  # the thesis's hand's config is what it always was
+        out["hand"] = hand.describe()
+    return out
 
 
 def _inside(root: Path, relative: Any) -> Path:
@@ -525,6 +559,11 @@ def _evaluate_operation(errors: dict[str, Any]) -> dict[str, Any]:
                             },
                             "f_min_hz": {"type": "number", "exclusiveMinimum": 0},
                             "f_max_hz": {"type": "number", "maximum": 20000},
+                            "hand": {
+                                "type": "string",
+                                "description": "a preset hand (avglove.limits.HANDS) or the served hand's name; "
+                                "default the served hand (serve --hand, the thesis's)",
+                            },
                         },
                     }
                 }
@@ -640,7 +679,11 @@ def _post_refusal(allowed: set[str]) -> Response | None:
 
 
 def create_app(
-    data_dir: str | Path = ".", *, host: str = "127.0.0.1", allow_hosts: tuple[str, ...] = ()
+    data_dir: str | Path = ".",
+    *,
+    host: str = "127.0.0.1",
+    allow_hosts: tuple[str, ...] = (),
+    hand: Any = None,
 ) -> Flask:
     """Build the app serving runs under ``data_dir`` (nothing outside it is read).
 
@@ -653,6 +696,8 @@ def create_app(
         :data:`LOOPBACK_HOSTS` and ``allow_hosts``.
     allow_hosts : tuple of str
         More host names a browser may use to reach the server.
+    hand : Hand, optional
+        The hand designs are evaluated on (default the thesis's); a request may name a preset instead.
 
     Returns
     -------
@@ -718,7 +763,7 @@ def create_app(
 
     @app.get("/api/config")
     def _config_endpoint() -> Response:
-        return _json(_config())
+        return _json(_config(hand))
 
     @app.post("/api/evaluate")
     def _evaluate() -> Response:
@@ -731,7 +776,7 @@ def create_app(
             raise BadRequest("the body must be a JSON object")
         if _depth(body) > MAX_JSON_DEPTH:
             raise BadRequest(f"the body nests deeper than {MAX_JSON_DEPTH} levels")
-        return _json(evaluate(body))
+        return _json(evaluate(body, hand))
 
     @app.get("/api/runs")
     def _runs_endpoint() -> Response:

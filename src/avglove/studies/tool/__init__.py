@@ -49,6 +49,7 @@ from .response import (
     ToolConfiguration,
     ToolResponse,
     compare_configurations,
+    tool_groups,
     tool_response,
     tool_values,
     treatments,
@@ -57,6 +58,7 @@ from .response import (
 __all__ = [
     "SITES",
     "TOOL_GROUPS",
+    "tool_groups",
     "ToolConfiguration",
     "ToolResponse",
     "tool_response",

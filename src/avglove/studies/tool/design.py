@@ -125,6 +125,8 @@ class ToolProblem(GloveProblem):
     feed_force_n, max_deflection_m : float
         The feed force (N) and the static deflection it may cause on the mount (m): the mount's
         stiffness is at least their ratio (a softer mount isolates better but lets the handle sink).
+    hand : Hand, optional
+        The hand holding the tool (default the thesis's).
 
     Examples
     --------
@@ -149,6 +151,7 @@ class ToolProblem(GloveProblem):
         name: str = "tool",
         feed_force_n: float = FEED_FORCE_N,
         max_deflection_m: float = MAX_DEFLECTION_M,
+        hand: Any = None,
     ) -> None:
         if design not in DESIGNS:
             raise AvgloveError(f"design = {design!r} is not allowed; allowed: {', '.join(DESIGNS)}")
@@ -181,18 +184,24 @@ class ToolProblem(GloveProblem):
             mounted=design == "mount" or tool.mounted,
             absorber="tva" if design == "absorber" else None,
             absorber_on=absorber_on,
+            hand=hand,
         )
         self.model = self.configuration.model()
-        super().__init__(BAND_LIMITS, space, base, name=name)
+        super().__init__(BAND_LIMITS, space, base, name=name, hand=hand)
         untreated = ToolConfiguration(
-            "untreated", glove=self.glove, mounted=tool.mounted and design != "mount"
+            "untreated", glove=self.glove, mounted=tool.mounted and design != "mount", hand=hand
         )
-        before = tool_response(untreated, tool_values(base.as_dict(), tool), force)
+        before = tool_response(untreated, tool_values(self._hand_values(), tool), force)
         self.untreated = (before.a_hw["handle"], before.a_hw["fingers"])
+
+    def _hand_values(self) -> dict[str, Any]:
+        """The hand-arm, glove and wheel values of the base set on this problem's hand."""
+        base, _ = self.on_hand(self.base)
+        return base.as_dict() if hasattr(base, "as_dict") else dict(base)
 
     def _values(self, X: np.ndarray) -> dict[str, Any]:
         column = {n: X[:, j] for j, n in enumerate(self.space.names)}
-        values = {**self.base.as_dict(), **{n: column[n] for n in self.space.names if n in self.base.names()}}
+        values = {**self._hand_values(), **{n: column[n] for n in self.space.names if n in self.base.names()}}
         values |= {"m_T": self.tool.m_T, "m_hd": self.tool.m_hd}
         if self.design == "mount":
             k_h = column["k_h"]

@@ -17,7 +17,7 @@ from ...core.tool import HANDLE_DOF, ToolParameters, tool_model
 from ...errors import AvgloveError
 from ...excitation import ForceHarmonics, PulseTrain, RotatingUnbalance
 from ...metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
-from ...metrics.power import DEFAULT_GROUPS, damper_power, harmonic_power
+from ...metrics.power import DEFAULT_GROUPS, damper_power, hand_groups, harmonic_power
 from ...metrics.weighting import wh_weighting
 from ...results import TabularResult
 from ...solvers.balance.forced import MAX_FORCED_HARMONIC, forced_balance
@@ -26,6 +26,7 @@ from ...solvers.harmonic import harmonic_response
 __all__ = [
     "SITES",
     "TOOL_GROUPS",
+    "tool_groups",
     "BOUND_GRID_POINTS",
     "ToolConfiguration",
     "ToolResponse",
@@ -43,12 +44,31 @@ SITES = {"handle": HANDLE_DOF, "palm": "palm", "fingers": "finger"}
 """The sites read, and the DOF or output of the tool model each is."""
 
 
-TOOL_GROUPS: dict[str, tuple[str, ...]] = {
-    **{name: symbols for name, symbols in DEFAULT_GROUPS.items() if name != "pad"},
-    "mount": ("c_h",),
-}
-"""The substructures whose share of the input power is reported, and their damping symbols: those of
-:data:`~avglove.metrics.power.DEFAULT_GROUPS` with the handle mount in place of the steering column's pad."""
+def tool_groups(hand: Any = None) -> dict[str, tuple[str, ...]]:
+    """The substructures whose share of the input power is reported, and their damping symbols: those of a
+    hand on the wheel (:func:`~avglove.metrics.power.hand_groups`; None: the thesis's, ``DEFAULT_GROUPS``) with
+    the handle mount in place of the steering column's pad.
+
+    Parameters
+    ----------
+    hand : Hand, optional
+        The hand holding the tool.
+
+    Returns
+    -------
+    dict of str to tuple of str
+
+    Examples
+    --------
+    >>> list(tool_groups())
+    ['fingers', 'palm', 'arm', 'glove', 'absorber', 'mount']
+    """
+    groups = DEFAULT_GROUPS if hand is None else hand_groups(hand)
+    return {**{name: symbols for name, symbols in groups.items() if name != "pad"}, "mount": ("c_h",)}
+
+
+TOOL_GROUPS: dict[str, tuple[str, ...]] = tool_groups()
+"""The thesis's hand's substructures on a tool (:func:`tool_groups`)."""
 
 
 BOUND_GRID_POINTS = 4000
@@ -75,6 +95,8 @@ class ToolConfiguration:
         solved by harmonic balance of every harmonic of the force (:func:`~avglove.solvers.balance.forced.forced_balance`).
     absorber_on : {"tool", "handle"}
         Where the absorber hangs.
+    hand : Hand or None
+        The hand holding the tool (None: the thesis's).
 
     Examples
     --------
@@ -89,8 +111,11 @@ class ToolConfiguration:
     mounted: bool = False
     absorber: str | None = None
     absorber_on: str = "tool"
+    hand: Any = None
 
     def __post_init__(self) -> None:
+        if self.hand is not None and self.hand.is_thesis:
+            object.__setattr__(self, "hand", None)
         if self.absorber is not None:
             if self.absorber not in VARIANTS:
                 raise AvgloveError(
@@ -101,7 +126,8 @@ class ToolConfiguration:
 
     def model(self) -> Model:
         """The tool model of this configuration."""
-        model = tool_model(GLOVED if self.glove else UNGLOVED, mounted=self.mounted)
+        gloved, ungloved = (GLOVED, UNGLOVED) if self.hand is None else (self.hand.gloved, self.hand.ungloved)
+        model = tool_model(gloved if self.glove else ungloved, mounted=self.mounted)
         if self.absorber is None:
             return model
         attach = model.outputs["tool"] if self.absorber_on == "tool" else HANDLE_DOF
@@ -294,7 +320,7 @@ def tool_response(
     supplied = float(np.sum(power.input[0] * weights))
     shares = {
         group: float(np.sum(part[0] * weights) / supplied)
-        for group, symbols in TOOL_GROUPS.items()
+        for group, symbols in tool_groups(configuration.hand).items()
         if (part := power.of(symbols)) is not None
     }
     return ToolResponse(
@@ -392,7 +418,7 @@ def compare_configurations(
 
 
 def treatments(
-    *, glove: bool, mounted: bool, absorber: str | None, absorber_on: str = "tool"
+    *, glove: bool, mounted: bool, absorber: str | None, absorber_on: str = "tool", hand: Any = None
 ) -> list[ToolConfiguration]:
     """The configurations a tool is compared in: bare; each treatment alone; all of them where two or more.
 
@@ -406,6 +432,8 @@ def treatments(
         The absorber's variant (``tva``, ...), or None.
     absorber_on : {"tool", "handle"}
         Where the absorber sits.
+    hand : Hand, optional
+        The hand holding the tool (default the thesis's).
 
     Returns
     -------
@@ -418,17 +446,22 @@ def treatments(
     >>> [c.name for c in treatments(glove=True, mounted=False, absorber="tva")]
     ['bare', 'glove', 'absorber', 'combined']
     """
-    out = [ToolConfiguration("bare")]
+    out = [ToolConfiguration("bare", hand=hand)]
     if glove:
-        out.append(ToolConfiguration("glove", glove=True))
+        out.append(ToolConfiguration("glove", glove=True, hand=hand))
     if mounted:
-        out.append(ToolConfiguration("mount", mounted=True))
+        out.append(ToolConfiguration("mount", mounted=True, hand=hand))
     if absorber:
-        out.append(ToolConfiguration("absorber", absorber=absorber, absorber_on=absorber_on))
+        out.append(ToolConfiguration("absorber", absorber=absorber, absorber_on=absorber_on, hand=hand))
     if glove + mounted + bool(absorber) >= 2:
         out.append(
             ToolConfiguration(
-                "combined", glove=glove, mounted=mounted, absorber=absorber, absorber_on=absorber_on
+                "combined",
+                glove=glove,
+                mounted=mounted,
+                absorber=absorber,
+                absorber_on=absorber_on,
+                hand=hand,
             )
         )
     return out
