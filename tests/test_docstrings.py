@@ -81,7 +81,7 @@ def test_the_public_api_is_checked():
         "avglove.solvers.balance.response.balance_response",
         "avglove.reproduce.sections.modal.section",
         "avglove.cli.main",
-        "avglove.studies.robust.Subjects",
+        "avglove.studies.robust.subjects.Subjects",
     } <= set(PUBLIC)
     assert set(EXAMPLE_EXEMPT) <= set(PUBLIC)
 

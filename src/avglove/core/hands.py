@@ -173,6 +173,13 @@ class Hand:
         if self.values is not None:
             object.__setattr__(self, "values", MappingProxyType(self.values))
 
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickled by its fields, its values as a plain dict (a worker process or a Dask task gets the hand)."""
+        state = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        if self.values is not None:
+            state["values"] = dict(self.values)
+        return (functools.partial(Hand, **state), ())
+
     @functools.cached_property
     def kinds(self) -> dict[str, str]:
         """Each symbol the hand reads and its kind (``"mass"``, ``"stiffness"``, ``"damping"``), in file order."""
