@@ -204,3 +204,31 @@ def test_the_designer_evaluates_on_the_hand_asked_for():
     assert reply["hand"] == OTHER
     refused = client.post("/api/evaluate", json={**body, "hand": "/etc/passwd"})
     assert refused.status_code == 400 and "is not allowed" in refused.get_json()["error"]
+
+
+def test_subjects_of_another_hand_are_evaluated_as_that_hand_changed():
+    """Each subject's (T_pw, T_fw), from the batched population, equals its own hand's, solved directly."""
+    from avglove.studies.robust import evaluate_rows, lognormal_subjects
+
+    hand = hand_preset("dong2007-grip")
+    subjects = lognormal_subjects(4, rng=np.random.default_rng(3), hand=hand)
+    assert subjects.names == hand.symbols and subjects.hand is hand
+    medians = lognormal_subjects(20000, rng=np.random.default_rng(4), hand=hand).values
+    np.testing.assert_allclose(np.median(medians, axis=0), [hand.values[n] for n in hand.symbols], rtol=0.03)
+    F = evaluate_rows(np.array([[3e5]]), ["k_6"], subjects, (23, 31))
+    for i, row in enumerate(subjects.values):
+        mine = hand.replace(**dict(zip(subjects.names, row)))
+        w = weighted_transmissibility(mine.values_for(GEL_GLOVE.replace(k_6=3e5)), "high", **mine.on_wheel)
+        np.testing.assert_allclose(F[0, i], [w.T_pw, w.T_fw], rtol=1e-10, err_msg=f"subject {i}")
+    thesis = lognormal_subjects(4, rng=np.random.default_rng(3), hand=hand_preset("thesis"))
+    plain = lognormal_subjects(4, rng=np.random.default_rng(3))
+    assert thesis.hand is None and thesis.sha256 == plain.sha256 != subjects.sha256
+
+
+def test_robust_on_another_hand_names_it_and_refuses_with_hands(tmp_path, capsys):
+    code, out, err = run(capsys, "robust", "evaluate", "--hand", OTHER, "--subjects", "5", "--json")
+    assert code == 0 and json.loads(out)["hand"] == OTHER, err
+    code, _, err = run(
+        capsys, "robust", "optimize", "--hand", OTHER, "--hands", "thesis", "--out", str(tmp_path / "x")
+    )
+    assert code == 2 and "--hand does not apply with --hands" in err

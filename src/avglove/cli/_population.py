@@ -13,12 +13,17 @@ from ._common import refuse_with
 __all__ = ["population"]
 
 
-def population(args: argparse.Namespace, params: Any, value: Callable[[argparse.Namespace, str], Any]) -> Any:
-    """The :class:`~avglove.studies.robust.Subjects` or the :class:`~avglove.studies.hands.HandSet` of the
-    options; ``value(args, name)`` reads an option or its default."""
+def population(
+    args: argparse.Namespace, params: Any, value: Callable[[argparse.Namespace, str], Any], hand: Any = None
+) -> Any:
+    """The :class:`~avglove.studies.robust.Subjects` (of ``hand``'s parameters) or the
+    :class:`~avglove.studies.hands.HandSet` of the options; ``value(args, name)`` reads an option or its
+    default."""
     if getattr(args, "hands", None) is not None:
+        if hand is not None and not hand.is_thesis:
+            raise AvgloveError("--hand does not apply with --hands (the population is the hands)")
         return _hands(args)
-    return _subjects(args, params, value)
+    return _subjects(args, params, value, hand)
 
 
 def _hands(args: argparse.Namespace) -> Any:
@@ -43,7 +48,9 @@ def _hands(args: argparse.Namespace) -> Any:
         ) from None
 
 
-def _subjects(args: argparse.Namespace, params: Any, value: Callable[[argparse.Namespace, str], Any]) -> Any:
+def _subjects(
+    args: argparse.Namespace, params: Any, value: Callable[[argparse.Namespace, str], Any], hand: Any
+) -> Any:
     import numpy as np
 
     from ..studies.robust import check_subjects, lognormal_subjects, subjects_from_csv
@@ -54,7 +61,7 @@ def _subjects(args: argparse.Namespace, params: Any, value: Callable[[argparse.N
         )
         if args.mode == "evaluate":
             refuse_with(args, ("seed",), "with --samples (nothing is drawn)")
-        subjects = subjects_from_csv(args.samples, params)
+        subjects = subjects_from_csv(args.samples, params, hand=hand)
         where = "--samples row"
     else:
         subjects = lognormal_subjects(
@@ -63,6 +70,7 @@ def _subjects(args: argparse.Namespace, params: Any, value: Callable[[argparse.N
             cv=value(args, "cv"),
             correlation=value(args, "correlation"),
             base=params,
+            hand=hand,
         )
         where = "drawn subject"
     check_subjects(subjects, params, where=where)

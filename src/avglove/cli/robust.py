@@ -11,14 +11,16 @@ from ..optimize.settings import LIMITS
 from ..parallel.scheduler import check_scheduler
 from ._common import INPUT_FILE, Command, integer, or_default, real, refuse_with, table
 from ._options import (
+    add_hand_option,
     add_nsga2_options,
     add_output_options,
     add_parameter_options,
     add_range_option,
     add_report_options,
+    hand_and_parameters,
     output_folder,
-    parameters,
     stop_settings,
+    with_hand,
 )
 from ._population import population
 
@@ -100,6 +102,7 @@ def _add_common(parser: argparse.ArgumentParser, mode: str) -> None:
 def add_evaluate_arguments(parser: argparse.ArgumentParser) -> None:
     _add_common(parser, "evaluate")
     add_output_options(parser, required=False, what="population.json and population.csv")
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -126,6 +129,7 @@ def add_optimize_arguments(parser: argparse.ArgumentParser) -> None:
     add_output_options(
         parser, required=True, what="<range>/robust_pareto.csv, nominal_pareto.csv, summary.json", resume=True
     )
+    add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -183,7 +187,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         refuse_with(args, ("workers",), "with --scheduler or --in-process (no LocalCluster is started)")
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
-    params = parameters(args)
+    hand, params = hand_and_parameters(args)
     if args.mode == "optimize":
         import numpy as np
 
@@ -210,7 +214,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             seed=_value(args, "seed"),
             **stop_settings(args),
         )
-    subjects = population(args, params, _value)
+    subjects = population(args, params, _value, hand)
     out = output_folder(args)
     client, cluster = _client(args)
     runner = None
@@ -220,8 +224,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
             runner = DaskRunner(client)
         if args.mode == "evaluate":
-            return _evaluate(args, params, subjects, out, runner)
-        return _optimize(args, subjects, settings, out, runner)
+            return with_hand(hand, *_evaluate(args, params, subjects, out, runner))
+        return with_hand(hand, *_optimize(args, subjects, settings, out, runner))
     finally:
         if runner is not None:
             runner.close()

@@ -33,13 +33,15 @@ def _rows(
     The rows go to the kernel :data:`~avglove.parallel.cluster.KERNEL_ROWS` at a
     time, so that the working set stays in cache whatever the task's size.
     """
-    base = Parameters(**base_values)
+    base, models, extra = subjects.on_hand(Parameters(**base_values))
     variables = list(names) + list(subjects.names)
     parts = []
     for a in range(start, stop, KERNEL_ROWS):
         d, s = np.divmod(np.arange(a, min(stop, a + KERNEL_ROWS)), subjects.n)
         Y = np.column_stack([X[d], subjects.values[s]])
-        parts.append(evaluate_designs(Y, variables, bands, base=base, chunk_size=KERNEL_ROWS).F)
+        parts.append(
+            evaluate_designs(Y, variables, bands, base=base, extra=extra, chunk_size=KERNEL_ROWS, **models).F
+        )
     return np.concatenate(parts) if parts else np.empty((0, 2))
 
 

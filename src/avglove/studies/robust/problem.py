@@ -59,7 +59,7 @@ class RobustProblem(GloveProblem):
         name: str | None = None,
     ) -> None:
         statistic(np.zeros((1, 2)), statistic_name)  # validates the name
-        super().__init__(bands, space, base, name=name)
+        super().__init__(bands, space, base, name=name, hand=subjects.hand)
         self.subjects = subjects
         self.statistic_name = statistic_name
         self._client: Any = None
@@ -151,7 +151,8 @@ def robust_comparison(
 
     folder = Path(checkpoint_dir) if checkpoint_dir is not None else None
     client = runner_for(client)
-    nominal = _nominal_run(folder, range_name, settings, resume)
+    hand = subjects.hand if isinstance(subjects, Subjects) else None
+    nominal = _nominal_run(folder, range_name, settings, resume, hand)
     hands = not isinstance(subjects, Subjects)
     if hands:
         problem = subjects.problem(range_name, statistic_name, name=range_name)
@@ -176,7 +177,11 @@ def robust_comparison(
             on_population = evaluate_statistic(
                 X, result.space.names, subjects, RANGES[range_name], statistic_name, client=client
             )
-        on_nominal = evaluate_designs(X, result.space.names, range_name).F
+        on_nominal = (
+            evaluate_designs(X, result.space.names, range_name).F
+            if hand is None
+            else GloveProblem(range_name, hand=hand).evaluate_designs(X)
+        )
         for k, set_name in enumerate(("set1", "set2", "set3")):
             row = {
                 "design": f"{label} {set_name}",
@@ -198,13 +203,13 @@ NOMINAL = "nominal"
 folder :func:`~avglove.optimize.runs.load_result` reads), so that ``--resume`` does not redo it."""
 
 
-def _nominal_run(folder: Path | None, range_name: str, settings: Any, resume: bool) -> Any:
-    """The nominal optimum of the range: read back from ``folder/nominal`` where ``resume`` finds it, else run
-    (checkpointed there) and kept there."""
+def _nominal_run(folder: Path | None, range_name: str, settings: Any, resume: bool, hand: Any = None) -> Any:
+    """The nominal optimum of the range on ``hand`` (None: the thesis's): read back from ``folder/nominal`` where
+    ``resume`` finds it, else run (checkpointed there) and kept there."""
     from ...optimize.nsga2 import run_fingerprint
     from ...optimize.runs import result_in_folder
 
-    problem = GloveProblem(range_name)
+    problem = GloveProblem(range_name, hand=hand)
     return result_in_folder(
         problem,
         settings,

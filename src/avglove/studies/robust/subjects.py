@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -27,6 +28,8 @@ class Subjects:
         Hand-arm parameter symbols.
     values : ndarray, shape (S, k)
         One row per subject.
+    hand : Hand or None
+        The hand whose parameters these are (None: the thesis's).
 
     Examples
     --------
@@ -38,6 +41,11 @@ class Subjects:
 
     names: tuple[str, ...]
     values: np.ndarray
+    hand: Any = None
+
+    def __post_init__(self) -> None:
+        if self.hand is not None and self.hand.is_thesis:
+            object.__setattr__(self, "hand", None)
 
     @property
     def n(self) -> int:
@@ -45,10 +53,25 @@ class Subjects:
 
     @property
     def sha256(self) -> str:
-        """The SHA-256 of the values: what a checkpoint or a finished run checks it was made with."""
+        """The SHA-256 of the values (and of another hand's file): what a checkpoint or a finished run checks it
+        was made with."""
         import hashlib
+        import json
 
-        return hashlib.sha256(np.ascontiguousarray(self.values).tobytes()).hexdigest()
+        digest = hashlib.sha256(np.ascontiguousarray(self.values).tobytes())
+        if self.hand is not None:
+            digest.update(
+                json.dumps([self.hand.describe(), dict(self.hand.values or {})], sort_keys=True).encode()
+            )
+        return digest.hexdigest()
+
+    def on_hand(self, base: Any) -> tuple[Any, dict[str, Any], dict[str, tuple[float, str]]]:
+        """The values the models assemble from, ``{reference, model}`` and the subjects' kinds (``extra`` of
+        :func:`~avglove.metrics.designs.evaluate_designs`) on this population's hand."""
+        if self.hand is None:
+            return base, {}, {}
+        values = self.hand.values_for(base)
+        return values, self.hand.on_wheel, {n: (values[n], self.hand.kinds[n]) for n in self.names}
 
 
 def lognormal_subjects(
@@ -58,7 +81,8 @@ def lognormal_subjects(
     cv: float = 0.2,
     correlation: float | np.ndarray = 0.0,
     base: Parameters = GEL_GLOVE,
-    names: Sequence[str] = HAND_ARM_NAMES,
+    names: Sequence[str] | None = None,
+    hand: Any = None,
 ) -> Subjects:
     """Draw ``n`` subjects: lognormal hand-arm parameters, median the nominal value.
 
@@ -76,8 +100,10 @@ def lognormal_subjects(
         correlation matrix.
     base : Parameters
         The nominal values.
-    names : sequence of str
-        The parameters that vary (default every hand-arm parameter).
+    names : sequence of str, optional
+        The parameters that vary (default every hand-arm parameter of the hand).
+    hand : Hand, optional
+        The hand whose parameters vary (default the thesis's); its values are the medians.
 
     Returns
     -------
@@ -98,7 +124,8 @@ def lognormal_subjects(
         raise AvgloveError(f"subjects = {n!r} is not allowed: it must be an integer >= 1")
     if not (np.isfinite(cv) and cv >= 0):
         raise AvgloveError(f"cv = {cv!r} is not allowed: it must be finite and >= 0")
-    names = tuple(names)
+    other = hand is not None and not hand.is_thesis
+    names = tuple((hand.symbols if other else HAND_ARM_NAMES) if names is None else names)
     k = len(names)
     R = np.full((k, k), float(correlation)) if np.ndim(correlation) == 0 else np.asarray(correlation, float)
     np.fill_diagonal(R, 1.0)
@@ -111,12 +138,13 @@ def lognormal_subjects(
             "correlation is not positive definite (for one coefficient: need -1/(k-1) < r < 1)"
         ) from None
     sigma = np.sqrt(np.log1p(float(cv) ** 2))
-    nominal = np.array([base[name] for name in names])
+    medians = hand.values_for(base) if other else base
+    nominal = np.array([medians[name] for name in names])
     normals = rng.standard_normal((int(n), k)) @ L.T
-    return Subjects(names, nominal * np.exp(sigma * normals))
+    return Subjects(names, nominal * np.exp(sigma * normals), hand if other else None)
 
 
-def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subjects:
+def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE, hand: Any = None) -> Subjects:
     """Read subjects from a CSV whose columns are hand-arm parameter symbols (others rejected).
 
     Parameters
@@ -125,6 +153,8 @@ def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subject
         The CSV file: one column per hand-arm parameter, one row per subject.
     base : Parameters
         The glove and every parameter the file does not give.
+    hand : Hand, optional
+        The hand whose parameters the columns are (default the thesis's).
 
     Returns
     -------
@@ -140,13 +170,15 @@ def subjects_from_csv(path: str | Path, base: Parameters = GEL_GLOVE) -> Subject
     >>> s.n, s.values[:, s.names.index("k_3")].tolist()
     (2, [55000.0, 60000.0])
     """
-    columns = read_csv_columns(path, HAND_ARM_NAMES, option="--samples")
+    other = hand is not None and not hand.is_thesis
+    names, nominal = (hand.symbols, hand.values_for(base)) if other else (HAND_ARM_NAMES, base)
+    columns = read_csv_columns(path, names, option="--samples")
     for name, values in columns.items():
         if np.any(values <= 0):
             raise AvgloveError(f"--samples {str(path)!r}: {name} must be > 0 in every row")
     n = len(next(iter(columns.values())))
-    values = np.column_stack([columns.get(name, np.full(n, base[name])) for name in HAND_ARM_NAMES])
-    return Subjects(HAND_ARM_NAMES, values)
+    values = np.column_stack([columns.get(name, np.full(n, nominal[name])) for name in names])
+    return Subjects(tuple(names), values, hand if other else None)
 
 
 def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: str = "subject") -> None:
@@ -175,19 +207,22 @@ def check_subjects(subjects: Subjects, base: Parameters = GEL_GLOVE, *, where: s
     >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
     >>> check_subjects(subjects)
     """
+    values, models, extra = subjects.on_hand(base)
     from ...core.handarm import GLOVED
 
-    GLOVED.assemble(base)  # a glove that leaves the hand loose is a ModelError for every subject
+    models.get("model", GLOVED).assemble(values)  # a glove that leaves the hand loose is a ModelError for all
     names = list(subjects.names)
     for bands in RANGES.values():
-        T = evaluate_designs(subjects.values, names, bands, base=base, check_finite=False)
+        T = evaluate_designs(
+            subjects.values, names, bands, base=values, extra=extra, check_finite=False, **models
+        )
         ok = np.isfinite(T.T_pw) & np.isfinite(T.T_fw)
         if not np.all(ok):
             i = int(np.argmin(ok))
             shown = ", ".join(
                 f"{n} = {subjects.values[i, j]:.6g}"
                 for j, n in enumerate(names)
-                if subjects.values[i, j] != base[n]
+                if subjects.values[i, j] != values[n]
             )
             raise AvgloveError(
                 f"{where} {i + 1} gives a non-finite response ({shown or 'nominal values'}): "
