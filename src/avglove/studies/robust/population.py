@@ -88,6 +88,7 @@ def evaluate_rows(
     Examples
     --------
     >>> import numpy as np
+    >>> from avglove.studies.robust import lognormal_subjects
     >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
     >>> evaluate_rows(np.array([[1e5], [2e5]]), ["k_6"], subjects, (23, 31)).shape
     (2, 20, 2)
@@ -164,6 +165,7 @@ def evaluate_statistic(
     Examples
     --------
     >>> import numpy as np
+    >>> from avglove.studies.robust import lognormal_subjects
     >>> subjects = lognormal_subjects(30, rng=np.random.default_rng(1))
     >>> X = np.array([[1e5], [2e5]])
     >>> a = evaluate_statistic(X, ["k_6"], subjects, (23, 31), "p95")
@@ -238,6 +240,7 @@ class PopulationResult:
     Examples
     --------
     >>> import numpy as np
+    >>> from avglove.studies.robust import lognormal_subjects
     >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
     >>> r = evaluate_population(np.array([[1e5]]), ["k_6"], subjects)
     >>> sorted(r.F), r.passes.shape
@@ -300,6 +303,7 @@ def evaluate_population(
     Examples
     --------
     >>> import numpy as np
+    >>> from avglove.studies.robust import lognormal_subjects
     >>> subjects = lognormal_subjects(50, rng=np.random.default_rng(1))
     >>> r = evaluate_population(np.array([[1e5]]), ["k_6"], subjects)
     >>> r.F["high"].shape

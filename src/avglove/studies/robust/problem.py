@@ -43,6 +43,7 @@ class RobustProblem(GloveProblem):
     Examples
     --------
     >>> import numpy as np
+    >>> from avglove.studies.robust import lognormal_subjects
     >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
     >>> problem = RobustProblem("high", subjects, "p95")
     >>> problem.evaluate(np.vstack([problem.xl, problem.xu])).shape
@@ -141,6 +142,7 @@ def robust_comparison(
     Examples
     --------
     >>> import numpy as np
+    >>> from avglove.studies.robust import lognormal_subjects
     >>> subjects = lognormal_subjects(20, rng=np.random.default_rng(1))
     >>> from avglove.optimize import OptimizationSettings
     >>> r = robust_comparison("high", subjects, OptimizationSettings(pop_size=10, n_generations=3))
