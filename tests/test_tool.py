@@ -247,7 +247,7 @@ def test_the_tool_command_s_json(tmp_path):
     )  # fmt: skip
     assert code == 0, err
     data = json.loads(out)
-    assert set(data) == {"configurations", "settings", "day"}
+    assert set(data) == {"configurations", "settings", "day", "versus_bare"}
     assert list(data["configurations"]) == ["bare", "glove", "mount", "absorber", "combined"]
     for name, entry in data["configurations"].items():
         assert {"a_hw_handle", "a_hw_palm", "a_hw_fingers", "A8", "harmonics"} <= set(entry), name

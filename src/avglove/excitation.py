@@ -167,6 +167,13 @@ class ForceHarmonics:
     truncated_rms_n: float
     description: str
 
+    def __post_init__(self) -> None:
+        if not np.any(np.abs(np.asarray(self.amplitude_n)) > 0):
+            raise AvgloveError(
+                "the force is 0 at every frequency (a constant or all-zero record): nothing drives the tool; "
+                "give a force that varies"
+            )
+
     @property
     def rms_n(self) -> float:
         """The r.m.s. (N) of the harmonics kept, about the mean: ``sqrt(sum |F_k|^2 / 2)``."""

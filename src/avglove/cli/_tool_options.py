@@ -1,11 +1,14 @@
 """The options of ``avglove tool``: the force, the treatments, the optimization; each with its limits and
-default (:data:`DEFAULTS`, the default of every option whose parser default is ``None``)."""
+default (:data:`DEFAULTS`, the default of every option whose parser default is ``None``); and ``--task``
+parsed (:func:`parse_tasks`)."""
 
 from __future__ import annotations
 
 import argparse
+import math
 from typing import Any
 
+from ..errors import AvgloveError
 from ..limits import (
     MAX_FORCED_HARMONIC,
     MAX_FREQUENCY_HZ,
@@ -254,3 +257,28 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
+
+
+def parse_tasks(texts: list[str]) -> list[tuple[str, float, float]]:
+    """``--task NAME=A_HV:HOURS`` as ``(name, a_hv, hours)``."""
+    out = []
+    for text in texts:
+        name, equals, rest = text.partition("=")
+        a_text, colon, hours_text = rest.partition(":")
+        try:
+            a_hv, hours = float(a_text), float(hours_text)
+        except ValueError:
+            a_hv = hours = float("nan")
+        if not (equals and colon and name.strip()) or not (math.isfinite(a_hv) and a_hv >= 0):
+            raise AvgloveError(
+                f"--task {text!r} is not allowed: NAME=A_HV:HOURS, a_hv >= 0 m/s^2, e.g. grinder=3.2:1.5"
+            )
+        if not (math.isfinite(hours) and 0 < hours <= 24):
+            raise AvgloveError(
+                f"--task {text!r}: hours {hours_text!r} is not allowed: a number > 0 and <= 24"
+            )
+        out.append((name.strip(), a_hv, hours))
+    names = [t[0] for t in out]
+    if len(set(names)) != len(names) or "this tool" in names:
+        raise AvgloveError(f"--task names must differ from each other and from 'this tool'; got {names}")
+    return out

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 from typing import Any
 
 from ..errors import AvgloveError
@@ -15,7 +14,7 @@ from ..limits import (
 )
 from ._common import Command, or_default, refuse_with, table
 from ._options import hand_and_parameters, output_folder, stop_settings, with_hand
-from ._tool_options import DEFAULTS, NONLINEAR_HARMONICS, add_arguments
+from ._tool_options import DEFAULTS, NONLINEAR_HARMONICS, add_arguments, parse_tasks
 
 __all__ = ["COMMAND", "DEFAULTS"]
 
@@ -106,36 +105,39 @@ def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
     return train.harmonics(n), blow
 
 
-def _tasks(texts: list[str]) -> list[tuple[str, float, float]]:
-    """``--task NAME=A_HV:HOURS`` as ``(name, a_hv, hours)``."""
-    out = []
-    for text in texts:
-        name, equals, rest = text.partition("=")
-        a_text, colon, hours_text = rest.partition(":")
-        try:
-            a_hv, hours = float(a_text), float(hours_text)
-        except ValueError:
-            a_hv = hours = float("nan")
-        if not (equals and colon and name.strip()) or not (math.isfinite(a_hv) and a_hv >= 0):
-            raise AvgloveError(
-                f"--task {text!r} is not allowed: NAME=A_HV:HOURS, a_hv >= 0 m/s^2, e.g. grinder=3.2:1.5"
-            )
-        if not (math.isfinite(hours) and 0 < hours <= 24):
-            raise AvgloveError(
-                f"--task {text!r}: hours {hours_text!r} is not allowed: a number > 0 and <= 24"
-            )
-        out.append((name.strip(), a_hv, hours))
-    names = [t[0] for t in out]
-    if len(set(names)) != len(names) or "this tool" in names:
-        raise AvgloveError(f"--task names must differ from each other and from 'this tool'; got {names}")
-    return out
+def _verdicts(effects: dict[str, dict[str, float]]) -> str:
+    """Each treatment against the bare hand, site by site, in words: what it lowers and what it raises."""
+    lines = []
+    for name, change in effects.items():
+        shown = ", ".join(f"{site} {value:+.1%}" for site, value in change.items())
+        down = [_whose(site) for site, value in change.items() if value < 0]
+        up = [_whose(site) for site, value in change.items() if value > 0]
+        words = "; ".join(
+            part
+            for part in (f"lowers {_listed(down)}" if down else "", f"raises {_listed(up)}" if up else "")
+            if part
+        )
+        lines.append(f"  {name}: {shown} ({words})")
+    return (
+        ("versus the bare hand (a_hw; A(8) follows the handle's):\n" + "\n".join(lines) + "\n")
+        if lines
+        else ""
+    )
 
 
-def _day(texts: list[str], results: dict[str, Any], hours: float) -> dict[str, Any]:
+def _whose(site: str) -> str:
+    return f"the {site}'" if site.endswith("s") else f"the {site}'s"
+
+
+def _listed(items: list[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def _day(others: list[tuple[str, float, float]], results: dict[str, Any], hours: float) -> dict[str, Any]:
     """Per configuration: the day of this tool for ``hours`` and the ``--task`` tasks (A(8), points)."""
     from ..metrics.exposure import daily_exposure_of_tasks
 
-    others = _tasks(texts)
     try:
         return {
             name: daily_exposure_of_tasks([("this tool", r.a_hw["handle"], hours), *others]).to_dict()
@@ -184,8 +186,16 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..core.tool import ToolParameters
     from ..files import atomic_write_text
     from ..results import write_csv
-    from ..studies.tool import SITES, compare_configurations, optimization_summary, treatments
+    from ..studies.tool import (
+        SITES,
+        compare_configurations,
+        mount_sag,
+        optimization_summary,
+        treatment_effects,
+        treatments,
+    )
 
+    tasks = parse_tasks(args.tasks)  # before any work: a bad --task is refused at once
     hand, params = hand_and_parameters(args)
     values = hand.values_for(params)
     values = values.as_dict() if hasattr(values, "as_dict") else dict(values)
@@ -245,7 +255,20 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     }
     if optimization is not None:
         data["optimization"] = optimization_summary(*optimization)
-    data["day"] = _day(args.tasks, results, hours)
+    data["day"] = _day(tasks, results, hours)
+    data["versus_bare"] = treatment_effects(results)
+    sag = mount_sag(tool)
+    if sag is not None:
+        data["settings"]["mount_sag"] = sag
+        if not sag["admissible"]:
+            import sys
+
+            print(
+                f"avglove tool: warning: --mount-stiffness {tool.k_h:g} N/m lets the handle sink {sag['sag_mm']:.3g} mm "
+                f"under a {sag['feed_force_n']:g} N feed force, more than the {sag['max_deflection_mm']:g} mm "
+                f"--optimize mount allows (at least {sag['least_stiffness_n_per_m']:g} N/m)",
+                file=sys.stderr,
+            )
     rows = [
         [
             name,
@@ -255,7 +278,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         ]
         for name, d in data["configurations"].items()
     ]
-    text = f"{force.description}; A(8) from the handle for {hours:g} h a day\n" + table(
+    text = f"{force.description}; A(8) from the handle for {hours:g} h a day\n" + _verdicts(
+        data["versus_bare"]
+    )
+    text += table(
         ["configuration", *(f"a_hw {site} (m/s^2)" for site in SITES), "A(8) (m/s^2)", "EU value"], rows
     )
     data, text = with_hand(hand, data, text)
@@ -301,6 +327,18 @@ def _optimize(
         raise AvgloveError("--optimize-glove does not apply with --glove none")
     if args.resume and out is None:
         raise AvgloveError("--resume needs --out: the folder of the run to continue")
+    from ..studies.tool import MOUNT_BOUNDS
+
+    feed, deflection = (
+        or_default(args, "feed_force_n", DEFAULTS),
+        or_default(args, "max_deflection_mm", DEFAULTS),
+    )
+    if args.optimize == "mount" and feed / (deflection / 1e3) >= MOUNT_BOUNDS["k_h"][1]:
+        raise AvgloveError(
+            f"--feed-force-n {feed:g} with --max-deflection-mm {deflection:g} is not allowed: it needs a mount "
+            f"stiffer than {MOUNT_BOUNDS['k_h'][1]:g} N/m, the stiffest designed; give a smaller force or allow "
+            "more deflection"
+        )
     problem = ToolProblem(
         tool,
         force,

@@ -36,6 +36,7 @@ from .design import (
     MAX_DEFLECTION_M,
     MOUNT_BOUNDS,
     ToolProblem,
+    mount_sag,
     optimization_summary,
     optimize_tool,
 )
@@ -52,6 +53,7 @@ from .response import (
     tool_groups,
     tool_response,
     tool_values,
+    treatment_effects,
     treatments,
 )
 
@@ -74,6 +76,8 @@ __all__ = [
     "ABSORBER_BOUNDS",
     "ToolProblem",
     "optimize_tool",
+    "mount_sag",
+    "treatment_effects",
     "optimization_summary",
     "FEED_FORCE_N",
     "MAX_DEFLECTION_M",

@@ -28,6 +28,7 @@ __all__ = [
     "FEED_FORCE_N",
     "MAX_DEFLECTION_M",
     "ABSORBER_BOUNDS",
+    "mount_sag",
     "ToolProblem",
     "optimize_tool",
     "optimization_summary",
@@ -93,6 +94,42 @@ FEED_FORCE_N = 100.0
 
 MAX_DEFLECTION_M = 5e-3
 """The largest static deflection of the handle on its mount under the feed force (m)."""
+
+
+def mount_sag(
+    tool: ToolParameters, feed_force_n: float = FEED_FORCE_N, max_deflection_m: float = MAX_DEFLECTION_M
+) -> dict[str, Any] | None:
+    """How far the handle sinks on its mount under the feed force, and whether that is within the limit.
+
+    Parameters
+    ----------
+    tool : ToolParameters
+        The tool (None is returned for a handle bolted on).
+    feed_force_n : float, default FEED_FORCE_N
+        The operator's feed force (N).
+    max_deflection_m : float, default MAX_DEFLECTION_M
+        The largest static deflection allowed (m), the bound ``--optimize mount`` keeps.
+
+    Returns
+    -------
+    dict or None
+        ``sag_mm``, ``feed_force_n``, ``max_deflection_mm``, ``admissible`` and ``least_stiffness_n_per_m``.
+
+    Examples
+    --------
+    >>> mount_sag(ToolParameters(5.0, 0.4, 1e4, 30.0))["sag_mm"], mount_sag(ToolParameters(5.0, 0.4))
+    (10.0, None)
+    """
+    if not tool.mounted:
+        return None
+    sag = float(feed_force_n) / float(tool.k_h)
+    return {
+        "sag_mm": sag * 1e3,
+        "feed_force_n": float(feed_force_n),
+        "max_deflection_mm": float(max_deflection_m) * 1e3,
+        "admissible": sag <= max_deflection_m,
+        "least_stiffness_n_per_m": float(feed_force_n) / float(max_deflection_m),
+    }
 
 
 ABSORBER_BOUNDS = {"mass_ratio": (0.01, 0.2), "f_a_hz": (0.5, 2.0), "zeta_a": (0.02, 0.5)}

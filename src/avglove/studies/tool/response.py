@@ -31,6 +31,7 @@ __all__ = [
     "ToolConfiguration",
     "ToolResponse",
     "tool_response",
+    "treatment_effects",
     "tool_values",
     "compare_configurations",
     "treatments",
@@ -155,8 +156,9 @@ class ToolResponse(TabularResult):
         nonlinear absorber, whose response the linear transfer does not bound.
     input_power_w : float
         The mean power the force delivers (W).
-    power_share : dict of str to float
-        Each substructure's share of it (the model's substructures only).
+    power_share : dict of str to float or None
+        Each substructure's share of it (the model's substructures only); None where no power is delivered (a
+        model without damping dissipates none in the steady state).
 
     Examples
     --------
@@ -319,7 +321,7 @@ def tool_response(
         a_rms[site] = float(np.sqrt(np.sum(np.abs(a) ** 2) / 2))
     supplied = float(np.sum(power.input[0] * weights))
     shares = {
-        group: float(np.sum(part[0] * weights) / supplied)
+        group: float(np.sum(part[0] * weights) / supplied) if supplied > 0 else None
         for group, symbols in tool_groups(configuration.hand).items()
         if (part := power.of(symbols)) is not None
     }
@@ -334,6 +336,45 @@ def tool_response(
         input_power_w=supplied,
         power_share=shares,
     )
+
+
+def treatment_effects(
+    results: Mapping[str, ToolResponse], reference: str = "bare"
+) -> dict[str, dict[str, float]]:
+    """Each configuration's ``a_hw`` at every site against ``reference``'s: the relative change (-0.1: 10% lower).
+
+    Parameters
+    ----------
+    results : mapping of str to ToolResponse
+        The configurations' responses (:func:`compare_configurations`), ``reference`` among them.
+    reference : str, default "bare"
+        The configuration compared with.
+
+    Returns
+    -------
+    dict
+        ``{name: {"handle": r, "palm": r, "fingers": r}}`` for every configuration but ``reference``.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE
+    >>> from avglove.core.tool import ToolParameters
+    >>> from avglove.excitation import RotatingUnbalance
+    >>> values = tool_values(GEL_GLOVE.as_dict(), ToolParameters(2.5, 0.3))
+    >>> force = RotatingUnbalance(2e-4, 140.0).harmonics()
+    >>> results = compare_configurations(treatments(glove=True, mounted=False, absorber=None), GEL_GLOVE.as_dict(),
+    ...                                  ToolParameters(2.5, 0.3), force)
+    >>> sorted(treatment_effects(results)["glove"])
+    ['fingers', 'handle', 'palm']
+    """
+    if reference not in results:
+        raise AvgloveError(f"reference = {reference!r} is not a configuration; allowed: {', '.join(results)}")
+    base = results[reference].a_hw
+    return {
+        name: {site: r.a_hw[site] / base[site] - 1 for site in SITES}
+        for name, r in results.items()
+        if name != reference
+    }
 
 
 def tool_values(
@@ -530,11 +571,12 @@ class ExampleTool:
 
 PERCUSSIVE_TOOL = ExampleTool(
     name="percussive tool",
-    tool=ToolParameters(5.0, 0.4, 1e4, ToolParameters.mount_damping(1e4, 0.4, 0.1)),
+    tool=ToolParameters(5.0, 0.4, 2.5e4, ToolParameters.mount_damping(2.5e4, 0.4, 0.1)),
     force=PulseTrain(blow_hz=40.0, peak_force_n=800.0, pulse_s=3e-3),
     hours=1.0,
 )
-"""A hammer-drill-like tool: a half-sine blow train on a 5 kg body, 1 h trigger time a day."""
+"""A hammer-drill-like tool: a half-sine blow train on a 5 kg body, 1 h trigger time a day; its mount carries the
+feed force (:data:`~avglove.studies.tool.design.FEED_FORCE_N`) within the deflection ``--optimize mount`` allows."""
 
 
 ROTARY_TOOL = ExampleTool(
