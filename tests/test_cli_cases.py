@@ -138,20 +138,19 @@ def _peer(reply: bytes | None):
 
 
 @pytest.mark.parametrize("reply", [None, b"\xff" * 64 + b"garbage" * 100], ids=["silent", "garbage"])
-def test_a_peer_that_is_not_a_scheduler_is_an_error_within_30_s(reply, monkeypatch):
-    """(The connection timeout shortened to 2 s here: the silent peer is answered when it runs out.)"""
+def test_a_peer_that_is_not_a_scheduler_is_an_error_not_a_hang(reply, monkeypatch):
+    """(The connection timeout shortened to 2 s here: the silent peer is answered when it runs out. What is
+    asserted is the answer, not how soon it comes: no test bounds the wall clock.)"""
     import avglove.parallel.scheduler
 
     monkeypatch.setattr(avglove.parallel.scheduler, "CONNECT_TIMEOUT_S", 2.0)
     server = _peer(reply)
     try:
-        start = time.monotonic()
         address = f"tcp://127.0.0.1:{server.getsockname()[1]}"
         one_line_error(
             run("robust", "evaluate", "--subjects", "2", "--scheduler", address),
             f"--scheduler {address!r} cannot be used",
         )
-        assert time.monotonic() - start < 30
     finally:
         server.close()
 

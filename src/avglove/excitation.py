@@ -22,7 +22,7 @@ import numpy as np
 
 from .core.checks import as_positive_float
 from .errors import AvgloveError
-from .limits import DEFAULT_PSD
+from .limits import DEFAULT_PSD, MAX_FORCE_N
 
 __all__ = [
     "RandomExcitation",
@@ -374,6 +374,8 @@ class PulseRecord:
         force = np.asarray(self.force_n, dtype=float)
         if force.ndim != 1 or force.size < 4 or not np.all(np.isfinite(force)):
             raise AvgloveError("force_n must be at least 4 finite samples of one period")
+        if np.any(np.abs(force) > MAX_FORCE_N):
+            raise AvgloveError(f"force_n must be at most {MAX_FORCE_N:g} N in magnitude")
         object.__setattr__(self, "force_n", force)
 
     def harmonics(self, n: int) -> ForceHarmonics:
@@ -422,8 +424,8 @@ def force_spectrum(f_hz: np.ndarray, amplitude_n: np.ndarray) -> ForceHarmonics:
         raise AvgloveError("every frequency_hz must be finite and > 0 Hz")
     if np.unique(f).size != f.size:
         raise AvgloveError("a frequency_hz appears twice: give each tone once")
-    if not (np.all(np.isfinite(a)) and np.all(a >= 0)):
-        raise AvgloveError("every amplitude_n must be finite and >= 0 N")
+    if not (np.all(np.isfinite(a)) and np.all(a >= 0) and np.all(a <= MAX_FORCE_N)):
+        raise AvgloveError(f"every amplitude_n must be from 0 to {MAX_FORCE_N:g} N")
     return ForceHarmonics(
         f_hz=f, amplitude_n=a + 0j, mean_n=0.0, truncated_rms_n=0.0, description=f"{f.size} measured tones"
     )

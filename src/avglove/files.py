@@ -14,8 +14,10 @@ This module loads no numerical library.
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import secrets
 import socket
 import tempfile
 import time
@@ -378,29 +380,29 @@ def output_lock(out: str | None, command: str) -> Iterator[None]:
     mine = {"pid": os.getpid(), "host": socket.gethostname(), "command": command, "started": time.time()}
     for _ in range(2):
         try:
-            fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-        except FileExistsError:
-            holder = _lock_holder(lock)
-            if holder is not None and _alive(holder, mine["host"]):
-                since = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(holder.get("started", 0)))
-                raise AvgloveError(
-                    f"--out {out!r} is being written by another avglove run ({holder.get('command', '?')}, "
-                    f"process {holder.get('pid', '?')} on {holder.get('host', '?')}, started {since}): wait for it "
-                    "or give another folder"
-                ) from None
-            try:  # a killed run's lock (or an unreadable one): take it over
-                os.unlink(lock)
-            except FileNotFoundError:
-                pass
-            continue
+            taken = _take_lock(lock, mine)
         except OSError:  # a folder we cannot write: the command's own checks say why
             yield
             return
-        with os.fdopen(fd, "w") as handle:
-            json.dump(mine, handle)
-        break
+        if taken:
+            break
+        holder = _lock_holder(lock)
+        if holder is not None and _alive(holder, mine["host"]):
+            raise AvgloveError(
+                f"--out {out!r} is being written by another avglove run ({holder.get('command', '?')}, "
+                f"process {holder.get('pid', '?')} on {holder.get('host', '?')}, started {_since(holder)}): wait "
+                f"for it or give another folder; if that run is gone, delete {str(lock)!r} and run again"
+            )
+        try:  # a killed run's lock (or an unreadable one): take it over
+            os.unlink(lock)
+        except FileNotFoundError:
+            pass
+        except OSError as error:
+            raise AvgloveError(
+                f"--out {out!r}: its stale lock {str(lock)!r} cannot be removed: {error}"
+            ) from None
     else:
-        raise AvgloveError(f"--out {out!r}: its lock {LOCK} could not be taken")
+        raise AvgloveError(f"--out {out!r}: its lock {str(lock)!r} could not be taken")
     try:
         yield
     finally:
@@ -412,6 +414,65 @@ def output_lock(out: str | None, command: str) -> Iterator[None]:
                 pass
 
 
+def _take_lock(lock: Path, mine: dict[str, Any]) -> bool:
+    """Create ``lock`` holding ``mine``, whole: written beside it, then linked into place (never empty while it
+    exists); False where another lock is there. Where links are not supported, created exclusively, then
+    written."""
+    temporary = lock.with_name(f"{lock.name}.{os.getpid()}.{secrets.token_hex(4)}")
+    try:
+        temporary.write_text(json.dumps(mine))
+        try:
+            os.link(temporary, lock)
+        except FileExistsError:
+            return False
+        except OSError as error:
+            if error.errno not in (errno.EPERM, errno.ENOTSUP, errno.EXDEV, errno.EMLINK):
+                raise
+            try:
+                fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            except FileExistsError:
+                return False
+            with os.fdopen(fd, "w") as handle:
+                json.dump(mine, handle)
+        return True
+    finally:
+        try:
+            temporary.unlink()
+        except OSError:
+            pass
+
+
+_START_SLACK_S = 2.0
+"""How much later than a lock says its run started the process of its pid may have started (clock ticks, the
+boot time's rounding), and still be that run."""
+
+
+def _since(holder: dict[str, Any]) -> str:
+    """When the holder says it started, or ``?`` where that is no time."""
+    started = holder.get("started")
+    if isinstance(started, bool) or not isinstance(started, (int, float)):
+        return "?"
+    try:
+        return time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(started))
+    except (OverflowError, OSError, ValueError):
+        return "?"
+
+
+def _process_started(pid: int) -> float | None:
+    """When process ``pid`` started (seconds since the epoch), where the system says (Linux /proc); else None."""
+    try:
+        stat_line = Path(f"/proc/{pid}/stat").read_text()
+        boot = next(
+            float(line.split()[1])
+            for line in Path("/proc/stat").read_text().splitlines()
+            if line.startswith("btime")
+        )
+        ticks = float(stat_line.rsplit(")", 1)[1].split()[19])
+        return boot + ticks / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError, StopIteration):
+        return None
+
+
 def _lock_holder(lock: Path) -> dict[str, Any] | None:
     try:
         holder = json.loads(lock.read_text())
@@ -421,16 +482,24 @@ def _lock_holder(lock: Path) -> dict[str, Any] | None:
 
 
 def _alive(holder: dict[str, Any], host: str) -> bool:
-    """Whether the process that holds a lock still runs (always assumed, for another host)."""
+    """Whether the process that holds a lock still runs: assumed for another host (it cannot be judged here);
+    on this one, its pid must name a process that started no later than the lock says the run did (a pid
+    reused by a newer process, as in a new container, is not the run)."""
     pid = holder.get("pid")
     if holder.get("host") != host:
         return True
-    if not isinstance(pid, int) or pid <= 0:
+    if isinstance(pid, bool) or not isinstance(pid, int) or not 0 < pid < 2**31:
         return False
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:  # another user's process: it exists
-        return True
+        pass
+    except (OverflowError, OSError):
+        return False
+    started, began = holder.get("started"), _process_started(pid)
+    if began is not None and isinstance(started, (int, float)) and not isinstance(started, bool):
+        return began <= started + _START_SLACK_S
+    return True
     return True

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import os
 import stat
 import tomllib
 from collections.abc import Iterable, Mapping
@@ -59,25 +60,30 @@ def read_input(path: str | Path, option: str, kind: str) -> bytes:
     """
     file = Path(path)
     where = f"{option} {str(file)!r}"
-    try:
-        info = file.stat()
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:  # open first, then look at what was opened: a FIFO swapped in after a check cannot block the open
+        fd = os.open(file, flags)
     except FileNotFoundError:
         raise ConfigError(f"{where}: no such file") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{where} is a directory, not a {kind} file") from None
     except (OSError, ValueError) as error:
         raise ConfigError(f"{where} cannot be read: {getattr(error, 'strerror', None) or error}") from None
-    if stat.S_ISDIR(info.st_mode):
-        raise ConfigError(f"{where} is a directory, not a {kind} file")
+    info = os.fstat(fd)
     if not stat.S_ISREG(info.st_mode):
+        os.close(fd)
+        if stat.S_ISDIR(info.st_mode):
+            raise ConfigError(f"{where} is a directory, not a {kind} file")
         raise ConfigError(f"{where} is not a regular file (a device, a FIFO or a socket): give a {kind} file")
-    if info.st_size > MAX_INPUT_BYTES:
-        raise ConfigError(
-            f"{where} is {info.st_size:,} bytes; avglove reads {kind} files up to {MAX_INPUT_BYTES:,}"
-        )
-    try:
-        with file.open("rb") as handle:
-            data = handle.read(MAX_INPUT_BYTES + 1)
-    except OSError as error:
-        raise ConfigError(f"{where} cannot be read: {error.strerror or error}") from None
+    with os.fdopen(fd, "rb", buffering=0) as handle:
+        if info.st_size > MAX_INPUT_BYTES:
+            raise ConfigError(
+                f"{where} is {info.st_size:,} bytes; avglove reads {kind} files up to {MAX_INPUT_BYTES:,}"
+            )
+        try:
+            data = _read_capped(handle, MAX_INPUT_BYTES + 1)
+        except OSError as error:
+            raise ConfigError(f"{where} cannot be read: {error.strerror or error}") from None
     if len(data) > MAX_INPUT_BYTES:
         raise ConfigError(f"{where} grew past {MAX_INPUT_BYTES:,} bytes while it was read")
     return data
@@ -111,9 +117,46 @@ def load_toml(path: str | Path, option: str = "--config") -> dict[str, Any]:
         raise ConfigError(f"{option} '' is not allowed: give a TOML file")
     data = read_input(file, option, "TOML")
     try:
-        return tomllib.loads(data.decode("utf-8-sig"))
+        parsed = tomllib.loads(data.decode("utf-8-sig"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
         raise ConfigError(f"{option} {str(file)!r} is not valid TOML: {error}") from None
+    huge = _huge_integer(parsed)
+    if huge is not None:
+        key, digits = huge
+        raise ConfigError(
+            f"{option} {str(file)!r}: {key} is an integer of {digits} digits, too large for a number (up to about "
+            "1e308)"
+        )
+    return parsed
+
+
+def _read_capped(handle: Any, limit: int) -> bytes:
+    """At most ``limit`` bytes of an open file (a raw file may return fewer than asked: read until it ends)."""
+    parts, size = [], 0
+    while size < limit:
+        chunk = handle.read(limit - size)
+        if not chunk:
+            break
+        parts.append(chunk)
+        size += len(chunk)
+    return b"".join(parts)
+
+
+def _huge_integer(value: Any, key: str = "") -> tuple[str, int] | None:
+    """The first integer of a parsed TOML document that no float holds: its key and its number of digits."""
+    if isinstance(value, dict):
+        items: Any = ((f"{key}.{k}" if key else str(k), v) for k, v in value.items())
+    elif isinstance(value, list):
+        items = ((f"{key}[{i}]", v) for i, v in enumerate(value))
+    else:
+        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**1023:
+            return key, len(str(abs(value)))
+        return None
+    for name, item in items:
+        found = _huge_integer(item, name)
+        if found is not None:
+            return found
+    return None
 
 
 def read_csv_columns(

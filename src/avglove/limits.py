@@ -52,6 +52,8 @@ __all__ = [
     "HANDS",
     "DEFAULT_HAND",
     "ISO10068_SPAN_HZ",
+    "MAX_FORCE_N",
+    "MAX_VIBRATION_M_S2",
 ]
 
 _TABLE = thesis_values()
@@ -189,3 +191,9 @@ HANDS: tuple[str, ...] = (DEFAULT_HAND,) + tuple(
 
 ISO10068_SPAN_HZ = (10.0, 500.0)
 """The frequencies the reference impedance of ISO 10068:2012 covers (Hz): its first and last one-third-octave centre."""
+
+MAX_FORCE_N = 1e6
+"""The largest force amplitude a tool's force may have (N): a blow's peak, a measured tone, a record's sample."""
+
+MAX_VIBRATION_M_S2 = 1e4
+"""The largest vibration total value a task of the day may have (m/s^2): far above any tool's, a typo beyond."""

@@ -10,8 +10,10 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import (
+    MAX_FORCE_N,
     MAX_FORCED_HARMONIC,
     MAX_FREQUENCY_HZ,
+    MAX_VIBRATION_M_S2,
     VARIANTS,
 )
 from ._common import INPUT_FILE, choice, integer, real
@@ -80,9 +82,9 @@ def _add_force_options(parser: argparse.ArgumentParser) -> None:
     _option(
         parser,
         "--peak-force-n",
-        real(0, 1e6, unit="N", low_open=True),
+        real(0, MAX_FORCE_N, unit="N", low_open=True),
         "N",
-        "pulse: peak force of a blow in N, > 0 to 1e+06",
+        f"pulse: peak force of a blow in N, > 0 to {MAX_FORCE_N:g}",
     )
     _option(
         parser,
@@ -269,9 +271,12 @@ def parse_tasks(texts: list[str]) -> list[tuple[str, float, float]]:
             a_hv, hours = float(a_text), float(hours_text)
         except ValueError:
             a_hv = hours = float("nan")
-        if not (equals and colon and name.strip()) or not (math.isfinite(a_hv) and a_hv >= 0):
+        if not (equals and colon and name.strip()) or not (
+            math.isfinite(a_hv) and 0 <= a_hv <= MAX_VIBRATION_M_S2
+        ):
             raise AvgloveError(
-                f"--task {text!r} is not allowed: NAME=A_HV:HOURS, a_hv >= 0 m/s^2, e.g. grinder=3.2:1.5"
+                f"--task {text!r} is not allowed: NAME=A_HV:HOURS, a_hv from 0 to {MAX_VIBRATION_M_S2:g} m/s^2, "
+                "e.g. grinder=3.2:1.5"
             )
         if not (math.isfinite(hours) and 0 < hours <= 24):
             raise AvgloveError(
