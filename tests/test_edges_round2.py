@@ -178,3 +178,55 @@ def test_numbers_too_large_for_arithmetic_are_refused_in_one_line(argv, message,
     code, _, err = run(capsys, *(a.format(out=out, **paths) for a in argv))
     assert code == 2 and len(err.strip().splitlines()) == 1 and message in err, err
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["tool", "--blow-hz", "1000"], "--blow-hz 1000 with the default 200 harmonics"),
+        (["tool", "--blow-hz", "1000", "--harmonics", "150"], "--blow-hz 1000 with --harmonics 150"),
+        (
+            ["fit", "--measured", "{fit}", "--bootstrap-method", "percentile", "--out", "{out}"],
+            "--bootstrap-method percentile does not apply without --bootstrap",
+        ),
+        (
+            [
+                "fit-hand",
+                "--measured",
+                "{impedance}",
+                "--bootstrap",
+                "0",
+                "--bootstrap-method",
+                "percentile",
+                "--out",
+                "{out}",
+            ],
+            "--bootstrap-method percentile does not apply without --bootstrap",
+        ),
+    ],
+)
+def test_a_line_names_the_option_the_user_typed(argv, message, tmp_path, capsys):
+    from avglove.studies.samples import sample_path
+
+    out = tmp_path / "out"
+    paths = {"fit": sample_path("fit"), "impedance": sample_path("impedance-z"), "out": out}
+    code, _, err = run(capsys, *(a.format(**paths) for a in argv))
+    assert code == 2 and len(err.strip().splitlines()) == 1 and message in err, err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("bootstrap, source", [("0", "(Jacobian)"), ("2", "(bootstrap, 2 refits)")])
+def test_the_fit_table_says_whose_interval_it_prints(bootstrap, source, tmp_path, capsys):
+    from avglove.studies.samples import sample_path
+
+    argv = ["fit", "--measured", str(sample_path("fit")), "--starts", "1", "--candidates", "64"]
+    code, out, err = run(capsys, *argv, "--bootstrap", bootstrap, "--out", str(tmp_path / "fit"))
+    assert code == 0, err
+    header = out.splitlines()[0]
+    assert f"95% low {source}" in header and f"95% high {source}" in header
+
+
+def test_the_help_names_the_tools_and_the_hands(capsys):
+    assert main(["--help"]) == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert "force-driven hand-held tools" in text and "--hand" in text

@@ -126,8 +126,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = Parser(
         prog="avglove",
-        description="Analyse anti-vibration gloves on a base-excited steering wheel "
-        "(Dong et al. hand-arm model, 4 DOF without and 6 DOF with a glove).",
+        description="Analyse and design anti-vibration gloves on a base-excited steering wheel (the thesis's Dong "
+        "et al. hand-arm model, 4 DOF without and 6 DOF with a glove, or another published hand with --hand) and "
+        "on force-driven hand-held tools (tool).",
     )
     parser.add_argument(
         "--version", action="version", version=f"avglove {__version__}", help="print the version and exit"

@@ -18,6 +18,7 @@ __all__ = [
     "checked_space",
     "enough_values",
     "run_fit",
+    "parameter_table",
 ]
 
 DEFAULTS = {
@@ -130,6 +131,11 @@ def checked_space(
     ``space_of`` is the study's space (the glove's ``fit_space``, the hand's ``hand_fit_space``); each of its
     errors is given back naming the option and the value typed.
     """
+    if args.bootstrap_method is not None and not args.bootstrap:
+        raise AvgloveError(
+            f"--bootstrap-method {args.bootstrap_method} does not apply without --bootstrap B > 0 (no bootstrap "
+            "runs: the intervals are the Jacobian's)"
+        )
     bounds = parse_bounds(args.bounds, example)
     try:
         space = space_of(args.params, {})
@@ -176,3 +182,17 @@ def run_fit(args: argparse.Namespace, command: str, p: int, fit: Callable[..., A
         )
     finally:
         bar.close()
+
+
+def parameter_table(parameters: dict[str, dict[str, Any]], bootstrap: int) -> str:
+    """The fitted parameters as a person reads them, the interval's source named in its header."""
+    from ._common import table
+
+    source = f"bootstrap, {bootstrap} refits" if bootstrap else "Jacobian"
+    rows = [
+        [n, v["value"], v["stderr"], v["ci95"][0], v["ci95"][1], "yes" if v["identifiable"] else "no"]
+        for n, v in parameters.items()
+    ]
+    return table(
+        ["parameter", "value", "stderr", f"95% low ({source})", f"95% high ({source})", "identifiable"], rows
+    )

@@ -7,7 +7,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ._common import INPUT_FILE, Command, folder_name, table
-from ._fit_options import add_fit_options, checked_space, enough_values, fit_value, run_fit
+from ._fit_options import add_fit_options, checked_space, enough_values, fit_value, parameter_table, run_fit
 from ._options import (
     add_hand_option,
     add_output_options,
@@ -113,11 +113,7 @@ def _text(fit: Any, data: dict[str, Any]) -> str:
     """The table a person reads: parameters, residual, adequacy, outliers, prediction and screening."""
     measurement = fit.measurement
     goodness = data["goodness_of_fit"]
-    rows = [
-        [n, v["value"], v["stderr"], v["ci95"][0], v["ci95"][1], "yes" if v["identifiable"] else "no"]
-        for n, v in data["parameters"].items()
-    ]
-    text = table(["parameter", "value", "stderr", "95% low", "95% high", "identifiable"], rows)
+    text = parameter_table(data["parameters"], fit.bootstrap)
     text += (
         f"\nresidual RMS {fit.residual_rms_log10:.4g} in log10 ({fit.residual_rms_percent:.3g}%) over "
         f"{measurement.n_values} values ({', '.join(measurement.curves)})"

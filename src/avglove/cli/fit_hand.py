@@ -7,8 +7,8 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import AXES
-from ._common import INPUT_FILE, Command, choice, folder_name, table
-from ._fit_options import add_fit_options, checked_space, enough_values, fit_value, run_fit
+from ._common import INPUT_FILE, Command, choice, folder_name
+from ._fit_options import add_fit_options, checked_space, enough_values, fit_value, parameter_table, run_fit
 from ._options import (
     add_hand_option,
     add_output_options,
@@ -96,11 +96,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     data = fit.to_dict()
     data["settings"].update({"measured": args.measured, "seed": fit_value(args, "seed")})
     iso = data["iso"]
-    rows = [
-        [n, v["value"], v["stderr"], v["ci95"][0], v["ci95"][1], "yes" if v["identifiable"] else "no"]
-        for n, v in data["parameters"].items()
-    ]
-    text = table(["parameter", "value", "stderr", "95% low", "95% high", "identifiable"], rows)
+    text = parameter_table(data["parameters"], data["settings"]["bootstrap"])
     goodness = data["goodness_of_fit"]
     text += (
         f"\nresidual RMS {fit.residual_rms_log10:.4g} in log10 over {measurement.n_values} values (|Z| and phase)"

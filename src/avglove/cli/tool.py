@@ -76,9 +76,11 @@ def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
             f"{MAX_FORCED_HARMONIC} harmonics"
         )
     if (n + 1) * blow >= MAX_FREQUENCY_HZ:
+        most = int(MAX_FREQUENCY_HZ / blow) - 2
+        which = f"--harmonics {n}" if args.harmonics is not None else f"the default {n} harmonics"
         raise AvgloveError(
-            f"--harmonics {n} at --blow-hz {blow:g}: the harmonics and the first left out must stay below "
-            f"{MAX_FREQUENCY_HZ:g} Hz; at most {int(MAX_FREQUENCY_HZ / blow) - 2}"
+            f"--blow-hz {blow:g} with {which}: the harmonics and the first left out must stay below "
+            f"{MAX_FREQUENCY_HZ:g} Hz; give --harmonics {most} or fewer"
         )
     if args.pulse_record is not None:
         refuse_with(
