@@ -29,10 +29,10 @@ from ...metrics.impedance import DrivingPoint, ImpedanceCheck, driving_point, ha
 from ...results import TabularResult, flat_table
 from .measurement import _increasing_frequencies
 from .minimizer import ALPHA, OUTLIER_THRESHOLD
-from .problem import _Curves, _Problem, _robust, _screen, _Stages
+from .problem import _Curves
 from .result import fitted_parameters
-from .space import FitSpace, _check_settings
-from .uncertainty import PROFILE_FRACTIONS, _assess, _bootstrap
+from .space import FitSpace, _check_settings, _checked_bounds, _enough_values
+from .uncertainty import _solve
 
 __all__ = ["IMPEDANCE_COLUMNS", "ImpedanceMeasurement", "hand_fit_space", "HandFit", "fit_hand"]
 
@@ -166,8 +166,7 @@ def hand_fit_space(
     """
     values = hand.parameter_values(base)
     names = tuple(hand.symbols if params is None else params)
-    if not names:
-        raise AvgloveError("params: name at least one parameter to fit")
+    bounds = _checked_bounds(names, bounds)
     unknown = [n for n in names if n not in hand.kinds]
     if unknown:
         raise AvgloveError(
@@ -176,12 +175,6 @@ def hand_fit_space(
     repeated = sorted({n for n in names if names.count(n) > 1})
     if repeated:
         raise AvgloveError(f"params: {repeated[0]} is named twice")
-    bounds = dict(bounds or {})
-    stray = [n for n in bounds if n not in names]
-    if stray:
-        raise AvgloveError(
-            f"bounds for {stray[0]} do not apply: {stray[0]} is not fitted (fitted: {', '.join(names)})"
-        )
     lower, upper = [], []
     for name in names:
         kind = hand.kinds[name]
@@ -402,20 +395,23 @@ def fit_hand(
     )
     topology = get_hand(hand)
     space = hand_fit_space(topology, params, bounds, base)
-    p = len(space.names)
-    if measurement.n_values <= p:
-        raise AvgloveError(
-            f"{measurement.source}: {measurement.n_values} measured values for {p} fitted parameters: need more "
-            "values than parameters (fit fewer with params, or measure more)"
-        )
+    _enough_values(measurement, len(space.names))
     start = topology.parameter_values(base)
-    model = _ImpedanceCurves(measurement, space, topology, start)
-    problem = _Problem(model, measurement.log10_values(), measurement.log10_sigma(), space, loss)
-    progress = _Stages(on_progress, starts + p * len(PROFILE_FRACTIONS) + bootstrap)
-    best, m = _screen(problem, starts, candidates, rng, progress)
-    problem, best = _robust(problem, best, measurement.weighted)
-    state = _assess(problem, measurement, best, alpha, outlier_threshold, progress, starts)
-    _, ci_bootstrap = _bootstrap(problem, state, bootstrap, bootstrap_method, rng, progress)
+    solved = _solve(
+        _ImpedanceCurves(measurement, space, topology, start),
+        measurement,
+        space,
+        loss=loss,
+        starts=starts,
+        candidates=candidates,
+        bootstrap=bootstrap,
+        bootstrap_method=bootstrap_method,
+        rng=rng,
+        alpha=alpha,
+        outlier_threshold=outlier_threshold,
+        on_progress=on_progress,
+    )
+    state = solved.state
     values = dict(start)
     values.update({n: float(v) for n, v in zip(space.names, state.spread.theta)})
     fitted = _fitted_hand(topology, values, measurement, name, axis)
@@ -424,21 +420,11 @@ def fit_hand(
     )
     return HandFit(
         hand=fitted,
-        names=space.names,
-        values=state.spread.theta,
-        stderr=state.spread.stderr,
-        ci95=ci_bootstrap if ci_bootstrap is not None else state.ci_jacobian,
-        ci95_jacobian=state.ci_jacobian,
-        identifiable=state.identifiable,
-        reasons=state.reasons,
-        correlation=state.spread.correlation,
+        **solved.fields(),
         measurement=measurement,
         fitted=at_measured,
-        residual_rms_log10=state.rms,
-        goodness=state.goodness,
-        at_bound=state.at_bound,
         check=driving_point(fitted).check(),
-        settings=_settings(topology, measurement, space, starts, m, bootstrap, loss),
+        settings=_settings(topology, measurement, space, starts, solved.candidates, bootstrap, loss),
     )
 
 

@@ -10,10 +10,10 @@ import numpy as np
 from ...core.parameters import GEL_GLOVE, Parameters
 from .measurement import Measurement, _value_labels
 from .prediction import _covariance_draws, _predict, _prediction
-from .problem import _Model, _Problem, _robust, _screen, _Stages
+from .problem import _Model, _Problem
 from .result import GloveFit
 from .space import _checked_space
-from .uncertainty import PROFILE_FRACTIONS, _assess, _bootstrap, _settings, _State
+from .uncertainty import _assess, _settings, _solve, _State
 
 __all__ = ["ALPHA", "OUTLIER_THRESHOLD", "EXAMPLE_GLOVE", "fit_glove"]
 
@@ -125,38 +125,38 @@ def fit_glove(
         bootstrap_method=bootstrap_method,
         hand=hand,
     )
-    model = _Model(measurement, space, base)
-    problem = _Problem(model, measurement.log10_values(), measurement.log10_sigma(), space, loss)
-    progress = _Stages(on_progress, starts + len(space.names) * len(PROFILE_FRACTIONS) + bootstrap)
-    best, m = _screen(problem, starts, candidates, rng, progress)
-    problem, best = _robust(problem, best, measurement.weighted)
-    state = _assess(problem, measurement, best, alpha, outlier_threshold, progress, starts)
-    samples_u, ci_bootstrap = _bootstrap(problem, state, bootstrap, bootstrap_method, rng, progress)
-    settings = _settings(measurement, space, starts, m, bootstrap, bootstrap_method, state, loss)
+    solved = _solve(
+        _Model(measurement, space, base),
+        measurement,
+        space,
+        loss=loss,
+        starts=starts,
+        candidates=candidates,
+        bootstrap=bootstrap,
+        bootstrap_method=bootstrap_method,
+        rng=rng,
+        alpha=alpha,
+        outlier_threshold=outlier_threshold,
+        on_progress=on_progress,
+    )
+    problem, state = solved.problem, solved.state
+    settings = _settings(
+        measurement, space, starts, solved.candidates, bootstrap, bootstrap_method, state, loss
+    )
     performance, screening, curves = _prediction(
-        predict, rng, best.x, state, base, measurement, samples_u, settings
+        predict, rng, state.best.x, state, base, measurement, solved.samples_u, settings
     )
     without = _without_outliers(problem, measurement, state, alpha, outlier_threshold, base, predict, rng)
     return GloveFit(
-        names=space.names,
-        values=state.spread.theta,
-        stderr=state.spread.stderr,
-        ci95=ci_bootstrap if ci_bootstrap is not None else state.ci_jacobian,
-        ci95_jacobian=state.ci_jacobian,
-        identifiable=state.identifiable,
-        reasons=state.reasons,
-        correlation=state.spread.correlation,
+        **solved.fields(),
         measurement=measurement,
         fitted=10.0**state.fitted_log,
-        residual_rms_log10=state.rms,
         n_starts=int(starts),
         bootstrap=int(bootstrap),
         performance=performance,
         screening=screening,
         curves=curves,
         settings=settings,
-        goodness=state.goodness,
-        at_bound=state.at_bound,
         profiles=state.profiles,
         without_outliers=without,
     )

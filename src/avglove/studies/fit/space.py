@@ -109,16 +109,9 @@ def fit_space(
     """
     thesis = DesignSpace.thesis()
     names = tuple(thesis.names if params is None else params)
-    if not names:
-        raise AvgloveError("params: name at least one parameter to fit")
-    bounds = dict(bounds or {})
+    bounds = _checked_bounds(names, bounds)
     for name in names:
         parameter_kind(name)
-    stray = [n for n in bounds if n not in names]
-    if stray:
-        raise AvgloveError(
-            f"bounds for {stray[0]} do not apply: {stray[0]} is not fitted (fitted: {', '.join(names)})"
-        )
     lower, upper = [], []
     for name in names:
         if name in bounds:
@@ -140,6 +133,30 @@ def fit_space(
     return FitSpace(names, checked.lower, checked.upper, log)
 
 
+def _checked_bounds(
+    names: tuple[str, ...], bounds: Mapping[str, tuple[float, float]] | None
+) -> dict[str, Any]:
+    """``bounds`` as a dict, where at least one parameter is fitted and every bound is for a fitted one."""
+    if not names:
+        raise AvgloveError("params: name at least one parameter to fit")
+    bounds = dict(bounds or {})
+    stray = [n for n in bounds if n not in names]
+    if stray:
+        raise AvgloveError(
+            f"bounds for {stray[0]} do not apply: {stray[0]} is not fitted (fitted: {', '.join(names)})"
+        )
+    return bounds
+
+
+def _enough_values(measurement: Any, p: int) -> None:
+    """Refuse a measurement with no more values than the ``p`` parameters fitted to it."""
+    if measurement.n_values <= p:
+        raise AvgloveError(
+            f"{measurement.source}: {measurement.n_values} measured values for {p} fitted parameters: need "
+            "more values than parameters (fit fewer with params, or measure more)"
+        )
+
+
 def _checked_space(
     measurement: Measurement, params: Any, bounds: Any, base: Parameters, hand: Any = None, **settings: Any
 ) -> FitSpace:
@@ -149,12 +166,7 @@ def _checked_space(
     space = fit_space(params, bounds, base)
     if hand is not None and not hand.is_thesis:
         space = replace(space, hand=hand)
-    p = len(space.names)
-    if measurement.n_values <= p:
-        raise AvgloveError(
-            f"{measurement.source}: {measurement.n_values} measured values for {p} fitted parameters: need "
-            "more values than parameters (fit fewer with params, or measure more)"
-        )
+    _enough_values(measurement, len(space.names))
     return space
 
 

@@ -12,7 +12,7 @@ from scipy import stats
 
 from .diagnostics import Goodness, goodness_of_fit, leverage, profile_rises
 from .measurement import Measurement
-from .problem import RESOLUTION_LOG10, _Problem, _sensitivity, _Stages
+from .problem import RESOLUTION_LOG10, _Curves, _Problem, _robust, _screen, _sensitivity, _Stages
 from .space import FitSpace
 
 __all__ = [
@@ -387,3 +387,58 @@ def _settings(
         f"chi-square above {state.profiles['threshold']:.3g} on both sides of the fit",
         "at_bound_when": f"within {AT_BOUND:g} of its range (fitting coordinates) of a bound",
     }
+
+
+@dataclass(frozen=True, eq=False)
+class _Solved:
+    """One fit carried through: the problem (with its robust scale), the assessed state, the Sobol sample's
+    size and the bootstrap's parameter sets and intervals (None without it)."""
+
+    problem: _Problem
+    state: _State
+    candidates: int
+    samples_u: np.ndarray | None
+    ci_bootstrap: np.ndarray | None
+
+    def fields(self) -> dict[str, Any]:
+        """What every fit result reports of it: the parameters, their spread, identifiability and goodness."""
+        state = self.state
+        return {
+            "names": state.space.names,
+            "values": state.spread.theta,
+            "stderr": state.spread.stderr,
+            "ci95": self.ci_bootstrap if self.ci_bootstrap is not None else state.ci_jacobian,
+            "ci95_jacobian": state.ci_jacobian,
+            "identifiable": state.identifiable,
+            "reasons": state.reasons,
+            "correlation": state.spread.correlation,
+            "residual_rms_log10": state.rms,
+            "goodness": state.goodness,
+            "at_bound": state.at_bound,
+        }
+
+
+def _solve(
+    model: _Curves,
+    measurement: Any,
+    space: FitSpace,
+    *,
+    loss: str,
+    starts: int,
+    candidates: int,
+    bootstrap: int,
+    bootstrap_method: str,
+    rng: np.random.Generator,
+    alpha: float,
+    outlier_threshold: float,
+    on_progress: Any,
+) -> _Solved:
+    """Screen, refine (with the robust loss where chosen), assess and bootstrap: the fit every study of this
+    package makes of its model's curves (a glove's transmissibility, a hand's impedance)."""
+    problem = _Problem(model, measurement.log10_values(), measurement.log10_sigma(), space, loss)
+    progress = _Stages(on_progress, starts + len(space.names) * len(PROFILE_FRACTIONS) + bootstrap)
+    best, m = _screen(problem, starts, candidates, rng, progress)
+    problem, best = _robust(problem, best, measurement.weighted)
+    state = _assess(problem, measurement, best, alpha, outlier_threshold, progress, starts)
+    samples_u, ci_bootstrap = _bootstrap(problem, state, bootstrap, bootstrap_method, rng, progress)
+    return _Solved(problem, state, m, samples_u, ci_bootstrap)
