@@ -185,6 +185,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     import numpy as np
 
+    from ..core.parameters import as_values
     from ..core.tool import ToolParameters
     from ..files import atomic_write_text
     from ..results import write_csv
@@ -199,8 +200,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     tasks = parse_tasks(args.tasks)  # before any work: a bad --task is refused at once
     hand, params = hand_and_parameters(args)
-    values = hand.values_for(params)
-    values = values.as_dict() if hasattr(values, "as_dict") else dict(values)
+    values = as_values(hand.values_for(params))
     out = output_folder(args)
     m_T, m_hd = or_default(args, "tool_mass", DEFAULTS), or_default(args, "handle_mass", DEFAULTS)
     if args.mount_stiffness is None:

@@ -65,7 +65,7 @@ from ..io import load_toml
 from ..limits import AXES, HANDS
 from .handarm import GLOVED, UNGLOVED
 from .model import BASE, GROUND, Dof, Model, SpringDamper
-from .parameters import GEL_GLOVE, PARAMETER_NAMES, physical_value
+from .parameters import GEL_GLOVE, PARAMETER_NAMES, as_values, physical_value
 
 __all__ = ["PALM_SKIN", "FINGER_SKIN", "Hand", "HandError", "hand_preset", "load_hand", "get_hand"]
 
@@ -234,7 +234,7 @@ class Hand:
         """
         if self.values is None:
             return params
-        merged = {name: params[name] for name in params}
+        merged = as_values(params)
         merged.update(self.values)
         return merged
 

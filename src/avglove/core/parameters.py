@@ -39,6 +39,7 @@ __all__ = [
     "PHYSICAL_MAX",
     "KIND_UNITS",
     "physical_value",
+    "as_values",
 ]
 
 KIND_UNITS = {
@@ -243,6 +244,32 @@ class Parameters:
 
 def _checked_value(name: str, value: Any) -> Any:
     return physical_value(name, value, _KINDS[name])
+
+
+def as_values(values: Mapping[str, Any]) -> dict[str, Any]:
+    """A parameter set or any mapping of symbols to values as a plain ``dict`` (a copy).
+
+    :class:`Parameters` reads like a mapping (``params[name]``, ``for name in params``) but is not one that
+    ``dict()`` takes; where values are added to a set (a design's variables, a hand's own values) this is the
+    one way to copy it.
+
+    Parameters
+    ----------
+    values : Parameters or mapping
+        The values by symbol.
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> as_values(GEL_GLOVE)["k_s"] == GEL_GLOVE.k_s, as_values({"k": 1.0})
+    (True, {'k': 1.0})
+    """
+    if isinstance(values, Parameters):
+        return values.as_dict()
+    return {name: values[name] for name in values}
 
 
 def physical_value(

@@ -23,7 +23,7 @@ import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import Model
-from ..core.parameters import GEL_GLOVE, parameter_kind
+from ..core.parameters import GEL_GLOVE, as_values, parameter_kind
 from ..errors import ParameterError, SingularSystemError
 from ..solvers.harmonic import harmonic_response
 from ..solvers.kernel import Program, compile_program, solve_outputs
@@ -110,7 +110,7 @@ def _design_values(
         )
     if len(set(names)) != len(names):
         raise ParameterError(f"names repeat a variable: {list(names)}")
-    values: dict[str, Any] = base.as_dict() if hasattr(base, "as_dict") else {k: base[k] for k in base}
+    values: dict[str, Any] = as_values(base)
     values.update({name: value for name, (value, _) in extra.items()})
     for j, name in enumerate(names):
         kind = extra[name][1] if name in extra else parameter_kind(name)

@@ -40,7 +40,7 @@ import numpy as np
 
 from ..core.handarm import GLOVED, UNGLOVED
 from ..core.model import BASE, GROUND, Model
-from ..core.parameters import GEL_GLOVE
+from ..core.parameters import GEL_GLOVE, as_values
 from ..errors import AvgloveError, ModelError
 from ..limits import MIN_FREQUENCY_HZ, SPECTRA
 from ..results import TabularResult
@@ -469,7 +469,7 @@ def vibration_power(
         raise AvgloveError("give f_hz or bands, not both and not neither")
     f = band_centre_hz(band_numbers(bands)) if bands is not None else np.asarray(f_hz, dtype=float)
     checked = _check_groups(groups, model, reference)
-    values = params.as_dict() if hasattr(params, "as_dict") else dict(params)
+    values = as_values(params)
     return VPAResult(
         np.atleast_1d(f), damper_power(values, f, reference), damper_power(values, f, model), checked
     )

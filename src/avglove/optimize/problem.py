@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 from pymoo.core.problem import Problem
 
-from ..core.parameters import GEL_GLOVE, Parameters
+from ..core.parameters import GEL_GLOVE, Parameters, as_values
 from ..errors import ParameterError
 from ..limits import OBJECTIVE_SETS
 from ..metrics.designs import evaluate_designs
@@ -213,8 +213,7 @@ class VPAProblem(GloveProblem):
         groups = DEFAULT_GROUPS if self.hand is None else hand_groups(self.hand)
         self._groups = (groups["palm"], groups["fingers"])
         values, models = self.on_hand(base)
-        values = values.as_dict() if hasattr(values, "as_dict") else dict(values)
-        reference = damper_power(values, band_centre_hz(self.bands), models["reference"])
+        reference = damper_power(as_values(values), band_centre_hz(self.bands), models["reference"])
         self._ungloved = np.array([np.sum(self._weight * reference.of(g)[0]) for g in self._groups])
 
     def evaluate_designs(self, X: np.ndarray) -> np.ndarray:
@@ -223,7 +222,7 @@ class VPAProblem(GloveProblem):
 
         X = np.atleast_2d(np.asarray(X, dtype=float))
         base, models = self.on_hand(self.base)
-        values = base.as_dict() if hasattr(base, "as_dict") else dict(base)
+        values = as_values(base)
         values.update({name: X[:, j] for j, name in enumerate(self.space.names)})
         power = damper_power(values, band_centre_hz(self.bands), models["model"], n_designs=X.shape[0])
         gloved = np.column_stack([power.of(g) @ self._weight for g in self._groups])

@@ -407,6 +407,7 @@ def rounding_bound(
     >>> bool(0 < dT[0] < 1e-2)
     True
     """
+    from ..core.parameters import as_values
     from ..metrics.transmissibility import weighted_transmissibility
 
     names = list(printed)
@@ -418,7 +419,7 @@ def rounding_bound(
         return max(v - printed_precision(v), low), min(v + printed_precision(v), high)
 
     lo, hi = (np.array(x) for x in zip(*(span(n) for n in names)))
-    base = params.as_dict() if hasattr(params, "as_dict") else dict(params)
+    base = as_values(params)
     values = {k: np.full(2 * len(names), float(v)) for k, v in base.items()}
     for j, n in enumerate(names):
         values[n][2 * j], values[n][2 * j + 1] = lo[j], hi[j]

@@ -10,7 +10,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import qmc
 
-from ...core.parameters import Parameters
+from ...core.parameters import Parameters, as_values
 from ...errors import AvgloveError
 from .measurement import _SITES, Measurement
 from .space import FitSpace, _varies_hand
@@ -223,8 +223,7 @@ def _amplitudes(
     gloved = {s: np.abs(x) for s, x in site_responses(values, n, f_hz, gloved_model).items()}
     if bare is None:
         hand = _varies_hand(space)
-        fixed = on_hand.as_dict() if hasattr(on_hand, "as_dict") else dict(on_hand)
-        solved = site_responses(values if hand else fixed, n if hand else 1, f_hz, ungloved)
+        solved = site_responses(values if hand else as_values(on_hand), n if hand else 1, f_hz, ungloved)
         bare = {s: np.abs(x) for s, x in solved.items()}
     return gloved, bare
 

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from ...core.parameters import GEL_GLOVE, Parameters
+from ...core.parameters import GEL_GLOVE, Parameters, as_values
 from ...core.tool import ToolParameters
 from ...errors import AvgloveError
 from ...excitation import ForceHarmonics
@@ -234,7 +234,7 @@ class ToolProblem(GloveProblem):
     def _hand_values(self) -> dict[str, Any]:
         """The hand-arm, glove and wheel values of the base set on this problem's hand."""
         base, _ = self.on_hand(self.base)
-        return base.as_dict() if hasattr(base, "as_dict") else dict(base)
+        return as_values(base)
 
     def _values(self, X: np.ndarray) -> dict[str, Any]:
         column = {n: X[:, j] for j, n in enumerate(self.space.names)}
