@@ -20,6 +20,17 @@ __all__ = ["COMMAND"]
 
 FINISHED = ("impedance.json",)
 
+_ISO_KEYS = (
+    "modulus_lower",
+    "modulus_upper",
+    "phase_lower_deg",
+    "phase_upper_deg",
+    "inside",
+    "modulus_inside",
+    "phase_inside",
+)
+"""What each frequency's record takes from the ISO check's (:meth:`ImpedanceCheck.rows`)."""
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_hand_option(parser)
@@ -77,6 +88,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     centres = result if args.freq is None else driving_point(hand, None, params)
     iso = centres.check(axis)
     at_freq = None if args.no_iso else (iso if args.freq is None else result.check(axis, option="--freq"))
+    checked = at_freq.rows() if at_freq is not None else []
     rows = []
     records = []
     for i, f in enumerate(result.frequency_hz):
@@ -91,24 +103,14 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         }
         row: list[Any] = [float(f), record["modulus"], record["phase_deg"], record["apparent_mass_kg"]]
         row.append(record["absorbed_power"])
-        if at_freq is not None:
-            r = at_freq.reference
-            record.update(
-                {
-                    "modulus_lower": float(r.modulus_lower[i]),
-                    "modulus_upper": float(r.modulus_upper[i]),
-                    "phase_lower_deg": float(r.phase_lower_deg[i]),
-                    "phase_upper_deg": float(r.phase_upper_deg[i]),
-                    "inside": bool(at_freq.inside[i]),
-                    "modulus_inside": bool(at_freq.modulus_inside[i]),
-                    "phase_inside": bool(at_freq.phase_inside[i]),
-                }
-            )
+        if checked:
+            c = checked[i]  # the check's own record at this frequency (ImpedanceCheck.rows)
+            record.update({key: c[key] for key in _ISO_KEYS})
             row += [
-                f"{r.modulus_lower[i]:.4g} to {r.modulus_upper[i]:.4g}",
-                "yes" if at_freq.modulus_inside[i] else "no",
-                f"{r.phase_lower_deg[i]:.4g} to {r.phase_upper_deg[i]:.4g}",
-                "yes" if at_freq.phase_inside[i] else "no",
+                f"{c['modulus_lower']:.4g} to {c['modulus_upper']:.4g}",
+                "yes" if c["modulus_inside"] else "no",
+                f"{c['phase_lower_deg']:.4g} to {c['phase_upper_deg']:.4g}",
+                "yes" if c["phase_inside"] else "no",
             ]
         records.append(record)
         rows.append(row)
