@@ -51,7 +51,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import tomllib
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -183,14 +183,7 @@ class Hand:
     @functools.cached_property
     def kinds(self) -> dict[str, str]:
         """Each symbol the hand reads and its kind (``"mass"``, ``"stiffness"``, ``"damping"``), in file order."""
-        kinds: dict[str, str] = {}
-        for dof in self.dofs:
-            kinds.update(dict.fromkeys(dof.mass, "mass"))
-        kinds.update(dict.fromkeys(self.palm_skin + self.finger_skin, "mass"))
-        for link in self.links:
-            kinds.update(dict.fromkeys(link.k, "stiffness"))
-            kinds.update(dict.fromkeys(link.c, "damping"))
-        return kinds
+        return dict(_uses(self))
 
     @property
     def symbols(self) -> tuple[str, ...]:
@@ -444,6 +437,17 @@ class Hand:
         return "\n".join(lines) + "\n"
 
 
+def _uses(hand: Hand) -> Iterator[tuple[str, str]]:
+    """Every use of a symbol in the hand and the kind it is used as, in file order: the masses, the skin, the
+    links' stiffness and damping."""
+    for dof in hand.dofs:
+        yield from ((s, "mass") for s in dof.mass)
+    yield from ((s, "mass") for s in hand.palm_skin + hand.finger_skin)
+    for link in hand.links:
+        yield from ((s, "stiffness") for s in link.k)
+        yield from ((s, "damping") for s in link.c)
+
+
 def _check_hand(hand: Hand) -> None:
     """Raise :class:`HandError` where the hand's parts do not fit together."""
     where = f"hand {hand.name!r}"
@@ -471,16 +475,8 @@ def _check_hand(hand: Hand) -> None:
         if not link.k and not link.c:
             raise HandError(f"{where}: link {link.a}-{link.b} has neither a stiffness k nor a damping c")
     kinds: dict[str, set[str]] = {}
-    for dof in hand.dofs:
-        for s in dof.mass:
-            kinds.setdefault(s, set()).add("mass")
-    for s in hand.palm_skin + hand.finger_skin:
-        kinds.setdefault(s, set()).add("mass")
-    for link in hand.links:
-        for s in link.k:
-            kinds.setdefault(s, set()).add("stiffness")
-        for s in link.c:
-            kinds.setdefault(s, set()).add("damping")
+    for symbol, kind in _uses(hand):
+        kinds.setdefault(symbol, set()).add(kind)
     for symbol, used in kinds.items():
         if len(used) > 1:
             raise HandError(f"{where}: symbol {symbol!r} is used as {' and as '.join(sorted(used))}")
