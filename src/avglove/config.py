@@ -23,6 +23,7 @@ __all__ = [
     "parameters_from",
     "hand_parameters_from",
     "hand_change",
+    "as_typed",
 ]
 
 
@@ -277,13 +278,35 @@ def parameters_from(
         except ParameterError as error:
             raise ParameterError(f"--config {str(config)!r}: {error}") from None
     items = list(assignments)
-    typed = {item.partition("=")[0].strip(): item.strip() for item in items}
+    typed = as_typed(items)
     for name, value in parse_assignments(items).items():
         try:
             params = params.replace(**{name: value})
         except ParameterError as error:
-            raise ParameterError(f"--set {typed[name]}: {error}") from None
+            raise ParameterError(f"{typed[name]}: {error}") from None
     return params
+
+
+def as_typed(items: Iterable[str], option: str = "--set") -> dict[str, str]:
+    """Each ``NAME=VALUE`` item by its name, as a message gives it back: the option and the item as typed.
+
+    Parameters
+    ----------
+    items : iterable of str
+        ``NAME=VALUE`` items.
+    option : str, default "--set"
+        The option that gave them.
+
+    Returns
+    -------
+    dict of str to str
+
+    Examples
+    --------
+    >>> as_typed([" k_4=1e3"])
+    {'k_4': '--set k_4=1e3'}
+    """
+    return {item.partition("=")[0].strip(): f"{option} {item.strip()}" for item in items}
 
 
 def hand_parameters_from(
@@ -324,7 +347,7 @@ def hand_parameters_from(
     if hand.takes_parameter_set:
         return hand, parameters_from(assignments, config, base)
     items = list(assignments)
-    typed = {item.partition("=")[0].strip(): f"--set {item.strip()}" for item in items}
+    typed = as_typed(items)
     changes: list[tuple[str, float, str]] = []
     if config is not None:
         where = f"--config {str(config)!r}"

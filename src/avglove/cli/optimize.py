@@ -84,7 +84,7 @@ _FIELDS = {
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from ..config import hand_change, parse_assignments, read_optimize_config
+    from ..config import as_typed, hand_change, parse_assignments, read_optimize_config
     from ..core.hands import get_hand
     from ..core.parameters import GEL_GLOVE
     from ..optimize.runs import plan_ranges, run_range
@@ -112,15 +112,13 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             chosen[key] = getattr(args, key)
     settings = dataclasses.replace(_DEFAULTS, **{_FIELDS[key]: value for key, value in chosen.items()})
     fixed = {**(config.parameters if config else {}), **parse_assignments(args.assignments)}
-    assigned = parse_assignments(args.assignments)
+    typed = as_typed(args.assignments)
     hand, base = get_hand(args.hand), GEL_GLOVE
     for name, value in fixed.items():
         try:
             hand, base = hand_change(hand, base, name, value)
         except AvgloveError as error:
-            typed = {item.partition("=")[0].strip(): item.strip() for item in args.assignments}
-            where = f"--set {typed[name]}" if name in assigned else f"--config {args.config!r}"
-            raise AvgloveError(f"{where}: {error}") from None
+            raise AvgloveError(f"{typed.get(name, f'--config {args.config!r}')}: {error}") from None
     space = DesignSpace.from_bounds(config.variables) if config and config.variables is not None else None
     jobs = plan_ranges(
         args.range_name,
@@ -135,7 +133,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     optimized = {n for job in jobs for n in job.problem.space.names}
     for name in fixed:
         if name in optimized:
-            where = f"--set {name}" if name in assigned else f"--config {args.config!r}: {name}"
+            where = f"--set {name}" if name in typed else f"--config {args.config!r}: {name}"
             raise AvgloveError(
                 f"{where} does not apply: {name} is optimized (fix it by leaving it out of the config's "
                 "[variables])"
