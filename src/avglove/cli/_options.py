@@ -105,7 +105,7 @@ def hand_on_wheel(args: argparse.Namespace, base: Any = None) -> tuple[Any, Any,
     metrics take them (the thesis's hand: ``UNGLOVED`` and ``GLOVED``, its values the parameter set).
     """
     hand, params = hand_and_parameters(args, base)
-    return hand, hand.values_for(params), {"reference": hand.ungloved, "model": hand.gloved}
+    return hand, hand.values_for(params), hand.on_wheel
 
 
 def with_hand(hand: Any, data: dict[str, Any], text: str) -> tuple[dict[str, Any], str]:
