@@ -23,6 +23,9 @@ __all__ = [
     "read_input",
     "SPECTRUM_COLUMNS",
     "MAX_INPUT_BYTES",
+    "AXIS_COLUMNS",
+    "ONE_AXIS_COLUMN",
+    "read_acceleration_record",
 ]
 
 
@@ -291,3 +294,76 @@ def read_band_spectrum(path: str | Path, option: str) -> tuple[np.ndarray, np.nd
         if any(data[column] < 0):
             raise AvgloveError(f"{option} {str(path)!r}: {column} must be >= 0 in every row")
     return data["frequency_hz"], data["acceleration_rms_m_s2"]
+
+
+AXIS_COLUMNS = {
+    "x_h": "acceleration_x_h_m_s2",
+    "y_h": "acceleration_y_h_m_s2",
+    "z_h": "acceleration_z_h_m_s2",
+}
+"""The column of each axis's acceleration (m/s^2) in a triaxial record (the basicentric axes of ISO 5349-1);
+``acceleration_x_m_s2`` (and y, z) are read as the same."""
+
+ONE_AXIS_COLUMN = "acceleration_m_s2"
+"""The column of a record of one axis, not named (the hand's axis)."""
+
+
+def read_acceleration_record(
+    path: str | Path, option: str
+) -> tuple[dict[str, np.ndarray], np.ndarray | None]:
+    """An acceleration record: one axis (:data:`ONE_AXIS_COLUMN`, or one of :data:`AXIS_COLUMNS`) or all three.
+
+    Parameters
+    ----------
+    path : path
+        The CSV file: the acceleration columns, and ``time_s`` where the rate is not given otherwise.
+    option : str
+        The option that named it, as messages give it.
+
+    Returns
+    -------
+    records : dict of str to ndarray
+        The samples (m/s^2) per axis (``"x_h"``, ``"y_h"``, ``"z_h"``, in that order), or ``{None: samples}``
+        for a record of one axis that does not name it.
+    time_s : ndarray or None
+        The ``time_s`` column, if there is one.
+
+    Raises
+    ------
+    AvgloveError
+        Naming ``option`` and the file: what :func:`read_csv_columns` refuses (an axis named twice, rows of
+        unequal length, a NaN), no acceleration column, two axes of three, or an axis column beside
+        :data:`ONE_AXIS_COLUMN`.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "r.csv"
+    >>> _ = path.write_text("acceleration_x_h_m_s2,acceleration_y_h_m_s2,acceleration_z_h_m_s2\\n1,2,3\\n0,0,1\\n")
+    >>> records, t = read_acceleration_record(path, "--signal")
+    >>> list(records), records["z_h"], t
+    (['x_h', 'y_h', 'z_h'], array([3., 1.]), None)
+    """
+    aliases = {column.replace("_h_m_s2", "_m_s2"): column for column in AXIS_COLUMNS.values()}
+    data = read_csv_columns(
+        path, ("time_s", ONE_AXIS_COLUMN, *AXIS_COLUMNS.values()), option=option, aliases=aliases
+    )
+    where = f"{option} {str(path)!r}"
+    named = {axis: data[column] for axis, column in AXIS_COLUMNS.items() if column in data}
+    if ONE_AXIS_COLUMN in data and named:
+        raise ConfigError(
+            f"{where}: {ONE_AXIS_COLUMN} (one axis, not named) beside {', '.join(AXIS_COLUMNS[a] for a in named)}: "
+            "give either one column or the axes' columns"
+        )
+    if ONE_AXIS_COLUMN not in data and not named:
+        raise ConfigError(
+            f"{where}: no acceleration column; give {ONE_AXIS_COLUMN} (one axis) or "
+            f"{', '.join(AXIS_COLUMNS.values())} (three)"
+        )
+    if len(named) == 2:
+        absent = next(column for axis, column in AXIS_COLUMNS.items() if axis not in named)
+        raise ConfigError(
+            f"{where} has two axes of three: add {absent} (zeros if that axis did not vibrate), "
+            "or give one axis alone"
+        )
+    return (named or {None: data[ONE_AXIS_COLUMN]}), data.get("time_s")

@@ -7,6 +7,7 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import MIN_SIGNAL_RATE_HZ
+from ._axes import add_axis_options, axes_given, axis_hands, axis_notes
 from ._common import INPUT_FILE, Command, choice, real, table
 from ._options import add_hand_option, add_parameter_options, add_report_options, hand_on_wheel, with_hand
 
@@ -24,8 +25,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     source.add_argument(
         "--signal",
         metavar="CSV",
-        help="acceleration record, column acceleration_m_s2 (with --fs) or time_s,acceleration_m_s2; "
-        + INPUT_FILE,
+        help="acceleration record: one axis, column acceleration_m_s2 (the --hand's axis), or triaxial, "
+        "columns acceleration_x_h_m_s2,acceleration_y_h_m_s2,acceleration_z_h_m_s2 (a_hv of ISO 5349-1 over "
+        "the three); with time_s or --fs; " + INPUT_FILE,
     )
     parser.add_argument(
         "--fs",
@@ -49,6 +51,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="daily exposure in hours, up to 24 (default: 8)",
     )
     add_hand_option(parser)
+    add_axis_options(parser, "a triaxial --signal")
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -59,65 +62,153 @@ def _hours(value: float | None) -> str:
     return f"{value:.3g}"
 
 
+def _record(args: argparse.Namespace) -> tuple[dict[Any, Any], Any]:
+    """The ``--signal`` record by axis and its times, checked against ``--fs``."""
+    from ..io import read_acceleration_record
+
+    records, t_s = read_acceleration_record(args.signal, "--signal")
+    if t_s is not None and args.fs is not None:
+        raise AvgloveError("--fs does not apply: --signal has a time_s column")
+    if t_s is None and args.fs is None:
+        raise AvgloveError(f"--signal {args.signal!r} has no time_s column: give its sample rate with --fs")
+    size = next(iter(records.values())).size
+    if size < 2:
+        raise AvgloveError(f"--signal {args.signal!r} has {size} sample: need at least 2")
+    if args.fs is not None and args.fs < MIN_SIGNAL_RATE_HZ:
+        raise AvgloveError(
+            f"--fs {args.fs:g} is not allowed: W_h weights content up to 1250 Hz, "
+            f"so the record must be sampled at >= {MIN_SIGNAL_RATE_HZ:g} Hz"
+        )
+    return records, t_s
+
+
+def _columns(hours: float) -> list[str]:
+    from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE
+
+    return [
+        f"A(8) for {hours:g} h (m/s^2)",
+        f"hours to {ACTION_VALUE:g} m/s^2",
+        f"hours to {LIMIT_VALUE:g} m/s^2",
+    ]
+
+
+def _eu_lines() -> str:
+    from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE
+
+    return (
+        f"\nEU 2002/44/EC: action value {ACTION_VALUE} m/s^2, limit value {LIMIT_VALUE} m/s^2"
+        "\n'> 24': not reached within a day"
+    )
+
+
+def _triaxial(args: argparse.Namespace, hand: Any, params: Any, records: dict, t_s: Any) -> tuple[dict, str]:
+    """``exposure`` of a record that names its axes: each axis's a_hw, a_hv, A(8)."""
+    from ..metrics.triaxial import AxisHand, predict_triaxial_exposure
+
+    hands, glove = axis_hands(args, hand)
+    unrecorded = [axis for axis in hands if axis not in records and axis != hand.axis]
+    if unrecorded:
+        raise AvgloveError(
+            f"--hand-{unrecorded[0][0]} does not apply: --signal {args.signal!r} does not record {unrecorded[0]}"
+        )
+    chosen = {
+        axis: AxisHand.of(h, params, glove=axis in glove) for axis, h in hands.items() if axis in records
+    }
+    result = predict_triaxial_exposure(
+        records, fs_hz=args.fs, t_s=t_s, at=args.at, hours=args.hours, hands=chosen, option="--signal"
+    )
+    data = result.to_dict()
+    axes = result.recorded
+    rows = [
+        ["handle", "(measured)" if args.at == "handle" else "(predicted)", result.handle_a_hw, result.handle]
+    ]
+    for site in ("palm", "finger"):
+        for condition, total in getattr(result, site).items():
+            per_axis = {
+                axis: values[site][condition] for axis, values in result.axes.items() if values is not None
+            }
+            rows.append([site, condition, per_axis, total])
+    text = table(
+        [
+            "place",
+            "condition",
+            *(f"a_hw {axis} (m/s^2)" for axis in axes),
+            "a_hv (m/s^2)",
+            *_columns(args.hours),
+        ],
+        [
+            [
+                p,
+                c,
+                *(values.get(axis, "-") for axis in axes),
+                v.a_hw,
+                v.A8,
+                _hours(v.hours_to_action),
+                _hours(v.hours_to_limit),
+            ]
+            for p, c, values, v in rows
+        ],
+    )
+    gloved = bool(result.palm)
+    lines = [f"dominant axis at the handle: {result.dominant}"]
+    if len(axes) == 1:
+        lines.append(f"one axis ({axes[0]}): a_hv = its a_hw, the other two taken as zero")
+    if result.palm and len(result.hand_axes) < len(axes):
+        lines.append(f"palm and finger a_hv over {', '.join(result.hand_axes)} only")
+    lines += axis_notes(axes, {a: h for a, h in hands.items() if a in records}, glove, gloved)
+    data["notes"] = lines
+    text += "\n" + "\n".join(lines) + _eu_lines()
+    return data, text
+
+
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from ..io import read_band_spectrum, read_csv_columns
-    from ..metrics.exposure import ACTION_VALUE, LIMIT_VALUE, predict_exposure
+    from ..io import read_band_spectrum
+    from ..metrics.exposure import predict_exposure
     from ..metrics.transmissibility import SITES
 
     hand, params, models = hand_on_wheel(args)
+    one_axis = ""
     if args.spectrum is not None:
         if args.fs is not None:
             raise AvgloveError("--fs does not apply with --spectrum, only with --signal")
+        if axes_given(args):
+            raise AvgloveError(
+                "--hand-x, --hand-y, --hand-z and --glove-axes apply to a triaxial --signal only"
+            )
         f_hz, a_rms = read_band_spectrum(args.spectrum, "--spectrum")
         result = predict_exposure(params, spectrum=(f_hz, a_rms), at=args.at, hours=args.hours, **models)
     else:
-        data = read_csv_columns(
-            args.signal, ("time_s", "acceleration_m_s2"), required=("acceleration_m_s2",), option="--signal"
-        )
-        if "time_s" in data and args.fs is not None:
-            raise AvgloveError("--fs does not apply: --signal has a time_s column")
-        if "time_s" not in data and args.fs is None:
+        records, t_s = _record(args)
+        if None not in records:
+            return with_hand(hand, *_triaxial(args, hand, params, records, t_s))
+        if axes_given(args):
             raise AvgloveError(
-                f"--signal {args.signal!r} has no time_s column: give its sample rate with --fs"
-            )
-        if data["acceleration_m_s2"].size < 2:
-            raise AvgloveError(
-                f"--signal {args.signal!r} has {data['acceleration_m_s2'].size} sample: need at least 2"
-            )
-        if args.fs is not None and args.fs < MIN_SIGNAL_RATE_HZ:
-            raise AvgloveError(
-                f"--fs {args.fs:g} is not allowed: W_h weights content up to 1250 Hz, "
-                f"so the record must be sampled at >= {MIN_SIGNAL_RATE_HZ:g} Hz"
+                f"--hand-x, --hand-y, --hand-z and --glove-axes apply to a triaxial --signal; {args.signal!r} "
+                "has one column, acceleration_m_s2"
             )
         result = predict_exposure(
             params,
-            signal=data["acceleration_m_s2"],
-            t_s=data.get("time_s"),
+            signal=records[None],
+            t_s=t_s,
             fs_hz=args.fs,
             at=args.at,
             hours=args.hours,
             option="--signal",
             **models,
         )
+        one_axis = (
+            f"\none axis, taken as {hand.axis} (the hand's): a_hv = its a_hw, the other two taken as zero; "
+            "a triaxial record names its columns (acceleration_x_h_m_s2, ...)"
+        )
     rows = [["handle", "(measured)" if args.at == "handle" else "(predicted)", result.handle]]
     for site in SITES:
         for condition, value in getattr(result, site).items():
             rows.append([site, condition, value])
     text = table(
-        [
-            "place",
-            "condition",
-            "a_hw (m/s^2)",
-            f"A(8) for {args.hours:g} h (m/s^2)",
-            f"hours to {ACTION_VALUE:g} m/s^2",
-            f"hours to {LIMIT_VALUE:g} m/s^2",
-        ],
+        ["place", "condition", "a_hw (m/s^2)", *_columns(args.hours)],
         [[p, c, v.a_hw, v.A8, _hours(v.hours_to_action), _hours(v.hours_to_limit)] for p, c, v in rows],
     )
-    text += (
-        f"\nEU 2002/44/EC: action value {ACTION_VALUE} m/s^2, limit value {LIMIT_VALUE} m/s^2"
-        "\n'> 24': not reached within a day"
-    )
+    text += one_axis + _eu_lines()
     return with_hand(hand, result.to_dict(), text)
 
 

@@ -1,4 +1,4 @@
-"""``avglove sample NAME``: the path of a shipped sample input (``fit``, ``compare``, ``exposure``, ``impedance-*``)."""
+"""``avglove sample NAME``: the path of a shipped sample input (``fit``, ``compare``, ``exposure``, ``exposure-3axis``, ``impedance-*``)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from ._options import add_report_options
 
 __all__ = ["COMMAND"]
 
-NAMES = ("fit", "compare", "exposure", "impedance-x", "impedance-y", "impedance-z")
+NAMES = ("fit", "compare", "exposure", "exposure-3axis", "impedance-x", "impedance-y", "impedance-z")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -19,7 +19,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=choice(*NAMES),
         metavar="NAME",
         help="fit (a measured T_p, T_f with std columns), compare (measured palm_relative, finger_relative), "
-        "exposure (a one-third-octave handle spectrum) or impedance-x, impedance-y, impedance-z (the ISO 10068 "
+        "exposure (a one-third-octave handle spectrum), exposure-3axis (a triaxial handle record, for "
+        "exposure --signal) or impedance-x, impedance-y, impedance-z (the ISO 10068 "
         "mean driving-point impedance of that axis, for fit-hand)",
     )
     add_report_options(parser)
@@ -35,7 +36,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 COMMAND = Command(
     "sample",
-    "the path of a sample input file: fit, compare, exposure or impedance-x|y|z",
+    "the path of a sample input file: fit, compare, exposure, exposure-3axis or impedance-x|y|z",
     "Print the path of a sample CSV shipped with avglove, made by the model (seeded): for a first run, e.g. "
     'avglove fit --measured "$(avglove sample fit)" --out fit_out.',
     add_arguments,

@@ -4,9 +4,10 @@
   spectrum of band r.m.s. values ``a_i`` it is ``sqrt(sum((W_h(f_i) a_i)^2))``
   (ISO 5349-1 Eq. A.1); for a sampled record it is the r.m.s. of the record
   weighted by ``|W_h(f)|`` in the frequency domain (Parseval).
-- ``A(8) = a_hv sqrt(T / 8 h)`` for a daily duration ``T``. The model is
-  one-axis, so ``a_hv`` is the ``a_hw`` of that axis (the vibration total
-  value of the other two axes is not modelled and taken as zero).
+- ``A(8) = a_hv sqrt(T / 8 h)`` for a daily duration ``T``. Here one axis is
+  predicted, so ``a_hv`` is the ``a_hw`` of that axis (the other two taken
+  as zero); :mod:`avglove.metrics.triaxial` takes the three axes of a
+  triaxial record together, ``a_hv = sqrt(a_hwx^2 + a_hwy^2 + a_hwz^2)``.
 - The EU Directive 2002/44/EC daily exposure action value is 2.5 m/s^2 and
   the limit value 5 m/s^2; a value is reached after ``8 h (value / a_hv)^2``.
 
@@ -48,6 +49,7 @@ __all__ = [
     "exposure_points",
     "DailyExposure",
     "daily_exposure_of_tasks",
+    "checked_record",
     "predict_exposure",
 ]
 
@@ -393,6 +395,52 @@ def _transfer(
     return {k: np.where(positive, np.concatenate(v), 0.0) for k, v in out.items()}
 
 
+def checked_record(
+    signal: Any, fs_hz: float | None, t_s: Any, option: str = "signal"
+) -> tuple[np.ndarray, float]:
+    """An acceleration record as samples and its sample rate, checked as :func:`predict_exposure` takes it.
+
+    Parameters
+    ----------
+    signal : array_like
+        The samples (m/s^2): 1-D, at least 2, finite.
+    fs_hz : float, optional
+        The sample rate (Hz).
+    t_s : array_like, optional
+        The sample times (s), evenly spaced, instead of ``fs_hz``.
+    option : str, default "signal"
+        How messages name the record.
+
+    Returns
+    -------
+    (ndarray, float)
+        The samples and the sample rate (Hz).
+
+    Raises
+    ------
+    AvgloveError
+        For a record that is not 1-D and finite, times that are not even, or a rate below
+        :data:`MIN_SIGNAL_RATE_HZ` (W_h weights content up to 1250 Hz).
+
+    Examples
+    --------
+    >>> a, fs = checked_record([0.0, 1.0, 0.0], 5000.0, None)
+    >>> a.size, fs
+    (3, 5000.0)
+    """
+    a = np.asarray(signal, dtype=float)
+    if a.ndim != 1 or a.size < 2 or np.any(~np.isfinite(a)):
+        raise AvgloveError(f"{option}: the acceleration record must be 1-D, at least 2 samples, finite")
+    t = as_uniform_time(t_s, fs_hz, a.size)
+    fs = float((t.size - 1) / (t[-1] - t[0]))
+    if not fs >= MIN_SIGNAL_RATE_HZ * (1 - 1e-9):
+        raise AvgloveError(
+            f"{option} is sampled at {fs:.6g} Hz: W_h weights content up to 1250 Hz, "
+            f"so it needs a sample rate >= {MIN_SIGNAL_RATE_HZ:g} Hz"
+        )
+    return a, fs
+
+
 def predict_exposure(
     params: Mapping[str, Any],
     *,
@@ -465,16 +513,7 @@ def predict_exposure(
 
         measured_hw = weighted_rms_spectrum(f, a)
     else:
-        a = np.asarray(signal, dtype=float)
-        if a.ndim != 1 or a.size < 2 or np.any(~np.isfinite(a)):
-            raise AvgloveError("the acceleration record must be 1-D, at least 2 samples, finite")
-        t = as_uniform_time(t_s, fs_hz, a.size)
-        fs = (t.size - 1) / (t[-1] - t[0])
-        if not fs >= MIN_SIGNAL_RATE_HZ * (1 - 1e-9):
-            raise AvgloveError(
-                f"{option} is sampled at {fs:.6g} Hz: W_h weights content up to 1250 Hz, "
-                f"so it needs a sample rate >= {MIN_SIGNAL_RATE_HZ:g} Hz"
-            )
+        a, fs = checked_record(signal, fs_hz, t_s, option)
         f = np.fft.rfftfreq(a.size, 1 / fs)
         A = np.fft.rfft(a)
         ratios = _transfer(params, f, at, reference, model)

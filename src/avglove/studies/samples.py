@@ -10,6 +10,9 @@ A new user needs a file of the right shape before they have one of their own:
 - ``exposure``: a one-third-octave acceleration spectrum of a handle (``exposure --spectrum``):
   the thesis's flat random excitation (``random_excitation_psd_m2_s4_per_hz``) as band r.m.s.
   values in the bands 4-1250 Hz;
+- ``exposure-3axis``: a triaxial acceleration record of a handle (``exposure --signal``), 1 s at
+  3200 Hz: band-limited Gaussian noise (4-1250 Hz, seeded) on each axis, a flat PSD of 0.16, 0.08 and
+  0.04 times the thesis's (``z_h``, ``x_h``, ``y_h``; :data:`TRIAXIAL_LEVELS`), to 0.1 mm/s^2;
 - ``impedance-x``, ``impedance-y``, ``impedance-z``: a driving-point impedance (``fit-hand --measured``):
   the ISO 10068:2012 reference mean of that axis at its 18 centres, 10-500 Hz (not made by the model:
   read from the shipped reference, :data:`~avglove.metrics.impedance.ISO10068_SOURCE`).
@@ -35,6 +38,7 @@ SAMPLES = {
     "fit": "a measured relative palm and finger transmissibility with std columns (avglove fit --measured)",
     "compare": "a measured relative palm and finger transmissibility (avglove compare --measured)",
     "exposure": "a one-third-octave acceleration spectrum of a handle (avglove exposure --spectrum)",
+    "exposure-3axis": "a triaxial acceleration record of a handle, x_h, y_h, z_h (avglove exposure --signal)",
     **{
         f"impedance-{axis[0]}": f"the ISO 10068 mean driving-point impedance, {axis} (avglove fit-hand --measured)"
         for axis in ("x_h", "y_h", "z_h")
@@ -51,7 +55,7 @@ def sample_columns(name: str) -> dict[str, np.ndarray]:
 
     Parameters
     ----------
-    name : {"fit", "compare", "exposure", "impedance-x", "impedance-y", "impedance-z"}
+    name : {"fit", "compare", "exposure", "exposure-3axis", "impedance-x", "impedance-y", "impedance-z"}
         The sample.
 
     Returns
@@ -80,6 +84,8 @@ def sample_columns(name: str) -> dict[str, np.ndarray]:
             "modulus": reference.modulus_mean,
             "phase_deg": reference.phase_mean_deg,
         }
+    if name == "exposure-3axis":
+        return _triaxial_record()
     if name == "fit":
         m = synthetic_measurement(
             GEL_GLOVE.replace(**EXAMPLE_GLOVE),
@@ -108,6 +114,25 @@ def sample_columns(name: str) -> dict[str, np.ndarray]:
 
     width = f * (10 ** (1 / 20) - 10 ** (-1 / 20))  # the one-third-octave bands' widths (base 10)
     return {"frequency_hz": f, "acceleration_rms_m_s2": np.sqrt(DEFAULT_PSD * width)}
+
+
+TRIAXIAL_RATE_HZ = 3200.0
+"""The sample rate of ``exposure-3axis`` (Hz): above twice 1250 Hz, and its sample times exact in decimals."""
+
+TRIAXIAL_LEVELS = {"x_h": 0.08, "y_h": 0.04, "z_h": 0.16}
+"""The PSD of each axis of ``exposure-3axis``, as a fraction of the thesis's flat random excitation."""
+
+
+def _triaxial_record() -> dict[str, np.ndarray]:
+    from ..excitation import DEFAULT_PSD, band_limited_noise
+    from ..io import AXIS_COLUMNS
+
+    rng = np.random.default_rng(SEED)
+    out = {"time_s": np.arange(int(TRIAXIAL_RATE_HZ)) / TRIAXIAL_RATE_HZ}
+    for axis, level in TRIAXIAL_LEVELS.items():
+        noise = band_limited_noise(1.0, TRIAXIAL_RATE_HZ, DEFAULT_PSD * level, rng=rng)
+        out[AXIS_COLUMNS[axis]] = np.round(noise.acceleration_m_s2, 4)
+    return out
 
 
 def sample_path(name: str) -> Path:
@@ -150,7 +175,7 @@ def write_samples(folder: Any) -> list[Path]:
     --------
     >>> import tempfile
     >>> [p.name for p in write_samples(tempfile.mkdtemp())][:4]
-    ['fit.csv', 'compare.csv', 'exposure.csv', 'impedance-x.csv']
+    ['fit.csv', 'compare.csv', 'exposure.csv', 'exposure-3axis.csv']
     """
     from ..results import write_csv
 
