@@ -10,12 +10,14 @@ from typing import Any
 
 from ..errors import AvgloveError
 from ..limits import (
+    AXES,
     MAX_FORCE_N,
     MAX_FORCED_HARMONIC,
     MAX_FREQUENCY_HZ,
     MAX_VIBRATION_M_S2,
     VARIANTS,
 )
+from ._axes import add_axis_options
 from ._common import INPUT_FILE, choice, integer, real
 from ._options import (
     add_hand_option,
@@ -122,7 +124,22 @@ def _add_force_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--force-spectrum",
         metavar="CSV",
-        help="spectrum: measured force tones, columns frequency_hz,amplitude_n (peak N); " + INPUT_FILE,
+        help="spectrum: measured force tones, columns frequency_hz,amplitude_n (peak N), or a column per axis "
+        "(amplitude_x_h_n, amplitude_y_h_n, amplitude_z_h_n; a_hv over them); " + INPUT_FILE,
+    )
+    parser.add_argument(
+        "--force-axis",
+        type=choice(*AXES),
+        metavar="AXIS",
+        help="the axis a one-axis force acts along (the blows' feed axis, an unbalance on one axis, "
+        "amplitude_n): with it the output is three-axis, a_hv (default: the --hand's axis, one-axis output)",
+    )
+    parser.add_argument(
+        "--rotation-axis",
+        type=choice(*AXES),
+        metavar="AXIS",
+        help="unbalance: the spindle's axis; the force turns across it, the same amplitude on the two other "
+        "axes 90 degrees apart, and the output is three-axis, a_hv (default: none, the force on one axis)",
     )
     _option(
         parser,
@@ -257,6 +274,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         resume=True,
     )
     add_hand_option(parser)
+    add_axis_options(parser, "the tool (an axis without one: the tool alone there, the handle only)")
     add_parameter_options(parser)
     add_report_options(parser)
 

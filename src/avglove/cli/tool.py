@@ -6,147 +6,16 @@ import argparse
 from typing import Any
 
 from ..errors import AvgloveError
-from ..limits import (
-    EU_ACTION_VALUE_M_S2,
-    EU_LIMIT_VALUE_M_S2,
-    MAX_FORCED_HARMONIC,
-    MAX_FREQUENCY_HZ,
-)
+from ._axes import axes_given
 from ._common import Command, or_default, refuse_with, table
 from ._options import hand_and_parameters, output_folder, stop_settings, with_hand
-from ._tool_options import DEFAULTS, NONLINEAR_HARMONICS, add_arguments, parse_tasks
+from ._tool_force import force_from
+from ._tool_options import DEFAULTS, add_arguments, parse_tasks
+from ._tool_report import day, run_axes, settings, verdicts
 
 __all__ = ["COMMAND", "DEFAULTS"]
 
 FINISHED = ("tool.json", "optimization/summary.json")
-
-
-def _force(args: argparse.Namespace) -> tuple[Any, float | None]:
-    """The force's harmonics and the spacing of those left out (a blow frequency), from the options."""
-    import numpy as np
-
-    from ..excitation import PulseRecord, PulseTrain, RotatingUnbalance, force_spectrum
-    from ..io import read_csv_columns
-
-    kind = or_default(args, "excitation", DEFAULTS)
-    pulse = ("blow_hz", "peak_force_n", "pulse_ms", "pulse_shape", "pulse_record", "harmonics")
-    if kind != "pulse":
-        refuse_with(args, pulse, f"to --excitation {kind} (it is for pulse)")
-    if kind != "unbalance":
-        refuse_with(args, ("unbalance_kg_m", "rotation_hz"), f"to --excitation {kind} (it is for unbalance)")
-    if kind != "spectrum":
-        refuse_with(args, ("force_spectrum",), f"to --excitation {kind} (it is for spectrum)")
-    if kind == "unbalance":
-        rotor = RotatingUnbalance(
-            or_default(args, "unbalance_kg_m", DEFAULTS), or_default(args, "rotation_hz", DEFAULTS)
-        )
-        return rotor.harmonics(), None
-    if kind == "spectrum":
-        if args.force_spectrum is None:
-            raise AvgloveError(
-                "--excitation spectrum needs --force-spectrum CSV (columns frequency_hz,amplitude_n)"
-            )
-        columns = read_csv_columns(
-            args.force_spectrum,
-            ["frequency_hz", "amplitude_n"],
-            required=["frequency_hz", "amplitude_n"],
-            option="--force-spectrum",
-        )
-        f_hz = columns["frequency_hz"]
-        if np.any((f_hz <= 0) | (f_hz > MAX_FREQUENCY_HZ)):
-            raise AvgloveError(
-                f"--force-spectrum {args.force_spectrum!r}: every frequency_hz must be > 0 and <= {MAX_FREQUENCY_HZ:g} Hz"
-            )
-        try:
-            return force_spectrum(f_hz, columns["amplitude_n"]), None
-        except AvgloveError as error:
-            raise AvgloveError(f"--force-spectrum {args.force_spectrum!r}: {error}") from None
-    blow = or_default(args, "blow_hz", DEFAULTS)
-    nonlinear = (args.absorber or "").startswith("nl")
-    n = (
-        args.harmonics
-        if args.harmonics is not None
-        else NONLINEAR_HARMONICS
-        if nonlinear
-        else DEFAULTS["harmonics"]
-    )
-    if nonlinear and n > MAX_FORCED_HARMONIC:
-        raise AvgloveError(
-            f"--harmonics {n} with --absorber {args.absorber}: a nonlinear absorber is balanced with at most "
-            f"{MAX_FORCED_HARMONIC} harmonics"
-        )
-    if (n + 1) * blow >= MAX_FREQUENCY_HZ:
-        most = int(MAX_FREQUENCY_HZ / blow) - 2
-        which = f"--harmonics {n}" if args.harmonics is not None else f"the default {n} harmonics"
-        raise AvgloveError(
-            f"--blow-hz {blow:g} with {which}: the harmonics and the first left out must stay below "
-            f"{MAX_FREQUENCY_HZ:g} Hz; give --harmonics {most} or fewer"
-        )
-    if args.pulse_record is not None:
-        refuse_with(
-            args, ("peak_force_n", "pulse_ms", "pulse_shape"), "with --pulse-record (the record is the pulse)"
-        )
-        samples = read_csv_columns(
-            args.pulse_record, ["force_n"], required=["force_n"], option="--pulse-record"
-        )["force_n"]
-        try:
-            return PulseRecord(blow, samples).harmonics(n), blow
-        except AvgloveError as error:
-            raise AvgloveError(f"--pulse-record {args.pulse_record!r}: {error}") from None
-    pulse_ms = or_default(args, "pulse_ms", DEFAULTS)
-    if pulse_ms / 1e3 > 1 / blow:
-        raise AvgloveError(
-            f"--pulse-ms {pulse_ms:g} is longer than a blow period at --blow-hz {blow:g} ({1e3 / blow:g} ms)"
-        )
-    train = PulseTrain(
-        blow,
-        or_default(args, "peak_force_n", DEFAULTS),
-        pulse_ms / 1e3,
-        or_default(args, "pulse_shape", DEFAULTS),
-    )
-    return train.harmonics(n), blow
-
-
-def _verdicts(effects: dict[str, dict[str, float]]) -> str:
-    """Each treatment against the bare hand, site by site, in words: what it lowers and what it raises."""
-    lines = []
-    for name, change in effects.items():
-        shown = ", ".join(f"{site} {value:+.1%}" for site, value in change.items())
-        down = [_whose(site) for site, value in change.items() if value < 0]
-        up = [_whose(site) for site, value in change.items() if value > 0]
-        words = "; ".join(
-            part
-            for part in (f"lowers {_listed(down)}" if down else "", f"raises {_listed(up)}" if up else "")
-            if part
-        )
-        lines.append(f"  {name}: {shown} ({words})")
-    return (
-        ("versus the bare hand (a_hw; A(8) follows the handle's):\n" + "\n".join(lines) + "\n")
-        if lines
-        else ""
-    )
-
-
-def _whose(site: str) -> str:
-    return f"the {site}'" if site.endswith("s") else f"the {site}'s"
-
-
-def _listed(items: list[str]) -> str:
-    """``a``, ``a and b``, ``a, b and c``."""
-    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
-
-
-def _day(others: list[tuple[str, float, float]], results: dict[str, Any], hours: float) -> dict[str, Any]:
-    """Per configuration: the day of this tool for ``hours`` and the ``--task`` tasks (A(8), points)."""
-    from ..metrics.exposure import daily_exposure_of_tasks
-
-    try:
-        return {
-            name: daily_exposure_of_tasks([("this tool", r.a_hw["handle"], hours), *others]).to_dict()
-            for name, r in results.items()
-        }
-    except AvgloveError as error:
-        raise AvgloveError(f"--task with --hours {hours:g}: {str(error).removeprefix('tasks: ')}") from None
 
 
 def _absorber(args: argparse.Namespace, force: Any) -> Any:
@@ -181,18 +50,13 @@ def _absorber(args: argparse.Namespace, force: Any) -> Any:
 
 
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    import json
-
     import numpy as np
 
     from ..core.parameters import as_values
     from ..core.tool import ToolParameters
-    from ..files import atomic_write_text
-    from ..results import write_csv
     from ..studies.tool import (
         SITES,
         compare_configurations,
-        mount_sag,
         optimization_summary,
         treatment_effects,
         treatments,
@@ -210,10 +74,20 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         zeta = or_default(args, "mount_damping_ratio", DEFAULTS)
         c_h = ToolParameters.mount_damping(args.mount_stiffness, m_hd, zeta)
         tool = ToolParameters(m_T=m_T, m_hd=m_hd, k_h=args.mount_stiffness, c_h=c_h)
-    force, blow_hz = _force(args)
-    absorber = _absorber(args, force)
+    forces, blow_hz = force_from(args)
+    absorber = _absorber(args, next(iter(forces.values())))
     hours = or_default(args, "hours", DEFAULTS)
     variant = or_default(args, "absorber", DEFAULTS)
+    if None not in forces or axes_given(args):
+        if args.optimize is not None:
+            raise AvgloveError(
+                "--optimize designs for one axis: leave out --hand-x/-y/-z, --glove-axes, --force-axis, "
+                "--rotation-axis and a force per axis"
+            )
+        data, text, columns = run_axes(args, hand, params, tool, forces, blow_hz, absorber, tasks)
+        _warn_sag(tool, data)
+        return _written(out, data, text, columns)
+    force = forces[None]
     configurations = treatments(
         glove=or_default(args, "glove", DEFAULTS) == "gel",
         mounted=tool.mounted,
@@ -231,9 +105,10 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         results["optimized"] = tool_response(problem.configuration, values, force, blow_hz=blow_hz)
     data = {
         "configurations": {name: r.to_dict(hours) for name, r in results.items()},
-        "settings": {
-            "tool": tool.values(),
-            "force": {
+        "settings": settings(
+            args,
+            tool,
+            {
                 "description": force.description,
                 "excitation": or_default(args, "excitation", DEFAULTS),
                 "harmonics": force.n_harmonics,
@@ -241,36 +116,15 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 "rms_n": force.rms_n,
                 "truncated_rms_n": force.truncated_rms_n,
             },
-            "hours": hours,
-            "glove": or_default(args, "glove", DEFAULTS),
-            "absorber": None
-            if absorber is None
-            else {
-                "variant": args.absorber,
-                "on": or_default(args, "absorber_on", DEFAULTS),
-                **absorber.as_dict(),
-            },
-            "A8_from": "handle",
-            "action_value_m_s2": EU_ACTION_VALUE_M_S2,
-            "limit_value_m_s2": EU_LIMIT_VALUE_M_S2,
-        },
+            absorber,
+            "handle",
+        ),
     }
     if optimization is not None:
         data["optimization"] = optimization_summary(*optimization)
-    data["day"] = _day(tasks, results, hours)
+    data["day"] = day(tasks, {name: r.a_hw["handle"] for name, r in results.items()}, hours)
     data["versus_bare"] = treatment_effects(results)
-    sag = mount_sag(tool)
-    if sag is not None:
-        data["settings"]["mount_sag"] = sag
-        if not sag["admissible"]:
-            import sys
-
-            print(
-                f"avglove tool: warning: --mount-stiffness {tool.k_h:g} N/m lets the handle sink {sag['sag_mm']:.3g} mm "
-                f"under a {sag['feed_force_n']:g} N feed force, more than the {sag['max_deflection_mm']:g} mm "
-                f"--optimize mount allows (at least {sag['least_stiffness_n_per_m']:g} N/m)",
-                file=sys.stderr,
-            )
+    _warn_sag(tool, data)
     rows = [
         [
             name,
@@ -280,20 +134,50 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         ]
         for name, d in data["configurations"].items()
     ]
-    text = f"{force.description}; A(8) from the handle for {hours:g} h a day\n" + _verdicts(
+    text = f"{force.description}; A(8) from the handle for {hours:g} h a day\n" + verdicts(
         data["versus_bare"]
     )
     text += table(
         ["configuration", *(f"a_hw {site} (m/s^2)" for site in SITES), "A(8) (m/s^2)", "EU value"], rows
     )
-    data, text = with_hand(hand, data, text)
+    columns = {"frequency_hz": force.f_hz, "force_amplitude_n": np.abs(force.amplitude_n)}
+    for name, r in results.items():
+        columns |= {f"{name}_a_{site}_amplitude_m_s2": np.abs(r.acceleration(site)) for site in SITES}
+    return _written(out, *with_hand(hand, data, text), columns)
+
+
+def _written(
+    out: Any, data: dict[str, Any], text: str, columns: dict[str, Any]
+) -> tuple[dict[str, Any], str]:
+    """Write ``tool.csv`` (``columns``) and ``tool.json`` (``data``) into ``out``, if given; the output."""
     if out is not None:
-        columns = {"frequency_hz": force.f_hz, "force_amplitude_n": np.abs(force.amplitude_n)}
-        for name, r in results.items():
-            columns |= {f"{name}_a_{site}_amplitude_m_s2": np.abs(r.acceleration(site)) for site in SITES}
+        import json
+
+        from ..files import atomic_write_text
+        from ..results import write_csv
+
         write_csv(columns, out / "tool.csv")
         atomic_write_text(out / "tool.json", json.dumps(data, indent=2, allow_nan=False) + "\n")
     return data, text
+
+
+def _warn_sag(tool: Any, data: dict[str, Any]) -> None:
+    """Record the mount's sag under the feed force in the settings; warn where it is more than allowed."""
+    from ..studies.tool import mount_sag
+
+    sag = mount_sag(tool)
+    if sag is None:
+        return
+    data["settings"]["mount_sag"] = sag
+    if not sag["admissible"]:
+        import sys
+
+        print(
+            f"avglove tool: warning: --mount-stiffness {tool.k_h:g} N/m lets the handle sink {sag['sag_mm']:.3g} mm "
+            f"under a {sag['feed_force_n']:g} N feed force, more than the {sag['max_deflection_mm']:g} mm "
+            f"--optimize mount allows (at least {sag['least_stiffness_n_per_m']:g} N/m)",
+            file=sys.stderr,
+        )
 
 
 def _optimize(

@@ -167,6 +167,7 @@ def with_absorber(model: Model, variant: str = "tva", attach: str = "z_H") -> Mo
         dofs=(*model.dofs, Dof(ABSORBER_DOF, ("m_a",), "absorber mass")),
         links=(*model.links, *links),
         outputs=model.outputs,
+        free=model.free,
     )
 
 
@@ -207,5 +208,9 @@ def with_rigid_mass(model: Model, attach: str = "z_H") -> Model:
         for d in model.dofs
     )
     return Model(
-        name=f"{model.name} + rigid mass at {attach}", dofs=dofs, links=model.links, outputs=model.outputs
+        name=f"{model.name} + rigid mass at {attach}",
+        dofs=dofs,
+        links=model.links,
+        outputs=model.outputs,
+        free=model.free,
     )

@@ -253,6 +253,9 @@ class Model:
         The connections (e.g. :class:`SpringDamper`).
     outputs : mapping of str to str, optional
         Named outputs and the DOF each reads, e.g. ``{"palm": "z_p"}``.
+    free : bool, default False
+        A free body (a tool no hand holds): its DOFs need not be tied to ground, so it has rigid-body
+        modes and a response to a force only at frequencies > 0.
 
     Examples
     --------
@@ -268,6 +271,7 @@ class Model:
     dofs: tuple[Dof, ...]
     links: tuple[Any, ...]
     outputs: Mapping[str, str] = field(default_factory=dict)
+    free: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "dofs", tuple(self.dofs))
@@ -404,7 +408,7 @@ class Model:
             return reach
 
         for reach, required, what in (
-            (reached(n, n + 1), list(range(n)), "ground or the base"),
+            (None if self.free else reached(n, n + 1), list(range(n)), "ground or the base"),
             (
                 reached(n) if excited else None,
                 sorted({node[d] for d in self.outputs.values() if d in node}),

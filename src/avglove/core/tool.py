@@ -116,14 +116,34 @@ class ToolParameters:
         return out
 
 
-def tool_model(hand: Model = GLOVED, *, mounted: bool = True) -> Model:
+def _tool_alone(mounted: bool) -> Model:
+    """The tool with no hand on it: its body and handle, free (an axis without a hand-arm model)."""
+    if mounted:
+        return Model(
+            name="the tool alone (mounted handle)",
+            dofs=(Dof(TOOL_DOF, ("m_T",), "tool body"), Dof(HANDLE_DOF, ("m_hd",), "handle")),
+            links=(SpringDamper(TOOL_DOF, HANDLE_DOF, k="k_h", c="c_h"),),
+            outputs={"handle": HANDLE_DOF, "tool": TOOL_DOF},
+            free=True,
+        )
+    return Model(
+        name="the tool alone (rigid handle)",
+        dofs=(Dof(HANDLE_DOF, ("m_T", "m_hd"), "tool body and handle"),),
+        links=(),
+        outputs={"handle": HANDLE_DOF, "tool": HANDLE_DOF},
+        free=True,
+    )
+
+
+def tool_model(hand: Model | None = GLOVED, *, mounted: bool = True) -> Model:
     """The hand-arm model ``hand`` holding a force-driven tool instead of the steering wheel.
 
     Parameters
     ----------
-    hand : Model
+    hand : Model or None
         :data:`~avglove.GLOVED` or :data:`~avglove.UNGLOVED` (any model whose handle DOF ``z_H`` has the
-        mass symbol ``m_H`` and one link to the base).
+        mass symbol ``m_H`` and one link to the base); None: no hand, the tool alone (free), as on an axis
+        without a hand-arm model.
     mounted : bool, default True
         A resilient mount ``(k_h, c_h)`` between the tool body ``z_T`` and the handle ``z_H``; without it
         the handle is bolted on and ``z_H`` carries the body's mass ``m_T``.
@@ -141,7 +161,11 @@ def tool_model(hand: Model = GLOVED, *, mounted: bool = True) -> Model:
     (('z_T', 'z_0', 'z_f', 'z_p', 'z_H'), 'z_T')
     >>> tool_model(UNGLOVED, mounted=False).outputs["tool"]
     'z_H'
+    >>> tool_model(None).dof_names
+    ('z_T', 'z_H')
     """
+    if hand is None:
+        return _tool_alone(mounted)
     names = hand.dof_names
     if HANDLE_DOF not in names or "m_H" not in hand.dofs[names.index(HANDLE_DOF)].mass:
         raise ModelError(f"model {hand.name!r} has no handle DOF {HANDLE_DOF!r} with mass m_H to hold a tool")

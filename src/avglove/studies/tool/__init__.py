@@ -23,12 +23,14 @@ would add is at most ``F_rest sup_{f > f_H} |W_h(f) omega^2 X(f) / F|``,
 the sup taken on a fine logarithmic grid above the last harmonic kept (the
 reported bound).
 
-The package's rooms: :mod:`~avglove.studies.tool.response` (a configuration's response and exposure) and
-:mod:`~avglove.studies.tool.design` (NSGA-II on the mount or the absorber).
+The package's rooms: :mod:`~avglove.studies.tool.response` (a configuration's response and exposure),
+:mod:`~avglove.studies.tool.design` (NSGA-II on the mount or the absorber) and
+:mod:`~avglove.studies.tool.axes` (forces along more than one axis, a hand per axis, ``a_hv``).
 """
 
 from __future__ import annotations
 
+from .axes import ToolAxis, TriaxialToolResponse, triaxial_tool_response, unbalance_forces
 from .design import (
     ABSORBER_BOUNDS,
     DESIGNS,
@@ -81,4 +83,8 @@ __all__ = [
     "optimization_summary",
     "FEED_FORCE_N",
     "MAX_DEFLECTION_M",
+    "ToolAxis",
+    "TriaxialToolResponse",
+    "triaxial_tool_response",
+    "unbalance_forces",
 ]

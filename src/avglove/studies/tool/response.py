@@ -98,6 +98,9 @@ class ToolConfiguration:
         Where the absorber hangs.
     hand : Hand or None
         The hand holding the tool (None: the thesis's).
+    held : bool, default True
+        False: no hand-arm model holds the tool (an axis without one): the tool alone, its handle read and
+        no palm or finger (``glove`` then changes nothing).
 
     Examples
     --------
@@ -113,6 +116,7 @@ class ToolConfiguration:
     absorber: str | None = None
     absorber_on: str = "tool"
     hand: Any = None
+    held: bool = True
 
     def __post_init__(self) -> None:
         if self.hand is not None and self.hand.is_thesis:
@@ -128,7 +132,8 @@ class ToolConfiguration:
     def model(self) -> Model:
         """The tool model of this configuration."""
         gloved, ungloved = (GLOVED, UNGLOVED) if self.hand is None else (self.hand.gloved, self.hand.ungloved)
-        model = tool_model(gloved if self.glove else ungloved, mounted=self.mounted)
+        hand = (gloved if self.glove else ungloved) if self.held else None
+        model = tool_model(hand, mounted=self.mounted)
         if self.absorber is None:
             return model
         attach = model.outputs["tool"] if self.absorber_on == "tool" else HANDLE_DOF
@@ -183,8 +188,8 @@ class ToolResponse(TabularResult):
 
     def acceleration(self, site: str) -> np.ndarray:
         """Complex acceleration amplitudes of a site at every harmonic (m/s^2), shape (K,)."""
-        if site not in SITES:
-            raise AvgloveError(f"site = {site!r} is not allowed; allowed: {', '.join(SITES)}")
+        if site not in self.a_hw:
+            raise AvgloveError(f"site = {site!r} is not allowed; allowed: {', '.join(self.a_hw)}")
         omega = 2 * np.pi * self.force.f_hz
         return -(omega**2) * self.X[:, self.model.index(SITES[site])]
 
@@ -217,7 +222,7 @@ class ToolResponse(TabularResult):
         return {
             "frequency_hz": self.force.f_hz,
             "force_amplitude_n": np.abs(self.force.amplitude_n),
-            **{f"a_{site}_amplitude_m_s2": np.abs(self.acceleration(site)) for site in SITES},
+            **{f"a_{site}_amplitude_m_s2": np.abs(self.acceleration(site)) for site in self.a_hw},
         }
 
 
@@ -226,10 +231,15 @@ def _weighted_rms(f_hz: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
     return np.sqrt(np.sum(np.abs(wh_weighting(f_hz) * amplitude) ** 2, axis=-1) / 2)
 
 
-def _truncation_bounds(system: Any, force: ForceHarmonics, blow_hz: float) -> dict[str, float]:
+def _sites(model: Model) -> dict[str, str]:
+    """The sites a tool model has (the handle; the palm and fingers where a hand holds it)."""
+    return {site: dof for site, dof in SITES.items() if dof in model.dof_names or dof in model.outputs}
+
+
+def _truncation_bounds(model: Model, system: Any, force: ForceHarmonics, blow_hz: float) -> dict[str, float]:
     """``F_rest sup_{f >= f_H + f_b} |W_h omega^2 X / F|`` per site (0 where nothing is left out)."""
     if force.truncated_rms_n == 0:
-        return dict.fromkeys(SITES, 0.0)
+        return dict.fromkeys(_sites(model), 0.0)
     start = force.f_hz[-1] + blow_hz
     if start >= MAX_FREQUENCY_HZ:
         raise AvgloveError(
@@ -241,7 +251,7 @@ def _truncation_bounds(system: Any, force: ForceHarmonics, blow_hz: float) -> di
     omega = 2 * np.pi * f_hz
     return {
         site: float(force.truncated_rms_n * np.max(np.abs(wh_weighting(f_hz) * omega**2 * unit.dof(dof))))
-        for site, dof in SITES.items()
+        for site, dof in _sites(model).items()
     }
 
 
@@ -307,15 +317,15 @@ def tool_response(
         power = damper_power(values, force.f_hz, model, force_on="tool")  # per unit force, W per N^2
         weights = np.abs(force.amplitude_n) ** 2
         spacing = float(blow_hz) if blow_hz is not None else float(force.f_hz[0])
-        bound: dict[str, float | None] = _truncation_bounds(system, force, spacing)
+        bound: dict[str, float | None] = _truncation_bounds(model, system, force, spacing)
     else:
         X = _balanced(model, values, force)
         power = harmonic_power(model, values, force.f_hz, X, "tool", force.amplitude_n)  # W
         weights = np.ones(force.f_hz.size)
-        bound = dict.fromkeys(SITES)  # the linear transfer bounds nothing for a nonlinear absorber
+        bound = dict.fromkeys(_sites(model))  # the linear transfer bounds nothing for a nonlinear absorber
     omega = 2 * np.pi * force.f_hz
     a_hw, a_rms = {}, {}
-    for site, dof in SITES.items():
+    for site, dof in _sites(model).items():
         a = -(omega**2) * X[:, model.index(dof)]
         a_hw[site] = float(_weighted_rms(force.f_hz, a))
         a_rms[site] = float(np.sqrt(np.sum(np.abs(a) ** 2) / 2))
@@ -371,7 +381,7 @@ def treatment_effects(
         raise AvgloveError(f"reference = {reference!r} is not a configuration; allowed: {', '.join(results)}")
     base = results[reference].a_hw
     return {
-        name: {site: r.a_hw[site] / base[site] - 1 for site in SITES}
+        name: {site: r.a_hw[site] / base[site] - 1 for site in r.a_hw}
         for name, r in results.items()
         if name != reference
     }
