@@ -137,7 +137,104 @@ def section(context: Context) -> Section:
     )
     _figure(s, percussive, rotary)
     _day(s, percussive, rotary)
+    _three_axes(s, rotary)
     return s
+
+
+ROTATION_AXIS = "y_h"
+"""The rotary example tool's spindle axis in the three-axis example: its unbalance turns in the x_h-z_h plane."""
+
+AXIS_HANDS = {"x_h": "dong2013-x", "z_h": "thesis"}
+"""The hand-arm model on each axis of the three-axis example (y_h, the spindle's, has no force)."""
+
+
+def _three_axes(s: Section, rotary: dict[str, ToolResponse]) -> None:
+    """The rotary tool's one-axis A(8) (z_h alone, as the table above) beside its three-axis one (a_hv)."""
+    from ...core.hands import hand_preset
+    from ...metrics.exposure import daily_exposure, hours_to_reach
+    from ...studies.tool import ToolAxis, triaxial_tool_response, unbalance_forces
+
+    forces = unbalance_forces(ROTARY_TOOL.force, ROTATION_AXIS)
+    result = triaxial_tool_response(
+        [
+            ToolAxis(axis, force, hand_preset(AXIS_HANDS[axis]), glove=axis == "z_h")
+            for axis, force in forces.items()
+        ],
+        GEL_GLOVE,
+        ROTARY_TOOL.tool,
+        absorber="tva",
+        absorber_parameters=ROTARY_TOOL.absorber(),
+    )
+    hours = ROTARY_TOOL.hours
+    rows, facts = [], {}
+    for name, one in rotary.items():
+        total = result.a_hv(name)
+        single = one.a_hw["handle"]
+        a8_one, a8_three = daily_exposure(single, hours), daily_exposure(total["handle"], hours)
+        facts[name] = {
+            "a_hw_z": single,
+            "a_hv": total["handle"],
+            "A8_one_axis": a8_one,
+            "A8_three_axes": a8_three,
+            "hours_to_action_one_axis": hours_to_reach(single, ACTION_VALUE),
+            "hours_to_action_three_axes": hours_to_reach(total["handle"], ACTION_VALUE),
+            "a_hv_fingers": total["fingers"],
+        }
+        f = facts[name]
+        rows.append(
+            [
+                name,
+                f"{single:.3g}",
+                f"{total['handle']:.3g}",
+                f"{a8_one:.3g} ({_verdict(a8_one)})",
+                f"{a8_three:.3g} ({_verdict(a8_three)})",
+                _day_hours(f["hours_to_action_one_axis"]),
+                _day_hours(f["hours_to_action_three_axes"]),
+                f"{one.a_hw['fingers']:.3g}",
+                f"{total['fingers']:.3g}",
+            ]
+        )
+    phase = float(np.degrees(np.angle(forces["x_h"].amplitude_n[0] / forces["z_h"].amplitude_n[0])))
+    s.record(
+        {
+            "three_axes": facts,
+            "rotation_axis": ROTATION_AXIS,
+            "axis_hands": dict(AXIS_HANDS),
+            "unbalance_phase_deg": phase,
+        }
+    )
+    s.table(
+        [
+            "configuration",
+            "handle a_hw, z_h (m/s^2)",
+            "handle a_hv (m/s^2)",
+            f"A(8) one axis, {hours:g} h",
+            "A(8) three axes",
+            f"hours to {ACTION_VALUE:g} m/s^2, one axis",
+            "three axes",
+            "fingers a_hw, z_h",
+            "fingers a_hv",
+        ],
+        rows,
+        caption=f"The rotary tool on one axis and on three: its unbalance turns about {ROTATION_AXIS} (the "
+        f"spindle), so the same force acts on x_h and z_h, {abs(phase):.0f} degrees apart; x_h held by the {AXIS_HANDS['x_h']} "
+        f"hand, z_h by the thesis's (the glove's model on z_h only; the gloved hand is the bare one on x_h); "
+        "a_hv = sqrt(a_hwx^2 + a_hwy^2 + a_hwz^2) of ISO 5349-1, the fingers' over the axes with a hand.",
+    )
+    bare = facts["bare"]
+    ratio = s.fact("three_axes_bare_ratio", bare["a_hv"] / bare["a_hw_z"])
+    s.text(
+        f"One axis understates the rotary tool: with the bare hand its handle a_hv is {ratio:.3g} times the z_h "
+        f"a_hw, so A(8) for {hours:g} h is {bare['A8_three_axes']:.3g} m/s^2, not {bare['A8_one_axis']:.3g}, "
+        f"and the action value is reached after {bare['hours_to_action_three_axes']:.3g} h a day, not "
+        f"{bare['hours_to_action_one_axis']:.3g} h. A hand alike on both axes would make the ratio sqrt(2); the "
+        f"{AXIS_HANDS['x_h']} hand on x_h makes it {'less' if ratio < np.sqrt(2) else 'more'}."
+    )
+
+
+def _day_hours(hours: float) -> str:
+    """Hours a day as a table prints them: ``> 24`` where a day does not reach them."""
+    return f"{hours:.3g}" if hours <= 24 else "> 24"
 
 
 def _figure(s: Section, percussive: dict[str, ToolResponse], rotary: dict[str, ToolResponse]) -> None:
