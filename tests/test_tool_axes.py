@@ -148,6 +148,10 @@ def test_the_three_axis_files(capsys, tmp_path):
         (["--hand-x", "dong2013-x", "--optimize", "mount"], "--optimize designs for one axis"),
         (["--hand", "dong2007-grip", "--hand-z", "thesis"], "both name the hand on z_h"),
         (["--glove-axes", "w_h"], "axes from x_h, y_h, z_h"),
+        (
+            ["--excitation", "unbalance", "--rotation-axis", "y_h", "--absorber", "nltva"],
+            "a nonlinear absorber on a tool no hand holds",
+        ),
     ],
 )
 def test_three_axis_option_errors(capsys, tmp_path, argv, message):

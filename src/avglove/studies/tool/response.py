@@ -257,6 +257,11 @@ def _truncation_bounds(model: Model, system: Any, force: ForceHarmonics, blow_hz
 
 def _balanced(model: Model, values: Mapping[str, Any], force: ForceHarmonics) -> np.ndarray:
     """The harmonics ``1 .. K`` of every DOF of a model with cubic springs under a periodic force (m)."""
+    if model.free:
+        raise AvgloveError(
+            "a nonlinear absorber on a tool no hand holds (an axis without a hand-arm model): the free tool "
+            "has no mean position to balance about; give that axis a hand or use tva or tva-inerter"
+        )
     K = force.n_harmonics
     periodic = np.allclose(force.f_hz, force.f_hz[0] * np.arange(1, K + 1), rtol=1e-9, atol=0)
     if not periodic:
