@@ -49,6 +49,9 @@ __all__ = [
     "EU_LIMIT_VALUE_M_S2",
     "OBJECTIVE_SETS",
     "AXES",
+    "EXPORT_SYSTEMS",
+    "LINEAR_ABSORBERS",
+    "EXPORT_IO",
     "HANDS",
     "DEFAULT_HAND",
     "ISO10068_SPAN_HZ",
@@ -197,3 +200,17 @@ MAX_FORCE_N = 1e6
 
 MAX_VIBRATION_M_S2 = 1e4
 """The largest vibration total value a task of the day may have (m/s^2): far above any tool's, a typo beyond."""
+
+EXPORT_SYSTEMS = ("wheel", "hand", "tool")
+"""What ``avglove export`` hands to other tools: the hand on the steering wheel (base-excited), the hand alone
+at its driving point (the handle's motion the base), the hand holding a force-driven tool."""
+
+LINEAR_ABSORBERS = ("tva", "tva-inerter")
+"""The absorbers a state space can hold (a cubic spring has no state-space form)."""
+
+EXPORT_IO = {
+    "wheel": (("base_acceleration",), ("acceleration:palm", "acceleration:finger", "acceleration:z_H")),
+    "hand": (("base_acceleration",), ("acceleration:palm", "acceleration:finger", "base_force")),
+    "tool": (("force:tool",), ("acceleration:handle", "acceleration:palm", "acceleration:finger")),
+}
+"""Each exported system's inputs and outputs where none are named."""

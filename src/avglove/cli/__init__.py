@@ -45,6 +45,7 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
     from . import (
         absorber,
         compare,
+        export,
         exposure,
         fit,
         fit_hand,
@@ -92,6 +93,11 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
         "tool": tool.COMMAND,
         "impedance": impedance.COMMAND,
         "fit-hand": fit_hand.COMMAND,
+        "export": (
+            "what",
+            "the model for another tool: a state-space system",
+            {"state-space": export.STATE_SPACE},
+        ),
     }
 
 

@@ -437,6 +437,36 @@ class Model:
                 "give one a stiffness or damping > 0"
             )
 
+    def state_space(self, values: Mapping[str, Any], inputs: Any, outputs: Any) -> Any:
+        """The model as a continuous state-space system with named inputs and outputs (one design).
+
+        Parameters
+        ----------
+        values : mapping of str to float
+            A value for every symbol (scalars: one design).
+        inputs : sequence of str
+            ``base_displacement``, ``base_velocity`` or ``base_acceleration`` (one at most) and any
+            ``force:DOF``.
+        outputs : sequence of str
+            ``displacement:NAME``, ``velocity:NAME``, ``acceleration:NAME`` of a DOF or named output, or
+            ``base_force``.
+
+        Returns
+        -------
+        StateSpace
+            :class:`avglove.core.state_space.StateSpace`: ``A``, ``B``, ``C``, ``D`` with the names and units.
+
+        Examples
+        --------
+        >>> from avglove import GEL_GLOVE, GLOVED
+        >>> ss = GLOVED.state_space(GEL_GLOVE, ["base_acceleration"], ["acceleration:palm", "acceleration:finger"])
+        >>> ss.B.shape, ss.outputs
+        ((14, 1), ('acceleration:palm', 'acceleration:finger'))
+        """
+        from .state_space import state_space
+
+        return state_space(self.assemble(values), inputs, outputs)
+
     def assemble(self, values: Mapping[str, Any]) -> LinearSystem:
         """Assemble M, C, K and the base vectors from parameter values.
 
