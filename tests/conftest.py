@@ -28,10 +28,24 @@ SLOW_FIRST = (
 """The test files that take longest, run first: with ``--dist loadfile`` the workers then end together."""
 
 
+OPTIONAL_EXAMPLES = {"avglove.uff.": ("pyuff", "uff")}
+"""Modules whose docstring examples need an optional extra: by name prefix, the import and the extra."""
+
+
 def pytest_collection_modifyitems(config, items):
-    """Order the items file by file with :data:`SLOW_FIRST` ahead (the order within a file is kept)."""
+    """Order the items file by file with :data:`SLOW_FIRST` ahead (the order within a file is kept); skip the
+    examples of :data:`OPTIONAL_EXAMPLES` where their extra is not installed, saying which."""
+    import importlib.util
+
     rank = {name: i for i, name in enumerate(SLOW_FIRST)}
     items.sort(key=lambda item: rank.get(Path(str(item.fspath)).name, len(rank)))
+    for prefix, (module, extra) in OPTIONAL_EXAMPLES.items():
+        if importlib.util.find_spec(module) is not None:
+            continue
+        reason = f"the example needs {module}, an optional extra (pip install 'avglove[{extra}]'); skipped"
+        for item in items:
+            if type(item).__name__ == "DoctestItem" and item.name.startswith(prefix):
+                item.add_marker(pytest.mark.skip(reason=reason))
 
 
 @pytest.fixture(scope="session")

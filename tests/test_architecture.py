@@ -24,6 +24,7 @@ LAYERS = (
     "thesis",
     "limits",
     "io",
+    "uff",
     "core",
     "solvers",
     "excitation",

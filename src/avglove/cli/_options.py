@@ -123,6 +123,42 @@ def parameters(args: argparse.Namespace, base: Any = None) -> Any:
     return parameters_from(args.assignments, args.config, base=GEL_GLOVE if base is None else base)
 
 
+def add_uff_option(parser: argparse.ArgumentParser, what: str) -> None:
+    """``--uff FILE`` (and ``--overwrite``): the curves written as UFF 58 FRFs (pyuff, the ``uff`` extra)."""
+    parser.add_argument(
+        "--uff",
+        metavar="PATH",
+        help=f"also write {what} as UFF 58 frequency response functions (binary, double precision; a .uff "
+        "file; needs pyuff: pip install 'avglove[uff]') (default: none)",
+    )
+    if not any("--overwrite" in action.option_strings for action in parser._actions):
+        parser.add_argument(
+            "--overwrite", action="store_true", help="replace an existing --uff file (default: refuse)"
+        )
+
+
+def output_file(
+    args: argparse.Namespace, attribute: str, option: str, suffixes: tuple[str, ...]
+) -> Path | None:
+    """An output file option: its suffix allowed, its folder writable, an existing file replaced only with
+    ``--overwrite``; None where the option was not given. Nothing is created here."""
+    from ..files import check_output_dir
+
+    text = getattr(args, attribute)
+    if text is None:
+        return None
+    target = Path(text)
+    ends = " or ".join(suffixes)
+    if target.suffix.lower() not in suffixes:
+        raise AvgloveError(f"{option} {text!r} is not allowed: the file's name must end {ends}")
+    if target.is_dir():
+        raise AvgloveError(f"{option} {text!r} is a folder: give a file name ending {ends}")
+    if target.exists() and not getattr(args, "overwrite", False):
+        raise AvgloveError(f"{option} {text!r} exists: give --overwrite to replace it")
+    check_output_dir(target.parent if str(target.parent) else ".", option)
+    return target
+
+
 def output_folder(args: argparse.Namespace) -> Path | None:
     """Check ``--out`` (writable, not a previous run unless ``--overwrite``/``--resume``); create nothing.
 

@@ -28,7 +28,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="CSV",
         help="measured transmissibility: frequency_hz and any of palm_relative, finger_relative, "
         "palm, finger, palm_ungloved, finger_ungloved (fit's T_p, T_f are read as palm_relative, "
-        "finger_relative); " + INPUT_FILE + " (required)",
+        "finger_relative); or a Universal File (.uff, .unv) of FRF records named after those columns in their "
+        "first ID line (their moduli; as transmissibility --uff writes them); " + INPUT_FILE + " (required)",
     )
     add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
     add_hand_option(parser)

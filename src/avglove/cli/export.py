@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 from typing import Any
 
 from ..errors import AvgloveError
 from ._common import Command, choice, or_default, real, refuse_with, table
-from ._options import add_hand_option, add_parameter_options, add_report_options, hand_and_parameters
+from ._options import (
+    add_hand_option,
+    add_parameter_options,
+    add_report_options,
+    hand_and_parameters,
+    output_file,
+)
 
 __all__ = ["STATE_SPACE"]
 
@@ -144,25 +149,6 @@ def _add_arguments(parser: argparse.ArgumentParser, suffixes: tuple[str, ...], w
     add_report_options(parser)
 
 
-def _out(args: argparse.Namespace, suffixes: tuple[str, ...]) -> Path:
-    """``--out FILE``: its suffix allowed, its folder writable, an existing file only with ``--overwrite``."""
-    from ..files import check_output_dir
-
-    target = Path(args.out_file)
-    if target.suffix not in suffixes:
-        raise AvgloveError(
-            f"--out {args.out_file!r} is not allowed: the file's name must end {' or '.join(suffixes)}"
-        )
-    if target.is_dir():
-        raise AvgloveError(
-            f"--out {args.out_file!r} is a folder: give a file name ending {' or '.join(suffixes)}"
-        )
-    if target.exists() and not args.overwrite:
-        raise AvgloveError(f"--out {args.out_file!r} exists: give --overwrite to replace it")
-    check_output_dir(target.parent if str(target.parent) else ".", "--out")
-    return target
-
-
 def exported(args: argparse.Namespace) -> Any:
     """The model the options name (:func:`avglove.studies.export.exported_system`)."""
     from ..core.absorber import AbsorberParameters
@@ -233,7 +219,7 @@ def _modes(A: Any) -> list[dict[str, float]]:
 def run_state_space(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..studies.export import export_state_space
 
-    target = _out(args, (".json", ".npz"))
+    target = output_file(args, "out_file", "--out", (".json", ".npz"))
     hand, system = exported(args)
     ss = export_state_space(system, args.inputs, args.outputs)
     ss.save(target)

@@ -8,7 +8,7 @@ from typing import Any
 from ..errors import AvgloveError
 from ..limits import MIN_SIGNAL_RATE_HZ
 from ._axes import add_axis_options, axes_given, axis_hands, axis_notes
-from ._common import INPUT_FILE, Command, choice, real, table
+from ._common import INPUT_FILE, Command, choice, integer, real, refuse_with, table
 from ._options import add_hand_option, add_parameter_options, add_report_options, hand_on_wheel, with_hand
 
 __all__ = ["COMMAND"]
@@ -27,7 +27,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="CSV",
         help="acceleration record: one axis, column acceleration_m_s2 (the --hand's axis), or triaxial, "
         "columns acceleration_x_h_m_s2,acceleration_y_h_m_s2,acceleration_z_h_m_s2 (a_hv of ISO 5349-1 over "
-        "the three); with time_s or --fs; " + INPUT_FILE,
+        "the three); with time_s or --fs; or a Universal File (.uff, .unv: data-set 58 time records, their "
+        "units converted to SI, see --record, --node); " + INPUT_FILE,
     )
     parser.add_argument(
         "--fs",
@@ -50,6 +51,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="H",
         help="daily exposure in hours, up to 24 (default: 8)",
     )
+    parser.add_argument(
+        "--record",
+        type=integer(1, 100000),
+        metavar="N",
+        help="a Universal File --signal (.uff, .unv, data-set 58): its time record N, from 1 (default: its only "
+        "record, or a node's three directions)",
+    )
+    parser.add_argument(
+        "--node",
+        type=integer(0, 10**9),
+        metavar="N",
+        help="a Universal File --signal: the records of response node N (x, y, z: a triaxial record), or one "
+        "with --direction (default: none)",
+    )
+    parser.add_argument(
+        "--direction",
+        type=choice("x", "y", "z"),
+        metavar="DIR",
+        help="a Universal File --signal: with --node, the record of this direction, x, y or z (default: none)",
+    )
     add_hand_option(parser)
     add_axis_options(parser, "a triaxial --signal")
     add_parameter_options(parser)
@@ -62,10 +83,51 @@ def _hours(value: float | None) -> str:
     return f"{value:.3g}"
 
 
-def _record(args: argparse.Namespace) -> tuple[dict[Any, Any], Any]:
-    """The ``--signal`` record by axis and its times, checked against ``--fs``."""
-    from ..io import read_acceleration_record
+def _uff(args: argparse.Namespace) -> tuple[dict[Any, Any], float]:
+    """A UFF ``--signal``: one time record (one axis) or a node's three (x, y, z: x_h, y_h, z_h), in m/s^2."""
+    import numpy as np
 
+    from ..limits import AXES
+    from ..uff import read_uff, select_records
+
+    if args.fs is not None:
+        raise AvgloveError(f"--fs does not apply: the Universal File {args.signal!r} states its sample rate")
+    where = f"--signal {args.signal!r}"
+    chosen = select_records(
+        read_uff(args.signal, "--signal"), where, number=args.record, node=args.node, direction=args.direction
+    )
+    samples = [record.time_record(where) for record in chosen]
+    if len(chosen) == 1:
+        return {None: samples[0][0]}, samples[0][1]
+    by_axis = {abs(r.rsp_dir): (r, s) for r, s in zip(chosen, samples, strict=True)}
+    nodes = {r.rsp_node for r in chosen}
+    if len(nodes) > 1 or sorted(by_axis) != [1, 2, 3] or len(chosen) != 3:
+        have = ", ".join(r.where for r in chosen)
+        raise AvgloveError(
+            f"{where}: {have}: give --record N (one record) or --node N with one record per direction x, y, z"
+        )
+    rates = {fs for _, (_, fs) in by_axis.values()}
+    if np.ptp(list(rates)) > 1e-9 * max(rates):
+        raise AvgloveError(
+            f"{where}: the three directions are sampled at different rates ({sorted(rates)} Hz)"
+        )
+    sizes = {a.size for _, (a, _) in by_axis.values()}
+    if len(sizes) > 1:
+        raise AvgloveError(f"{where}: the three directions differ in length ({sorted(sizes)} samples)")
+    return {axis: by_axis[i + 1][1][0] for i, axis in enumerate(AXES)}, next(iter(rates))
+
+
+def _record(args: argparse.Namespace) -> tuple[dict[Any, Any], Any, float | None]:
+    """The ``--signal`` record by axis, its times and its sample rate (``--fs``, or a Universal File's)."""
+    from ..io import read_acceleration_record
+    from ..uff import is_uff
+
+    if is_uff(args.signal):
+        records, fs = _uff(args)
+        return records, None, fs
+    refuse_with(
+        args, ("record", "node", "direction"), "to a CSV --signal (they choose a Universal File's records)"
+    )
     records, t_s = read_acceleration_record(args.signal, "--signal")
     if t_s is not None and args.fs is not None:
         raise AvgloveError("--fs does not apply: --signal has a time_s column")
@@ -79,7 +141,7 @@ def _record(args: argparse.Namespace) -> tuple[dict[Any, Any], Any]:
             f"--fs {args.fs:g} is not allowed: W_h weights content up to 1250 Hz, "
             f"so the record must be sampled at >= {MIN_SIGNAL_RATE_HZ:g} Hz"
         )
-    return records, t_s
+    return records, t_s, args.fs
 
 
 def _columns(hours: float) -> list[str]:
@@ -101,7 +163,9 @@ def _eu_lines() -> str:
     )
 
 
-def _triaxial(args: argparse.Namespace, hand: Any, params: Any, records: dict, t_s: Any) -> tuple[dict, str]:
+def _triaxial(
+    args: argparse.Namespace, hand: Any, params: Any, records: dict, t_s: Any, fs: float | None
+) -> tuple[dict, str]:
     """``exposure`` of a record that names its axes: each axis's a_hw, a_hv, A(8)."""
     from ..metrics.triaxial import AxisHand, predict_triaxial_exposure
 
@@ -115,7 +179,7 @@ def _triaxial(args: argparse.Namespace, hand: Any, params: Any, records: dict, t
         axis: AxisHand.of(h, params, glove=axis in glove) for axis, h in hands.items() if axis in records
     }
     result = predict_triaxial_exposure(
-        records, fs_hz=args.fs, t_s=t_s, at=args.at, hours=args.hours, hands=chosen, option="--signal"
+        records, fs_hz=fs, t_s=t_s, at=args.at, hours=args.hours, hands=chosen, option="--signal"
     )
     data = result.to_dict()
     axes = result.recorded
@@ -178,9 +242,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         f_hz, a_rms = read_band_spectrum(args.spectrum, "--spectrum")
         result = predict_exposure(params, spectrum=(f_hz, a_rms), at=args.at, hours=args.hours, **models)
     else:
-        records, t_s = _record(args)
+        records, t_s, fs = _record(args)
         if None not in records:
-            return with_hand(hand, *_triaxial(args, hand, params, records, t_s))
+            return with_hand(hand, *_triaxial(args, hand, params, records, t_s, fs))
         if axes_given(args):
             raise AvgloveError(
                 f"--hand-x, --hand-y, --hand-z and --glove-axes apply to a triaxial --signal; {args.signal!r} "
@@ -190,7 +254,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             params,
             signal=records[None],
             t_s=t_s,
-            fs_hz=args.fs,
+            fs_hz=fs,
             at=args.at,
             hours=args.hours,
             option="--signal",

@@ -33,8 +33,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="the measured relative transmissibility: columns frequency_hz, T_p (palm, gloved over "
         "bare hand, the ISO 10819 quantity), optionally T_f (fingers) and T_p_std, T_f_std "
         "(standard deviations, used as weights); compare's names palm_relative, finger_relative (and "
-        "their _std) are read as the same; increasing frequencies, narrow band or band centres; "
-        + INPUT_FILE,
+        "their _std) are read as the same; increasing frequencies, narrow band or band centres; or a "
+        "Universal File (.uff, .unv) of FRF records named T_p, T_f (their moduli); " + INPUT_FILE,
     )
     parser.add_argument(
         "--params",

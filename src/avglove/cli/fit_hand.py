@@ -30,7 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="CSV",
         help="the measured driving-point impedance: columns frequency_hz, modulus (|Z|, N s/m), phase_deg, "
         "optionally modulus_std and phase_std_deg (standard deviations, used as weights); increasing "
-        "frequencies; " + INPUT_FILE + " (a sample: avglove sample impedance-z)",
+        "frequencies; or a Universal File (.uff, .unv) with one FRF record named Z in force per velocity units "
+        "(as impedance --uff writes it); " + INPUT_FILE + " (a sample: avglove sample impedance-z)",
     )
     add_hand_option(parser)
     parser.add_argument(

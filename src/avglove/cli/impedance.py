@@ -12,7 +12,9 @@ from ._options import (
     add_output_options,
     add_parameter_options,
     add_report_options,
+    add_uff_option,
     hand_and_parameters,
+    output_file,
     output_folder,
 )
 
@@ -55,6 +57,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="no comparison with the ISO 10068 range at --freq (the 18 centres are still compared)",
     )
     add_output_options(parser, required=False, what="impedance.csv, impedance.png and impedance.json")
+    add_uff_option(parser, "the impedance Z = F/v (N s/m)")
     add_parameter_options(parser)
     add_report_options(parser)
 
@@ -81,6 +84,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..files import atomic_write_text
     from ..metrics.impedance import driving_point
 
+    uff = output_file(args, "uff", "--uff", (".uff",))
     hand, params = hand_and_parameters(args)
     out = output_folder(args)
     axis = args.axis or hand.axis
@@ -136,6 +140,12 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         else f"\nnote: hand {hand.name!r} is a {hand.axis} model, compared with the {axis} range"
     )
     text = table(header, rows) + "\n" + _words(iso) + note
+    if uff is not None:
+        from ..uff import write_frfs
+
+        write_frfs(uff, result.frequency_hz, {"Z": result.Z}, quantity="impedance")
+        data["uff"] = str(uff)
+        text += f"\nwritten to {uff} (a UFF 58 FRF: Z in N s/m)"
     if out is not None:
         from ..plotting import save_figure
 

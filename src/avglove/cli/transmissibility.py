@@ -7,7 +7,15 @@ from typing import Any
 
 from ..limits import MAX_FREQUENCY_HZ, SITES
 from ._common import Command, real, table
-from ._options import add_hand_option, add_parameter_options, add_report_options, hand_on_wheel, with_hand
+from ._options import (
+    add_hand_option,
+    add_parameter_options,
+    add_report_options,
+    add_uff_option,
+    hand_on_wheel,
+    output_file,
+    with_hand,
+)
 
 __all__ = ["COMMAND"]
 
@@ -21,6 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="F",
         help=f"frequencies in Hz, 0 to {MAX_FREQUENCY_HZ:g} (required)",
     )
+    add_uff_option(parser, "the complex transmissibilities (palm and fingers, ungloved, gloved, relative)")
     add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
@@ -29,6 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..metrics.transmissibility import transmissibility
 
+    uff = output_file(args, "uff", "--uff", (".uff",))
     hand, values, models = hand_on_wheel(args)
     result = transmissibility(values, args.freq, **models)
     header = ["f (Hz)"] + [f"{s} {k}" for s in SITES for k in ("t_no_glove", "t_glove", "T")]
@@ -39,7 +49,15 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             r = result.site(site)
             row += [float(r.ungloved[i]), float(r.gloved[i]), float(r.relative[i])]
         rows.append(row)
-    return with_hand(hand, result.to_dict(), table(header, rows))
+    data, text = with_hand(hand, result.to_dict(), table(header, rows))
+    if uff is not None:
+        from ..metrics.transmissibility import transmissibility_frfs
+        from ..uff import write_frfs
+
+        write_frfs(uff, args.freq, transmissibility_frfs(values, args.freq, **models))
+        data["uff"] = str(uff)
+        text += f"\nwritten to {uff} (UFF 58 FRFs: palm and finger, ungloved, gloved, relative)"
+    return data, text
 
 
 COMMAND = Command(

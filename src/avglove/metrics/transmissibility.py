@@ -36,6 +36,7 @@ __all__ = [
     "TransmissibilityResult",
     "WeightedTransmissibility",
     "transmissibility",
+    "transmissibility_frfs",
     "weighted_transmissibility",
     "weighted_ratio",
 ]
@@ -253,6 +254,57 @@ class WeightedTransmissibility:
         }
 
 
+def _responses(
+    params: Mapping[str, Any],
+    f_hz: Any,
+    reference: Model | HarmonicResponse,
+    model: Model,
+    check_singular: bool,
+) -> tuple[HarmonicResponse, HarmonicResponse]:
+    """The ungloved and gloved responses (``reference`` a model, or its response already solved at ``f_hz``)."""
+    gloved = harmonic_response(model.assemble(params), f_hz, check_singular=check_singular)
+    if isinstance(reference, HarmonicResponse):
+        if not np.array_equal(reference.frequency_hz, gloved.frequency_hz):
+            raise AvgloveError("reference response was solved at other frequencies than requested")
+        return reference, gloved
+    return harmonic_response(reference.assemble(params), f_hz, check_singular=check_singular), gloved
+
+
+def transmissibility_frfs(
+    params: Mapping[str, Any], f_hz: Any, *, reference: Model = UNGLOVED, model: Model = GLOVED
+) -> dict[str, np.ndarray]:
+    """The complex transmissibilities (response per unit base motion, with phase) at the palm and fingers.
+
+    Parameters
+    ----------
+    params : Parameters or mapping
+        One design or a batch.
+    f_hz : array_like, shape (F,)
+        Frequencies (Hz).
+    reference, model : Model, optional
+        The ungloved and gloved models (default the thesis's).
+
+    Returns
+    -------
+    dict of str to ndarray, complex
+        ``palm_ungloved``, ``palm_gloved``, ``palm_relative`` (gloved over ungloved) and the same for the
+        fingers; their moduli are :func:`transmissibility`'s ``t`` and ``T``.
+
+    Examples
+    --------
+    >>> from avglove import GEL_GLOVE, transmissibility
+    >>> frfs = transmissibility_frfs(GEL_GLOVE, [100.0])
+    >>> bool(abs(abs(frfs["palm_relative"][0]) - transmissibility(GEL_GLOVE, [100.0]).palm.relative[0]) < 1e-15)
+    True
+    """
+    ungloved, gloved = _responses(params, f_hz, reference, model, True)
+    out = {}
+    for site in SITES:
+        bare, worn = ungloved.dof(site) / ungloved.Z_0, gloved.dof(site) / gloved.Z_0
+        out |= {f"{site}_ungloved": bare, f"{site}_gloved": worn, f"{site}_relative": worn / bare}
+    return out
+
+
 def _site_amplitudes(
     params: Mapping[str, Any],
     f_hz: Any,
@@ -264,13 +316,7 @@ def _site_amplitudes(
 
     ``reference`` may be a model, or its response already solved at ``f_hz``.
     """
-    gloved = harmonic_response(model.assemble(params), f_hz, check_singular=check_singular)
-    if isinstance(reference, HarmonicResponse):
-        if not np.array_equal(reference.frequency_hz, gloved.frequency_hz):
-            raise AvgloveError("reference response was solved at other frequencies than requested")
-        ungloved = reference
-    else:
-        ungloved = harmonic_response(reference.assemble(params), f_hz, check_singular=check_singular)
+    ungloved, gloved = _responses(params, f_hz, reference, model, check_singular)
     t = {s: (np.abs(ungloved.dof(s)) / ungloved.Z_0, np.abs(gloved.dof(s)) / gloved.Z_0) for s in SITES}
     if not check_singular and not all(np.all(np.isfinite(v)) for pair in t.values() for v in pair):
         raise SingularSystemError(f"the {model.name} model gave non-finite responses (singular system)")

@@ -51,12 +51,13 @@ MEASURED_ALIASES = {"T_p": "palm_relative", "T_f": "finger_relative"}
 
 
 def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """Read a measured-transmissibility CSV: ``(frequency_hz, {column: values})``.
+    """Read a measured transmissibility: ``(frequency_hz, {column: values})``.
 
     Parameters
     ----------
     path : path
-        The CSV file.
+        The CSV file, or a Universal File (``.uff``, ``.unv``) of FRF records whose first ID line names
+        their column (their moduli are compared; :func:`avglove.uff.read_frfs`).
     option : str, default "--measured"
         The option that named it, as messages give it.
 
@@ -81,14 +82,21 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
     >>> read_measured(path)
     (array([25., 50.]), {'palm_relative': array([0.98, 0.95])})
     """
-    columns = read_csv_columns(
-        path,
-        ("frequency_hz", *MEASURED_COLUMNS),
-        required=("frequency_hz",),
-        option=option,
-        aliases=MEASURED_ALIASES,
-    )
-    f = columns.pop("frequency_hz")
+    from ..uff import is_uff, read_frfs
+
+    if is_uff(path):  # FRF records named after the columns (as transmissibility --uff writes them)
+        gloved = {f"{site}_gloved": site for site in ("palm", "finger")}  # transmissibility_frfs's names
+        f, frfs = read_frfs(path, option, tuple(MEASURED_COLUMNS), aliases=MEASURED_ALIASES | gloved)
+        columns = {name: np.abs(values) for name, values in frfs.items()}
+    else:
+        columns = read_csv_columns(
+            path,
+            ("frequency_hz", *MEASURED_COLUMNS),
+            required=("frequency_hz",),
+            option=option,
+            aliases=MEASURED_ALIASES,
+        )
+        f = columns.pop("frequency_hz")
     where = f"{option} {str(path)!r}"
     if not columns:
         raise AvgloveError(f"{where}: no measured column; give any of {', '.join(MEASURED_COLUMNS)}")
