@@ -95,8 +95,8 @@ def _commands() -> dict[str, Command | tuple[str, str, dict[str, Command]]]:
         "fit-hand": fit_hand.COMMAND,
         "export": (
             "what",
-            "the model for another tool: a state-space system",
-            {"state-space": export.STATE_SPACE},
+            "the model for another tool: a state-space system or an FMU",
+            {"state-space": export.STATE_SPACE, "fmu": export.FMU},
         ),
     }
 

@@ -15,7 +15,7 @@ from ._options import (
     output_file,
 )
 
-__all__ = ["STATE_SPACE"]
+__all__ = ["STATE_SPACE", "FMU"]
 
 DEFAULTS = {
     "system": "wheel",
@@ -256,3 +256,57 @@ STATE_SPACE = Command(
     run_state_space,
 )
 """The ``avglove export state-space`` command."""
+
+
+def _add_fmu_arguments(parser: argparse.ArgumentParser) -> None:
+    _add_arguments(parser, (".fmu",), "the FMU; its name, as a C identifier, is the model identifier")
+    parser.add_argument(
+        "--compile",
+        action="store_true",
+        help="also build the binary for this platform with FMPy (pip install 'avglove[fmi]'), CMake and the C "
+        "compiler on PATH (default: a source FMU, which an importer compiles)",
+    )
+
+
+def run_fmu(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from ..studies.fmu import compile_fmu, fmu_variables, write_fmu
+
+    target = output_file(args, "out_file", "--out", (".fmu",))
+    hand, system = exported(args)
+    variables = fmu_variables(system, args.inputs, args.outputs)
+    write_fmu(system, target, args.inputs, args.outputs)
+    if args.compile:
+        compile_fmu(target)
+    data = {
+        "file": str(target),
+        "model": system.model.name,
+        "fmi_version": "2.0",
+        "interfaces": ["ModelExchange", "CoSimulation"],
+        "parameters": {
+            name: {"start": value, "unit": unit} for name, (value, unit) in variables.parameters.items()
+        },
+        "inputs": [name for name, _ in variables.inputs],
+        "outputs": [name for name, _ in variables.outputs],
+        "states": len(variables.states),
+        "compiled": bool(args.compile),
+    }
+    text = (
+        f"{system.model.name}: an FMI 2.0 FMU (Model Exchange and Co-Simulation), {len(variables.parameters)} "
+        f"parameters, inputs {', '.join(data['inputs'])}; outputs {', '.join(data['outputs'])}\n"
+        f"written to {target} ({'with the binary for this platform' if args.compile else 'C sources: the importer compiles them, or give --compile'})"
+    )
+    if not hand.is_thesis:
+        data["hand"] = hand.name
+    return data, text
+
+
+FMU = Command(
+    "fmu",
+    "the model as an FMI 2.0 FMU (Model Exchange and Co-Simulation), C sources, for Simulink, Modelica tools, FMPy",
+    "Write a linear model (as export state-space chooses it) as a Functional Mock-up Unit whose parameters are the "
+    "model's own (names, SI units, avglove's values as start values), its input the base acceleration (or forces "
+    "on named masses) and its outputs the motion of any mass or the base's force; --compile builds it with FMPy.",
+    _add_fmu_arguments,
+    run_fmu,
+)
+"""The ``avglove export fmu`` command."""
