@@ -458,6 +458,31 @@ def test_output_that_cannot_be_written_is_one_line_and_exit_2(redirect, reason):
     assert done.stderr == f"avglove weighted: error: standard output: {reason}\n"
 
 
+def test_a_run_that_replaced_its_results_keeps_them_when_stdout_fails(tmp_path):
+    """--overwrite (or --resume) then >/dev/full: the new results stay whole (removing them would leave neither
+    the old run nor the new one), and the line says where they are."""
+    import shlex
+    import subprocess
+    import sys
+
+    if not os.path.exists("/dev/full"):
+        pytest.skip("no /dev/full on this system")
+    out = tmp_path / "run"
+    small = ["optimize", "--range", "high", "--pop", "8", "--generations", "2", "--out", str(out), "--quiet"]
+    assert main(small) == 0
+    first = (out / "high" / "summary.json").read_text()
+    argv = " ".join(shlex.quote(a) for a in [*small, "--seed", "2", "--overwrite", "--json"])
+    command = f"exec {shlex.quote(sys.executable)} -m avglove {argv} >/dev/full"
+    done = subprocess.run(["sh", "-c", command], stderr=subprocess.PIPE, text=True)
+    assert done.returncode == 2
+    assert (
+        done.stderr
+        == f"avglove optimize: error: standard output: No space left on device (the results are written: {out})\n"
+    )
+    second = json.loads((out / "high" / "summary.json").read_text())
+    assert second != json.loads(first) and second["settings"]["seed"] == 2
+
+
 def test_inputs_that_are_not_regular_files_are_refused_without_reading(tmp_path, capsys):
     fifo = tmp_path / "pipe.toml"
     os.mkfifo(fifo)

@@ -317,8 +317,17 @@ def _run(arguments: list[str], interrupted: list[int]) -> int:
         return EXIT_INTERRUPTED
     except OSError as error:  # a full disk (>/dev/full), a closed descriptor
         _silence_stdout()
-        written.remove()
-        print(f"{label}: error: standard output: {error.strerror or _one_line(error)}", file=sys.stderr)
+        why = error.strerror or _one_line(error)
+        if getattr(args, "resume", False) or getattr(args, "overwrite", False):
+            # the run consumed its checkpoint or replaced the results before it: removing what it wrote
+            # would leave neither, so its whole results stay
+            where = next((v for k in ("out", "out_file", "uff") if (v := getattr(args, k, None))), "")
+            print(
+                f"{label}: error: standard output: {why} (the results are written: {where})", file=sys.stderr
+            )
+        else:
+            written.remove()
+            print(f"{label}: error: standard output: {why}", file=sys.stderr)
         return EXIT_USAGE
     return 0
 
