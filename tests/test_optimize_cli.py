@@ -323,3 +323,19 @@ def test_the_stop_options_and_config_keys_set_the_convergence_stop(capsys, tmp_p
     assert code == 0 and summary["stopped"]["reason"] == "converged" and generation < 40, summary["stopped"]
     assert f" {generation} (converged)" in out and summary["settings"]["stop_window"] == 2
     assert "0.05 of itself over 2 generations" in summary["stopped"]["rule"]
+
+
+def test_resume_with_other_settings_over_a_finished_run_is_refused(tmp_path, capsys):
+    """--resume --seed 9 over a finished --seed 1 run: refused, the finished run kept; --overwrite replaces it."""
+    out = tmp_path / "run"
+    small = ["optimize", "--range", "high", "--pop", "8", "--generations", "2", "--out", str(out), "--quiet"]
+    assert main(small) == 0
+    kept = (out / "high" / "summary.json").read_bytes()
+    assert main([*small, "--resume", "--seed", "9"]) == 2
+    err = capsys.readouterr().err
+    assert "holds a finished run made with other settings (seed 1 -> 9)" in err and err.count("\n") == 1
+    assert (out / "high" / "summary.json").read_bytes() == kept
+    assert main([*small, "--resume"]) == 0  # the same settings: the finished run found again
+    assert (out / "high" / "summary.json").read_bytes() == kept
+    assert main([*small, "--overwrite", "--seed", "9"]) == 0
+    assert (out / "high" / "summary.json").read_bytes() != kept

@@ -329,6 +329,7 @@ def run_in_folder(
         done = completed_summary(folder, fingerprint)
         if done is not None:
             return done, True
+        _refuse_other_finished_run(folder, fingerprint)
     result = _checkpointed(problem, settings, folder, resume, on_generation=on_generation, **run_options)
     content = {
         **result.summary(),
@@ -338,6 +339,29 @@ def run_in_folder(
     if folder is not None:
         write(result, folder, content)
     return content, False
+
+
+def _refuse_other_finished_run(folder: Path, fingerprint: dict[str, Any]) -> None:
+    """``--resume`` on a folder holding a finished run made with other settings (and no checkpoint to continue):
+    refused, naming the settings that differ, so that the finished run is not replaced without ``--overwrite``."""
+    summary, checkpoint = folder / "summary.json", folder / CHECKPOINT
+    if checkpoint.exists() or not summary.is_file():
+        return
+    try:
+        old = json.loads(summary.read_text("utf-8")).get("fingerprint")
+    except (OSError, ValueError, AttributeError):
+        return  # not a run's summary: nothing finished to keep
+    if not isinstance(old, dict):
+        return
+    changed = [
+        f"{key} {old.get(key)!r} -> {fingerprint.get(key)!r}"
+        for key in sorted(set(old) | set(fingerprint))
+        if old.get(key) != fingerprint.get(key)
+    ]
+    raise AvgloveError(
+        f"--resume: {str(folder)!r} holds a finished run made with other settings ({'; '.join(changed[:3])}): "
+        "give --overwrite to replace it, or another --out"
+    )
 
 
 def result_in_folder(
