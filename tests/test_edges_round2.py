@@ -230,3 +230,22 @@ def test_the_help_names_the_tools_and_the_hands(capsys):
     assert main(["--help"]) == 0
     text = " ".join(capsys.readouterr().out.split())
     assert "force-driven hand-held tools" in text and "--hand" in text
+
+
+@pytest.mark.parametrize("checkpoint", [False, True])
+def test_ctrl_c_names_a_checkpoint_only_where_one_is_kept(tmp_path, capsys, monkeypatch, checkpoint):
+    """Ctrl-C of ``tool`` (a command with --resume): the line points to --resume only where --out has a checkpoint."""
+    from avglove.cli import tool as tool_module
+
+    out = tmp_path / "out"
+
+    def interrupted(*args):
+        if checkpoint:
+            (out / "optimization").mkdir(parents=True)
+            (out / "optimization" / "checkpoint.npz").write_bytes(b"")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(tool_module, "hand_and_parameters", interrupted)  # the run's first step
+    assert main(["tool", "--out", str(out)]) == 130
+    err = capsys.readouterr().err
+    assert ("rerun with --resume" in err) is checkpoint, err

@@ -24,6 +24,7 @@ import sys
 import threading
 import warnings
 from collections.abc import Iterator, Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from .._version import __version__
@@ -284,7 +285,7 @@ def _run(arguments: list[str], interrupted: list[int]) -> int:
         print(f"{label}: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        hint = "; the last checkpoint is kept: rerun with --resume" if hasattr(args, "resume") else ""
+        hint = "; the last checkpoint is kept: rerun with --resume" if _checkpoint_kept(args) else ""
         print(f"\n{label}: interrupted{hint}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except OSError as error:
@@ -330,6 +331,17 @@ def _run(arguments: list[str], interrupted: list[int]) -> int:
             print(f"{label}: error: standard output: {why}", file=sys.stderr)
         return EXIT_USAGE
     return 0
+
+
+def _checkpoint_kept(args: argparse.Namespace) -> bool:
+    """Whether an interrupted run left a checkpoint to ``--resume`` from (in its ``--out``)."""
+    out = getattr(args, "out", None)
+    if not hasattr(args, "resume") or not out:
+        return False
+    try:
+        return any(Path(out).rglob("*checkpoint*"))
+    except OSError:
+        return False
 
 
 def _silence_stdout() -> None:
