@@ -230,3 +230,26 @@ def test_frf_records_that_cannot_be_read(tmp_path):
     time = _uff(tmp_path, _time_set(t, a) | {"id1": "T_p"}, name="time.uff")
     with pytest.raises(AvgloveError, match="is a time response, not a frequency response function"):
         read_frfs(time, "--measured", ("T_p",))
+
+
+def test_records_chosen_by_number_whatever_their_names(capsys, tmp_path):
+    from avglove.studies.fit import Measurement
+    from avglove.studies.measured import read_measured
+    from avglove.uff import write_frfs
+
+    f = np.array([25.0, 31.5, 40.0])
+    path = write_frfs(tmp_path / "m.uff", f, {"H 1": [0.9, 0.8, 0.7], "H 2": [1.1, 1.2, 1.3]})
+    _, columns = read_measured(path, "--measured", {"finger_relative": 1, "T_p": 2})
+    np.testing.assert_array_equal(columns["finger_relative"], [0.9, 0.8, 0.7])
+    np.testing.assert_array_equal(columns["palm_relative"], [1.1, 1.2, 1.3])
+    m = Measurement.from_csv(path, "--measured", {"T_p": 1})
+    np.testing.assert_array_equal(m.T_p, [0.9, 0.8, 0.7])
+    assert m.T_f is None
+    assert main(["compare", "--measured", str(path), "--record", "T_p=1", "T_p=2"]) == 2
+    assert "--record gives T_p twice" in capsys.readouterr().err
+    assert main(["compare", "--measured", str(path), "--record", "nose=1"]) == 2
+    assert "'nose' is not one of" in capsys.readouterr().err
+    csv = tmp_path / "m.csv"
+    csv.write_text("frequency_hz,T_p\n25,1.0\n")
+    assert main(["fit", "--measured", str(csv), "--record", "T_p=1", "--out", str(tmp_path / "fit")]) == 2
+    assert "--record does not apply" in capsys.readouterr().err and not (tmp_path / "fit").exists()

@@ -179,6 +179,7 @@ def read_frfs(
     *,
     aliases: Mapping[str, str] | None = None,
     quantity: str = "transmissibility",
+    records: Mapping[str, int] | None = None,
 ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """The FRF records of a Universal File that name a column (their first ID line), in SI, on one frequency axis.
 
@@ -194,6 +195,8 @@ def read_frfs(
         Other names read as a column (``T_p`` for ``palm_relative``).
     quantity : {"transmissibility", "impedance"}
         A ratio of accelerations (or a dimensionless ratio), or force per velocity.
+    records : mapping of str to int, optional
+        The record (its number, from 1) of each column, whatever its ID lines say (``--record T_p=3``).
 
     Returns
     -------
@@ -206,14 +209,25 @@ def read_frfs(
         For a file with no such record, a column given twice, or records on different frequencies.
     """
     where = f"{option} {str(path)!r}"
-    records = read_uff(path, option)
+    found, chosen = read_uff(path, option), dict(records or {})
     aliases = dict(aliases or {})
     known = {name.lower(): name for name in columns} | {a.lower(): c for a, c in aliases.items()}
-    named = [(known[r.name.lower()], r) for r in records if r.name.lower() in known]
+    if chosen:
+        named = []
+        for column, number in chosen.items():
+            if column.lower() not in known:
+                raise ConfigError(
+                    f"{where}: --record {column}={number}: {column!r} is not one of {', '.join(columns)}"
+                )
+            record = select_records(found, where, number=number)[0]
+            named.append((known[column.lower()], record))
+    else:
+        named = [(known[r.name.lower()], r) for r in found if r.name.lower() in known]
     if not named:
-        have = ", ".join(f"{r.where}" for r in records)
+        have = ", ".join(f"{r.where}" for r in found)
         raise ConfigError(
-            f"{where}: no record names a column ({', '.join(columns)}) in its first ID line; the file has {have}"
+            f"{where}: no record names a column ({', '.join(columns)}) in its first ID line; the file has {have} "
+            "(choose them with --record COLUMN=N)"
         )
     curves: dict[str, np.ndarray] = {}
     f_hz = None

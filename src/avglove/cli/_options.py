@@ -123,6 +123,44 @@ def parameters(args: argparse.Namespace, base: Any = None) -> Any:
     return parameters_from(args.assignments, args.config, base=GEL_GLOVE if base is None else base)
 
 
+def _record_item(text: str) -> tuple[str | None, int]:
+    name, equals, number = text.rpartition("=")
+    if not number.isdigit() or int(number) < 1 or (equals and not name.strip()):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not allowed: COLUMN=N (a record's number, from 1), e.g. T_p=2"
+        )
+    return (name.strip() if equals else None), int(number)
+
+
+def add_record_option(parser: argparse.ArgumentParser, columns: str, single: str | None = None) -> None:
+    """``--record COLUMN=N ...``: a Universal File ``--measured``'s record of each column, by number."""
+    also = f"; N alone is the {single} record" if single else ""
+    parser.add_argument(
+        "--record",
+        dest="records",
+        nargs="+",
+        action="extend",
+        default=[],
+        type=_record_item,
+        metavar="COLUMN=N",
+        help=f"a Universal File --measured: the record (its number, from 1) of each column ({columns}){also} "
+        "(default: the records whose first ID line names a column)",
+    )
+
+
+def records_of(args: argparse.Namespace, single: str | None = None) -> dict[str, int]:
+    """``--record``'s items as ``{column: number}`` (a bare ``N`` for ``single``); a column given twice refused."""
+    out: dict[str, int] = {}
+    for name, number in args.records:
+        column = name if name is not None else single
+        if column is None:
+            raise AvgloveError(f"--record {number} is not allowed: name its column, COLUMN={number}")
+        if column in out:
+            raise AvgloveError(f"--record gives {column} twice")
+        out[column] = number
+    return out
+
+
 def add_uff_option(parser: argparse.ArgumentParser, what: str) -> None:
     """``--uff FILE`` (and ``--overwrite``): the curves written as UFF 58 FRFs (pyuff, the ``uff`` extra)."""
     parser.add_argument(

@@ -10,9 +10,11 @@ from ._options import (
     add_hand_option,
     add_output_options,
     add_parameter_options,
+    add_record_option,
     add_report_options,
     hand_on_wheel,
     output_folder,
+    records_of,
     with_hand,
 )
 
@@ -31,6 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "finger_relative); or a Universal File (.uff, .unv) of FRF records named after those columns in their "
         "first ID line (their moduli; as transmissibility --uff writes them); " + INPUT_FILE + " (required)",
     )
+    add_record_option(parser, "palm_relative, finger_relative, palm, finger, palm_ungloved, finger_ungloved")
     add_output_options(parser, required=False, what="measured_comparison.csv and the figures")
     add_hand_option(parser)
     add_parameter_options(parser)
@@ -42,7 +45,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     hand, params, models = hand_on_wheel(args)
     out = output_folder(args)
-    f, measured = read_measured(args.measured)
+    f, measured = read_measured(args.measured, "--measured", records_of(args))
     result = compare_measured(params, f, measured, **models)
     if out is not None:
         from ..plotting import save_figure

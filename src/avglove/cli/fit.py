@@ -12,9 +12,11 @@ from ._options import (
     add_hand_option,
     add_output_options,
     add_parameter_options,
+    add_record_option,
     add_report_options,
     hand_and_parameters,
     output_folder,
+    records_of,
     with_hand,
 )
 
@@ -36,6 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "their _std) are read as the same; increasing frequencies, narrow band or band centres; or a "
         "Universal File (.uff, .unv) of FRF records named T_p, T_f (their moduli); " + INPUT_FILE,
     )
+    add_record_option(parser, "T_p, T_f")
     parser.add_argument(
         "--params",
         nargs="+",
@@ -58,7 +61,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..limits import HAND_ARM_NAMES
     from ..studies.fit import Measurement, fit_glove, fit_space
 
-    measurement = Measurement.from_csv(args.measured, "--measured")
+    measurement = Measurement.from_csv(args.measured, "--measured", records_of(args))
     space, bounds = checked_space(args, fit_space, "k_6=1e5,5e5")
     hand, params = hand_and_parameters(args)
     foreign = [n for n in space.names if n in HAND_ARM_NAMES and not hand.takes_parameter_set]

@@ -13,9 +13,11 @@ from ._options import (
     add_hand_option,
     add_output_options,
     add_parameter_options,
+    add_record_option,
     add_report_options,
     hand_and_parameters,
     output_folder,
+    records_of,
 )
 
 __all__ = ["COMMAND"]
@@ -33,6 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "frequencies; or a Universal File (.uff, .unv) with one FRF record named Z in force per velocity units "
         "(as impedance --uff writes it); " + INPUT_FILE + " (a sample: avglove sample impedance-z)",
     )
+    add_record_option(parser, "Z", single="Z")
     add_hand_option(parser)
     parser.add_argument(
         "--params",
@@ -70,7 +73,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from ..plotting import save_figure
     from ..studies.fit import ImpedanceMeasurement, fit_hand, hand_fit_space
 
-    measurement = ImpedanceMeasurement.from_csv(args.measured, "--measured")
+    measurement = ImpedanceMeasurement.from_csv(args.measured, "--measured", records_of(args, "Z"))
     hand, params = hand_and_parameters(args)
     space, bounds = checked_space(
         args, lambda names, pairs: hand_fit_space(hand, names, pairs, params), "k1=1e3,1e4"

@@ -50,7 +50,9 @@ MEASURED_ALIASES = {"T_p": "palm_relative", "T_f": "finger_relative"}
 """The column names of ``fit`` (:data:`avglove.studies.fit.FIT_COLUMNS`), accepted by ``compare`` too."""
 
 
-def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndarray, dict[str, np.ndarray]]:
+def read_measured(
+    path: str | Path, option: str = "--measured", records: Mapping[str, int] | None = None
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Read a measured transmissibility: ``(frequency_hz, {column: values})``.
 
     Parameters
@@ -60,6 +62,8 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
         their column (their moduli are compared; :func:`avglove.uff.read_frfs`).
     option : str, default "--measured"
         The option that named it, as messages give it.
+    records : mapping of str to int, optional
+        A Universal File's record of each column, by number (else the records' ID lines name them).
 
     Returns
     -------
@@ -86,9 +90,15 @@ def read_measured(path: str | Path, option: str = "--measured") -> tuple[np.ndar
 
     if is_uff(path):  # FRF records named after the columns (as transmissibility --uff writes them)
         gloved = {f"{site}_gloved": site for site in ("palm", "finger")}  # transmissibility_frfs's names
-        f, frfs = read_frfs(path, option, tuple(MEASURED_COLUMNS), aliases=MEASURED_ALIASES | gloved)
+        f, frfs = read_frfs(
+            path, option, tuple(MEASURED_COLUMNS), aliases=MEASURED_ALIASES | gloved, records=records
+        )
         columns = {name: np.abs(values) for name, values in frfs.items()}
     else:
+        if records:
+            raise AvgloveError(
+                f"--record does not apply to {option} {str(path)!r}: it chooses a Universal File's records"
+            )
         columns = read_csv_columns(
             path,
             ("frequency_hz", *MEASURED_COLUMNS),

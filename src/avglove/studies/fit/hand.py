@@ -100,16 +100,22 @@ class ImpedanceMeasurement:
             raise AvgloveError(f"{where}: give modulus_std and phase_std_deg together, or neither")
 
     @classmethod
-    def from_csv(cls, path: str | Path, option: str = "--measured") -> ImpedanceMeasurement:
+    def from_csv(
+        cls, path: str | Path, option: str = "--measured", records: Mapping[str, int] | None = None
+    ) -> ImpedanceMeasurement:
         """Read ``frequency_hz, modulus, phase_deg[, modulus_std, phase_std_deg]`` (:data:`IMPEDANCE_COLUMNS`)."""
         from ...io import read_csv_columns
         from ...uff import is_uff, read_frfs
 
         if is_uff(path):  # one FRF record named Z (as impedance --uff writes it: "Z <hand>"), in N s/m
-            f, frfs = read_frfs(path, option, ("Z",), quantity="impedance")
+            f, frfs = read_frfs(path, option, ("Z",), quantity="impedance", records=records)
             z = frfs["Z"]
             data = {"frequency_hz": f, "modulus": np.abs(z), "phase_deg": np.degrees(np.angle(z))}
         else:
+            if records:
+                raise AvgloveError(
+                    f"--record does not apply to {option} {str(path)!r}: it chooses a Universal File's records"
+                )
             data = read_csv_columns(path, IMPEDANCE_COLUMNS, required=IMPEDANCE_COLUMNS[:3], option=option)
         return cls(**{k: data.get(k) for k in IMPEDANCE_COLUMNS}, source=f"{option} {str(path)!r}")
 

@@ -97,18 +97,24 @@ class Measurement:
             )
 
     @classmethod
-    def from_csv(cls, path: str | Path, option: str = "--measured") -> Measurement:
+    def from_csv(
+        cls, path: str | Path, option: str = "--measured", records: Mapping[str, int] | None = None
+    ) -> Measurement:
         """Read ``frequency_hz, T_p[, T_f][, T_p_std][, T_f_std]`` (:data:`FIT_COLUMNS`; or ``compare``'s names,
         :data:`FIT_ALIASES`) from a CSV, or ``T_p`` and ``T_f`` from a Universal File's FRF records named so."""
         from ...io import read_csv_columns
         from ...uff import is_uff, read_frfs
 
         if is_uff(path):  # FRF records named T_p, T_f (or palm_relative, finger_relative): their moduli
-            f, frfs = read_frfs(path, option, ("T_p", "T_f"), aliases=FIT_ALIASES)
+            f, frfs = read_frfs(path, option, ("T_p", "T_f"), aliases=FIT_ALIASES, records=records)
             if "T_p" not in frfs:
                 raise AvgloveError(f"{option} {str(path)!r}: no record named T_p (palm_relative)")
             data = {"frequency_hz": f, **{name: np.abs(values) for name, values in frfs.items()}}
         else:
+            if records:
+                raise AvgloveError(
+                    f"--record does not apply to {option} {str(path)!r}: it chooses a Universal File's records"
+                )
             data = read_csv_columns(
                 path, FIT_COLUMNS, required=FIT_COLUMNS[:2], option=option, aliases=FIT_ALIASES
             )
