@@ -223,12 +223,22 @@ def _three_axes(s: Section, rotary: dict[str, ToolResponse]) -> None:
     )
     bare = facts["bare"]
     ratio = s.fact("three_axes_bare_ratio", bare["a_hv"] / bare["a_hw_z"])
+    flips = [
+        f"'{name}' ({_verdict(f['A8_one_axis'])} on one axis, {_verdict(f['A8_three_axes'])} on three)"
+        for name, f in facts.items()
+        if _verdict(f["A8_one_axis"]) != _verdict(f["A8_three_axes"])
+    ]
+    changed = (
+        f" The EU verdict changes for {', '.join(flips)}."
+        if flips
+        else " No configuration's EU verdict changes."
+    )
     s.text(
-        f"One axis understates the rotary tool: with the bare hand its handle a_hv is {ratio:.3g} times the z_h "
+        f"One axis understates the rotary tool: with the bare hand its handle a_hv is {ratio:.4g} times the z_h "
         f"a_hw, so A(8) for {hours:g} h is {bare['A8_three_axes']:.3g} m/s^2, not {bare['A8_one_axis']:.3g}, "
         f"and the action value is reached after {bare['hours_to_action_three_axes']:.3g} h a day, not "
         f"{bare['hours_to_action_one_axis']:.3g} h. A hand alike on both axes would make the ratio sqrt(2); the "
-        f"{AXIS_HANDS['x_h']} hand on x_h makes it {'less' if ratio < np.sqrt(2) else 'more'}."
+        f"{AXIS_HANDS['x_h']} hand on x_h makes it {'less' if ratio < np.sqrt(2) else 'more'}.{changed}"
     )
 
 
