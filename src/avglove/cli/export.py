@@ -89,61 +89,43 @@ def _add_arguments(parser: argparse.ArgumentParser, suffixes: tuple[str, ...], w
         + ")",
     )
     tool = "with --system tool: "
-    parser.add_argument(
-        "--tool-mass",
-        type=real(0.1, 100, unit="kg"),
-        metavar="KG",
-        help=f"{tool}tool body mass m_T in kg, 0.1 to 100 (default: 5)",
-    )
-    parser.add_argument(
-        "--handle-mass",
-        type=real(0.01, 20, unit="kg"),
-        metavar="KG",
-        help=f"{tool}handle mass m_hd in kg, 0.01 to 20 (default: 0.3)",
-    )
-    parser.add_argument(
-        "--mount-stiffness",
-        type=real(100, 1e8, unit="N/m"),
-        metavar="K",
-        help=f"{tool}stiffness k_h of a resilient handle mount in N/m, 100 to 1e+08 (default: none, bolted)",
-    )
-    parser.add_argument(
-        "--mount-damping-ratio",
-        type=real(0, 2),
-        metavar="ZETA",
-        help=f"{tool}the mount's damping ratio for the handle mass, 0 to 2 (default: 0.1)",
-    )
-    parser.add_argument(
-        "--absorber",
-        type=choice(*LINEAR_ABSORBERS),
-        metavar="VARIANT",
-        help="a linear absorber on the handle (wheel) or the tool body (tool): tva or tva-inerter, tuned with "
-        "--tuning-hz (default: none)",
-    )
-    parser.add_argument(
-        "--mass-ratio",
-        type=real(0.001, 1),
-        metavar="MU",
-        help="absorber mass / its host's, 0.001 to 1 (default: 0.1)",
-    )
-    parser.add_argument(
-        "--tuning-hz",
-        type=real(0.5, 5000, unit="Hz"),
-        metavar="HZ",
-        help="the absorber's tuning in Hz, 0.5 to 5000 (required with --absorber)",
-    )
-    parser.add_argument(
-        "--damping-ratio",
-        type=real(0.001, 1),
-        metavar="ZETA",
-        help="the absorber's damping ratio, 0.001 to 1 (default: 0.1)",
-    )
-    parser.add_argument(
-        "--inertance-ratio",
-        type=real(0, 1),
-        metavar="R",
-        help="tva-inerter: inertance / absorber host mass, 0 to 1 (default: 0.05)",
-    )
+    for name, kind, metavar, text, default in (
+        ("--tool-mass", real(0.1, 100, unit="kg"), "KG", f"{tool}tool body mass m_T in kg, 0.1 to 100", None),
+        ("--handle-mass", real(0.01, 20, unit="kg"), "KG", f"{tool}handle mass m_hd in kg, 0.01 to 20", None),
+        (
+            "--mount-stiffness",
+            real(100, 1e8, unit="N/m"),
+            "K",
+            f"{tool}stiffness k_h of a resilient handle mount in N/m, 100 to 1e+08",
+            "none, bolted",
+        ),
+        (
+            "--mount-damping-ratio",
+            real(0, 2),
+            "ZETA",
+            f"{tool}the mount's damping ratio for the handle mass, 0 to 2",
+            None,
+        ),
+        (
+            "--absorber",
+            choice(*LINEAR_ABSORBERS),
+            "VARIANT",
+            "a linear absorber on the handle (wheel) or the tool body (tool): tva or tva-inerter, tuned with --tuning-hz",
+            "none",
+        ),
+        ("--mass-ratio", real(0.001, 1), "MU", "absorber mass / its host's, 0.001 to 1", None),
+        (
+            "--tuning-hz",
+            real(0.5, 5000, unit="Hz"),
+            "HZ",
+            "the absorber's tuning in Hz, 0.5 to 5000",
+            "none; required with --absorber",
+        ),
+        ("--damping-ratio", real(0.001, 1), "ZETA", "the absorber's damping ratio, 0.001 to 1", None),
+        ("--inertance-ratio", real(0, 1), "R", "tva-inerter: inertance / absorber host mass, 0 to 1", None),
+    ):
+        shown = default if default is not None else f"{DEFAULTS[name[2:].replace('-', '_')]:g}"
+        parser.add_argument(name, type=kind, metavar=metavar, help=f"{text} (default: {shown})")
     add_hand_option(parser)
     add_parameter_options(parser)
     add_report_options(parser)
