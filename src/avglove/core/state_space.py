@@ -29,7 +29,7 @@ import numpy as np
 
 from ..errors import AvgloveError
 
-__all__ = ["BASE_INPUTS", "OUTPUT_KINDS", "StateSpace", "state_space"]
+__all__ = ["BASE_INPUTS", "OUTPUT_KINDS", "StateSpace", "state_space", "identifier"]
 
 BASE_INPUTS = {"base_displacement": "m", "base_velocity": "m/s", "base_acceleration": "m/s2"}
 """The base-motion inputs, each with its unit (FMI's unit names)."""
@@ -124,10 +124,10 @@ class StateSpace:
             self.B,
             self.C,
             self.D,
-            states=[_identifier(s) for s in self.states],
-            inputs=[_identifier(s) for s in self.inputs],
-            outputs=[_identifier(s) for s in self.outputs],
-            name=_identifier(self.name) or "avglove",
+            states=[identifier(s) for s in self.states],
+            inputs=[identifier(s) for s in self.inputs],
+            outputs=[identifier(s) for s in self.outputs],
+            name=identifier(self.name) or "avglove",
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -178,7 +178,23 @@ class StateSpace:
         return target
 
 
-def _identifier(text: str) -> str:
+def identifier(text: str) -> str:
+    """A signal's name as a C (and MATLAB, Modelica) identifier: each other character an underscore.
+
+    Parameters
+    ----------
+    text : str
+        The name.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> identifier("acceleration:palm")
+    'acceleration_palm'
+    """
     return "".join(c if c.isalnum() else "_" for c in text)
 
 

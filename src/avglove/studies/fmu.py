@@ -26,6 +26,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from .._version import __version__
+from ..core.state_space import identifier
 from ..errors import AvgloveError
 from .export import DEFAULT_IO, ExportedSystem
 
@@ -48,7 +49,8 @@ _NOMINAL = {"m": 1e-6, "m/s": 1e-3}
 
 
 def _identifier(text: str) -> str:
-    return "".join(c if c.isalnum() else "_" for c in text).strip("_") or "avglove"
+    """A C identifier (:func:`~avglove.core.state_space.identifier`) without leading or trailing underscores."""
+    return identifier(text).strip("_") or "avglove"
 
 
 class FmuVariables:
