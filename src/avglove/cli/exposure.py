@@ -260,10 +260,14 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             option="--signal",
             **models,
         )
-        one_axis = (
-            f"\none axis, taken as {hand.axis} (the hand's): a_hv = its a_hw, the other two taken as zero; "
-            "a triaxial record names its columns (acceleration_x_h_m_s2, ...)"
+        from ..uff import is_uff
+
+        triaxial = (
+            "a node's x, y and z records (--node N) are a triaxial record"
+            if is_uff(args.signal)
+            else "a triaxial record names its columns (acceleration_x_h_m_s2, ...)"
         )
+        one_axis = f"\none axis, taken as {hand.axis} (the hand's): a_hv = its a_hw, the other two taken as zero; {triaxial}"
     rows = [["handle", "(measured)" if args.at == "handle" else "(predicted)", result.handle]]
     for site in SITES:
         for condition, value in getattr(result, site).items():
