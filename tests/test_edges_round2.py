@@ -249,3 +249,13 @@ def test_ctrl_c_names_a_checkpoint_only_where_one_is_kept(tmp_path, capsys, monk
     assert main(["tool", "--out", str(out)]) == 130
     err = capsys.readouterr().err
     assert ("rerun with --resume" in err) is checkpoint, err
+
+
+def test_a_lock_that_is_a_folder_is_named(tmp_path, capsys):
+    """An ``.avglove.lock`` folder in --out: one line naming it and the way past it; the folder untouched."""
+    out = tmp_path / "out"
+    (out / ".avglove.lock").mkdir(parents=True)
+    assert main(["optimize", "--range", "high", "--pop", "8", "--generations", "2", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "is a folder, not a lock file: remove it and run again" in err, err
+    assert sorted(p.name for p in out.iterdir()) == [".avglove.lock"]

@@ -397,6 +397,10 @@ def output_lock(out: str | None, command: str) -> Iterator[None]:
             os.unlink(lock)
         except FileNotFoundError:
             pass
+        except IsADirectoryError:
+            raise AvgloveError(
+                f"--out {out!r}: its lock {str(lock)!r} is a folder, not a lock file: remove it and run again"
+            ) from None
         except OSError as error:
             raise AvgloveError(
                 f"--out {out!r}: its stale lock {str(lock)!r} cannot be removed: {error}"
