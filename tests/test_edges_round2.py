@@ -259,3 +259,29 @@ def test_a_lock_that_is_a_folder_is_named(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "is a folder, not a lock file: remove it and run again" in err, err
     assert sorted(p.name for p in out.iterdir()) == [".avglove.lock"]
+
+
+def test_serve_json_prints_its_stop_on_ctrl_c():
+    """``serve --json``: Ctrl-C is how it ends: the promised ``{"url": ..., "stopped": true}`` and exit 0."""
+    import json
+    import signal
+    import subprocess
+    import sys
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    server = subprocess.Popen(
+        [sys.executable, "-m", "avglove", "serve", "--port", str(port), "--json"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert "Ctrl-C to stop" in server.stderr.readline()  # serving: the line comes once it listens
+        server.send_signal(signal.SIGINT)
+        out, err = server.communicate(timeout=60)
+    finally:
+        server.kill()
+    assert server.returncode == 0 and err == "", err
+    assert json.loads(out) == {"url": f"http://127.0.0.1:{port}/", "stopped": True}

@@ -272,7 +272,7 @@ def _run(arguments: list[str], interrupted: list[int]) -> int:
             warnings.simplefilter("error")
             _notes_shown()
             data, text = command.run(args)
-            if interrupted:  # a Ctrl-C that Python dropped: the command went on and finished
+            if interrupted and not command.ends_on_ctrl_c:  # a Ctrl-C that Python dropped: it went on
                 raise KeyboardInterrupt
         where = first_non_finite(data)
         if where is not None:

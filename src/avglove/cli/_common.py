@@ -45,6 +45,8 @@ class Command:
     ``run(args)`` returns ``(data, text)``: ``data`` is printed as JSON with
     ``--json``, ``text`` otherwise. ``finished`` lists glob patterns (relative
     to ``--out``) whose presence marks a folder holding a previous run.
+    ``ends_on_ctrl_c``: Ctrl-C is how the command ends (the designer's server), so its
+    results are printed and it exits 0, not 130.
     """
 
     name: str
@@ -53,6 +55,7 @@ class Command:
     add_arguments: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace], tuple[Any, str]]
     finished: tuple[str, ...] = ()
+    ends_on_ctrl_c: bool = False
 
 
 class _Once(argparse._StoreAction):

@@ -213,9 +213,9 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             file=sys.stderr,
             flush=True,
         )
-    if not args.quiet:
-        print(f"avglove designer on {url} (Ctrl-C to stop)", file=sys.stderr, flush=True)
-    try:
+    try:  # from the line that says it serves, Ctrl-C is how it stops
+        if not args.quiet:
+            print(f"avglove designer on {url} (Ctrl-C to stop)", file=sys.stderr, flush=True)
         server.run()
     except KeyboardInterrupt:
         pass
@@ -230,5 +230,6 @@ COMMAND = Command(
     "Serve the glove designer page and its JSON API (loopback only unless --host says otherwise).",
     add_arguments,
     run,
+    ends_on_ctrl_c=True,
 )
 """The ``avglove serve`` command: its options and what it runs."""
