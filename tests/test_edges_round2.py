@@ -285,3 +285,21 @@ def test_serve_json_prints_its_stop_on_ctrl_c():
         server.kill()
     assert server.returncode == 0 and err == "", err
     assert json.loads(out) == {"url": f"http://127.0.0.1:{port}/", "stopped": True}
+
+
+def test_ctrl_c_before_anything_is_written_leaves_no_empty_out(tmp_path, capsys, monkeypatch):
+    """--out is made when the run starts (its lock); a Ctrl-C before any file: the folder goes again."""
+    from avglove.cli import tool as tool_module
+
+    def interrupted(*args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(tool_module, "hand_and_parameters", interrupted)
+    out = tmp_path / "new" / "out"
+    assert main(["tool", "--out", str(out)]) == 130
+    capsys.readouterr()
+    assert not (tmp_path / "new").exists()
+    kept = tmp_path / "kept"
+    kept.mkdir()
+    assert main(["tool", "--out", str(kept)]) == 130  # a folder that was there before stays
+    assert kept.is_dir()

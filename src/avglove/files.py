@@ -119,6 +119,11 @@ class WrittenPaths:
                 file.unlink()
             except OSError:
                 pass
+        self.remove_empty_folders()
+
+    def remove_empty_folders(self) -> None:
+        """Remove the folders made that stayed empty (deepest first): what an interrupted run leaves, its files
+        (a checkpoint) kept."""
         for folder in sorted(self.folders, key=lambda p: len(p.parts), reverse=True):
             try:
                 folder.rmdir()  # only an empty folder: another program's files keep it

@@ -285,6 +285,7 @@ def _run(arguments: list[str], interrupted: list[int]) -> int:
         print(f"{label}: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
+        written.remove_empty_folders()  # an --out made and left empty (Ctrl-C before anything was written)
         hint = "; the last checkpoint is kept: rerun with --resume" if _checkpoint_kept(args) else ""
         print(f"\n{label}: interrupted{hint}", file=sys.stderr)
         return EXIT_INTERRUPTED
