@@ -5,6 +5,8 @@ import re
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from avglove import GEL_GLOVE
 from avglove.cli import main
@@ -239,3 +241,82 @@ def test_the_rounds_compute_salibs_own_design_and_indices_to_the_last_bit(d, n, 
     for key in ("S1", "S1_conf", "ST", "ST_conf"):
         np.testing.assert_array_equal(found[key], expected[key], err_msg=key)
     assert _first_and_total(problem, np.full_like(y, 2.0), seed, first=True) is None  # left to SALib
+
+
+def _paths(node, prefix=()):
+    """Every path into a JSON tree, the root's children first."""
+    if isinstance(node, dict):
+        items = list(node.items())
+    elif isinstance(node, list):
+        items = list(enumerate(node))
+    else:
+        return
+    for key, child in items:
+        yield (*prefix, key)
+        yield from _paths(child, (*prefix, key))
+
+
+@pytest.fixture(scope="module")
+def interrupted_checkpoint(tmp_path_factory):
+    """A real checkpoint: the first range done, the second under way (a Ctrl-C in its second round)."""
+    import json
+
+    from avglove.cli import main
+    from avglove.studies import sensitivity as study
+
+    argv = ["sensitivity", "--samples", "64", "--max-samples", "256", "--tolerance", "1e-9", "--quiet"]
+    out = tmp_path_factory.mktemp("sobol") / "run"
+    real_round, calls = study._outputs, []
+
+    def interrupted(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 6:  # three rounds a range: the second range's second round
+            raise KeyboardInterrupt
+        return real_round(*args, **kwargs)
+
+    study._outputs = interrupted
+    try:
+        assert main([*argv, "--out", str(out)]) == 130
+    finally:
+        study._outputs = real_round
+    saved = json.loads((out / "sensitivity.checkpoint.json").read_text())
+    assert saved["done"] and saved["current"]
+    return argv, saved
+
+
+JSON_VALUES = st.recursive(
+    st.none() | st.booleans() | st.integers(-3, 10**6) | st.floats(allow_nan=False) | st.text(max_size=5),
+    lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=4), inner, max_size=3),
+    max_leaves=6,
+)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_a_tampered_checkpoint_is_refused_in_one_line_or_resumed(
+    interrupted_checkpoint, tmp_path, data, capsys
+):
+    """Any part of a real checkpoint replaced by any JSON value: --resume continues it or refuses it in one
+    line (exit 2), never an internal error."""
+    import copy
+    import json
+    import uuid
+
+    from avglove.cli import main
+
+    argv, saved = interrupted_checkpoint
+    paths = [p for p in _paths(saved) if p[0] in ("done", "current", "fingerprint")]
+    path = data.draw(st.sampled_from(paths))
+    tampered = copy.deepcopy(saved)
+    node = tampered
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = data.draw(JSON_VALUES)
+    out = tmp_path / uuid.uuid4().hex
+    out.mkdir()
+    (out / "sensitivity.checkpoint.json").write_text(json.dumps(tampered))
+    code = main([*argv, "--out", str(out), "--resume"])
+    err = capsys.readouterr().err
+    assert code in (0, 2), (path, err)
+    if code == 2:
+        assert err.count("\n") == 1 and "Traceback" not in err, err

@@ -620,6 +620,31 @@ CHECKPOINT = "sensitivity.checkpoint.json"
 """The file in ``--out`` that an interrupted run continues from with ``--resume`` (removed when it finishes)."""
 
 
+def _whole_checkpoint(saved: dict[str, Any]) -> bool:
+    """Whether a checkpoint's parts have the shapes a resumed run reads: each finished range's result (rebuilt)
+    and generator state (set on a generator), the range under way's state; a tampered file is not one."""
+    try:
+        if not isinstance(saved.get("fingerprint"), dict) or not isinstance(saved.get("done"), dict):
+            return False
+        probe = np.random.default_rng()
+        for entry in saved["done"].values():
+            SobolResult.from_state(entry["result"])
+            probe.bit_generator.state = entry["rng"]
+        current = saved.get("current")
+        if current is not None:
+            state = current["state"]
+            str(current["range"])
+            probe.bit_generator.state = state["rng"]
+            n = int(state["n"])
+            int(state["scramble_seed"])
+            if n < 2 or n & (n - 1):  # the doubling goes on from a power of 2
+                return False
+            [(int(a), float(b)) for a, b in state["history"]]
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError):
+        return False
+    return True
+
+
 class SobolCheckpoint:
     """The rounds of a Sobol study done so far, as data: each finished range's indices and the generator after
     it, and the state of the range under way after its last round (JSON, written atomically).
@@ -664,7 +689,7 @@ class SobolCheckpoint:
                 ok = isinstance(saved, dict) and saved.get("format") == "avglove-sensitivity-checkpoint"
             except ValueError:
                 ok = False
-            if not ok:
+            if not ok or not _whole_checkpoint(saved):
                 raise AvgloveError(f"--resume: {str(self.path)!r} is not a sensitivity checkpoint")
             if saved["fingerprint"] != self.fingerprint:
                 differ = sorted(
