@@ -130,7 +130,7 @@ def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill
     assert not checkpoint.exists()
 
 
-def test_resume_skips_completed_ranges_and_redoes_changed_ones(capsys, tmp_path):
+def test_resume_skips_completed_ranges_and_refuses_changed_ones(capsys, tmp_path):
     assert (
         run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4", "--out", tmp_path)[0]
         == 0
@@ -151,7 +151,7 @@ def test_resume_skips_completed_ranges_and_redoes_changed_ones(capsys, tmp_path)
     )
     assert code == 0 and "done before" in out
     assert (tmp_path / "low/summary.json").read_bytes() == before
-    code, out, _ = run(
+    code, out, err = run(
         capsys,
         "optimize",
         "--range",
@@ -163,6 +163,22 @@ def test_resume_skips_completed_ranges_and_redoes_changed_ones(capsys, tmp_path)
         "--out",
         tmp_path,
         "--resume",
+    )
+    # a finished range made with other settings is not replaced by --resume (issue 44): --overwrite redoes it
+    assert code == 2 and "holds a finished run made with other settings" in err
+    assert (tmp_path / "low/summary.json").read_bytes() == before
+    code, out, _ = run(
+        capsys,
+        "optimize",
+        "--range",
+        "low",
+        "--pop",
+        "10",
+        "--generations",
+        "5",
+        "--out",
+        tmp_path,
+        "--overwrite",
     )
     assert code == 0 and "done before" not in out
     assert json.loads((tmp_path / "low/summary.json").read_text())["settings"]["n_generations"] == 5

@@ -441,4 +441,7 @@ def test_ctrl_c_at_the_terminal_stops_a_local_cluster_run_in_one_line(tmp_path):
         rest = process.stderr.read()
         code = process.wait(60)
     assert code == 130, (code, seen, rest)
-    assert "Traceback" not in rest and "interrupted" in rest and "--resume" in rest, rest
+    assert "Traceback" not in rest and "interrupted" in rest, rest
+    # the resume hint where a checkpoint was kept (the run may be stopped before its first one)
+    kept = any((tmp_path / "run").rglob("*checkpoint*"))
+    assert ("--resume" in rest) is kept, (kept, rest)
