@@ -669,9 +669,10 @@ class SobolCheckpoint:
     >>> import tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp())
     >>> saved = SobolCheckpoint(out, {"seed": 1}, resume=False)
-    >>> saved.save_round("low", {"n": 64})
-    >>> SobolCheckpoint(out, {"seed": 1}, resume=True).state_of("low")
-    {'n': 64}
+    >>> state = {"rng": np.random.default_rng(1).bit_generator.state, "n": 64, "scramble_seed": 7, "history": []}
+    >>> saved.save_round("low", state)
+    >>> SobolCheckpoint(out, {"seed": 1}, resume=True).state_of("low")["n"]
+    64
     """
 
     def __init__(self, out: Any, fingerprint: dict[str, Any], *, resume: bool) -> None:
