@@ -353,7 +353,13 @@ def test_verdicts_under_every_reading(quick_run):
         in claims["no specific trend of T_f with k_6 between 164-500 Hz"].holds_under
     )
     crossings = claims["with rising c_4, T_f(f_A) drops below T_f(f_I) at c_4*, then rises above it again"]
-    assert crossings.holds_under == ("damping to 1e5 N s/m",)
+    assert (
+        "damping to 1e5 N s/m" in crossings.holds_under
+        and "damping to 1000 N s/m" not in crossings.holds_under
+    )
+    # Fig. 4.7c: a minimum, then a constant: it settles within a decade more of damping (issue 43)
+    settles = claims["T_p first falls with c_7 to a minimum c_7*, then rises to a constant"]
+    assert settles.holds is False and settles.holds_under == ("damping to 1e6 N s/m",), settles.holds_under
     markdown = (out / "report.md").read_text()
     section = markdown.split("## Where the model and the thesis's text disagree")[1].split("\n## ")[0]
     depends = section.split("*Depends on the reading")[1]

@@ -163,7 +163,7 @@ class Reading:
     Examples
     --------
     >>> [r.name for r in READINGS if r.kind == "damping"]
-    ['damping to 1e5 N s/m', 'damping to 1000 N s/m']
+    ['damping to 1e5 N s/m', 'damping to 1000 N s/m', 'damping to 1e6 N s/m']
     """
 
     name: str
@@ -181,9 +181,11 @@ READINGS = (
     Reading("0.5-2x, pairs proportional", "parametric", spread=_NARROW, proportional=True),
     Reading("damping to 1e5 N s/m", "damping"),
     Reading("damping to 1000 N s/m", "damping", damping_max=1e3),
+    Reading("damping to 1e6 N s/m", "damping", damping_max=1e6),
 )
 """The readings; the report's is the first of each kind: one parameter at a time from 0.25x to 4x its Table 4.1
-value, and damping from 0.01 to 1e5 N s/m."""
+value, and damping from 0.01 to 1e5 N s/m (the thesis's axes); a decade more of damping is a reading too, for
+the statements about where a curve settles (Fig. 4.7c's "then rises to a constant")."""
 
 
 @dataclass(frozen=True)
