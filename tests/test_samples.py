@@ -69,6 +69,25 @@ def test_params_lists_every_parameter_with_unit_and_bounds(capsys):
     )
 
 
+def test_params_says_which_values_table_4_1_lists_and_which_are_its_ties(capsys, thesis):
+    """The Table 4.1 column: the table's value where it lists the parameter, the tie where it does not (Sec. 4.1);
+    the names left-aligned under their header."""
+    assert main(["params"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    header, rows = lines[0], {line.split()[0]: line for line in lines[1 : 1 + len(PARAMETER_NAMES)]}
+    ties = thesis["table_4_1_ties"]
+    assert set(rows) == set(PARAMETER_NAMES) and header.startswith("name ")
+    for name, line in rows.items():
+        assert line.startswith(name + " "), line
+        if name in ties:
+            assert f"= {ties[name]} (tie)" in line, line
+        else:
+            assert "(tie)" not in line and name in thesis["table_4_1_gel_glove"], name
+    assert main(["params", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)["parameters"]
+    assert {name: v["tied_to"] for name, v in data.items() if "tied_to" in v} == ties
+
+
 def test_an_unknown_parameter_names_the_valid_ones(capsys):
     assert main(["weighted", "--set", "x=1"]) == 2
     err = capsys.readouterr().err

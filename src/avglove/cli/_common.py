@@ -236,13 +236,18 @@ def refuse_with(args: argparse.Namespace, names: Sequence[str], reason: str) -> 
         raise AvgloveError(f"{extra[0]} does not apply {reason}")
 
 
-def table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
-    """A right-aligned plain-text table; floats to 6 significant digits."""
+def table(header: Sequence[str], rows: Sequence[Sequence[Any]], left: Sequence[int] = ()) -> str:
+    """A plain-text table, right-aligned but the ``left`` columns (names, header and cells alike); floats to 6
+    significant digits."""
     cells = [[_fmt(v) for v in row] for row in rows]
     widths = [max(len(h), *(len(r[i]) for r in cells)) if cells else len(h) for i, h in enumerate(header)]
-    lines = ["  ".join(h.rjust(wd) for h, wd in zip(header, widths))]
-    lines += ["  ".join(c.rjust(wd) for c, wd in zip(row, widths)) for row in cells]
-    return "\n".join(lines)
+
+    def line(row: Sequence[str]) -> str:
+        return "  ".join(
+            c.ljust(wd) if i in left else c.rjust(wd) for i, (c, wd) in enumerate(zip(row, widths))
+        )
+
+    return "\n".join(line(row) for row in [list(header), *cells])
 
 
 def _fmt(value: Any) -> str:

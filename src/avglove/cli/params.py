@@ -23,6 +23,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         KIND_UNITS,
         PARAMETER_NAMES,
         PHYSICAL_MAX,
+        TIES,
         parameter_kind,
         parameter_unit,
     )
@@ -31,6 +32,8 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     hand, values = hand_and_parameters(args)
     design = DesignSpace.thesis()
+    ties_of = {tied: source for source, tied in TIES.items()}  # the ties Table 4.1 does not list
+    tied_to = {tied: f"= {source} (tie)" for tied, source in ties_of.items()}
     data: dict[str, Any] = {}
     rows = []
     if not hand.takes_parameter_set:
@@ -59,6 +62,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "unit": parameter_unit(name),
             "value": float(values[name]),
             "table_4_1": float(GEL_GLOVE[name]),
+            **({"tied_to": ties_of[name]} if name in ties_of else {}),
             "design_bounds": bounds,
             "physical_max": PHYSICAL_MAX[kind],
         }
@@ -68,15 +72,17 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 kind,
                 parameter_unit(name),
                 float(values[name]),
-                float(GEL_GLOVE[name]),
+                tied_to[name] if name in tied_to else float(GEL_GLOVE[name]),
                 "-" if bounds is None else f"{bounds[0]:g} to {bounds[1]:g}",
                 f"0 to {PHYSICAL_MAX[kind]:g}",
             ]
         )
-    text = table(["name", "kind", "unit", "value", "Table 4.1", "design bounds (Sec. 5.2)", "allowed"], rows)
+    header = ["name", "kind", "unit", "value", "Table 4.1", "design bounds (Sec. 5.2)", "allowed"]
+    text = table(header, rows, left=(0, 1, 2))
     text += (
-        "\nvalue: the set used (Table 4.1 unless --set/--config change it); design bounds: the nine glove "
-        "variables the optimizer and the fit vary; allowed: what --set accepts"
+        "\nvalue: the set used (Table 4.1 unless --set/--config change it); Table 4.1: its value, or the parameter "
+        "it is tied to where the table does not list it (Sec. 4.1); design bounds: the nine glove variables the "
+        "optimizer and the fit vary; allowed: what --set accepts"
     )
     if hand.takes_parameter_set:
         return {"parameters": data}, text
