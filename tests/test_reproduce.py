@@ -435,6 +435,10 @@ def test_optimized_gloves_shown_over_1_1250_hz_with_their_trade_offs(quick):
     with open(quick / "tradeoffs.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == 13 and sum(r["optimized_for"] != "" for r in rows) == 12
+    gel = next(r for r in rows if r["optimized_for"] == "")  # optimized for no band: nothing outside one
+    assert gel["max_T_p_outside"] == gel["max_T_f_outside_at_hz"] == "" and "nan" not in ",".join(
+        gel.values()
+    )
     high2 = next(r for r in rows if r["glove"].startswith("high set2"))
     # the high-range Set 2 buys its high-range T_fw with a finger resonance below the band (Sec. 5.2 does not say)
     assert float(high2["max_T_f"]) > 2 and 80 < float(high2["max_T_f_at_hz"]) < 95

@@ -64,7 +64,9 @@ def flat_table(
     return columns
 
 
-def write_csv(columns: Mapping[str, np.ndarray], path: str | os.PathLike[str]) -> Path:
+def write_csv(
+    columns: Mapping[str, np.ndarray], path: str | os.PathLike[str], *, missing: str | None = None
+) -> Path:
     """Write equal-length columns to a CSV file atomically, numbers at full precision.
 
     Parameters
@@ -73,6 +75,9 @@ def write_csv(columns: Mapping[str, np.ndarray], path: str | os.PathLike[str]) -
         Equal-length columns, in order.
     path : path
         The file written.
+    missing : str, optional
+        What a NaN is written as where it means "not applicable" (an empty cell, which spreadsheets and pandas
+        read as missing); by default ``nan``.
 
     Returns
     -------
@@ -93,8 +98,12 @@ def write_csv(columns: Mapping[str, np.ndarray], path: str | os.PathLike[str]) -
     writer.writerow(names)
     arrays = [np.asarray(columns[n]) for n in names]
     for row in zip(*arrays):
-        writer.writerow([_cell(v) for v in row])
+        writer.writerow([missing if missing is not None and _nan(v) else _cell(v) for v in row])
     return atomic_write_text(path, buffer.getvalue())
+
+
+def _nan(value: object) -> bool:
+    return isinstance(value, (float, np.floating)) and bool(np.isnan(value))
 
 
 def _cell(value: object) -> str:

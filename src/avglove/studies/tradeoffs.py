@@ -17,7 +17,7 @@ import numpy as np
 from ..core.parameters import GEL_GLOVE
 from ..metrics.transmissibility import transmissibility, weighted_transmissibility
 from ..metrics.weighting import RANGES, band_centre_hz
-from ..results import TabularResult
+from ..results import TabularResult, write_csv
 from ..thesis import table_set
 
 __all__ = ["TradeOffs", "trade_offs", "F_MIN_HZ", "F_MAX_HZ", "N_FREQUENCIES"]
@@ -50,6 +50,11 @@ class TradeOffs(TabularResult):
 
     def columns(self) -> dict[str, np.ndarray]:
         return {key: np.array([r[key] for r in self.rows]) for key in self.rows[0]}
+
+    def to_csv(self, path: Any) -> Any:
+        """Write :meth:`columns` to a CSV file, a value that does not apply (the gel glove, optimized for no
+        band, has nothing outside one) as an empty cell where the report prints ``-``; return its path."""
+        return write_csv(self.columns(), path, missing="")
 
 
 def trade_offs(
