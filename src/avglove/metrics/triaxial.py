@@ -119,15 +119,13 @@ class AxisHand:
         Its ungloved and gloved models on the handle (:attr:`~avglove.core.hands.Hand.on_wheel`).
     glove : bool
         Whether the glove's model applies on this axis; else the gloved hand is the bare one there.
-    native_axis : str
-        The axis the hand was made for (a hand used on another axis is said to be).
 
     Examples
     --------
     >>> from avglove import GEL_GLOVE
     >>> from avglove.core.hands import hand_preset
-    >>> AxisHand.of(hand_preset("thesis"), GEL_GLOVE).native_axis
-    'z_h'
+    >>> AxisHand.of(hand_preset("thesis"), GEL_GLOVE, glove=False).model.name
+    'gloved'
     """
 
     name: str
@@ -135,7 +133,6 @@ class AxisHand:
     reference: Model
     model: Model
     glove: bool = True
-    native_axis: str = "z_h"
 
     @classmethod
     def of(cls, hand: Any, params: Mapping[str, Any], *, glove: bool = True) -> AxisHand:
@@ -144,7 +141,6 @@ class AxisHand:
             name=hand.name,
             values=hand.values_for(params),
             glove=glove,
-            native_axis=hand.axis,
             **hand.on_wheel,
         )
 
