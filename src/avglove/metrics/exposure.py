@@ -47,6 +47,7 @@ __all__ = [
     "daily_exposure",
     "hours_to_reach",
     "exposure_points",
+    "exposure_verdict",
     "DailyExposure",
     "daily_exposure_of_tasks",
     "checked_record",
@@ -194,6 +195,37 @@ def exposure_points(a_hv: float, hours: float) -> float:
     100.0
     """
     return (float(a_hv) / ACTION_VALUE) ** 2 * as_positive_float(hours, "hours") / 8.0 * 100.0
+
+
+def exposure_verdict(a_hv: float, hours: float) -> dict[str, Any]:
+    """What a tool's vibration total value means for ``hours`` a day: ``A8``, ``exposure_points``, whether it
+    exceeds the EU action and limit values, and the hours to reach each (inf for no vibration).
+
+    Parameters
+    ----------
+    a_hv : float
+        The vibration total value (m/s^2).
+    hours : float
+        Daily exposure (h).
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> exposure_verdict(5.0, 2.0)["A8"], exposure_verdict(5.0, 2.0)["hours_to_limit"]
+    (2.5, 8.0)
+    """
+    a8 = daily_exposure(a_hv, hours)
+    return {
+        "A8": a8,
+        "exposure_points": exposure_points(a_hv, hours),
+        "exceeds_action": a8 > ACTION_VALUE,
+        "exceeds_limit": a8 > LIMIT_VALUE,
+        "hours_to_action": hours_to_reach(a_hv, ACTION_VALUE),
+        "hours_to_limit": hours_to_reach(a_hv, LIMIT_VALUE),
+    }
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,7 @@ from ...core.tool import ToolParameters
 from ...errors import AvgloveError
 from ...excitation import ForceHarmonics, RotatingUnbalance
 from ...limits import AXES
-from ...metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
+from ...metrics.exposure import daily_exposure, exposure_verdict
 from ...metrics.triaxial import vibration_total_value
 from .response import SITES, ToolResponse, compare_configurations, treatments
 
@@ -175,16 +175,10 @@ class TriaxialToolResponse:
         configurations = {}
         for name in self.names:
             total = self.a_hv(name)
-            a8 = daily_exposure(total["handle"], hours)
             per_axis = self.a_hw(name)
             configurations[name] = {
                 **{f"a_hv_{site}": value for site, value in total.items()},
-                "A8": a8,
-                "exposure_points": exposure_points(total["handle"], hours),
-                "exceeds_action": a8 > ACTION_VALUE,
-                "exceeds_limit": a8 > LIMIT_VALUE,
-                "hours_to_action": hours_to_reach(total["handle"], ACTION_VALUE),
-                "hours_to_limit": hours_to_reach(total["handle"], LIMIT_VALUE),
+                **exposure_verdict(total["handle"], hours),
                 "a_hw": per_axis,
                 "A8_axis": {
                     axis: daily_exposure(values["handle"], hours) for axis, values in per_axis.items()

@@ -16,7 +16,7 @@ from ...core.model import Model
 from ...core.tool import HANDLE_DOF, ToolParameters, tool_model
 from ...errors import AvgloveError
 from ...excitation import ForceHarmonics, PulseTrain, RotatingUnbalance
-from ...metrics.exposure import ACTION_VALUE, LIMIT_VALUE, daily_exposure, exposure_points, hours_to_reach
+from ...metrics.exposure import daily_exposure, exposure_verdict
 from ...metrics.power import DEFAULT_GROUPS, damper_power, hand_groups, harmonic_power
 from ...metrics.weighting import wh_weighting
 from ...results import TabularResult
@@ -199,16 +199,10 @@ class ToolResponse(TabularResult):
 
     def to_dict(self, hours: float) -> dict[str, Any]:
         """JSON-ready: ``a_hw_<site>``, ``a_rms_<site>``, ``A8``, the EU verdicts, ``harmonics``, power shares."""
-        a8 = self.A8(hours)
         return {
             **{f"a_hw_{site}": value for site, value in self.a_hw.items()},
             **{f"a_rms_{site}": value for site, value in self.a_rms.items()},
-            "A8": a8,
-            "exposure_points": exposure_points(self.a_hw["handle"], hours),
-            "exceeds_action": a8 > ACTION_VALUE,
-            "exceeds_limit": a8 > LIMIT_VALUE,
-            "hours_to_action": hours_to_reach(self.a_hw["handle"], ACTION_VALUE),
-            "hours_to_limit": hours_to_reach(self.a_hw["handle"], LIMIT_VALUE),
+            **exposure_verdict(self.a_hw["handle"], hours),
             "harmonics": self.force.n_harmonics,
             "truncated_force_rms_n": self.force.truncated_rms_n,
             "a_hw_truncation_bound": dict(self.truncation_bound),
