@@ -12,12 +12,12 @@ from ._axes import axis_hands, axis_notes, axis_option
 from ._common import or_default, table
 from ._tool_options import DEFAULTS
 
-__all__ = ["run_axes", "verdicts", "day", "settings"]
+__all__ = ["run_axes", "verdicts", "day", "settings", "eu_value"]
 
 
-def verdicts(effects: dict[str, dict[str, float]], value: str = "a_hw") -> str:
+def verdicts(effects: dict[str, dict[str, float]], quantity: str = "a_hw") -> str:
     """Each treatment against the bare hand, site by site, in words: what it lowers and what it raises
-    (``value``: what is compared, ``a_hw`` or ``a_hv``)."""
+    (``quantity``: what is compared, ``a_hw`` or ``a_hv``)."""
     lines = []
     for name, change in effects.items():
         shown = ", ".join(f"{site} {value:+.1%}" for site, value in change.items())
@@ -30,10 +30,15 @@ def verdicts(effects: dict[str, dict[str, float]], value: str = "a_hw") -> str:
         )
         lines.append(f"  {name}: {shown} ({words})")
     return (
-        (f"versus the bare hand ({value}; A(8) follows the handle's):\n" + "\n".join(lines) + "\n")
+        (f"versus the bare hand ({quantity}; A(8) follows the handle's):\n" + "\n".join(lines) + "\n")
         if lines
         else ""
     )
+
+
+def eu_value(result: dict[str, Any]) -> str:
+    """The EU value a configuration's A(8) reaches, in a word: ``limit``, ``action`` or ``below``."""
+    return "limit" if result["exceeds_limit"] else "action" if result["exceeds_action"] else "below"
 
 
 def _whose(site: str) -> str:
@@ -148,7 +153,7 @@ def run_axes(
                 *(d.get(f"a_hv_{site}", "-") for site in ("handle", "palm", "fingers")),
                 d["A8"],
                 *(d["A8_axis"][axis] for axis in axes),
-                "limit" if d["exceeds_limit"] else "action" if d["exceeds_action"] else "below",
+                eu_value(d),
             ]
         )
     text = "; ".join(f"{axis}: {s.force.description}" for axis, s in result.axes.items())

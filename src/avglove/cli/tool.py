@@ -11,7 +11,7 @@ from ._common import Command, or_default, refuse_with, table
 from ._options import hand_and_parameters, output_folder, stop_settings, with_hand
 from ._tool_force import force_from
 from ._tool_options import DEFAULTS, add_arguments, parse_tasks
-from ._tool_report import day, run_axes, settings, verdicts
+from ._tool_report import day, eu_value, run_axes, settings, verdicts
 
 __all__ = ["COMMAND", "DEFAULTS"]
 
@@ -130,7 +130,7 @@ def run(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             name,
             *(d[f"a_hw_{site}"] for site in SITES),
             d["A8"],
-            "limit" if d["exceeds_limit"] else "action" if d["exceeds_action"] else "below",
+            eu_value(d),
         ]
         for name, d in data["configurations"].items()
     ]
