@@ -138,10 +138,7 @@ class UffRecord:
 
     def time_record(self, option: str) -> tuple[np.ndarray, float]:
         """The samples in m/s^2 and the sample rate (Hz) of an evenly sampled acceleration time record."""
-        where = f"{option} {self.where}"
-        if self.func_type != 1:
-            kind = FUNCTIONS.get(self.func_type, f"function type {self.func_type}")
-            raise ConfigError(f"{where} is a {kind}, not a time response (function type 1)")
+        where = self._of_type(1, option)
         if np.iscomplexobj(self.data):
             raise ConfigError(f"{where}: a time response must be real")
         step = np.diff(self.x)
@@ -151,25 +148,31 @@ class UffRecord:
         scale = _unit(self.data_unit, "acceleration", where, "the ordinate's")
         return self.data * scale, 1.0 / (float(step.mean()) * seconds)
 
+    def frf(self, quantity: str, option: str) -> tuple[np.ndarray, np.ndarray]:
+        """A frequency response record's frequencies (Hz) and complex values in SI (a ratio, or N s/m)."""
+        where = self._of_type(4, option)
+        hz = _unit(self.x_unit, "frequency", where, "the abscissa's")
+        if quantity == "impedance":
+            scale = _unit(self.data_unit, "force", where, "the ordinate's") / _unit(
+                self.denominator_unit, "velocity", where, "the denominator's"
+            )
+        elif self.denominator_unit:
+            scale = _unit(self.data_unit, "acceleration", where, "the ordinate's") / _unit(
+                self.denominator_unit, "acceleration", where, "the denominator's"
+            )
+        else:
+            scale = _unit(self.data_unit, "ratio", where, "the ordinate's")
+        return self.x * hz, np.asarray(self.data, dtype=complex) * scale
 
-def _frf(record: UffRecord, quantity: str, where: str) -> tuple[np.ndarray, np.ndarray]:
-    """A frequency response record's frequencies (Hz) and complex values in SI (a ratio, or N s/m)."""
-    where = f"{where} {record.where}"
-    if record.func_type != 4:
-        kind = FUNCTIONS.get(record.func_type, f"function type {record.func_type}")
-        raise ConfigError(f"{where} is a {kind}, not a frequency response function (function type 4)")
-    hz = _unit(record.x_unit, "frequency", where, "the abscissa's")
-    if quantity == "impedance":
-        scale = _unit(record.data_unit, "force", where, "the ordinate's") / _unit(
-            record.denominator_unit, "velocity", where, "the denominator's"
-        )
-    elif record.denominator_unit:
-        scale = _unit(record.data_unit, "acceleration", where, "the ordinate's") / _unit(
-            record.denominator_unit, "acceleration", where, "the denominator's"
-        )
-    else:
-        scale = _unit(record.data_unit, "ratio", where, "the ordinate's")
-    return record.x * hz, np.asarray(record.data, dtype=complex) * scale
+    def _of_type(self, func_type: int, option: str) -> str:
+        """The record as messages name it, refused where it is not of UFF's function type ``func_type``."""
+        where = f"{option} {self.where}"
+        if self.func_type != func_type:
+            kind = FUNCTIONS.get(self.func_type, f"function type {self.func_type}")
+            raise ConfigError(
+                f"{where} is a {kind}, not a {FUNCTIONS[func_type]} (function type {func_type})"
+            )
+        return where
 
 
 def read_frfs(
@@ -234,7 +237,7 @@ def read_frfs(
     for column, record in named:
         if column in curves:
             raise ConfigError(f"{where}: two records name {column}")
-        f, values = _frf(record, quantity, where)
+        f, values = record.frf(quantity, where)
         if f_hz is not None and not np.array_equal(f, f_hz):
             raise ConfigError(f"{where}: {record.where} is on other frequencies than the records before it")
         f_hz, curves[column] = f, values

@@ -99,22 +99,19 @@ def _uff(args: argparse.Namespace) -> tuple[dict[Any, Any], float]:
     samples = [record.time_record(where) for record in chosen]
     if len(chosen) == 1:
         return {None: samples[0][0]}, samples[0][1]
-    by_axis = {abs(r.rsp_dir): (r, s) for r, s in zip(chosen, samples, strict=True)}
-    nodes = {r.rsp_node for r in chosen}
-    if len(nodes) > 1 or sorted(by_axis) != [1, 2, 3] or len(chosen) != 3:
+    by_axis = {abs(r.rsp_dir): sample for r, sample in zip(chosen, samples, strict=True)}
+    if len({r.rsp_node for r in chosen}) > 1 or sorted(by_axis) != [1, 2, 3] or len(chosen) != 3:
         have = ", ".join(r.where for r in chosen)
         raise AvgloveError(
             f"{where}: {have}: give --record N (one record) or --node N with one record per direction x, y, z"
         )
-    rates = {fs for _, (_, fs) in by_axis.values()}
-    if np.ptp(list(rates)) > 1e-9 * max(rates):
+    rates = [fs for _, fs in by_axis.values()]
+    if np.ptp(rates) > 1e-9 * max(rates):
         raise AvgloveError(
             f"{where}: the three directions are sampled at different rates ({sorted(rates)} Hz)"
         )
-    sizes = {a.size for _, (a, _) in by_axis.values()}
-    if len(sizes) > 1:
-        raise AvgloveError(f"{where}: the three directions differ in length ({sorted(sizes)} samples)")
-    return {axis: by_axis[i + 1][1][0] for i, axis in enumerate(AXES)}, next(iter(rates))
+    # records of unequal length are refused by predict_triaxial_exposure, as a CSV's would be
+    return {axis: by_axis[i + 1][0] for i, axis in enumerate(AXES)}, rates[0]
 
 
 def _record(args: argparse.Namespace) -> tuple[dict[Any, Any], Any, float | None]:
