@@ -13,6 +13,7 @@ from ._options import (
     add_report_options,
     hand_and_parameters,
     output_file,
+    with_hand,
 )
 
 __all__ = ["STATE_SPACE", "FMU"]
@@ -222,9 +223,7 @@ def run_state_space(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         )
         + f"\nwritten to {target}"
     )
-    if not hand.is_thesis:
-        data["hand"] = hand.name
-    return data, text
+    return with_hand(hand, data, text)
 
 
 STATE_SPACE = Command(
@@ -277,9 +276,7 @@ def run_fmu(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         f"parameters, inputs {', '.join(data['inputs'])}; outputs {', '.join(data['outputs'])}\n"
         f"written to {target} ({'with the binary for this platform' if args.compile else 'C sources: the importer compiles them, or give --compile'})"
     )
-    if not hand.is_thesis:
-        data["hand"] = hand.name
-    return data, text
+    return with_hand(hand, data, text)
 
 
 FMU = Command(
