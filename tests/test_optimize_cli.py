@@ -2,6 +2,7 @@
 
 import csv
 import json
+import math
 import os
 
 import numpy as np
@@ -74,7 +75,9 @@ def test_summary_json_contents(default_run):
     s1, s3 = summary["sets"]["set1"], summary["sets"]["set3"]
     assert s1["T_pw"] <= s3["T_pw"] and s3["T_fw"] <= s1["T_fw"]
     assert set(s1["parameters"]) == set(summary["settings"]["variables"])
-    assert summary["wall_time_s"] > 0
+    assert isinstance(summary["wall_time_s"], float) and math.isfinite(
+        summary["wall_time_s"]
+    )  # recorded, not bounded
     for name in ("front.png", "relative_transmissibility.png"):
         assert (default_run / "high" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert not (default_run / "high" / "checkpoint.npz").exists()
@@ -131,55 +134,20 @@ def test_kill_9_then_resume_gives_the_uninterrupted_front(capsys, tmp_path, kill
 
 
 def test_resume_skips_completed_ranges_and_refuses_changed_ones(capsys, tmp_path):
-    assert (
-        run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", "4", "--out", tmp_path)[0]
-        == 0
-    )
+    def low(generations, *extra):
+        return run(capsys, "optimize", "--range", "low", "--pop", "10", "--generations", generations, "--out",
+                   tmp_path, *extra)  # fmt: skip
+
+    assert low("4")[0] == 0
     before = (tmp_path / "low/summary.json").read_bytes()
-    code, out, _ = run(
-        capsys,
-        "optimize",
-        "--range",
-        "low",
-        "--pop",
-        "10",
-        "--generations",
-        "4",
-        "--out",
-        tmp_path,
-        "--resume",
-    )
+    code, out, _ = low("4", "--resume")
     assert code == 0 and "done before" in out
     assert (tmp_path / "low/summary.json").read_bytes() == before
-    code, out, err = run(
-        capsys,
-        "optimize",
-        "--range",
-        "low",
-        "--pop",
-        "10",
-        "--generations",
-        "5",
-        "--out",
-        tmp_path,
-        "--resume",
-    )
+    code, out, err = low("5", "--resume")
     # a finished range made with other settings is not replaced by --resume (issue 44): --overwrite redoes it
     assert code == 2 and "holds a finished run made with other settings" in err
     assert (tmp_path / "low/summary.json").read_bytes() == before
-    code, out, _ = run(
-        capsys,
-        "optimize",
-        "--range",
-        "low",
-        "--pop",
-        "10",
-        "--generations",
-        "5",
-        "--out",
-        tmp_path,
-        "--overwrite",
-    )
+    code, out, _ = low("5", "--overwrite")
     assert code == 0 and "done before" not in out
     assert json.loads((tmp_path / "low/summary.json").read_text())["settings"]["n_generations"] == 5
 
